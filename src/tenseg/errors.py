@@ -28,7 +28,20 @@ class StructureError(TensegError, ValueError):
 
     Examples: an index out of range, a member that joins a node to itself,
     a duplicate member, a non-finite coordinate, arrays of the wrong shape.
+
+    Parameters
+    ----------
+    message : str
+    path : tuple of str and int, optional
+        Where the offending value sits in the structure's file document
+        (``("bars", 3)``, ``("nodes", 5)``, ``("force_density", 7)``), so that
+        a loader can report the problem at its document path.  ``()`` when
+        the error is not about one item.
     """
+
+    def __init__(self, message: str = "", *, path: tuple[str | int, ...] = ()) -> None:
+        super().__init__(message)
+        self.path = tuple(path)
 
 
 class FileFormatError(TensegError, ValueError):

@@ -35,7 +35,7 @@ from .errors import StructureError
 from .materials import Material
 from .validation import check_member_values
 
-__all__ = ["Structure", "as_structure", "parse_supports"]
+__all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
 _AXES = "xyz"
 
@@ -43,6 +43,25 @@ _AXES = "xyz"
 def _frozen(a: np.ndarray) -> np.ndarray:
     a.flags.writeable = False
     return a
+
+
+def derived(structure: Structure, key: str, factory: Any) -> Any:
+    """A quantity computed once per geometry and shared by the structure's copies.
+
+    ``factory()`` is called the first time ``key`` is asked for; the value is
+    kept in a cache that every copy of ``structure`` with the same nodes,
+    members and supports shares (copies that change only force densities,
+    stiffnesses, rest lengths, masses, loads or names), so an analysis that
+    needs the equilibrium matrix, the rigid-body basis or the rank
+    factorisation computes each once.  Values must depend on nothing but
+    the geometry and topology, and must not be modified by their users.
+    """
+    cache = structure._geometry_cache
+    try:
+        return cache[key]
+    except KeyError:
+        value = cache[key] = factory()
+        return value
 
 
 def as_structure(obj: Any) -> Structure:
@@ -192,6 +211,7 @@ class Structure:
     # ------------------------------------------------------------------ build
     def __post_init__(self) -> None:
         set_ = object.__setattr__
+        set_(self, "_geometry_cache", {})
         try:
             # C order whatever the input's layout (a loaded file gives the transpose of a
             # row list): the same numbers then give bit-identical statics results.
