@@ -114,11 +114,13 @@ class SelfStressResult:
         tension positive); each column has unit 2-norm and is signed so that
         strings tend to be in tension (sum of string entries minus sum of bar
         entries >= 0).  The columns are orthonormal as member *forces*
-        (``D @ self_stress`` up to column scaling).
+        (``D @ self_stress`` up to column scaling).  ``None`` when computed with
+        ``bases=False``.
     n_mechanisms : int
         k = n_free - r, rigid motions included.
     mechanisms : numpy.ndarray, shape (n_free, k)
-        Orthonormal basis of the mechanisms, on the free coordinates.
+        Orthonormal basis of the mechanisms, on the free coordinates (``None``
+        with ``bases=False``).
     n_rigid_modes : int
         Rigid motions the supports allow.
     n_internal_mechanisms : int
@@ -143,9 +145,9 @@ class SelfStressResult:
 
     rank: int
     n_self_stress: int
-    self_stress: np.ndarray
+    self_stress: np.ndarray | None
     n_mechanisms: int
-    mechanisms: np.ndarray
+    mechanisms: np.ndarray | None
     n_rigid_modes: int
     n_internal_mechanisms: int
     tolerance: float
@@ -202,7 +204,7 @@ class SelfStressResult:
             "singular_values": self.singular_values.tolist(),
             "notes": list(self.notes),
         }
-        if bases:
+        if bases and self.self_stress is not None and self.mechanisms is not None:
             out["self_stress"] = self.self_stress.tolist()
             out["mechanisms"] = self.mechanisms.tolist()
         return out
@@ -355,7 +357,7 @@ def _sparse(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:
 
 
 def self_stress(structure: Structure, *, method: str = "auto",
-                rtol: float | None = None) -> SelfStressResult:
+                rtol: float | None = None, bases: bool = True) -> SelfStressResult:
     r"""Self-stress states and mechanisms of a structure (Sec. 2.4; Maxwell–Calladine).
 
     .. math:: \mathbf A\mathbf x = \mathbf 0 \ (s = m - r \text{ states}), \qquad
@@ -370,6 +372,10 @@ def self_stress(structure: Structure, *, method: str = "auto",
         ``m * n_free > AUTO_SPARSE_SIZE``.
     rtol : float, optional
         Relative rank tolerance in (0, 1); default ``max(n_free, m) * eps``.
+    bases : bool
+        Compute the bases of the self-stress states and mechanisms (default).
+        ``False`` computes only the rank, the counts and the gap; the two basis
+        attributes are then ``None``.
 
     Returns
     -------
@@ -414,8 +420,9 @@ def self_stress(structure: Structure, *, method: str = "auto",
         notes.append(f"small gap: smallest nonzero singular value {out['hi']:.3g} is within "
                      f"a factor 100 of the tolerance {out['tol']:.3g}; the counts are fragile")
     return SelfStressResult(
-        rank=rank, n_self_stress=cols - rank, self_stress=X, n_mechanisms=k,
-        mechanisms=out["left"].reshape(rows, k), n_rigid_modes=n_rigid,
+        rank=rank, n_self_stress=cols - rank, self_stress=X if bases else None,
+        n_mechanisms=k, mechanisms=out["left"].reshape(rows, k) if bases else None,
+        n_rigid_modes=n_rigid,
         n_internal_mechanisms=k - n_rigid, tolerance=float(out["tol"]),
         smallest_nonzero_singular_value=float(out["hi"]),
         largest_zero_singular_value=float(out["lo"]), sigma_max=float(out["smax"]),
