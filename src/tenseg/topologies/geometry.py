@@ -1,20 +1,18 @@
-r"""Geometry tools: move, mirror, merge and split structures.
+r"""Editing tools: join coincident nodes, find nodes on strings, split strings.
 
 All tools return new :class:`~tenseg.Structure` objects (structures are
-immutable) and work on whole arrays: :func:`merge` concatenates with index
-offsets, so merging K structures costs time linear in their total size;
-:func:`merge_coincident_nodes` clusters nodes with a k-d tree;
-:func:`split_string_at_node` splits any number of strings at once.
+immutable) and work on whole arrays: :func:`merge_coincident_nodes` clusters
+nodes with a k-d tree; :func:`split_string_at_node` splits any number of
+strings at once.
 
-Rigid motions and mirrors are affine maps (Sec. 2.4.1): a nonsingular
-:math:`\mathbf T` keeps equilibrium with the same force densities, so every
-stored force density stays valid.  A mirror (:math:`\det\mathbf T = -1`) turns
-a right-handed prism into a left-handed one.
+The transforms that move or combine whole structures (:func:`translate`,
+:func:`rotate`, :func:`rotation_matrix`, :func:`mirror`, :func:`merge`) live
+in :mod:`tenseg.transforms`; they are re-exported here so that older imports
+keep working.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -24,6 +22,12 @@ from scipy.spatial import cKDTree
 
 from ..errors import StructureError
 from ..structure import Structure
+from ..transforms import merge as merge
+from ..transforms import mirror as mirror
+from ..transforms import rotate as rotate
+from ..transforms import rotation_matrix as rotation_matrix
+from ..transforms import take_fields
+from ..transforms import translate as translate
 
 __all__ = [
     "find_nodes_on_strings",
@@ -37,208 +41,20 @@ __all__ = [
 ]
 
 
+#: Fields that merge_coincident_nodes combines itself (the others keep a first value).
+_COMBINED = ("supports", "loads", "force_density", "stiffness", "rest_length", "mass")
+#: Fields that split_string_at_node scales with the length of each piece.
+_SCALED = ("force_density", "stiffness", "rest_length", "mass")
+
+
 def _check(s: Any, what: str = "structure") -> Structure:
     if not isinstance(s, Structure):
         raise StructureError(f"{what} must be a tenseg Structure; got {type(s).__name__}")
     return s
 
 
-def _vector(v: Any, d: int, name: str) -> np.ndarray:
-    try:
-        arr = np.asarray(v, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be a vector of {d} numbers; got {v!r}") from None
-    if arr.shape != (d,) or not np.all(np.isfinite(arr)):
-        raise StructureError(f"{name} must be a finite vector of {d} numbers; got {v!r}")
-    return arr
-
-
 def _size(s: Structure) -> float:
     return max(float(np.ptp(s.nodes, axis=1).max()), 1.0)
-
-
-def _check_supports_kept(s: Structure, T: np.ndarray, what: str) -> None:
-    """A partly fixed node (a roller) keeps its meaning only if T keeps its fixed axes."""
-    fixed = s.supports
-    partial = np.flatnonzero(fixed.any(axis=0) & ~fixed.all(axis=0))
-    for i in partial:
-        f = fixed[:, i]
-        # the span of the fixed axes (and so of the free ones) must be invariant
-        if np.abs(T[np.ix_(~f, f)]).max() > 1e-12 or np.abs(T[np.ix_(f, ~f)]).max() > 1e-12:
-            raise StructureError(
-                f"cannot {what}: node {int(i)} is fixed in only some coordinates, and the map "
-                "turns its fixed directions; fix it fully or re-apply its supports after the "
-                "map (with_supports)"
-            )
-
-
-def translate(s: Structure, t: Any) -> Structure:
-    r"""Translate every node by ``t``: :math:`\mathbf N \mapsto \mathbf N + \mathbf t\mathbf 1^T`.
-
-    Force densities, supports and loads are unchanged.
-    """
-    _check(s)
-    return s.affine(None, _vector(t, s.dim, "t"))
-
-
-def rotation_matrix(angle: float, axis: Any = None) -> np.ndarray:
-    r"""Rotation by ``angle`` (rad) about ``axis`` (3-D), or in the plane when ``axis`` is None.
-
-    Rodrigues' formula for a unit axis :math:`\mathbf k`:
-
-    .. math:: \mathbf R = \mathbf I + \sin\theta\,\tilde{\mathbf k}
-              + (1-\cos\theta)\,\tilde{\mathbf k}^2 .
-    """
-    if not np.isfinite(angle):
-        raise StructureError(f"rotation angle must be finite; got {angle}")
-    c, s = np.cos(angle), np.sin(angle)
-    if axis is None:
-        return np.array([[c, -s], [s, c]])
-    k = _vector(axis, 3, "axis")
-    norm = np.linalg.norm(k)
-    if norm == 0:
-        raise StructureError("rotation axis is the zero vector; give a direction")
-    k = k / norm
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + s * K + (1 - c) * K @ K
-
-
-def rotate(s: Structure, R: Any = None, *, angle: float | None = None, axis: Any = None,
-           center: Any = None) -> Structure:
-    r"""Rotate a structure about ``center``.
-
-    .. math:: \mathbf n \mapsto \mathbf R(\mathbf n - \mathbf c) + \mathbf c
-
-    Give either a rotation matrix ``R`` (orthogonal, determinant +1) or an
-    ``angle`` in radians (with an ``axis`` in 3-D; about z when omitted).
-    Loads rotate with the structure; force densities are unchanged.
-    """
-    _check(s)
-    d = s.dim
-    if (R is None) == (angle is None):
-        raise StructureError("rotate needs exactly one of R= (a matrix) or angle= (radians)")
-    if R is None:
-        if d == 2:
-            if axis is not None:
-                raise StructureError("a planar structure rotates in its plane; do not give axis")
-            Rm = rotation_matrix(angle)
-        else:
-            Rm = rotation_matrix(angle, (0.0, 0.0, 1.0) if axis is None else axis)
-    else:
-        Rm = np.asarray(R, dtype=float)
-        if Rm.shape != (d, d) or not np.all(np.isfinite(Rm)):
-            raise StructureError(f"R must be a finite {d} x {d} matrix; got shape {Rm.shape}")
-        if not np.allclose(Rm.T @ Rm, np.eye(d), atol=1e-10) or np.linalg.det(Rm) < 0:
-            raise StructureError(
-                "R is not a rotation (R^T R = I and det R = +1 are required); use mirror() "
-                "for reflections and Structure.affine for general maps"
-            )
-    _check_supports_kept(s, Rm, "rotate")
-    c = np.zeros(d) if center is None else _vector(center, d, "center")
-    return s.affine(Rm, c - Rm @ c)
-
-
-def mirror(s: Structure, normal: Any, *, point: Any = None) -> Structure:
-    r"""Reflect a structure in the plane (line in 2-D) through ``point`` with normal ``normal``.
-
-    .. math:: \mathbf H = \mathbf I - 2\,\frac{\mathbf a\mathbf a^T}{\mathbf a^T\mathbf a},
-              \qquad \mathbf n \mapsto \mathbf H(\mathbf n - \mathbf p) + \mathbf p .
-
-    A reflection keeps equilibrium with the same force densities (Sec. 2.4.1,
-    :math:`\det\mathbf H = -1 \ne 0`) and reverses handedness: the mirror
-    image of a right-handed prism is a left-handed prism.
-    """
-    _check(s)
-    d = s.dim
-    a = _vector(normal, d, "normal")
-    aa = float(a @ a)
-    if aa == 0:
-        raise StructureError("mirror normal is the zero vector; give the plane's normal direction")
-    H = np.eye(d) - 2.0 * np.outer(a, a) / aa
-    _check_supports_kept(s, H, "mirror")
-    p = np.zeros(d) if point is None else _vector(point, d, "point")
-    return s.affine(H, p - H @ p)
-
-
-def _concat_field(parts: Sequence[Structure], name: str, order: np.ndarray) -> Any:
-    vals = [getattr(s, name) for s in parts]
-    present = [v is not None for v in vals]
-    if not any(present):
-        return None
-    if not all(present):
-        k = present.index(False)
-        raise StructureError(
-            f"cannot merge: structure {k} has no {name.replace('_', ' ')} while others do; "
-            f"give every part a {name.replace('_', ' ')} (or none)"
-        )
-    if name == "materials":
-        flat = [mat for v in vals for mat in v]
-        return tuple(flat[i] for i in order)
-    return np.concatenate(vals)[order]
-
-
-def merge(*structures: Structure) -> Structure:
-    r"""Put several structures together into one, without connecting them.
-
-    Nodes are concatenated in order (node i of part k becomes node
-    :math:`o_k + i`, :math:`o_k` the number of nodes before it); members are
-    ordered bars of every part, then strings of every part.  Per-member data
-    (force density, stiffness, rest length, mass, materials) follow their
-    members; a field is kept only when every part has it (mixing raises).
-    Loads missing in some parts are zero there; names are kept only when
-    every part has them.  Runs in time linear in the total size (one
-    concatenation per array), so 500 prisms merge in milliseconds.
-
-    Use :func:`merge_coincident_nodes` afterwards to join parts that touch.
-    """
-    if len(structures) == 1 and isinstance(structures[0], list | tuple):
-        structures = tuple(structures[0])
-    if not structures:
-        raise StructureError("merge needs at least one structure")
-    parts = [_check(s, f"argument {k} of merge") for k, s in enumerate(structures)]
-    d = parts[0].dim
-    for k, s in enumerate(parts):
-        if s.dim != d:
-            raise StructureError(
-                f"cannot merge: structure {k} is {s.dim}-D but structure 0 is {d}-D"
-            )
-    n_nodes = np.array([s.n_nodes for s in parts])
-    offsets = np.concatenate([[0], np.cumsum(n_nodes)[:-1]])
-    nb = np.array([s.n_bars for s in parts])
-    ns = np.array([s.n_strings for s in parts])
-    bars = np.vstack([s.bars + o for s, o in zip(parts, offsets, strict=True)])
-    strings = np.vstack([s.strings + o for s, o in zip(parts, offsets, strict=True)])
-    # per-member arrays are stored part by part as [bars_k, strings_k]; reorder to
-    # [bars_0, bars_1, ..., strings_0, strings_1, ...]
-    m_off = np.concatenate([[0], np.cumsum(nb + ns)[:-1]])
-    bar_idx = np.concatenate([np.arange(b) + o for b, o in zip(nb, m_off, strict=True)])
-    str_idx = np.concatenate([np.arange(c) + o + b
-                              for b, c, o in zip(nb, ns, m_off, strict=True)])
-    order = np.concatenate([bar_idx, str_idx]).astype(np.intp)
-    loads = None
-    if any(s.loads is not None for s in parts):
-        loads = np.hstack([np.zeros((d, s.n_nodes)) if s.loads is None else s.loads
-                           for s in parts])
-
-    def names(attr: str) -> tuple[str, ...] | None:
-        vals = [getattr(s, attr) for s in parts]
-        return None if any(v is None for v in vals) else tuple(x for v in vals for x in v)
-
-    return Structure(
-        np.hstack([s.nodes for s in parts]),
-        bars=bars,
-        strings=strings,
-        supports=np.hstack([s.supports for s in parts]),
-        loads=loads,
-        force_density=_concat_field(parts, "force_density", order),
-        stiffness=_concat_field(parts, "stiffness", order),
-        rest_length=_concat_field(parts, "rest_length", order),
-        mass=_concat_field(parts, "mass", order),
-        materials=_concat_field(parts, "materials", order),
-        node_names=names("node_names"),
-        bar_names=names("bar_names"),
-        string_names=names("string_names"),
-    )
 
 
 def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
@@ -338,6 +154,8 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     def pick(names: tuple[str, ...] | None, offset: int, sel: np.ndarray) -> Any:
         return None if names is None else tuple(names[i - offset] for i in sel)
 
+    # any other field (materials, node names, ...) keeps the first member's / node's value
+    carried = take_fields(s, members=reps, nodes=keep, skip=_COMBINED)
     return Structure(
         s.nodes[:, keep],
         bars=new_members[:mb],
@@ -348,10 +166,9 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
         stiffness=add(s.stiffness),
         rest_length=rest,
         mass=add(s.mass),
-        materials=None if s.materials is None else tuple(s.materials[i] for i in reps),
-        node_names=None if s.node_names is None else tuple(s.node_names[i] for i in keep),
         bar_names=pick(s.bar_names, 0, reps[:mb]),
         string_names=pick(s.string_names, s.n_bars, reps[mb:]),
+        **carried,
     )
 
 
@@ -525,18 +342,17 @@ def split_string_at_node(s: Structure, string: Any, node: Any, *,
         nm += [f"{s.string_names[idx]}/{no}"
                for idx, no in zip(piece_src[extra], piece_no[extra], strict=True)]
         names = tuple(nm)
+    # any other per-member field (materials, ...) is copied to every piece
+    carried = take_fields(s, members=src_member, skip=_SCALED)
     return Structure(
         s.nodes,
         bars=s.bars,
         strings=new_strings,
-        supports=s.supports,
-        loads=s.loads,
         force_density=scaled(s.force_density, -1),
         stiffness=scaled(s.stiffness, -1),
         rest_length=scaled(s.rest_length, 1),
         mass=scaled(s.mass, 1),
-        materials=None if s.materials is None else tuple(s.materials[i] for i in src_member),
-        node_names=s.node_names,
         bar_names=s.bar_names,
         string_names=names,
+        **carried,
     )

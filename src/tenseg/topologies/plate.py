@@ -30,8 +30,9 @@ import numpy as np
 
 from ..errors import StructureError
 from ..structure import Structure
+from ..transforms import merge, translate
 from ..validation import check_choice, check_int, check_positive, check_real
-from .geometry import find_nodes_on_strings, merge, split_string_at_node, translate
+from .geometry import find_nodes_on_strings, split_string_at_node
 from .prism import regular_prism
 from .registry import Param, register
 
