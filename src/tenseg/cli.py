@@ -15,7 +15,6 @@ a flag such as ``--diagonal`` takes no value.
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 from collections.abc import Sequence
@@ -150,7 +149,7 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int) -> None:
         _fail(exc)
         return
     if as_json:
-        click.echo(json.dumps(report.to_dict()))
+        click.echo(report.to_json())  # strict JSON: NaN and infinity become null
     else:
         click.echo(report.to_text())
 

@@ -12,11 +12,13 @@ loads with them) scaled to a largest |sigma| of 0.1 N/m.  The report says which 
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+import math
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from .results import Null, Result
 from .statics.equilibrium import equilibrium_residual
 from .statics.prestress import prestress
 from .statics.selfstress import self_stress
@@ -32,9 +34,16 @@ __all__ = ["AnalysisReport", "analyze"]
 PRESTRESS_LEVEL = 0.1
 
 
-@dataclass(frozen=True)
-class AnalysisReport:
-    """What ``tenseg analyze`` prints: numbers, verdicts and how they were obtained."""
+@dataclass(frozen=True, eq=False)
+class AnalysisReport(Result):
+    """What ``tenseg analyze`` prints: numbers, verdicts and how they were obtained.
+
+    ``to_dict()`` / ``to_json()`` give strict JSON (the ``--json`` output): a
+    prestress margin that does not exist (the loads cannot be carried) is
+    ``null``, with the prestress status and message under ``null_reasons``.
+    ``.plot(ax=None)`` draws the force densities used
+    (:func:`tenseg.plot.plot_report`).
+    """
 
     name: str
     dim: int
@@ -51,18 +60,23 @@ class AnalysisReport:
     prestress_feasible: bool
     prestress_margin: float | None
     prestress_message: str
-    force_density: list[float] | None
+    prestress_status: str
+    force_density: tuple[float, ...] | None
     force_density_source: str
     stiffness_source: str
     equilibrium_residual: float | None
-    lowest_elastic_eigenvalues: list[float]
+    lowest_elastic_eigenvalues: tuple[float, ...]
     stable: bool | None
     verdict: str
-    notes: list[str] = field(default_factory=list)
+    notes: tuple[str, ...] = field(default_factory=tuple)
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dictionary (the ``--json`` output)."""
-        return asdict(self)
+    def _export(self) -> dict[str, Any]:
+        data = {name: getattr(self, name) for name in self.__dataclass_fields__}
+        margin = self.prestress_margin
+        if margin is not None and not math.isfinite(margin):
+            # -inf is the LP's way of saying that no force densities carry the loads
+            data["prestress_margin"] = Null(f"{self.prestress_status}: {self.prestress_message}")
+        return data
 
     def to_text(self, *, max_members: int = 24) -> str:
         """A readable multi-line summary."""
@@ -124,7 +138,7 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
     AnalysisReport
     """
     notes: list[str] = []
-    ss = self_stress(structure)
+    ss = self_stress(structure, bases=False)
     loads = structure.loads
     ps = prestress(structure, loads=loads)
 
@@ -202,12 +216,13 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
         prestress_feasible=bool(ps.feasible),
         prestress_margin=None if ps.margin is None else float(ps.margin),
         prestress_message=str(ps.message),
-        force_density=None if sigma is None else [float(v) for v in sigma],
+        prestress_status=str(ps.status),
+        force_density=None if sigma is None else tuple(float(v) for v in sigma),
         force_density_source=fd_source,
         stiffness_source=k_source,
         equilibrium_residual=residual,
-        lowest_elastic_eigenvalues=[float(v) for v in st.lowest_elastic_eigenvalues],
+        lowest_elastic_eigenvalues=tuple(float(v) for v in st.lowest_elastic_eigenvalues),
         stable=bool(st.stable),
         verdict=str(st.verdict),
-        notes=notes,
+        notes=tuple(notes),
     )

@@ -124,7 +124,10 @@ def test_to_dict_and_plot(tmp_path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    ax = r.plot(n_bars=2)
+    ax = r.plot()  # the result knows which members are bars
+    labels = [c.get_label() for c in ax.containers]
+    assert labels == ["bars", "strings"] and [len(c) for c in ax.containers] == [2, 4]
+    assert [p.get_height() for p in ax.containers[0]] == pytest.approx([-1.0, -1.0])
     ax.figure.savefig(tmp_path / "fd.png")
     plt.close(ax.figure)
     assert not r.force_density.flags.writeable

@@ -34,6 +34,7 @@ import scipy.sparse as sp
 
 from ..errors import StructureError
 from ..members import member_force_densities
+from ..results import Result
 from ..structure import Structure, as_structure
 from .equilibrium import resolve_loads
 
@@ -41,7 +42,7 @@ __all__ = ["Class1Partition", "Class1Residuals", "class1_partition", "class1_res
 
 
 @dataclass(frozen=True, eq=False)
-class Class1Partition:
+class Class1Partition(Result):
     """Node order of the class-1 form and the string connectivity blocks.
 
     Attributes
@@ -52,6 +53,9 @@ class Class1Partition:
         ``C_B = [-I I]``.
     C_s1, C_s2 : scipy.sparse.csr_matrix, shape (m_s, m_b)
         ``C_S[:, permutation] = [C_s1 C_s2]``.
+
+    ``to_dict()`` gives the sparse blocks as ``{"shape", "row", "col", "data"}``;
+    ``.plot(ax=None)`` shows their pattern (:func:`tenseg.plot.plot_class1_partition`).
     """
 
     permutation: np.ndarray
@@ -60,7 +64,7 @@ class Class1Partition:
 
 
 @dataclass(frozen=True, eq=False)
-class Class1Residuals:
+class Class1Residuals(Result):
     r"""Residuals of the two class-1 equilibrium blocks, each (d, m_b).
 
     ``start`` is
@@ -68,6 +72,9 @@ class Class1Residuals:
     and ``end`` is
     :math:`\mathbf B\boldsymbol\Lambda - \mathbf S\boldsymbol\Gamma\mathbf C_{S2} + \mathbf W_2`;
     both vanish at equilibrium (ERRATA 6).
+
+    ``.plot(ax=None)`` draws the residual norm of every bar at both ends
+    (:func:`tenseg.plot.plot_class1_residuals`).
     """
 
     start: np.ndarray
@@ -78,6 +85,10 @@ class Class1Residuals:
     def max_abs(self) -> float:
         """Largest absolute entry of both residuals."""
         return float(max(np.abs(self.start).max(initial=0.0), np.abs(self.end).max(initial=0.0)))
+
+    def _export(self) -> dict[str, Any]:
+        return {"start": self.start, "end": self.end, "max_abs": self.max_abs,
+                "partition": self.partition}
 
 
 def class1_partition(structure: Structure) -> Class1Partition:

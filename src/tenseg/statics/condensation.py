@@ -43,6 +43,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 
 from ..errors import StructureError
+from ..results import Result
 from ..structure import Structure
 from .modes import norm_inf
 from .stiffness import stiffness_matrix
@@ -53,8 +54,8 @@ __all__ = ["CondensationResult", "condense"]
 _DENSE_MAX_INTERNAL = 3000
 
 
-@dataclass(frozen=True)
-class CondensationResult:
+@dataclass(frozen=True, eq=False)
+class CondensationResult(Result):
     r"""Reduced stiffness of Sec. 2.5.4.
 
     Attributes
@@ -78,6 +79,9 @@ class CondensationResult:
     pinv_consistent : bool
         Whether the columns of :math:`\mathbf K_{ei}` lie in the range of
         :math:`\mathbf K_{ii}` (always True for ``"cholesky"`` and ``"lu"``).
+
+    ``.plot(ax=None)`` shows the entries of ``K_e``
+    (:func:`tenseg.plot.plot_condensation`).
     """
 
     K_e: np.ndarray
@@ -101,14 +105,13 @@ class CondensationResult:
         h[self.internal_dofs] = self.recovery @ h_e
         return h
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain-Python summary (JSON-serialisable)."""
+    def _export(self) -> dict[str, Any]:
         return {
             "method": self.method,
-            "external_dofs": self.external_dofs.tolist(),
-            "internal_dofs": self.internal_dofs.tolist(),
-            "K_e": self.K_e.tolist(),
-            "pinv_consistent": self.pinv_consistent,
+            "external_dofs": self.external_dofs,
+            "internal_dofs": self.internal_dofs,
+            "K_e": self.K_e,
+            "pinv_consistent": bool(self.pinv_consistent),
         }
 
 

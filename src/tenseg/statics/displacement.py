@@ -39,8 +39,9 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..errors import SolverError, StructureError
+from ..results import Result
 from ..structure import Structure, as_structure
-from .modes import expand_dofs, norm_inf, plot_displacement
+from .modes import expand_dofs, norm_inf
 from .rigid import rigid_body_motions
 from .stiffness import _resolve, stiffness_matrix
 
@@ -51,8 +52,8 @@ __all__ = ["DisplacementResult", "static_displacements"]
 _MAX_AMPLIFICATION = 1e12
 
 
-@dataclass(frozen=True)
-class DisplacementResult:
+@dataclass(frozen=True, eq=False)
+class DisplacementResult(Result):
     r"""Linearised static response :math:`\mathbf K\mathbf h = \mathbf w`.
 
     Attributes
@@ -72,6 +73,11 @@ class DisplacementResult:
     residual : float
         :math:`\|\mathbf K\mathbf h - \mathbf w\|/\|\mathbf w\|` on the free
         coordinates (along the elastic subspace when rigid motions remain).
+    structure : Structure
+        The structure that was loaded.
+
+    ``.plot(ax=None, scale=None)`` draws the displaced shape
+    (:func:`tenseg.plot.plot_displacements`).
     """
 
     displacements: np.ndarray
@@ -83,23 +89,17 @@ class DisplacementResult:
     residual: float
     structure: Structure = field(repr=False)
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain-Python summary (JSON-serialisable)."""
+    def _export(self) -> dict[str, Any]:
         return {
-            "displacements": self.displacements.tolist(),
-            "reactions": self.reactions.tolist(),
-            "elongations": self.elongations.tolist(),
-            "member_force_changes": self.member_force_changes.tolist(),
-            "loads": self.loads.tolist(),
+            "displacements": self.displacements,
+            "reactions": self.reactions,
+            "elongations": self.elongations,
+            "member_force_changes": self.member_force_changes,
+            "loads": self.loads,
             "n_rigid_modes": self.n_rigid_modes,
             "residual": self.residual,
-            "max_displacement": float(np.abs(self.displacements).max()),
+            "max_displacement": float(np.abs(self.displacements).max(initial=0.0)),
         }
-
-    def plot(self, *, ax: Any = None, scale: float | None = None) -> Any:
-        """Draw the structure and its displaced shape (lazy matplotlib)."""
-        return plot_displacement(self.structure, self.displacements, ax=ax, scale=scale,
-                                 title="static displacements")
 
 
 def _loads(structure: Structure, loads: Any) -> np.ndarray:

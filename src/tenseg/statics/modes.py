@@ -30,6 +30,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..errors import ConvergenceError, SolverError, StructureError
+from ..results import Result, strict_data
 from ..structure import Structure
 from .stiffness import stiffness_matrix
 
@@ -39,8 +40,8 @@ __all__ = ["DENSE_MAX_DOFS", "ModesResult", "modes"]
 DENSE_MAX_DOFS = 300
 
 
-@dataclass(frozen=True)
-class ModesResult:
+@dataclass(frozen=True, eq=False)
+class ModesResult(Result):
     """Modes (eigenvalues) and modal vectors of a stiffness matrix.
 
     Attributes
@@ -59,6 +60,9 @@ class ModesResult:
         Indices into ``vec(H)`` of the matrix coordinates.
     structure : Structure or None
         The structure, when the modes were computed from one (used by :meth:`plot`).
+
+    ``.plot(i=None, ax=None, scale=None)`` draws the spectrum, or the structure
+    displaced along mode ``i`` (:func:`tenseg.plot.plot_modes`).
     """
 
     eigenvalues: np.ndarray
@@ -89,35 +93,21 @@ class ModesResult:
             np.zeros((0, self.dim or 0, self.n_nodes or 0))
 
     def to_dict(self, *, include_vectors: bool = True) -> dict[str, Any]:
-        """Plain-Python summary (JSON-serialisable)."""
+        """Strict JSON data; ``include_vectors=False`` leaves out the modal vectors."""
+        return strict_data(self._export(include_vectors=include_vectors))
+
+    def _export(self, *, include_vectors: bool = True) -> dict[str, Any]:
         out: dict[str, Any] = {
             "method": self.method,
-            "eigenvalues": self.eigenvalues.tolist(),
+            "eigenvalues": self.eigenvalues,
             "n_dofs": int(self.vectors.shape[0]),
         }
         if include_vectors:
             if self.dim is not None and self.free_dofs is not None:
-                out["shapes"] = self.shapes().tolist()
+                out["shapes"] = self.shapes()
             else:
-                out["vectors"] = self.vectors.T.tolist()
+                out["vectors"] = self.vectors.T
         return out
-
-    def plot(self, i: int | None = None, *, ax: Any = None, scale: float | None = None) -> Any:
-        """Plot the spectrum (``i=None``) or the displaced shape of mode ``i``.
-
-        Imports matplotlib lazily; returns the axes.
-        """
-        if i is None or self.structure is None:
-            import matplotlib.pyplot as plt
-
-            if ax is None:
-                _, ax = plt.subplots()
-            ax.plot(np.arange(len(self)), self.eigenvalues, "o")
-            ax.set_xlabel("mode")
-            ax.set_ylabel("eigenvalue of K (N/m)")
-            return ax
-        return plot_displacement(self.structure, self.shape(i), ax=ax, scale=scale,
-                                 title=f"mode {i}: xi = {self.eigenvalues[i]:.4g}")
 
 
 def expand_dofs(vec: np.ndarray, free_dofs: np.ndarray, dim: int, n_nodes: int) -> np.ndarray:

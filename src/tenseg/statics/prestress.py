@@ -43,7 +43,7 @@ their largest entry, so its coefficients are O(1) whatever the units.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -51,6 +51,7 @@ import scipy.sparse as sp
 from scipy.optimize import linprog
 
 from ..errors import InfeasibleError, StructureError
+from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure
 from .equilibrium import (
     equilibrium_matrix,
@@ -66,7 +67,7 @@ MARGIN_TOL = 1e-6
 
 
 @dataclass(frozen=True, eq=False)
-class PrestressResult:
+class PrestressResult(Result):
     """The outcome of :func:`prestress`.
 
     Attributes
@@ -76,9 +77,10 @@ class PrestressResult:
         more than the tolerance (strict feasibility).
     force_density : numpy.ndarray, shape (m,)
         Force densities (N/m, bars first, tension positive); the LP optimum
-        even when not strictly feasible.
+        even when not strictly feasible, ``nan`` when the LP gave no solution.
     margin : float
-        min(min string sigma, min bar lambda), N/m.
+        min(min string sigma, min bar lambda), N/m; ``-inf`` when the LP gave
+        no solution.
     normalisation : str
         How the answer is scaled.
     reactions : numpy.ndarray, shape (d, n)
@@ -94,6 +96,11 @@ class PrestressResult:
         Least peak |sigma| p* of phase 1 (loaded case), else 1.
     loaded : bool
         Whether loads at free coordinates were present.
+    is_bar : numpy.ndarray of bool, shape (m,)
+        Which members are bars (for :func:`tenseg.plot.plot_prestress`).
+
+    ``.plot(ax=None)`` draws the force densities
+    (:func:`tenseg.plot.plot_prestress`).
     """
 
     feasible: bool
@@ -106,53 +113,32 @@ class PrestressResult:
     message: str
     peak: float
     loaded: bool
+    is_bar: np.ndarray = field(repr=False)
 
-    def to_dict(self) -> dict[str, Any]:
-        """JSON-able summary (strict JSON: a value that is not finite becomes ``None``).
-
-        ``force_density`` and ``reactions`` are ``None`` when the LP gave no
-        solution (status ``"infeasible"`` or ``"solver_failed"``).
-        """
-        def num(x: float) -> float | None:
-            return None if not math.isfinite(x) else float(x)
-
-        def arr(a: np.ndarray) -> list[Any] | None:
-            return a.tolist() if np.all(np.isfinite(a)) else None
-
+    def _export(self) -> dict[str, Any]:
+        # Without an LP solution there is nothing to report: say why instead of NaN.
+        why = f"{self.status}: {self.message}"
         return {
             "feasible": bool(self.feasible),
             "status": self.status,
             "message": self.message,
-            "margin": num(self.margin),
-            "peak": num(self.peak),
+            "margin": finite_or_null(self.margin, why),
+            "peak": finite_or_null(self.peak, why),
             "loaded": bool(self.loaded),
             "normalisation": self.normalisation,
-            "residual": num(self.residual),
-            "force_density": arr(self.force_density),
-            "reactions": arr(self.reactions),
+            "residual": finite_or_null(self.residual, why),
+            "force_density": finite_or_null(self.force_density, why),
+            "reactions": finite_or_null(self.reactions, why),
         }
 
-    def plot(self, ax: Any = None, *, n_bars: int | None = None) -> Any:
-        """Bar chart of the force densities (bars then strings); returns the axes.
+    def to_dict(self) -> dict[str, Any]:
+        """Strict JSON data (see :class:`tenseg.results.Result`).
 
-        ``n_bars`` colours the first ``n_bars`` members as bars; by default the
-        sign decides the colour.
+        ``force_density``, ``reactions``, ``margin``, ``peak`` and ``residual``
+        are ``None`` when the LP gave no solution (status ``"infeasible"`` or
+        ``"solver_failed"``); ``null_reasons`` gives the status and message.
         """
-        import matplotlib.pyplot as plt  # lazily: plotting is optional
-
-        if ax is None:
-            _, ax = plt.subplots()
-        x = self.force_density
-        idx = np.arange(x.size)
-        bar = idx < n_bars if n_bars is not None else x < 0
-        ax.bar(idx[bar], x[bar], color="tab:red", label="bars")
-        ax.bar(idx[~bar], x[~bar], color="0.3", label="strings")
-        ax.axhline(0.0, color="k", lw=0.6)
-        ax.set_xlabel("member (bars first)")
-        ax.set_ylabel("force density sigma (N/m, tension > 0)")
-        ax.set_title(f"{self.status}: margin {self.margin:.3g}")
-        ax.legend()
-        return ax
+        return strict_data(self._export())
 
 
 def _lp(c: np.ndarray, A_ub: sp.csr_matrix, b_ub: np.ndarray, A_eq: sp.csr_matrix,
@@ -347,4 +333,4 @@ def _finish(structure: Structure, x: np.ndarray, margin: float, W: np.ndarray, s
     return PrestressResult(feasible=status == "feasible", force_density=x, margin=margin,
                            normalisation=normalisation, reactions=reactions,
                            residual=residual, status=status, message=message, peak=peak,
-                           loaded=loaded)
+                           loaded=loaded, is_bar=structure.is_bar)

@@ -70,6 +70,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..errors import SolverError, StructureError
+from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure
 from .equilibrium import equilibrium_matrix
 from .rigid import rigid_body_motions
@@ -100,7 +101,7 @@ def rank_tolerance(shape: tuple[int, int], sigma_max: float, rtol: float | None 
 
 
 @dataclass(frozen=True, eq=False)
-class SelfStressResult:
+class SelfStressResult(Result):
     """Self-stress states and mechanisms of a structure (see the module notes).
 
     Attributes
@@ -141,6 +142,9 @@ class SelfStressResult:
     n_members, n_free_dofs : int
     shift : float
         delta of the sparse method (0 for dense).
+
+    ``.plot(ax=None)`` draws the singular values against the tolerance
+    (:func:`tenseg.plot.plot_self_stress`).
     """
 
     rank: int
@@ -182,10 +186,13 @@ class SelfStressResult:
                 f"{self.n_rigid_modes} rigid, rank {self.rank})")
 
     def to_dict(self, *, bases: bool = True) -> dict[str, Any]:
-        """JSON-able summary; ``bases=False`` leaves out the two basis matrices."""
-        def num(x: float) -> float | None:
-            return None if math.isnan(x) else float(x)
+        """Strict JSON data; ``bases=False`` leaves out the two basis matrices.
 
+        A side of the gap that is empty is ``None``, its reason in ``null_reasons``.
+        """
+        return strict_data(self._export(bases=bases))
+
+    def _export(self, *, bases: bool = True) -> dict[str, Any]:
         out: dict[str, Any] = {
             "method": self.method,
             "rank": self.rank,
@@ -197,36 +204,21 @@ class SelfStressResult:
             "n_internal_mechanisms": self.n_internal_mechanisms,
             "tolerance": self.tolerance,
             "sigma_max": self.sigma_max,
-            "smallest_nonzero_singular_value": num(self.smallest_nonzero_singular_value),
-            "largest_zero_singular_value": num(self.largest_zero_singular_value),
+            "smallest_nonzero_singular_value": finite_or_null(
+                self.smallest_nonzero_singular_value,
+                "no nonzero singular value: the equilibrium matrix has rank 0"),
+            "largest_zero_singular_value": finite_or_null(
+                self.largest_zero_singular_value,
+                "no zero singular value: the equilibrium matrix has full rank"),
             "shift": self.shift,
             "maxwell_calladine": self.maxwell_calladine,
-            "singular_values": self.singular_values.tolist(),
+            "singular_values": self.singular_values,
             "notes": list(self.notes),
         }
         if bases and self.self_stress is not None and self.mechanisms is not None:
-            out["self_stress"] = self.self_stress.tolist()
-            out["mechanisms"] = self.mechanisms.tolist()
+            out["self_stress"] = self.self_stress
+            out["mechanisms"] = self.mechanisms
         return out
-
-    def plot(self, ax: Any = None) -> Any:
-        """Singular values (log scale) with the rank tolerance as a line; returns the axes."""
-        import matplotlib.pyplot as plt  # lazily: plotting is optional
-
-        if ax is None:
-            _, ax = plt.subplots()
-        sv = np.maximum(self.singular_values, np.finfo(float).tiny)
-        zero = self.singular_values <= self.tolerance
-        idx = np.arange(sv.size)
-        ax.semilogy(idx[~zero], sv[~zero], ".", label="nonzero")
-        ax.semilogy(idx[zero], sv[zero], "x", label="zero (null space)")
-        ax.axhline(self.tolerance, color="k", ls="--", lw=0.8, label="tolerance")
-        ax.set_xlabel("index (ascending)")
-        ax.set_ylabel("singular value of the normalised equilibrium matrix")
-        ax.set_title(f"{self.method}: rank {self.rank}, s = {self.n_self_stress}, "
-                     f"k = {self.n_mechanisms}")
-        ax.legend()
-        return ax
 
 
 def _sigma_max(Abar: sp.csr_matrix) -> float:

@@ -53,9 +53,10 @@ import scipy.sparse as sp
 
 from ..errors import ConvergenceError, StructureError
 from ..members import member_force_densities
+from ..results import Result
 from ..structure import Structure, as_structure
 from .equilibrium import free_dof_residual, resolve_loads
-from .modes import DENSE_MAX_DOFS, expand_dofs, lowest_eigenpairs, norm_inf, plot_displacement
+from .modes import DENSE_MAX_DOFS, expand_dofs, lowest_eigenpairs, norm_inf
 from .rigid import rigid_body_motions
 from .stiffness import stiffness_matrix
 
@@ -128,8 +129,8 @@ def elastic_stiffness(structure: Structure, *, force_density: Any = None,
     return 0.5 * (KE + KE.T)
 
 
-@dataclass(frozen=True)
-class StabilityResult:
+@dataclass(frozen=True, eq=False)
+class StabilityResult(Result):
     r"""Outcome of :func:`stability`.
 
     Attributes
@@ -162,6 +163,11 @@ class StabilityResult:
         the book's stability test does not apply; ``notes`` says so.
     notes : tuple of str
         Warnings about the verdict (not in equilibrium).
+    structure : Structure
+        The structure tested (for :meth:`mode_shape` and the plot).
+
+    ``.plot(i=0, ax=None, scale=None)`` draws the structure displaced along
+    elastic mode ``i`` (:func:`tenseg.plot.plot_stability`).
     """
 
     verdict: str
@@ -201,13 +207,12 @@ class StabilityResult:
         """Displacement (d, n) of the smallest elastic mode."""
         return self.mode_shape(0)
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain-Python summary (JSON-serialisable)."""
+    def _export(self) -> dict[str, Any]:
         return {
             "verdict": self.verdict,
             "stable": self.stable,
             "smallest_elastic_eigenvalue": self.smallest_elastic_eigenvalue,
-            "lowest_elastic_eigenvalues": self.lowest_elastic_eigenvalues.tolist(),
+            "lowest_elastic_eigenvalues": self.lowest_elastic_eigenvalues,
             "n_rigid_modes": self.n_rigid_modes,
             "n_zero_modes": self.n_zero_modes,
             "tolerance": self.tolerance,
@@ -217,14 +222,8 @@ class StabilityResult:
             "rigid_residual": self.rigid_residual,
             "equilibrium_residual": self.equilibrium_residual,
             "notes": list(self.notes),
-            "mode": self.mode.tolist(),
+            "mode": self.mode,
         }
-
-    def plot(self, i: int = 0, *, ax: Any = None, scale: float | None = None) -> Any:
-        """Draw the structure displaced along its i-th lowest elastic mode (lazy matplotlib)."""
-        xi = self.lowest_elastic_eigenvalues[i]
-        return plot_displacement(self.structure, self.mode_shape(i), ax=ax, scale=scale,
-                                 title=f"{self.verdict}: elastic mode {i}, xi = {xi:.4g}")
 
 
 def _dense_elastic(K: Any, BR: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

@@ -38,13 +38,14 @@ loads plus the reactions (:func:`~tenseg.statics.equilibrium.support_reactions`)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
 from ..errors import StructureError
 from ..members import member_force_densities
+from ..results import Result, finite_or_null
 from ..structure import Structure, as_structure
 from ..validation import check_member_values
 from .equilibrium import resolve_loads, support_reactions
@@ -61,8 +62,8 @@ def _yield(value: Any, count: int, what: str) -> np.ndarray:
     return arr
 
 
-@dataclass(frozen=True)
-class VolumeResult:
+@dataclass(frozen=True, eq=False)
+class VolumeResult(Result):
     """Volumes and Michell's J (2.10) of a fully stressed structure (SI units).
 
     Attributes
@@ -78,7 +79,13 @@ class VolumeResult:
         scalar yield stresses; ``nan`` when they vary by member.
     J_trace_form : float
         (lambda_bar + gamma_bar)[tr(S Gamma S^T) + tr(B Lambda B^T)]; equals J at
-        equilibrium.
+        equilibrium; ``nan`` like J.
+    member_volumes : numpy.ndarray, shape (m,)
+        V_k of every member, m^3, bars first.
+    is_bar : numpy.ndarray of bool, shape (m,)
+        Which members are bars.
+
+    ``.plot(ax=None)`` draws the member volumes (:func:`tenseg.plot.plot_volume`).
     """
 
     bar_volume: float
@@ -89,6 +96,23 @@ class VolumeResult:
     trace_WN: float
     J: float
     J_trace_form: float
+    member_volumes: np.ndarray = field(repr=False)
+    is_bar: np.ndarray = field(repr=False)
+
+    def _export(self) -> dict[str, Any]:
+        why = ("Michell's J (2.10) needs one yield stress for the bars and one for the "
+               "strings; they vary by member")
+        return {
+            "bar_volume": self.bar_volume,
+            "string_volume": self.string_volume,
+            "volume": self.volume,
+            "trace_SGS": self.trace_SGS,
+            "trace_BLB": self.trace_BLB,
+            "trace_WN": self.trace_WN,
+            "J": finite_or_null(self.J, why),
+            "J_trace_form": finite_or_null(self.J_trace_form, why),
+            "member_volumes": self.member_volumes,
+        }
 
 
 def member_volumes(structure: Structure, force_density: Any = None, *,
@@ -165,4 +189,5 @@ def structure_volume(structure: Structure, force_density: Any = None, *, yield_b
     else:
         J = J_tr = float("nan")
     return VolumeResult(bar_volume=Vb, string_volume=Vs, volume=Vb + Vs, trace_SGS=tr_sgs,
-                        trace_BLB=tr_blb, trace_WN=tr_wn, J=J, J_trace_form=J_tr)
+                        trace_BLB=tr_blb, trace_WN=tr_wn, J=J, J_trace_form=J_tr,
+                        member_volumes=Vk, is_bar=structure.is_bar)

@@ -1,0 +1,272 @@
+"""Figures of result objects (matplotlib, imported only when drawing).
+
+Every result's ``.plot(...)`` calls :func:`plot_result`, which picks the
+function for its class; each function can also be called directly.  All of
+them take an optional matplotlib ``ax`` (a new figure is made without one) and
+return the axes they drew on.
+
+============================  ====================================================
+result                        figure
+============================  ====================================================
+``SelfStressResult``          :func:`plot_self_stress`: singular values, tolerance
+``PrestressResult``           :func:`plot_prestress`: force density of each member
+``StabilityResult``           :func:`plot_stability`: an elastic mode on the structure
+``ModesResult``               :func:`plot_modes`: spectrum, or a mode on the structure
+``DisplacementResult``        :func:`plot_displacements`: displaced shape
+``CondensationResult``        :func:`plot_condensation`: entries of ``K_e``
+``VolumeResult``              :func:`plot_volume`: volume of each member
+``Class1Partition``           :func:`plot_class1_partition`: pattern of ``[C_s1 C_s2]``
+``Class1Residuals``           :func:`plot_class1_residuals`: residual at each bar end
+``AnalysisReport``            :func:`plot_report`: force densities and the verdict
+============================  ====================================================
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..errors import StructureError
+from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
+
+if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
+    from ..report import AnalysisReport
+    from ..statics.class1 import Class1Partition, Class1Residuals
+    from ..statics.condensation import CondensationResult
+    from ..statics.displacement import DisplacementResult
+    from ..statics.modes import ModesResult
+    from ..statics.prestress import PrestressResult
+    from ..statics.selfstress import SelfStressResult
+    from ..statics.stability import StabilityResult
+    from ..statics.volume import VolumeResult
+
+__all__ = [
+    "plot_class1_partition",
+    "plot_class1_residuals",
+    "plot_condensation",
+    "plot_displacements",
+    "plot_modes",
+    "plot_prestress",
+    "plot_report",
+    "plot_result",
+    "plot_self_stress",
+    "plot_stability",
+    "plot_volume",
+]
+
+
+def _axes(ax: Any) -> Any:
+    if ax is not None:
+        return ax
+    import matplotlib.pyplot as plt  # lazily: tenseg itself never needs matplotlib
+
+    _, ax = plt.subplots(figsize=(6.4, 4.2))
+    return ax
+
+
+def _member_bars(ax: Any, values: np.ndarray, is_bar: np.ndarray, ylabel: str) -> None:
+    """One bar per member, bars in the bar colour and strings in the string colour."""
+    idx = np.arange(values.size)
+    ax.bar(idx[is_bar], values[is_bar], color=BAR_COLOR, label="bars")
+    ax.bar(idx[~is_bar], values[~is_bar], color=STRING_COLOR, label="strings")
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_xlabel("member (bars first)")
+    ax.set_ylabel(ylabel)
+    ax.legend()
+
+
+def plot_self_stress(result: SelfStressResult, ax: Any = None) -> Any:
+    """Singular values of the normalised equilibrium matrix (log scale) and the rank tolerance.
+
+    Values at or below the tolerance (the null space) are crosses, the
+    others dots; the dashed line is the tolerance.
+    """
+    ax = _axes(ax)
+    s = np.asarray(result.singular_values, dtype=float)
+    sv = np.maximum(s, np.finfo(float).tiny)  # exact zeros must show on a log axis
+    zero = s <= result.tolerance
+    idx = np.arange(sv.size)
+    ax.semilogy(idx[~zero], sv[~zero], ".", label="nonzero")
+    ax.semilogy(idx[zero], sv[zero], "x", label="zero (null space)")
+    ax.axhline(max(result.tolerance, np.finfo(float).tiny), color="k", ls="--", lw=0.8,
+               label="tolerance")
+    ax.set_xlabel("index (ascending)")
+    ax.set_ylabel("singular value of the normalised equilibrium matrix")
+    ax.set_title(f"{result.method}: rank {result.rank}, s = {result.n_self_stress}, "
+                 f"k = {result.n_mechanisms}")
+    ax.legend()
+    return ax
+
+
+def plot_prestress(result: PrestressResult, ax: Any = None) -> Any:
+    """Force density of every member, bars (dark red) then strings (blue), N/m.
+
+    Without an LP solution (status ``"infeasible"``/``"solver_failed"``) the
+    axes say so instead.
+    """
+    ax = _axes(ax)
+    x = np.asarray(result.force_density, dtype=float)
+    if np.all(np.isfinite(x)):
+        _member_bars(ax, x, np.asarray(result.is_bar, dtype=bool),
+                     "force density sigma (N/m, tension > 0)")
+        ax.set_title(f"{result.status}: margin {result.margin:.3g}")
+    else:
+        ax.text(0.5, 0.5, "no force densities: the LP has no solution", ha="center",
+                va="center", transform=ax.transAxes)
+        ax.set_title(f"{result.status}")
+    return ax
+
+
+def plot_stability(result: StabilityResult, i: int = 0, *, ax: Any = None,
+                   scale: float | None = None) -> Any:
+    """The structure displaced along its ``i``-th lowest elastic mode (``draw_displacement``)."""
+    H = result.mode_shape(i)
+    xi = float(result.lowest_elastic_eigenvalues[i])
+    return draw_displacement(result.structure, H, ax, scale=scale,
+                             title=f"{result.verdict}: elastic mode {i}, xi = {xi:.4g}")
+
+
+def plot_modes(result: ModesResult, i: int | None = None, *, ax: Any = None,
+               scale: float | None = None) -> Any:
+    """The spectrum (``i=None``) or the structure displaced along mode ``i``.
+
+    Raises
+    ------
+    StructureError
+        For ``i`` given when the modes came from a bare matrix (no structure to draw).
+    """
+    if i is None:
+        ax = _axes(ax)
+        ax.plot(np.arange(len(result)), result.eigenvalues, "o", label="eigenvalue")
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.set_xlabel("mode (ascending)")
+        ax.set_ylabel("eigenvalue of K (N/m)")
+        ax.set_title(f"{len(result)} modes ({result.method})")
+        return ax
+    if result.structure is None:
+        raise StructureError("these modes came from a matrix, not a structure: there is no "
+                             "shape to draw; plot() without a mode index shows the spectrum")
+    return draw_displacement(result.structure, result.shape(i), ax, scale=scale,
+                             title=f"mode {i}: xi = {float(result.eigenvalues[i]):.4g}")
+
+
+def plot_displacements(result: DisplacementResult, *, ax: Any = None,
+                       scale: float | None = None) -> Any:
+    """The structure faintly and its displaced shape on top (see ``draw_displacement``)."""
+    peak = float(np.abs(result.displacements).max(initial=0.0))
+    return draw_displacement(result.structure, result.displacements, ax, scale=scale,
+                             title=f"static displacements (largest {peak:.3g} m)")
+
+
+def plot_condensation(result: CondensationResult, ax: Any = None) -> Any:
+    """The entries of the condensed stiffness ``K_e`` as an image with a colour bar (N/m)."""
+    ax = _axes(ax)
+    K = np.asarray(result.K_e, dtype=float)
+    peak = float(np.abs(K).max(initial=0.0)) or 1.0
+    im = ax.imshow(K, cmap="RdBu_r", vmin=-peak, vmax=peak, interpolation="nearest")
+    ax.figure.colorbar(im, ax=ax, label="N/m")
+    ax.set_xlabel("external coordinate")
+    ax.set_ylabel("external coordinate")
+    ax.set_title(f"condensed stiffness K_e ({K.shape[0]} x {K.shape[1]}, {result.method})")
+    return ax
+
+
+def plot_volume(result: VolumeResult, ax: Any = None) -> Any:
+    """Volume of every member sized to yield (m^3), bars then strings."""
+    ax = _axes(ax)
+    _member_bars(ax, np.asarray(result.member_volumes, dtype=float),
+                 np.asarray(result.is_bar, dtype=bool), "member volume (m^3)")
+    ax.set_title(f"V = {result.volume:.4g} m^3 (bars {result.bar_volume:.4g}, "
+                 f"strings {result.string_volume:.4g})")
+    return ax
+
+
+def plot_class1_partition(result: Class1Partition, ax: Any = None) -> Any:
+    """Sparsity pattern of ``[C_s1 C_s2]``: strings against bar start and end nodes."""
+    import scipy.sparse as sp
+
+    ax = _axes(ax)
+    C = sp.hstack([result.C_s1, result.C_s2]).tocsr()
+    ax.spy(C, markersize=4, aspect="auto")
+    mb = result.C_s1.shape[1]
+    ax.axvline(mb - 0.5, color="k", lw=0.8)
+    ax.set_xlabel(f"bar start nodes (0..{mb - 1}) | bar end nodes ({mb}..{2 * mb - 1})")
+    ax.set_ylabel("string")
+    ax.set_title("class-1 string connectivity [C_S1 C_S2]")
+    return ax
+
+
+def plot_class1_residuals(result: Class1Residuals, ax: Any = None) -> Any:
+    """Norm of the two class-1 equilibrium residuals at every bar (N), log scale."""
+    ax = _axes(ax)
+    start = np.linalg.norm(result.start, axis=0)
+    end = np.linalg.norm(result.end, axis=0)
+    idx = np.arange(start.size)
+    tiny = np.finfo(float).tiny  # exact zeros must show on a log axis
+    ax.semilogy(idx, np.maximum(start, tiny), "o", label="start node")
+    ax.semilogy(idx, np.maximum(end, tiny), "x", label="end node")
+    ax.set_xlabel("bar")
+    ax.set_ylabel("|residual| (N)")
+    ax.set_title(f"class-1 equilibrium residuals (largest entry {result.max_abs:.3g} N)")
+    ax.legend()
+    return ax
+
+
+def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
+    """The force densities the analysis used, bars then strings, titled with the verdict."""
+    ax = _axes(ax)
+    if report.force_density is not None:
+        x = np.asarray(report.force_density, dtype=float)
+        _member_bars(ax, x, np.arange(x.size) < report.bars,
+                     "force density sigma (N/m, tension > 0)")
+    else:
+        ax.text(0.5, 0.5, "no force densities: analysed without prestress", ha="center",
+                va="center", transform=ax.transAxes)
+    margin = report.prestress_margin
+    shown = "" if margin is None or not math.isfinite(margin) else f", margin {margin:.3g}"
+    ax.set_title(f"{report.name}: {report.verdict}{shown}")
+    return ax
+
+
+def _plotters() -> dict[type, Callable[..., Any]]:
+    from ..report import AnalysisReport
+    from ..statics.class1 import Class1Partition, Class1Residuals
+    from ..statics.condensation import CondensationResult
+    from ..statics.displacement import DisplacementResult
+    from ..statics.modes import ModesResult
+    from ..statics.prestress import PrestressResult
+    from ..statics.selfstress import SelfStressResult
+    from ..statics.stability import StabilityResult
+    from ..statics.volume import VolumeResult
+
+    return {
+        SelfStressResult: plot_self_stress,
+        PrestressResult: plot_prestress,
+        StabilityResult: plot_stability,
+        ModesResult: plot_modes,
+        DisplacementResult: plot_displacements,
+        CondensationResult: plot_condensation,
+        VolumeResult: plot_volume,
+        Class1Partition: plot_class1_partition,
+        Class1Residuals: plot_class1_residuals,
+        AnalysisReport: plot_report,
+    }
+
+
+def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
+    """Draw any tenseg result with the function for its class; returns the axes.
+
+    Raises
+    ------
+    TypeError
+        For an object that is not a tenseg result with a figure.
+    """
+    plotters = _plotters()
+    for cls in type(result).__mro__:
+        if cls in plotters:
+            return plotters[cls](result, *args, **kwargs)
+    raise TypeError(f"no figure for {type(result).__name__}; tenseg draws "
+                    f"{', '.join(sorted(c.__name__ for c in plotters))}")
