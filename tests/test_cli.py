@@ -121,3 +121,54 @@ def test_analyze_flags_force_densities_out_of_equilibrium(runner, tmp_path):
     out = json.loads(runner.invoke(main, ["analyze", str(path), "--json"]).output)
     assert out["equilibrium_residual"] > 0.1
     assert any("not in equilibrium" in note for note in out["notes"])
+
+
+# ------------------------------------------------------- argument checks of the generators
+@pytest.mark.parametrize("value", ["0", "1", "no", ""])
+def test_flag_with_a_value_is_refused(runner, value):
+    """``--diagonal=0`` used to turn the flag on (any inline value was ignored)."""
+    with pytest.raises(StructureError, match="--diagonal is a flag"):
+        parse_generator_args("prism", [f"--diagonal={value}"])
+    res = runner.invoke(main, ["analyze", "prism", f"--diagonal={value}"])
+    assert res.exit_code == 2
+    assert "--diagonal is a flag" in res.output
+    assert "Traceback" not in res.output
+
+
+@pytest.mark.parametrize(("name", "args", "option"), [
+    ("tbar", ["--n", "40"], "n"),
+    ("tbar", ["--n", "100000"], "n"),
+    ("tbar-constant-width", ["--n", "64"], "n"),
+    ("deployable-column", ["--n", "64"], "n"),
+    ("dbar", ["--n", "100000"], "n"),
+])
+def test_exponential_orders_are_capped_with_the_admissible_range(runner, name, args, option):
+    """T-Bar and D-Bar member counts grow like 2^n and (2N)^n: a large order used to run
+    out of memory (T-Bar) or fail formatting a 60,000-digit count (D-Bar, ValueError)."""
+    res = runner.invoke(main, ["analyze", name, *args])
+    assert res.exit_code == 2, res.output
+    assert f"{option} must be at most" in res.output
+    assert res.exception is None or isinstance(res.exception, SystemExit)
+
+
+@pytest.mark.parametrize(("name", "args"), [
+    ("box", ["--width", "1e300"]),
+    ("class1-prism", ["--length", "1e300"]),
+    ("column", ["--length", "1e300"]),
+    ("plate", ["--r", "1e300"]),
+])
+def test_absurd_values_give_a_clean_error_not_a_traceback(runner, name, args):
+    """Values that overflow a generator's arithmetic (OverflowError, numpy's ValueError)
+    used to escape the CLI as a traceback; now exit code 2 naming the parameters."""
+    res = runner.invoke(main, ["analyze", name, *args])
+    assert res.exit_code == 2, res.output
+    assert res.exception is None or isinstance(res.exception, SystemExit)
+    assert args[0] in res.output
+
+
+def test_michell_angle_message_speaks_degrees_on_the_command_line(runner):
+    """``--beta-deg 0`` used to answer "beta must be a positive angle in radians; got 0.0"."""
+    res = runner.invoke(main, ["analyze", "michell", "--beta-deg", "0"])
+    assert res.exit_code == 2
+    assert "beta" in res.output and "deg" in res.output
+    assert "(0, 180) deg" in res.output

@@ -65,3 +65,16 @@ def test_rest_length_errors_name_the_member():
         nodal_forces(s.replace(force_density=None))
     with pytest.raises(StructureError, match="need both rest_length and stiffness"):
         force_density_from_rest_length(planar_cross())
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"rest_length": -1.0, "stiffness": 10.0}, "rest length of bar 0"),
+    ({"rest_length": 0.0, "stiffness": 10.0}, "rest length of bar 0"),
+    ({"rest_length": 1.0, "stiffness": -10.0}, "stiffness of bar 0"),
+])
+def test_force_density_from_rest_length_rejects_nonphysical_members(kwargs, match):
+    """(2.6): sigma = kappa (1 - l0 / ||m||) needs l0 > 0 and kappa > 0 (as Structure
+    demands); a negative rest length used to give a tension silently."""
+    s = planar_cross()
+    with pytest.raises(StructureError, match=match):
+        force_density_from_rest_length(s, **kwargs)

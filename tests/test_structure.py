@@ -164,3 +164,12 @@ def test_zero_length_is_relative_to_the_size_of_the_structure():
     with pytest.raises(StructureError, match="string 0 has zero length"):
         Structure(np.array([[0.0, 1e-9, 1e-9 + 1e-22], [0.0, 0.0, 0.0]]),
                   bars=[[0, 1]], strings=[[1, 2]])
+
+
+def test_transposed_nodes_are_stored_in_c_order():
+    """Same numbers, same layout: a transposed (Fortran-order) input is copied to C order,
+    so that results do not depend on how the caller built the node matrix."""
+    X = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
+    s = Structure(X.T, strings=[[0, 1], [1, 2], [2, 0]])
+    assert not X.T.flags.c_contiguous and s.nodes.flags.c_contiguous
+    np.testing.assert_array_equal(s.nodes, X.T)

@@ -117,3 +117,20 @@ def test_bad_matrix_input():
     res = condense(s, [1])
     with pytest.raises(StructureError, match="h_e has shape"):
         res.expand(np.zeros(3))
+
+
+def test_condense_rejects_a_non_symmetric_matrix():
+    """K_e = K_ee - K_ei^T K_ii^{-1} K_ei (Sec. 2.5.4, line 1184) reads only the lower
+    blocks; a non-symmetric K used to be condensed silently (its upper block ignored)."""
+    K = stiffness_matrix(planar_cross(gamma=0.5).with_stiffness(bars=5.0, strings=2.0))
+    K = K.toarray()
+    K[0, 5] += 1.0
+    with pytest.raises(StructureError, match="not symmetric"):
+        condense(K, [2], dim=2)
+
+
+@pytest.mark.parametrize("rtol", [-1.0, 0.0, 1.5, "tight"])
+def test_condense_rejects_a_bad_rtol(rtol):
+    s = planar_cross(gamma=0.5).with_stiffness(bars=5.0, strings=2.0)
+    with pytest.raises(StructureError, match="rtol"):
+        condense(s, [2], rtol=rtol)

@@ -149,3 +149,16 @@ def test_bad_input():
     W[0, 2] = np.inf
     with pytest.raises(StructureError, match="node 2"):
         prestress(s, loads=W)
+
+
+def test_infeasible_prestress_exports_strict_json():
+    """An unbalanced load on a free prism (net force 1 N up, no supports) is carried by no
+    force densities: to_dict() says so with null rather than NaN (not JSON)."""
+    s = prism_tower(1)
+    W = np.zeros((3, s.n_nodes))
+    W[2, 0] = 1.0
+    res = prestress(s, loads=W)
+    assert res.status == "infeasible" and not res.feasible
+    d = json.loads(json.dumps(res.to_dict(), allow_nan=False))
+    assert d["force_density"] is None and d["reactions"] is None and d["residual"] is None
+    assert d["status"] == "infeasible" and d["loaded"] is True

@@ -10,6 +10,7 @@ import pytest
 from support import check_counts, residual
 from tenseg.errors import StructureError
 from tenseg.statics.selfstress import self_stress
+from tenseg.topologies._compressive import MAX_BARS
 from tenseg.topologies.dbar import dbar
 from tenseg.topologies.registry import build
 
@@ -154,3 +155,8 @@ def test_registry_builds_dbar() -> None:
 def test_dbar_bad_input(kwargs: dict, match: str) -> None:
     with pytest.raises(StructureError, match=match):
         dbar(**kwargs)
+
+
+def test_dbar_with_too_many_bars_per_node_names_N() -> None:
+    with pytest.raises(StructureError, match="fewer bars per node"):
+        dbar(n=1, N=MAX_BARS)

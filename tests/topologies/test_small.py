@@ -1,9 +1,14 @@
 """Small structures: clothesline, two-bar unit, pinned rod, Example 5.4 prism, six-bar ball."""
 
+import json
+import math
+
 import numpy as np
 import pytest
+from click.testing import CliRunner
 
 from tenseg import StructureError, nodal_forces
+from tenseg.cli import main
 from tenseg.statics.selfstress import self_stress
 from tenseg.topologies.registry import build
 from tenseg.topologies.small import (
@@ -116,3 +121,20 @@ def test_bad_input():
     for f, kw, msg in cases:
         with pytest.raises(StructureError, match=msg):
             f(**kw)
+
+
+def test_six_bar_ball_against_the_literature():
+    """Expanded octahedron, bars 2a long and a apart: strings sqrt(6)/4 of the bar
+    length, bar/string force density 3/2, i.e. bar force = sqrt(6) x string force
+    (the known equilibrium); the general self-stress is one state with exactly
+    these ratios, and ``tenseg analyze ball`` reports it stable."""
+    length = 3.0
+    s = build("ball", length=length)
+    np.testing.assert_allclose(s.lengths[s.n_bars:], math.sqrt(6) / 4 * length, rtol=1e-14)
+    f = np.abs(s.force_density) * s.lengths
+    np.testing.assert_allclose(f[: s.n_bars] / f[s.n_bars:].mean(), math.sqrt(6), rtol=1e-13)
+    res = CliRunner().invoke(main, ["analyze", "ball", "--length", "3", "--json"])
+    out = json.loads(res.output)
+    assert (out["self_stress"], out["stable"], out["prestress_feasible"]) == (1, True, True)
+    sigma = np.array(out["force_density"])
+    np.testing.assert_allclose(sigma[:6] / sigma[6:].mean(), -1.5, rtol=1e-12)
