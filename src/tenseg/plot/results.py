@@ -23,7 +23,6 @@ result                        figure
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
@@ -65,6 +64,12 @@ def _axes(ax: Any) -> Any:
 
     _, ax = plt.subplots(figsize=(6.4, 4.2))
     return ax
+
+
+def _no_data(ax: Any, text: str) -> None:
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes)
+    ax.set_xticks([])
+    ax.set_yticks([])
 
 
 def _member_bars(ax: Any, values: np.ndarray, is_bar: np.ndarray, ylabel: str) -> None:
@@ -114,8 +119,7 @@ def plot_prestress(result: PrestressResult, ax: Any = None) -> Any:
                      "force density sigma (N/m, tension > 0)")
         ax.set_title(f"{result.status}: margin {result.margin:.3g}")
     else:
-        ax.text(0.5, 0.5, "no force densities: the LP has no solution", ha="center",
-                va="center", transform=ax.transAxes)
+        _no_data(ax, "no force densities: the LP has no solution")
         ax.set_title(f"{result.status}")
     return ax
 
@@ -208,6 +212,9 @@ def plot_class1_residuals(result: Class1Residuals, ax: Any = None) -> Any:
     tiny = np.finfo(float).tiny  # exact zeros must show on a log axis
     ax.semilogy(idx, np.maximum(start, tiny), "o", label="start node")
     ax.semilogy(idx, np.maximum(end, tiny), "x", label="end node")
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel("bar")
     ax.set_ylabel("|residual| (N)")
     ax.set_title(f"class-1 equilibrium residuals (largest entry {result.max_abs:.3g} N)")
@@ -223,11 +230,11 @@ def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
         _member_bars(ax, x, np.arange(x.size) < report.bars,
                      "force density sigma (N/m, tension > 0)")
     else:
-        ax.text(0.5, 0.5, "no force densities: analysed without prestress", ha="center",
-                va="center", transform=ax.transAxes)
-    margin = report.prestress_margin
-    shown = "" if margin is None or not math.isfinite(margin) else f", margin {margin:.3g}"
-    ax.set_title(f"{report.name}: {report.verdict}{shown}")
+        _no_data(ax, "no force densities: analysed without prestress")
+    # The LP's margin belongs to its own normalisation, not to the (scaled) densities drawn.
+    prestress = "feasible prestress" if report.prestress_feasible else \
+        "no strictly feasible prestress"
+    ax.set_title(f"{report.name}: {report.verdict}, {prestress}")
     return ax
 
 
