@@ -37,6 +37,7 @@ import numpy as np
 
 from .errors import StructureError
 from .structure import Structure
+from .supports import Roller
 
 __all__ = [
     "affine",
@@ -49,11 +50,11 @@ __all__ = [
     "translate",
 ]
 
-Layout = Literal["member", "node", "structure"]
+Layout = Literal["member", "node", "node_ref", "structure"]
 
 #: Fields with a fixed meaning: the topology and the member names, handled by name.
 _TOPOLOGY = frozenset({"nodes", "bars", "strings", "bar_names", "string_names"})
-#: Per-node fields of today's Structure (they need no sizes to be recognised).
+#: The layout of today's fields (they need no sizes to be recognised).
 _KNOWN: dict[str, Layout] = {
     "supports": "node",
     "loads": "node",
@@ -63,6 +64,8 @@ _KNOWN: dict[str, Layout] = {
     "rest_length": "member",
     "mass": "member",
     "materials": "member",
+    "sections": "member",
+    "rollers": "node_ref",
 }
 
 
@@ -91,13 +94,21 @@ def _data_fields() -> list[dataclasses.Field[Any]]:
 def _shape(value: Any) -> tuple[int, ...] | None:
     if isinstance(value, np.ndarray):
         return value.shape
-    if isinstance(value, tuple | list):
+    if isinstance(value, tuple | list) or (hasattr(value, "take") and hasattr(value, "__len__")):
         return (len(value),)
     return None
 
 
+def _refers_to_nodes(value: Any) -> bool:
+    """A tuple of entries that each name a node by index (``entry.node``), like rollers."""
+    return (isinstance(value, tuple | list) and len(value) > 0
+            and all(isinstance(getattr(x, "node", None), int | np.integer) for x in value))
+
+
 def _candidates(s: Structure, value: Any) -> set[Layout]:
     """Layouts that the sizes of ``value`` allow in structure ``s``."""
+    if _refers_to_nodes(value):
+        return {"node_ref"}
     shape = _shape(value)
     if not shape:
         return {"structure"}
@@ -113,16 +124,21 @@ def _candidates(s: Structure, value: Any) -> set[Layout]:
 
 
 def field_layout(name: str, *structures: Structure) -> Layout:
-    """How field ``name`` of Structure is indexed: per member, per node, or neither.
+    """How field ``name`` of Structure is indexed.
 
-    Decided, in this order, by the field's dataclass metadata ``"per"``
-    (``"member"``, ``"node"`` or ``"structure"``); by the fields of today's
-    :class:`~tenseg.Structure` (supports, loads and node names per node;
-    force density, stiffness, rest length, mass and materials per member);
-    and otherwise by the sizes of the values in ``structures``: a value whose
-    first axis (or length) is the number of members m is per member (bars
-    first), one with an axis of length n per node (nodes are columns:
-    ``(d, n)``).  A value that fits both in every structure (n = m) is per
+    ``"member"``: one entry per member, bars first (an array along its first
+    axis, a tuple, or an object with ``len`` and ``take`` such as
+    :class:`~tenseg.sections.Sections`); ``"node"``: one entry per node
+    along an axis of length n (nodes are columns: ``(d, n)``);
+    ``"node_ref"``: a tuple of entries that each name a node by index in
+    ``entry.node`` (the rollers); ``"structure"``: anything else.
+
+    Decided, in this order, by the field's dataclass metadata ``"per"``; by
+    the fields of today's :class:`~tenseg.Structure` (supports, loads and
+    node names per node; force density, stiffness, rest length, mass,
+    materials and sections per member; rollers refer to nodes); and
+    otherwise by the values in ``structures``.  A value that fits both one
+    entry per member and one per node in every structure (n = m) is per
     node when its name starts with ``node`` or mentions ``support``, per
     member otherwise; give the field metadata to decide it for good.
 
@@ -136,13 +152,13 @@ def field_layout(name: str, *structures: Structure) -> Layout:
         raise StructureError(f"Structure has no field {name!r}")
     per = field.metadata.get("per")
     if per is not None:
-        if per not in ("member", "node", "structure"):
+        if per not in ("member", "node", "node_ref", "structure"):
             raise StructureError(f"field {name!r} has metadata per={per!r}; expected "
-                                 "'member', 'node' or 'structure'")
+                                 "'member', 'node', 'node_ref' or 'structure'")
         return per  # type: ignore[no-any-return]
     if name in _KNOWN:
         return _KNOWN[name]
-    common: set[Layout] = {"member", "node", "structure"}
+    common: set[Layout] = {"member", "node", "node_ref", "structure"}
     for s in structures:
         value = getattr(s, name)
         if value is not None:
@@ -158,10 +174,29 @@ def field_layout(name: str, *structures: Structure) -> Layout:
 
 
 def _take(value: Any, index: np.ndarray) -> Any:
-    """Entries ``index`` along the first axis of an array or tuple."""
+    """Entries ``index`` along the first axis of an array, tuple or ``take``-able object."""
     if isinstance(value, np.ndarray):
         return value[index]
+    if hasattr(value, "take"):
+        return value.take(index)
     return tuple(value[i] for i in index)
+
+
+def _items(value: Any) -> list[Any]:
+    """The entries of a per-member value, one per member."""
+    if isinstance(value, np.ndarray):
+        return list(value)
+    return [value[i] for i in range(len(value))]
+
+
+def _renumber(value: Any, node_map: Any) -> tuple[Any, ...]:
+    """Node-referring entries with ``entry.node`` replaced by ``node_map[entry.node]``."""
+    out = []
+    for x in value:
+        if not dataclasses.is_dataclass(x) or isinstance(x, type):
+            raise StructureError(f"cannot renumber the nodes of {x!r}: not a dataclass")
+        out.append(dataclasses.replace(x, node=int(node_map[x.node])))
+    return tuple(out)
 
 
 def _node_axis(value: np.ndarray, n: int) -> int:
@@ -170,12 +205,14 @@ def _node_axis(value: np.ndarray, n: int) -> int:
 
 
 def take_fields(s: Structure, *, members: np.ndarray | None = None,
-                nodes: np.ndarray | None = None, skip: Sequence[str] = ()) -> dict[str, Any]:
+                nodes: np.ndarray | None = None, node_map: np.ndarray | None = None,
+                skip: Sequence[str] = ()) -> dict[str, Any]:
     """The data fields of ``s`` re-indexed for an edited structure (for editing tools).
 
     Per-member fields take the entries ``members`` (new member k gets the
     value of old member ``members[k]``; kept as they are when ``None``),
-    per-node fields the entries ``nodes`` along their node axis, global
+    per-node fields the entries ``nodes`` along their node axis, entries
+    that refer to nodes (rollers) move to node ``node_map[old]``, global
     fields are kept.  Fields named in ``skip`` (those the caller computes
     itself) and absent fields are left out; the topology and names are
     never included.
@@ -193,6 +230,8 @@ def take_fields(s: Structure, *, members: np.ndarray | None = None,
                 value = np.take(value, nodes, axis=_node_axis(value, s.n_nodes))
             else:
                 value = _take(value, nodes)
+        elif layout == "node_ref" and node_map is not None:
+            value = _renumber(value, node_map)
         out[f.name] = value
     return out
 
@@ -224,8 +263,12 @@ def affine(structure: Structure, T: Any = None, t: Any = None) -> Structure:
 
     since :math:`\mathbf C\mathbf 1 = \mathbf 0`.  Loads, which a general
     affine map does not preserve, are dropped unless :math:`\mathbf T` is
-    orthogonal, in which case they turn with the structure.  Every other
-    field (per-member data, supports, names) is kept as it is.
+    orthogonal, in which case they turn with the structure.  The fixed
+    directions of rollers map with :math:`\mathbf T^{-T}` (a roller stays on
+    the image of its plane or line); axis supports, per-member data and
+    names are kept as they are.  Where stiffness and rest length are both
+    given, the elastic law (2.6) decides the force densities at the new
+    lengths.
 
     Parameters
     ----------
@@ -265,10 +308,14 @@ def affine(structure: Structure, T: Any = None, t: Any = None) -> Structure:
     tv = np.zeros(d) if t is None else np.asarray(t, dtype=float).reshape(-1)
     if tv.shape != (d,) or not np.all(np.isfinite(tv)):
         raise StructureError(f"t must be a finite vector of length {d}")
-    loads = None
+    changes: dict[str, Any] = {"nodes": Tm @ s.nodes + tv[:, None], "loads": None}
     if s.loads is not None and np.allclose(Tm.T @ Tm, np.eye(d), atol=1e-12):
-        loads = Tm @ s.loads
-    return s.replace(nodes=Tm @ s.nodes + tv[:, None], loads=loads)
+        changes["loads"] = Tm @ s.loads
+    if s.rollers:
+        # a fixed direction f (f . u = 0) maps to T^-T f: the rows F become F T^-1
+        Tinv = np.linalg.inv(Tm)
+        changes["rollers"] = tuple(Roller(r.node, r.fixed @ Tinv) for r in s.rollers)
+    return s.replace(**changes)
 
 
 def _check_supports_kept(s: Structure, T: np.ndarray, what: str) -> None:
@@ -384,7 +431,11 @@ def dual(structure: Structure) -> Structure:
     so the stored force densities change sign.  Per-member data follow
     their members into the new order (the old strings first); bar and
     string names swap.  Loads are reversed with the force densities; other
-    per-node data are kept.  ``dual(dual(s))`` gives ``s`` back.
+    per-node data are kept.  Where force density, rest length and stiffness
+    (or sections and materials) are all given, the rest lengths are dropped:
+    with :math:`-\boldsymbol\Sigma` they would contradict the elastic law
+    (2.6), and :attr:`~tenseg.Structure.member_properties` gives the ones
+    that agree.  Otherwise ``dual(dual(s))`` gives ``s`` back.
     """
     s = _check(structure)
     mb = s.n_bars
@@ -399,6 +450,10 @@ def dual(structure: Structure) -> Structure:
             changes[f.name] = _take(value, swap)
     if s.force_density is not None:
         changes["force_density"] = -changes["force_density"]
+        if s.rest_length is not None and (s.stiffness is not None or (
+                s.sections is not None and s.materials is not None)):
+            # -Sigma and the old rest lengths contradict (2.6): the rest lengths follow
+            changes["rest_length"] = None
     if s.loads is not None:
         changes["loads"] = -s.loads
     return s.replace(**changes)
@@ -430,10 +485,14 @@ def _merge_field(parts: Sequence[Structure], name: str, order: np.ndarray) -> An
             f"cannot merge: structure {k} has no {_label(name)} while others do; "
             f"give every part a {_label(name)} (or none)"
         )
+    if layout == "node_ref":
+        offsets = np.cumsum([0] + [p.n_nodes for p in parts[:-1]])
+        return tuple(x for p, v, o in zip(parts, vals, offsets, strict=True)
+                     for x in _renumber(v, np.arange(p.n_nodes) + o))
     if layout == "member":
         if all(isinstance(v, np.ndarray) for v in vals):
             return np.concatenate(vals)[order]
-        flat = [x for v in vals for x in v]
+        flat = [x for v in vals for x in _items(v)]
         return tuple(flat[i] for i in order)
     if all(isinstance(v, np.ndarray) for v in vals):
         axes = {_node_axis(v, s.n_nodes) for s, v in zip(parts, vals, strict=True)}

@@ -16,26 +16,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..design.column import column_optimal_units as column_optimal_units
+from ..design.prism import check_bar_count, prism_admissible_twist, prism_force_densities
 from ..errors import StructureError
 from ..structure import Structure
 from ..validation import check_int, check_positive
-from .prism import _admissible_twist, _check_p, prism_force_densities
 from .registry import Param, register
 
 __all__ = ["column", "column_optimal_units"]
-
-
-def column_optimal_units(length: float, width: float, p: int = 3) -> int:
-    r"""Number of units minimising the bar mass of a column, (3.54) (book line 2236).
-
-    .. math:: n^* = \left\lfloor \frac{2}{\sqrt{3(1+\sin(\pi/p))}}\,\frac{\ell_0}{w}\right\rfloor,
-
-    at least 1.  Example 3.15 (book line 2244): :math:`n^* = 4, 8, 84` for
-    :math:`\ell_0/w = 5, 10, 100` and p = 3.
-    """
-    p = _check_p(p, 3)
-    length, width = _check_lengths(length, width)
-    return max(1, int(np.floor(2 * length / (width * np.sqrt(3 * (1 + np.sin(np.pi / p)))))))
 
 
 def _check_lengths(length: float, width: float) -> tuple[float, float]:
@@ -86,7 +74,7 @@ def column(n: int | None = None, p: int = 3, *, length: float = 10.0,
         (bottom i to top i), the diagonal strings if any (bottom i to top
         i-1), then the rings.
     """
-    p = _check_p(p, 3)
+    p = check_bar_count(p, 3)
     if width is not None and r is not None:
         raise StructureError("give the column's width or its radius r, not both (w = 2r)")
     if width is None:
@@ -96,7 +84,7 @@ def column(n: int | None = None, p: int = 3, *, length: float = 10.0,
         n = column_optimal_units(length, width, p)
     n = check_int("n", n, 1, "the number of units of a column")
     lambda_ = check_positive("lambda_", lambda_, "the bar force density, N/m")
-    alpha = _admissible_twist(p, alpha, diagonal=bool(diagonal))
+    alpha = prism_admissible_twist(p, alpha, diagonal=bool(diagonal))
     fd = prism_force_densities(p, alpha, lambda_=lambda_)
     radius, h = width / 2, length / n
     k = np.repeat(np.arange(n + 1), p)

@@ -45,10 +45,9 @@ In the loaded case the axial strings are slack.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from ..design.dbar import dbar_unit_forces, dbar_unit_lengths
 from ..structure import Structure
 from ._compressive import (
     Assembly,
@@ -76,13 +75,14 @@ def dbar_level(asm: Assembly, P: np.ndarray, Q: np.ndarray, F: np.ndarray, alpha
     X = asm.nodes
     a, b = X[:, P], X[:, Q]
     half = 0.5 * (b - a)
-    ell = np.linalg.norm(half, axis=0)
-    u = half / ell
+    length = 2 * np.linalg.norm(half, axis=0)
+    u = half / (0.5 * length)
     e1, e2 = perpendicular_frames(u)
     centre_xyz = a + half
-    radius = ell * math.tan(alpha)
-    t_axial = F if prestress else np.zeros_like(F)
-    f_bar = F / (N * math.cos(alpha))  # (3.32) with t(s_i) replacing the end load
+    radius = dbar_unit_lengths(length, alpha, N=N).radius
+    # (3.32); in the unloaded case t(s_i) = F replaces the end load
+    f_bar, t_axial, t_v = dbar_unit_forces(alpha, F, N=N,
+                                           case="unloaded" if prestress else "loaded")
     if asm.dim == 2:
         side = np.stack([e1, -e1], axis=1)
     else:
@@ -95,13 +95,12 @@ def dbar_level(asm: Assembly, P: np.ndarray, Q: np.ndarray, F: np.ndarray, alpha
         c = asm.add_nodes(centre_xyz)
         asm.add_strings(P, c, t_axial)
         asm.add_strings(c, Q, t_axial)
-        t_v = 2 * f_bar * math.sin(alpha)
         asm.add_strings(S[:, 0], c, t_v)
         asm.add_strings(S[:, 1], c, t_v)
     else:
         asm.add_strings(P, Q, t_axial)
-        t_ring = f_bar * math.sin(alpha) / math.sin(math.pi / N)  # ERRATA 14
-        asm.add_strings(S.ravel(), np.roll(S, -1, axis=1).ravel(), np.repeat(t_ring, N))
+        # the ring strings, with sin(pi/N) of ERRATA 14
+        asm.add_strings(S.ravel(), np.roll(S, -1, axis=1).ravel(), np.repeat(t_v, N))
     Pn = np.concatenate([np.repeat(P, N), S.ravel()])
     Qn = np.concatenate([S.ravel(), np.repeat(Q, N)])
     Fn = np.concatenate([np.repeat(f_bar, N), np.repeat(f_bar, N)])

@@ -155,7 +155,7 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
         return None if names is None else tuple(names[i - offset] for i in sel)
 
     # any other field (materials, node names, ...) keeps the first member's / node's value
-    carried = take_fields(s, members=reps, nodes=keep, skip=_COMBINED)
+    carried = take_fields(s, members=reps, nodes=keep, node_map=new, skip=_COMBINED)
     return Structure(
         s.nodes[:, keep],
         bars=new_members[:mb],

@@ -22,122 +22,19 @@ mirror image in the xz-plane (:math:`y \mapsto -y`).
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import numpy as np
 
+from ..design.prism import PrismForceDensities as PrismForceDensities
+from ..design.prism import check_bar_count as _check_p
+from ..design.prism import prism_admissible_twist
+from ..design.prism import prism_force_densities as prism_force_densities
+from ..design.prism import prism_twist as prism_twist
 from ..errors import StructureError
 from ..structure import Structure
-from ..validation import check_choice, check_int, check_positive, check_real
+from ..validation import check_choice, check_positive
 from .registry import Param, register
 
 __all__ = ["PrismForceDensities", "prism_force_densities", "prism_twist", "regular_prism"]
-
-#: Twists within this distance (rad) of an admissible bound are snapped to it, so
-#: that a twist typed in degrees on the command line is accepted.
-TWIST_TOL = 1e-9
-
-
-class PrismForceDensities(NamedTuple):
-    """Force densities of a regular prism (N/m); compression positive for the bars."""
-
-    lambda_b: float
-    gamma_t: float
-    gamma_b: float
-    gamma_v: float
-    gamma_d: float
-
-
-def _check_p(p: int, smallest: int = 2) -> int:
-    return check_int("p", p, smallest, "the number of bars of a regular prism")
-
-
-def prism_twist(p: int) -> float:
-    r"""Equilibrium twist of the minimal regular p-bar prism, (3.50): :math:`\pi/2 - \pi/p`.
-
-    30 deg for p = 3, 45 deg for p = 4, 60 deg for p = 6 (book line 2166).
-    """
-    p = _check_p(p)
-    return np.pi / 2 - np.pi / p
-
-
-def prism_force_densities(p: int, alpha: float | None = None, *, rho: float = 1.0,
-                          lambda_: float = 1.0) -> PrismForceDensities:
-    r"""Force densities of a regular p-bar prism in self-equilibrium, (3.49) and (3.66).
-
-    With :math:`\rho = r_t/r_b` (Sec. 3.9.1, book line 2436; Sec. 3.11.1):
-
-    .. math::
-        \begin{pmatrix}\gamma_t\\ \gamma_b\\ \gamma_v\\ \gamma_d\end{pmatrix}
-        = \frac{\lambda_b}{\cos(\alpha-\pi/p)}
-        \begin{pmatrix}\rho^{-1}\cos(\pi/p)\\ \rho\cos(\pi/p)\\
-        2\cos\alpha\cos(\pi/p)\\ -\cos(\alpha+\pi/p)\end{pmatrix},
-        \qquad \frac{\pi}{2}-\frac{\pi}{p} \le \alpha \le \frac{\pi}{2}. \quad (3.66)
-
-    At the minimal twist :math:`\alpha = \pi/2 - \pi/p` (3.50) the diagonal
-    force density vanishes and (3.66) reduces to (3.49),
-    :math:`(\gamma_t, \gamma_b, \gamma_v) = \lambda_b(\rho^{-1}/(2\sin(\pi/p)),
-    \rho/(2\sin(\pi/p)), 1)`; at :math:`\alpha = \pi/2` the vertical strings
-    are slack.
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 2.
-    alpha : float, optional
-        Twist (rad); default the minimal twist (3.50).
-    rho : float
-        Radius ratio :math:`r_t / r_b > 0`.
-    lambda_ : float
-        Bar force density :math:`\lambda_b > 0` (compression).
-
-    Raises
-    ------
-    StructureError
-        Outside the twist range (3.67), where some string would have to push.
-    """
-    p = _check_p(p)
-    rho = check_positive("rho", rho, "the radius ratio r_t/r_b")
-    lambda_ = check_positive("lambda_", lambda_, "the bar force density, N/m")
-    alpha = _admissible_twist(p, alpha, diagonal=p > 2)
-    if alpha == prism_twist(p):
-        # (3.49) exactly; (3.66) is 0/0 there for p = 2
-        ring = lambda_ / (2 * np.sin(np.pi / p))
-        return PrismForceDensities(lambda_, ring / rho, ring * rho, lambda_, 0.0)
-    c = np.cos(alpha - np.pi / p)
-    cp = np.cos(np.pi / p)
-    gv = 0.0 if alpha == np.pi / 2 else 2 * np.cos(alpha) * cp / c
-    gd = -np.cos(alpha + np.pi / p) / c
-    return PrismForceDensities(lambda_, lambda_ * cp / (rho * c), lambda_ * rho * cp / c,
-                               lambda_ * gv, lambda_ * gd)
-
-
-def _admissible_twist(p: int, alpha: float | None, *, diagonal: bool) -> float:
-    lo = prism_twist(p)
-    if alpha is None:
-        return lo
-    alpha = check_real("alpha", alpha, hint="the twist, rad")
-    if not diagonal:
-        if abs(alpha - lo) > TWIST_TOL:
-            raise StructureError(
-                f"a minimal regular {p}-bar prism is in equilibrium only at the twist "
-                f"alpha = pi/2 - pi/p = {np.degrees(lo):.6g} deg (3.50); got "
-                f"{np.degrees(alpha):.6g} deg. Add diagonal strings (diagonal=True) for twists "
-                f"in [{np.degrees(lo):.6g}, 90] deg (3.67)"
-            )
-        return lo
-    if alpha < lo - TWIST_TOL or alpha > np.pi / 2 + TWIST_TOL:
-        raise StructureError(
-            f"twist alpha = {np.degrees(alpha):.6g} deg is outside the admissible range "
-            f"pi/2 - pi/p <= alpha <= pi/2, i.e. [{np.degrees(lo):.6g}, 90] deg for p = {p} "
-            "(3.67): outside it a vertical or diagonal string would have to push"
-        )
-    if abs(alpha - lo) <= TWIST_TOL:
-        return lo
-    if abs(alpha - np.pi / 2) <= TWIST_TOL:
-        return np.pi / 2
-    return float(alpha)
-
 
 @register("prism",
           Param("p", int, 3, "number of bars p >= 2"),
@@ -210,7 +107,7 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
     if p == 2 and diagonal:
         raise StructureError("a 2-bar prism cannot have diagonal strings: each diagonal would "
                              "join the same nodes as a bar; use p >= 3")
-    alpha = _admissible_twist(p, alpha, diagonal=bool(diagonal))
+    alpha = prism_admissible_twist(p, alpha, diagonal=bool(diagonal))
     fd = prism_force_densities(p, alpha, rho=rt / rb, lambda_=lambda_)
     phi = 2 * np.pi / p
     i = np.arange(p)

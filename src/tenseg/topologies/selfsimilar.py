@@ -18,11 +18,12 @@ the same geometry and the same bar forces) and the loads in ``loads``.
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
 
+from ..design.selfsimilar import box_optimal_units as box_optimal_units
+from ..design.selfsimilar import box_unit_forces, c4t16_forces, uss_unit_angle
 from ..errors import StructureError
 from ..structure import Structure
 from ._compressive import (
@@ -39,18 +40,6 @@ from .tbar import build_tbar, constant_width_angles, tbar_level
 
 __all__ = ["box", "box_optimal_units", "c4t16", "deployable_column", "uss_box", "uss_dbar",
            "uss_tbar"]
-
-
-def box_optimal_units(length: float, width: float) -> int:
-    r"""Optimal number of Box units in an :math:`\ell_0\times w` column, eq. (3.48) (line 2104).
-
-    .. math:: n = \frac{\ell_0}{w}\sqrt{2/3},
-
-    rounded to the nearest integer, at least 1.
-    """
-    length = check_positive("length", length)
-    width = check_positive("width", width)
-    return max(1, round(length / width * math.sqrt(2.0 / 3.0)))
 
 
 def _chain_axis(asm: Assembly, n: int, length: float) -> np.ndarray:
@@ -122,17 +111,15 @@ def uss_box(n: int | None = None, *, length: float = 1.0, width: float = 0.25,
     inner_t = asm.add_nodes(np.vstack([x[1:n], np.full(n - 1, width / 2)]))
     bottom = np.concatenate([[corners[0]], inner_b, [corners[2]]])
     top = np.concatenate([[corners[1]], inner_t, [corners[3]]])
-    L = length / n
-    tan_a = width / L
-    f_bar = f * math.sqrt(1 + tan_a**2)  # f(l_n) = f(l0) / cos(alpha_n)
+    f_bar, t_end = box_unit_forces(uss_unit_angle(n, length, width), f)
     k = np.arange(n)
     asm.add_bars(bottom[k], top[k + 1], f_bar)
     asm.add_bars(top[k], bottom[k + 1], f_bar)
     side = f if prestress else 0.0
     asm.add_strings(bottom[k], bottom[k + 1], side)
     asm.add_strings(top[k], top[k + 1], side)
-    t_vert = np.full(n + 1, 2 * f * tan_a)
-    t_vert[[0, -1]] = f * tan_a
+    t_vert = np.full(n + 1, 2 * t_end)  # an inner vertical serves two units
+    t_vert[[0, -1]] = t_end
     asm.add_strings(bottom, top, t_vert)
     W = end_loads(asm.nodes, [bottom[0], top[0]], [bottom[-1], top[-1]], 0.0 if prestress else f)
     return asm.structure(loads=W)
@@ -175,7 +162,7 @@ def _uss_setup(n: Any, length: Any, width: Any, f: Any, case: str, units: str
     width = check_positive("width", width)
     f = check_positive("f", f)
     prestress = check_case(case)
-    alpha = math.atan(n * width / length)
+    alpha = uss_unit_angle(n, length, width)
     asm = Assembly(2)
     axis = _chain_axis(asm, n, length)
     return n, f, prestress, alpha, asm, axis
@@ -349,16 +336,16 @@ def c4t16(*, length: float = 1.0, width: float = 0.5, overlap: float | None = No
     X = np.array([[-L, -L, L, L, o / 2, o / 2, -o / 2, -o / 2],
                   [h / 2, -h / 2, h / 2, -h / 2, H, -H, H, -H]])
     Au, Ad, Bu, Bd, Ua, Da, Ub, Db = range(8)
-    a, c = L + o / 2, H + h / 2
-    lam = f / a
+    forces = c4t16_forces(length, width, o, h, f)
     asm = Assembly(2)
     asm.add_nodes(X)
-    asm.add_bars([Au, Ad, Bu, Bd], [Da, Ua, Db, Ub], lam * math.hypot(a, c))
+    asm.add_bars([Au, Ad, Bu, Bd], [Da, Ua, Db, Ub], forces.bar)
     t_end = f if prestress else 0.0
+    t_pair, t_tip, t_side = forces.end_pair, forces.tip_pair, forces.inner_side
     table = [  # (i, j, tension)
-        (Au, Ad, lam * c), (Bu, Bd, lam * c),      # end pairs
-        (Ua, Ub, f), (Da, Db, f),                  # tip pairs: the overlap holds the tips
-        (Ua, Da, lam * c), (Ub, Db, lam * c),      # inner box sides
+        (Au, Ad, t_pair), (Bu, Bd, t_pair),        # end pairs
+        (Ua, Ub, t_tip), (Da, Db, t_tip),          # tip pairs: the overlap holds the tips
+        (Ua, Da, t_side), (Ub, Db, t_side),        # inner box sides
         (Au, Ua, 0.0), (Ad, Da, 0.0), (Bu, Ub, 0.0), (Bd, Db, 0.0),  # box sides along the axis
         (Ua, Db, 0.0), (Ub, Da, 0.0),              # crosses
         (Au, Bu, t_end), (Ad, Bd, t_end),          # end-to-end, parallel to the axis

@@ -53,10 +53,13 @@ stiffness against them comes from the prestress case.
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
 
 import numpy as np
 
+from ..design.tbar import TBarUnitForces as TBarUnitForces
+from ..design.tbar import constant_width_angles as constant_width_angles
+from ..design.tbar import tbar_unit_forces as tbar_unit_forces
+from ..design.tbar import tbar_unit_lengths
 from ..errors import StructureError
 from ..structure import Structure
 from ._compressive import (
@@ -79,53 +82,6 @@ __all__ = ["DEFAULT_ALPHA", "TBarUnitForces", "constant_width_angles", "tbar",
 DEFAULT_ALPHA = math.radians(15.0)
 
 
-class TBarUnitForces(NamedTuple):
-    """Member forces (N, magnitudes) of one T-Bar unit; bars compressive, strings tensile."""
-
-    axial: float
-    radial: float
-    string: float
-
-
-def tbar_unit_forces(alpha: float, f: float = 1.0, *, N: int = 2, case: str = "unloaded",
-                     printed: bool = False) -> TBarUnitForces:
-    r"""Forces in a T-Bar unit with N radial bars under the book's design cases.
-
-    Loaded case (3.4 with :math:`t(s_1) = 0`): axial :math:`f`, radial 0,
-    strings 0.  Unloaded (prestress) case, from equilibrium of the built unit:
-
-    .. math:: \bar f(\ell_1) = f,\qquad \bar t(s_1) = \frac{f}{N\cos\alpha},\qquad
-              \bar f(\ell_{v1}) = 2\bar t(s_1)\sin\alpha = \frac{2 f\tan\alpha}{N}.
-
-    Parameters
-    ----------
-    alpha : float
-        Angle of the strings to the axis (rad), :math:`0 < \alpha < \pi/2`.
-    f : float
-        External compressive load f(l0) (N).
-    N : int
-        Radial bars per unit (2 = planar).
-    case : {"loaded", "unloaded"}
-    printed : bool
-        Return instead the forces that (3.27) (line 1851) assumes for N
-        radial bars: the planar ones, :math:`\bar t = f/(2\cos\alpha)` and
-        :math:`\bar f(\ell_v) = f\tan\alpha`.  They balance an end node only
-        for N = 2 (ERRATA 12); for N > 2 the N strings pull the end node
-        with :math:`(N/2) f`.
-
-    Returns
-    -------
-    TBarUnitForces
-    """
-    alpha = float(check_angles("alpha", alpha, 1)[0])
-    f = check_positive("f", f)
-    N = check_int("N", N, 2, "radial bars per unit")
-    if check_case(case) is False:
-        return TBarUnitForces(f, 0.0, 0.0)
-    k = 2 if printed else N
-    return TBarUnitForces(f, 2.0 * f * math.tan(alpha) / k, f / (k * math.cos(alpha)))
-
-
 def tbar_level(asm: Assembly, P: np.ndarray, Q: np.ndarray, alpha: float, N: int,
                 f: float, prestress: bool, tip_strings: bool
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -136,8 +92,8 @@ def tbar_level(asm: Assembly, P: np.ndarray, Q: np.ndarray, alpha: float, N: int
     X = asm.nodes
     a, b = X[:, P], X[:, Q]
     half = 0.5 * (b - a)
-    ell = np.linalg.norm(half, axis=0)
-    u = half / ell
+    lengths = tbar_unit_lengths(2 * np.linalg.norm(half, axis=0), alpha)
+    u = half / lengths.axial
     centre = asm.add_nodes(a + half)
     e1, e2 = perpendicular_frames(u)
     theta = 2 * np.pi * np.arange(N) / N
@@ -148,7 +104,7 @@ def tbar_level(asm: Assembly, P: np.ndarray, Q: np.ndarray, alpha: float, N: int
     else:
         dirs = (np.cos(theta)[None, :, None] * e1[:, None, :]
                 + np.sin(theta)[None, :, None] * e2[:, None, :])
-    tips_xyz = (a + half)[:, None, :] + ell * math.tan(alpha) * dirs
+    tips_xyz = (a + half)[:, None, :] + lengths.radial * dirs
     tips = asm.add_nodes(tips_xyz.transpose(0, 2, 1).reshape(asm.dim, -1)).reshape(-1, N)
     forces = tbar_unit_forces(alpha, f, N=N, case="unloaded" if prestress else "loaded")
     c_rep = np.repeat(centre, N)
@@ -244,35 +200,6 @@ def tbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     build_tbar(asm, ends[:1], ends[1:], alphas, N, f, prestress, tip_strings)
     W = end_loads(asm.nodes, 0, 1, 0.0 if prestress else f)
     return asm.structure(loads=W)
-
-
-def constant_width_angles(n: int, length: float, width: float) -> tuple[np.ndarray, int]:
-    r"""Angles of the constant-width T-Bar column, eq. (3.22) (line 1744).
-
-    .. math:: \tan\alpha_i = 2^{i-1} w/\ell_0 \ (1 \le i \le \min\{k, n\}),\qquad
-              \alpha_i = \alpha_1 \ (i > k),\qquad
-              k = 1 + \left\lfloor \frac{\ln(\ell_0/w)}{\ln 2}\right\rfloor ,
-
-    so the radial bars of levels up to k reach the boundary
-    (:math:`\ell_{vi} = w/2`) and :math:`\alpha_k \le 45^\circ`.
-
-    Returns
-    -------
-    alphas : numpy.ndarray, shape (n,)
-    k : int
-    """
-    n = check_int("n", n, 1, "order of the T-Bar")
-    length = check_positive("length", length)
-    width = check_positive("width", width)
-    if width > length:
-        raise StructureError(
-            f"width {width:g} exceeds length {length:g}: the constant-width rule (3.22) needs "
-            "w <= l0 (tan alpha_1 = w/l0 <= 1)")
-    # a tiny allowance keeps exact powers of two (l0/w = 8 -> k = 4, alpha_4 = 45 deg)
-    k = 1 + math.floor(math.log2(length / width) + 1e-12)
-    i = np.arange(1, n + 1)
-    tan = np.where(i <= k, 2.0 ** (i - 1) * width / length, width / length)
-    return np.arctan(tan), k
 
 
 @register("tbar-constant-width",
