@@ -48,7 +48,7 @@ def _infeasible_loaded() -> tenseg.Structure:
 def _square_mechanism() -> tenseg.Structure:
     """Two bars and two strings around a unit square: s = 0, one internal mechanism."""
     return tenseg.Structure(np.array([[0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0]]),
-                            bars=[[0, 1], [2, 3]], strings=[[1, 2], [3, 0]])
+                            bars=np.array([[0, 1], [2, 3]]), strings=np.array([[1, 2], [3, 0]]))
 
 
 @pytest.mark.parametrize("name", sorted(GENERATORS))

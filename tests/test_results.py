@@ -104,8 +104,9 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "_Pattern"
 
 
 def _all_subclasses(cls: type) -> set[type]:
-    out = set()
-    for sub in cls.__subclasses__():
+    out: set[type] = set()
+    subs: list[type] = cls.__subclasses__()
+    for sub in subs:
         out |= {sub} | _all_subclasses(sub)
     return out
 
@@ -133,13 +134,15 @@ def test_every_frozen_dataclass_of_tenseg_is_a_result_or_a_known_value_type():
     assert missing == [], "frozen dataclasses that should derive from tenseg.results.Result"
 
 
-@pytest.fixture(scope="module", params=sorted(BUILDERS, key=lambda c: c.__name__),
-                ids=lambda c: c.__name__)
-def result(request: pytest.FixtureRequest) -> Result:
+RESULT_CLASSES = sorted(BUILDERS, key=lambda c: c.__name__)
+
+
+@pytest.fixture(scope="module", params=RESULT_CLASSES, ids=[c.__name__ for c in RESULT_CLASSES])
+def result(request: pytest.FixtureRequest) -> Any:
     return BUILDERS[request.param]()
 
 
-def test_to_dict_is_strict_json(result: Result):
+def test_to_dict_is_strict_json(result: Any):
     d = result.to_dict()
     text = json.dumps(d, allow_nan=False)
     assert strict_loads(text) == d
@@ -148,7 +151,7 @@ def test_to_dict_is_strict_json(result: Result):
     assert strict_loads(result.to_json(indent=2)) == d
 
 
-def test_results_are_frozen_hashable_by_identity_and_read_only(result: Result):
+def test_results_are_frozen_hashable_by_identity_and_read_only(result: Any):
     params = type(result).__dataclass_params__
     assert params.frozen and not params.eq
     other = dataclasses.replace(result)

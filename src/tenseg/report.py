@@ -163,13 +163,13 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
         peak = 0.0 if sigma is None else float(np.abs(sigma).max())
         # A self-stress may be scaled freely; against unit stiffness it is brought
         # to a level where every rest length stays positive (2.7).
-        if peak > 0:
+        if sigma is not None and peak > 0:
             # Equilibrium is linear in (sigma, W): scaling both keeps it.
             factor = PRESTRESS_LEVEL / peak
             sigma = sigma * factor
             fd_source += (f", scaled by {factor:.4g} so that the largest |sigma| is "
                           f"{PRESTRESS_LEVEL} N/m against the unit stiffness")
-            if not unloaded:
+            if loads is not None and not unloaded:
                 loads = loads * factor
                 fd_source += " (the loads by the same factor)"
 
