@@ -10,7 +10,7 @@ import importlib
 import inspect
 from pathlib import Path
 
-MODULES = ["tenseg", "tenseg.statics", "tenseg.topologies", "tenseg.io", "tenseg.io_matlab",
+MODULES = ["tenseg", "tenseg.statics", "tenseg.topologies", "tenseg.io",
            "tenseg.members", "tenseg.materials", "tenseg.validation", "tenseg.plot",
            "tenseg.report", "tenseg.errors"]
 

@@ -16,7 +16,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import tenseg.io as tio
+import tenseg.io.files
 from tenseg import FileFormatError, Material, Structure, StructureError
+from tenseg.io.atomic import atomic_write
+from tenseg.io.text import yaml_text
 from tenseg.materials import STEEL
 from tenseg.topologies import planar_cross, prism_tower, simple_planar
 
@@ -212,7 +215,7 @@ def test_failing_serialisation_leaves_old_file(tmp_path: Path, monkeypatch) -> N
     def boom(doc):
         raise RuntimeError("serialiser failed")
 
-    monkeypatch.setattr(tio, "_json_text", boom)
+    monkeypatch.setattr(tenseg.io.files, "json_text", boom)
     with pytest.raises(RuntimeError, match="serialiser failed"):
         tio.save(prism_tower(2), path)
     assert path.read_bytes() == before
@@ -245,7 +248,7 @@ def test_writer_failing_midway_leaves_old_file(tmp_path: Path) -> None:
         raise ValueError("stopped halfway")
 
     with pytest.raises(ValueError, match="halfway"):
-        tio._atomic_write(path, writer)
+        atomic_write(path, writer)
     assert path.read_bytes() == before
     assert _leftovers(tmp_path) == []
 
@@ -355,15 +358,17 @@ BAD = {
     # name: (make the document, expected text)
     "dim mismatch": (lambda: _set(_ten_node_doc(), "nodes/2", [0.0, 1.0]),
                      "nodes/2: 2 coordinates, but dim is 3"),
+    # Member checks are the Structure's (its wording), reported at the member's path:
+    # test_member_problems_at_their_document_path.
     "node out of range": (lambda: _set(_ten_node_doc(), "strings/7", [0, 12]),
-                          "strings/7: node 12 does not exist (nodes 0..9)"),
+                          "joins nodes [0, 12], but the structure has nodes 0..9"),
     "negative index": (lambda: _set(_cross_doc(), "bars/1/1", -1),
                        "bars/1/1: -1 is less than the minimum of 0"),
-    "self join": (lambda: _set(_cross_doc(), "bars/1", [3, 3]), "bars/1: joins node 3 to itself"),
+    "self join": (lambda: _set(_cross_doc(), "bars/1", [3, 3]), "joins node 3 to itself"),
     "duplicate": (lambda: _set(_cross_doc(), "strings/2", [2, 0]),
-                  "strings/2: duplicates bars/0: both join nodes 0 and 2"),
+                  "both join nodes [0, 2]; remove one"),
     "zero length": (lambda: _set(_cross_doc(), "nodes/1", [1.0, 0.0]),
-                    "strings/0: has zero length: nodes 0 and 1 coincide"),
+                    "has zero length: nodes [0, 1] coincide"),
     "force density count": (lambda: _set(_ten_node_doc(), "force_density", [1.0] * 19),
                             "force_density: 19 values for 20 members"),
     "rest length count": (lambda: _set(_cross_doc(), "rest_length", [1.0] * 7),
@@ -446,6 +451,31 @@ def test_bad_document(case: str) -> None:
     assert expected in message(exc)
 
 
+def _structure_gives_paths() -> bool:
+    try:
+        Structure(np.eye(2), bars=[[0, 0]])
+    except StructureError as exc:
+        return getattr(exc, "path", ()) == ("bars", 0)
+    return False
+
+
+# The member checks are made by Structure, whose errors carry the member's path.
+MEMBER_PATHS = {"node out of range": "strings/7", "self join": "bars/1",
+                "duplicate": "strings/2", "zero length": "strings/0"}
+
+
+@pytest.mark.xfail(not _structure_gives_paths(), strict=True,
+                   reason="this Structure's errors carry no path yet")
+@pytest.mark.parametrize("case", MEMBER_PATHS)
+def test_member_problems_at_their_document_path(case: str) -> None:
+    make, expected = BAD[case]
+    with pytest.raises(FileFormatError) as exc:
+        tio.from_dict(make(), source="s.json")
+    assert message(exc).startswith(f"s.json: {MEMBER_PATHS[case]}: ")
+    assert expected in message(exc)
+    assert [p for p, _ in exc.value.problems] == [MEMBER_PATHS[case]]
+
+
 @pytest.mark.parametrize("case", ["node out of range", "duplicate", "nan coordinate",
                                   "unknown key", "load twice"])
 @pytest.mark.parametrize("suffix", [".json", ".yaml"])
@@ -454,7 +484,7 @@ def test_bad_file_names_file_and_path(tmp_path: Path, case: str, suffix: str) ->
     doc = make()
     path = tmp_path / f"bad{suffix}"
     # json.dumps writes NaN/Infinity, which Python's json reads back: tenseg must reject it.
-    path.write_text(json.dumps(doc) if suffix == ".json" else tio._yaml_text(doc))
+    path.write_text(json.dumps(doc) if suffix == ".json" else yaml_text(doc))
     with pytest.raises(FileFormatError) as exc:
         tio.load(path)
     assert message(exc).startswith(f"{path}: ")

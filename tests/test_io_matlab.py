@@ -1,4 +1,4 @@
-"""Tests of tenseg.io_matlab: the TsgFEM/MOTES MATLAB convention (.mat and its JSON form)."""
+"""Tests of tenseg.io.matlab: the TsgFEM/MOTES MATLAB convention (.mat and its JSON form)."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 
 import tenseg.io as tio
 from tenseg import FileFormatError, Structure
-from tenseg.io_matlab import (
+from tenseg.io import (
     MATLAB_NAMES,
     from_matlab_dict,
     load_matlab,
@@ -155,7 +155,7 @@ def test_empty_matlab_matrices() -> None:
 
 
 def test_names_documented() -> None:
-    import tenseg.io_matlab as mod
+    import tenseg.io.matlab as mod
     for name in MATLAB_NAMES:
         assert f"``{name}``" in mod.__doc__
 

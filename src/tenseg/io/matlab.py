@@ -55,13 +55,13 @@ from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
-import scipy.io
 import scipy.sparse as sp
 
-from .errors import FileFormatError, StructureError
-from .io import _atomic_write
-from .io_validate import _error, _Problems, _suggest
-from .structure import Structure
+from ..errors import FileFormatError, StructureError
+from ..structure import Structure
+from .atomic import atomic_write
+from .problems import Problems, error, suggest
+from .text import decode, parse_text
 
 __all__ = ["MATLAB_NAMES", "from_matlab_dict", "load_matlab", "save_matlab", "to_matlab_dict"]
 
@@ -71,7 +71,7 @@ MATLAB_NAMES = ("N", "C_b", "C_s", "C_b_in", "Cb_in", "C_s_in", "Cs_in", "W", "P
 _MAX_ROWS = 25  # row-level problems reported per variable
 
 
-def _array(d: Mapping[str, Any], name: str, problems: _Problems) -> np.ndarray | None:
+def _array(d: Mapping[str, Any], name: str, problems: Problems) -> np.ndarray | None:
     """A variable as a finite float array (None when absent or unusable)."""
     value = d.get(name)
     if value is None:
@@ -92,7 +92,7 @@ def _array(d: Mapping[str, Any], name: str, problems: _Problems) -> np.ndarray |
 
 
 def _vector(d: Mapping[str, Any], name: str, count: int, what: str,
-            problems: _Problems) -> np.ndarray | None:
+            problems: Problems) -> np.ndarray | None:
     arr = _array(d, name, problems)
     if arr is None:
         return None
@@ -106,7 +106,7 @@ def _vector(d: Mapping[str, Any], name: str, count: int, what: str,
     return arr
 
 
-def _nodes(d: Mapping[str, Any], problems: _Problems) -> np.ndarray | None:
+def _nodes(d: Mapping[str, Any], problems: Problems) -> np.ndarray | None:
     if "N" not in d:
         problems.add("N", "missing: the node matrix N (d x n, one node per column) is required")
         return None
@@ -120,7 +120,7 @@ def _nodes(d: Mapping[str, Any], problems: _Problems) -> np.ndarray | None:
     return N
 
 
-def _pairs_from_matrix(C: Any, name: str, n: int, problems: _Problems) -> np.ndarray | None:
+def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndarray | None:
     """Index pairs (0-based) from a connectivity matrix, checking every row."""
     try:
         M = sp.csr_matrix(C if sp.issparse(C) else np.asarray(C, dtype=float), dtype=float)
@@ -162,7 +162,7 @@ def _pairs_from_matrix(C: Any, name: str, n: int, problems: _Problems) -> np.nda
 
 
 def _pairs_from_index(d: Mapping[str, Any], name: str, n: int,
-                      problems: _Problems) -> np.ndarray | None:
+                      problems: Problems) -> np.ndarray | None:
     """Index pairs (0-based) from a 1-based MATLAB index list."""
     a = _array(d, name, problems)
     if a is None:
@@ -193,7 +193,7 @@ def _pairs_from_index(d: Mapping[str, Any], name: str, n: int,
     return a.astype(np.intp) - 1
 
 
-def _members(d: Mapping[str, Any], kind: str, n: int, problems: _Problems) -> np.ndarray | None:
+def _members(d: Mapping[str, Any], kind: str, n: int, problems: Problems) -> np.ndarray | None:
     """The bars (kind "b") or strings ("s") from C_x, C_x_in and/or Cx_in, which must agree."""
     found = []
     matrix = f"C_{kind}"
@@ -212,7 +212,7 @@ def _members(d: Mapping[str, Any], kind: str, n: int, problems: _Problems) -> np
     return first
 
 
-def _supports(d: Mapping[str, Any], dim: int, n: int, problems: _Problems) -> np.ndarray | None:
+def _supports(d: Mapping[str, Any], dim: int, n: int, problems: Problems) -> np.ndarray | None:
     P = _array(d, "Pinned_nodes", problems)
     if P is None or P.size == 0:
         return None
@@ -240,7 +240,7 @@ def _supports(d: Mapping[str, Any], dim: int, n: int, problems: _Problems) -> np
 
 
 def _force_density(d: Mapping[str, Any], mb: int, ms: int,
-                   problems: _Problems) -> np.ndarray | None:
+                   problems: Problems) -> np.ndarray | None:
     m = mb + ms
     given: list[tuple[str, np.ndarray | None]] = []
     if "gamma" in d or "lambda" in d:
@@ -291,13 +291,13 @@ def from_matlab_dict(d: Mapping[str, Any], *, source: str | None = None,
         Listing every problem, each naming its variable and row.
     """
     if not isinstance(d, Mapping):
-        raise _error([("", f"expected a mapping of MATLAB variables; got {type(d).__name__}")],
+        raise error([("", f"expected a mapping of MATLAB variables; got {type(d).__name__}")],
                      source)
-    problems = _Problems()
+    problems = Problems()
     if strict:
         for key in d:
             if key not in MATLAB_NAMES and not str(key).startswith("x-"):
-                problems.add(str(key), f"unknown variable{_suggest(str(key), list(MATLAB_NAMES))}"
+                problems.add(str(key), f"unknown variable{suggest(str(key), list(MATLAB_NAMES))}"
                                        f"; the MATLAB convention reads {', '.join(MATLAB_NAMES)}")
     N = _nodes(d, problems)
     if N is None:
@@ -318,7 +318,7 @@ def from_matlab_dict(d: Mapping[str, Any], *, source: str | None = None,
         return Structure(N, bars=bars, strings=strings, supports=supports, loads=W,
                          force_density=sigma)
     except StructureError as exc:
-        raise _error([("", f"{exc} (tenseg counts nodes and members from 0: add 1 for the "
+        raise error([("", f"{exc} (tenseg counts nodes and members from 0: add 1 for the "
                            "MATLAB row or node number)")], source) from exc
 
 
@@ -382,20 +382,25 @@ def load_matlab(path_or_file: str | os.PathLike | IO) -> Structure:
         The file is not a MATLAB file or its variables break the convention
         of the module docstring; the message names the file and variable.
     """
-    from .io import load
-
     name = (path_or_file if isinstance(path_or_file, str | os.PathLike)
             else getattr(path_or_file, "name", None))
     source = str(name) if isinstance(name, str | os.PathLike) else None
-    if source and Path(source).suffix.lower() in (".json", ".yaml", ".yml"):
-        return load(path_or_file, format="matlab-json" if source.endswith(".json") else "yaml")
+    suffix = Path(source).suffix.lower() if source else ""
+    if suffix in (".json", ".yaml", ".yml"):
+        data = (path_or_file.read() if not isinstance(path_or_file, str | os.PathLike)
+                else Path(path_or_file).read_bytes())
+        text = decode(data, source) if isinstance(data, bytes) else data
+        doc = parse_text(text, "matlab-json" if suffix == ".json" else "yaml", source)
+        return from_matlab_dict(doc, source=source, strict=True)
+    import scipy.io  # only for .mat files: importing it takes a while
+
     try:
         d = scipy.io.loadmat(path_or_file, squeeze_me=False)
     except (ValueError, TypeError, NotImplementedError) as exc:
         # NotImplementedError: a v7.3 (HDF5) file, which scipy cannot read.
         hint = (" (a MATLAB v7.3 file: save it with save(..., '-v7') in MATLAB)"
                 if isinstance(exc, NotImplementedError) else "")
-        raise _error([("", f"not a readable MATLAB .mat file: {exc}{hint}")], source) from None
+        raise error([("", f"not a readable MATLAB .mat file: {exc}{hint}")], source) from None
     return from_matlab_dict({k: v for k, v in d.items() if not k.startswith("__")},
                             source=source)
 
@@ -413,11 +418,13 @@ def save_matlab(structure: Structure, path: str | os.PathLike, *,
         ``C_b``/``C_s`` as sparse matrices (default), or 1-based index lists
         ``C_b_in``/``C_s_in``.
     """
+    import scipy.io  # only for .mat files: importing it takes a while
+
     path = Path(os.fspath(path))
     d = to_matlab_dict(structure, connectivity=connectivity)
 
     def write(f: IO[bytes]) -> None:
         scipy.io.savemat(f, d, do_compression=True, oned_as="column")
 
-    _atomic_write(path, write)
+    atomic_write(path, write)
     return path

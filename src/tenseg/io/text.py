@@ -1,0 +1,120 @@
+"""The text of structure files: JSON and YAML parsed to documents and written from them.
+
+JSON is parsed by :mod:`json`, rejecting duplicate keys, and written with one
+top-level key per line and one node, member or load per line.  YAML is read
+with PyYAML's safe loader (the C version when available), extended only to
+reject duplicate keys, and written with every float in ``repr`` precision so
+that the numbers read back bit for bit.  Parse errors are
+:class:`~tenseg.FileFormatError` with the line and column.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from typing import Any
+
+import yaml
+
+from .problems import fail
+
+__all__ = ["decode", "json_text", "parse_text", "yaml_text"]
+
+
+def json_text(doc: Mapping[str, Any]) -> str:
+    """JSON with one top-level key per line and one node/member/load per line."""
+    def dump(v: Any) -> str:
+        return json.dumps(v, allow_nan=False, ensure_ascii=False)
+
+    lines = []
+    for key, value in doc.items():
+        if isinstance(value, list) and value and all(isinstance(r, list | dict) for r in value):
+            text = "[\n    " + ",\n    ".join(dump(r) for r in value) + "\n  ]"
+        elif isinstance(value, dict) and value:
+            text = "{\n    " + ",\n    ".join(f"{dump(str(k))}: {dump(v)}"
+                                             for k, v in value.items()) + "\n  }"
+        else:
+            text = dump(value)
+        lines.append(f"  {dump(key)}: {text}")
+    return "{\n" + ",\n".join(lines) + "\n}\n"
+
+
+_YAML_LOADER_BASE: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_YAML_DUMPER_BASE: Any = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
+class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc, valid-type]
+    """PyYAML's safe loader (C version when available) that rejects duplicate keys."""
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, str) and key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"duplicate key {key!r}", key_node.start_mark)
+            seen.add(key)
+        mapping: dict[Any, Any] = super().construct_mapping(node, deep=deep)
+        return mapping
+
+
+class _FlowList(list[Any]):
+    """A list written on one line in YAML (a node, a member, a load)."""
+
+
+class _YamlDumper(_YAML_DUMPER_BASE):  # type: ignore[misc, valid-type]
+    def ignore_aliases(self, data: Any) -> bool:
+        return True  # never write &id anchors: files are for people too
+
+
+_YamlDumper.add_representer(
+    _FlowList, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True))
+
+
+def yaml_text(doc: Mapping[str, Any]) -> str:
+    """YAML with one node/member/load per line, floats in ``repr`` precision."""
+    # PyYAML writes floats with repr (shortest exact form) and adds ".0" before an
+    # exponent, so that they read back as the same floats.
+    out = {}
+    for key, value in doc.items():
+        if isinstance(value, list) and any(isinstance(r, list) for r in value):
+            value = [_FlowList(r) if isinstance(r, list) else r for r in value]
+        elif isinstance(value, list):
+            value = _FlowList(value)
+        out[key] = value
+    text: str = yaml.dump(out, Dumper=_YamlDumper, sort_keys=False, allow_unicode=True,
+                          width=100, default_flow_style=False)
+    return text
+
+
+def parse_text(text: str, fmt: str, source: str | None) -> Any:
+    """Parse JSON (``fmt`` "json" or "matlab-json") or YAML (anything else)."""
+    if fmt in ("json", "matlab-json"):
+        def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+            out: dict[str, Any] = {}
+            for k, v in items:
+                if k in out:
+                    raise fail("", f"not valid: duplicate key {k!r}", source)
+                out[k] = v
+            return out
+        try:
+            return json.loads(text, object_pairs_hook=pairs)
+        except json.JSONDecodeError as exc:
+            raise fail("", f"not valid JSON: {exc.msg} at line {exc.lineno}, "
+                           f"column {exc.colno}", source) from None
+    try:
+        return yaml.load(text, Loader=_YamlLoader)  # a SafeLoader subclass: safe
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise fail("", f"not valid YAML: {problem}{where}", source) from None
+
+
+def decode(data: bytes, source: str | None) -> str:
+    """UTF-8 text (a byte-order mark is dropped), or a FileFormatError."""
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise fail("", "not UTF-8 text; a MATLAB file needs the .mat extension or "
+                       "format='matlab'", source) from None

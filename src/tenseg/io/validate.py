@@ -1,0 +1,459 @@
+r"""Validation of a parsed ``tenseg/1`` document, vectorised with numpy: the JSON Schema's rules.
+
+:func:`validate_document` is the first pass of :func:`tenseg.io.from_dict`.
+It checks, and reports every problem at once with its path in the document:
+
+1. the ``format`` version (:func:`check_version`);
+2. non-finite numbers and non-text keys anywhere (:func:`finite_problems`):
+   Python's ``json`` and YAML accept ``NaN``; tenseg does not;
+3. the rules of the JSON Schema ``tenseg/schemas/tenseg-1.schema.json``
+   (draft 2020-12) (:func:`schema_problems`), with the schema's messages
+   reworded for people.
+
+:func:`schema_problems` implements the schema itself rather than running a
+schema library over the document: the node and member lists are checked as
+flat lists with a type test per element and one numpy comparison per rule,
+so a file of 10,000 members is checked in milliseconds (``jsonschema``
+resolves a ``$ref`` per member and takes seconds).  Only a list that breaks
+a rule is walked again element by element, to name each offending value.
+The result is the schema's verdict: ``tests/test_io_schema.py`` runs
+``jsonschema`` (:func:`tenseg.io.validate_with_schema`) over valid and
+invalid documents and checks that both report the same problems.
+
+The checks between keys (node indices against the number of nodes, list
+lengths against the number of members, ...) are in :mod:`.document`.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import re
+from collections.abc import Iterable, Mapping
+from itertools import chain
+from typing import Any
+
+import numpy as np
+
+from .problems import Problems, fail, join_path, short, suggest
+
+__all__ = [
+    "AXES",
+    "FLOAT_AS_TEXT_HINT",
+    "FORMAT",
+    "MATERIAL_PROPERTIES",
+    "PROPERTIES",
+    "REQUIRED",
+    "SHAPES",
+    "VERSION",
+    "check_version",
+    "finite_problems",
+    "looks_like_float",
+    "schema_problems",
+    "validate_document",
+]
+
+#: The format and version read and written by :mod:`tenseg.io`.
+FORMAT = "tenseg/1"
+VERSION = 1
+#: The coordinate letters of supports.
+AXES = "xyz"
+#: The keys of a document, in the schema's order, and those it must have.
+PROPERTIES = ("format", "name", "description", "dim", "nodes", "bars", "strings", "supports",
+              "loads", "force_density", "bar_stiffness", "string_stiffness", "rest_length",
+              "mass", "materials", "member_materials", "node_names", "bar_names", "string_names")
+REQUIRED = ("format", "dim", "nodes", "bars", "strings")
+MATERIAL_PROPERTIES = ("density", "youngs_modulus", "yield_strength")
+
+#: Shapes named in messages when a list has the wrong number of items: (top key, depth).
+SHAPES = {
+    ("nodes", 2): "a point [x, y] or [x, y, z]",
+    ("bars", 2): "a node index pair [i, j]",
+    ("strings", 2): "a node index pair [i, j]",
+    ("supports", 2): "a pair [node, 'xyz']",
+    ("loads", 2): "a pair [node, [fx, fy, fz]]",
+    ("loads", 3): "a force [fx, fy] or [fx, fy, fz]",
+}
+FLOAT_AS_TEXT_HINT = (" (YAML reads a number without a decimal point, such as 1e-5, as text: "
+                      "write 1.0e-5)")
+
+Parts = tuple[str | int, ...]
+# A rule for one value: (type, minimum, exclusive minimum); the type is "number",
+# "integer", "string" or "string|null".
+Rule = tuple[str, float | None, float | None]
+_NUMBER: Rule = ("number", None, None)
+_INDEX: Rule = ("integer", 0, None)
+_POSITIVE: Rule = ("number", None, 0)
+_NON_NEGATIVE: Rule = ("number", 0, None)
+_STRING: Rule = ("string", None, None)
+_STRING_OR_NULL: Rule = ("string|null", None, None)
+_TYPE_NAMES = {"number": "'number'", "integer": "'integer'", "string": "'string'",
+               "string|null": "'string', 'null'"}
+# The exact types of values that the numpy pass decides for a rule; anything else (a
+# bool, a numpy scalar, text in a number list) is looked at one value at a time.
+_FAST_TYPES: dict[str, frozenset[type]] = {
+    "number": frozenset((int, float)), "integer": frozenset((int,)),
+    "string": frozenset((str,)), "string|null": frozenset((str, type(None))),
+}
+
+
+# ------------------------------------------------------------ the version
+def check_version(doc: Mapping[str, Any], source: str | None) -> None:
+    """Raise unless ``doc["format"]`` is ``"tenseg/1"``, saying what to do."""
+    fmt = doc.get("format")
+    if fmt == FORMAT:
+        return
+    if fmt is None:
+        raise fail("format", f"missing; a tenseg file starts with \"format\": \"{FORMAT}\"",
+                   source)
+    m = re.fullmatch(r"tenseg/(\d+)", fmt) if isinstance(fmt, str) else None
+    if m and int(m.group(1)) > VERSION:
+        raise fail("format", f"format {fmt!r} is newer than this tenseg reads ({FORMAT}); "
+                             "upgrade tenseg to read this file", source)
+    raise fail("format", f"{fmt!r} is not a format this tenseg reads (expected {FORMAT!r})",
+               source)
+
+
+# ------------------------------------------------- non-finite numbers, keys
+def _nonfinite_message(value: float) -> str:
+    return f"{value} is not a finite number (NaN and infinity are not allowed)"
+
+
+def _finite_numbers(values: list[Any], parts: Parts, problems: Problems, paths: set[str],
+                    where: Any = None) -> None:
+    """Report the non-finite floats of a flat list of ints and floats."""
+    try:
+        bad = np.flatnonzero(~np.isfinite(np.array(values, dtype=float)))
+    except OverflowError:  # an int beyond float range: finite, but numpy cannot convert it
+        bad = np.array([k for k, x in enumerate(values)
+                        if isinstance(x, float) and not math.isfinite(x)], dtype=np.intp)
+    for k in bad.tolist():
+        path = join_path(parts + (where(k) if where else (k,)))
+        problems.add(path, _nonfinite_message(values[k]))
+        paths.add(path)
+
+
+def finite_problems(obj: Any, parts: Parts, problems: Problems, paths: set[str]) -> bool:
+    """Report NaN/inf numbers and non-text keys anywhere; True if a key is not text.
+
+    ``paths`` receives the path of every non-finite number.
+    """
+    bad_key = False
+    if isinstance(obj, float):
+        if not math.isfinite(obj):
+            path = join_path(parts)
+            problems.add(path, _nonfinite_message(obj))
+            paths.add(path)
+    elif isinstance(obj, list):
+        types = set(map(type, obj))
+        if types <= {int, float}:  # a list of numbers, such as force_density
+            if float in types:
+                _finite_numbers(obj, parts, problems, paths)
+            return False
+        if types == {list}:  # rows of numbers, such as nodes
+            flat = list(chain.from_iterable(obj))
+            flat_types = set(map(type, flat))
+            if flat_types <= {int, float}:
+                if float in flat_types:
+                    ends = np.cumsum(np.fromiter(map(len, obj), dtype=np.intp, count=len(obj)))
+
+                    def where(k: int) -> Parts:
+                        row = int(np.searchsorted(ends, k, side="right"))
+                        return (row, k - (int(ends[row - 1]) if row else 0))
+
+                    _finite_numbers(flat, parts, problems, paths, where)
+                return False
+        for k, item in enumerate(obj):
+            if isinstance(item, float | list | dict):
+                bad_key |= finite_problems(item, (*parts, k), problems, paths)
+    elif isinstance(obj, dict):
+        for key, item in obj.items():
+            if not isinstance(key, str):
+                problems.add(join_path((*parts, str(key))),
+                             f"key {key!r} is not text; keys must be strings")
+                bad_key = True
+            else:
+                bad_key |= finite_problems(item, (*parts, key), problems, paths)
+    return bad_key
+
+
+# ------------------------------------------------------ the schema's rules
+def looks_like_float(text: str) -> bool:
+    """Whether text reads as a number (YAML 1.1 reads ``1e-5`` as text)."""
+    return re.fullmatch(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", text.strip()) is not None
+
+
+def _type_message(value: Any, types: str) -> str:
+    text = f"{value!r} is not of type {types}"
+    if isinstance(value, str) and looks_like_float(value):
+        text += FLOAT_AS_TEXT_HINT
+    return text
+
+
+def _is_number(x: Any) -> bool:
+    return not isinstance(x, bool) and isinstance(x, numbers.Number)
+
+
+def _is_integer(x: Any) -> bool:
+    # Draft 2020-12: 1.0 is an integer, True is not.
+    return not isinstance(x, bool) and (isinstance(x, int)
+                                        or (isinstance(x, float) and x.is_integer()))
+
+
+class _Report:
+    """Problems with the path of the schema rule that found them, sorted like the schema's."""
+
+    def __init__(self) -> None:
+        self.found: list[tuple[list[tuple[bool, Any]], str, str]] = []
+
+    def add(self, parts: Parts, message: str, at: str | None = None) -> None:
+        key = [(isinstance(p, str), p) for p in parts]
+        self.found.append((key, join_path(parts) if at is None else at, message))
+
+    def sorted(self) -> list[tuple[str, str]]:
+        return [(path, message) for _, path, message in sorted(self.found, key=lambda f: f[0])]
+
+
+def _value_messages(x: Any, rule: Rule) -> list[str]:
+    """The schema's messages for one value, in the schema's order (type, then bounds)."""
+    kind, minimum, exclusive = rule
+    if kind in ("string", "string|null"):
+        ok = isinstance(x, str) or (kind == "string|null" and x is None)
+        return [] if ok else [_type_message(x, _TYPE_NAMES[kind])]
+    ok = _is_integer(x) if kind == "integer" else _is_number(x)
+    out = [] if ok else [_type_message(x, _TYPE_NAMES[kind])]
+    if _is_number(x):
+        if minimum is not None and x < minimum:
+            out.append(f"{x!r} is less than the minimum of {minimum!r}")
+        if exclusive is not None and x <= exclusive:
+            out.append(f"{x!r} is less than or equal to the minimum of {exclusive!r}")
+    return out
+
+
+def _all_pass(values: list[Any], rule: Rule) -> bool:
+    """True when every value passes ``rule``, decided with one numpy comparison per bound.
+
+    False means "look at each value": some value breaks the rule, or is of a
+    type that this fast test does not decide.
+    """
+    kind, minimum, exclusive = rule
+    if not set(map(type, values)) <= _FAST_TYPES[kind]:
+        return False
+    if minimum is None and exclusive is None:
+        return True
+    try:
+        v = np.array(values, dtype=float)
+    except OverflowError:
+        return False
+    # NaN fails both comparisons: it goes to the one-by-one pass, which decides like the schema.
+    return bool((minimum is None or np.all(v >= minimum))
+                and (exclusive is None or np.all(v > exclusive)))
+
+
+def _values(values: list[Any], parts: Parts, rule: Rule, rep: _Report,
+            positions: Iterable[int] | None = None) -> None:
+    """Check a flat list of values, reporting each offending one at ``parts + (k,)``."""
+    if _all_pass(values if positions is None else [values[k] for k in positions], rule):
+        return
+    for k in range(len(values)) if positions is None else positions:
+        for message in _value_messages(values[k], rule):
+            rep.add((*parts, k), message)
+
+
+def _array(value: Any, parts: Parts, rule: Rule, rep: _Report) -> None:
+    """``{"type": "array", "items": rule}``."""
+    if not isinstance(value, list):
+        rep.add(parts, _type_message(value, "'array'"))
+    else:
+        _values(value, parts, rule, rep)
+
+
+def _shape(row: list[Any], parts: Parts, rep: _Report) -> None:
+    rep.add(parts, f"expected {SHAPES[str(parts[0]), len(parts)]}; got {short(row)}")
+
+
+def _rows(value: Any, key: str, rep: _Report, *, lo: int, hi: int, rule: Rule,
+          tuple_items: bool) -> None:
+    """Lists of ``lo`` to ``hi`` values under ``rule``: nodes (``tuple_items`` False: every
+    item is checked) or index pairs (``prefixItems`` and ``"items": false``)."""
+    parts: Parts = (key,)
+    if not isinstance(value, list):
+        rep.add(parts, _type_message(value, "'array'"))
+        return
+    if set(map(type, value)) <= {list}:
+        lens = np.fromiter(map(len, value), dtype=np.intp, count=len(value))
+        if not lens.size or (lens.min() >= lo and lens.max() <= hi):
+            if _all_pass(list(chain.from_iterable(value)), rule):
+                return
+    for i, row in enumerate(value):
+        if not isinstance(row, list):
+            rep.add((*parts, i), _type_message(row, "'array'"))
+            continue
+        if not lo <= len(row) <= hi:
+            _shape(row, (*parts, i), rep)
+        _values(row, (*parts, i), rule, rep,
+                range(min(len(row), hi)) if tuple_items else None)
+
+
+def _pair_rows(value: Any, key: str, rep: _Report, second: Any) -> None:
+    """Supports and loads: lists of pairs ``[node, second]``."""
+    parts: Parts = (key,)
+    if not isinstance(value, list):
+        rep.add(parts, _type_message(value, "'array'"))
+        return
+    for i, row in enumerate(value):
+        here = (*parts, i)
+        if not isinstance(row, list):
+            rep.add(here, _type_message(row, "'array'"))
+            continue
+        if len(row) != 2:
+            _shape(row, here, rep)
+        if row:
+            for message in _value_messages(row[0], _INDEX):
+                rep.add((*here, 0), message)
+        if len(row) > 1:
+            second(row[1], (*here, 1), rep)
+
+
+def _letters(value: Any, parts: Parts, rep: _Report) -> None:
+    if not isinstance(value, str):
+        rep.add(parts, _type_message(value, "'string'"))
+    elif not re.search("^[xyz]+$", value):
+        rep.add(parts, f"{value!r} must be made of the letters 'x', 'y', 'z' that name "
+                       "the fixed coordinates")
+
+
+def _force(value: Any, parts: Parts, rep: _Report) -> None:
+    if not isinstance(value, list):
+        rep.add(parts, _type_message(value, "'array'"))
+        return
+    if not 2 <= len(value) <= 3:
+        _shape(value, parts, rep)
+    _values(value, parts, _NUMBER, rep)
+
+
+def _stiffness(value: Any, parts: Parts, rep: _Report) -> None:
+    """One positive number, or a list of them."""
+    if isinstance(value, list):
+        _values(value, parts, _POSITIVE, rep)
+    elif _is_number(value):
+        for message in _value_messages(value, _POSITIVE):
+            rep.add(parts, message)
+    else:
+        rep.add(parts, _type_message(value, "'number', 'array'"))
+
+
+def _object(value: Mapping[Any, Any], parts: Parts, rep: _Report, props: tuple[str, ...],
+            required: tuple[str, ...], extensions: bool) -> list[Any]:
+    """Required and unknown keys of an object; returns its known keys."""
+    for key in required:
+        if key not in value:
+            rep.add(parts, "missing (a required key)", join_path((*parts, key)))
+    known = []
+    for key in value:
+        if key in props:
+            known.append(key)
+        elif not (extensions and isinstance(key, str) and key.startswith("x-")):
+            ext = " (keys of your own must start with 'x-')" if extensions else ""
+            rep.add(parts, f"unknown key{suggest(str(key), props)}{ext}",
+                    join_path((*parts, str(key))))
+    return known
+
+
+def _materials(value: Any, parts: Parts, rep: _Report) -> None:
+    if not isinstance(value, dict):
+        rep.add(parts, _type_message(value, "'object'"))
+        return
+    for name, props in value.items():
+        here = (*parts, str(name))
+        if not isinstance(props, dict):
+            rep.add(here, _type_message(props, "'object'"))
+            continue
+        for key in _object(props, here, rep, MATERIAL_PROPERTIES, MATERIAL_PROPERTIES, False):
+            for message in _value_messages(props[key], _POSITIVE):
+                rep.add((*here, key), message)
+
+
+def _scalar(value: Any, parts: Parts, rep: _Report, rule: Rule) -> None:
+    for message in _value_messages(value, rule):
+        rep.add(parts, message)
+
+
+def _dim(value: Any, parts: Parts, rep: _Report) -> None:
+    _scalar(value, parts, rep, ("integer", None, None))
+    if isinstance(value, bool) or not _is_number(value) or value not in (2, 3):
+        rep.add(parts, f"{value!r} is not one of [2, 3]")
+
+
+def _check_key(key: str, value: Any, rep: _Report) -> None:
+    parts: Parts = (key,)
+    if key == "format":
+        if value != FORMAT:
+            rep.add(parts, f"{FORMAT!r} was expected")
+    elif key in ("name", "description"):
+        _scalar(value, parts, rep, _STRING)
+    elif key == "dim":
+        _dim(value, parts, rep)
+    elif key == "nodes":
+        if isinstance(value, list) and not value:
+            rep.add(parts, "[] should be non-empty")
+        _rows(value, key, rep, lo=2, hi=3, rule=_NUMBER, tuple_items=False)
+    elif key in ("bars", "strings"):
+        _rows(value, key, rep, lo=2, hi=2, rule=_INDEX, tuple_items=True)
+    elif key == "supports":
+        _pair_rows(value, key, rep, _letters)
+    elif key == "loads":
+        _pair_rows(value, key, rep, _force)
+    elif key == "force_density":
+        _array(value, parts, _NUMBER, rep)
+    elif key in ("bar_stiffness", "string_stiffness"):
+        _stiffness(value, parts, rep)
+    elif key == "rest_length":
+        _array(value, parts, _POSITIVE, rep)
+    elif key == "mass":
+        _array(value, parts, _NON_NEGATIVE, rep)
+    elif key == "materials":
+        _materials(value, parts, rep)
+    elif key == "member_materials":
+        _array(value, parts, _STRING_OR_NULL, rep)
+    else:  # node_names, bar_names, string_names
+        _array(value, parts, _STRING, rep)
+
+
+def schema_problems(doc: Any) -> list[tuple[str, str]]:
+    """The ``(path, message)`` problems of a document under the ``tenseg/1`` JSON Schema.
+
+    The same verdict, paths and messages as :func:`tenseg.io.validate_with_schema`
+    (which runs ``jsonschema``), in milliseconds for large files; ``[]`` when
+    the document follows the schema.  Numbers are not checked for being
+    finite (the schema allows NaN): :func:`validate_document` does that.
+    """
+    rep = _Report()
+    if not isinstance(doc, dict):
+        rep.add((), _type_message(doc, "'object'"))
+        return rep.sorted()
+    for key in _object(doc, (), rep, PROPERTIES, REQUIRED, True):
+        _check_key(key, doc[key], rep)
+    return rep.sorted()
+
+
+def validate_document(doc: Any, source: str | None) -> None:
+    """Version, non-finite numbers and non-text keys, then the schema's rules.
+
+    Raises
+    ------
+    FileFormatError
+        Listing every problem with its path in the document.
+    """
+    if not isinstance(doc, dict):
+        raise fail("", f"expected a mapping with keys format, dim, nodes, bars, strings; "
+                       f"got {type(doc).__name__}", source)
+    check_version(doc, source)
+    problems = Problems()
+    nonfinite: set[str] = set()
+    # The schema's key patterns need text keys (YAML allows others).
+    if not finite_problems(doc, (), problems, nonfinite):
+        for path, message in schema_problems(doc):
+            if path not in nonfinite:  # reported above, in plainer words
+                problems.add(path, message)
+    problems.raise_if_any(source)
