@@ -96,11 +96,24 @@ def test_generate_list_and_file(runner, tmp_path):
     assert res.exit_code == 2 and "no built-in structure 'nope'" in res.output
 
 
-def test_draw(runner, tmp_path):
+def test_draw(runner, tmp_path, monkeypatch):
+    """The figure written holds the cross of Example 2.1: 2 bars, 4 strings, 4 labelled nodes."""
+    import tenseg.plot
+
+    drawn = []
+    save = tenseg.plot.save_figure
+    monkeypatch.setattr(tenseg.plot, "save_figure",
+                        lambda fig, path, **kw: (drawn.append(fig), save(fig, path, **kw)))
     out = tmp_path / "cross.png"
     res = runner.invoke(main, ["draw", "cross", "-o", str(out), "--labels"])
     assert res.exit_code == 0, res.output
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    (ax,) = drawn[0].axes
+    strings, bars, nodes = ax.collections
+    assert len(strings.get_segments()) == 4 and len(bars.get_segments()) == 2
+    np.testing.assert_allclose(nodes.get_offsets(), [[1, 0], [0, 1], [-1, 0], [0, -1]])
+    assert sorted(t.get_text().strip() for t in ax.texts) == ["0", "1", "2", "3"]
+    assert ax.get_xlim()[0] < -1 < 1 < ax.get_xlim()[1]
 
 
 def test_parse_generator_args():

@@ -7,6 +7,7 @@ import pytest
 
 import tenseg
 import tenseg.statics as statics
+from support import qr_counts
 from tenseg.errors import TensegError
 from tenseg.report import analyze
 from tenseg.statics.equilibrium import free_dof_residual
@@ -51,12 +52,17 @@ def test_every_generator_is_in_equilibrium_with_its_loads(name):
 
 @pytest.mark.parametrize("name", sorted(GENERATORS))
 def test_every_generator_analyses(name):
-    report = analyze(GENERATORS[name](), name=name)
-    d = report.to_dict()
-    assert d["self_stress"] - d["mechanisms"] == d["bars"] + d["strings"] - (
-        d["dim"] * d["nodes"] - d["fixed_coordinates"])  # Maxwell-Calladine
-    assert d["verdict"] in ("stable", "infinitesimal mechanism", "unstable")
-    assert np.all(np.isfinite(d["lowest_elastic_eigenvalues"]))
+    s = GENERATORS[name]()
+    d = analyze(s, name=name).to_dict()
+    # the counts against a pivoted QR of the dense equilibrium matrix (not the SVD's rank)
+    assert (d["self_stress"], d["mechanisms"] - d["rigid_modes"]) == qr_counts(s)
+    assert (d["bars"], d["strings"], d["nodes"]) == (s.n_bars, s.n_strings, s.n_nodes)
+    lowest = np.asarray(d["lowest_elastic_eigenvalues"])
+    assert lowest.size and np.all(np.isfinite(lowest))
+    # the verdict follows the sign of the smallest elastic eigenvalue (Sec. 2.5.3)
+    sign = {"stable": 1, "infinitesimal mechanism": 0, "unstable": -1}[d["verdict"]]
+    assert d["stable"] is (sign == 1)
+    assert sign == 0 or np.sign(lowest.min()) == sign
 
 
 @pytest.mark.parametrize("name", sorted(GENERATORS))

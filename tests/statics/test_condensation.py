@@ -62,8 +62,15 @@ def test_singular_K_ii_uses_pinv_with_warning():
     with pytest.warns(UserWarning, match="pseudo-inverse"):
         res = condense(simple(0.0), [2])
     assert res.method == "pinv" and res.pinv_consistent
-    assert res.null_space is not None and res.K_z is not None
     np.testing.assert_allclose(np.linalg.eigvalsh(res.K_e), [0, 0, 0, 12.0], atol=1e-12)
+    # Z: orthonormal solutions of (2.9), no force on the internal coordinates; K_ii has
+    # rank 1 (only the bar direction is stiff), so 6 - 1 = 5 of them
+    Z, K = res.null_space, stiffness_matrix(simple(0.0)).toarray()
+    assert Z.shape == (6, 5)
+    np.testing.assert_allclose(Z.T @ Z, np.eye(5), atol=1e-12)
+    np.testing.assert_allclose(K[res.internal_dofs] @ Z, 0.0, atol=1e-12)
+    # K_z = Z^T K Z: K_e's spectrum plus the zero mode of n3 across the line (Example 2.12)
+    np.testing.assert_allclose(np.linalg.eigvalsh(res.K_z), [0, 0, 0, 0, 12.0], atol=1e-12)
     json.dumps(res.to_dict())
 
 

@@ -8,6 +8,7 @@ import matplotlib
 import numpy as np
 import pytest
 
+from plot_checks import check_displacement_plot
 from tenseg import SolverError, Structure, StructureError
 from tenseg.statics.displacement import DisplacementResult, static_displacements
 from tenseg.statics.rigid import rigid_body_motions
@@ -107,12 +108,28 @@ def test_export_and_plot():
     res = static_displacements(s, loads=top_load(s))
     d = res.to_dict()
     json.dumps(d)
-    assert d["max_displacement"] > 0
-    assert res.plot() is not None
+    assert d["max_displacement"] == pytest.approx(np.abs(res.displacements).max())
+    import matplotlib.pyplot as plt
+
+    peak = np.abs(res.displacements).max()
+    ax = res.plot()
+    check_displacement_plot(ax, s, res.displacements,
+                            title=f"static displacements (largest {peak:.3g} m)")
+    plt.close(ax.figure)
+    # the cross pulled apart along its bar n1-n3: n1 and n3 move apart symmetrically,
+    # n2 and n4 are drawn in along the other bar
     cross = planar_cross(gamma=0.5).with_stiffness(bars=5.0, strings=2.0)
     W = np.zeros((2, 4))
     W[0, 0], W[0, 2] = 1.0, -1.0
-    assert static_displacements(cross, loads=W).plot() is not None
+    res = static_displacements(cross, loads=W)
+    ax = res.plot()
+    H = res.displacements
+    np.testing.assert_allclose(H[:, 0], -H[:, 2], atol=1e-12)
+    np.testing.assert_allclose(H[0, [1, 3]], 0.0, atol=1e-12)
+    moved = check_displacement_plot(ax, cross, H)
+    assert moved[0, 0] > 1.0 and moved[0, 2] < -1.0  # drawn moving outwards
+    assert moved[1, 1] < 1.0 and moved[1, 3] > -1.0  # and inwards
+    plt.close(ax.figure)
 
 
 @pytest.mark.parametrize(

@@ -71,7 +71,9 @@ def test_member_volumes_and_supports():
 def test_per_member_yield_gives_no_J():
     s = planar_cross()
     v = structure_volume(s, yield_bars=[1.0, 2.0], yield_strings=[1.0, 1, 1, 1])
-    assert np.isnan(v.J) and v.volume > 0
+    assert np.isnan(v.J)
+    # V = sum |sigma_k| l_k^2 / yield_k: bars 2 m long (4/1 + 4/2), strings sqrt 2 (4 x 2/1)
+    assert v.volume == pytest.approx(14.0, rel=REL)
 
 
 def test_bad_input():

@@ -9,7 +9,6 @@ import pytest
 
 from support import check_counts, residual
 from tenseg.errors import StructureError
-from tenseg.statics.selfstress import self_stress
 from tenseg.topologies._compressive import MAX_BARS
 from tenseg.topologies.dbar import dbar
 from tenseg.topologies.registry import build
@@ -129,11 +128,10 @@ def test_planar_counts(n: int) -> None:
 
 @pytest.mark.parametrize("N", range(3, 7))
 def test_3d_counts(N: int) -> None:
-    """The unit is a rigid bipyramid with one self-stress; at order 2 each of the 2N
-    level-2 units spins about its own axis."""
+    """The unit is a rigid bipyramid with one self-stress; order 2 has 1 + 2N units, one
+    self-stress each, and each of the 2N level-2 units spins about its own axis."""
     check_counts(dbar(1, 0.3, N=N), 1, 0)
-    s = dbar(2, 0.3, N=N)
-    check_counts(s, self_stress(s).n_self_stress, 2 * N)
+    check_counts(dbar(2, 0.3, N=N), 1 + 2 * N, 2 * N)
 
 
 def test_registry_builds_dbar() -> None:

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from support import qr_counts
 from tenseg import StructureError, nodal_forces
 from tenseg.statics.selfstress import self_stress
 from tenseg.topologies.geometry import find_nodes_on_strings
@@ -80,8 +81,12 @@ def test_contact_counts():
         k = len(cells)
         r = self_stress(plate_units(cells))
         assert r.rank == k * one.rank + contacts
-        assert r.n_self_stress == k
-        assert r.n_internal_mechanisms == k * (one.n_internal_mechanisms + 6) - 6 - contacts
+        # internal mechanisms: each prism's own 1 + 6 rigid, less the 6 of the whole, less
+        # one per contact; both counts also from a pivoted QR (not from the rank above)
+        k_int = k * (one.n_internal_mechanisms + 6) - 6 - contacts
+        assert (r.n_self_stress, r.n_internal_mechanisms) == (k, k_int)
+        assert qr_counts(plate_units(cells)) == (k, k_int)
+    assert one.n_internal_mechanisms == 1  # the minimal prism's twist (Sec. 3.6)
 
 
 def test_registry_and_bad_input():

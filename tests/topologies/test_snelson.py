@@ -38,15 +38,16 @@ def test_strictly_feasible_prestress(n, p):
 
 @pytest.mark.parametrize("n", [2, 3, 4])
 def test_counts(n):
-    # Maxwell-Calladine: s - k = m - 3 n_nodes; no internal first-order mechanism
+    # No internal first-order mechanism, by a pivoted QR built here (rank 3 n_nodes - 6);
+    # then Maxwell-Calladine gives s = m - 3 n_nodes + 6 = 6 (n - 1) for p = 3
     s = snelson_tower_geometry(n, 3)
-    r = self_stress(s)
     R = sla.qr(dense_A(s) / s.lengths, mode="r", pivoting=True)[0]
     diag = np.abs(np.diag(R))
     rank = int(np.count_nonzero(diag > 1e-9 * diag[0]))
-    assert r.rank == rank
-    assert r.n_internal_mechanisms == 0
-    assert r.n_self_stress == s.n_members - 3 * s.n_nodes + 6
+    assert rank == 3 * s.n_nodes - 6
+    assert s.n_members - rank == 6 * (n - 1)
+    r = self_stress(s)
+    assert (r.rank, r.n_self_stress, r.n_internal_mechanisms) == (rank, 6 * (n - 1), 0)
 
 
 def test_saddle_strings_alone_cannot_all_pull():

@@ -10,7 +10,6 @@ import pytest
 import tenseg
 from support import check_counts, residual
 from tenseg.errors import StructureError
-from tenseg.statics.selfstress import self_stress
 from tenseg.topologies.registry import build
 from tenseg.topologies.tbar import (
     constant_width_angles,
@@ -161,13 +160,16 @@ def test_planar_counts(n: int) -> None:
 @pytest.mark.parametrize("N", range(3, 7))
 def test_3d_counts(N: int) -> None:
     """Without tip strings each radial bar spins about the axis: N (2^n - 1) - 1
-    internal mechanisms; with them whole units spin: 2^n - 2."""
+    internal mechanisms; with them whole units spin: 2^n - 2.
+
+    Self-stress per unit: the N radial bar forces at the hub must balance in its plane
+    (N unknowns, 2 equations): N - 2 states; the ring of tip strings adds one (it pulls
+    every tip in against its radial bar), N - 1."""
     for n in (1, 2):
         units = 2**n - 1
-        s = tbar(n, math.radians(20.0), N=N)
-        check_counts(s, self_stress(s).n_self_stress, N * units - 1)
-        s = tbar(n, math.radians(20.0), N=N, tip_strings=True)
-        check_counts(s, self_stress(s).n_self_stress, 2**n - 2)
+        check_counts(tbar(n, math.radians(20.0), N=N), units * (N - 2), N * units - 1)
+        check_counts(tbar(n, math.radians(20.0), N=N, tip_strings=True), units * (N - 1),
+                     2**n - 2)
     check_counts(tbar(1, 0.3, N=3), 1, 2)
     check_counts(tbar(1, 0.3, N=3, tip_strings=True), 2, 0)
 
