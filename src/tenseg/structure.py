@@ -3,8 +3,21 @@ r"""The tensegrity structure model of Chapter 2.
 A :class:`Structure` holds the node matrix :math:`\mathbf N \in \mathbb R^{d\times n}`
 (nodes are columns, Sec. 2.1, eq. 2.2), the bars and strings as 0-based
 index pairs, and optional supports, external loads, names and per-member
-properties.  Everything derived from it (connectivity matrices, member
-vectors, lengths, class k) is computed once, on first use, and cached.
+data (force density, stiffness, rest length, mass, material, cross-section).
+
+Internally it is three layers, each validated once and shared by copies:
+
+* a :class:`~tenseg.topology.Topology` (members, supports, names, and what
+  follows from them: connectivity, free-coordinate maps, class k, stiffness
+  patterns), shared by every copy that keeps the members and supports;
+* the geometry (nodes, member vectors and lengths) and a cache of derived
+  geometric quantities (:func:`derived`: the equilibrium matrix, rigid-body
+  basis, rank factorisation), shared by copies that keep the nodes;
+* the member data and loads, tied by one elastic law
+  (:mod:`tenseg.elastic`, :attr:`Structure.member_properties`).
+
+``with_nodes`` re-checks only the nodes, ``with_force_density`` only the
+force densities, and so on.
 
 Sign convention (the book's ``m_k = n_i - n_j`` is written here as the
 member *from* node i *to* node j)::
@@ -23,7 +36,7 @@ order.  Force densities are positive in tension: bars carry
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
@@ -31,13 +44,21 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
+from .elastic import MemberProperties, resolve_members
 from .errors import StructureError
+from .kernels import member_lengths, member_vectors
 from .materials import Material
+from .sections import Sections
+from .supports import Roller, parse_supports
+from .topology import Topology
 from .validation import check_member_values
 
 __all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
 _AXES = "xyz"
+_TOPOLOGY_FIELDS = frozenset({"bars", "strings", "supports", "rollers", "node_names",
+                              "bar_names", "string_names"})
+_MEMBER_FIELDS = ("force_density", "stiffness", "rest_length", "mass")
 
 
 def _frozen(a: np.ndarray) -> np.ndarray:
@@ -51,10 +72,10 @@ def derived(structure: Structure, key: str, factory: Any) -> Any:
     ``factory()`` is called the first time ``key`` is asked for; the value is
     kept in a cache that every copy of ``structure`` with the same nodes,
     members and supports shares (copies that change only force densities,
-    stiffnesses, rest lengths, masses, loads or names), so an analysis that
-    needs the equilibrium matrix, the rigid-body basis or the rank
-    factorisation computes each once.  Values must depend on nothing but
-    the geometry and topology, and must not be modified by their users.
+    stiffnesses, rest lengths, masses, materials, sections, loads or names),
+    so an analysis that needs the equilibrium matrix, the rigid-body basis or
+    the rank factorisation computes each once.  Values must depend on nothing
+    but the geometry and topology, and must not be modified by their users.
     """
     cache = structure._geometry_cache
     try:
@@ -78,76 +99,28 @@ def as_structure(obj: Any) -> Structure:
     return obj
 
 
-def parse_supports(spec: Any, dim: int, n_nodes: int) -> np.ndarray:
-    """Normalise a support specification to a boolean ``(dim, n)`` array.
-
-    Parameters
-    ----------
-    spec : None, array_like of bool with shape (dim, n), mapping or sequence
-        ``None`` (no supports); a boolean array whose ``[c, i]`` entry fixes
-        coordinate ``c`` of node ``i``; a mapping ``{node: "xyz"}``; or a
-        sequence of pairs ``(node, "xz")`` as in the file format.  Letters name
-        the fixed coordinates (``x``, ``y`` and, in 3-D, ``z``).
-    dim, n_nodes : int
-        Dimension and number of nodes of the structure.
-
-    Returns
-    -------
-    numpy.ndarray of bool, shape (dim, n)
-    """
-    fixed = np.zeros((dim, n_nodes), dtype=bool)
-    if spec is None:
-        return fixed
-    if isinstance(spec, np.ndarray) and spec.dtype == bool:
-        if spec.shape != (dim, n_nodes):
-            raise StructureError(
-                f"supports array has shape {spec.shape}; expected ({dim}, {n_nodes}), "
-                "one row per coordinate and one column per node"
-            )
-        return spec.copy()
-    items = spec.items() if isinstance(spec, Mapping) else spec
-    allowed = _AXES[:dim]
-    for k, item in enumerate(items):
-        try:
-            node, axes = item
-        except (TypeError, ValueError):
-            raise StructureError(
-                f"support {k} is {item!r}; write it as a pair (node, 'xyz')"
-            ) from None
-        if not isinstance(node, int | np.integer) or isinstance(node, bool):
-            raise StructureError(f"support {k}: node {node!r} is not an integer index")
-        if not 0 <= int(node) < n_nodes:
-            raise StructureError(
-                f"support {k} names node {node}, but the structure has nodes 0..{n_nodes - 1}"
-            )
-        if not isinstance(axes, str) or not axes or set(axes) - set(allowed):
-            raise StructureError(
-                f"support {k} on node {node}: {axes!r} must be a non-empty string of the "
-                f"letters {allowed!r}"
-            )
-        for ch in axes:
-            fixed[allowed.index(ch), int(node)] = True
-    return fixed
-
-
-def _index_pairs(value: Any, what: str) -> np.ndarray:
-    if value is None:
-        return np.zeros((0, 2), dtype=np.intp)
-    arr = np.asarray(value)
-    if arr.size == 0:
-        return np.zeros((0, 2), dtype=np.intp)
-    if arr.ndim != 2 or arr.shape[1] != 2:
+def _check_nodes(value: Any, node_label: Any = None) -> np.ndarray:
+    try:
+        # C order whatever the input's layout (a loaded file gives the transpose of a
+        # row list): the same numbers then give bit-identical statics results.
+        nodes = np.array(value, dtype=float, order="C")
+    except (TypeError, ValueError) as exc:
+        raise StructureError(f"nodes must be a numeric array of shape (d, n): {exc}",
+                             path=("nodes",)) from None
+    if nodes.ndim != 2 or nodes.shape[0] not in (2, 3):
         raise StructureError(
-            f"{what} must be a list of index pairs [i, j] (shape (m, 2)); got shape {arr.shape}"
-        )
-    if not np.issubdtype(arr.dtype, np.integer):
-        if arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr)):
-            arr = arr.astype(np.intp)
-        else:
-            bad = np.argwhere(~np.isfinite(arr.astype(float)) | (arr != np.round(arr)))
-            k = int(bad[0, 0]) if bad.size else 0
-            raise StructureError(f"{what[:-1]} {k} has a non-integer node index: {arr[k].tolist()}")
-    return arr.astype(np.intp)
+            f"nodes has shape {nodes.shape}; expected (d, n) with d = 2 or 3 "
+            "(one node per column; transpose a list of points)", path=("nodes",))
+    if nodes.shape[1] < 1:
+        raise StructureError("a structure needs at least one node", path=("nodes",))
+    bad = np.flatnonzero(~np.isfinite(nodes).all(axis=0))
+    if bad.size:
+        i = int(bad[0])
+        c = int(np.flatnonzero(~np.isfinite(nodes[:, i]))[0])
+        name = node_label(i) if node_label is not None else f"node {i}"
+        raise StructureError(f"{name} has a non-finite coordinate {_AXES[c]} = {nodes[c, i]}",
+                             path=("nodes", i))
+    return _frozen(nodes)
 
 
 @dataclass(frozen=True, eq=False)
@@ -162,7 +135,11 @@ class Structure:
         Members as 0-based node index pairs ``[i, j]``; the member vector is
         ``n_j - n_i``.
     supports : optional
-        Fixed coordinates, see :func:`parse_supports`.
+        Fixed coordinates: ``(node, "xz")`` pairs, a mapping, a boolean
+        ``(d, n)`` mask, and :class:`~tenseg.supports.Roller` items for nodes
+        on oblique planes or lines (see :func:`tenseg.supports.split_supports`).
+        After construction this attribute is the boolean axis mask and the
+        rollers are in :attr:`rollers`.
     loads : array_like, shape (d, n), optional
         External nodal forces W (Sec. 2.6), newtons.
     force_density : array_like, shape (m,), optional
@@ -178,12 +155,21 @@ class Structure:
         Material of every member.
     node_names, bar_names, string_names : sequence of str, optional
         Labels used in messages, files and plots.
+    sections : Sections, CrossSection or array of radii, optional
+        Cross-section of every member (:mod:`tenseg.sections`).  With a
+        material it gives the stiffness E A / l0 and the mass rho A l where
+        those are not given (:mod:`tenseg.elastic`).
+    rollers : sequence of Roller, optional
+        Oblique supports (also accepted inside ``supports``).
 
     Notes
     -----
-    The object is immutable; ``with_*`` methods return modified copies.
-    Construction validates everything and raises :class:`StructureError`
-    naming the offending node or member.
+    The object is immutable; ``with_*`` methods return modified copies that
+    re-check only what changed.  Construction validates everything and raises
+    :class:`StructureError` naming the offending node or member.  The given
+    member data are kept as given; :attr:`member_properties` holds them
+    completed by the elastic law, and given values that contradict (2.6)
+    are an error.
 
     Examples
     --------
@@ -207,155 +193,235 @@ class Structure:
     node_names: tuple[str, ...] | None = None
     bar_names: tuple[str, ...] | None = None
     string_names: tuple[str, ...] | None = None
+    sections: Sections | None = None
+    rollers: tuple[Roller, ...] = ()
 
     # ------------------------------------------------------------------ build
     def __post_init__(self) -> None:
         set_ = object.__setattr__
         set_(self, "_geometry_cache", {})
-        try:
-            # C order whatever the input's layout (a loaded file gives the transpose of a
-            # row list): the same numbers then give bit-identical statics results.
-            nodes = np.array(self.nodes, dtype=float, order="C")
-        except (TypeError, ValueError) as exc:
-            raise StructureError(f"nodes must be a numeric array of shape (d, n): {exc}") from None
-        if nodes.ndim != 2 or nodes.shape[0] not in (2, 3):
-            raise StructureError(
-                f"nodes has shape {nodes.shape}; expected (d, n) with d = 2 or 3 "
-                "(one node per column; transpose a list of points)"
-            )
+        names = self.node_names
+        nodes = _check_nodes(self.nodes, None if names is None else
+                             (lambda i: f"node {i}" + (f" ({names[i]!r})" if i < len(names)
+                                                       else "")))
+        set_(self, "nodes", nodes)
         d, n = nodes.shape
-        if n < 1:
-            raise StructureError("a structure needs at least one node")
-        bad = np.argwhere(~np.isfinite(nodes))
-        if bad.size:
-            c, i = bad[0]
-            raise StructureError(
-                f"node {i}{self._node_label(int(i))} has a non-finite coordinate "
-                f"{_AXES[c]} = {nodes[c, i]}"
-            )
-        set_(self, "nodes", _frozen(nodes))
-        bars = _index_pairs(self.bars, "bars")
-        strings = _index_pairs(self.strings, "strings")
-        set_(self, "bars", _frozen(bars))
-        set_(self, "strings", _frozen(strings))
-        self._check_names()
-        self._check_members()
-        set_(self, "supports", _frozen(parse_supports(self.supports, d, n)))
-        if self.loads is not None:
-            loads = np.array(self.loads, dtype=float)
-            if loads.shape != (d, n):
-                raise StructureError(
-                    f"loads has shape {loads.shape}; expected ({d}, {n}), one column per node"
-                )
-            bad = np.argwhere(~np.isfinite(loads))
-            if bad.size:
-                raise StructureError(f"load on node {bad[0, 1]} is not finite")
-            set_(self, "loads", _frozen(loads))
-        m = self.n_members
-        fd = self._member_array(self.force_density, "force density")
-        st = self._member_array(self.stiffness, "stiffness", positive=True)
-        rl = self._member_array(self.rest_length, "rest length", positive=True)
-        ms = self._member_array(self.mass, "mass")
-        if ms is not None and np.any(ms < 0):
-            k = int(np.flatnonzero(ms < 0)[0])
-            raise StructureError(
-                f"mass of {self.member_label(k)} is {ms[k]}; it cannot be negative")
-        for name, arr in (("force_density", fd), ("stiffness", st), ("rest_length", rl),
-                          ("mass", ms)):
-            set_(self, name, None if arr is None else _frozen(arr))
-        if self.materials is not None:
-            mats = tuple(self.materials)
-            if len(mats) != m:
-                raise StructureError(f"materials has {len(mats)} entries; expected {m}")
-            for k, mat in enumerate(mats):
-                if mat is not None and not isinstance(mat, Material):
-                    raise StructureError(f"material of {self.member_label(k)} is not a Material")
-            set_(self, "materials", mats)
+        topo = Topology.build(d, n, self.bars, self.strings, self.supports, self.rollers,
+                              self.node_names, self.bar_names, self.string_names)
+        self._adopt_topology(topo)
+        self._check_lengths()
+        set_(self, "loads", self._check_loads(self.loads))
+        for name in _MEMBER_FIELDS:
+            set_(self, name, self._check_member_field(name, getattr(self, name)))
+        set_(self, "materials", self._check_materials(self.materials))
+        set_(self, "sections", self._check_sections(self.sections))
+        self._check_law()
 
-    def _member_array(self, value: Any, what: str, *, positive: bool = False
-                      ) -> np.ndarray | None:
+    def _adopt_topology(self, topo: Topology) -> None:
+        set_ = object.__setattr__
+        set_(self, "_topology", topo)
+        for name in ("bars", "strings", "supports", "rollers", "node_names", "bar_names",
+                     "string_names"):
+            set_(self, name, getattr(topo, name))
+
+    def _check_lengths(self) -> None:
+        """Zero-length members, relative to the size of the structure (nanometre models work)."""
+        if not self.n_members:
+            return
+        length = self.lengths
+        scale = float(np.ptp(self.nodes, axis=1).max())
+        zero = np.flatnonzero(length <= 1e-12 * scale)
+        if zero.size:
+            k = int(zero[0])
+            raise StructureError(
+                f"{self.member_label(k)} has zero length: nodes {self.members[k].tolist()} "
+                "coincide (merge them or move one)", path=self._topology.member_path(k))
+
+    def _check_loads(self, value: Any) -> np.ndarray | None:
         if value is None:
             return None
-        arr = check_member_values(value, self.n_members, what, self.member_label)
-        if positive:
+        d, n = self.nodes.shape
+        try:
+            loads = np.array(value, dtype=float)
+        except (TypeError, ValueError) as exc:
+            raise StructureError(f"loads must be a numeric array of shape ({d}, {n}): {exc}",
+                                 path=("loads",)) from None
+        if loads.shape != (d, n):
+            hint = " (transpose it: one column per node)" if loads.shape == (n, d) else ""
+            raise StructureError(
+                f"loads has shape {loads.shape}; expected ({d}, {n}), one column per node{hint}",
+                path=("loads",))
+        bad = np.flatnonzero(~np.isfinite(loads).all(axis=0))
+        if bad.size:
+            raise StructureError(f"load on node {int(bad[0])} is not finite",
+                                 path=("loads", int(bad[0])))
+        return _frozen(loads)
+
+    def _check_member_field(self, name: str, value: Any) -> np.ndarray | None:
+        if value is None:
+            return None
+        what = name.replace("_", " ")
+        try:
+            arr = check_member_values(value, self.n_members, what, self.member_label)
+        except StructureError as exc:
+            raise StructureError(str(exc), path=(name,)) from None
+        if name in ("stiffness", "rest_length"):
             bad = np.flatnonzero(arr <= 0)
             if bad.size:
                 k = int(bad[0])
                 raise StructureError(
-                    f"{what} of {self.member_label(k)} is {arr[k]}; it must be positive")
-        return arr
+                    f"{what} of {self.member_label(k)} is {arr[k]}; it must be positive",
+                    path=(name, k))
+        elif name == "mass":
+            bad = np.flatnonzero(arr < 0)
+            if bad.size:
+                k = int(bad[0])
+                raise StructureError(
+                    f"mass of {self.member_label(k)} is {arr[k]}; it cannot be negative",
+                    path=(name, k))
+        return _frozen(arr)
 
+    def _check_materials(self, value: Any) -> tuple[Material | None, ...] | None:
+        if value is None:
+            return None
+        if isinstance(value, Material):
+            return (value,) * self.n_members
+        mats = tuple(value)
+        if len(mats) != self.n_members:
+            raise StructureError(f"materials has {len(mats)} entries; expected {self.n_members}",
+                                 path=("materials",))
+        for k, mat in enumerate(mats):
+            if mat is not None and not isinstance(mat, Material):
+                raise StructureError(f"material of {self.member_label(k)} is not a Material",
+                                     path=("materials", k))
+        return mats
+
+    def _check_sections(self, value: Any) -> Sections | None:
+        if value is None:
+            return None
+        return Sections.of(value, self.n_members, self.member_label)
+
+    def _check_law(self) -> None:
+        """Over-determined member data must satisfy (2.6); computing the law checks it."""
+        if self.force_density is not None and self.rest_length is not None:
+            self.__dict__.pop("member_properties", None)
+            _ = self.member_properties
+
+    # ------------------------------------------------------------- fast copies
+    def _copy(self, **changes: Any) -> Structure:
+        """A copy with ``changes`` (already validated), sharing the topology and caches."""
+        new = object.__new__(Structure)
+        set_ = object.__setattr__
+        for f in dataclasses.fields(self):
+            set_(new, f.name, changes.get(f.name, getattr(self, f.name)))
+        set_(new, "_topology", changes.get("_topology", self._topology))
+        if "nodes" in changes or "_topology" in changes:
+            set_(new, "_geometry_cache", {})
+        else:
+            set_(new, "_geometry_cache", self._geometry_cache)
+            for name in ("M", "lengths", "directions", "_material_arrays"):
+                if name in self.__dict__:
+                    new.__dict__[name] = self.__dict__[name]
+        return new
+
+    def replace(self, **changes: Any) -> Structure:
+        """Return a copy with the given fields replaced.
+
+        Only what changes is checked again: new nodes (shape, finiteness,
+        zero-length members), new member data (one value per member, ranges,
+        the elastic law), new loads, supports or names.  Members (``bars``,
+        ``strings``) that change rebuild and re-check the topology.
+        """
+        fields = {f.name for f in dataclasses.fields(self)}
+        unknown = set(changes) - fields
+        if unknown:
+            raise StructureError(f"Structure has no field(s) {sorted(unknown)}")
+        if "bars" in changes or "strings" in changes:
+            current = {f: getattr(self, f) for f in fields if f not in ("supports", "rollers")}
+            current["supports"] = self._support_spec()
+            current.update(changes)
+            return Structure(**current)
+        out: dict[str, Any] = {}
+        if "nodes" in changes:
+            nodes = _check_nodes(changes["nodes"], self._topology.node_label)
+            if nodes.shape != self.nodes.shape:
+                raise StructureError(
+                    f"new nodes have shape {nodes.shape}; expected {self.nodes.shape} (changing "
+                    "the number of nodes needs a new Structure)", path=("nodes",))
+            out["nodes"] = nodes
+        if _TOPOLOGY_FIELDS & set(changes):
+            topo = self._topology
+            if "supports" in changes or "rollers" in changes:
+                sup = changes.get("supports", self.supports)
+                rol = changes.get("rollers", self.rollers if "supports" not in changes else ())
+                topo = topo.with_supports(sup, rol)
+            if {"node_names", "bar_names", "string_names"} & set(changes):
+                topo = topo.with_names(nodes=changes.get("node_names"),
+                                       bars=changes.get("bar_names"),
+                                       strings=changes.get("string_names"))
+                if any(changes.get(k, 0) is None and getattr(self, k) is not None
+                       for k in ("node_names", "bar_names", "string_names")):
+                    topo = Topology(topo.dim, topo.n_nodes, topo.bars, topo.strings,
+                                    topo.supports, topo.rollers,
+                                    *(changes.get(k, getattr(topo, k)) for k in (
+                                        "node_names", "bar_names", "string_names")))
+            out["_topology"] = topo
+            for name in _TOPOLOGY_FIELDS:
+                out[name] = getattr(topo, name)
+        new = self._copy(**out)
+        if "nodes" in out:
+            new._check_lengths()
+        if "loads" in changes:
+            object.__setattr__(new, "loads", new._check_loads(changes["loads"]))
+        for name in _MEMBER_FIELDS:
+            if name in changes:
+                object.__setattr__(new, name, new._check_member_field(name, changes[name]))
+        if "materials" in changes:
+            object.__setattr__(new, "materials", new._check_materials(changes["materials"]))
+            new.__dict__.pop("_material_arrays", None)
+        if "sections" in changes:
+            object.__setattr__(new, "sections", new._check_sections(changes["sections"]))
+        member_change = set(changes) & {*_MEMBER_FIELDS, "materials", "sections"}
+        if "nodes" in out and not member_change and new._overdetermined():
+            # The law ties sigma to the geometry: moved nodes give new force densities.
+            props = resolve_members(new.lengths, new.is_bar, stiffness=new._law_stiffness(),
+                                    rest_length=new.rest_length, label=new.member_label)
+            object.__setattr__(new, "force_density", _frozen(props.force_density.copy()))
+        elif member_change or "nodes" in out:
+            new._check_law()
+        return new
+
+    def _overdetermined(self) -> bool:
+        return self.force_density is not None and self.rest_length is not None and (
+            self.stiffness is not None or (self.sections is not None
+                                           and self.materials is not None))
+
+    def _law_stiffness(self) -> np.ndarray:
+        if self.stiffness is not None:
+            return self.stiffness
+        E, _, _ = self._material_arrays
+        return E * self.sections.area / self.rest_length  # type: ignore[union-attr]
+
+    def _support_spec(self) -> list[Any]:
+        spec: list[Any] = [(int(i), "".join(_AXES[c] for c in np.flatnonzero(self.supports[:, i])))
+                           for i in np.flatnonzero(self.supports.any(axis=0))]
+        return spec + list(self.rollers)
+
+    # --------------------------------------------------------------- labels
     def _node_label(self, i: int) -> str:
         names = self.node_names
         return f" ({names[i]!r})" if names is not None and i < len(names) else ""
 
-    def _check_names(self) -> None:
-        counts = {"node_names": self.nodes.shape[1], "bar_names": len(self.bars),
-                  "string_names": len(self.strings)}
-        for attr, count in counts.items():
-            names = getattr(self, attr)
-            if names is None:
-                continue
-            names = tuple(str(x) for x in names)
-            if len(names) != count:
-                raise StructureError(f"{attr} has {len(names)} entries; expected {count}")
-            object.__setattr__(self, attr, names)
-
-    def _check_members(self) -> None:
-        n = self.nodes.shape[1]
-        for kind, pairs in (("bar", self.bars), ("string", self.strings)):
-            out = np.flatnonzero((pairs < 0).any(axis=1) | (pairs >= n).any(axis=1))
-            if out.size:
-                k = int(out[0])
-                raise StructureError(
-                    f"{kind} {k}{self._name(kind, k)} joins nodes {pairs[k].tolist()}, but the "
-                    f"structure has nodes 0..{n - 1}"
-                )
-            loop = np.flatnonzero(pairs[:, 0] == pairs[:, 1])
-            if loop.size:
-                k = int(loop[0])
-                raise StructureError(
-                    f"{kind} {k}{self._name(kind, k)} joins node {pairs[k, 0]} to itself"
-                )
-        members = np.vstack([self.bars, self.strings])
-        if len(members):
-            key = np.sort(members, axis=1)
-            uniq, inverse, counts = np.unique(key, axis=0, return_inverse=True,
-                                              return_counts=True)
-            if np.any(counts > 1):
-                group = int(np.flatnonzero(counts > 1)[0])
-                dup_key = uniq[group]
-                where = np.flatnonzero(inverse.ravel() == group)
-                a, b = (self.member_label(int(k)) for k in where[:2])
-                raise StructureError(
-                    f"{b} duplicates {a}: both join nodes {dup_key.tolist()}; remove one "
-                    "(give it the combined stiffness if two members were meant)"
-                )
-            vec = self.nodes[:, members[:, 1]] - self.nodes[:, members[:, 0]]
-            length = np.sqrt(np.einsum("ij,ij->j", vec, vec))
-            # relative to the size of the structure, so that nanometre models work too
-            scale = float(np.ptp(self.nodes, axis=1).max())
-            zero = np.flatnonzero(length <= 1e-12 * scale)
-            if zero.size:
-                k = int(zero[0])
-                raise StructureError(
-                    f"{self.member_label(k)} has zero length: nodes {members[k].tolist()} "
-                    "coincide (merge them or move one)"
-                )
-
-    def _name(self, kind: str, k: int) -> str:
-        names = self.bar_names if kind == "bar" else self.string_names
-        return f" ({names[k]!r})" if names is not None else ""
-
-    # --------------------------------------------------------------- labels
     def member_label(self, k: int) -> str:
         """Human-readable name of member ``k`` (bars first): ``"bar 2"``, ``"string 5 ('s5')"``."""
-        if k < self.n_bars:
-            return f"bar {k}{self._name('bar', k)}"
-        j = k - self.n_bars
-        return f"string {j}{self._name('string', j)}"
+        return self._topology.member_label(k)
 
     # ----------------------------------------------------------------- sizes
+    @property
+    def topology(self) -> Topology:
+        """The validated topology shared by copies (:class:`~tenseg.topology.Topology`)."""
+        return self._topology
+
     @property
     def dim(self) -> int:
         """Spatial dimension d (2 or 3)."""
@@ -387,65 +453,71 @@ class Structure:
         return 3 if self.dim == 2 else 6
 
     # ------------------------------------------------------------ topology
-    @cached_property
+    @property
     def members(self) -> np.ndarray:
         """All members as index pairs, shape (m, 2), bars first."""
-        return _frozen(np.vstack([self.bars, self.strings]))
+        return self._topology.members
 
-    @cached_property
+    @property
     def is_bar(self) -> np.ndarray:
         """Boolean mask of length m, True for bars."""
-        mask = np.zeros(self.n_members, dtype=bool)
-        mask[: self.n_bars] = True
-        return _frozen(mask)
+        return self._topology.is_bar
 
-    @staticmethod
-    def _connectivity(pairs: np.ndarray, n: int) -> sp.csr_matrix:
-        m = len(pairs)
-        rows = np.repeat(np.arange(m), 2)
-        data = np.tile([-1.0, 1.0], m)
-        C = sp.csr_matrix((data, (rows, pairs.ravel())), shape=(m, n))
-        return C
-
-    @cached_property
+    @property
     def C_b(self) -> sp.csr_matrix:
         """Bar connectivity matrix C_B, sparse (m_b, n), -1 at the start node, +1 at the end."""
-        return self._connectivity(self.bars, self.n_nodes)
+        return self._topology.C_b
 
-    @cached_property
+    @property
     def C_s(self) -> sp.csr_matrix:
         """String connectivity matrix C_S, sparse (m_s, n)."""
-        return self._connectivity(self.strings, self.n_nodes)
+        return self._topology.C_s
 
-    @cached_property
+    @property
     def C(self) -> sp.csr_matrix:
         """Connectivity matrix C = [C_B; C_S], sparse (m, n); ``C 1_n = 0``."""
-        return self._connectivity(self.members, self.n_nodes)
+        return self._topology.C
 
-    @cached_property
+    @property
     def bars_per_node(self) -> np.ndarray:
         """Number of bars meeting at each node, shape (n,)."""
-        return _frozen(np.bincount(self.bars.ravel(), minlength=self.n_nodes))
+        return self._topology.bars_per_node
 
-    @cached_property
+    @property
     def class_k(self) -> int:
         """Class k: the largest number of bars meeting at a node (Sec. 1.4.1).
 
         1 when no two bars share a node; 0 for a structure without bars.
         """
-        return int(self.bars_per_node.max()) if self.n_bars else 0
+        return self._topology.class_k
 
-    @cached_property
+    @property
     def free_dofs(self) -> np.ndarray:
-        """Indices into ``vec(N)`` of the coordinates not fixed by supports."""
-        return _frozen(np.flatnonzero(~self.supports.T.ravel()))
+        """Indices into ``vec(N)`` of the coordinates not fixed by (axis) supports.
+
+        With rollers the free coordinates are oblique: use :meth:`restrict`
+        and :meth:`expand`.
+        """
+        return self._topology.free_dofs
+
+    @property
+    def n_free(self) -> int:
+        """Number of free coordinates n_f."""
+        return self._topology.n_free
+
+    def restrict(self, V: Any) -> np.ndarray:
+        """Nodal vectors (d, n) to the free coordinates (:meth:`Topology.restrict`)."""
+        return self._topology.restrict(V)
+
+    def expand(self, z: Any) -> np.ndarray:
+        """Free coordinates to nodal vectors (d, n), zero along fixed directions."""
+        return self._topology.expand(z)
 
     # ------------------------------------------------------------ geometry
     @cached_property
     def M(self) -> np.ndarray:
         """Member vectors M = N C^T = [B S], shape (d, m) (eq. 2.3)."""
-        m = self.members
-        return _frozen(self.nodes[:, m[:, 1]] - self.nodes[:, m[:, 0]])
+        return _frozen(member_vectors(self.nodes, self.members))
 
     @property
     def B(self) -> np.ndarray:
@@ -460,8 +532,7 @@ class Structure:
     @cached_property
     def lengths(self) -> np.ndarray:
         """Member lengths ||m_k||, shape (m,), bars first."""
-        M = self.M
-        return _frozen(np.sqrt(np.einsum("ij,ij->j", M, M)))
+        return _frozen(member_lengths(self.M))
 
     @property
     def bar_lengths(self) -> np.ndarray:
@@ -512,26 +583,78 @@ class Structure:
             return None
         return self.force_density * self.lengths
 
-    # ------------------------------------------------------------ copies
-    def replace(self, **changes: Any) -> Structure:
-        """Return a copy with the given fields replaced (validated again)."""
-        unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
-        if unknown:
-            raise StructureError(f"Structure has no field(s) {sorted(unknown)}")
-        return dataclasses.replace(self, **changes)
+    @cached_property
+    def _material_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(E, rho, yield strength) per member, nan where a member has no material."""
+        m = self.n_members
+        if self.materials is None:
+            nan = np.full(m, np.nan)
+            return nan, nan, nan
+        table: dict[int, int] = {}
+        props: list[tuple[float, float, float]] = [(np.nan, np.nan, np.nan)]
+        idx = np.empty(m, dtype=np.intp)
+        # one pass over the tuple to index it; the arrays are then gathered at once
+        for k, mat in enumerate(self.materials):
+            if mat is None:
+                idx[k] = 0
+                continue
+            key = id(mat)
+            if key not in table:
+                table[key] = len(props)
+                props.append((mat.youngs_modulus, mat.density, mat.yield_strength))
+            idx[k] = table[key]
+        P = np.array(props)[idx]
+        return P[:, 0].copy(), P[:, 1].copy(), P[:, 2].copy()
 
+    @cached_property
+    def member_properties(self) -> MemberProperties:
+        """Member data completed by the elastic law (:mod:`tenseg.elastic`).
+
+        Force density, stiffness, rest length and mass of every member, from
+        the given values, the materials and sections (E A / l0, rho A l) and
+        (2.6)-(2.7), with ``nan`` where a value cannot be known, and the
+        source of each quantity.
+        """
+        E, rho, fy = self._material_arrays
+        area = None if self.sections is None else self.sections.area
+        return resolve_members(
+            self.lengths, self.is_bar, force_density=self.force_density,
+            stiffness=self.stiffness, rest_length=self.rest_length, mass=self.mass,
+            area=area, youngs_modulus=E, density=rho, yield_strength=fy,
+            label=self.member_label)
+
+    @property
+    def total_mass(self) -> float:
+        """Sum of the member masses (given, or rho A l), kg."""
+        return float(self.member_properties.require(
+            "mass", "give masses, or materials and sections (with_materials, with_sections)"
+        ).sum())
+
+    # ------------------------------------------------------------ copies
     def with_nodes(self, nodes: Any) -> Structure:
-        """Copy with a new node matrix of the same shape."""
-        nodes = np.asarray(nodes, dtype=float)
-        if nodes.shape != self.nodes.shape:
-            raise StructureError(
-                f"new nodes have shape {nodes.shape}; expected {self.nodes.shape}"
-            )
+        """Copy with a new node matrix of the same shape.
+
+        The topology is shared and only the nodes are checked (finite,
+        no member of zero length).  When the member data determine the force
+        densities through the elastic law (rest lengths with stiffnesses, or
+        with materials and sections, and force densities), the force densities
+        are those of the law at the new geometry.
+        """
         return self.replace(nodes=nodes)
 
     def with_force_density(self, force_density: Any) -> Structure:
         """Copy with force densities sigma (bars first, tension positive)."""
         return self.replace(force_density=force_density)
+
+    def _groups(self, value: Any, bars: Any, strings: Any, what: str) -> Any:
+        if value is not None:
+            if bars is not None or strings is not None:
+                raise StructureError(f"give either {what} or bars=/strings=, not both")
+            return value
+        if bars is None or strings is None:
+            raise StructureError(f"with_{what} needs both bars= and strings= (or one {what} "
+                                 "for all members)")
+        return bars, strings
 
     def with_stiffness(self, stiffness: Any = None, *, bars: Any = None,
                        strings: Any = None) -> Structure:
@@ -540,22 +663,58 @@ class Structure:
         ``with_stiffness(bars=5.0, strings=2.0)`` sets every bar to 5 N/m and
         every string to 2 N/m.
         """
-        if stiffness is not None:
-            if bars is not None or strings is not None:
-                raise StructureError("give either stiffness or bars=/strings=, not both")
+        g = self._groups(stiffness, bars, strings, "stiffness")
+        if g is stiffness:
             return self.replace(stiffness=stiffness)
-        if bars is None or strings is None:
-            raise StructureError("with_stiffness needs both bars= and strings= (N/m)")
-        kb = np.broadcast_to(np.asarray(bars, dtype=float), (self.n_bars,))
-        ks = np.broadcast_to(np.asarray(strings, dtype=float), (self.n_strings,))
+        try:
+            kb = np.broadcast_to(np.asarray(g[0], dtype=float), (self.n_bars,))
+            ks = np.broadcast_to(np.asarray(g[1], dtype=float), (self.n_strings,))
+        except (TypeError, ValueError):
+            raise StructureError("bars= and strings= stiffness must be numbers or one per "
+                                 "member of the group") from None
         return self.replace(stiffness=np.concatenate([kb, ks]))
 
     def with_rest_length(self, rest_length: Any) -> Structure:
         """Copy with member rest lengths l0 (bars first)."""
         return self.replace(rest_length=rest_length)
 
+    def with_mass(self, mass: Any) -> Structure:
+        """Copy with member masses, kg (bars first; one value for all)."""
+        return self.replace(mass=mass)
+
+    def with_materials(self, material: Material | Sequence[Material | None] | None = None, *,
+                       bars: Material | None = None, strings: Material | None = None
+                       ) -> Structure:
+        """Copy with materials: one for all members, one per member, or per group."""
+        g = self._groups(material, bars, strings, "materials")
+        if g is material:
+            return self.replace(materials=material)
+        return self.replace(materials=(g[0],) * self.n_bars + (g[1],) * self.n_strings)
+
+    def with_sections(self, sections: Any = None, *, bars: Any = None, strings: Any = None
+                      ) -> Structure:
+        """Copy with cross-sections: a :class:`~tenseg.sections.Sections`, a
+        :class:`~tenseg.sections.CrossSection` for all members, radii (solid), or
+        ``bars=`` / ``strings=`` groups of either.
+
+        >>> from tenseg.sections import CrossSection
+        >>> from tenseg.topologies import planar_cross
+        >>> s = planar_cross().with_sections(bars=CrossSection(0.01), strings=0.002)
+        >>> [round(float(r), 4) for r in s.sections.radius[[0, 2]]]
+        [0.01, 0.002]
+        """
+        g = self._groups(sections, bars, strings, "sections")
+        if g is sections:
+            return self.replace(sections=sections)
+        b = Sections.of(g[0], self.n_bars) if self.n_bars else None
+        s = Sections.of(g[1], self.n_strings) if self.n_strings else None
+        parts = [p for p in (b, s) if p is not None]
+        return self.replace(sections=Sections(
+            np.concatenate([p.radius for p in parts]),
+            np.concatenate([p.inner_radius for p in parts])))
+
     def with_supports(self, supports: Any) -> Structure:
-        """Copy with new supports (see :func:`parse_supports`)."""
+        """Copy with new supports (axis pairs, masks and Rollers; see :mod:`tenseg.supports`)."""
         return self.replace(supports=supports)
 
     def with_loads(self, loads: Any) -> Structure:
@@ -566,89 +725,43 @@ class Structure:
                    bars: Sequence[str] | None = None,
                    strings: Sequence[str] | None = None) -> Structure:
         """Copy with node, bar and/or string names."""
-        return self.replace(
-            node_names=self.node_names if nodes is None else tuple(nodes),
-            bar_names=self.bar_names if bars is None else tuple(bars),
-            string_names=self.string_names if strings is None else tuple(strings),
-        )
+        changes: dict[str, Any] = {}
+        for key, value in (("node_names", nodes), ("bar_names", bars),
+                           ("string_names", strings)):
+            if value is not None:
+                changes[key] = tuple(value)
+        return self.replace(**changes) if changes else self
 
     def dual(self) -> Structure:
         r"""The dual structure (Sec. 2.4.2): bars become strings and strings bars.
 
-        Equilibrium is kept with reversed force densities,
-        :math:`\mathbf N \mathbf C^T (-\boldsymbol\Sigma)\mathbf C = \mathbf 0`,
-        so the stored force densities change sign.  Per-member data follow
-        their members into the new order (the old strings first).  Loads are
-        reversed with the force densities.
+        See :func:`tenseg.transforms.dual`.
         """
-        mb = self.n_bars
+        from .transforms import dual
 
-        def swap(a: Any) -> Any:
-            if a is None:
-                return None
-            return np.concatenate([a[mb:], a[:mb]]) if isinstance(a, np.ndarray) else (
-                tuple(a[mb:]) + tuple(a[:mb]))
-
-        return Structure(
-            nodes=self.nodes,
-            bars=self.strings,
-            strings=self.bars,
-            supports=self.supports,
-            loads=None if self.loads is None else -self.loads,
-            force_density=None if self.force_density is None else -swap(self.force_density),
-            stiffness=swap(self.stiffness),
-            rest_length=swap(self.rest_length),
-            mass=swap(self.mass),
-            materials=swap(self.materials),
-            node_names=self.node_names,
-            bar_names=self.string_names,
-            string_names=self.bar_names,
-        )
+        return dual(self)
 
     def affine(self, T: Any = None, t: Any = None) -> Structure:
         r"""Apply the affine node map N -> T N + t 1^T of Sec. 2.4.1.
 
-        A nonsingular T keeps equilibrium and the force densities
-        Sigma (member forces change with the lengths).  Loads, which are not
-        preserved by a general affine map, are dropped unless T is orthogonal,
-        in which case they are rotated with the structure.
-
-        Parameters
-        ----------
-        T : array_like, shape (d, d), optional
-            Nonsingular matrix; identity when omitted.
-        t : array_like, shape (d,), optional
-            Translation; zero when omitted.
+        See :func:`tenseg.transforms.affine`.
         """
-        d = self.dim
-        Tm = np.eye(d) if T is None else np.asarray(T, dtype=float)
-        if Tm.shape != (d, d):
-            raise StructureError(f"T has shape {Tm.shape}; expected ({d}, {d})")
-        if not np.all(np.isfinite(Tm)):
-            raise StructureError("T has non-finite entries")
-        cond = np.linalg.cond(Tm)
-        if not np.isfinite(cond) or cond > 1e12:
-            raise StructureError(
-                f"T is singular (condition number {cond:.3g}); an affine map must be "
-                "nonsingular to keep the structure"
-            )
-        tv = np.zeros(d) if t is None else np.asarray(t, dtype=float).reshape(-1)
-        if tv.shape != (d,) or not np.all(np.isfinite(tv)):
-            raise StructureError(f"t must be a finite vector of length {d}")
-        loads = None
-        if self.loads is not None and np.allclose(Tm.T @ Tm, np.eye(d), atol=1e-12):
-            loads = Tm @ self.loads
-        return self.replace(nodes=Tm @ self.nodes + tv[:, None], loads=loads)
+        from .transforms import affine
+
+        return affine(self, T, t)
 
     # ------------------------------------------------------------- misc
     def __repr__(self) -> str:
         extra = []
-        if self.supports.any():
-            extra.append(f"{int(self.supports.sum())} fixed coordinates")
+        if self.supports.any() or self.rollers:
+            n_fixed = int(self.supports.sum()) + sum(r.fixed.shape[0] for r in self.rollers)
+            extra.append(f"{n_fixed} fixed coordinates")
         if self.force_density is not None:
             extra.append("force densities")
         if self.stiffness is not None:
             extra.append("stiffness")
+        if self.sections is not None:
+            extra.append("sections")
         tail = (", " + ", ".join(extra)) if extra else ""
         return (f"Structure(dim={self.dim}, nodes={self.n_nodes}, bars={self.n_bars}, "
                 f"strings={self.n_strings}, class_k={self.class_k}{tail})")
@@ -657,3 +770,4 @@ class Structure:
     def from_points(cls, points: Iterable[Sequence[float]], **kwargs: Any) -> Structure:
         """Build from a list of points (one node per row) instead of the node matrix."""
         return cls(np.asarray(list(points), dtype=float).T, **kwargs)
+

@@ -180,6 +180,11 @@ def condense(K_or_structure: Structure | Any, internal_nodes: Any, *, dim: int |
         K = stiffness_matrix(s, force_density=force_density, stiffness=stiffness)
         nodes = _node_list(internal_nodes, s.n_nodes)
         # Coordinates of the internal nodes, mapped to rows of the free-coordinate matrix.
+        if s.topology.has_rollers:
+            raise StructureError(
+                "condensation of a structure with oblique supports (rollers) is not supported: "
+                "the internal nodes' coordinates must be node coordinates; condense the "
+                "matrix stiffness_matrix(s) with the coordinates you choose")
         pos = np.full(s.dim * s.n_nodes, -1)
         pos[s.free_dofs] = np.arange(len(s.free_dofs))
         cand = (s.dim * nodes[:, None] + np.arange(s.dim)).ravel()

@@ -41,7 +41,7 @@ import scipy.sparse.linalg as spla
 from ..errors import SolverError, StructureError
 from ..results import Result
 from ..structure import Structure, as_structure
-from .modes import expand_dofs, norm_inf
+from .modes import norm_inf
 from .rigid import rigid_body_motions
 from .stiffness import _resolve, stiffness_matrix
 
@@ -186,20 +186,21 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
     sigma, kappa = _resolve(structure, force_density, stiffness)
     W = _loads(structure, loads)
     d, n = structure.dim, structure.n_nodes
-    free = structure.free_dofs
+    topo = structure.topology
+    n_free = topo.n_free
     K_full = stiffness_matrix(structure, force_density=sigma, stiffness=kappa,
                               keep_supports=True)
-    K = K_full[free][:, free].tocsc()
+    K = topo.restrict_matrix(K_full).tocsc()
     w_all = W.T.ravel()
-    w = w_all[free]
+    w = topo.restrict(W)
     BR = rigid_body_motions(structure)
     r = BR.shape[1]
     w_norm = float(np.linalg.norm(w))
     if r and float(np.linalg.norm(BR.T @ w)) > 1e-10 * max(w_norm, 1e-300):
-        W_free = expand_dofs(w, free, d, n)
+        W_free = topo.expand(w)
         raise StructureError(_resultant_message(structure, W_free, r))
-    if w_norm == 0.0 or len(free) == 0:
-        h = np.zeros(len(free))
+    if w_norm == 0.0 or n_free == 0:
+        h = np.zeros(n_free)
     else:
         A = K if r == 0 else sp.bmat([[K, sp.csc_matrix(BR)], [sp.csc_matrix(BR.T), None]],
                                      format="csc")
@@ -208,7 +209,7 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
             sol = spla.splu(A).solve(rhs)
         except RuntimeError:  # SuperLU: "Factor is exactly singular"
             raise SolverError(_mechanism_message(structure, sigma, kappa)) from None
-        h = sol[: len(free)]
+        h = sol[:n_free]
         scale = norm_inf(K)
         if not np.all(np.isfinite(h)) or scale * np.linalg.norm(h) > _MAX_AMPLIFICATION * w_norm:
             raise SolverError(_mechanism_message(structure, sigma, kappa))
@@ -217,10 +218,10 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
     if r:
         resid -= BR @ (BR.T @ resid)
     residual = float(np.linalg.norm(resid)) / w_norm if w_norm else 0.0
-    H = expand_dofs(h, free, d, n)
+    H = topo.expand(h)
     h_all = H.T.ravel()
-    reac = K_full @ h_all - w_all
-    reac[free] = 0.0
+    # reactions: the part of K h - w along the fixed directions
+    reac = topo.fixed_part((K_full @ h_all - w_all).reshape(n, d).T).T.ravel()
     mem = structure.members
     elong = np.einsum("ij,ij->j", structure.directions, H[:, mem[:, 1]] - H[:, mem[:, 0]])
     return DisplacementResult(

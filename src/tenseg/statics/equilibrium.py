@@ -43,8 +43,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import StructureError
+from ..kernels import equilibrium_columns, scatter_member_vectors
 from ..members import member_force_densities
-from ..structure import Structure, as_structure
+from ..structure import Structure, as_structure, derived
 
 __all__ = [
     "equilibrium_matrix",
@@ -137,35 +138,20 @@ def equilibrium_matrix(structure: Structure, *, normalized: bool = False) -> sp.
     True
     """
     as_structure(structure)
-    d, n, m = structure.dim, structure.n_nodes, structure.n_members
-    vecs = structure.directions if normalized else structure.M
-    if m == 0:
-        full = sp.csr_matrix((d * n, 0))
-    else:
-        members = structure.members
-        coord = np.arange(d)
-        # entries (row, col, value): -m_k at the start node, +m_k at the end node
-        rows = np.concatenate([
-            (d * members[:, 0])[:, None] + coord,
-            (d * members[:, 1])[:, None] + coord,
-        ]).ravel()
-        cols = np.tile(np.repeat(np.arange(m), d), 2)
-        vals = np.concatenate([-vecs.T, vecs.T]).ravel()
-        full = sp.coo_matrix((vals, (rows, cols)), shape=(d * n, m)).tocsr()
-    if structure.supports.any():
-        return full[structure.free_dofs]
-    return full
+    A = _equilibrium_matrix(structure, normalized)
+    # the cached matrix is shared by every analysis of this geometry: callers get a copy
+    return A.copy()
 
 
-def _member_product(structure: Structure, sigma: np.ndarray) -> np.ndarray:
-    """N C^T Sigma C as a (d, n) array, by scatter-add over the members."""
-    f = structure.M * sigma
-    members = structure.members
-    out = np.zeros((structure.dim, structure.n_nodes))
-    for c in range(structure.dim):  # loop over 2 or 3 coordinates only
-        out[c] = np.bincount(members[:, 1], weights=f[c], minlength=structure.n_nodes) - \
-            np.bincount(members[:, 0], weights=f[c], minlength=structure.n_nodes)
-    return out
+def _equilibrium_matrix(structure: Structure, normalized: bool) -> sp.csr_matrix:
+    """The cached equilibrium matrix on the free coordinates (do not modify it)."""
+    def build() -> sp.csr_matrix:
+        vecs = structure.directions if normalized else structure.M
+        full = equilibrium_columns(vecs, structure.members, structure.n_nodes)
+        return structure.topology.restrict_rows(full)
+
+    key = "equilibrium_matrix_normalized" if normalized else "equilibrium_matrix"
+    return derived(structure, key, build)
 
 
 def equilibrium_residual(
@@ -197,7 +183,7 @@ def equilibrium_residual(
     as_structure(structure)
     sigma = member_force_densities(structure, force_density)
     W = resolve_loads(structure, loads)
-    return _member_product(structure, sigma) - W
+    return scatter_member_vectors(structure.M * sigma, structure.members, structure.n_nodes) - W
 
 
 def free_dof_residual(
@@ -211,7 +197,7 @@ def free_dof_residual(
         Ordered like :attr:`Structure.free_dofs`; zero exactly at equilibrium.
     """
     R = equilibrium_residual(structure, force_density, loads=loads)
-    return R.T.ravel()[structure.free_dofs]
+    return structure.restrict(R)
 
 
 def support_reactions(
@@ -230,5 +216,4 @@ def support_reactions(
     numpy.ndarray, shape (d, n)
     """
     R = equilibrium_residual(structure, force_density, loads=loads)
-    R[~structure.supports] = 0.0
-    return R
+    return structure.topology.fixed_part(R)

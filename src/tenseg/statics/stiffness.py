@@ -36,17 +36,15 @@ assembly is one pass over the members plus one ``bincount``.
 
 from __future__ import annotations
 
-import weakref
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
 
-from ..errors import StructureError
-from ..members import member_force_densities
+from ..kernels import stiffness_blocks as kernel_blocks
+from ..members import member_force_densities, member_stiffness
 from ..structure import Structure, as_structure
-from ..validation import check_member_values
 
 __all__ = ["stiffness_blocks", "stiffness_matrix", "stiffness_split"]
 
@@ -63,17 +61,13 @@ class _Pattern:
     nnz: int
 
 
-# One pattern per (structure, keep_supports); weak keys so that patterns die with
-# their structures.  Structure is frozen, so connectivity and supports never change.
-_PATTERNS: weakref.WeakKeyDictionary[Structure, dict[bool, _Pattern]] = (
-    weakref.WeakKeyDictionary()
-)
-
-
 def _pattern(structure: Structure, keep_supports: bool) -> _Pattern:
-    cached = _PATTERNS.get(structure)
-    if cached is not None and keep_supports in cached:
-        return cached[keep_supports]
+    # Cached on the topology: every copy of the structure that keeps its members and
+    # supports (moved nodes, new force densities) shares it.
+    patterns = structure.topology.patterns
+    cache_key = ("stiffness", keep_supports)
+    if cache_key in patterns:
+        return patterns[cache_key]
     d, n = structure.dim, structure.n_nodes
     mem = structure.members
     i, j = mem[:, 0], mem[:, 1]
@@ -87,7 +81,7 @@ def _pattern(structure: Structure, keep_supports: bool) -> _Pattern:
     cols = np.broadcast_to(cols, (len(mem), 4, d, d)).ravel()
     size = d * n
     keep = None
-    if not keep_supports and structure.supports.any():
+    if not keep_supports and structure.supports.any() and not structure.topology.has_rollers:
         new = np.full(size, -1, dtype=np.intp)
         free = structure.free_dofs
         new[free] = np.arange(len(free))
@@ -103,31 +97,15 @@ def _pattern(structure: Structure, keep_supports: bool) -> _Pattern:
     indptr = np.zeros(size + 1, dtype=np.int32)
     np.cumsum(np.bincount(u_rows, minlength=size), out=indptr[1:])
     pat = _Pattern(indptr, indices, scatter.astype(np.intp), keep, size, len(uniq))
-    _PATTERNS.setdefault(structure, {})[keep_supports] = pat
+    patterns[cache_key] = pat
     return pat
-
-
-def _member_values(structure: Structure, value: Any, name: str, how: str) -> np.ndarray:
-    if value is None:
-        raise StructureError(f"no {name}: {how}")
-    return check_member_values(value, structure.n_members, name, structure.member_label)
 
 
 def _resolve(structure: Structure, force_density: Any, stiffness: Any
              ) -> tuple[np.ndarray, np.ndarray]:
     as_structure(structure)
-    sigma = member_force_densities(structure, force_density)
-    kappa = _member_values(
-        structure, structure.stiffness if stiffness is None else stiffness, "stiffness",
-        "pass stiffness=... (N/m) or store it with with_stiffness(bars=..., strings=...)",
-    )
-    bad = np.flatnonzero(kappa < 0)
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(
-            f"stiffness of {structure.member_label(k)} is {kappa[k]}; it cannot be negative"
-        )
-    return sigma, kappa
+    return (member_force_densities(structure, force_density),
+            member_stiffness(structure, stiffness))
 
 
 def stiffness_blocks(structure: Structure, *, force_density: Any = None,
@@ -158,14 +136,13 @@ def stiffness_blocks(structure: Structure, *, force_density: Any = None,
 
 def _blocks(structure: Structure, iso: np.ndarray, axial: np.ndarray) -> np.ndarray:
     """Blocks ``iso_k I + axial_k u_k u_k^T``."""
-    u = structure.directions  # (d, m)
-    L = axial[:, None, None] * (u.T[:, :, None] * u.T[:, None, :])
-    idx = np.arange(structure.dim)
-    L[:, idx, idx] += iso[:, None]
-    return L
+    return kernel_blocks(structure.directions, iso, axial)
 
 
 def _assemble(structure: Structure, L: np.ndarray, keep_supports: bool) -> sp.csr_matrix:
+    if not keep_supports and structure.topology.has_rollers:
+        # oblique supports: K_f = T^T K T with the free basis T (tenseg.supports)
+        return structure.topology.restrict_matrix(_assemble(structure, L, True))
     pat = _pattern(structure, keep_supports)
     # Member blocks in the order (i, i), (j, j), (i, j), (j, i) with signs +, +, -, -.
     vals = np.concatenate([L[:, None], L[:, None], -L[:, None], -L[:, None]], axis=1).ravel()
