@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
-from typing import Any, Literal
+from typing import Any, Literal, cast
 
 import numpy as np
 
@@ -155,7 +155,7 @@ def field_layout(name: str, *structures: Structure) -> Layout:
         if per not in ("member", "node", "node_ref", "structure"):
             raise StructureError(f"field {name!r} has metadata per={per!r}; expected "
                                  "'member', 'node', 'node_ref' or 'structure'")
-        return per  # type: ignore[no-any-return]
+        return cast(Layout, per)
     if name in _KNOWN:
         return _KNOWN[name]
     common: set[Layout] = {"member", "node", "node_ref", "structure"}

@@ -13,7 +13,7 @@ S3 = np.sqrt(3.0)
 
 
 def test_offsets_at_30_deg_are_3_58_and_3_61():
-    # (3.58), book line 2306, and (3.61), book line 2337 (with the factor r, ERRATA 17)
+    # (3.58), book line 2307, and (3.61), book line 2337 (with the factor r, ERRATA 17)
     r = 2.0
     a, b = plate_offset("A", r), plate_offset("B", r)
     assert a.beta_b == a.beta_t == pytest.approx(S3 - 1, rel=1e-14)
