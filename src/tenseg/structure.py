@@ -230,6 +230,8 @@ class Structure:
             return
         length = self.lengths
         scale = float(np.ptp(self.nodes, axis=1).max())
+        if length.min() > 1e-12 * scale:
+            return
         zero = np.flatnonzero(length <= 1e-12 * scale)
         if zero.size:
             k = int(zero[0])
@@ -312,8 +314,8 @@ class Structure:
         """A copy with ``changes`` (already validated), sharing the topology and caches."""
         new = object.__new__(Structure)
         set_ = object.__setattr__
-        for f in dataclasses.fields(self):
-            set_(new, f.name, changes.get(f.name, getattr(self, f.name)))
+        for name in _FIELD_NAMES:
+            set_(new, name, changes.get(name, getattr(self, name)))
         set_(new, "_topology", changes.get("_topology", self._topology))
         if "nodes" in changes or "_topology" in changes:
             set_(new, "_geometry_cache", {})
@@ -332,13 +334,18 @@ class Structure:
         the elastic law), new loads, supports or names.  Members (``bars``,
         ``strings``) that change rebuild and re-check the topology.
         """
-        fields = {f.name for f in dataclasses.fields(self)}
+        fields = _FIELD_SET
         unknown = set(changes) - fields
         if unknown:
             raise StructureError(f"Structure has no field(s) {sorted(unknown)}")
         if "bars" in changes or "strings" in changes:
             current = {f: getattr(self, f) for f in fields if f not in ("supports", "rollers")}
             current["supports"] = self._support_spec()
+            # the names of a member group that changes go with the old members
+            if "bars" in changes and "bar_names" not in changes:
+                current["bar_names"] = None
+            if "strings" in changes and "string_names" not in changes:
+                current["string_names"] = None
             current.update(changes)
             return Structure(**current)
         out: dict[str, Any] = {}
@@ -771,3 +778,7 @@ class Structure:
         """Build from a list of points (one node per row) instead of the node matrix."""
         return cls(np.asarray(list(points), dtype=float).T, **kwargs)
 
+
+
+_FIELD_NAMES = tuple(f.name for f in dataclasses.fields(Structure))
+_FIELD_SET = frozenset(_FIELD_NAMES)

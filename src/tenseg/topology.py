@@ -109,9 +109,11 @@ class Topology:
         self.node_names, self.bar_names, self.string_names = node_names, bar_names, string_names
         #: stiffness sparsity patterns, keyed by the assembly variant (see statics.stiffness)
         self.patterns: dict[Any, Any] = {}
+        #: a topology with the same members whose connectivity this one shares
+        self._source: Topology | None = None
 
     def __setattr__(self, name: str, value: Any) -> None:
-        if name in self.__dict__ and name not in ("patterns",):
+        if name in self.__dict__ and name not in ("patterns", "_source"):
             raise AttributeError(f"Topology is immutable: cannot set {name!r}")
         object.__setattr__(self, name, value)
 
@@ -180,7 +182,7 @@ class Topology:
             parsed = merged
         topo = Topology(self.dim, self.n_nodes, self.bars, self.strings, _frozen(mask), parsed,
                         self.node_names, self.bar_names, self.string_names)
-        topo._inherit(self, ("members", "is_bar", "C_b", "C_s", "C", "bars_per_node", "class_k"))
+        topo._source = self._source or self
         return topo
 
     def _inherit(self, other: Topology, names: tuple[str, ...]) -> None:
@@ -248,11 +250,15 @@ class Topology:
     @cached_property
     def members(self) -> np.ndarray:
         """All members as index pairs, shape (m, 2), bars first."""
+        if self._source is not None:
+            return self._source.members
         return _frozen(np.vstack([self.bars, self.strings]))
 
     @cached_property
     def is_bar(self) -> np.ndarray:
         """Boolean mask of length m, True for bars."""
+        if self._source is not None:
+            return self._source.is_bar
         mask = np.zeros(self.n_members, dtype=bool)
         mask[: self.n_bars] = True
         return _frozen(mask)
@@ -266,26 +272,36 @@ class Topology:
     @cached_property
     def C_b(self) -> sp.csr_matrix:
         """Bar connectivity C_B, sparse (m_b, n)."""
+        if self._source is not None:
+            return self._source.C_b
         return self._connectivity(self.bars)
 
     @cached_property
     def C_s(self) -> sp.csr_matrix:
         """String connectivity C_S, sparse (m_s, n)."""
+        if self._source is not None:
+            return self._source.C_s
         return self._connectivity(self.strings)
 
     @cached_property
     def C(self) -> sp.csr_matrix:
         """Connectivity C = [C_B; C_S], sparse (m, n)."""
+        if self._source is not None:
+            return self._source.C
         return self._connectivity(self.members)
 
     @cached_property
     def bars_per_node(self) -> np.ndarray:
         """Number of bars meeting at each node, shape (n,)."""
+        if self._source is not None:
+            return self._source.bars_per_node
         return _frozen(np.bincount(self.bars.ravel(), minlength=self.n_nodes))
 
     @cached_property
     def class_k(self) -> int:
         """Class k: the largest number of bars meeting at a node (Sec. 1.4.1)."""
+        if self._source is not None:
+            return self._source.class_k
         return int(self.bars_per_node.max()) if self.n_bars else 0
 
     # ------------------------------------------------------ free coordinates
@@ -364,7 +380,7 @@ class Topology:
         return T
 
     def restrict(self, V: np.ndarray) -> np.ndarray:
-        r"""Nodal vectors (d, n) to the free coordinates, :math:`\mathbf T^T\mathrm{vec}\,\mathbf V`."""
+        r"""Nodal vectors (d, n) to the free coordinates, :math:`\mathbf T^T \mathbf v`."""
         flat = np.asarray(V).T.reshape(-1)
         if not self.rollers:
             return flat[self._axis_free]
