@@ -64,7 +64,7 @@ def test_prescribed_force_density_gives_consistent_rest_length():
 def test_contradictory_sigma_kappa_l0_is_an_error_naming_the_member():
     # The review's case: a cross given l0 = 10 with its sigma and kappa.
     s = planar_cross(gamma=0.5).with_stiffness(bars=5.0, strings=2.0)
-    with pytest.raises(StructureError, match="bar 0 .*disagrees with the elastic law") as err:
+    with pytest.raises(StructureError, match=r"bar 0 .*disagrees with the elastic law") as err:
         s.with_rest_length(10.0)
     assert err.value.path == ("members", 0)
     # consistent data are accepted, and follow the law when the nodes move

@@ -51,7 +51,7 @@ def test_with_supports_keeps_members_and_recomputes_free_map():
 
 def test_with_nodes_checks_only_the_nodes():
     s = planar_cross()
-    with pytest.raises(StructureError, match="bar 0 .* has zero length") as err:
+    with pytest.raises(StructureError, match=r"bar 0 .* has zero length") as err:
         s.with_nodes(np.array([[1.0, 0, 1, 0], [0, 1, 0, -1]]))
     assert err.value.path == ("bars", 0)
     with pytest.raises(StructureError, match="non-finite coordinate y") as err:
