@@ -48,7 +48,6 @@ from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import linprog
 
 from ..errors import InfeasibleError, StructureError
 from ..results import Result, finite_or_null, strict_data
@@ -146,6 +145,8 @@ def _lp(c: np.ndarray, A_ub: sp.csr_matrix, b_ub: np.ndarray, A_eq: sp.csr_matri
     if A_eq.shape[0] == 0:  # every coordinate fixed: no equilibrium rows
         A_eq, b_eq = None, None
     # dual simplex: measured fastest on these sparse problems (500-stage tower)
+    from scipy.optimize import linprog  # lazily: `import tenseg` stays fast
+
     return linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=bounds,
                    method="highs-ds")
 
@@ -204,7 +205,7 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     if not (math.isfinite(pf) and pf >= 1.0):
         raise StructureError(f"peak_factor must be a finite number >= 1; got {peak_factor!r}")
     W = resolve_loads(structure, loads)
-    w = W.T.ravel()[structure.free_dofs]
+    w = structure.restrict(W)
     w_scale = float(np.abs(w).max()) if w.size else 0.0
     loaded = w_scale > 0.0
 

@@ -18,7 +18,6 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from ..errors import StructureError
 from ..structure import Structure
@@ -93,6 +92,8 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     if not (np.isfinite(tol) and tol >= 0):
         raise StructureError(f"tol must be a non-negative distance; got {tol}")
     n = s.n_nodes
+    from scipy.spatial import cKDTree  # lazily: `import tenseg` stays fast
+
     pairs = cKDTree(s.nodes.T).query_pairs(tol, output_type="ndarray")
     graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, label = connected_components(graph, directed=False)
@@ -213,6 +214,8 @@ def find_nodes_on_strings(s: Structure, *, tol: float | None = None
     ij = s.strings
     mid = 0.5 * (s.nodes[:, ij[:, 0]] + s.nodes[:, ij[:, 1]])
     radius = 0.5 * s.string_lengths + tol
+    from scipy.spatial import cKDTree
+
     hits = cKDTree(s.nodes.T).query_ball_point(mid.T, radius)
     counts = np.fromiter((len(h) for h in hits), dtype=np.intp, count=len(hits))
     cand_s = np.repeat(np.arange(s.n_strings), counts)
