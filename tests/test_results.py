@@ -47,6 +47,11 @@ from tenseg.statics import (
 from tenseg.structure import Structure
 from tenseg.topologies import planar_cross, prism_tower
 
+try:
+    from tenseg.statics.vibration import VibrationResult, natural_frequencies
+except ImportError:  # natural frequencies land in a parallel change; drop this guard then
+    VibrationResult = None  # type: ignore[assignment,misc]
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # after choosing the backend
 
@@ -96,6 +101,17 @@ BUILDERS: dict[type, Callable[[], Result]] = {
     Class1Residuals: lambda: class1_residuals(prism()),
     AnalysisReport: lambda: analyze(planar_cross(), name="cross"),
 }
+
+def vibration() -> Result:
+    """One free coordinate (mass 1 kg on a 4 N/m string): omega = 2 rad/s."""
+    s = Structure(np.array([[0.0, 1.0], [0.0, 0.0]]), strings=np.array([[0, 1]]),
+                  supports=[(0, "xy"), (1, "y")], stiffness=[4.0], mass=[2.0],
+                  force_density=[0.0])
+    return natural_frequencies(s)
+
+
+if VibrationResult is not None:
+    BUILDERS[VibrationResult] = vibration
 
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
@@ -383,6 +399,18 @@ def test_plot_report():
     np.testing.assert_allclose(heights, report.force_density)
     assert (len(bars), len(strings)) == (2, 4)
     assert ax.get_title() == "cross: stable, feasible prestress"
+
+
+@pytest.mark.skipif(VibrationResult is None, reason="tenseg.statics.vibration not present")
+def test_plot_vibration():
+    res = vibration()
+    ax = res.plot()
+    (line,) = ax.lines[:1]
+    np.testing.assert_allclose(line.get_ydata(), [1 / np.pi])  # f = omega / 2 pi, omega = 2
+    assert ax.get_title() == "1 natural frequencies (lumped mass)"
+    ax = res.plot(0)
+    assert len(ax.collections) == 2 * _draw_collections(res.structure)
+    assert ax.get_title() == f"mode 0: f = {1 / np.pi:.4g} Hz"
 
 
 def test_plot_result_refuses_other_objects():

@@ -10,6 +10,7 @@ from .results import plot_report as plot_report
 from .results import plot_result as plot_result
 from .results import plot_self_stress as plot_self_stress
 from .results import plot_stability as plot_stability
+from .results import plot_vibration as plot_vibration
 from .results import plot_volume as plot_volume
 from .structure import draw as draw
 from .structure import draw_displacement as draw_displacement

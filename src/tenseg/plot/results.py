@@ -17,8 +17,11 @@ result                        figure
 ``VolumeResult``              :func:`plot_volume`: volume of each member
 ``Class1Partition``           :func:`plot_class1_partition`: pattern of ``[C_s1 C_s2]``
 ``Class1Residuals``           :func:`plot_class1_residuals`: residual at each bar end
+``VibrationResult``           :func:`plot_vibration`: frequencies, or a mode shape
 ``AnalysisReport``            :func:`plot_report`: force densities and the verdict
 ============================  ====================================================
+
+The dispatch goes by class name, so this module imports no result module.
 """
 
 from __future__ import annotations
@@ -53,6 +56,7 @@ __all__ = [
     "plot_result",
     "plot_self_stress",
     "plot_stability",
+    "plot_vibration",
     "plot_volume",
 ]
 
@@ -70,6 +74,12 @@ def _no_data(ax: Any, text: str) -> None:
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes)
     ax.set_xticks([])
     ax.set_yticks([])
+
+
+def _integer_ticks(ax: Any) -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
 def _member_bars(ax: Any, values: np.ndarray, is_bar: np.ndarray, ylabel: str) -> None:
@@ -146,6 +156,7 @@ def plot_modes(result: ModesResult, i: int | None = None, *, ax: Any = None,
         ax = _axes(ax)
         ax.plot(np.arange(len(result)), result.eigenvalues, "o", label="eigenvalue")
         ax.axhline(0.0, color="k", lw=0.6)
+        _integer_ticks(ax)
         ax.set_xlabel("mode (ascending)")
         ax.set_ylabel("eigenvalue of K (N/m)")
         ax.set_title(f"{len(result)} modes ({result.method})")
@@ -212,14 +223,31 @@ def plot_class1_residuals(result: Class1Residuals, ax: Any = None) -> Any:
     tiny = np.finfo(float).tiny  # exact zeros must show on a log axis
     ax.semilogy(idx, np.maximum(start, tiny), "o", label="start node")
     ax.semilogy(idx, np.maximum(end, tiny), "x", label="end node")
-    from matplotlib.ticker import MaxNLocator
-
-    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    _integer_ticks(ax)
     ax.set_xlabel("bar")
     ax.set_ylabel("|residual| (N)")
     ax.set_title(f"class-1 equilibrium residuals (largest entry {result.max_abs:.3g} N)")
     ax.legend()
     return ax
+
+
+def plot_vibration(result: Any, i: int | None = None, *, ax: Any = None,
+                   scale: float | None = None) -> Any:
+    """Natural frequencies (``i=None``, Hz, negative for negative omega^2) or mode ``i``'s shape.
+
+    ``result`` is a ``VibrationResult`` (:func:`tenseg.statics.vibration.natural_frequencies`).
+    """
+    if i is None:
+        ax = _axes(ax)
+        ax.plot(np.arange(len(result.frequencies)), result.frequencies, "o", label="frequency")
+        ax.axhline(0.0, color="k", lw=0.6)
+        _integer_ticks(ax)
+        ax.set_xlabel("mode (ascending)")
+        ax.set_ylabel("natural frequency f (Hz)")
+        ax.set_title(f"{len(result.frequencies)} natural frequencies ({result.mass} mass)")
+        return ax
+    return draw_displacement(result.structure, result.shape(i), ax, scale=scale,
+                             title=f"mode {i}: f = {float(result.frequencies[i]):.4g} Hz")
 
 
 def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
@@ -238,29 +266,20 @@ def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
     return ax
 
 
-def _plotters() -> dict[type, Callable[..., Any]]:
-    from ..report import AnalysisReport
-    from ..statics.class1 import Class1Partition, Class1Residuals
-    from ..statics.condensation import CondensationResult
-    from ..statics.displacement import DisplacementResult
-    from ..statics.modes import ModesResult
-    from ..statics.prestress import PrestressResult
-    from ..statics.selfstress import SelfStressResult
-    from ..statics.stability import StabilityResult
-    from ..statics.volume import VolumeResult
-
-    return {
-        SelfStressResult: plot_self_stress,
-        PrestressResult: plot_prestress,
-        StabilityResult: plot_stability,
-        ModesResult: plot_modes,
-        DisplacementResult: plot_displacements,
-        CondensationResult: plot_condensation,
-        VolumeResult: plot_volume,
-        Class1Partition: plot_class1_partition,
-        Class1Residuals: plot_class1_residuals,
-        AnalysisReport: plot_report,
-    }
+# Class name -> figure; names, not classes, so that drawing imports no result module.
+_PLOTTERS: dict[str, Callable[..., Any]] = {
+    "SelfStressResult": plot_self_stress,
+    "PrestressResult": plot_prestress,
+    "StabilityResult": plot_stability,
+    "ModesResult": plot_modes,
+    "DisplacementResult": plot_displacements,
+    "CondensationResult": plot_condensation,
+    "VolumeResult": plot_volume,
+    "Class1Partition": plot_class1_partition,
+    "Class1Residuals": plot_class1_residuals,
+    "VibrationResult": plot_vibration,
+    "AnalysisReport": plot_report,
+}
 
 
 def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
@@ -271,9 +290,8 @@ def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
     TypeError
         For an object that is not a tenseg result with a figure.
     """
-    plotters = _plotters()
     for cls in type(result).__mro__:
-        if cls in plotters:
-            return plotters[cls](result, *args, **kwargs)
+        if cls.__module__.startswith("tenseg.") and cls.__name__ in _PLOTTERS:
+            return _PLOTTERS[cls.__name__](result, *args, **kwargs)
     raise TypeError(f"no figure for {type(result).__name__}; tenseg draws "
-                    f"{', '.join(sorted(c.__name__ for c in plotters))}")
+                    f"{', '.join(sorted(_PLOTTERS))}")
