@@ -105,8 +105,8 @@ BUILDERS: dict[type, Callable[[], Result]] = {
 def vibration() -> Result:
     """One free coordinate (mass 1 kg on a 4 N/m string): omega = 2 rad/s."""
     s = Structure(np.array([[0.0, 1.0], [0.0, 0.0]]), strings=np.array([[0, 1]]),
-                  supports=[(0, "xy"), (1, "y")], stiffness=[4.0], mass=[2.0],
-                  force_density=[0.0])
+                  supports=[(0, "xy"), (1, "y")], stiffness=np.array([4.0]),
+                  mass=np.array([2.0]), force_density=np.array([0.0]))
     return natural_frequencies(s)
 
 
