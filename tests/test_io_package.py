@@ -105,6 +105,7 @@ def test_scaled_structures_save_and_load(tmp_path: Path, make, scale: float,
     s = make()
     s = s.with_nodes(s.nodes * scale)
     back = tio.load(tio.save(s, tmp_path / f"s{suffix}"))
+    assert isinstance(back, Structure)
     assert np.array_equal(back.nodes, s.nodes)  # exactly: every float is written in full
     assert np.array_equal(back.bars, s.bars) and np.array_equal(back.strings, s.strings)
 

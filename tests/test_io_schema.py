@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import copy
 import json
+from collections.abc import Callable
 from importlib import resources
+from typing import Any
 
 import jsonschema
 import numpy as np
@@ -23,8 +25,8 @@ def _doc(structure) -> dict:
     return json.loads(tio.dumps(structure))
 
 
-VALID = {f"generator {name}": (lambda name=name: _doc(GENERATORS[name]()))
-         for name in GENERATORS}
+VALID: dict[str, Callable[[], Any]] = {
+    f"generator {name}": (lambda name=name: _doc(GENERATORS[name]())) for name in GENERATORS}
 VALID["loaded prism with metadata"] = lambda: json.loads(tio.dumps(
     test_io.loaded_prism(), metadata={"name": "p", "description": "d", "x-any": {"k": [1]}}))
 VALID["dim as 3.0 and indices as floats"] = lambda: {**_doc(GENERATORS["prism"]()), "dim": 3.0,
@@ -41,7 +43,7 @@ def _with(**changes) -> dict:
     return doc
 
 
-MORE_INVALID = {
+MORE_INVALID: dict[str, Callable[[], Any]] = {
     "not a mapping": lambda: [1, 2],
     "nodes not a list": lambda: _with(nodes="abc"),
     "node not a list": lambda: _with(nodes=[[0, 0], 5, [1, 1], [2, 0]]),
@@ -90,8 +92,9 @@ MORE_INVALID = {
 }
 
 
-def _invalid() -> dict:
-    cases = {f"test_io {name}": make for name, (make, _) in test_io.BAD.items()}
+def _invalid() -> dict[str, Callable[[], Any]]:
+    cases: dict[str, Callable[[], Any]] = {f"test_io {name}": make
+                                           for name, (make, _) in test_io.BAD.items()}
     cases.update(MORE_INVALID)
     return cases
 

@@ -129,21 +129,25 @@ def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None =
     1
     """
     fmt = _check_format(format)
-    is_file = hasattr(path_or_file, "read")
-    if not is_file and not isinstance(path_or_file, str | os.PathLike):
+    if isinstance(path_or_file, str | os.PathLike):
+        name = os.fspath(path_or_file)
+        source: str | None = name
+        if not os.path.isfile(name):
+            why = "is a directory" if os.path.isdir(name) else "does not exist"
+            raise FileFormatError(f"{name}: the file {why}")
+    elif hasattr(path_or_file, "read"):
+        file_name = getattr(path_or_file, "name", None)
+        source = str(file_name) if isinstance(file_name, str | os.PathLike) else None
+    else:
         raise FileFormatError(
             f"load() takes a path or an open file; got {type(path_or_file).__name__}"
         )
-    name = getattr(path_or_file, "name", None) if is_file else os.fspath(path_or_file)
-    source = str(name) if isinstance(name, str | os.PathLike) else None
-    if not is_file and not os.path.isfile(name):
-        why = "is a directory" if os.path.isdir(name) else "does not exist"
-        raise FileFormatError(f"{name}: the file {why}")
     fmt = fmt or _format_of(source)
     if fmt == "matlab":
         s = load_matlab(path_or_file)
         return (s, {}) if with_metadata else s
-    data = path_or_file.read() if is_file else Path(name).read_bytes()  # type: ignore[union-attr]
+    data = (Path(path_or_file).read_bytes() if isinstance(path_or_file, str | os.PathLike)
+            else path_or_file.read())
     text = decode(data, source) if isinstance(data, bytes) else data
     result: Structure | tuple[Structure, dict[str, Any]] = _from_text(text, fmt, source,
                                                                       with_metadata)

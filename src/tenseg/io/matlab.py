@@ -314,6 +314,7 @@ def from_matlab_dict(d: Mapping[str, Any], *, source: str | None = None,
     if bars is not None and strings is not None:
         sigma = _force_density(d, len(bars), len(strings), problems)
     problems.raise_if_any(source)
+    assert bars is not None and strings is not None  # else a problem was reported
     try:
         return Structure(N, bars=bars, strings=strings, supports=supports, loads=W,
                          force_density=sigma)
@@ -361,13 +362,14 @@ def to_matlab_dict(structure: Structure, *, connectivity: str = "matrix",
         nodes = np.flatnonzero(s.supports.any(axis=0))
         d["Pinned_nodes"] = out(np.column_stack([nodes + 1, s.supports[:, nodes].T]).astype(float),
                                   True)
-    if s.force_density is not None:
-        d["gamma"] = out(s.gamma.copy())
-        d["lambda"] = out(s.lambda_.copy())
+    gamma, lambda_ = s.gamma, s.lambda_
+    if gamma is not None and lambda_ is not None:  # both are set with the force densities
+        d["gamma"] = out(gamma.copy())
+        d["lambda"] = out(lambda_.copy())
     return d
 
 
-def load_matlab(path_or_file: str | os.PathLike | IO) -> Structure:
+def load_matlab(path_or_file: str | os.PathLike[str] | IO[Any]) -> Structure:
     """Read a structure from a MATLAB ``.mat`` file (or its JSON/YAML form).
 
     Parameters
@@ -405,7 +407,7 @@ def load_matlab(path_or_file: str | os.PathLike | IO) -> Structure:
                             source=source)
 
 
-def save_matlab(structure: Structure, path: str | os.PathLike, *,
+def save_matlab(structure: Structure, path: str | os.PathLike[str], *,
                 connectivity: str = "matrix") -> Path:
     """Write a structure to a MATLAB ``.mat`` file atomically; return the path.
 

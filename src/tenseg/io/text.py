@@ -43,7 +43,7 @@ _YAML_LOADER_BASE: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _YAML_DUMPER_BASE: Any = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 
-class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc, valid-type]
+class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc]
     """PyYAML's safe loader (C version when available) that rejects duplicate keys."""
 
     def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
@@ -62,7 +62,7 @@ class _FlowList(list[Any]):
     """A list written on one line in YAML (a node, a member, a load)."""
 
 
-class _YamlDumper(_YAML_DUMPER_BASE):  # type: ignore[misc, valid-type]
+class _YamlDumper(_YAML_DUMPER_BASE):  # type: ignore[misc]
     def ignore_aliases(self, data: Any) -> bool:
         return True  # never write &id anchors: files are for people too
 
