@@ -9,7 +9,6 @@ import matplotlib
 import numpy as np
 import pytest
 
-from support import qr_counts
 from tenseg import Structure
 from tenseg.statics import rigid_body_motions, self_stress
 from tenseg.statics.equilibrium import equilibrium_matrix
@@ -86,13 +85,16 @@ def test_sparse_self_stress_of_an_all_zero_equilibrium_matrix():
 
 @pytest.mark.parametrize("name", sorted(GENERATORS))
 def test_dense_and_sparse_self_stress_agree_on_the_generators(name):
-    """Both paths count what a pivoted QR of the dense matrix counts (tests/support.py)."""
+    """The SVD and the block inverse iteration decide the same rank and spaces (the counts
+    of the report against a pivoted QR: test_public_api.py::test_every_generator_analyses)."""
     s = GENERATORS[name]()
     dense, sparse = self_stress(s, method="dense"), self_stress(s, method="sparse")
-    expected = qr_counts(s)
+    assert (sparse.rank, sparse.n_rigid_modes, sparse.n_internal_mechanisms) == \
+        (dense.rank, dense.n_rigid_modes, dense.n_internal_mechanisms)
+    if dense.n_self_stress:
+        np.testing.assert_allclose(_projector(sparse.self_stress), _projector(dense.self_stress),
+                                   atol=1e-8)
     for res in (dense, sparse):
-        assert (res.n_self_stress, res.n_internal_mechanisms) == expected
-        assert res.n_rigid_modes == dense.n_rigid_modes
         json.dumps(res.to_dict(), allow_nan=False)
 
 
