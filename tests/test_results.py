@@ -44,13 +44,9 @@ from tenseg.statics import (
     static_displacements,
     structure_volume,
 )
+from tenseg.statics.vibration import VibrationResult, natural_frequencies
 from tenseg.structure import Structure
 from tenseg.topologies import planar_cross, prism_tower
-
-try:
-    from tenseg.statics.vibration import VibrationResult, natural_frequencies
-except ImportError:  # natural frequencies land in a parallel change; drop this guard then
-    VibrationResult = None  # type: ignore[assignment,misc]
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # after choosing the backend
@@ -110,8 +106,7 @@ def vibration() -> Result:
     return natural_frequencies(s)
 
 
-if VibrationResult is not None:
-    BUILDERS[VibrationResult] = vibration
+BUILDERS[VibrationResult] = vibration
 
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
@@ -401,7 +396,6 @@ def test_plot_report():
     assert ax.get_title() == "cross: stable, feasible prestress"
 
 
-@pytest.mark.skipif(VibrationResult is None, reason="tenseg.statics.vibration not present")
 def test_plot_vibration():
     res = vibration()
     ax = res.plot()
