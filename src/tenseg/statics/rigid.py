@@ -26,9 +26,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
-from ..structure import Structure, as_structure
+from ..structure import Structure, as_structure, derived
 
-__all__ = ["rigid_body_basis", "rigid_body_motions"]
+__all__ = ["rigid_body_basis", "rigid_body_motions", "rigid_motions"]
 
 
 def rigid_body_basis(structure: Structure, *, orthonormal: bool = True) -> np.ndarray:
@@ -80,14 +80,35 @@ def rigid_body_motions(structure: Structure) -> np.ndarray:
     A rigid motion is allowed when it moves no fixed coordinate.  Returns an
     array of shape (number of free coordinates, r); ``r`` is 0 for a
     structure whose supports prevent every rigid motion, and 3 or 6 for a
-    free structure with non-degenerate geometry.
+    free structure with non-degenerate geometry.  A fresh array: the basis is
+    computed once per geometry and shared (:func:`rigid_motions`).
     """
-    BR = rigid_body_basis(as_structure(structure))
+    return np.array(rigid_motions(as_structure(structure)))
+
+
+def rigid_motions(structure: Structure) -> np.ndarray:
+    """:func:`rigid_body_motions`, computed once per geometry; read-only and shared."""
+    return derived(structure, "rigid_body_motions", lambda: _rigid_motions(structure))
+
+
+def _rigid_motions(structure: Structure) -> np.ndarray:
+    BR = rigid_body_basis(structure)
+    topo = structure.topology
+    if topo.has_rollers:
+        # the part of each motion along the fixed (oblique) directions must vanish
+        T = topo.free_basis
+        Z = sla.null_space(BR - T @ (T.T @ BR), rcond=1e-10)
+        return _orth_or_empty(T.T @ (BR @ Z))
     fixed = structure.supports.T.ravel()
     if fixed.any():
         Z = sla.null_space(BR[fixed], rcond=1e-10)
         BR = BR @ Z
     free = BR[structure.free_dofs]
-    if free.shape[1] == 0:
-        return free
-    return sla.orth(free, rcond=1e-10)
+    if free.shape[1]:
+        free = sla.orth(free, rcond=1e-10)
+    free.flags.writeable = False
+    return free
+
+
+def _orth_or_empty(X: np.ndarray) -> np.ndarray:
+    return X if X.shape[1] == 0 else sla.orth(X, rcond=1e-10)

@@ -68,12 +68,14 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 
+from .._threads import blas_threads
 from ..errors import SolverError, StructureError
 from ..results import Result, finite_or_null, strict_data
-from ..structure import Structure, as_structure
+from ..structure import Structure, as_structure, derived
 from .equilibrium import equilibrium_matrix
-from .rigid import rigid_body_motions
+from .rigid import rigid_motions
 
 __all__ = ["AUTO_SPARSE_SIZE", "SelfStressResult", "rank_tolerance", "self_stress"]
 
@@ -84,6 +86,21 @@ _SHIFT = 1e-12  # delta / sigma_max^2 of the sparse method
 _OVERSAMPLE = 16
 _MIN_EXTRA = 4
 _SEED = 20090101  # fixed: the sparse method is deterministic
+_EPS = float(np.finfo(float).eps)
+_PROBES = 3  # random combinations of the LU null vectors checked
+_LU_MAX_PAD = 4_000_000  # entries of the dense eps-padding (32 MB) beyond which LU is not tried
+
+#: Pivot gap (smallest pivot called nonzero / largest called zero) the LU count needs.
+LU_MIN_GAP = 1e6
+
+
+_METHODS = ("auto", "dense", "sparse", "lu")
+
+
+def normalized_equilibrium_matrix(structure: Structure) -> sp.csr_matrix:
+    """The normalised equilibrium matrix, built once per geometry (shared: do not modify)."""
+    return derived(structure, "equilibrium_matrix:normalized",
+                   lambda: equilibrium_matrix(structure, normalized=True))
 
 
 def rank_tolerance(shape: tuple[int, int], sigma_max: float, rtol: float | None = None) -> float:
@@ -322,6 +339,99 @@ def _null_block(op: sp.csr_matrix, tol: float, smax: float,
     return basis, ritz[order], delta, block
 
 
+def _lu_pivots(Abar: sp.csr_matrix, seed: int) -> tuple[np.ndarray, Any, sp.csc_matrix,
+                                                        np.ndarray]:
+    """Pivots of a partial-pivoting sparse LU of the tall orientation of ``Abar``.
+
+    Returns the |pivots| of the real columns, the SuperLU object, the tall matrix
+    B (columns in elimination order) and the map from B's columns to the
+    factored positions.  Raises RuntimeError when SuperLU meets an exactly
+    zero pivot.
+    """
+    B = Abar.tocsc() if Abar.shape[0] >= Abar.shape[1] else Abar.T.tocsc()
+    p, q = B.shape
+    # A band-like column order keeps the fill O(members) for the chain- and
+    # lattice-like graphs of tensegrity structures; COLAMD fills 40x more here.
+    order = reverse_cuthill_mckee(sp.csr_matrix(B.T @ B), symmetric_mode=True)
+    B = B[:, order].tocsc()
+    rng = np.random.default_rng(seed)
+    # Exactly cancelling dependent columns would stop SuperLU ("exactly singular");
+    # a relative perturbation of eps in each entry is below the backward error of the
+    # factorisation itself and makes every zero pivot a rounding-sized one.
+    noisy = B.copy()
+    noisy.data = noisy.data * (1.0 + _EPS * rng.standard_normal(noisy.nnz))
+    # Square it with p - q columns of size eps placed last: a left-looking LU's pivots of
+    # the first q columns do not depend on them, and they never look like a nonzero pivot.
+    pad = sp.csc_matrix(_EPS * (1.0 + rng.random((p, p - q))))
+    M = sp.hstack([noisy, pad], format="csc")
+    with blas_threads(M.shape[0]):
+        lu = spla.splu(M, permc_spec="NATURAL", diag_pivot_thresh=1.0)
+    pos = np.asarray(lu.perm_c)[:q]
+    if not np.array_equal(np.sort(pos), np.arange(q)):
+        raise RuntimeError("SuperLU moved a padding column among the real ones")
+    return np.abs(lu.U.diagonal())[pos], lu, B, pos
+
+
+def _null_probe(lu: Any, B: sp.csc_matrix, pos: np.ndarray, zero: np.ndarray,
+                rng: np.random.Generator) -> float:
+    r"""Relative residual of random combinations of the null vectors the LU defines.
+
+    For the columns J with zero pivots, :math:`\mathbf x_J = \mathbf g` and
+    :math:`\mathbf U_{II}\mathbf x_I = -\mathbf U_{IJ}\mathbf g` (I the other columns)
+    define null vectors :math:`\mathbf v = \mathbf X\mathbf g`; the largest
+    :math:`\|\mathbf B\mathbf v\| / \|\mathbf v\|` over a few Gaussian
+    :math:`\mathbf g` is returned.  A pivot sequence that called a nonzero pivot
+    zero (its row used up by a rounding-sized pivot of a dependent column)
+    leaves that row's O(1) entries of U in the residual and fails this test.
+    """
+    q = B.shape[1]
+    U = lu.U.tocsc()[:q, :q]  # factored order; the real columns come first
+    zf = np.zeros(q, dtype=bool)
+    zf[pos[zero]] = True
+    J, I = np.flatnonzero(zf), np.flatnonzero(~zf)
+    g = rng.standard_normal((J.size, _PROBES))
+    xf = np.zeros((q, _PROBES))
+    xf[J] = g
+    if I.size:
+        UI = U[I]
+        xf[I] = spla.spsolve_triangular(UI[:, I].tocsr(), -(UI[:, J] @ g), lower=False)
+    x = xf[pos]
+    res = np.linalg.norm(B @ x, axis=0) / np.linalg.norm(x, axis=0)
+    return float(res.max())
+
+
+def _lu(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any] | None:
+    """Rank by sparse LU with a certificate; ``None`` when it cannot decide."""
+    rows, cols = Abar.shape
+    live_rows = np.diff(Abar.indptr) > 0
+    A = Abar[live_rows].tocsc()
+    live_cols = np.diff(A.indptr) > 0
+    A = A[:, live_cols]
+    smax = _sigma_max(Abar)
+    tol = rank_tolerance((rows, cols), smax, rtol)
+    if A.shape[0] == 0 or A.shape[1] == 0 or smax == 0.0:
+        return None
+    p, q = max(A.shape), min(A.shape)
+    if (p - q) * p > _LU_MAX_PAD:
+        return None
+    try:
+        piv, lu, B, pos = _lu_pivots(A, _SEED)
+    except RuntimeError:  # an exactly zero pivot despite the perturbation
+        return None
+    zero = piv <= tol
+    lo = float(piv[zero].max()) if zero.any() else math.nan
+    hi = float(piv[~zero].min()) if (~zero).any() else math.nan
+    gap = math.inf if math.isnan(lo) or lo == 0.0 else (math.nan if math.isnan(hi) else hi / lo)
+    if not gap >= LU_MIN_GAP:
+        return dict(ok=False, gap=gap, lo=lo, hi=hi, tol=tol, smax=smax)
+    probe = _null_probe(lu, B, pos, zero, np.random.default_rng(_SEED)) if zero.any() else 0.0
+    if not probe <= tol:
+        return dict(ok=False, gap=gap, lo=lo, hi=hi, tol=tol, smax=smax, probe=probe)
+    rank = int(np.count_nonzero(~zero))
+    return dict(ok=True, sv=np.sort(piv), tol=tol, smax=smax, rank=rank, lo=lo, hi=hi,
+                gap=gap, probe=probe)
+
+
 def _sparse(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:
     rows, cols = Abar.shape
     smax = _sigma_max(Abar)
@@ -388,33 +498,66 @@ def self_stress(structure: Structure, *, method: str = "auto",
     (1, 3, 3)
     """
     as_structure(structure)
-    if method not in ("auto", "dense", "sparse"):
-        raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
+    if method not in _METHODS:
+        raise StructureError(f"method must be one of {', '.join(map(repr, _METHODS))}; "
+                             f"got {method!r}")
+    if method == "lu" and bases:
+        raise StructureError("method='lu' computes the counts only; pass bases=False, or "
+                             "method='auto' for the bases")
     rt = _as_rtol(rtol)
-    Abar = equilibrium_matrix(structure, normalized=True)
+    key = f"self_stress:{method}:{rt!r}:{bool(bases)}"
+    return derived(structure, key, lambda: _self_stress(structure, method, rt, bool(bases)))
+
+
+def _self_stress(structure: Structure, method: str, rt: float | None,
+                 bases: bool) -> SelfStressResult:
+    Abar = normalized_equilibrium_matrix(structure)
     rows, cols = Abar.shape
-    if method == "auto":
-        method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
-    if method == "sparse" and min(rows, cols) > 0:
-        out = _sparse(Abar, rt)
-    else:  # also the degenerate sparse cases (no members or no free coordinates)
-        method = "dense"
-        out = _dense(Abar, rt)
-    # null(A) = D^{-1} null(A D^{-1}): back to force densities, unit columns.
-    X = out["null"] / structure.lengths[:, None]
-    X = X / np.linalg.norm(X, axis=0) if X.size else X
-    X = _sign_fix(X, structure.is_bar) if X.size else np.zeros((cols, 0))
-    rank = out["rank"]
-    n_rigid = int(rigid_body_motions(structure).shape[1])
-    k = rows - rank
     notes = []
+    out: dict[str, Any] | None = None
+    if method == "lu" or (method == "auto" and not bases):
+        lu = _lu(Abar, rt)
+        if lu is not None and lu["ok"]:
+            out, method = lu, "lu"
+        else:
+            if lu is None:
+                why = "the LU could not be formed (exact zero pivot, or a very wide matrix)"
+            elif "probe" in lu:
+                why = (f"its null vectors have residual {lu['probe']:.3g} > tolerance "
+                       f"{lu['tol']:.3g}")
+            else:
+                why = f"its pivot gap {lu['gap']:.3g} < {LU_MIN_GAP:g}"
+            method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
+            notes.append(f"sparse LU count not certified ({why}); decided by method "
+                         f"'{method}'")
+    if out is None:
+        if method == "auto":
+            method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
+        if method == "sparse" and min(rows, cols) > 0:
+            out = _sparse(Abar, rt)
+        else:  # also the degenerate sparse cases (no members or no free coordinates)
+            method = "dense"
+            with blas_threads(max(rows, cols)):
+                out = _dense(Abar, rt)
+    rank = out["rank"]
+    k = rows - rank
+    if bases:
+        # null(A) = D^{-1} null(A D^{-1}): back to force densities, unit columns.
+        X = out["null"] / structure.lengths[:, None]
+        X = X / np.linalg.norm(X, axis=0) if X.size else X
+        X = _sign_fix(X, structure.is_bar) if X.size else np.zeros((cols, 0))
+        mech = out["left"].reshape(rows, k)
+        X.flags.writeable = False
+        mech.flags.writeable = False
+    else:
+        X = mech = None
+    n_rigid = int(rigid_motions(structure).shape[1])
     if np.isfinite(out["lo"]) and np.isfinite(out["hi"]) and out["hi"] < 100 * out["tol"]:
         notes.append(f"small gap: smallest nonzero singular value {out['hi']:.3g} is within "
                      f"a factor 100 of the tolerance {out['tol']:.3g}; the counts are fragile")
     return SelfStressResult(
-        rank=rank, n_self_stress=cols - rank, self_stress=X if bases else None,
-        n_mechanisms=k, mechanisms=out["left"].reshape(rows, k) if bases else None,
-        n_rigid_modes=n_rigid,
+        rank=rank, n_self_stress=cols - rank, self_stress=X,
+        n_mechanisms=k, mechanisms=mech, n_rigid_modes=n_rigid,
         n_internal_mechanisms=k - n_rigid, tolerance=float(out["tol"]),
         smallest_nonzero_singular_value=float(out["hi"]),
         largest_zero_singular_value=float(out["lo"]), sigma_max=float(out["smax"]),
