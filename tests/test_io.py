@@ -39,11 +39,14 @@ def loaded_prism() -> Structure:
     loads = np.zeros((3, p.n_nodes))
     loads[2, 3:] = -10.0
     loads[0, 4] = 1.0 / 3.0  # a float that needs all 17 digits
+    kappa = np.concatenate([np.full(3, 2.5e7), np.linspace(1e3, 2e3, 9)])
+    rest = p.lengths * np.where(np.arange(m) < p.n_bars, 1.01, 0.99)  # bars pushed, strings pulled
     return p.replace(
         supports=[(0, "xyz"), (1, "yz"), (2, "z")],
         loads=loads,
-        stiffness=np.concatenate([np.full(3, 2.5e7), np.linspace(1e3, 2e3, 9)]),
-        rest_length=p.lengths * 0.99,
+        force_density=kappa * (1.0 - rest / p.lengths),  # agrees with the elastic law (2.6)
+        stiffness=kappa,
+        rest_length=rest,
         mass=np.linspace(0.1, 1.2, m),
         materials=(STEEL,) * 3 + (ALUMINIUM,) * 8 + (None,),
         node_names=("b1", "b2", "b3", "t1", "t2", "t3"),
@@ -565,12 +568,15 @@ def structures(draw) -> Structure:
     supports = maybe(st.lists(st.booleans(), min_size=dim * n, max_size=dim * n))
     loads = maybe(st.lists(floats, min_size=dim * n, max_size=dim * n))
     mats = maybe(st.lists(st.sampled_from([STEEL, ALUMINIUM, None]), min_size=m, max_size=m))
+    force_density, stiffness, rest_length = maybe(per_member), maybe(positive), maybe(positive)
+    if stiffness is not None and rest_length is not None:
+        force_density = None  # two of the three decide the third (the elastic law, 2.6)
     return Structure(
         nodes, bars=members[:mb], strings=members[mb:],
         supports=None if supports is None else np.array(supports).reshape(dim, n),
         loads=None if loads is None else np.array(loads).reshape(dim, n),
-        force_density=maybe(per_member), stiffness=maybe(positive),
-        rest_length=maybe(positive), mass=maybe(st.lists(st.floats(0, 1e6), min_size=m,
+        force_density=force_density, stiffness=stiffness,
+        rest_length=rest_length, mass=maybe(st.lists(st.floats(0, 1e6), min_size=m,
                                                         max_size=m)),
         materials=None if mats is None else tuple(mats),
         node_names=maybe(st.lists(_names, min_size=n, max_size=n)),
