@@ -10,8 +10,10 @@ import importlib
 import inspect
 from pathlib import Path
 
-MODULES = ["tenseg", "tenseg.statics", "tenseg.topologies", "tenseg.io",
-           "tenseg.members", "tenseg.materials", "tenseg.validation", "tenseg.plot",
+MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
+           "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.materials",
+           "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
+           "tenseg.design", "tenseg.io", "tenseg.results", "tenseg.validation", "tenseg.plot",
            "tenseg.report", "tenseg.errors"]
 
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tenseg import Structure, StructureError
+from tenseg import Structure, StructureError, self_stress
 from tenseg.structure import derived
 from tenseg.topologies import planar_cross, prism_tower
 
@@ -51,9 +51,13 @@ def test_with_supports_keeps_members_and_recomputes_free_map():
 
 def test_with_nodes_checks_only_the_nodes():
     s = planar_cross()
+    # the zero-length test runs at the first use of the copy's geometry
+    bad = s.with_nodes(np.array([[1.0, 0, 1, 0], [0, 1, 0, -1]]))
     with pytest.raises(StructureError, match=r"bar 0 .* has zero length") as err:
-        s.with_nodes(np.array([[1.0, 0, 1, 0], [0, 1, 0, -1]]))
+        self_stress(bad)
     assert err.value.path == ("bars", 0)
+    with pytest.raises(StructureError, match=r"bar 0 .* has zero length"):
+        _ = bad.lengths
     with pytest.raises(StructureError, match="non-finite coordinate y") as err:
         s.with_nodes(np.array([[1.0, 0, -1, 0], [0, np.nan, 0, -1]]))
     assert err.value.path == ("nodes", 1)

@@ -113,6 +113,8 @@ def _check_nodes(value: Any, node_label: Any = None) -> np.ndarray:
             "(one node per column; transpose a list of points)", path=("nodes",))
     if nodes.shape[1] < 1:
         raise StructureError("a structure needs at least one node", path=("nodes",))
+    if np.isfinite(nodes).all():
+        return _frozen(nodes)
     bad = np.flatnonzero(~np.isfinite(nodes).all(axis=0))
     if bad.size:
         i = int(bad[0])
@@ -226,9 +228,10 @@ class Structure:
 
     def _check_lengths(self) -> None:
         """Zero-length members, relative to the size of the structure (nanometre models work)."""
-        if not self.n_members:
-            return
-        length = self.lengths
+        if self.n_members:
+            _ = self.M  # computing the member vectors checks their lengths
+
+    def _zero_length_check(self, length: np.ndarray) -> None:
         scale = float(np.ptp(self.nodes, axis=1).max())
         if length.min() > 1e-12 * scale:
             return
@@ -376,8 +379,6 @@ class Structure:
             for name in _TOPOLOGY_FIELDS:
                 out[name] = getattr(topo, name)
         new = self._copy(**out)
-        if "nodes" in out:
-            new._check_lengths()
         if "loads" in changes:
             object.__setattr__(new, "loads", new._check_loads(changes["loads"]))
         for name in _MEMBER_FIELDS:
@@ -523,8 +524,18 @@ class Structure:
     # ------------------------------------------------------------ geometry
     @cached_property
     def M(self) -> np.ndarray:
-        """Member vectors M = N C^T = [B S], shape (d, m) (eq. 2.3)."""
-        return _frozen(member_vectors(self.nodes, self.members))
+        """Member vectors M = N C^T = [B S], shape (d, m) (eq. 2.3).
+
+        Computed on first use, with the lengths; a member of zero length
+        raises :class:`StructureError` here (at construction, or at the first
+        use of the geometry of a copy made by :meth:`with_nodes`).
+        """
+        M = _frozen(member_vectors(self.nodes, self.members))
+        if M.shape[1]:
+            length = _frozen(member_lengths(M))
+            self._zero_length_check(length)
+            self.__dict__["lengths"] = length
+        return M
 
     @property
     def B(self) -> np.ndarray:
@@ -539,6 +550,9 @@ class Structure:
     @cached_property
     def lengths(self) -> np.ndarray:
         """Member lengths ||m_k||, shape (m,), bars first."""
+        if "M" not in self.__dict__ and self.n_members:
+            _ = self.M  # sets the lengths too, after the zero-length check
+            return self.__dict__["lengths"]
         return _frozen(member_lengths(self.M))
 
     @property
@@ -641,13 +655,23 @@ class Structure:
     def with_nodes(self, nodes: Any) -> Structure:
         """Copy with a new node matrix of the same shape.
 
-        The topology is shared and only the nodes are checked (finite,
-        no member of zero length).  When the member data determine the force
-        densities through the elastic law (rest lengths with stiffnesses, or
-        with materials and sections, and force densities), the force densities
-        are those of the law at the new geometry.
+        The topology is shared and only the nodes are checked: their shape
+        and finiteness now, the zero-length test of the members at the first
+        use of the geometry (member vectors or lengths; every analysis starts
+        there), so that the copy costs about as much as the node array.  When
+        the member data determine the force densities through the elastic law
+        (rest lengths with stiffnesses, or with materials and sections, and
+        force densities), the force densities are those of the law at the new
+        geometry.
         """
-        return self.replace(nodes=nodes)
+        if self._overdetermined():
+            return self.replace(nodes=nodes)
+        new_nodes = _check_nodes(nodes, self._topology.node_label)
+        if new_nodes.shape != self.nodes.shape:
+            raise StructureError(
+                f"new nodes have shape {new_nodes.shape}; expected {self.nodes.shape} (changing "
+                "the number of nodes needs a new Structure)", path=("nodes",))
+        return self._copy(nodes=new_nodes)
 
     def with_force_density(self, force_density: Any) -> Structure:
         """Copy with force densities sigma (bars first, tension positive)."""

@@ -32,6 +32,8 @@ from .stability import stability as stability
 from .stiffness import stiffness_blocks as stiffness_blocks
 from .stiffness import stiffness_matrix as stiffness_matrix
 from .stiffness import stiffness_split as stiffness_split
+from .vibration import VibrationResult as VibrationResult
+from .vibration import natural_frequencies as natural_frequencies
 from .volume import VolumeResult as VolumeResult
 from .volume import member_volumes as member_volumes
 from .volume import structure_volume as structure_volume
