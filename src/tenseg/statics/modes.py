@@ -29,6 +29,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from .._threads import blas_threads
 from ..errors import ConvergenceError, SolverError, StructureError
 from ..results import Result, strict_data
 from ..structure import Structure
@@ -38,6 +39,13 @@ __all__ = ["DENSE_MAX_DOFS", "ModesResult", "modes"]
 
 #: Largest number of coordinates solved with the dense eigensolver under ``method="auto"``.
 DENSE_MAX_DOFS = 300
+
+#: Shift of the deflated sparse eigensolver relative to ``||K||_inf``: -1e-12 separates the
+#: elastic eigenvalues of tall towers (which fall as N^-4) from each other in the
+#: inverted spectrum, where -1e-9 clustered them and ARPACK needed thousands of solves.
+SHIFT_RTOL = 1e-12
+
+_SEED = 20090101  # ARPACK's start vector: fixed, so results are reproducible
 
 
 @dataclass(frozen=True, eq=False)
@@ -78,6 +86,11 @@ class ModesResult(Result):
 
     def shape(self, i: int) -> np.ndarray:
         """Displacement H of mode ``i`` as a (d, n) array (zero at fixed coordinates)."""
+        if self.structure is not None and self.structure.topology.has_rollers:
+            k = len(self.eigenvalues)
+            if not isinstance(i, int | np.integer) or not -k <= int(i) < k:
+                raise StructureError(f"mode index {i!r} out of range; {k} modes were computed")
+            return self.structure.expand(self.vectors[:, int(i)])
         if self.dim is None or self.n_nodes is None or self.free_dofs is None:
             raise StructureError(
                 "the node layout is unknown: call modes(K, dim=...) or modes(structure)"
@@ -158,14 +171,30 @@ def _factor(A: sp.spmatrix) -> tuple[Any, int | None]:
     return lu, None
 
 
-def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | None = None
+def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | None = None,
+                      deflate: np.ndarray | None = None, shift_rtol: float = 1e-9
                       ) -> tuple[np.ndarray, np.ndarray]:
-    """The ``k`` algebraically smallest eigenpairs of a sparse symmetric matrix.
+    r"""The ``k`` algebraically smallest eigenpairs of a sparse symmetric matrix.
 
-    Shift-invert Lanczos (ARPACK) about a shift just below zero; if the
-    inertia of the shifted matrix shows eigenvalues below the shift (or cannot
+    Shift-invert Lanczos (ARPACK) about the shift
+    :math:`\sigma = -\text{shift\_rtol}\,\|\mathbf K\|_\infty`; if the inertia of
+    :math:`\mathbf K - \sigma\mathbf I` shows eigenvalues below the shift (or cannot
     be read), the shift moves below the Gershgorin bound so that no negative
-    eigenvalue is hidden.
+    eigenvalue is hidden (Sylvester's law).
+
+    Parameters
+    ----------
+    shift_rtol : float
+        ``1e-9`` by default: a multiple zero eigenvalue (rigid motions not
+        deflated) maps to one huge cluster of the inverse, which Lanczos resolves
+        only when the shift is not too close.  With the rigid motions deflated,
+        :func:`~tenseg.statics.stability.stability` uses :data:`SHIFT_RTOL`.
+    deflate : numpy.ndarray, shape (n, r), optional
+        Orthonormal columns spanning an invariant subspace of K (the rigid
+        motions at an equilibrium, Sec. 2.8.4) to leave out: the iteration runs
+        with :math:`\mathbf P(\mathbf K - \sigma\mathbf I)^{-1}\mathbf P`,
+        :math:`\mathbf P = \mathbf I - \mathbf B\mathbf B^T`, so the zero modes of
+        those motions, the largest eigenvalues of the inverse, cost no iterations.
 
     Raises
     ------
@@ -174,7 +203,7 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
     """
     n = K.shape[0]
     eye = sp.identity(n, format="csr")
-    shift = -1e-9 * scale if scale > 0 else -1e-12
+    shift = -shift_rtol * scale if scale > 0 else -1e-12
     try:
         lu, n_neg = _factor(K - shift * eye)
     except RuntimeError:  # exactly singular at the shift: retry lower
@@ -183,9 +212,22 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
         shift = min(_gershgorin_lower(K), 0.0)
         shift -= 1e-3 * scale + 1e-12
         lu, _ = _factor(K - shift * eye)
-    op = spla.LinearOperator((n, n), matvec=lu.solve, dtype=float)
+    v0 = np.random.default_rng(_SEED).standard_normal(n)
+    if deflate is not None and deflate.shape[1]:
+        B = deflate
+
+        def solve(x: np.ndarray) -> np.ndarray:
+            x = np.ravel(x)
+            y = lu.solve(x - B @ (B.T @ x))
+            return y - B @ (B.T @ y)
+
+        v0 -= B @ (B.T @ v0)
+    else:
+        solve = lu.solve
+    op = spla.LinearOperator((n, n), matvec=solve, dtype=float)
     try:
-        vals, vecs = spla.eigsh(K, k=k, sigma=shift, OPinv=op, which="LM", maxiter=maxiter)
+        vals, vecs = spla.eigsh(K, k=k, sigma=shift, OPinv=op, which="LM", maxiter=maxiter,
+                                v0=v0)
     except spla.ArpackNoConvergence as exc:
         raise ConvergenceError(
             f"ARPACK found only {len(exc.eigenvalues)} of the {k} lowest eigenpairs of a "
@@ -262,7 +304,8 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
     structure = structure_or_K if isinstance(structure_or_K, Structure) else None
     if structure is not None:
         K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
-        dim, n_nodes, free = structure.dim, structure.n_nodes, structure.free_dofs
+        dim, n_nodes = structure.dim, structure.n_nodes
+        free = None if structure.topology.has_rollers else structure.free_dofs
     else:
         K = _as_matrix(structure_or_K)
         n_nodes, free = None, None
@@ -286,7 +329,8 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
     if use_dense:
         A = K.toarray() if sp.issparse(K) else K
         lo, hi = (0, n - 1) if k is None else ((0, k - 1) if which == "lowest" else (n - k, n - 1))
-        vals, vecs = sla.eigh(A, subset_by_index=[lo, hi])
+        with blas_threads(n):
+            vals, vecs = sla.eigh(A, subset_by_index=[lo, hi])
         used = "dense"
     else:
         Ks = sp.csr_matrix(K)

@@ -53,11 +53,11 @@ from ..errors import InfeasibleError, StructureError
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure
 from .equilibrium import (
-    equilibrium_matrix,
     free_dof_residual,
     resolve_loads,
     support_reactions,
 )
+from .selfstress import normalized_equilibrium_matrix, self_stress
 
 __all__ = ["MARGIN_TOL", "PrestressResult", "prestress"]
 
@@ -212,7 +212,7 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     L = structure.lengths
     L_ref = float(np.median(L))
     ell = L / L_ref
-    Abar = equilibrium_matrix(structure, normalized=True)
+    Abar = normalized_equilibrium_matrix(structure)  # shared with self_stress: not modified
     # Scaled unknowns: y = x * ell / c with c = w_scale / L_ref (loaded) or 1, so
     # that A x = w becomes Abar y = w / w_scale (loaded) or Abar y = 0.  Signed:
     # y = sgn * v with sgn = +1 for strings, -1 for bars, and v >= 0 wanted.
@@ -300,9 +300,7 @@ def _unstressable(structure: Structure, A_signed: sp.csr_matrix) -> np.ndarray |
 
 def _no_prestress_reason(structure: Structure, A_signed: sp.csr_matrix, margin: float,
                          blocked: str) -> str:
-    from .selfstress import self_stress  # only on this failure path
-
-    s = self_stress(structure).n_self_stress
+    s = self_stress(structure, bases=False).n_self_stress  # the count, not the basis
     if s == 0:
         return ("no self-stress puts every string in tension: the structure has s = 0 "
                 "self-stress states")

@@ -11,10 +11,15 @@ complement, :math:`\mathbf B_E^T\mathbf B_E = \mathbf I`,
 
 and the equilibrium is *stable* when :math:`\mathbf K_E \succ 0`.
 
-Decision rule (scale-aware).  With the scale :math:`s = \|\mathbf K\|_\infty`
-(largest absolute row sum, an upper bound of the largest eigenvalue) and the
-tolerance :math:`\tau = \mathrm{rtol}\cdot s` (default ``rtol = 1e-11``), the
-smallest elastic eigenvalue :math:`\underline\xi` gives
+Decision rule (scale-free, against the rounding level of K).  With the scale
+:math:`s = \|\mathbf K\|_\infty` (largest absolute row sum, an upper bound of the
+largest eigenvalue) and the tolerance
+
+.. math:: \tau = c\,\varepsilon\,\|\mathbf K\|_\infty, \qquad c = 1000
+          \quad(\tau \approx 2.2\cdot10^{-13}\,s;\ \text{``rtol``} = c\varepsilon
+          \text{ unless given}),
+
+the smallest elastic eigenvalue :math:`\underline\xi` gives
 
 - ``"stable"`` when :math:`\underline\xi > \tau`,
 - ``"infinitesimal mechanism"`` when :math:`|\underline\xi| \le \tau`
@@ -22,15 +27,31 @@ smallest elastic eigenvalue :math:`\underline\xi` gives
   mechanism from a finite one, Example 2.12),
 - ``"unstable"`` when :math:`\underline\xi < -\tau`.
 
-The eigenvalues are computed with absolute errors of a few
-:math:`\epsilon\|\mathbf K\|`; ``1e-11`` leaves several orders of magnitude
-over rounding yet resolves the prestress-stabilised mechanisms of the
-500-stage tower (smallest elastic eigenvalue about :math:`5\cdot10^{-10} s`).
+Why :math:`c = 1000`: an eigenvalue of K is only known to the rounding of K and
+of the eigensolver.  Each entry of K sums at most a few dozen member
+contributions (two per member at a node, times the valence), each correct to a
+few :math:`\varepsilon`, so the assembled K is :math:`\mathbf K + \mathbf E` with
+:math:`\|\mathbf E\|_2 \le \|\mathbf E\|_\infty \lesssim 10^2\varepsilon\|\mathbf K\|_\infty`;
+a backward-stable symmetric eigensolver (LAPACK, or shift-invert Lanczos
+followed by a Ritz step whose residual is checked) adds
+:math:`p(n)\,\varepsilon\|\mathbf K\|_2` with :math:`p(n)` of order
+:math:`\sqrt n` in practice.  Weyl's theorem bounds the error of every
+eigenvalue by the sum, below :math:`10^3\varepsilon\|\mathbf K\|_\infty` for the
+sizes analysed here; an eigenvalue inside :math:`\pm\tau` cannot be told from
+zero, one outside has its sign.  The verdict does not depend on the units or
+the size of the structure, and the result reports the *margin*
+:math:`\underline\xi/\tau` (a stable verdict with margin 50 is 50 times the
+rounding level).  A fixed ``rtol`` (the earlier ``1e-11``) instead calls a stable
+100-stage steel tower, whose lowest elastic eigenvalue is
+:math:`6\cdot10^{-12}\|\mathbf K\|_\infty` yet 26 times :math:`\tau`, a mechanism.
 
 Large structures never form :math:`\mathbf B_E`: the lowest
-:math:`k + r + 5` eigenpairs of :math:`\mathbf K` come from shift-invert
-ARPACK (see :mod:`tenseg.statics.modes`), their span is projected onto the
-complement of :math:`\mathbf B_R` and a Rayleigh–Ritz step for
+:math:`k + 5` eigenpairs of :math:`\mathbf K` on the complement of the rigid
+motions come from shift-invert ARPACK with the rigid motions projected out of
+every iteration (see :func:`tenseg.statics.modes.lowest_eigenpairs`; the
+inertia of the shifted matrix is checked, so no negative mode hides), their
+span is projected onto the complement of :math:`\mathbf B_R` again and a
+Rayleigh–Ritz step for
 :math:`\mathbf K` on it removes the rigid modes exactly.  At an equilibrium
 :math:`\mathbf K\mathbf B_R = \mathbf 0` (Sec. 2.8.4), so the complement is an
 invariant subspace and the Ritz pairs are eigenpairs of :math:`\mathbf K_E`;
@@ -44,6 +65,7 @@ a note when it exceeds :data:`EQUILIBRIUM_RTOL`.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -51,13 +73,14 @@ import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 
+from .._threads import blas_threads
 from ..errors import ConvergenceError, StructureError
 from ..members import member_force_densities
 from ..results import Result
 from ..structure import Structure, as_structure
 from .equilibrium import free_dof_residual, resolve_loads
-from .modes import DENSE_MAX_DOFS, expand_dofs, lowest_eigenpairs, norm_inf
-from .rigid import rigid_body_motions
+from .modes import DENSE_MAX_DOFS, SHIFT_RTOL, lowest_eigenpairs, norm_inf
+from .rigid import rigid_motions
 from .stiffness import stiffness_matrix
 
 __all__ = [
@@ -69,8 +92,11 @@ __all__ = [
     "stability",
 ]
 
-#: Default relative tolerance of the stability verdict (see the module docstring).
-DEFAULT_RTOL = 1e-11
+#: Rounding factor c of the verdict's tolerance tau = c eps ||K||_inf (module notes).
+ROUNDING_FACTOR = 1000.0
+
+#: Default relative tolerance of the stability verdict, ``ROUNDING_FACTOR * eps`` (2.2e-13).
+DEFAULT_RTOL = ROUNDING_FACTOR * float(np.finfo(float).eps)
 
 #: Relative equilibrium residual above which :func:`stability` notes that the structure is
 #: not in equilibrium (LP prestresses and the generators reach 1e-13 or better).
@@ -99,13 +125,13 @@ def elastic_basis(structure: Structure) -> np.ndarray:
     numpy.ndarray, shape (n_free, n_free - r)
     """
     structure = as_structure(structure)
-    n = len(structure.free_dofs)
+    n = structure.n_free
     if n > _DENSE_BASIS_MAX_DOFS:
         raise StructureError(
             f"the elastic basis is a dense {n} x {n} matrix; for a structure this large use "
             "stability(...) (which never forms it) or modes(..., k=...)"
         )
-    BR = rigid_body_motions(structure)
+    BR = rigid_motions(structure)
     if BR.shape[1] == 0:
         return np.eye(n)
     return sla.null_space(BR.T, rcond=1e-10)
@@ -163,6 +189,10 @@ class StabilityResult(Result):
         the book's stability test does not apply; ``notes`` says so.
     notes : tuple of str
         Warnings about the verdict (not in equilibrium).
+    margin : float
+        :math:`\underline\xi/\tau`: how many rounding levels the smallest elastic
+        eigenvalue lies from zero (> 1 stable, < -1 unstable; ``inf`` times its sign
+        when :math:`\tau = 0`).
     structure : Structure
         The structure tested (for :meth:`mode_shape` and the plot).
 
@@ -183,6 +213,7 @@ class StabilityResult(Result):
     structure: Structure = field(repr=False)
     equilibrium_residual: float = 0.0
     notes: tuple[str, ...] = ()
+    margin: float = math.nan
 
     @property
     def stable(self) -> bool:
@@ -200,7 +231,7 @@ class StabilityResult(Result):
         if not isinstance(i, int | np.integer) or not -k <= int(i) < k:
             raise StructureError(f"mode index {i!r} out of range; {k} elastic modes were computed")
         s = self.structure
-        return expand_dofs(self.vectors[:, int(i)], s.free_dofs, s.dim, s.n_nodes)
+        return s.expand(self.vectors[:, int(i)])
 
     @property
     def mode(self) -> np.ndarray:
@@ -216,6 +247,7 @@ class StabilityResult(Result):
             "n_rigid_modes": self.n_rigid_modes,
             "n_zero_modes": self.n_zero_modes,
             "tolerance": self.tolerance,
+            "margin": self.margin,
             "rtol": self.rtol,
             "scale": self.scale,
             "method": self.method,
@@ -229,16 +261,18 @@ class StabilityResult(Result):
 def _dense_elastic(K: Any, BR: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     A = K.toarray() if sp.issparse(K) else np.asarray(K)
     BE = np.eye(A.shape[0]) if BR.shape[1] == 0 else sla.null_space(BR.T, rcond=1e-10)
-    KE = BE.T @ A @ BE
-    vals, Z = sla.eigh(0.5 * (KE + KE.T), subset_by_index=[0, k - 1])
+    with blas_threads(A.shape[0]):
+        KE = BE.T @ A @ BE
+        vals, Z = sla.eigh(0.5 * (KE + KE.T), subset_by_index=[0, k - 1])
     return vals, BE @ Z
 
 
 def _sparse_elastic(K: sp.csr_matrix, BR: np.ndarray, k: int, scale: float
                     ) -> tuple[np.ndarray, np.ndarray, float]:
     n, r = K.shape[0], BR.shape[1]
-    nev = min(k + r + 5, n - 2)
-    _, V = lowest_eigenpairs(K, nev, scale=scale)
+    nev = min(k + 5, n - r - 1)
+    _, V = lowest_eigenpairs(K, nev, scale=scale, deflate=BR if r else None,
+                             shift_rtol=SHIFT_RTOL)
     W = V - BR @ (BR.T @ V) if r else V
     # At an equilibrium the rigid motions are eigenvectors of K: those inside span(V) vanish
     # under the projection (singular values ~ 0) while elastic directions keep theirs (~ 1).
@@ -312,7 +346,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
     if not (isinstance(rtol, float | int) and np.isfinite(rtol) and 0 <= rtol < 1):
         raise StructureError(f"rtol = {rtol!r} must be a number in [0, 1)")
     K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
-    BR = rigid_body_motions(structure)
+    BR = rigid_motions(structure)
     n, r = K.shape[0], BR.shape[1]
     if n - r <= 0:
         raise StructureError(
@@ -324,7 +358,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
     tol = float(rtol) * scale
     rigid_residual = float(np.linalg.norm(K @ BR)) / max(scale, 1e-300) if r else 0.0
     dense = method == "dense" or (method == "auto" and n <= DENSE_MAX_DOFS) or \
-        min(k + r + 5, n - 2) + 1 >= n
+        min(k + 5, n - r - 1) < k
     if dense:
         vals, X = _dense_elastic(K, BR, k)
         used = "dense"
@@ -344,6 +378,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
             vals, X = _dense_elastic(K, BR, k)
             used = "dense"
     xi = float(vals[0])
+    margin = xi / tol if tol > 0 else (math.copysign(math.inf, xi) if xi else 0.0)
     verdict = "stable" if xi > tol else ("unstable" if xi < -tol else "infinitesimal mechanism")
     eq_res = _equilibrium_residual(structure, force_density, loads)
     notes = []
@@ -359,7 +394,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
         tolerance=tol, rtol=float(rtol), scale=scale,
         n_zero_modes=int(np.count_nonzero(np.abs(vals) <= tol)), method=used,
         rigid_residual=rigid_residual, structure=structure, equilibrium_residual=eq_res,
-        notes=tuple(notes),
+        notes=tuple(notes), margin=float(margin),
     )
 
 
@@ -367,7 +402,7 @@ def _equilibrium_residual(structure: Structure, force_density: Any, loads: Any) 
     """Largest free-coordinate residual of A sigma = w over the force scale (0 if both are 0)."""
     sigma = member_force_densities(structure, force_density)
     r = free_dof_residual(structure, sigma, loads=loads)
-    w = resolve_loads(structure, loads).T.ravel()[structure.free_dofs]
+    w = structure.restrict(resolve_loads(structure, loads))
     scale = max(float(np.abs(sigma * structure.lengths).max(initial=0.0)),
                 float(np.abs(w).max(initial=0.0)))
     worst = float(np.abs(r).max(initial=0.0))
