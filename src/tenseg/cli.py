@@ -102,6 +102,11 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
         label = target + (" " + shown if shown else "")
         try:
             return gens[target](**values), label
+        except StructureError as exc:
+            if not shown:
+                raise
+            # name the command line the values came from
+            raise StructureError(f"{label}: {exc}", path=exc.path) from None
         except TensegError:
             raise
         except (ArithmeticError, MemoryError, ValueError) as exc:

@@ -49,7 +49,14 @@ class FileFormatError(TensegError, ValueError):
 
     The message starts with the path inside the document (``bars/3/1``) that
     holds the offending value.
+
+    Attributes
+    ----------
+    problems : tuple of (str, str)
+        Every problem found, as (document path, message) pairs.
     """
+
+    problems: tuple[tuple[str, str], ...] = ()
 
 
 class SolverError(TensegError, RuntimeError):

@@ -57,7 +57,12 @@ def uss_unit_angle(n: int, length: float, width: float) -> float:
     n = check_int("n", n, 1, "units of the column")
     length = check_positive("length", length, "the column length l0, m")
     width = check_positive("width", width, "the column width w, m")
-    return math.atan(n * width / length)
+    alpha = math.atan(n * width / length)
+    if not alpha < 0.5 * math.pi * (1 - 1e-12):
+        raise StructureError(
+            f"width = {width:g} m is too large against length = {length:g} m for {n} units: "
+            "the units' members would be horizontal (alpha = 90 degrees); give a smaller width")
+    return alpha
 
 
 def box_unit_forces(alpha: float, f: float = 1.0) -> BoxUnitForces:
