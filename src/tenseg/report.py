@@ -143,9 +143,14 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
     ps = prestress(structure, loads=loads)
 
     unloaded = loads is None or not np.any(loads)
+    props = structure.member_properties
     if structure.force_density is not None:
         sigma = np.asarray(structure.force_density, dtype=float)
         fd_source = "as given in the structure"
+    elif props.known("force_density"):
+        sigma = props.force_density
+        fd_source = ("from the rest lengths and stiffnesses by the elastic law (2.6): "
+                     + props.sources["force_density"])
     elif ps.feasible:
         sigma = ps.force_density
         fd_source = ("computed by the prestress LP" if unloaded
@@ -157,6 +162,9 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
     if structure.stiffness is not None:
         kappa = np.asarray(structure.stiffness, dtype=float)
         k_source = "as given in the structure"
+    elif props.known("stiffness"):
+        kappa = props.stiffness
+        k_source = f"from the materials and sections: {props.sources['stiffness']}"
     else:
         kappa = np.ones(structure.n_members)
         k_source = "unit axial stiffness 1 N/m for every member (none given)"
@@ -176,8 +184,7 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
     residual = None
     sigma_eval = np.zeros(structure.n_members) if sigma is None else sigma
     res = equilibrium_residual(structure, sigma_eval, loads=loads)
-    free = ~structure.supports
-    residual = float(np.abs(res[free]).max()) if free.any() else 0.0
+    residual = float(np.abs(structure.restrict(res)).max(initial=0.0))
     scale = float(np.abs(sigma_eval * structure.lengths).max()) if sigma is not None else 0.0
     if sigma is not None and residual > 1e-8 * max(scale, 1.0):
         notes.append(f"the force densities are not in equilibrium: residual {residual:.3g} N "
@@ -207,7 +214,7 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6) 
         bars=structure.n_bars,
         strings=structure.n_strings,
         class_k=structure.class_k,
-        fixed_coordinates=int(structure.supports.sum()),
+        fixed_coordinates=int(structure.topology.n_fixed),
         rank=int(ss.rank),
         self_stress=int(ss.n_self_stress),
         mechanisms=int(ss.n_mechanisms),
