@@ -18,10 +18,12 @@ NULL = 1e-12
 
 def _check(s: Structure, r: SelfStressResult) -> None:
     A = equilibrium_matrix(s)
-    assert r.n_self_stress == s.n_members - r.rank
-    assert r.n_mechanisms == len(s.free_dofs) - r.rank
-    assert r.n_self_stress - r.n_mechanisms == s.n_members - len(s.free_dofs)
-    assert "holds" in r.maxwell_calladine
+    # Maxwell–Calladine from the explicit sets: the basis columns are checked below to
+    # be null vectors (residuals) and counted by an independent rank (matrix_rank).
+    s_explicit = np.linalg.matrix_rank(r.self_stress) if r.n_self_stress else 0
+    k_explicit = np.linalg.matrix_rank(r.mechanisms) if r.n_mechanisms else 0
+    assert s_explicit - k_explicit == s.n_members - len(s.free_dofs)
+    assert (s_explicit, k_explicit) == (r.n_self_stress, r.n_mechanisms)
     assert r.self_stress.shape == (s.n_members, r.n_self_stress)
     assert r.mechanisms.shape == (len(s.free_dofs), r.n_mechanisms)
     if r.n_self_stress:

@@ -161,3 +161,51 @@ def test_bad_structures():
 def test_elastic_basis_refuses_huge_dense():
     with pytest.raises(StructureError, match="stability"):
         elastic_basis(prism_tower(n=700))
+
+
+def _steel_tower(n: int):
+    """Prism tower of steel (E = 2.06e11 Pa): bars r = 1 cm, strings r = 2 mm, kappa = E A / L.
+
+    Force densities from the prestress LP (largest |sigma| = 1 N/m): a light
+    pretension against stiff members, so the prestress-stabilised mechanisms
+    are soft and the lowest elastic eigenvalue is about 6e-12 ||K||_inf.
+    """
+    from tenseg.statics.prestress import prestress
+
+    t = prism_tower(n=n)
+    radius = np.where(t.is_bar, 0.01, 0.002)
+    kappa = 2.06e11 * np.pi * radius**2 / t.lengths
+    return t, prestress(t).force_density, kappa
+
+
+def test_steel_tower_is_stable_against_the_rounding_level():
+    """The 100-stage steel tower: xi_min / ||K|| ~ 6e-12 is far above eps, so "stable".
+
+    The former fixed rtol = 1e-11 called it an infinitesimal mechanism.
+    """
+    t, sigma, kappa = _steel_tower(100)
+    res = stability(t, k=6, force_density=sigma, stiffness=kappa)
+    assert res.verdict == "stable"
+    ratio = res.smallest_elastic_eigenvalue / res.scale
+    assert 1e-12 < ratio < 1e-10
+    assert res.tolerance == pytest.approx(1000 * np.finfo(float).eps * res.scale)
+    assert res.margin == pytest.approx(res.smallest_elastic_eigenvalue / res.tolerance)
+    assert res.margin > 10
+    assert res.to_dict()["margin"] == pytest.approx(res.margin)
+    # the dense elastic spectrum agrees with the deflated sparse one
+    ref = stability(t, k=6, force_density=sigma, stiffness=kappa, method="dense")
+    np.testing.assert_allclose(res.lowest_elastic_eigenvalues, ref.lowest_elastic_eigenvalues,
+                               rtol=1e-6, atol=100 * res.tolerance)
+    # the old fixed threshold, still available as an override, says otherwise
+    assert stability(t, k=6, force_density=sigma, stiffness=kappa,
+                     rtol=1e-11).verdict == "infinitesimal mechanism"
+
+
+def test_tall_tower_stable_with_unit_stiffness():
+    """2000 stages: the deflated shift-invert solve gives "stable" (lowest ~ 1e-12 ||K||)."""
+    from tenseg.statics.prestress import prestress
+
+    t = prism_tower(n=2000)
+    sigma = prestress(t).force_density * 0.1
+    res = stability(t, k=3, force_density=sigma, stiffness=np.ones(t.n_members))
+    assert res.method == "sparse" and res.verdict == "stable" and res.margin > 1

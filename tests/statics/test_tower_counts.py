@@ -3,8 +3,9 @@
 The sparse method (block inverse iteration + Rayleigh–Ritz) is compared with
 LAPACK's QR with column pivoting (``scipy.linalg.qr(..., pivoting=True)``) on
 the same normalised matrix and the same tolerance, and with an explicit lower
-bound: every prism stage carries its own self-stress.  The 500-stage case is
-the one slow test of this part (a dense 4509 x 4503 pivoted QR).
+bound: every prism stage carries its own self-stress.  The QR runs at 200
+stages (about 2 s; at 500 it took 37 s); the 500-stage counts are checked by
+the certified sparse LU count against the explicit lower bound.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ def _stage_self_stresses(n: int, p: int = 3) -> np.ndarray:
     return X
 
 
-@pytest.mark.parametrize("n", [50, pytest.param(500, id="500-slow")])
+@pytest.mark.parametrize("n", [50, 200])
 def test_tower_counts(n):
     tower = prism_tower(n=n)
     A = equilibrium_matrix(tower)
@@ -68,3 +69,26 @@ def test_tower_counts(n):
     # ... and they lie in the computed self-stress space
     Q = np.linalg.qr(r.self_stress)[0]
     assert np.abs(X - Q @ (Q.T @ X)).max() < 1e-9
+    # the fast count agrees with both
+    fast = self_stress(tower, bases=False)
+    assert fast.method == "lu" and fast.rank == rank_qr
+
+
+@pytest.mark.parametrize("n", [500])
+def test_500_stage_counts_by_the_certified_lu(n):
+    """The 500-stage counts (s = 500, k = 506, 6 rigid) by the fast method, with bounds.
+
+    s >= 500 from the explicit per-stage self-stresses; r >= 4003 from the
+    certified pivots, so s = m - r <= 500: the two together fix s, and then
+    k = n_free - r.  The certificate (pivot gap, null-vector residual) is
+    the LU's own; the QR cross-check above runs at 200 stages.
+    """
+    tower = prism_tower(n=n)
+    A = equilibrium_matrix(tower)
+    r = self_stress(tower, bases=False)
+    assert r.method == "lu"
+    assert r.gap >= 1e6
+    X = _stage_self_stresses(n)
+    assert np.abs(A @ X).max() < 1e-12 and np.linalg.matrix_rank(X) == n  # s >= n
+    assert r.n_self_stress == n
+    assert (r.n_mechanisms, r.n_rigid_modes, r.n_internal_mechanisms) == (n + 6, 6, n)

@@ -194,11 +194,15 @@ class SelfStressResult(Result):
 
     @property
     def maxwell_calladine(self) -> str:
-        """The Maxwell–Calladine count s - k = m - n_free, written out."""
+        """The counts in the Maxwell–Calladine form s - k = m - n_free, written out.
+
+        A description, not a check: s and k are both derived from the one rank r,
+        so the relation holds by construction (tests check it with independent
+        self-stress and mechanism sets).
+        """
         s, k = self.n_self_stress, self.n_mechanisms
         m, nf = self.n_members, self.n_free_dofs
-        ok = "holds" if s - k == m - nf else "FAILS"
-        return (f"s - k = m - n_free {ok}: {s} - {k} = {s - k} and {m} - {nf} = {m - nf} "
+        return (f"s - k = m - n_free: {s} - {k} = {m} - {nf} = {m - nf} "
                 f"(s = {s} self-stress states, k = {k} mechanisms of which "
                 f"{self.n_rigid_modes} rigid, rank {self.rank})")
 
@@ -419,7 +423,10 @@ def _lu(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any] | None:
     except RuntimeError:  # an exactly zero pivot despite the perturbation
         return None
     zero = piv <= tol
-    lo = float(piv[zero].max()) if zero.any() else math.nan
+    if zero.any():
+        lo = float(piv[zero].max())
+    else:  # like the dense method: a null space of the longer side has no pivot
+        lo = 0.0 if np.count_nonzero(~zero) < max(rows, cols) else math.nan
     hi = float(piv[~zero].min()) if (~zero).any() else math.nan
     gap = math.inf if math.isnan(lo) or lo == 0.0 else (math.nan if math.isnan(hi) else hi / lo)
     if not gap >= LU_MIN_GAP:
