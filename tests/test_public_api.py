@@ -93,3 +93,24 @@ def test_every_generator_rejects_garbage_with_a_tenseg_error(name, bad):
             assert str(exc), f"{name}({p.kwarg}={bad!r}) raised an empty message"
         except Exception as exc:  # pragma: no cover - the failure message is the point
             pytest.fail(f"{name}({p.kwarg}={bad!r}) raised {type(exc).__name__}: {exc}")
+
+
+def test_import_is_lazy_and_every_name_resolves():
+    # `import tenseg` loads no SciPy (names load on first use, PEP 562) ...
+    import subprocess
+    import sys
+
+    code = ("import sys, tenseg; print(sorted(m for m in ('scipy', 'scipy.sparse', "
+            "'scipy.optimize', 'jsonschema', 'matplotlib', 'yaml') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"
+    # ... and every public name resolves to an object defined in its submodule
+    import tenseg
+
+    for name in tenseg.__all__:
+        assert getattr(tenseg, name) is getattr(
+            __import__(f"tenseg.{tenseg._EXPORTS[name]}", fromlist=[name]), name)
+    assert set(tenseg.__all__) <= set(dir(tenseg))
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        _ = tenseg.nope
