@@ -16,6 +16,7 @@ import pytest
 
 import tenseg.io as tio
 import test_io
+import test_io_members
 from tenseg import FileFormatError
 from tenseg.io.validate import MATERIAL_PROPERTIES, PROPERTIES, REQUIRED, schema_problems
 from tenseg.topologies import GENERATORS
@@ -31,6 +32,17 @@ VALID["loaded prism with metadata"] = lambda: json.loads(tio.dumps(
     test_io.loaded_prism(), metadata={"name": "p", "description": "d", "x-any": {"k": [1]}}))
 VALID["dim as 3.0 and indices as floats"] = lambda: {**_doc(GENERATORS["prism"]()), "dim": 3.0,
                                                      "bars": [[0.0, 4], [1, 5.0], [2, 3]]}
+VALID["sections and materials"] = lambda: _doc(test_io_members.steel_prism())
+VALID["rollers in 3-D"] = lambda: _doc(test_io_members.rollers_3d())
+VALID["rollers in 2-D"] = lambda: _doc(test_io_members.rollers_2d())
+VALID["roller spellings, per-member sections"] = lambda: {
+    **_doc(GENERATORS["prism"]()),
+    "supports": [[0, "xyz"], {"node": 1, "normal": [0, 0, 1]}, {"node": 2.0, "line": [1, 1, 0]},
+                 {"node": 3, "fixed": [[1, 0, 0], [0, 1.0, 1]]}, [3, "z"]],
+    "sections": {"bars": {"radius": [0.01, 0.02, 0.03], "inner_radius": 0},
+                 "strings": {"radius": 0.001, "inner_radius": [0.0] * 8 + [0.0005]}}}
+VALID["sections of one group"] = lambda: {
+    **_doc(GENERATORS["cross"]()), "sections": {"bars": {"radius": 1}, "strings": {"radius": 1}}}
 
 
 def _cross() -> dict:
@@ -89,12 +101,31 @@ MORE_INVALID: dict[str, Callable[[], Any]] = {
                                          if k not in ("dim", "strings")},
     "many bad members": lambda: {**_doc(GENERATORS["tower"](n=30)),
                                  "strings": [[-1, j] for j in range(200)]},
+    "roller of bad types": lambda: _with(supports=[{"node": True, "normal": "a", "fixed": 5}]),
+    "roller fixed rows mixed": lambda: _with(supports=[
+        {"node": 0, "fixed": [[1, 0], [1], "a", [0, 1, 2, 3], [1, "b"]]}]),
+    "roller without node, unknown keys": lambda: _with(supports=[{"plane": [1, 0], "x-a": 1}]),
+    "roller line short, node fractional": lambda: _with(supports=[{"node": 0.5, "line": [1]}]),
+    "roller among bad pairs": lambda: _with(supports=[[0], {"node": 0}, 5, [1, {"normal": [1]}],
+                                                      {"node": -2, "line": [1, "2"]}]),
+    "roller empty object": lambda: _with(supports=[{}]),
+    "sections groups bad": lambda: _with(sections={
+        "bars": 5, "strings": {"radius": [1, -1, "a", True], "inner_radius": [-1, "0"],
+                               "colour": 1}}),
+    "sections scalars bad": lambda: _with(sections={"bars": {"radius": 0, "inner_radius": "0.1"},
+                                                    "strings": {"radius": None}}),
+    "sections inner bool, radius list of lists": lambda: _with(sections={
+        "bars": {"radius": [[1]], "inner_radius": True}}),
+    "sections with an x- key": lambda: _with(sections={"x-note": 1, "bars": {}}),
+    "sections null": lambda: _with(sections=None),
 }
 
 
 def _invalid() -> dict[str, Callable[[], Any]]:
     cases: dict[str, Callable[[], Any]] = {f"test_io {name}": make
                                            for name, (make, _) in test_io.BAD.items()}
+    cases.update({f"test_io_members {name}": make
+                  for name, (make, _, _) in test_io_members.BAD.items()})
     cases.update(MORE_INVALID)
     return cases
 

@@ -14,7 +14,8 @@ node index pairs ``[i, j]``, the member vector being :math:`\mathbf n_j-\mathbf 
 (row k of :math:`\mathbf C` has -1 at i and +1 at j, eq. 2.3).  Optional keys:
 
 ====================  =====================================================
-``supports``          ``[[node, "xz"], ...]``: fixed coordinates of a node
+``supports``          ``[[node, "xz"], ...]``: fixed coordinates of a node; and
+                      rollers ``{"node": i, "normal" | "line" | "fixed": ...}``
 ``loads``             ``[[node, [fx, fy, fz]], ...]``: external forces W, N
 ``force_density``     sigma of every member, N/m, tension positive
 ``bar_stiffness``     kappa of the bars, N/m: one number, or one per bar
@@ -24,6 +25,8 @@ node index pairs ``[i, j]``, the member vector being :math:`\mathbf n_j-\mathbf 
 ``materials``         ``{"steel": {"density": ..., "youngs_modulus": ...,
                       "yield_strength": ...}}`` (SI)
 ``member_materials``  the material name of every member, or ``null``
+``sections``          ``{"bars": {"radius": r, "inner_radius": ri}, "strings":
+                      {...}}``: one number per group or one per member, m
 ``node_names``        one name per node; ``bar_names``, ``string_names`` alike
 ``name``              free text; so is ``description``
 ``x-...``             anything: user extensions
@@ -41,7 +44,8 @@ of 0``) and the file name: non-finite numbers (Python's ``json`` and YAML
 accept ``NaN``; tenseg does not) and the rules of the JSON Schema shipped as
 ``tenseg/schemas/tenseg-1.schema.json`` (draft 2020-12), checked with numpy
 (:mod:`tenseg.io.validate`); then the checks between keys (per-member list
-lengths, ``dim``, support letters and nodes, loads, materials); then the
+lengths, ``dim``, support letters and nodes, roller directions, section
+radii, loads, materials); then the
 :class:`~tenseg.Structure` itself, whose member checks (node indices in range,
 duplicate, self-joining and zero-length members) are reported at the
 member's path (:mod:`tenseg.io.document`).  Errors are

@@ -8,8 +8,9 @@ finds at once, with its path in the document:
 2. :func:`structure_from_doc`: the checks between keys that a schema cannot
    make and that a :class:`~tenseg.Structure` is not given in the document's
    terms: coordinate counts against ``dim``, per-member list lengths,
-   stiffness groups, support letters and nodes, one load per node, the
-   materials table;
+   stiffness and section groups, support letters and nodes, rollers (their
+   directions checked by :class:`~tenseg.supports.Roller` itself), one load
+   per node, the materials table;
 3. the :class:`~tenseg.Structure` constructor, which checks the members
    (indices in range, self-joining, duplicate and zero-length members) and
    the numbers.  Its :class:`~tenseg.StructureError` carries the place of
@@ -27,7 +28,9 @@ import numpy as np
 
 from ..errors import FileFormatError, StructureError
 from ..materials import Material
+from ..sections import Sections
 from ..structure import Structure
+from ..supports import Roller
 from .problems import Problems, fail, join_path
 from .validate import AXES, FORMAT, validate_document
 
@@ -77,12 +80,19 @@ def document_path(path: Sequence[str | int], doc: Mapping[str, Any]) -> str:
     ``("bars", 3)`` -> ``"bars/3"``.  A Structure has one stiffness and one
     material list over all members where the document has ``bar_stiffness``
     and ``string_stiffness`` (one number or a list each) and
-    ``member_materials``: those are translated.  An empty path, or one whose
-    first item is not a key of the document, gives the root ``""``.
+    ``member_materials``; and one array of sections where the document has
+    ``sections/bars`` and ``sections/strings``: those are translated.  An
+    empty path, or one whose first item is not a key of the document, gives
+    the root ``""``.
     """
     if not path:
         return ""
     head, *rest = path
+    if head == "sections" and "sections" in doc:
+        if rest and isinstance(rest[0], int):
+            group = "bars" if rest[0] < len(doc["bars"]) else "strings"
+            return f"sections/{group}" if group in doc["sections"] else "sections"
+        return "sections"
     if head == "stiffness" and rest and isinstance(rest[0], int):
         mb = len(doc["bars"])
         k = rest[0]
@@ -143,11 +153,112 @@ def _stiffness(doc: Mapping[str, Any], mb: int, ms: int, problems: Problems
     return np.concatenate(parts)
 
 
+def _group_array(value: Any, count: int, path: str, noun: str, problems: Problems
+                 ) -> np.ndarray | None:
+    """One number for a group of ``count`` members, or a list of one per member."""
+    try:
+        if isinstance(value, list):
+            if len(value) != count:
+                problems.add(path, f"{len(value)} values for {count} {noun}")
+                return None
+            return np.asarray(value, dtype=float).reshape(-1)
+        return np.full(count, float(value))
+    except OverflowError:
+        problems.add(path, "a value is too large for a number")
+        return None
+
+
+def _sections(doc: Mapping[str, Any], mb: int, ms: int, problems: Problems
+              ) -> Sections | None:
+    """``sections``: per group, ``radius`` and ``inner_radius`` (one number or one each)."""
+    spec = doc.get("sections")
+    if spec is None:
+        return None
+    radius, inner = [], []
+    ok = True
+    for group, count, noun in (("bars", mb, "bars"), ("strings", ms, "strings")):
+        path = f"sections/{group}"
+        radii = spec.get(group)
+        if radii is None:
+            if count:
+                problems.add(path, f"missing: sections are given, and every member needs one "
+                                   f"once one has (the {count} {noun} have none)")
+                ok = False
+            continue
+        r = _group_array(radii["radius"], count, f"{path}/radius", noun, problems)
+        ri = _group_array(radii.get("inner_radius", 0.0), count, f"{path}/inner_radius", noun,
+                          problems)
+        if r is None or ri is None:
+            ok = False
+            continue
+        # at the list that names member j (inner radii first), else the group's one number
+        key = ("radius" if isinstance(radii["radius"], list)
+               and not isinstance(radii.get("inner_radius"), list) else "inner_radius")
+        listed = isinstance(radii.get(key), list)
+        for j in np.flatnonzero(~(ri < r)).tolist():
+            problems.add(f"{path}/{key}/{j}" if listed else f"{path}/{key}",
+                         f"inner radius {float(ri[j])!r} of {noun[:-1]} {j} is not less than its "
+                         f"radius {float(r[j])!r} (0 <= inner_radius < radius; 0 is solid)")
+            ok = False
+            if not listed:
+                break  # one number for the whole group: one problem
+        radius.append(r)
+        inner.append(ri)
+    if not ok:
+        return None
+    return Sections(np.concatenate([np.zeros(0), *radius]),
+                    np.concatenate([np.zeros(0), *inner]))
+
+
+_ROLLER_MAKERS = {"normal": Roller.plane, "line": Roller.line, "fixed": Roller}
+
+
+def _roller(entry: Mapping[str, Any], k: int, dim: int, n: int, problems: Problems
+            ) -> Roller | None:
+    """A roller entry ``{"node": i, "normal" | "line" | "fixed": ...}`` (the schema has
+    checked its keys and types), its directions checked by :class:`Roller` itself."""
+    path = f"supports/{k}"
+    node = entry["node"]
+    (key,) = (kk for kk in entry if kk != "node")
+    if node >= n:
+        problems.add(f"{path}/node", f"node {node} does not exist (nodes 0..{n - 1})")
+        return None
+    value = entry[key]
+    rows = value if key == "fixed" else [value]
+    bad = False
+    for j, row in enumerate(rows):
+        if len(row) != dim:
+            where = f"{path}/{key}/{j}" if key == "fixed" else f"{path}/{key}"
+            problems.add(where, f"{len(row)} components, but dim is {dim}")
+            bad = True
+    if not bad and len(rows) > dim:
+        problems.add(f"{path}/{key}", f"{len(rows)} fixed directions, but a node of a {dim}-D "
+                                      f"structure has at most {dim}")
+        bad = True
+    if bad:
+        return None
+    try:
+        return _ROLLER_MAKERS[key](int(node), value)
+    except OverflowError:
+        problems.add(f"{path}/{key}", "a component is too large for a number")
+    except StructureError as exc:
+        problems.add(f"{path}/{key}", str(exc))
+    return None
+
+
 def _supports(doc: Mapping[str, Any], dim: int, n: int, problems: Problems
-              ) -> list[tuple[int, str]]:
+              ) -> list[tuple[int, str] | Roller]:
+    """Axis pairs and rollers, one per entry and in the document's order (a
+    StructureError's ``("supports", k)`` is then the entry's path)."""
     allowed = AXES[:dim]
-    spec = []
-    for k, (node, letters) in enumerate(doc.get("supports", [])):
+    spec: list[tuple[int, str] | Roller] = []
+    for k, entry in enumerate(doc.get("supports", [])):
+        if isinstance(entry, Mapping):
+            roller = _roller(entry, k, dim, n, problems)
+            if roller is not None:
+                spec.append(roller)
+            continue
+        node, letters = entry
         if node >= n:
             problems.add(f"supports/{k}", f"node {node} does not exist (nodes 0..{n - 1})")
         elif set(letters) - set(allowed):
@@ -238,6 +349,7 @@ def structure_from_doc(doc: Mapping[str, Any], source: str | None) -> Structure:
     supports = _supports(doc, int(dim), n, problems)
     W = _loads(doc, int(dim), n, problems)
     materials = _materials(doc, m, problems)
+    sections = _sections(doc, mb, ms, problems)
     problems.raise_if_any(source)
 
     def names(key: str) -> tuple[str, ...] | None:
@@ -249,7 +361,7 @@ def structure_from_doc(doc: Mapping[str, Any], source: str | None) -> Structure:
             force_density=doc.get("force_density"), stiffness=stiffness,
             rest_length=doc.get("rest_length"), mass=doc.get("mass"), materials=materials,
             node_names=names("node_names"), bar_names=names("bar_names"),
-            string_names=names("string_names"),
+            string_names=names("string_names"), sections=sections,
         )
     except StructureError as exc:
         path = document_path(getattr(exc, "path", ()), doc)
@@ -268,12 +380,31 @@ def _check_metadata(metadata: Mapping[str, Any] | None) -> dict[str, Any]:
     return meta
 
 
-def _group_stiffness(k: np.ndarray) -> float | list[float]:
+def _group_values(k: np.ndarray) -> float | list[float]:
     # One number when the whole group shares it: the common case, and easier to read.
     if k.size and np.all(k == k[0]):
         return float(k[0])
     values: list[float] = k.tolist()
     return values
+
+
+def _section_group(radius: np.ndarray, inner: np.ndarray) -> dict[str, Any]:
+    group: dict[str, Any] = {"radius": _group_values(radius)}
+    if inner.any():  # solid members: no inner radius written
+        group["inner_radius"] = _group_values(inner)
+    return group
+
+
+def _supports_doc(s: Structure) -> list[Any]:
+    """Axis pairs ``[node, "xz"]`` and rollers ``{"node": i, "fixed": [...]}``, by node."""
+    fixed = s.supports
+    entries: list[tuple[int, int, Any]] = [
+        (int(i), 0, [int(i), "".join(AXES[c] for c in np.flatnonzero(fixed[:, i]))])
+        for i in np.flatnonzero(fixed.any(axis=0))]
+    # the stored directions exactly: loading gives back the same Roller
+    entries += [(r.node, 1, r.to_dict()) for r in s.rollers]
+    entries.sort(key=lambda e: (e[0], e[1]))
+    return [e[2] for e in entries]
 
 
 def to_dict(structure: Structure, *, metadata: Mapping[str, Any] | None = None
@@ -294,10 +425,8 @@ def to_dict(structure: Structure, *, metadata: Mapping[str, Any] | None = None
     doc.update({k: meta[k] for k in META_KEYS if k in meta})
     doc.update(dim=s.dim, nodes=s.nodes.T.tolist(), bars=s.bars.tolist(),
                strings=s.strings.tolist())
-    if s.supports.any():
-        fixed = s.supports
-        doc["supports"] = [[int(i), "".join(AXES[c] for c in np.flatnonzero(fixed[:, i]))]
-                           for i in np.flatnonzero(fixed.any(axis=0))]
+    if s.supports.any() or s.rollers:
+        doc["supports"] = _supports_doc(s)
     if s.loads is not None:
         cols = np.flatnonzero(np.any(s.loads != 0, axis=0))
         doc["loads"] = [[int(i), f] for i, f in zip(cols.tolist(), s.loads[:, cols].T.tolist(),
@@ -305,8 +434,8 @@ def to_dict(structure: Structure, *, metadata: Mapping[str, Any] | None = None
     if s.force_density is not None:
         doc["force_density"] = s.force_density.tolist()
     if s.stiffness is not None:
-        doc["bar_stiffness"] = _group_stiffness(s.stiffness[: s.n_bars])
-        doc["string_stiffness"] = _group_stiffness(s.stiffness[s.n_bars:])
+        doc["bar_stiffness"] = _group_values(s.stiffness[: s.n_bars])
+        doc["string_stiffness"] = _group_values(s.stiffness[s.n_bars:])
     for key in ("rest_length", "mass"):
         if getattr(s, key) is not None:
             doc[key] = getattr(s, key).tolist()
@@ -322,6 +451,10 @@ def to_dict(structure: Structure, *, metadata: Mapping[str, Any] | None = None
                                        "yield_strength": float(m.yield_strength)}
                                 for name, m in table.items()}
         doc["member_materials"] = [None if m is None else m.name for m in s.materials]
+    if s.sections is not None:
+        sec, mb = s.sections, s.n_bars
+        doc["sections"] = {"bars": _section_group(sec.radius[:mb], sec.inner_radius[:mb]),
+                           "strings": _section_group(sec.radius[mb:], sec.inner_radius[mb:])}
     for key in ("node_names", "bar_names", "string_names"):
         if getattr(s, key) is not None:
             doc[key] = list(getattr(s, key))

@@ -43,7 +43,12 @@ force-density variables.  The sign convention is the book's and tenseg's:
 has loads, ``Pinned_nodes`` when it has supports, ``gamma`` and ``lambda``
 when it has force densities.  Stiffness, rest lengths, masses, materials and
 names have no agreed MATLAB names and are not written: use the tenseg format
-for them.  The JSON form holds the same variables, matrices as lists of rows
+for them.  Two things the convention cannot express are refused with a
+:class:`~tenseg.FileFormatError` rather than dropped, as they change the
+structure's statics: oblique supports (:class:`~tenseg.supports.Roller`;
+``Pinned_nodes`` fixes coordinates along the axes only) and cross-sections
+(no variable holds radii; with materials they define the stiffness and mass).
+The JSON form holds the same variables, matrices as lists of rows
 (``{"N": [[x...], [y...], [z...]], "C_b": [[-1, 0, 1, 0], ...], ...}``).
 """
 
@@ -323,6 +328,21 @@ def from_matlab_dict(d: Mapping[str, Any], *, source: str | None = None,
                            "MATLAB row or node number)")], source) from exc
 
 
+def _check_expressible(s: Structure) -> None:
+    """Refuse what the MATLAB variables cannot hold and would change the statics if dropped."""
+    if s.rollers:
+        nodes = ", ".join(str(r.node) for r in s.rollers)
+        raise FileFormatError(
+            f"the MATLAB convention cannot express oblique supports: node(s) {nodes} (0-based) "
+            "have rollers, and Pinned_nodes fixes coordinates along the axes only; save in the "
+            "tenseg format (.json, .yaml), or drop them with structure.replace(rollers=())")
+    if s.sections is not None:
+        raise FileFormatError(
+            "the MATLAB convention has no variable for cross-sections (which, with materials, "
+            "give the members' stiffness and mass); save in the tenseg format (.json, .yaml), "
+            "or drop them with structure.replace(sections=None)")
+
+
 def to_matlab_dict(structure: Structure, *, connectivity: str = "matrix",
                    dense: bool = False) -> dict[str, Any]:
     """The MATLAB variables of a structure (see the module docstring for the names).
@@ -334,12 +354,19 @@ def to_matlab_dict(structure: Structure, *, connectivity: str = "matrix",
         ``C_b``/``C_s`` connectivity matrices, or 1-based ``C_b_in``/``C_s_in``.
     dense : bool
         Nested lists (for JSON) instead of numpy arrays and sparse matrices.
+
+    Raises
+    ------
+    FileFormatError
+        The structure has rollers or cross-sections, which the convention
+        cannot express (see the module notes).
     """
     if not isinstance(structure, Structure):
         raise StructureError(f"expected a Structure; got {type(structure).__name__}")
     if connectivity not in ("matrix", "index"):
         raise FileFormatError(f"connectivity must be 'matrix' or 'index'; got {connectivity!r}")
     s = structure
+    _check_expressible(s)
 
     def out(a: Any, integral: bool = False) -> Any:
         if not dense:

@@ -56,7 +56,7 @@ def error(items: Sequence[tuple[str, str]], source: str | None) -> FileFormatErr
         more = f"\n  ... and {len(lines) - MAX_SHOWN} more" if len(lines) > MAX_SHOWN else ""
         text = f"{prefix}{len(lines)} problems:\n  {shown}{more}"
     err = FileFormatError(text)
-    err.problems = tuple(items)  # type: ignore[attr-defined]
+    err.problems = tuple(items)
     return err
 
 

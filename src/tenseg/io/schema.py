@@ -17,7 +17,13 @@ from importlib import resources
 from typing import Any
 
 from .problems import Problems, short, suggest
-from .validate import FLOAT_AS_TEXT_HINT, SHAPES, finite_problems, looks_like_float
+from .validate import (
+    FLOAT_AS_TEXT_HINT,
+    ROLLER_MESSAGE,
+    finite_problems,
+    looks_like_float,
+    shape_of,
+)
 
 __all__ = ["schema", "validate_with_schema"]
 
@@ -61,8 +67,10 @@ def _reword(err: Any, out: list[tuple[str, str]], done: set[tuple[str, str]]) ->
             if key not in inst and (path, key) not in done:
                 done.add((path, key))
                 out.append((join(key), "missing (a required key)"))
-    elif v in ("minItems", "maxItems", "items") and parts and (parts[0], len(parts)) in SHAPES:
-        out.append((path, f"expected {SHAPES[parts[0], len(parts)]}; got {short(inst)}"))
+    elif v in ("minItems", "maxItems", "items") and shape_of(parts) is not None:
+        out.append((path, f"expected {shape_of(parts)}; got {short(inst)}"))
+    elif v in ("minProperties", "maxProperties") and parts and parts[0] == "supports":
+        out.append((path, ROLLER_MESSAGE + short(inst)))
     elif v == "pattern" and parts and parts[0] == "supports":
         out.append((path, f"{inst!r} must be made of the letters 'x', 'y', 'z' that name "
                           "the fixed coordinates"))

@@ -44,12 +44,17 @@ __all__ = [
     "MATERIAL_PROPERTIES",
     "PROPERTIES",
     "REQUIRED",
+    "ROLLER_KEYS",
+    "ROLLER_MESSAGE",
+    "SECTION_GROUPS",
+    "SECTION_KEYS",
     "SHAPES",
     "VERSION",
     "check_version",
     "finite_problems",
     "looks_like_float",
     "schema_problems",
+    "shape_of",
     "validate_document",
 ]
 
@@ -61,9 +66,18 @@ AXES = "xyz"
 #: The keys of a document, in the schema's order, and those it must have.
 PROPERTIES = ("format", "name", "description", "dim", "nodes", "bars", "strings", "supports",
               "loads", "force_density", "bar_stiffness", "string_stiffness", "rest_length",
-              "mass", "materials", "member_materials", "node_names", "bar_names", "string_names")
+              "mass", "materials", "member_materials", "sections", "node_names", "bar_names",
+              "string_names")
 REQUIRED = ("format", "dim", "nodes", "bars", "strings")
 MATERIAL_PROPERTIES = ("density", "youngs_modulus", "yield_strength")
+#: The keys of a roller entry of ``supports``: the node and one of the three others.
+ROLLER_KEYS = ("node", "normal", "line", "fixed")
+#: The groups of ``sections`` and the keys of a group.
+SECTION_GROUPS = ("bars", "strings")
+SECTION_KEYS = ("radius", "inner_radius")
+#: The message of a roller entry without exactly one of normal, line and fixed.
+ROLLER_MESSAGE = ("a roller is {\"node\": i} with exactly one of 'normal' (slides on a plane), "
+                  "'line' (slides along a line) or 'fixed' (fixed directions); got ")
 
 #: Shapes named in messages when a list has the wrong number of items: (top key, depth).
 SHAPES = {
@@ -73,6 +87,13 @@ SHAPES = {
     ("supports", 2): "a pair [node, 'xyz']",
     ("loads", 2): "a pair [node, [fx, fy, fz]]",
     ("loads", 3): "a force [fx, fy] or [fx, fy, fz]",
+}
+# The same inside a roller entry of supports: (key, depth).
+_ROLLER_SHAPES = {
+    ("normal", 3): "a direction [x, y] or [x, y, z]",
+    ("line", 3): "a direction [x, y] or [x, y, z]",
+    ("fixed", 3): "a list of 1 to 3 directions [[x, y, z], ...]",
+    ("fixed", 4): "a direction [x, y] or [x, y, z]",
 }
 FLOAT_AS_TEXT_HINT = (" (YAML reads a number without a decimal point, such as 1e-5, as text: "
                       "write 1.0e-5)")
@@ -268,8 +289,15 @@ def _array(value: Any, parts: Parts, rule: Rule, rep: _Report) -> None:
         _values(value, parts, rule, rep)
 
 
+def shape_of(parts: Parts | list[Any]) -> str | None:
+    """The shape named in a message about the list at ``parts``, or None (no such list)."""
+    if len(parts) >= 3 and parts[0] == "supports" and isinstance(parts[2], str):
+        return _ROLLER_SHAPES.get((parts[2], len(parts)))
+    return SHAPES.get((str(parts[0]), len(parts))) if parts else None
+
+
 def _shape(row: list[Any], parts: Parts, rep: _Report) -> None:
-    rep.add(parts, f"expected {SHAPES[str(parts[0]), len(parts)]}; got {short(row)}")
+    rep.add(parts, f"expected {shape_of(parts)}; got {short(row)}")
 
 
 def _rows(value: Any, key: str, rep: _Report, *, lo: int, hi: int, rule: Rule,
@@ -295,14 +323,18 @@ def _rows(value: Any, key: str, rep: _Report, *, lo: int, hi: int, rule: Rule,
                 range(min(len(row), hi)) if tuple_items else None)
 
 
-def _pair_rows(value: Any, key: str, rep: _Report, second: Any) -> None:
-    """Supports and loads: lists of pairs ``[node, second]``."""
+def _pair_rows(value: Any, key: str, rep: _Report, second: Any, mapping: Any = None) -> None:
+    """Supports and loads: lists of pairs ``[node, second]`` (or, with ``mapping``, objects
+    checked by it: the schema's ``if object then ... else pair``)."""
     parts: Parts = (key,)
     if not isinstance(value, list):
         rep.add(parts, _type_message(value, "'array'"))
         return
     for i, row in enumerate(value):
         here = (*parts, i)
+        if mapping is not None and isinstance(row, dict):
+            mapping(row, here, rep)
+            continue
         if not isinstance(row, list):
             rep.add(here, _type_message(row, "'array'"))
             continue
@@ -323,7 +355,8 @@ def _letters(value: Any, parts: Parts, rep: _Report) -> None:
                        "the fixed coordinates")
 
 
-def _force(value: Any, parts: Parts, rep: _Report) -> None:
+def _point(value: Any, parts: Parts, rep: _Report) -> None:
+    """``#/$defs/point``: 2 or 3 numbers (a force, a direction)."""
     if not isinstance(value, list):
         rep.add(parts, _type_message(value, "'array'"))
         return
@@ -332,12 +365,12 @@ def _force(value: Any, parts: Parts, rep: _Report) -> None:
     _values(value, parts, _NUMBER, rep)
 
 
-def _stiffness(value: Any, parts: Parts, rep: _Report) -> None:
-    """One positive number, or a list of them."""
+def _number_or_list(value: Any, parts: Parts, rep: _Report, rule: Rule = _POSITIVE) -> None:
+    """One number, or a list of them, under ``rule`` (positive: a stiffness, a radius)."""
     if isinstance(value, list):
-        _values(value, parts, _POSITIVE, rep)
+        _values(value, parts, rule, rep)
     elif _is_number(value):
-        for message in _value_messages(value, _POSITIVE):
+        for message in _value_messages(value, rule):
             rep.add(parts, message)
     else:
         rep.add(parts, _type_message(value, "'number', 'array'"))
@@ -374,6 +407,42 @@ def _materials(value: Any, parts: Parts, rep: _Report) -> None:
                 rep.add((*here, key), message)
 
 
+def _roller(value: dict[Any, Any], parts: Parts, rep: _Report) -> None:
+    """``#/$defs/roller``: ``{"node": i}`` and one of normal, line (a direction each) or
+    fixed (1 to 3 directions)."""
+    for key in _object(value, parts, rep, ROLLER_KEYS, ("node",), False):
+        here = (*parts, key)
+        if key == "node":
+            _scalar(value[key], here, rep, _INDEX)
+        elif key != "fixed":
+            _point(value[key], here, rep)
+        elif not isinstance(value[key], list):
+            rep.add(here, _type_message(value[key], "'array'"))
+        else:
+            if not 1 <= len(value[key]) <= 3:
+                _shape(value[key], here, rep)
+            for j, row in enumerate(value[key]):
+                _point(row, (*here, j), rep)
+    if len(value) != 2:  # minProperties, maxProperties
+        rep.add(parts, ROLLER_MESSAGE + short(value))
+
+
+def _sections(value: Any, parts: Parts, rep: _Report) -> None:
+    """``{"bars": group, "strings": group}``, a group ``{"radius": r, "inner_radius": ri}``."""
+    if not isinstance(value, dict):
+        rep.add(parts, _type_message(value, "'object'"))
+        return
+    for group in _object(value, parts, rep, SECTION_GROUPS, (), False):
+        here = (*parts, group)
+        radii = value[group]
+        if not isinstance(radii, dict):
+            rep.add(here, _type_message(radii, "'object'"))
+            continue
+        for key in _object(radii, here, rep, SECTION_KEYS, ("radius",), False):
+            _number_or_list(radii[key], (*here, key), rep,
+                            _POSITIVE if key == "radius" else _NON_NEGATIVE)
+
+
 def _scalar(value: Any, parts: Parts, rep: _Report, rule: Rule) -> None:
     for message in _value_messages(value, rule):
         rep.add(parts, message)
@@ -401,13 +470,13 @@ def _check_key(key: str, value: Any, rep: _Report) -> None:
     elif key in ("bars", "strings"):
         _rows(value, key, rep, lo=2, hi=2, rule=_INDEX, tuple_items=True)
     elif key == "supports":
-        _pair_rows(value, key, rep, _letters)
+        _pair_rows(value, key, rep, _letters, _roller)
     elif key == "loads":
-        _pair_rows(value, key, rep, _force)
+        _pair_rows(value, key, rep, _point)
     elif key == "force_density":
         _array(value, parts, _NUMBER, rep)
     elif key in ("bar_stiffness", "string_stiffness"):
-        _stiffness(value, parts, rep)
+        _number_or_list(value, parts, rep)
     elif key == "rest_length":
         _array(value, parts, _POSITIVE, rep)
     elif key == "mass":
@@ -416,6 +485,8 @@ def _check_key(key: str, value: Any, rep: _Report) -> None:
         _materials(value, parts, rep)
     elif key == "member_materials":
         _array(value, parts, _STRING_OR_NULL, rep)
+    elif key == "sections":
+        _sections(value, parts, rep)
     else:  # node_names, bar_names, string_names
         _array(value, parts, _STRING, rep)
 
