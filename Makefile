@@ -16,12 +16,12 @@ $(STAMP): pyproject.toml
 demo: $(STAMP)
 	$(VENV)/bin/tenseg analyze prism
 
-test: $(STAMP)
-	$(PY) -m ruff check src tests benchmarks examples docs
+test: lint
 	$(PY) -m pytest -q
 
 lint: $(STAMP)
 	$(PY) -m ruff check src tests benchmarks examples docs
+	$(PY) -m mypy
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_tower.py

@@ -39,10 +39,11 @@ import dataclasses
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import scipy.sparse as sp
+from numpy.typing import ArrayLike
 
 from .elastic import MemberProperties, resolve_members
 from .errors import StructureError
@@ -197,6 +198,32 @@ class Structure:
     string_names: tuple[str, ...] | None = None
     sections: Sections | None = None
     rollers: tuple[Roller, ...] = ()
+
+    if TYPE_CHECKING:
+        # Set in __post_init__ and not fields at run time: the checked topology, and the
+        # cache of geometry-derived quantities shared by copies (see `derived`).
+        _topology: Topology = field(init=False)
+        _geometry_cache: dict[str, Any] = field(init=False)
+
+        # What the generated __init__ accepts; the fields above hold the checked values.
+        def __init__(
+            self,
+            nodes: ArrayLike,
+            bars: ArrayLike = ...,
+            strings: ArrayLike = ...,
+            supports: Any = None,
+            loads: ArrayLike | None = None,
+            force_density: ArrayLike | None = None,
+            stiffness: ArrayLike | None = None,
+            rest_length: ArrayLike | None = None,
+            mass: ArrayLike | None = None,
+            materials: Material | Iterable[Material | None] | None = None,
+            node_names: Sequence[str] | None = None,
+            bar_names: Sequence[str] | None = None,
+            string_names: Sequence[str] | None = None,
+            sections: Any = None,
+            rollers: Iterable[Roller] = (),
+        ) -> None: ...
 
     # ------------------------------------------------------------------ build
     def __post_init__(self) -> None:

@@ -404,7 +404,7 @@ class Topology:
     @cached_property
     def supported_nodes(self) -> np.ndarray:
         """Mask over nodes: True where any direction is fixed."""
-        mask = self.supports.any(axis=0).copy()
+        mask = np.array(self.supports.any(axis=0), dtype=bool)
         for r in self.rollers:
             mask[r.node] = True
         return _frozen(mask)

@@ -195,7 +195,7 @@ def _renumber(value: Any, node_map: Any) -> tuple[Any, ...]:
     for x in value:
         if not dataclasses.is_dataclass(x) or isinstance(x, type):
             raise StructureError(f"cannot renumber the nodes of {x!r}: not a dataclass")
-        out.append(dataclasses.replace(x, node=int(node_map[x.node])))
+        out.append(dataclasses.replace(x, node=int(node_map[cast(Any, x).node])))
     return tuple(out)
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, Literal, overload
 
 import yaml
 
@@ -54,6 +54,15 @@ def _from_text(text: str, fmt: str | None, source: str | None, with_metadata: bo
     return from_dict(doc, with_metadata=with_metadata, source=source)
 
 
+@overload
+def loads(text: str | bytes, format: str = ..., *, with_metadata: Literal[False] = ...,
+          source: str | None = ...) -> Structure: ...
+@overload
+def loads(text: str | bytes, format: str = ..., *, with_metadata: Literal[True],
+          source: str | None = ...) -> tuple[Structure, dict[str, Any]]: ...
+@overload
+def loads(text: str | bytes, format: str = ..., *, with_metadata: bool,
+          source: str | None = ...) -> Structure | tuple[Structure, dict[str, Any]]: ...
 def loads(text: str | bytes, format: str = "json", *, with_metadata: bool = False,
           source: str | None = None) -> Structure | tuple[Structure, dict[str, Any]]:
     """Read a structure from a string in ``"json"``, ``"yaml"`` or ``"matlab-json"``.
@@ -94,6 +103,15 @@ def dumps(structure: Structure, format: str = "json", *,
                               "must be plain JSON: text, numbers, lists, mappings)") from exc
 
 
+@overload
+def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None = ...,
+         with_metadata: Literal[False] = ...) -> Structure: ...
+@overload
+def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None = ...,
+         with_metadata: Literal[True]) -> tuple[Structure, dict[str, Any]]: ...
+@overload
+def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None = ...,
+         with_metadata: bool) -> Structure | tuple[Structure, dict[str, Any]]: ...
 def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None = None,
          with_metadata: bool = False) -> Structure | tuple[Structure, dict[str, Any]]:
     """Read a structure file.

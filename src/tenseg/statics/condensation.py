@@ -250,7 +250,7 @@ def condense(K_or_structure: Structure | Any, internal_nodes: Any, *, dim: int |
             X = pinv @ K_ei
             method = "pinv"
             consistent = bool(np.linalg.norm(K_ii @ X - K_ei)
-                              <= 1e-8 * max(np.linalg.norm(K_ei), 1e-300) + 1e-300)
+                              <= 1e-8 * max(float(np.linalg.norm(K_ei)), 1e-300) + 1e-300)
             A = np.zeros((len(internal), n))
             A[:, external] = K_ei
             A[:, internal] = K_ii

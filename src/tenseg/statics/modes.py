@@ -333,6 +333,7 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
             vals, vecs = sla.eigh(A, subset_by_index=[lo, hi])
         used = "dense"
     else:
+        assert k is not None  # the sparse solver needs k (checked above)
         Ks = sp.csr_matrix(K)
         if which == "lowest":
             vals, vecs = lowest_eigenpairs(Ks, int(k), scale=norm_inf(Ks))

@@ -142,13 +142,12 @@ class PrestressResult(Result):
 
 def _lp(c: np.ndarray, A_ub: sp.csr_matrix, b_ub: np.ndarray, A_eq: sp.csr_matrix,
         b_eq: np.ndarray, bounds: np.ndarray) -> Any:
-    if A_eq.shape[0] == 0:  # every coordinate fixed: no equilibrium rows
-        A_eq, b_eq = None, None
+    eq = A_eq.shape[0] > 0  # none when every coordinate is fixed: no equilibrium rows
     # dual simplex: measured fastest on these sparse problems (500-stage tower)
     from scipy.optimize import linprog  # lazily: `import tenseg` stays fast
 
-    return linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq, bounds=bounds,
-                   method="highs-ds")
+    return linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq if eq else None,
+                   b_eq=b_eq if eq else None, bounds=bounds, method="highs-ds")
 
 
 def _binding(structure: Structure, x: np.ndarray, margin: float, tol: float) -> str:

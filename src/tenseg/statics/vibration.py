@@ -181,6 +181,7 @@ def natural_frequencies(structure: Structure, *, mass: str = "lumped", k: int | 
         except RuntimeError as exc:
             raise SolverError(f"factorising K - s M failed ({exc})") from None
         op = spla.LinearOperator((n, n), matvec=lu.solve, dtype=float)
+        assert k is not None  # the sparse solver needs k (checked above)
         try:
             vals, vecs = spla.eigsh(K, k=int(k), M=M, sigma=shift, OPinv=op, which="LM")
         except spla.ArpackNoConvergence as exc:

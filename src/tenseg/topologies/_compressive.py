@@ -19,6 +19,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import StructureError
 from ..structure import Structure
@@ -40,7 +41,7 @@ class Assembly:
         self._strings: list[np.ndarray] = []
         self._string_force: list[np.ndarray] = []
 
-    def add_nodes(self, X: np.ndarray) -> np.ndarray:
+    def add_nodes(self, X: ArrayLike) -> np.ndarray:
         """Append the columns of ``X`` (d, k) as nodes; return their indices."""
         X = np.asarray(X, dtype=float).reshape(self.dim, -1)
         idx = np.arange(self.n_nodes, self.n_nodes + X.shape[1])

@@ -139,15 +139,18 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     reps = np.sort(first_m)
     n_groups = len(reps)
 
+    def total(arr: np.ndarray) -> np.ndarray:
+        return np.bincount(gid, weights=arr, minlength=n_groups)
+
     def add(arr: np.ndarray | None) -> np.ndarray | None:
-        return None if arr is None else np.bincount(gid, weights=arr, minlength=n_groups)
+        return None if arr is None else total(arr)
 
     rest = None
     if s.rest_length is not None:
         if s.stiffness is None:
             rest = s.rest_length[reps]
         else:
-            rest = add(s.stiffness * s.rest_length) / add(s.stiffness)
+            rest = total(s.stiffness * s.rest_length) / total(s.stiffness)
     new_members = members[reps]
     is_bar = s.is_bar[reps]
     mb = int(is_bar.sum())

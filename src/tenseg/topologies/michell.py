@@ -176,8 +176,8 @@ def michell_forces(q: int, phi: float, beta: float, theta: float = math.pi / 2,
                 t_new, f_new = Omega @ np.array([t_in, f_in])
             tp[k, i] = t_new    # t_ki: conjugate member n_ik -> n_{i+1,k}
             fp[i, k] = f_new    # f_ik: spiral member n_ik -> n_{i,k+1}
-    band = np.add.outer(np.arange(q), np.arange(q))
-    pb = np.where(band < q, p[np.minimum(band, q - 1)], np.nan)
+    bands = np.add.outer(np.arange(q), np.arange(q))
+    pb = np.where(bands < q, p[np.minimum(bands, q - 1)], np.nan)
     return fp / pb, tp / pb
 
 
@@ -227,7 +227,7 @@ def michell_topology(q: int = 4, phi: float | None = None, beta: float | None = 
     q = check_int("q", q, 1, "order of the Michell topology")
     if (a is None) != (c is None):
         raise StructureError("give both a and c, or neither (then phi and beta)")
-    if a is not None:
+    if a is not None and c is not None:  # both or neither (checked above)
         if phi is not None or beta is not None:
             raise StructureError("give either (phi, beta) or (a, c), not both")
         phi, beta = michell_angles(a, c)

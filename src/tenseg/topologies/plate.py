@@ -52,8 +52,8 @@ def hexagonal_lattice(rings: int) -> np.ndarray:
     Points are ordered ring by ring, counter-clockwise.
     """
     m = check_int("rings", rings, 1, "the number of rings of a hexagonal plate") - 1
-    a, b = np.meshgrid(np.arange(-m, m + 1), np.arange(-m, m + 1), indexing="ij")
-    a, b = a.ravel(), b.ravel()
+    a, b = (g.ravel() for g in np.meshgrid(np.arange(-m, m + 1), np.arange(-m, m + 1),
+                                           indexing="ij"))
     dist = np.maximum(np.maximum(np.abs(a), np.abs(b)), np.abs(a + b))
     keep = dist <= m
     a, b, dist = a[keep], b[keep], dist[keep]

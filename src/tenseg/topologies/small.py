@@ -244,7 +244,9 @@ def class1_prism(h: float = 0.8, length: float = 1.0, *, alpha: float | None = N
                       [2, 5], [4, 1], [6, 3]]) - 1
     lookup = {tuple(sorted(inv[m].tolist())): k for k, m in enumerate(s.strings)}
     src = np.array([lookup[tuple(sorted(pq.tolist()))] for pq in pairs])
-    sigma = np.concatenate([np.full(3, -lambda_), s.gamma[src]])
+    gamma = s.gamma
+    assert gamma is not None  # regular_prism sets the force densities
+    sigma = np.concatenate([np.full(3, -lambda_), gamma[src]])
     return Structure(N, bars=[[0, 1], [2, 3], [4, 5]], strings=pairs, force_density=sigma,
                      node_names=tuple(f"n{k}" for k in range(1, 7)),
                      bar_names=("b1", "b2", "b3"),

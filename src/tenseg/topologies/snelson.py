@@ -36,10 +36,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..design.prism import check_bar_count as _check_p
 from ..errors import InfeasibleError, StructureError
 from ..structure import Structure
 from ..validation import check_int, check_positive, check_real
-from .prism import _check_p
 from .registry import Param, register
 
 __all__ = ["snelson_tower", "snelson_tower_geometry"]
