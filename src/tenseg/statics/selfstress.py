@@ -541,7 +541,8 @@ def _self_stress(structure: Structure, method: str, rt: float | None,
         if method == "auto":
             method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
         if method == "sparse" and min(rows, cols) > 0:
-            out = _sparse(Abar, rt)
+            with blas_threads(max(rows, cols)):  # its dense block QRs and SVDs
+                out = _sparse(Abar, rt)
         else:  # also the degenerate sparse cases (no members or no free coordinates)
             method = "dense"
             with blas_threads(max(rows, cols)):
