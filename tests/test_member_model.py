@@ -9,6 +9,7 @@ import scipy.linalg as sla
 from tenseg import STEEL, Structure, StructureError
 from tenseg.members import lumped_node_masses, mass_matrix
 from tenseg.sections import CrossSection, Sections
+from tenseg.statics.modes import modes
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.statics.vibration import natural_frequencies
 from tenseg.topologies import planar_cross, prism_tower, regular_prism
@@ -144,3 +145,19 @@ def test_node_without_mass_is_named():
                   force_density=0.0, supports=[(0, "xy")])
     with pytest.raises(StructureError, match="node 2 has no mass"):
         natural_frequencies(s)
+
+
+def test_modes_with_mass_gives_natural_frequencies():
+    # modes(s, mass=...) is the natural-frequency problem K h = omega^2 M h
+    t = prism_tower(n=5)
+    s = (t.with_materials(STEEL).with_sections(bars=CrossSection(0.01), strings=0.002)
+         .with_force_density(t.force_density * 100).with_supports([(i, "xyz") for i in range(3)]))
+    r = modes(s, mass="consistent", k=5)
+    K = stiffness_matrix(s).toarray()
+    M = mass_matrix(s, "consistent").toarray()
+    np.testing.assert_allclose(r.eigenvalues, sla.eigh(K, M, eigvals_only=True)[:5], rtol=1e-6)
+    np.testing.assert_allclose(r.frequencies, np.sqrt(r.eigenvalues) / (2 * np.pi), rtol=1e-12)
+    assert r.mass == "consistent"
+    assert r.to_dict()["frequencies"] == pytest.approx(list(r.frequencies))
+    with pytest.raises(StructureError, match="need a Structure"):
+        modes(K, mass="lumped")

@@ -25,6 +25,7 @@ from tenseg.topologies import GENERATORS, build, prism_tower
 prestress_mod = importlib.import_module("tenseg.statics.prestress")
 rigid_mod = importlib.import_module("tenseg.statics.rigid")
 ss_mod = importlib.import_module("tenseg.statics.selfstress")
+eq_mod = importlib.import_module("tenseg.statics.equilibrium")
 
 
 def _svd_counts(structure) -> tuple[int, int, int]:
@@ -98,7 +99,7 @@ def _count_calls(monkeypatch, module, name):
 
 def test_analyze_builds_each_derived_quantity_once(monkeypatch):
     """The equilibrium matrix, the rigid motions and the rank are computed once per analysis."""
-    matrix = _count_calls(monkeypatch, ss_mod, "equilibrium_matrix")
+    matrix = _count_calls(monkeypatch, eq_mod, "equilibrium_columns")  # the builder
     rigid = _count_calls(monkeypatch, rigid_mod, "_rigid_motions")
     lu = _count_calls(monkeypatch, ss_mod, "_lu")
     dense = _count_calls(monkeypatch, ss_mod, "_dense")

@@ -52,6 +52,7 @@ __all__ = [
     "equilibrium_residual",
     "free_dof_residual",
     "resolve_loads",
+    "shared_equilibrium_matrix",
     "support_reactions",
 ]
 
@@ -138,13 +139,19 @@ def equilibrium_matrix(structure: Structure, *, normalized: bool = False) -> sp.
     True
     """
     as_structure(structure)
-    A = _equilibrium_matrix(structure, normalized)
+    A = shared_equilibrium_matrix(structure, normalized=normalized)
     # the cached matrix is shared by every analysis of this geometry: callers get a copy
     return A.copy()
 
 
-def _equilibrium_matrix(structure: Structure, normalized: bool) -> sp.csr_matrix:
-    """The cached equilibrium matrix on the free coordinates (do not modify it)."""
+def shared_equilibrium_matrix(structure: Structure, *, normalized: bool = False
+                              ) -> sp.csr_matrix:
+    """The equilibrium matrix built once per geometry and shared by the analyses.
+
+    The same object for every copy of the structure that keeps its nodes,
+    members and supports (:func:`tenseg.structure.derived`): read it, do not
+    modify it (:func:`equilibrium_matrix` returns a copy).
+    """
     def build() -> sp.csr_matrix:
         vecs = structure.directions if normalized else structure.M
         full = equilibrium_columns(vecs, structure.members, structure.n_nodes)

@@ -50,7 +50,7 @@ _SEED = 20090101  # ARPACK's start vector: fixed, so results are reproducible
 
 @dataclass(frozen=True, eq=False)
 class ModesResult(Result):
-    """Modes (eigenvalues) and modal vectors of a stiffness matrix.
+    r"""Modes (eigenvalues) and modal vectors of a stiffness matrix.
 
     Attributes
     ----------
@@ -68,6 +68,14 @@ class ModesResult(Result):
         Indices into ``vec(H)`` of the matrix coordinates.
     structure : Structure or None
         The structure, when the modes were computed from one (used by :meth:`plot`).
+    mass : str or None
+        ``"lumped"`` or ``"consistent"`` when these are natural modes
+        (:math:`\mathbf K\mathbf h = \omega^2\mathbf M\mathbf h`, ``modes(s, mass=...)``):
+        the eigenvalues are then :math:`\omega^2` (1/s^2) and the vectors
+        M-orthonormal.
+    frequencies : numpy.ndarray or None
+        Natural frequencies f (Hz) of the natural modes (negative for
+        negative :math:`\omega^2`, see :mod:`tenseg.statics.vibration`).
 
     ``.plot(i=None, ax=None, scale=None)`` draws the spectrum, or the structure
     displaced along mode ``i`` (:func:`tenseg.plot.plot_modes`).
@@ -80,6 +88,8 @@ class ModesResult(Result):
     n_nodes: int | None = None
     free_dofs: np.ndarray | None = None
     structure: Structure | None = field(default=None, repr=False)
+    mass: str | None = None
+    frequencies: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.eigenvalues)
@@ -115,8 +125,13 @@ class ModesResult(Result):
             "eigenvalues": self.eigenvalues,
             "n_dofs": int(self.vectors.shape[0]),
         }
+        if self.mass is not None:
+            out["mass"] = self.mass
+            out["frequencies"] = self.frequencies
         if include_vectors:
-            if self.dim is not None and self.free_dofs is not None:
+            if self.structure is not None and self.structure.topology.has_rollers:
+                out["shapes"] = self.shapes()
+            elif self.dim is not None and self.free_dofs is not None:
                 out["shapes"] = self.shapes()
             else:
                 out["vectors"] = self.vectors.T
@@ -263,7 +278,7 @@ def _as_matrix(K: Any) -> Any:
 
 def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str = "lowest",
           method: str = "auto", dim: int | None = None, force_density: Any = None,
-          stiffness: Any = None) -> ModesResult:
+          stiffness: Any = None, mass: str | None = None) -> ModesResult:
     r"""Modes and modal vectors, :math:`\mathbf K\mathbf h_\xi = \xi\mathbf h_\xi` (Sec. 2.5.1).
 
     Parameters
@@ -284,6 +299,12 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
         as (d, n) displacements (all coordinates free).
     force_density, stiffness : array_like, optional
         Passed to :func:`stiffness_matrix` when a structure is given.
+    mass : {"lumped", "consistent"}, optional
+        Natural modes instead: :math:`\mathbf K\mathbf h = \omega^2\mathbf M\mathbf h`
+        with the members' mass matrix (:func:`tenseg.members.mass_matrix`;
+        the structure needs masses, or materials and sections), solved by
+        :func:`tenseg.statics.vibration.natural_frequencies`; the result
+        carries the ``frequencies`` (Hz).  Lowest modes only.
 
     Returns
     -------
@@ -302,6 +323,21 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
     if method not in ("auto", "dense", "sparse"):
         raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
     structure = structure_or_K if isinstance(structure_or_K, Structure) else None
+    if mass is not None:
+        if structure is None:
+            raise StructureError("natural modes (mass=...) need a Structure, not a matrix")
+        if which != "lowest":
+            raise StructureError("natural modes (mass=...) are computed lowest first; "
+                                 "leave which='lowest'")
+        from .vibration import natural_frequencies
+
+        vib = natural_frequencies(structure, mass=mass, k=k, method=method,
+                                  force_density=force_density, stiffness=stiffness)
+        return ModesResult(
+            eigenvalues=vib.eigenvalues, vectors=vib.vectors, method=vib.method,
+            dim=structure.dim, n_nodes=structure.n_nodes,
+            free_dofs=None if structure.topology.has_rollers else structure.free_dofs,
+            structure=structure, mass=mass, frequencies=vib.frequencies)
     if structure is not None:
         K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
         dim, n_nodes = structure.dim, structure.n_nodes

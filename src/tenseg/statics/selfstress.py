@@ -74,7 +74,7 @@ from .._threads import blas_threads
 from ..errors import SolverError, StructureError
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure, derived
-from .equilibrium import equilibrium_matrix
+from .equilibrium import shared_equilibrium_matrix
 from .rigid import rigid_motions
 
 __all__ = ["AUTO_SPARSE_SIZE", "SelfStressResult", "rank_tolerance", "self_stress"]
@@ -99,8 +99,7 @@ _METHODS = ("auto", "dense", "sparse", "lu")
 
 def normalized_equilibrium_matrix(structure: Structure) -> sp.csr_matrix:
     """The normalised equilibrium matrix, built once per geometry (shared: do not modify)."""
-    return derived(structure, "equilibrium_matrix:normalized",
-                   lambda: equilibrium_matrix(structure, normalized=True))
+    return shared_equilibrium_matrix(structure, normalized=True)
 
 
 def rank_tolerance(shape: tuple[int, int], sigma_max: float, rtol: float | None = None) -> float:
