@@ -135,7 +135,8 @@ def test_natural_frequencies_match_dense_generalized_eigenproblem():
 def test_free_structure_has_rigid_zero_frequencies():
     s = steel_prism().with_force_density(regular_prism(p=3).force_density * 100)
     r = natural_frequencies(s, mass="consistent")
-    assert np.all(np.abs(r.frequencies[:6]) < 1e-3 * r.frequencies[6])
+    # six rigid motions, below the rounding level, are exactly 0; the elastic ones are not
+    np.testing.assert_array_equal(r.frequencies[:6], 0.0)
     assert r.frequencies[6] > 0
 
 

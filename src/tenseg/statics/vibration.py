@@ -12,7 +12,9 @@ with :math:`\mathbf K` the stiffness matrix of Sec. 2.5
 members' lumped or consistent mass matrix (:func:`tenseg.members.mass_matrix`).
 The modal vectors are :math:`\mathbf M`-orthonormal,
 :math:`\mathbf H^T\mathbf M\mathbf H = \mathbf I`.  Rigid motions the
-supports leave free have :math:`\omega = 0`; an unstable equilibrium has
+supports leave free have :math:`\omega = 0` (values of :math:`|\omega^2|` below
+the rounding level :math:`1000\,\varepsilon\|\mathbf K\|_\infty/\min_i M_{ii}` are
+reported as 0); an unstable equilibrium has
 negative :math:`\omega^2`, reported as a negative frequency
 :math:`f = -\sqrt{|\omega^2|}/2\pi` and said so in the notes.
 
@@ -38,6 +40,9 @@ from ..structure import Structure, as_structure
 from .stiffness import stiffness_matrix
 
 __all__ = ["VibrationResult", "natural_frequencies"]
+
+#: |omega^2| at most ``ZERO_RTOL ||K||_inf / min diag(M)`` is rounding: reported as 0.
+ZERO_RTOL = 1000 * float(np.finfo(float).eps)
 
 #: Largest number of free coordinates solved densely under ``method="auto"``.
 DENSE_MAX_DOFS = 600
@@ -191,13 +196,15 @@ def natural_frequencies(structure: Structure, *, mass: str = "lumped", k: int | 
         order = np.argsort(vals)
         vals, vecs = vals[order], vecs[:, order]
         used = "sparse"
-    tol = 1e-9 * float(abs(K).sum(axis=1).max()) / float(diag.max())
+    # Rounding level of omega^2 = h'Kh / h'Mh: eps ||K|| / min M, with the margin of the
+    # stability verdict (1000 eps); rigid motions fall below it and are reported as 0.
+    tol = ZERO_RTOL * float(abs(K).sum(axis=1).max()) / float(diag.min())
     notes = []
     if np.any(vals < -tol):
         notes.append(f"{int(np.count_nonzero(vals < -tol))} negative omega^2: the "
                      "configuration is unstable (or not an equilibrium); their frequencies "
                      "are reported as negative")
-    vals = np.where(np.abs(vals) <= tol, np.maximum(vals, 0.0), vals)
+    vals = np.where(np.abs(vals) <= tol, 0.0, vals)
     freq = np.sign(vals) * np.sqrt(np.abs(vals)) / (2.0 * np.pi)
     total = float(lumped_node_masses(s, member_mass).sum())
     return VibrationResult(eigenvalues=vals, frequencies=freq, vectors=vecs, mass=mass,
