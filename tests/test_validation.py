@@ -33,7 +33,7 @@ def test_check_real_intervals():
 
 def test_check_positive_and_choice():
     assert check_positive("r", 2) == 2.0
-    with pytest.raises(StructureError, match="r must be a positive finite number; got 0"):
+    with pytest.raises(StructureError, match="r must be positive and finite; got 0"):
         check_positive("r", 0)
     assert check_choice("topology", "A", ("A", "B")) == "A"
     with pytest.raises(StructureError, match="topology must be one of 'A', 'B'; got 'C'"):

@@ -52,7 +52,7 @@ from .materials import Material
 from .sections import Sections
 from .supports import Roller, parse_supports
 from .topology import Topology
-from .validation import check_member_values
+from .validation import check_loads, check_member_values
 
 __all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
@@ -273,21 +273,7 @@ class Structure:
         if value is None:
             return None
         d, n = self.nodes.shape
-        try:
-            loads = np.array(value, dtype=float)
-        except (TypeError, ValueError) as exc:
-            raise StructureError(f"loads must be a numeric array of shape ({d}, {n}): {exc}",
-                                 path=("loads",)) from None
-        if loads.shape != (d, n):
-            hint = " (transpose it: one column per node)" if loads.shape == (n, d) else ""
-            raise StructureError(
-                f"loads has shape {loads.shape}; expected ({d}, {n}), one column per node{hint}",
-                path=("loads",))
-        bad = np.flatnonzero(~np.isfinite(loads).all(axis=0))
-        if bad.size:
-            raise StructureError(f"load on node {int(bad[0])} is not finite",
-                                 path=("loads", int(bad[0])))
-        return _frozen(loads)
+        return _frozen(check_loads(value, d, n, self._topology.node_label))
 
     def _check_member_field(self, name: str, value: Any) -> np.ndarray | None:
         if value is None:

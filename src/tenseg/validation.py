@@ -17,7 +17,8 @@ import numpy as np
 
 from .errors import StructureError
 
-__all__ = ["check_choice", "check_int", "check_member_values", "check_positive", "check_real"]
+__all__ = ["check_choice", "check_int", "check_loads", "check_member_values", "check_positive",
+           "check_real", "check_rtol"]
 
 
 def check_int(name: str, value: Any, minimum: int | None = None, hint: str = "", *,
@@ -67,7 +68,7 @@ def check_real(name: str, value: Any, *, low: float | None = None, high: float |
         hi = "" if high is None else f" {'<' if high_open else '<='} {high:g}"
         extra = f" ({hint})" if hint else ""
         if low == 0 and low_open and high is None:
-            raise StructureError(f"{name} must be a positive finite number{extra}; got {value!r}")
+            raise StructureError(f"{name} must be positive and finite{extra}; got {value!r}")
         rng = f" with {lo}{name}{hi}" if (lo or hi) else ""
         raise StructureError(f"{name} must be a finite number{rng}{extra}; got {value!r}")
     return v
@@ -109,3 +110,49 @@ def check_member_values(value: Any, m: int, name: str, label: Any = None) -> np.
         who = label(k) if label is not None else f"member {k}"
         raise StructureError(f"{name} of {who} is {arr[k]}; it must be finite")
     return arr
+
+
+def check_rtol(value: Any, *, name: str = "rtol", allow_zero: bool = False) -> float:
+    """A relative tolerance in (0, 1), or [0, 1) with ``allow_zero``, else a StructureError.
+
+    The one check of every ``rtol=`` argument (rank decisions, stability
+    verdicts, condensation).
+    """
+    lo = "[0" if allow_zero else "(0"
+    try:
+        if isinstance(value, bool) or isinstance(value, str | bytes):
+            raise TypeError
+        v = float(value)
+    except (TypeError, ValueError):
+        v = math.nan
+    if not (math.isfinite(v) and (v >= 0 if allow_zero else v > 0) and v < 1):
+        raise StructureError(f"{name} must be a number in {lo}, 1); got {value!r}")
+    return v
+
+
+_AXES = "xyz"
+
+
+def check_loads(value: Any, dim: int, n: int, node_label: Any = None) -> np.ndarray:
+    """External nodal loads W as a fresh float array of shape (dim, n), else a StructureError.
+
+    The one check of loads, used by :class:`~tenseg.Structure` and by every
+    function that takes ``loads=``.  ``node_label(i)`` names node i.
+    """
+    try:
+        W = np.array(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise StructureError(f"loads must be a numeric array of shape ({dim}, {n}): {exc}",
+                             path=("loads",)) from None
+    if W.shape != (dim, n):
+        hint = " (transpose it: one column per node)" if W.shape == (n, dim) else ""
+        raise StructureError(
+            f"loads has shape {W.shape}; expected ({dim}, {n}), one column per node{hint}",
+            path=("loads",))
+    if not np.isfinite(W).all():
+        c, i = (int(v) for v in np.argwhere(~np.isfinite(W.T))[0][::-1])
+        who = node_label(i) if node_label is not None else f"node {i}"
+        raise StructureError(
+            f"load on {who} is not finite: non-finite {_AXES[c]} component ({W[c, i]}); loads must "
+            "be finite", path=("loads", i))
+    return W

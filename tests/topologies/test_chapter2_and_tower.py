@@ -41,7 +41,7 @@ def test_tower_bad_input():
         prism_tower(n=0)
     with pytest.raises(StructureError, match="p must be an integer >= 3"):
         prism_tower(p=2)
-    with pytest.raises(StructureError, match="positive finite number"):
+    with pytest.raises(StructureError, match="positive and finite"):
         prism_tower(r=-1)
     with pytest.raises(StructureError, match="0 < alpha < 1"):
         simple_planar(alpha=1.0)

@@ -8,27 +8,12 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
-from ..validation import check_choice, check_int, check_real
-from ..validation import check_positive as _check_positive
+from ..validation import check_choice, check_int, check_positive, check_real
 
 __all__ = ["check_angle", "check_case", "check_positive", "check_positive_values",
            "check_radial_count"]
 
 CASES = ("loaded", "unloaded")
-
-
-def check_positive(name: str, value: Any, hint: str = "") -> float:
-    """A finite number > 0 (:func:`tenseg.validation.check_positive`).
-
-    The message reads "<name> must be positive and finite", as the
-    generators of Chapter 3 have always said.
-    """
-    try:
-        return _check_positive(name, value)
-    except StructureError:
-        extra = f" ({hint})" if hint else ""
-        raise StructureError(f"{name} must be positive and finite{extra}; got {value!r}"
-                             ) from None
 
 
 def check_angle(name: str, value: Any, hint: str = "rad") -> float:

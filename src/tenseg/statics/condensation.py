@@ -45,6 +45,7 @@ import scipy.sparse as sp
 from ..errors import StructureError
 from ..results import Result
 from ..structure import Structure
+from ..validation import check_rtol
 from .modes import norm_inf
 from .stiffness import stiffness_matrix
 
@@ -169,12 +170,7 @@ def condense(K_or_structure: Structure | Any, internal_nodes: Any, *, dim: int |
     UserWarning
         When :math:`\mathbf K_{ii}` is singular and the pseudo-inverse is used.
     """
-    try:
-        rtol_ok = 0.0 < float(rtol) < 1.0
-    except (TypeError, ValueError):
-        rtol_ok = False
-    if not rtol_ok:
-        raise StructureError(f"rtol must be a number in (0, 1); got {rtol!r}")
+    rtol = check_rtol(rtol)
     if isinstance(K_or_structure, Structure):
         s = K_or_structure
         K = stiffness_matrix(s, force_density=force_density, stiffness=stiffness)

@@ -42,10 +42,10 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-from ..errors import StructureError
 from ..kernels import equilibrium_columns, scatter_member_vectors
 from ..members import member_force_densities
 from ..structure import Structure, as_structure, derived
+from ..validation import check_loads
 
 __all__ = [
     "equilibrium_matrix",
@@ -82,23 +82,7 @@ def resolve_loads(structure: Structure, loads: Any = None) -> np.ndarray:
     d, n = structure.dim, structure.n_nodes
     if loads is None:
         return np.zeros((d, n)) if structure.loads is None else np.array(structure.loads)
-    try:
-        W = np.array(loads, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise StructureError(f"loads must be a numeric array of shape ({d}, {n}): {exc}") from None
-    if W.shape != (d, n):
-        hint = " (transpose it: one column per node)" if W.shape == (n, d) else ""
-        raise StructureError(
-            f"loads has shape {W.shape}; expected ({d}, {n}), one column per node{hint}"
-        )
-    bad = np.argwhere(~np.isfinite(W))
-    if bad.size:
-        c, i = (int(v) for v in bad[0])
-        raise StructureError(
-            f"load on node {i}{structure._node_label(i)} has a non-finite {_AXES[c]} "
-            f"component ({W[c, i]}); loads must be finite"
-        )
-    return W
+    return check_loads(loads, d, n, structure.topology.node_label)
 
 
 def equilibrium_matrix(structure: Structure, *, normalized: bool = False) -> sp.csr_matrix:

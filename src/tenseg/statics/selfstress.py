@@ -74,6 +74,7 @@ from .._threads import blas_threads
 from ..errors import SolverError, StructureError
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure, derived
+from ..validation import check_rtol
 from .equilibrium import shared_equilibrium_matrix
 from .rigid import rigid_motions
 
@@ -273,13 +274,7 @@ def _sign_fix(X: np.ndarray, is_bar: np.ndarray) -> np.ndarray:
 def _as_rtol(rtol: Any) -> float | None:
     if rtol is None:
         return None
-    try:
-        value = float(rtol)
-    except (TypeError, ValueError):
-        raise StructureError(f"rtol must be a number in (0, 1); got {rtol!r}") from None
-    if not 0.0 < value < 1.0:
-        raise StructureError(f"rtol must lie in (0, 1); got {rtol!r}")
-    return value
+    return check_rtol(rtol)
 
 
 def _dense(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:

@@ -78,6 +78,7 @@ from ..errors import ConvergenceError, StructureError
 from ..members import member_force_densities
 from ..results import Result
 from ..structure import Structure, as_structure
+from ..validation import check_rtol
 from .equilibrium import free_dof_residual, resolve_loads
 from .modes import DENSE_MAX_DOFS, SHIFT_RTOL, lowest_eigenpairs, norm_inf
 from .rigid import rigid_motions
@@ -342,9 +343,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
         raise StructureError(f"k = {k!r} must be a positive integer (number of elastic modes)")
     if method not in ("auto", "dense", "sparse"):
         raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
-    rtol = DEFAULT_RTOL if rtol is None else rtol
-    if not (isinstance(rtol, float | int) and np.isfinite(rtol) and 0 <= rtol < 1):
-        raise StructureError(f"rtol = {rtol!r} must be a number in [0, 1)")
+    rtol = DEFAULT_RTOL if rtol is None else check_rtol(rtol, allow_zero=True)
     K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
     BR = rigid_motions(structure)
     n, r = K.shape[0], BR.shape[1]

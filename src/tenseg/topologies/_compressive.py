@@ -23,6 +23,8 @@ from numpy.typing import ArrayLike
 
 from ..errors import StructureError
 from ..structure import Structure
+from ..validation import check_int as check_int
+from ..validation import check_positive as check_positive
 
 __all__: list[str] = []
 
@@ -115,15 +117,6 @@ def perpendicular_frames(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return e1, e2
 
 
-def check_int(name: str, value: Any, minimum: int, hint: str = "") -> int:
-    """``value`` as an int >= ``minimum``, else a StructureError naming it."""
-    if isinstance(value, bool) or not isinstance(value, int | np.integer | float) or \
-            not float(value).is_integer() or value < minimum:
-        extra = f" ({hint})" if hint else ""
-        raise StructureError(f"{name} must be an integer >= {minimum}{extra}; got {value!r}")
-    return int(value)
-
-
 #: Largest number of bars a self-similar generator builds: (2N)^n and (N + 1) 2^n grow
 #: so fast that a few more levels exhaust the memory.
 MAX_BARS = 2_000_000
@@ -146,17 +139,6 @@ def check_order(n: int, bars: Callable[[int], int], what: str) -> None:
         raise StructureError(
             f"n must be at most {n_max} for {what}; got n = {n} (order {n_max + 1} already "
             f"has {bars(n_max + 1)} bars, more than {MAX_BARS:,}): choose a smaller order")
-
-
-def check_positive(name: str, value: Any) -> float:
-    """``value`` as a finite float > 0, else a StructureError naming it."""
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be a positive number; got {value!r}") from None
-    if not (math.isfinite(v) and v > 0):
-        raise StructureError(f"{name} must be positive and finite; got {value!r}")
-    return v
 
 
 def check_case(case: str) -> bool:
