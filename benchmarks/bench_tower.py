@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 from _timing import timed
 
+from tenseg import Structure
 from tenseg.statics.prestress import prestress
 from tenseg.statics.selfstress import self_stress
 from tenseg.statics.stability import stability
@@ -59,26 +60,35 @@ def bench(stages: int, dense: bool, peer: bool) -> dict[str, Any]:
     sigma = s.force_density / np.abs(s.force_density).max()
     s = s.with_force_density(sigma).with_stiffness(np.ones(s.n_members))
 
-    row["selfstress_sparse_s"], ss = timed(lambda: self_stress(s, method="sparse"), 3)
+    # Every timed call gets a copy with a fresh geometry cache (the analyses cache their
+    # matrices and counts per geometry, so a repeat on the same object would time a lookup).
+    def fresh() -> Any:
+        return s.with_nodes(s.nodes)
+
+    row["selfstress_lu_s"], sl = timed(lambda: self_stress(fresh(), bases=False), 5)
+    row["lu_method"] = sl.method
+    row["selfstress_sparse_s"], ss = timed(lambda: self_stress(fresh(), method="sparse"), 3)
     row.update(rank=ss.rank, self_stress=ss.n_self_stress, mechanisms=ss.n_mechanisms,
                rigid=ss.n_rigid_modes, gap=(ss.largest_zero_singular_value,
                                             ss.smallest_nonzero_singular_value))
     if dense:
-        row["selfstress_dense_s"], sd = timed(lambda: self_stress(s, method="dense"), 1)
+        row["selfstress_dense_s"], sd = timed(lambda: self_stress(fresh(), method="dense"), 1)
         row["dense_agrees"] = (sd.rank, sd.n_self_stress, sd.n_mechanisms) == (
             ss.rank, ss.n_self_stress, ss.n_mechanisms)
     bare = s.replace(force_density=None)
-    row["prestress_s"], ps = timed(lambda: prestress(bare), 5)
+    row["prestress_s"], ps = timed(lambda: prestress(bare.with_nodes(bare.nodes)), 5)
     row.update(prestress_feasible=ps.feasible, prestress_margin=ps.margin)
 
     def first_assembly() -> Any:
-        fresh = s.replace()  # a new object: its sparsity pattern is not cached yet
-        return stiffness_matrix(fresh)
+        # a new structure (new topology): its sparsity pattern is not cached yet
+        new = Structure(s.nodes, s.bars, s.strings, force_density=s.force_density,
+                        stiffness=s.stiffness)
+        return stiffness_matrix(new)
 
     row["assembly_first_s"], _ = timed(first_assembly, 5)
     stiffness_matrix(s)
     row["assembly_s"], _ = timed(lambda: stiffness_matrix(s), 20)
-    row["modes20_s"], st = timed(lambda: stability(s, k=20), 3)
+    row["modes20_s"], st = timed(lambda: stability(fresh(), k=20), 3)
     row.update(verdict=st.verdict, lowest=float(st.smallest_elastic_eigenvalue))
     if peer:
         row["peer"] = run_peer(s)
@@ -92,7 +102,8 @@ def table(rows: list[dict[str, Any]]) -> str:
         p = r.get("peer") or {}
         steps = [
             ("build", r["build_s"], p.get("build_s")),
-            ("self-stress count (sparse)", r["selfstress_sparse_s"], None),
+            (f"self-stress count (certified LU: {r['lu_method']})", r["selfstress_lu_s"], None),
+            ("self-stress count (block method, with bases)", r["selfstress_sparse_s"], None),
             ("self-stress count (dense SVD)", r.get("selfstress_dense_s"), None),
             ("prestress LP", r["prestress_s"], p.get("prestress_s")),
             ("stiffness assembly, first", r["assembly_first_s"], p.get("stiffness_s")),

@@ -456,17 +456,17 @@ class Structure:
     @property
     def n_bars(self) -> int:
         """Number of bars m_b."""
-        return int(self.bars.shape[0])
+        return self._topology.n_bars
 
     @property
     def n_strings(self) -> int:
         """Number of strings m_s."""
-        return int(self.strings.shape[0])
+        return self._topology.n_strings
 
     @property
     def n_members(self) -> int:
         """Number of members m = m_b + m_s."""
-        return self.n_bars + self.n_strings
+        return self._topology.n_members
 
     @property
     def n_rigid_modes(self) -> int:

@@ -118,16 +118,12 @@ def check_rtol(value: Any, *, name: str = "rtol", allow_zero: bool = False) -> f
     The one check of every ``rtol=`` argument (rank decisions, stability
     verdicts, condensation).
     """
-    lo = "[0" if allow_zero else "(0"
     try:
-        if isinstance(value, bool) or isinstance(value, str | bytes):
-            raise TypeError
-        v = float(value)
-    except (TypeError, ValueError):
-        v = math.nan
-    if not (math.isfinite(v) and (v >= 0 if allow_zero else v > 0) and v < 1):
-        raise StructureError(f"{name} must be a number in {lo}, 1); got {value!r}")
-    return v
+        return check_real(name, value, low=0.0, high=1.0, low_open=not allow_zero,
+                          high_open=True)
+    except StructureError:
+        lo = "[0" if allow_zero else "(0"
+        raise StructureError(f"{name} must be a number in {lo}, 1); got {value!r}") from None
 
 
 _AXES = "xyz"
