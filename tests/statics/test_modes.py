@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
+from plot_checks import check_displacement_plot
 from tenseg import ConvergenceError, StructureError
 from tenseg.statics.modes import ModesResult, lowest_eigenpairs, modes
 from tenseg.statics.stiffness import stiffness_matrix
@@ -94,9 +95,11 @@ def test_to_dict_is_json_and_plot():
     json.dumps(d)
     assert d["method"] == "dense" and len(d["shapes"]) == 4
     assert "shapes" not in res.to_dict(include_vectors=False)
-    assert res.plot() is not None
-    assert res.plot(3) is not None
-    assert modes(tower(2), k=7).plot(6) is not None
+    spectrum = res.plot()  # the spectrum: one point per mode at its eigenvalue
+    np.testing.assert_allclose(spectrum.lines[0].get_ydata(), res.eigenvalues)
+    check_displacement_plot(res.plot(3), res.structure, res.shape(3))
+    t = modes(tower(2), k=7)
+    check_displacement_plot(t.plot(6), t.structure, t.shape(6))
 
 
 @pytest.mark.parametrize(

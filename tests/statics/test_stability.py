@@ -8,6 +8,7 @@ import matplotlib
 import numpy as np
 import pytest
 
+from plot_checks import check_displacement_plot
 from tenseg import Structure, StructureError
 from tenseg.statics.rigid import rigid_body_motions
 from tenseg.statics.stability import (
@@ -120,8 +121,9 @@ def test_k_is_capped_and_results_export():
     assert d["verdict"] == "stable" and d["n_rigid_modes"] == 3
     assert np.asarray(d["mode"]).shape == (2, 4)
     assert res.mode_shape(4).shape == (2, 4)
-    assert res.plot() is not None
-    assert stability(tower(2), k=3).plot(2) is not None
+    check_displacement_plot(res.plot(), s, res.mode_shape(0))
+    t3 = stability(tower(2), k=3)
+    check_displacement_plot(t3.plot(2), t3.structure, t3.mode_shape(2))
     with pytest.raises(StructureError, match="out of range"):
         res.mode_shape(7)
 
