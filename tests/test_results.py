@@ -110,7 +110,7 @@ BUILDERS[VibrationResult] = vibration
 
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
-NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "_Pattern",
+NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
                "MemberProperties", "CrossSection", "Sections", "Roller"}
 
 

@@ -18,10 +18,14 @@ loads :math:`\mathbf W` is :math:`\mathbf F + \mathbf W = \mathbf 0`.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import scipy.sparse as sp
 
 __all__ = [
+    "StiffnessPattern",
+    "assemble_blocks",
     "equilibrium_columns",
     "force_density_law",
     "internal_forces",
@@ -32,6 +36,7 @@ __all__ = [
     "rest_length_law",
     "scatter_member_vectors",
     "stiffness_blocks",
+    "stiffness_pattern",
 ]
 
 
@@ -165,3 +170,71 @@ def force_density_law(kappa: np.ndarray, rest_length: np.ndarray, length: np.nda
 def rest_length_law(kappa: np.ndarray, sigma: np.ndarray, length: np.ndarray) -> np.ndarray:
     r"""Rest lengths that give the force densities, :math:`l^0 = l(1 - \sigma/\kappa)` (2.7)."""
     return length * (1.0 - sigma / kappa)
+
+
+@dataclass(frozen=True, eq=False)
+class StiffnessPattern:
+    """CSR pattern of the stiffness matrix and the scatter map from member blocks to its data.
+
+    Built once per topology by :func:`stiffness_pattern`; every assembly after
+    that is one :func:`numpy.bincount` (:func:`assemble_blocks`).
+    """
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    scatter: np.ndarray  # CSR data index of every kept block entry
+    keep: np.ndarray | None  # mask over the 4 m d^2 block entries (None: all kept)
+    size: int
+    nnz: int
+
+
+def stiffness_pattern(members: np.ndarray, n: int, d: int,
+                      free_dofs: np.ndarray | None = None) -> StiffnessPattern:
+    r"""The sparsity pattern of the stiffness matrix (Sec. 2.5),
+    :math:`\mathbf K = \sum_k \mathbf d_k\mathbf d_k^T\otimes\mathbf L_k`.
+
+    Member k from node i to node j adds :math:`+\mathbf L_k` to the blocks
+    (i, i), (j, j) and :math:`-\mathbf L_k` to (i, j), (j, i); coordinates are
+    node-major (``d*i + c``).  With ``free_dofs`` only those rows and columns
+    are kept, in that order.
+    """
+    i, j = members[:, 0], members[:, 1]
+    # Block order per member: (i, i), (j, j), (i, j), (j, i); signs +, +, -, -.
+    row_nodes = np.stack([i, j, i, j], axis=1)  # (m, 4)
+    col_nodes = np.stack([i, j, j, i], axis=1)
+    a = np.arange(d)
+    rows = (d * row_nodes)[:, :, None, None] + a[None, None, :, None]
+    cols = (d * col_nodes)[:, :, None, None] + a[None, None, None, :]
+    rows = np.broadcast_to(rows, (len(members), 4, d, d)).ravel()
+    cols = np.broadcast_to(cols, (len(members), 4, d, d)).ravel()
+    size = d * n
+    keep = None
+    if free_dofs is not None:
+        new = np.full(size, -1, dtype=np.intp)
+        new[free_dofs] = np.arange(len(free_dofs))
+        rows, cols = new[rows], new[cols]
+        keep = (rows >= 0) & (cols >= 0)
+        rows, cols = rows[keep], cols[keep]
+        size = len(free_dofs)
+    # Sort the entries by (row, col); equal keys share one CSR slot.
+    key = rows.astype(np.int64) * size + cols
+    uniq, scatter = np.unique(key, return_inverse=True)
+    u_rows = uniq // size
+    indices = (uniq % size).astype(np.int32)
+    indptr = np.zeros(size + 1, dtype=np.int32)
+    np.cumsum(np.bincount(u_rows, minlength=size), out=indptr[1:])
+    return StiffnessPattern(indptr, indices, scatter.astype(np.intp).ravel(), keep, size,
+                            len(uniq))
+
+
+def assemble_blocks(pattern: StiffnessPattern, L: np.ndarray) -> sp.csr_matrix:
+    """Assemble member blocks ``L`` (m, d, d) on a :func:`stiffness_pattern`."""
+    # Member blocks in the order (i, i), (j, j), (i, j), (j, i) with signs +, +, -, -.
+    vals = np.concatenate([L[:, None], L[:, None], -L[:, None], -L[:, None]], axis=1).ravel()
+    if pattern.keep is not None:
+        vals = vals[pattern.keep]
+    data = np.bincount(pattern.scatter, weights=vals, minlength=pattern.nnz)
+    # The pattern arrays are shared between assemblies; the matrix gets its own copies so
+    # that a caller's in-place edit cannot corrupt the cache.
+    return sp.csr_matrix((data, pattern.indices.copy(), pattern.indptr.copy()),
+                         shape=(pattern.size, pattern.size))

@@ -36,12 +36,12 @@ assembly is one pass over the members plus one ``bincount``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
 
+from ..kernels import StiffnessPattern, assemble_blocks, stiffness_pattern
 from ..kernels import stiffness_blocks as kernel_blocks
 from ..members import member_force_densities, member_stiffness
 from ..structure import Structure, as_structure
@@ -49,56 +49,18 @@ from ..structure import Structure, as_structure
 __all__ = ["stiffness_blocks", "stiffness_matrix", "stiffness_split"]
 
 
-@dataclass(frozen=True)
-class _Pattern:
-    """CSR pattern of K and the scatter map from member blocks to its data."""
-
-    indptr: np.ndarray
-    indices: np.ndarray
-    scatter: np.ndarray  # CSR data index of every kept block entry
-    keep: np.ndarray | None  # mask over the 4 m d^2 block entries (None: all kept)
-    size: int
-    nnz: int
-
-
-def _pattern(structure: Structure, keep_supports: bool) -> _Pattern:
+def _pattern(structure: Structure, keep_supports: bool) -> StiffnessPattern:
     # Cached on the topology: every copy of the structure that keeps its members and
     # supports (moved nodes, new force densities) shares it.
     patterns = structure.topology.patterns
     cache_key = ("stiffness", keep_supports)
-    if cache_key in patterns:
-        return patterns[cache_key]
-    d, n = structure.dim, structure.n_nodes
-    mem = structure.members
-    i, j = mem[:, 0], mem[:, 1]
-    # Block order per member: (i, i), (j, j), (i, j), (j, i); signs +, +, -, -.
-    row_nodes = np.stack([i, j, i, j], axis=1)  # (m, 4)
-    col_nodes = np.stack([i, j, j, i], axis=1)
-    a = np.arange(d)
-    rows = (d * row_nodes)[:, :, None, None] + a[None, None, :, None]
-    cols = (d * col_nodes)[:, :, None, None] + a[None, None, None, :]
-    rows = np.broadcast_to(rows, (len(mem), 4, d, d)).ravel()
-    cols = np.broadcast_to(cols, (len(mem), 4, d, d)).ravel()
-    size = d * n
-    keep = None
-    if not keep_supports and structure.supports.any() and not structure.topology.has_rollers:
-        new = np.full(size, -1, dtype=np.intp)
-        free = structure.free_dofs
-        new[free] = np.arange(len(free))
-        rows, cols = new[rows], new[cols]
-        keep = (rows >= 0) & (cols >= 0)
-        rows, cols = rows[keep], cols[keep]
-        size = len(free)
-    # Sort the entries by (row, col); equal keys share one CSR slot.
-    key = rows.astype(np.int64) * size + cols
-    uniq, scatter = np.unique(key, return_inverse=True)
-    u_rows = uniq // size
-    indices = (uniq % size).astype(np.int32)
-    indptr = np.zeros(size + 1, dtype=np.int32)
-    np.cumsum(np.bincount(u_rows, minlength=size), out=indptr[1:])
-    pat = _Pattern(indptr, indices, scatter.astype(np.intp), keep, size, len(uniq))
-    patterns[cache_key] = pat
-    return pat
+    if cache_key not in patterns:
+        free = None
+        if not keep_supports and structure.supports.any():
+            free = structure.free_dofs  # axis supports only here (rollers: T^T K T)
+        patterns[cache_key] = stiffness_pattern(structure.members, structure.n_nodes,
+                                                structure.dim, free)
+    return patterns[cache_key]
 
 
 def _resolve(structure: Structure, force_density: Any, stiffness: Any
@@ -143,16 +105,7 @@ def _assemble(structure: Structure, L: np.ndarray, keep_supports: bool) -> sp.cs
     if not keep_supports and structure.topology.has_rollers:
         # oblique supports: K_f = T^T K T with the free basis T (tenseg.supports)
         return structure.topology.restrict_matrix(_assemble(structure, L, True))
-    pat = _pattern(structure, keep_supports)
-    # Member blocks in the order (i, i), (j, j), (i, j), (j, i) with signs +, +, -, -.
-    vals = np.concatenate([L[:, None], L[:, None], -L[:, None], -L[:, None]], axis=1).ravel()
-    if pat.keep is not None:
-        vals = vals[pat.keep]
-    data = np.bincount(pat.scatter, weights=vals, minlength=pat.nnz)
-    # The pattern arrays are shared between assemblies; the matrix gets its own copies so
-    # that a caller's in-place edit cannot corrupt the cache.
-    return sp.csr_matrix((data, pat.indices.copy(), pat.indptr.copy()),
-                         shape=(pat.size, pat.size))
+    return assemble_blocks(_pattern(structure, keep_supports), L)
 
 
 def stiffness_matrix(structure: Structure, *, force_density: Any = None, stiffness: Any = None,
