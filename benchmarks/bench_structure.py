@@ -7,8 +7,8 @@ and the first stiffness assembly of the copy (which needs the sparsity
 pattern).  The baseline is the code of an earlier commit, run by the same
 script in a subprocess (``--baseline-src``: its ``src`` directory, e.g. from
 ``git worktree add /tmp/old 71fe7ce``); the reference of the issue is the
-cost of building the new node array itself (a perturbation
-``N + dN``).  Usage::
+cost of building the new node array itself: by the formula of the tower's
+generator, and as a bare perturbation ``N + dN``.  Usage::
 
     .venv/bin/python benchmarks/bench_structure.py [--stages 500 2000] \\
         [--baseline-src /tmp/old/src]
@@ -26,6 +26,14 @@ import numpy as np
 from _timing import timed
 
 
+def _tower_nodes(n: int, p: int = 3) -> np.ndarray:
+    """The tower's node matrix by the formula of its generator (rings of p nodes)."""
+    k = np.repeat(np.arange(n + 1), p)
+    i = np.tile(np.arange(p), n + 1)
+    theta = 2 * np.pi * i / p + k * np.pi / 6
+    return np.vstack([np.cos(theta), np.sin(theta), 1.0 * k])
+
+
 def measure(stages: list[int], repeat: int) -> dict[str, dict[str, float]]:
     from tenseg.statics.stiffness import stiffness_matrix
     from tenseg.topologies import prism_tower
@@ -38,6 +46,8 @@ def measure(stages: list[int], repeat: int) -> dict[str, dict[str, float]]:
         dN = 1e-3 * rng.standard_normal(t.nodes.shape)
         N2 = t.nodes + dN
         row: dict[str, float] = {}
+        row["node array as the generator builds it"], _ = timed(
+            lambda n=n: _tower_nodes(n), repeat * 20)
         row["node array N + dN"], _ = timed(lambda t=t, dN=dN: t.nodes + dN, repeat * 20)
         row["with_nodes"], _ = timed(lambda t=t, N2=N2: t.with_nodes(N2), repeat * 20)
         row["with_force_density"], _ = timed(
