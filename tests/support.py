@@ -8,7 +8,7 @@ import scipy.linalg
 import tenseg
 from tenseg.statics.selfstress import self_stress
 
-__all__ = ["check_counts", "qr_counts", "residual"]
+__all__ = ["check_counts", "qr_counts", "residual", "same_up_to_node_order"]
 
 
 def residual(s: tenseg.Structure, sigma: np.ndarray | None = None) -> float:
@@ -42,3 +42,13 @@ def check_counts(s: tenseg.Structure, n_self: int, n_mech: int) -> None:
     r = self_stress(s, method="dense")
     assert (r.n_self_stress, r.n_internal_mechanisms) == (n_self, n_mech)
     assert qr_counts(s) == (n_self, n_mech)
+
+
+def same_up_to_node_order(a, b, tol=1e-12):
+    """Match nodes by position, then compare bar and string sets."""
+    d = np.linalg.norm(a.nodes[:, :, None] - b.nodes[:, None, :], axis=0)
+    perm = d.argmin(axis=1)
+    assert np.all(d[np.arange(a.n_nodes), perm] < tol)
+    assert len(set(perm)) == a.n_nodes
+    for x, y in ((a.bars, b.bars), (a.strings, b.strings)):
+        assert {frozenset(perm[e]) for e in x} == {frozenset(e) for e in y}

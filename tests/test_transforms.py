@@ -14,6 +14,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from support import same_up_to_node_order
 from tenseg import STEEL, Structure, StructureError, nodal_forces
 from tenseg.sections import CrossSection, Sections
 from tenseg.statics.equilibrium import equilibrium_residual
@@ -45,16 +46,6 @@ def residual(s, sigma=None):
     """Largest unbalanced nodal force relative to the largest member force."""
     sigma = s.force_density if sigma is None else sigma
     return np.abs(nodal_forces(s, sigma)).max() / np.abs(sigma * s.lengths).max()
-
-
-def same_up_to_node_order(a, b, tol=1e-12):
-    """Match nodes by position, then compare bar and string sets."""
-    d = np.linalg.norm(a.nodes[:, :, None] - b.nodes[:, None, :], axis=0)
-    perm = d.argmin(axis=1)
-    assert np.all(d[np.arange(a.n_nodes), perm] < tol)
-    assert len(set(perm)) == a.n_nodes
-    for x, y in ((a.bars, b.bars), (a.strings, b.strings)):
-        assert {frozenset(perm[e]) for e in x} == {frozenset(e) for e in y}
 
 
 # ------------------------------------------------------------- affine maps

@@ -137,6 +137,13 @@ def rest_length_from_force_density(
     return rest_length_law(kappa, sigma, structure.lengths)
 
 
+def _own_or_fail(structure: Structure, name: str, message: str) -> np.ndarray:
+    own = _own(structure, name)
+    if own is None:
+        raise StructureError(message)
+    return own
+
+
 def member_force_densities(structure: Structure, force_density: Any = None) -> np.ndarray:
     """The force densities to use: the argument, else the structure's own.
 
@@ -145,15 +152,9 @@ def member_force_densities(structure: Structure, force_density: Any = None) -> n
     Raises :class:`StructureError` when neither is available.
     """
     if force_density is None:
-        if structure.force_density is not None:
-            return structure.force_density
-        props = structure.member_properties
-        if props.known("force_density"):
-            return props.force_density
-        raise StructureError(
+        return _own_or_fail(structure, "force_density", (
             "no force densities: pass force_density=... or store them with "
-            "with_force_density (tenseg.prestress finds a feasible set)"
-        )
+            "with_force_density (tenseg.prestress finds a feasible set)"))
     return check_member_values(force_density, structure.n_members, "force density",
                                structure.member_label)
 
@@ -165,16 +166,10 @@ def member_stiffness(structure: Structure, stiffness: Any = None) -> np.ndarray:
     (E A / l0 from materials and sections, :mod:`tenseg.elastic`).
     """
     if stiffness is None:
-        if structure.stiffness is not None:
-            return structure.stiffness
-        props = structure.member_properties
-        if props.known("stiffness"):
-            return props.stiffness
-        raise StructureError(
+        return _own_or_fail(structure, "stiffness", (
             "no stiffness: pass stiffness=... (N/m), store it with "
             "with_stiffness(bars=..., strings=...), or give materials and sections "
-            "(with_materials, with_sections) for E A / l0"
-        )
+            "(with_materials, with_sections) for E A / l0"))
     kappa = check_member_values(stiffness, structure.n_members, "stiffness",
                                 structure.member_label)
     bad = np.flatnonzero(kappa < 0)

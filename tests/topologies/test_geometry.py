@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import tenseg.transforms
+from support import same_up_to_node_order
 from tenseg import STEEL, Structure, StructureError, nodal_forces
 from tenseg.sections import CrossSection
 from tenseg.supports import Roller
@@ -31,16 +32,6 @@ def residual(s):
 def test_transforms_are_re_exported():
     for name in ("merge", "mirror", "rotate", "rotation_matrix", "translate"):
         assert getattr(geometry, name) is getattr(tenseg.transforms, name)
-
-
-def same_up_to_node_order(a, b, tol=1e-12):
-    """Match nodes by position, then compare bar and string sets."""
-    d = np.linalg.norm(a.nodes[:, :, None] - b.nodes[:, None, :], axis=0)
-    perm = d.argmin(axis=1)
-    assert np.all(d[np.arange(a.n_nodes), perm] < tol)
-    assert len(set(perm)) == a.n_nodes
-    for x, y in ((a.bars, b.bars), (a.strings, b.strings)):
-        assert {frozenset(perm[e]) for e in x} == {frozenset(e) for e in y}
 
 
 def test_merge_coincident_nodes_builds_the_column():
