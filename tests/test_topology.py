@@ -95,3 +95,11 @@ def test_replace_members_rebuilds_and_checks():
         s.replace(bars=[[0, 2], [1, 1]])
     t = s.replace(strings=[[0, 1], [1, 2]], force_density=None)
     assert t.n_strings == 2 and t.topology is not s.topology
+
+
+def test_renamed_copy_keeps_the_geometry_cache():
+    t = prism_tower(n=3)
+    probe = derived(t, "probe", object)
+    renamed = t.with_names(bars=[f"b{k}" for k in range(t.n_bars)])
+    assert derived(renamed, "probe", object) is probe
+    assert renamed.replace(bar_names=None).bar_names is None  # replace with None drops them

@@ -39,7 +39,7 @@ import dataclasses
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 import scipy.sparse as sp
@@ -47,7 +47,7 @@ from numpy.typing import ArrayLike
 
 from .elastic import MemberProperties, resolve_members
 from .errors import StructureError
-from .kernels import member_lengths, member_vectors
+from .kernels import force_density_law, member_lengths, member_vectors
 from .materials import Material
 from .sections import Sections
 from .supports import Roller, parse_supports
@@ -332,8 +332,11 @@ class Structure:
         set_ = object.__setattr__
         for name in _FIELD_NAMES:
             set_(new, name, changes.get(name, getattr(self, name)))
-        set_(new, "_topology", changes.get("_topology", self._topology))
-        if "nodes" in changes or "_topology" in changes:
+        topo = changes.get("_topology", self._topology)
+        set_(new, "_topology", topo)
+        same_supports = topo.supports is self._topology.supports and \
+            topo.rollers is self._topology.rollers
+        if "nodes" in changes or not same_supports:
             set_(new, "_geometry_cache", {})
         else:
             set_(new, "_geometry_cache", self._geometry_cache)
@@ -366,28 +369,17 @@ class Structure:
             return Structure(**current)
         out: dict[str, Any] = {}
         if "nodes" in changes:
-            nodes = _check_nodes(changes["nodes"], self._topology.node_label)
-            if nodes.shape != self.nodes.shape:
-                raise StructureError(
-                    f"new nodes have shape {nodes.shape}; expected {self.nodes.shape} (changing "
-                    "the number of nodes needs a new Structure)", path=("nodes",))
-            out["nodes"] = nodes
+            out["nodes"] = self._new_nodes(changes["nodes"])
         if _TOPOLOGY_FIELDS & set(changes):
             topo = self._topology
             if "supports" in changes or "rollers" in changes:
                 sup = changes.get("supports", self.supports)
                 rol = changes.get("rollers", self.rollers if "supports" not in changes else ())
                 topo = topo.with_supports(sup, rol)
-            if {"node_names", "bar_names", "string_names"} & set(changes):
-                topo = topo.with_names(nodes=changes.get("node_names"),
-                                       bars=changes.get("bar_names"),
-                                       strings=changes.get("string_names"))
-                if any(changes.get(k, 0) is None and getattr(self, k) is not None
-                       for k in ("node_names", "bar_names", "string_names")):
-                    topo = Topology(topo.dim, topo.n_nodes, topo.bars, topo.strings,
-                                    topo.supports, topo.rollers,
-                                    *(changes.get(k, getattr(topo, k)) for k in (
-                                        "node_names", "bar_names", "string_names")))
+            names = {short: changes[f"{short[:-1]}_names"] for short in ("nodes", "bars",
+                     "strings") if f"{short[:-1]}_names" in changes}
+            if names:
+                topo = topo.with_names(**names)
             out["_topology"] = topo
             for name in _TOPOLOGY_FIELDS:
                 out[name] = getattr(topo, name)
@@ -404,10 +396,10 @@ class Structure:
             object.__setattr__(new, "sections", new._check_sections(changes["sections"]))
         member_change = set(changes) & {*_MEMBER_FIELDS, "materials", "sections"}
         if "nodes" in out and not member_change and new._overdetermined():
-            # The law ties sigma to the geometry: moved nodes give new force densities.
-            props = resolve_members(new.lengths, new.is_bar, stiffness=new._law_stiffness(),
-                                    rest_length=new.rest_length, label=new.member_label)
-            object.__setattr__(new, "force_density", _frozen(props.force_density.copy()))
+            # The law ties sigma to the geometry: moved nodes give new force densities (2.6).
+            l0 = cast(np.ndarray, new.rest_length)  # given: _overdetermined
+            sigma = force_density_law(new._law_stiffness(), l0, new.lengths, new.is_bar)
+            object.__setattr__(new, "force_density", _frozen(sigma))
         elif member_change or "nodes" in out:
             new._check_law()
         return new
@@ -679,12 +671,15 @@ class Structure:
         """
         if self._overdetermined():
             return self.replace(nodes=nodes)
-        new_nodes = _check_nodes(nodes, self._topology.node_label)
-        if new_nodes.shape != self.nodes.shape:
+        return self._copy(nodes=self._new_nodes(nodes))
+
+    def _new_nodes(self, nodes: Any) -> np.ndarray:
+        new = _check_nodes(nodes, self._topology.node_label)
+        if new.shape != self.nodes.shape:
             raise StructureError(
-                f"new nodes have shape {new_nodes.shape}; expected {self.nodes.shape} (changing "
+                f"new nodes have shape {new.shape}; expected {self.nodes.shape} (changing "
                 "the number of nodes needs a new Structure)", path=("nodes",))
-        return self._copy(nodes=new_nodes)
+        return new
 
     def with_force_density(self, force_density: Any) -> Structure:
         """Copy with force densities sigma (bars first, tension positive)."""

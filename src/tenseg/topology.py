@@ -71,6 +71,9 @@ def index_pairs(value: Any, what: str) -> np.ndarray:
     return arr.astype(np.intp)
 
 
+_KEEP: Any = object()  # with_names: leave these names as they are
+
+
 def _names(names: Any, count: int, attr: str) -> tuple[str, ...] | None:
     if names is None:
         return None
@@ -185,27 +188,28 @@ class Topology:
         topo._source = self._source or self
         return topo
 
-    def _inherit(self, other: Topology, names: tuple[str, ...]) -> None:
-        for name in names:
-            if name in other.__dict__:
-                object.__setattr__(self, name, other.__dict__[name])
-
     def with_supports(self, supports: Any, rollers: Any = ()) -> Topology:
         """A copy with new supports; members, connectivity and class are shared."""
         return self._with_supports(supports, rollers)
 
-    def with_names(self, *, nodes: Any = None, bars: Any = None, strings: Any = None
+    def with_names(self, *, nodes: Any = _KEEP, bars: Any = _KEEP, strings: Any = _KEEP
                    ) -> Topology:
-        """A copy with new names (``None`` keeps the current ones)."""
+        """A copy with new names; an argument left out keeps those names, ``None`` drops them.
+
+        Members and supports are unchanged, so the connectivity, the free maps and
+        the stiffness patterns are shared.
+        """
         topo = Topology(
             self.dim, self.n_nodes, self.bars, self.strings, self.supports, self.rollers,
-            self.node_names if nodes is None else _names(nodes, self.n_nodes, "node_names"),
-            self.bar_names if bars is None else _names(bars, self.n_bars, "bar_names"),
-            self.string_names if strings is None else _names(strings, self.n_strings,
-                                                              "string_names"))
-        topo._inherit(self, tuple(k for k in self.__dict__ if k not in (
-            "dim", "n_nodes", "bars", "strings", "supports", "rollers", "node_names",
-            "bar_names", "string_names")))
+            self.node_names if nodes is _KEEP else _names(nodes, self.n_nodes, "node_names"),
+            self.bar_names if bars is _KEEP else _names(bars, self.n_bars, "bar_names"),
+            self.string_names if strings is _KEEP else _names(strings, self.n_strings,
+                                                               "string_names"))
+        topo._source = self._source or self
+        for name in ("_axis_free", "free_basis", "_roller_frames", "n_free", "n_fixed",
+                     "free_dofs", "supported_nodes"):
+            if name in self.__dict__:
+                object.__setattr__(topo, name, self.__dict__[name])
         object.__setattr__(topo, "patterns", self.patterns)
         return topo
 

@@ -100,7 +100,7 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
     if show_nodes:
         ax.scatter(*N, s=8, color="black", zorder=3, depthshade=False) if d == 3 else \
             ax.scatter(*N, s=12, color="black", zorder=3)
-    fixed = structure.supports.any(axis=0)
+    fixed = structure.topology.supported_nodes  # axis supports and rollers
     if fixed.any():
         kw = {"marker": "^", "s": 80, "facecolors": "none", "edgecolors": "green",
               "linewidths": 1.5, "zorder": 4}

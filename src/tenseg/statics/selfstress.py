@@ -398,14 +398,13 @@ def _null_probe(lu: Any, B: sp.csc_matrix, pos: np.ndarray, zero: np.ndarray,
     return float(res.max())
 
 
-def _lu(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any] | None:
+def _lu(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, Any] | None:
     """Rank by sparse LU with a certificate; ``None`` when it cannot decide."""
     rows, cols = Abar.shape
     live_rows = np.diff(Abar.indptr) > 0
     A = Abar[live_rows].tocsc()
     live_cols = np.diff(A.indptr) > 0
     A = A[:, live_cols]
-    smax = _sigma_max(Abar)
     tol = rank_tolerance((rows, cols), smax, rtol)
     if A.shape[0] == 0 or A.shape[1] == 0 or smax == 0.0:
         return None
@@ -433,9 +432,8 @@ def _lu(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any] | None:
                 gap=gap, probe=probe)
 
 
-def _sparse(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:
+def _sparse(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, Any]:
     rows, cols = Abar.shape
-    smax = _sigma_max(Abar)
     tol = rank_tolerance((rows, cols), smax, rtol)
     if smax == 0.0:
         # A = 0 (every member perpendicular to every free coordinate): delta would be 0
@@ -516,8 +514,10 @@ def _self_stress(structure: Structure, method: str, rt: float | None,
     rows, cols = Abar.shape
     notes = []
     out: dict[str, Any] | None = None
+    smax: float | None = None
     if method == "lu" or (method == "auto" and not bases):
-        lu = _lu(Abar, rt)
+        smax = _sigma_max(Abar)  # shared with the block method if the LU is not certified
+        lu = _lu(Abar, rt, smax)
         if lu is not None and lu["ok"]:
             out, method = lu, "lu"
         else:
@@ -536,7 +536,7 @@ def _self_stress(structure: Structure, method: str, rt: float | None,
             method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
         if method == "sparse" and min(rows, cols) > 0:
             with blas_threads(max(rows, cols)):  # its dense block QRs and SVDs
-                out = _sparse(Abar, rt)
+                out = _sparse(Abar, rt, _sigma_max(Abar) if smax is None else smax)
         else:  # also the degenerate sparse cases (no members or no free coordinates)
             method = "dense"
             with blas_threads(max(rows, cols)):
