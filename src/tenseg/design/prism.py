@@ -18,8 +18,11 @@ import numpy as np
 from ..errors import StructureError
 from ..validation import check_int, check_positive, check_real
 
-__all__ = ["TWIST_TOL", "PrismForceDensities", "check_bar_count", "prism_admissible_twist",
-           "prism_force_densities", "prism_twist"]
+__all__ = ["TWIST_TOL", "PrismForceDensities", "PrismLengths", "PrismMassRatio", "check_aspect",
+           "check_bar_count", "check_design_bar_count", "check_eps", "check_loaded_twist",
+           "prism_admissible_twist", "prism_bar_mass", "prism_design_force_densities",
+           "prism_force_densities", "prism_lengths", "prism_loaded_force_densities",
+           "prism_loaded_twist_range", "prism_mass_ratio", "prism_twist"]
 
 #: Twists within this distance (rad) of an admissible bound are snapped to it, so
 #: that a twist typed in degrees on the command line is accepted.
@@ -175,3 +178,393 @@ def prism_force_densities(p: int, alpha: float | None = None, *, rho: float = 1.
     return PrismForceDensities(lambda_, float(lambda_ * cp / (rho * c)),
                                float(lambda_ * rho * cp / c), float(lambda_ * gv),
                                float(lambda_ * gd))
+
+
+# --------------------------------------------------------------------------------------------
+# Design under compressive load (Sec. 3.6.2, book lines 2172-2208) and Chapter 1 (1.1)-(1.2)
+# --------------------------------------------------------------------------------------------
+
+class PrismLengths(NamedTuple):
+    r"""Member lengths (m) of a regular prism with :math:`r_t = r_b = r`.
+
+    ``bar`` :math:`\|\mathbf b\|`, ``vertical`` :math:`\|\mathbf s_v\|` and
+    ``ring`` :math:`\|\mathbf s_t\| = \|\mathbf s_b\| = 2r\sin(\pi/p)`; each a
+    float, or an array shaped like the twist given.
+    """
+
+    bar: Any
+    vertical: Any
+    ring: Any
+
+
+class PrismMassRatio(NamedTuple):
+    r"""Mass of a design over :math:`m(\ell_0) = c_b\ell_0^2\sqrt{f(\ell_0)}` (3.7).
+
+    ``bars`` :math:`\mu_b`, ``strings`` :math:`\mu_s` and ``total``
+    :math:`\mu = \mu_b + \mu_s`; floats, or arrays shaped like the broadcast
+    inputs.
+    """
+
+    bars: Any
+    strings: Any
+    total: Any
+
+
+def _out(x: Any) -> Any:
+    """A float for a 0-d result, the array otherwise (the shape of the inputs)."""
+    arr = np.asarray(x, dtype=float)
+    return float(arr) if arr.ndim == 0 else arr
+
+
+def _real_values(name: str, value: Any, *, low: float | None = None, high: float | None = None,
+                 low_open: bool = False, high_open: bool = False, hint: str = "") -> Any:
+    """A finite number, or an array of them, in the interval given; else a StructureError.
+
+    Scalars go through :func:`tenseg.validation.check_real`; for arrays the
+    message names the first offending element, its value and the interval.
+    """
+    if np.ndim(value) == 0:
+        return check_real(name, value, low=low, high=high, low_open=low_open,
+                          high_open=high_open, hint=hint)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be numbers ({hint}); got {value!r}") from None
+    ok = np.isfinite(arr)
+    if low is not None:
+        ok &= (arr > low) if low_open else (arr >= low)
+    if high is not None:
+        ok &= (arr < high) if high_open else (arr <= high)
+    bad = np.flatnonzero(~ok.ravel())
+    if bad.size:
+        k = int(bad[0])
+        lo = "" if low is None else f"{low:g} {'<' if low_open else '<='} "
+        hi = "" if high is None else f" {'<' if high_open else '<='} {high:g}"
+        raise StructureError(f"{name}[{k}] = {arr.ravel()[k]!r} is outside {lo}{name}{hi} "
+                             f"({hint})")
+    return arr
+
+
+def check_design_bar_count(p: Any) -> int:
+    """Bars p of a prism designed under load: an integer >= 3 (a 2-bar prism is planar)."""
+    return check_int("p", p, 3, "the number of bars of a prism under a compressive load")
+
+
+def check_aspect(aspect: Any) -> Any:
+    r"""The aspect ratio :math:`\ell_0/w = z^2 > 0` (a number or an array)."""
+    return _real_values("aspect", aspect, low=0.0, low_open=True,
+                        hint="the aspect ratio l0/w = z^2 of the design, > 0")
+
+
+def check_eps(eps: Any) -> Any:
+    r"""The string/bar parameter :math:`\epsilon \ge 0` of (3.11) (a number or an array)."""
+    return _real_values("eps", eps, low=0.0,
+                        hint="the string parameter epsilon of (3.11), >= 0")
+
+
+def prism_loaded_twist_range(p: int) -> tuple[float, float]:
+    r"""Twists at which a loaded minimal regular prism is in equilibrium (book line 262).
+
+    .. math:: \frac{\pi}{2} - \frac{\pi}{p} < \alpha \le \pi - \frac{2\pi}{p}.
+
+    Sec. 1.4.1: under the crushing load :math:`f/p` at each of the 2p nodes
+    the twist can be anywhere in this range; the upper bound is where the
+    p bars meet on the axis (the vertical strings go slack there).  The
+    lower bound is the unloaded twist (3.50), where the load is not carried
+    (it would need infinite forces, see :func:`prism_loaded_force_densities`).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+
+    Returns
+    -------
+    (float, float)
+        The bounds (rad): open below, closed above.
+    """
+    p = check_design_bar_count(p)
+    return prism_twist(p), float(np.pi - 2 * np.pi / p)
+
+
+def check_loaded_twist(p: int, alpha: Any) -> Any:
+    r"""``alpha`` (rad, number or array) in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]`, else StructureError.
+
+    Values within :data:`TWIST_TOL` above the upper bound are snapped to it.
+    """
+    lo, hi = prism_loaded_twist_range(p)
+    try:
+        a = np.asarray(alpha, dtype=float)
+    except (TypeError, ValueError):
+        a = np.asarray(np.nan)
+    if np.ndim(alpha) == 0 and not (np.isfinite(a) and lo < a <= hi + TWIST_TOL):
+        raise StructureError(
+            f"alpha = {np.degrees(a):.6g} deg is outside the loaded twist range "
+            f"(pi/2 - pi/p, pi - 2pi/p] = ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg "
+            f"for p = {p} (book line 262): at the lower bound (3.50) the prism cannot carry "
+            "a crushing load, above the upper one the vertical strings would push")
+    a = _real_values("alpha", a, low=lo, high=hi + TWIST_TOL, low_open=True,
+                     hint=f"twist in ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad) "
+                          "for a loaded prism, book line 262")
+    return _out(np.minimum(a, hi))
+
+
+def prism_lengths(p: int, alpha: Any = None, *, radius: float = 1.0,
+                  height: float = 1.0) -> PrismLengths:
+    r"""Member lengths of a regular prism with equal radii, (1.2) and book line 2186.
+
+    With the node placement of :func:`tenseg.topologies.regular_prism` (the
+    bar spans the angle :math:`\alpha + 2\pi/p`, the vertical string
+    :math:`\alpha`):
+
+    .. math::
+        \ell^2 = \|\mathbf b\|^2 = h^2 + 2r^2\bigl(1 - \cos(\alpha + 2\pi/p)\bigr),\quad (1.2)
+        \qquad \|\mathbf s_v\|^2 = h^2 + 2r^2(1 - \cos\alpha),\qquad
+        \|\mathbf s_t\| = \|\mathbf s_b\| = 2r\sin(\pi/p).
+
+    At the twist (3.50) these are the book's
+    :math:`\|\mathbf b\|^2 = \ell_0^2 + 2r^2[1 + \sin(\pi/p)]` and
+    :math:`\|\mathbf s_v\|^2 = \ell_0^2 + 2r^2[1 - \sin(\pi/p)]` (book line 2186,
+    :math:`h = \ell_0`).  (1.2) writes n for p (ERRATA 2).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    alpha : float or array_like, optional
+        Twist (rad) in :math:`[\pi/2 - \pi/p,\ \pi - 2\pi/p]`; default (3.50).
+    radius, height : float
+        r and h (m).
+
+    Returns
+    -------
+    PrismLengths
+    """
+    p = check_design_bar_count(p)
+    r = check_positive("radius", radius, "the prism radius r, m")
+    h = check_positive("height", height, "the prism height h, m")
+    if alpha is None:
+        a: Any = prism_twist(p)
+    else:
+        lo, hi = prism_loaded_twist_range(p)
+        a = _real_values("alpha", alpha, low=lo - TWIST_TOL, high=hi + TWIST_TOL,
+                         hint=f"twist in [{np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad)")
+    bar = np.sqrt(h**2 + 2 * r**2 * (1 - np.cos(np.asarray(a) + 2 * np.pi / p)))
+    vert = np.sqrt(h**2 + 2 * r**2 * (1 - np.cos(a)))
+    return PrismLengths(_out(bar), _out(vert), float(2 * r * np.sin(np.pi / p)))
+
+
+def prism_design_force_densities(p: int, load: float = 1.0, length: float = 1.0
+                                 ) -> PrismForceDensities:
+    r"""The book's small-displacement design of a prism under a crushing load (book line 2176).
+
+    Sec. 3.6.2 keeps the unloaded geometry (twist (3.50), :math:`r_t = r_b`)
+    and chooses the prestress (3.49) so large that the vertical force of each
+    vertical string equals the load on its node, "the vertical component of
+    the vertical string is zero" once the load :math:`f(\ell_0)/p` per node
+    is applied (book line 2176):
+
+    .. math:: f_v^z = \ell_0\gamma_v = \frac{f(\ell_0)}{p}\ \Longrightarrow\
+              \lambda_b = \gamma_v = \frac{f(\ell_0)}{\ell_0 p},\qquad
+              \gamma_t = \gamma_b = \frac{\lambda_b}{2\sin(\pi/p)}
+              = \frac{f(\ell_0)}{2\ell_0 p\sin(\pi/p)}.
+
+    This is the prism's self-stress, so the members are sized for an
+    unloaded (prestress) case; the loaded case itself is not in equilibrium at
+    this geometry under small displacements (the crushing load excites the
+    twisting mechanism, see :func:`prism_loaded_force_densities`).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    load : float
+        Total crushing load :math:`f(\ell_0) > 0` (N).
+    length : float
+        Prism height :math:`\ell_0 = h > 0` (m).
+
+    Returns
+    -------
+    PrismForceDensities
+        ``gamma_d`` is 0 (no diagonal strings).
+    """
+    p = check_design_bar_count(p)
+    f = check_positive("load", load, "the crushing load f(l0), N")
+    l0 = check_positive("length", length, "the prism height l0, m")
+    return prism_force_densities(p, rho=1.0, lambda_=f / (l0 * p))
+
+
+def prism_loaded_force_densities(p: int, alpha: Any, load: float = 1.0, *,
+                                 height: float = 1.0) -> PrismForceDensities:
+    r"""Force densities of a loaded minimal regular prism at any twist of its range (Sec. 1.4.1).
+
+    The exact equilibrium (no small-displacement assumption) of a minimal
+    regular prism with :math:`r_t = r_b = r`, height h and twist
+    :math:`\alpha`, crushed by :math:`f/p` on each of its 2p nodes (book line
+    262): at a bottom node, in its radial, tangential and vertical directions,
+
+    .. math::
+        \lambda_b(1-\cos(\alpha+\phi)) - \gamma_v(1-\cos\alpha) - 2\gamma_b(1-\cos\phi) = 0,
+        \quad -\lambda_b\sin(\alpha+\phi) + \gamma_v\sin\alpha = 0,
+        \quad (\gamma_v - \lambda_b) h + f/p = 0,
+
+    with :math:`\phi = 2\pi/p`, so
+
+    .. math::
+        \lambda_b = \frac{f}{p h}\,\frac{\sin\alpha}{\sin\alpha - \sin(\alpha+\phi)},\qquad
+        \gamma_v = \lambda_b\frac{\sin(\alpha+\phi)}{\sin\alpha},\qquad
+        \gamma_t = \gamma_b = \lambda_b\,
+        \frac{\sin\alpha - \sin(\alpha+\phi) + \sin\phi}{2(1-\cos\phi)\sin\alpha},
+
+    independent of r; the top nodes give the same by the prism's symmetry.
+    All are positive exactly in :math:`\pi/2-\pi/p < \alpha \le \pi - 2\pi/p`
+    (:math:`\gamma_v = 0` at the upper bound); at the lower bound
+    :math:`\sin\alpha = \sin(\alpha+\phi)` and the forces grow without bound,
+    the small-displacement reason for the book's design rule
+    (:func:`prism_design_force_densities`).  The bar mass these forces need is
+    (1.1) (:func:`prism_bar_mass`).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    alpha : float or array_like
+        Twist (rad) in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]`.
+    load : float
+        Total crushing load f > 0 (N).
+    height : float
+        Prism height h > 0 (m).
+
+    Returns
+    -------
+    PrismForceDensities
+        Fields shaped like ``alpha``; ``gamma_d`` is 0.
+    """
+    p = check_design_bar_count(p)
+    a = check_loaded_twist(p, alpha)
+    f = check_positive("load", load, "the crushing load f, N")
+    h = check_positive("height", height, "the prism height h, m")
+    phi = 2 * np.pi / p
+    sa, sap = np.sin(a), np.sin(np.asarray(a) + phi)
+    lam = f / (p * h) * sa / (sa - sap)
+    gv = lam * sap / sa
+    ring = lam * (sa - sap + np.sin(phi)) / (2 * (1 - np.cos(phi)) * sa)
+    return PrismForceDensities(_out(lam), _out(ring), _out(ring), _out(gv), _out(0.0 * lam))
+
+
+def prism_bar_mass(p: int, alpha: Any, load: float = 1.0, *, radius: float = 1.0,
+                   height: float = 1.0, material: Any = None) -> Any:
+    r"""Least mass of each bar of a crushed minimal regular prism, (1.1) (book line 270).
+
+    .. math:: m^2 = \frac{4 f\rho^2\sin\alpha\,\bigl[h^2 + 2r^2(1-\cos(\alpha+2\pi/p))\bigr]^{5/2}}
+                        {\pi p h E\,(\sin\alpha - \sin(\alpha+2\pi/p))},
+
+    the Euler-buckling mass :math:`c_b\ell^2\sqrt{\lambda_b\ell}` (3.7) of a bar
+    of length (1.2) carrying the force density of
+    :func:`prism_loaded_force_densities`, :math:`c_b = 2\rho/\sqrt{\pi E}`.
+    The book writes n for p (ERRATA 2).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    alpha : float or array_like
+        Twist (rad) in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]`.
+    load : float
+        Total crushing load f > 0 (N), f/p on each node.
+    radius, height : float
+        r and h (m).
+    material : Material, optional
+        Bar material (default :data:`tenseg.materials.STEEL`).
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Mass of one bar (kg), shaped like ``alpha``.
+    """
+    from ..materials import STEEL, Material
+
+    mat = STEEL if material is None else material
+    if not isinstance(mat, Material):
+        raise StructureError(f"material must be a tenseg.materials.Material; got {mat!r}")
+    p = check_design_bar_count(p)
+    a = np.asarray(check_loaded_twist(p, alpha))
+    f = check_positive("load", load, "the crushing load f, N")
+    ell = np.asarray(prism_lengths(p, a, radius=radius, height=height).bar)
+    h = float(height)
+    phi = 2 * np.pi / p
+    m2 = (4 * f * mat.density**2 * np.sin(a) * ell**5
+          / (np.pi * p * h * mat.youngs_modulus * (np.sin(a) - np.sin(a + phi))))
+    return _out(np.sqrt(m2))
+
+
+def prism_mass_ratio(p: int, aspect: Any, eps: Any, *, alpha: Any = None,
+                     printed: bool = False) -> PrismMassRatio:
+    r"""Mass of a single minimal regular prism over the bar it replaces, (3.51) (book line 2204).
+
+    With :math:`z^2 = \ell_0/w = \ell_0/(2r)` and :math:`\epsilon` of (3.11),
+    the book's small-displacement design (``alpha=None``,
+    :func:`prism_design_force_densities`) needs
+
+    .. math::
+        \mu_1 = \frac{\sqrt p}{z^5}\left(\frac{1 + 2z^4 + \sin(\pi/p)}{2}\right)^{5/4}
+              + \epsilon\left(1 + \frac{1 + \sin(\pi/p)}{2z^4}\right),
+
+    the sum of :math:`\mu_{b1}` and :math:`\mu_{s1}` derived on book lines
+    2190-2200.  The printed (3.51) drops the :math:`1/z^5` of the bar term
+    (ERRATA 15; ``printed=True`` returns it).  Since
+    :math:`\mu_{b1} = \sqrt p\,(1 + (1+\sin(\pi/p))/(2z^4))^{5/4}`, the bound is
+    :math:`\mu_1 > \sqrt p \ge \sqrt 3 > 1` (not the printed
+    :math:`\sqrt p(1+\sin(\pi/p))^{5/4}`, ERRATA 15): one prism never saves mass.
+
+    With a twist ``alpha`` in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]` the prism is
+    designed for the exact loaded case instead
+    (:func:`prism_loaded_force_densities`, bars by (1.1)): with
+    :math:`\kappa = \sin\alpha/(\sin\alpha - \sin(\alpha+2\pi/p))`,
+
+    .. math::
+        \mu_b = \sqrt{p\kappa}\left(1 + \frac{1-\cos(\alpha+2\pi/p)}{2z^4}\right)^{5/4},\qquad
+        \mu_s = \epsilon\kappa\left(\frac{2 g_r\sin^2(\pi/p)}{z^4}
+              + g_v\Bigl(1 + \frac{1-\cos\alpha}{2z^4}\Bigr)\right),
+
+    :math:`g_v = \gamma_v/\lambda_b`, :math:`g_r = \gamma_b/\lambda_b`.
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    aspect : float or array_like
+        :math:`\ell_0/w = z^2 > 0`.
+    eps : float or array_like
+        :math:`\epsilon \ge 0` (3.11).
+    alpha : float or array_like, optional
+        Twist of a prism designed for the exact loaded case (rad).
+    printed : bool
+        Return (3.51) as printed (only with ``alpha=None``).
+
+    Returns
+    -------
+    PrismMassRatio
+    """
+    p = check_design_bar_count(p)
+    z4 = np.asarray(check_aspect(aspect)) ** 2
+    e = np.asarray(check_eps(eps))
+    s = np.sin(np.pi / p)
+    if alpha is None:
+        bars = np.sqrt(p) * ((1 + 2 * z4 + s) / 2) ** 1.25
+        if not printed:
+            bars = bars / z4**1.25
+        strings = e * (1 + (1 + s) / (2 * z4))
+    else:
+        if printed:
+            raise StructureError("printed=True is (3.51), the design at the twist (3.50); "
+                                 "leave alpha unset")
+        a = np.asarray(check_loaded_twist(p, alpha))
+        fd = prism_loaded_force_densities(p, a, 1.0)
+        kappa = np.asarray(fd.lambda_b) * p  # f = h = 1
+        gv = np.asarray(fd.gamma_v) / np.asarray(fd.lambda_b)
+        gr = np.asarray(fd.gamma_b) / np.asarray(fd.lambda_b)
+        phi = 2 * np.pi / p
+        bars = np.sqrt(p * kappa) * (1 + (1 - np.cos(a + phi)) / (2 * z4)) ** 1.25
+        strings = e * kappa * (2 * gr * s**2 / z4 + gv * (1 + (1 - np.cos(a)) / (2 * z4)))
+    return PrismMassRatio(_out(bars), _out(strings), _out(bars + strings))

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..design.prism import PrismForceDensities as PrismForceDensities
 from ..design.prism import check_bar_count as _check_p
-from ..design.prism import prism_admissible_twist
+from ..design.prism import check_loaded_twist, prism_admissible_twist, prism_loaded_force_densities
 from ..design.prism import prism_force_densities as prism_force_densities
 from ..design.prism import prism_twist as prism_twist
 from ..errors import StructureError
@@ -34,7 +34,8 @@ from ..structure import Structure
 from ..validation import check_choice, check_positive
 from .registry import Param, register
 
-__all__ = ["PrismForceDensities", "prism_force_densities", "prism_twist", "regular_prism"]
+__all__ = ["PrismForceDensities", "loaded_prism", "prism_force_densities", "prism_twist",
+           "regular_prism"]
 
 @register("prism",
           Param("p", int, 3, "number of bars p >= 2"),
@@ -144,3 +145,54 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
         string_names=tuple(f"{lab}{k}" for lab, c in zip(labels, counts, strict=True)
                            for k in range(c)),
     )
+
+
+def loaded_prism(p: int = 3, alpha: float | None = None, *, load: float = 1.0, r: float = 1.0,
+                 h: float = 1.0) -> Structure:
+    r"""Minimal regular prism crushed by :math:`f/p` on each of its 2p nodes (Sec. 1.4.1).
+
+    The prism of Sec. 1.4.1 (book line 262) under a crushing load: equal radii
+    r, height h, twist :math:`\alpha` anywhere in
+    :math:`\pi/2 - \pi/p < \alpha \le \pi - 2\pi/p`, loads
+    :math:`-f/p\,\mathbf e_z` on the top and :math:`+f/p\,\mathbf e_z` on
+    the bottom nodes, and the force densities of
+    :func:`tenseg.design.prism.prism_loaded_force_densities`, which balance
+    them exactly.  Off the twist (3.50) the prism has no self-stress, so these
+    are its only member forces under this load.  Nodes and members as in
+    :func:`regular_prism` (``diagonal=False``).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    alpha : float, optional
+        Twist (rad); default the middle of the range.
+    load : float
+        Total crushing load f > 0 (N).
+    r, h : float
+        Radius and height (m).
+
+    Returns
+    -------
+    Structure
+        With ``loads`` set and the loaded force densities.
+    """
+    p = _check_p(p, 3)
+    if alpha is None:
+        alpha = 0.5 * (prism_twist(p) + np.pi - 2 * np.pi / p)
+    alpha = float(check_loaded_twist(p, alpha))
+    load = check_positive("load", load, "the crushing load f, N")
+    fd = prism_loaded_force_densities(p, alpha, load, height=h)
+    base = regular_prism(p, rb=r, h=h, alpha=prism_twist(p))
+    # the geometry of regular_prism at another twist: turn the top ring
+    phi = 2 * np.pi / p
+    theta_t = (np.arange(p) + 1) * phi + alpha
+    nodes = base.nodes.copy()
+    nodes[0, p:], nodes[1, p:] = r * np.cos(theta_t), r * np.sin(theta_t)
+    W = np.zeros((3, 2 * p))
+    W[2, :p], W[2, p:] = load / p, -load / p
+    sigma = np.concatenate([np.full(p, -fd.lambda_b), np.full(p, fd.gamma_b),
+                            np.full(p, fd.gamma_t), np.full(p, fd.gamma_v)])
+    return Structure(nodes, bars=base.bars, strings=base.strings, force_density=sigma, loads=W,
+                     node_names=base.node_names, bar_names=base.bar_names,
+                     string_names=base.string_names)
