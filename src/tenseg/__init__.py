@@ -13,11 +13,14 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
+    from .design import size_members as size_members
+    from .design import verify_design as verify_design
     from .elastic import MemberProperties as MemberProperties
     from .errors import ConvergenceError as ConvergenceError
     from .errors import FileFormatError as FileFormatError
     from .errors import InfeasibleError as InfeasibleError
     from .errors import SolverError as SolverError
+    from .errors import StaticsError as StaticsError
     from .errors import StructureError as StructureError
     from .errors import TensegError as TensegError
     from .io import load as load
@@ -38,6 +41,7 @@ if TYPE_CHECKING:
     from .statics import natural_frequencies as natural_frequencies
     from .statics import prestress as prestress
     from .statics import self_stress as self_stress
+    from .statics import solve_member_forces as solve_member_forces
     from .statics import stability as stability
     from .statics import static_displacements as static_displacements
     from .statics import stiffness_matrix as stiffness_matrix
@@ -65,6 +69,7 @@ _EXPORTS: dict[str, str] = {
     "STEEL": "materials",
     "Sections": "sections",
     "SolverError": "errors",
+    "StaticsError": "errors",
     "Structure": "structure",
     "StructureError": "errors",
     "TensegError": "errors",
@@ -89,11 +94,14 @@ _EXPORTS: dict[str, str] = {
     "rotation_matrix": "transforms",
     "save": "io",
     "self_stress": "statics",
+    "size_members": "design",
+    "solve_member_forces": "statics",
     "stability": "statics",
     "static_displacements": "statics",
     "stiffness_matrix": "statics",
     "structure_volume": "statics",
     "translate": "transforms",
+    "verify_design": "design",
 }
 
 __all__ = sorted(_EXPORTS)

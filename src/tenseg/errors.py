@@ -14,6 +14,7 @@ __all__ = [
     "FileFormatError",
     "InfeasibleError",
     "SolverError",
+    "StaticsError",
     "StructureError",
     "TensegError",
 ]
@@ -69,3 +70,12 @@ class ConvergenceError(SolverError):
 
 class InfeasibleError(SolverError):
     """A feasibility problem (for example a prestress LP) has no solution."""
+
+
+class StaticsError(TensegError, ValueError):
+    """A statics problem, as posed, has no unique answer.
+
+    Examples: loads that the chosen members cannot carry in equilibrium, or
+    member forces that equilibrium does not determine (the unknown members
+    hold a self-stress or form a mechanism).  The message names the members.
+    """

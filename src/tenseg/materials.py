@@ -1,8 +1,21 @@
-"""Materials of bars and strings.
+r"""Materials of bars and strings, and the material constants of Chapter 3.
 
 A :class:`Material` is the constitutive data the book's designs need: mass
-density, Young's modulus and yield strength (all SI).  Member sizing for
-yield and buckling (Chapters 1 and 3) builds on it.
+density :math:`\rho`, Young's modulus :math:`E` and yield strength
+:math:`\sigma` (all SI).  Chapter 3 condenses them into three constants
+(book lines 1481-1538):
+
+.. math:: c_s = \frac{\rho_s}{\sigma_s}\ \text{(3.2)},\qquad
+          c_b = \frac{2\rho_b}{\sqrt{\pi E}}\ \text{(3.7)},\qquad
+          c_y = \frac{\rho_b}{\sigma_b}\ \text{(Sec. 3.1.1)},
+
+so that a string of length s carrying t has the mass :math:`c_s s t`, a solid
+bar of length l that buckles at f has :math:`c_b l^2\sqrt f`, and one that
+yields at f has :math:`c_y l f`.  The dimensionless load parameter of every
+mass ratio in Chapter 3 is (3.11)
+
+.. math:: \epsilon = \frac{c_s\sqrt{f(\ell_0)}}{c_b\ell_0}
+          = \frac{\rho_s\sqrt{\pi E f(\ell_0)}}{2\sigma_s\rho_b\ell_0} .
 """
 
 from __future__ import annotations
@@ -12,7 +25,15 @@ from dataclasses import dataclass
 
 from .errors import StructureError
 
-__all__ = ["STEEL", "Material"]
+__all__ = [
+    "MATERIALS",
+    "STEEL",
+    "Material",
+    "epsilon",
+    "load_for_epsilon",
+    "mass_reduction_threshold",
+    "material_named",
+]
 
 
 @dataclass(frozen=True)
@@ -30,6 +51,11 @@ class Material:
     yield_strength : float
         Yield stress sigma_bar, Pa (taken equal in tension and compression,
         as Sec. 2.6.1 assumes).
+
+    Examples
+    --------
+    >>> round(STEEL.c_string / STEEL.c_bar, 7)   # Example 3.1 (book line 1624)
+    0.0005829
     """
 
     name: str
@@ -40,13 +66,138 @@ class Material:
     def __post_init__(self) -> None:
         for field in ("density", "youngs_modulus", "yield_strength"):
             value = getattr(self, field)
-            if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
+            if isinstance(value, bool) or not (
+                    isinstance(value, int | float) and math.isfinite(value) and value > 0):
                 raise StructureError(
                     f"material {self.name!r}: {field} is {value!r}; it must be a positive "
                     "finite number in SI units"
                 )
 
+    @property
+    def c_string(self) -> float:
+        r""":math:`c_s = \rho/\sigma` (kg/(N m)), the string constant of (3.2)."""
+        return self.density / self.yield_strength
 
-#: Steel as the book uses it (Chapter 3): rho = 7862 kg/m^3, E = 2.06e11 Pa,
-#: yield 6.9e8 Pa.
+    @property
+    def c_bar(self) -> float:
+        r""":math:`c_b = 2\rho/\sqrt{\pi E}`, the buckling constant of a solid bar, (3.7)."""
+        return 2.0 * self.density / math.sqrt(math.pi * self.youngs_modulus)
+
+    @property
+    def c_yield(self) -> float:
+        r""":math:`\rho/\sigma`, the constant of a bar sized by yield (Sec. 3.1.1, line 1485)."""
+        return self.density / self.yield_strength
+
+
+#: Steel as the book uses it (Chapter 3, book line 1614): rho = 7862 kg/m^3,
+#: E = 2.06e11 Pa, yield 6.9e8 Pa.
 STEEL = Material("steel", density=7862.0, youngs_modulus=2.06e11, yield_strength=6.9e8)
+
+#: Materials known by name (``--material steel`` on the command line).
+MATERIALS: dict[str, Material] = {"steel": STEEL}
+
+
+def material_named(name: str) -> Material:
+    """The material called ``name`` (:data:`MATERIALS`), or a clear error listing the known ones.
+
+    ``"name:rho,E,sigma"`` (SI numbers) defines a material on the spot, e.g.
+    ``"aluminium:2700,70e9,2.7e8"``.
+    """
+    if not isinstance(name, str) or not name.strip():
+        raise StructureError(f"material must be a name such as 'steel'; got {name!r}")
+    label, sep, numbers = name.partition(":")
+    if sep:
+        parts = numbers.split(",")
+        try:
+            values = [float(v) for v in parts]
+        except ValueError:
+            values = []
+        if len(values) != 3:
+            raise StructureError(
+                f"material {name!r}: give 'name:density,youngs_modulus,yield_strength' in SI "
+                "units, e.g. 'aluminium:2700,70e9,2.7e8'")
+        return Material(label.strip() or "custom", *values)
+    try:
+        return MATERIALS[name.strip().lower()]
+    except KeyError:
+        raise StructureError(
+            f"unknown material {name!r}; known: {', '.join(sorted(MATERIALS))}, or give "
+            "'name:density,youngs_modulus,yield_strength' in SI units") from None
+
+
+def _check_material(name: str, value: object) -> Material:
+    if not isinstance(value, Material):
+        raise StructureError(f"{name} must be a tenseg.Material; got {type(value).__name__}")
+    return value
+
+
+def _positive(name: str, value: object, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) \
+            or not math.isfinite(value) or value <= 0:
+        raise StructureError(f"{name} = {value!r}: it must be positive and finite ({what})")
+    return float(value)
+
+
+def epsilon(f: float, length: float, *, bars: Material = STEEL,
+            strings: Material | None = None) -> float:
+    r"""The load parameter :math:`\epsilon` of (3.11) (book line 1604).
+
+    .. math:: \epsilon = \frac{c_s\sqrt{f(\ell_0)}}{c_b\ell_0}
+
+    Small :math:`\epsilon`: small loads, soft bars, strong strings, long bars.
+
+    Parameters
+    ----------
+    f : float
+        Compressive load :math:`f(\ell_0)` (N).
+    length : float
+        Length :math:`\ell_0` of the original bar (m).
+    bars, strings : Material
+        Bar material (:math:`c_b`) and string material (:math:`c_s`; default
+        the bars').
+
+    Examples
+    --------
+    >>> round(epsilon(2.942, 1.0), 6)        # Example 3.1 (book line 1624)
+    0.001
+    """
+    f = _positive("f", f, "the compressive load f(l0), N")
+    length = _positive("length", length, "the length l0, m")
+    b = _check_material("bars", bars)
+    s = b if strings is None else _check_material("strings", strings)
+    return s.c_string * math.sqrt(f) / (b.c_bar * length)
+
+
+def load_for_epsilon(eps: float, length: float, *, bars: Material = STEEL,
+                     strings: Material | None = None) -> float:
+    r"""The load :math:`f(\ell_0)` (N) that gives :math:`\epsilon` (3.11) on a bar of ``length``.
+
+    .. math:: f(\ell_0) = \left(\frac{\epsilon c_b \ell_0}{c_s}\right)^2
+    """
+    eps = _positive("eps", eps, "the load parameter epsilon of (3.11)")
+    length = _positive("length", length, "the length l0, m")
+    b = _check_material("bars", bars)
+    s = b if strings is None else _check_material("strings", strings)
+    return (eps * b.c_bar * length / s.c_string) ** 2
+
+
+def mass_reduction_threshold(*, bars: Material = STEEL, strings: Material | None = None) -> float:
+    r"""The bound on :math:`f(\ell_0)/\ell_0^2` (N/m^2) below which T-Bars can save mass, (3.12).
+
+    :math:`\mu_1 \ge 1/2 + \epsilon` (book line 1610), so a saving needs
+    :math:`\epsilon < 1/2`, i.e.
+
+    .. math:: \frac{f(\ell_0)}{\ell_0^2} < \frac{\rho_b^2}{\pi E}
+              \left(\frac{\sigma_s}{\rho_s}\right)^2 .
+
+    For the book's steel this is 7.36e5 N/m^2; the text's "0.001 N/m^2"
+    (book line 1614) is a misprint (ERRATA 8).
+
+    Examples
+    --------
+    >>> round(mass_reduction_threshold() / 1e5, 2)
+    7.36
+    """
+    b = _check_material("bars", bars)
+    s = b if strings is None else _check_material("strings", strings)
+    return b.density ** 2 / (math.pi * b.youngs_modulus) * (s.yield_strength / s.density) ** 2

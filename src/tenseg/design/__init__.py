@@ -11,6 +11,8 @@ One module per family: :mod:`~tenseg.design.prism` (Secs. 3.6, 3.9),
 """
 
 from .column import column_optimal_units as column_optimal_units
+from .complexity import ComplexityCurve as ComplexityCurve
+from .complexity import optimal_complexity as optimal_complexity
 from .dbar import DBarUnitForces as DBarUnitForces
 from .dbar import DBarUnitLengths as DBarUnitLengths
 from .dbar import dbar_bar_force_ratio as dbar_bar_force_ratio
@@ -23,21 +25,38 @@ from .prism import PrismForceDensities as PrismForceDensities
 from .prism import prism_admissible_twist as prism_admissible_twist
 from .prism import prism_force_densities as prism_force_densities
 from .prism import prism_twist as prism_twist
+from .result import DesignResult as DesignResult
+from .result import MemberGroup as MemberGroup
 from .selfsimilar import BoxUnitForces as BoxUnitForces
 from .selfsimilar import C4T16Forces as C4T16Forces
 from .selfsimilar import box_optimal_units as box_optimal_units
 from .selfsimilar import box_unit_forces as box_unit_forces
 from .selfsimilar import c4t16_forces as c4t16_forces
 from .selfsimilar import uss_unit_angle as uss_unit_angle
+from .sizing import SizingResult as SizingResult
+from .sizing import bar_mass_buckling as bar_mass_buckling
+from .sizing import bar_mass_yield as bar_mass_yield
+from .sizing import bar_radius_buckling as bar_radius_buckling
+from .sizing import hollow_bar_mass as hollow_bar_mass
+from .sizing import size_members as size_members
+from .sizing import string_mass as string_mass
 from .tbar import TBarUnitForces as TBarUnitForces
 from .tbar import TBarUnitLengths as TBarUnitLengths
 from .tbar import constant_width_angles as constant_width_angles
 from .tbar import tbar_unit_forces as tbar_unit_forces
 from .tbar import tbar_unit_lengths as tbar_unit_lengths
+from .verification import DesignCheck as DesignCheck
+from .verification import register_check as register_check
+from .verification import verify_design as verify_design
 
 __all__ = [
     "BoxUnitForces",
     "C4T16Forces",
+    "ComplexityCurve",
+    "DesignCheck",
+    "DesignResult",
+    "MemberGroup",
+    "SizingResult",
     "DBarUnitForces",
     "DBarUnitLengths",
     "PlateOffset",
@@ -45,6 +64,9 @@ __all__ = [
     "TBarUnitForces",
     "TBarUnitLengths",
     "box_optimal_units",
+    "bar_mass_buckling",
+    "bar_mass_yield",
+    "bar_radius_buckling",
     "box_unit_forces",
     "c4t16_forces",
     "column_optimal_units",
@@ -53,11 +75,17 @@ __all__ = [
     "dbar_unit_forces",
     "dbar_unit_lengths",
     "hexagonal_plate_units",
+    "hollow_bar_mass",
+    "optimal_complexity",
     "plate_offset",
     "prism_admissible_twist",
     "prism_force_densities",
     "prism_twist",
+    "register_check",
+    "size_members",
+    "string_mass",
     "tbar_unit_forces",
     "tbar_unit_lengths",
     "uss_unit_angle",
+    "verify_design",
 ]

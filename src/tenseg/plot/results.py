@@ -19,6 +19,9 @@ result                        figure
 ``Class1Residuals``           :func:`plot_class1_residuals`: residual at each bar end
 ``VibrationResult``           :func:`plot_vibration`: frequencies, or a mode shape
 ``AnalysisReport``            :func:`plot_report`: force densities and the verdict
+``ComplexityCurve``           :func:`plot_complexity`: mu_n over n, the optimum marked
+``DesignResult``              :func:`plot_design`: its complexity curve
+``SizingResult``              :func:`plot_sizing`: mass of each member
 ============================  ====================================================
 
 The dispatch goes by class name, so this module imports no result module.
@@ -35,6 +38,9 @@ from ..errors import StructureError
 from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
+    from ..design.complexity import ComplexityCurve
+    from ..design.result import DesignResult
+    from ..design.sizing import SizingResult
     from ..report import AnalysisReport
     from ..statics.class1 import Class1Partition, Class1Residuals
     from ..statics.condensation import CondensationResult
@@ -48,13 +54,16 @@ if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
 __all__ = [
     "plot_class1_partition",
     "plot_class1_residuals",
+    "plot_complexity",
     "plot_condensation",
+    "plot_design",
     "plot_displacements",
     "plot_modes",
     "plot_prestress",
     "plot_report",
     "plot_result",
     "plot_self_stress",
+    "plot_sizing",
     "plot_stability",
     "plot_vibration",
     "plot_volume",
@@ -266,6 +275,53 @@ def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
     return ax
 
 
+def plot_complexity(curve: ComplexityCurve, ax: Any = None, *, label: str | None = None,
+                    marker: str = "o", color: Any = None) -> Any:
+    """Mass ratio mu_n over the complexity n; the optimum as a square, the limit dashed.
+
+    Several curves can share one axes (pass ``ax`` and ``label``), as in the
+    book's Figs. 3.8 and 3.16.
+    """
+    ax = _axes(ax)
+    (line,) = ax.plot(curve.n, curve.mass_ratio, marker=marker, ms=3, lw=1.2, color=color,
+                      label=label or f"mu_n {curve.formula}".strip())
+    ax.plot([curve.optimal_n], [curve.optimal_mass_ratio], "s", ms=8, mfc="none",
+            color=line.get_color(),
+            label=f"optimum n* = {curve.optimal_n}, mu = {curve.optimal_mass_ratio:.4g}")
+    if curve.limit_n is not None and curve.limit_n < int(curve.n[-1]):
+        ax.axvline(curve.limit_n + 0.5, ls="--", color=line.get_color(), lw=0.8,
+                   label=f"limit n <= {curve.limit_n}" +
+                   (f" ({curve.limit_reason})" if curve.limit_reason else ""))
+    _integer_ticks(ax)
+    ax.set_xlabel("complexity n")
+    ax.set_ylabel("mass ratio mu_n")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def plot_design(result: DesignResult, ax: Any = None) -> Any:
+    """The design's complexity curve, titled with the family and the chosen n."""
+    if result.curve is None:
+        ax = _axes(ax)
+        _no_data(ax, f"{result.family}: mass ratio {result.mass_ratio:.4g} (no complexity curve)")
+        return ax
+    ax = plot_complexity(result.curve, ax)
+    if result.n is not None and result.n != result.curve.optimal_n:
+        ax.plot([result.n], [result.mass_ratio], "D", color="k", label=f"chosen n = {result.n}")
+        ax.legend(fontsize=8)
+    ax.set_title(f"{result.family}: mu_n {result.curve.formula}")
+    return ax
+
+
+def plot_sizing(result: SizingResult, ax: Any = None) -> Any:
+    """Mass of every member (bars first), titled with the total."""
+    ax = _axes(ax)
+    _member_bars(ax, np.asarray(result.mass), np.asarray(result.is_bar), "member mass (kg)")
+    ax.set_title(f"total {result.total_mass:.4g} kg: bars {result.bar_mass:.4g} kg, strings "
+                 f"{result.string_mass:.4g} kg")
+    return ax
+
+
 # Class name -> figure; names, not classes, so that drawing imports no result module.
 _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SelfStressResult": plot_self_stress,
@@ -279,6 +335,9 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "Class1Residuals": plot_class1_residuals,
     "VibrationResult": plot_vibration,
     "AnalysisReport": plot_report,
+    "ComplexityCurve": plot_complexity,
+    "DesignResult": plot_design,
+    "SizingResult": plot_sizing,
 }
 
 

@@ -11,6 +11,8 @@ from .condensation import CondensationResult as CondensationResult
 from .condensation import condense as condense
 from .displacement import DisplacementResult as DisplacementResult
 from .displacement import static_displacements as static_displacements
+from .forces import MemberForces as MemberForces
+from .forces import solve_member_forces as solve_member_forces
 from .equilibrium import equilibrium_matrix as equilibrium_matrix
 from .equilibrium import equilibrium_residual as equilibrium_residual
 from .equilibrium import free_dof_residual as free_dof_residual

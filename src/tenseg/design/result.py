@@ -1,0 +1,126 @@
+r"""The result of a closed-form design: what ``tenseg design FAMILY`` prints.
+
+A :class:`DesignResult` gathers, for one family of Chapter 3 (T-Bar, D-Bar,
+Box, prism, prism column, plate, clothesline): the parameters used, the mass
+ratio :math:`\mu_n` at the chosen complexity and over a range of complexities
+(:class:`~tenseg.design.complexity.ComplexityCurve`), the member groups of the
+design (length, force, radius and mass of each kind of member, from the closed
+forms), and, when it is small enough to build, the designed structure itself
+with materials and sections (sized by :func:`~tenseg.design.sizing.size_members`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from ..results import Result
+from ..structure import Structure
+from .complexity import ComplexityCurve
+
+__all__ = ["DesignResult", "MemberGroup"]
+
+
+@dataclass(frozen=True, eq=False)
+class MemberGroup(Result):
+    """One kind of member of a design ("axial bars, level 3", "strings s_2").
+
+    Attributes
+    ----------
+    name : str
+    kind : str
+        ``"bar"`` or ``"string"``.
+    count : int
+        Members of this kind.
+    length : float
+        Length of each (m).
+    force : float
+        Design force of each, magnitude (N): the largest over the load cases.
+    radius : float
+        Radius of each (m).
+    mass : float
+        Mass of each (kg).
+    """
+
+    name: str
+    kind: str
+    count: int
+    length: float
+    force: float
+    radius: float
+    mass: float
+
+    @property
+    def total_mass(self) -> float:
+        """``count * mass`` (kg)."""
+        return self.count * self.mass
+
+
+@dataclass(frozen=True, eq=False)
+class DesignResult(Result):
+    """A closed-form design of one family of Chapter 3.
+
+    Attributes
+    ----------
+    family : str
+        ``"tbar"``, ``"dbar"``, ``"box"``, ``"prism"``, ``"prism-column"``,
+        ``"plate"`` or ``"clothesline"``.
+    parameters : dict
+        The inputs used (eps, alpha_deg, N, n, p, aspect, rings, area_ratio,
+        material, length, load, ...), defaults filled in.
+    n : int or None
+        The complexity of the design: the one asked for, else the optimum.
+    mass_ratio : float
+        Closed-form mass over the mass of the reference design at ``n``.
+    curve : ComplexityCurve or None
+        The mass ratio over a range of complexities, with the optimum.
+    groups : tuple of MemberGroup
+        The members of the design at ``n``, by kind.
+    structure : Structure or None
+        The designed structure (materials, sections), or None when it was
+        not built (too many members, or ``build=False``).
+    notes : tuple of str
+        Assumptions, validity limits and errata followed.
+    """
+
+    family: str
+    parameters: dict[str, Any]
+    n: int | None
+    mass_ratio: float
+    curve: ComplexityCurve | None
+    groups: tuple[MemberGroup, ...]
+    structure: Structure | None
+    notes: tuple[str, ...] = ()
+
+    @property
+    def optimal_n(self) -> int | None:
+        """The optimal complexity of the curve (None without a curve)."""
+        return None if self.curve is None else self.curve.optimal_n
+
+    @property
+    def total_mass(self) -> float:
+        """Sum of the member groups' masses (kg)."""
+        return float(sum(g.total_mass for g in self.groups))
+
+    def _export(self) -> dict[str, Any]:
+        curve = self.curve
+        s = self.structure
+        return {
+            "family": self.family,
+            "parameters": dict(self.parameters),
+            "n": self.n,
+            "mass_ratio": self.mass_ratio,
+            "optimal_n": None if curve is None else curve.optimal_n,
+            "optimal_mass_ratio": None if curve is None else curve.optimal_mass_ratio,
+            "curve": [] if curve is None else [list(row) for row in curve.table()],
+            "local_minima": [] if curve is None else [int(k) for k in curve.local_minima],
+            "limit_n": None if curve is None else curve.limit_n,
+            "limit_reason": "" if curve is None else curve.limit_reason,
+            "formula": "" if curve is None else curve.formula,
+            "groups": [g._export() | {"total_mass": g.total_mass} for g in self.groups],
+            "total_mass": self.total_mass,
+            "structure": None if s is None else {
+                "nodes": s.n_nodes, "bars": s.n_bars, "strings": s.n_strings,
+                "total_mass": s.total_mass if s.sections is not None else None},
+            "notes": list(self.notes),
+        }

@@ -1,0 +1,132 @@
+r"""Cross-validation of the closed forms against the general machinery (Chapter 3).
+
+Every closed-form mass of Chapter 3 is a claim about a structure: build it with
+the generator, solve each design load case with the general equilibrium solver
+(:func:`~tenseg.statics.solve_member_forces`), size every member for its largest
+force over the cases (:func:`~tenseg.design.sizing.size_members`), sum the
+masses, and the total must equal the formula.  Each family registers its check
+with :func:`register_check`; :func:`verify_design` runs one by name (the CLI's
+``tenseg design FAMILY --verify``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from ..errors import StructureError
+from ..results import Result
+
+__all__ = ["CHECKS", "DesignCheck", "register_check", "verify_design"]
+
+
+@dataclass(frozen=True, eq=False)
+class DesignCheck(Result):
+    """A closed-form mass compared with the mass of the built, solved and sized structure.
+
+    Attributes
+    ----------
+    family : str
+    parameters : dict
+        The design parameters checked.
+    closed_form : float
+        The formula's mass (or mass ratio).
+    numerical : float
+        The same quantity from the general machinery.
+    relative_difference : float
+        ``|numerical - closed_form| / |closed_form|``.
+    rtol : float
+        Agreement asked for.
+    agrees : bool
+        ``relative_difference <= rtol``.
+    note : str
+        Why a difference is expected (a closed form that drops a term), or "".
+    residuals : tuple of float
+        Relative equilibrium residual of each load case solved.
+    members : int
+        Members of the built structure.
+    cases : int
+        Load cases solved.
+    """
+
+    family: str
+    parameters: dict[str, Any]
+    closed_form: float
+    numerical: float
+    relative_difference: float
+    rtol: float
+    agrees: bool
+    note: str
+    residuals: tuple[float, ...]
+    members: int
+    cases: int
+
+    @classmethod
+    def compare(cls, family: str, parameters: dict[str, Any], *, closed_form: float,
+                numerical: float, residuals: Any = (), members: int = 0, cases: int = 0,
+                rtol: float = 1e-9, note: str = "") -> DesignCheck:
+        """Build the check from the two numbers."""
+        cf, nu = float(closed_form), float(numerical)
+        if not (math.isfinite(cf) and math.isfinite(nu)) or cf == 0:
+            raise StructureError(f"{family}: cannot compare closed form {cf!r} with numerical "
+                                 f"{nu!r}; both must be finite and the closed form nonzero")
+        rel = abs(nu - cf) / abs(cf)
+        return cls(family=family, parameters=dict(parameters), closed_form=cf, numerical=nu,
+                   relative_difference=rel, rtol=float(rtol), agrees=rel <= rtol, note=note,
+                   residuals=tuple(float(r) for r in residuals), members=int(members),
+                   cases=int(cases))
+
+    def summary(self) -> str:
+        """One line: the two masses, their difference and the verdict."""
+        verdict = "agrees" if self.agrees else "differs"
+        line = (f"{self.family}: closed form {self.closed_form:.10g}, numerical "
+                f"{self.numerical:.10g}, relative difference {self.relative_difference:.2e} "
+                f"({verdict}, rtol {self.rtol:g}; {self.cases} cases, {self.members} members)")
+        return line + (f" -- {self.note}" if self.note else "")
+
+
+#: family name -> its check
+CHECKS: dict[str, Callable[..., DesignCheck]] = {}
+
+
+def register_check(name: str) -> Callable[[Callable[..., DesignCheck]],
+                                          Callable[..., DesignCheck]]:
+    """Decorator recording the cross-validation of family ``name`` for :func:`verify_design`."""
+
+    def deco(func: Callable[..., DesignCheck]) -> Callable[..., DesignCheck]:
+        if name in CHECKS and CHECKS[name] is not func:
+            raise RuntimeError(f"design check {name!r} registered twice")
+        CHECKS[name] = func
+        return func
+
+    return deco
+
+
+#: the modules that register checks when imported
+FAMILY_MODULES = ("tbar", "dbar", "selfsimilar", "clothesline", "prism", "column", "plate")
+
+
+def _load_families() -> None:
+    import importlib
+
+    for name in FAMILY_MODULES:
+        importlib.import_module(f"{__package__}.{name}")
+
+
+def verify_design(name: str, **parameters: Any) -> DesignCheck:
+    """Run the cross-validation of family ``name`` with the given design parameters.
+
+    Raises
+    ------
+    StructureError
+        For an unknown family (listing the known ones) or bad parameters.
+    """
+    _load_families()
+    try:
+        check = CHECKS[name]
+    except KeyError:
+        raise StructureError(f"no design check {name!r}; known: "
+                             f"{', '.join(sorted(CHECKS))}") from None
+    return check(**parameters)
