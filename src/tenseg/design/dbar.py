@@ -1,9 +1,20 @@
-r"""D-Bar units and self-similar D-Bar columns: geometry and forces (Sec. 3.3).
+r"""D-Bar units and self-similar D-Bar columns: geometry, forces, mass and design (Sec. 3.3).
 
 A D-Bar unit (Fig. 3.4, book line 1475) replaces a bar of length
 :math:`\ell_{i-1}` by 2N bars :math:`\ell_i` from its ends to N side nodes,
 axial strings :math:`s_i` and lateral strings :math:`s_{vi}` (N = 2 in the
 plane; a ring of N strings in space, Sec. 3.3.4).
+
+* geometry and forces: (3.31), (3.32), (3.38);
+* yield volume of the unit (3.5), mass ratios (3.35)-(3.37), (3.40),
+  (3.41), (3.46), (3.47), the angle limits (book lines 1910, 2070);
+* optimal complexity: the stationary point (3.42)-(3.43) with ERRATA 13
+  and the true integer search; the yield limit (3.44)-(3.45);
+* :func:`dbar_design` (``tenseg design dbar``) and :func:`check_dbar`, the
+  cross-validation against the built, solved and sized structure.
+
+Masses are over :math:`m(\ell_0) = c_b\ell_0^2\sqrt{f(\ell_0)}`, the bar of
+the same length and buckling load (3.7); :math:`\epsilon` is (3.11).
 """
 
 from __future__ import annotations
@@ -13,15 +24,45 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..errors import StructureError
+from ..materials import STEEL, Material, load_for_epsilon
+from ..validation import check_int, check_real
 from ._checks import (
     check_angle,
     check_case,
+    check_positive,
     check_positive_values,
     check_radial_count,
 )
+from .complexity import ComplexityCurve, optimal_complexity
+from .result import DesignResult, MemberGroup
+from .sizing import bar_mass_buckling, bar_radius_buckling, size_members, string_mass
+from .verification import DesignCheck, register_check
 
-__all__ = ["DBarUnitForces", "DBarUnitLengths", "dbar_bar_force_ratio", "dbar_unit_forces",
-           "dbar_unit_lengths"]
+__all__ = [
+    "DEFAULT_ALPHA_DEG",
+    "DEFAULT_EPS",
+    "MAX_BUILD_BARS",
+    "DBarComplexity",
+    "DBarMassRatio",
+    "DBarUnitForces",
+    "DBarUnitLengths",
+    "check_dbar",
+    "dbar_angle_limit",
+    "dbar_bar_force_ratio",
+    "dbar_complexity",
+    "dbar_design",
+    "dbar_mass_parts",
+    "dbar_mass_ratio",
+    "dbar_mass_ratio_levels",
+    "dbar_member_groups",
+    "dbar_optimal_complexity",
+    "dbar_unit_forces",
+    "dbar_unit_lengths",
+    "dbar_unit_mass_ratio",
+    "dbar_yield_limit",
+    "dbar_yield_volume",
+]
 
 
 class DBarUnitForces(NamedTuple):
@@ -149,3 +190,798 @@ def dbar_bar_force_ratio(alphas: Any, *, N: int = 2) -> float:
     a = [check_angle(f"alphas[{k}]", x) for k, x in enumerate(np.atleast_1d(alphas))]
     N = check_radial_count(N)
     return float(np.prod(1.0 / (N * np.cos(a))))
+
+
+# --------------------------------------------------------------------------------------
+# Mass, yield volume and optimal complexity (Secs. 3.1.1, 3.3.1-3.3.4)
+# --------------------------------------------------------------------------------------
+
+_DEG = 180.0 / math.pi
+
+
+def _show_deg(value: Any) -> str:
+    try:
+        return f"{float(value) * _DEG:.6g} deg"
+    except (TypeError, ValueError):
+        return repr(value)
+
+
+def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
+    """Angles (rad) in (0, high): a float, or a float array checked entry by entry."""
+    why = why or "bar angle to the axis"
+    if np.ndim(value) == 0:
+        try:
+            v = float(value) if not isinstance(value, bool | str | bytes) else math.nan
+        except (TypeError, ValueError):
+            v = math.nan
+        if not (math.isfinite(v) and 0.0 < v < high):
+            raise StructureError(f"{name} = {_show_deg(value)} is outside "
+                                 f"(0, {high * _DEG:.6g}) deg: {why} (angles in rad)")
+        return v
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be angles in rad; got {value!r}") from None
+    bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0.0) & (arr < high)))
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(f"{name}[{k}] = {_show_deg(arr.ravel()[k])} is outside "
+                             f"(0, {high * _DEG:.6g}) deg: {why} (angles in rad)")
+    return arr
+
+
+def _eps(value: Any, *, positive: bool = False) -> float:
+    """The string-to-bar parameter epsilon of (3.11): >= 0 (0 neglects the strings)."""
+    return check_real("eps", value, low=0.0, low_open=positive,
+                      hint="epsilon of (3.11), c_s sqrt(f) / (c_b l0)"
+                      + ("; > 0 for an optimal complexity" if positive else "; 0 drops strings"))
+
+
+def _orders(n: Any, minimum: int = 0, what: str = "order: number of D-Bar self-similar levels"
+            ) -> Any:
+    """n >= minimum as an int, or an int64 array of them (a complexity curve)."""
+    if np.ndim(n) == 0:
+        return check_int("n", n, minimum, what)
+    arr = np.asarray(n)
+    if arr.dtype.kind not in "iu" or arr.size == 0 or arr.min() < minimum:
+        raise StructureError(f"n must be integers >= {minimum} ({what}); got {n!r}")
+    return arr.astype(np.int64)
+
+
+def dbar_angle_limit(N: int = 2) -> float:
+    r"""Largest bar angle for which a D-Bar unit saves bar mass (book lines 1910, 2070).
+
+    The bar mass ratio of one unit, (3.35) and (3.47), is
+    :math:`\sqrt{N/(4\cos^5\alpha)}`; it is below 1 when
+
+    .. math:: \cos^5\alpha > N/4:\qquad \alpha < 29.477^\circ\ (N = 2),\qquad
+              \alpha < 19.250^\circ\ (N = 3),
+
+    the book's "α_1 < 29.477°" (line 1910) and "4 cos^5 α > 3, α < 19.25°"
+    (line 2070).  For N >= 4 no angle saves mass (the limit is 0): the 2N
+    bars of length :math:`\ell_0/(2\cos\alpha)` weigh at least as much as
+    the bar they replace.
+
+    Parameters
+    ----------
+    N : int
+        Bars at each loaded node, N >= 2.
+
+    Returns
+    -------
+    float
+        The limit angle (rad); 0.0 when N >= 4.
+    """
+    N = check_radial_count(N)
+    return math.acos((N / 4.0) ** 0.2) if N < 4 else 0.0
+
+
+def dbar_yield_volume(alpha: Any, t_hat: Any = 0.0) -> Any:
+    r"""Normalised volume :math:`\hat J` of a D-Bar unit sized by yield, (3.5) (book line 1510).
+
+    With every member sized by yield of one material the mass is
+    :math:`c\,J`, :math:`J = \sum_i \ell_i f(\ell_i)` (3.3).  The unit's
+    equilibrium (3.5), :math:`2\cos\alpha f(\ell_1) = f(\ell_0) + t(s_1)`,
+    :math:`t(s_{v1}) = 2\sin\alpha f(\ell_1)`, gives, over
+    :math:`J_0 = \ell_0 f(\ell_0)`,
+
+    .. math:: \hat J = \frac{4\ell_1 f(\ell_1) + 2 s_{v1}t(s_{v1}) + 2 s_1 t(s_1)}
+              {\ell_0 f(\ell_0)} = 1 + 2\tan^2\alpha + \frac{2\hat t(s_1)}{\cos^2\alpha}
+              \ \ge 1,
+
+    :math:`\hat t(s_1) = t(s_1)/f(\ell_0)`: under yield the single bar is
+    lighter than any D-Bar unit.
+
+    Parameters
+    ----------
+    alpha : float or array_like
+        Bar angle (rad), in :math:`(0, \pi/2)`.
+    t_hat : float or array_like
+        :math:`\hat t(s_1) \ge 0`.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        :math:`\hat J`, broadcast over the inputs.
+    """
+    a = _angles("alpha", alpha)
+    t: Any
+    if np.ndim(t_hat) == 0:
+        t = check_real("t_hat", t_hat, low=0.0, hint="t(s_1) / f(l0), >= 0")
+    else:
+        t = np.asarray(t_hat, dtype=float)
+        if not np.all(np.isfinite(t) & (t >= 0)):
+            raise StructureError(f"t_hat must be numbers >= 0 (t(s_1) / f(l0)); got {t_hat!r}")
+    c = np.cos(a)
+    out = 1.0 + 2.0 * np.tan(a) ** 2 + 2.0 * t / c**2
+    return float(out) if np.ndim(out) == 0 else out
+
+
+class DBarMassRatio(NamedTuple):
+    r"""The mass ratio :math:`\mu_n` of a D-Bar split into bars and strings (3.40)-(3.46).
+
+    Each is a float, or an array shaped like the broadcast inputs.
+    """
+
+    bars: Any
+    strings: Any
+    total: Any
+
+
+def dbar_mass_parts(n: Any, alpha: Any, eps: float, *, N: int = 2) -> DBarMassRatio:
+    r"""Bar and string parts of :math:`\mu_n` at a constant angle, (3.41) and (3.46).
+
+    Book lines 1967-1975 (planar) and 2056 (N bars per node):
+
+    .. math:: \mu_n^N = \left(\frac{N}{4\cos^5\alpha}\right)^{n/2}
+              + \epsilon\,\frac{\cos^{-2n}\alpha - 1}{\sin^2\alpha}.
+
+    The bar part: :math:`(2N)^n` bars of length :math:`\ell_0/(2\cos\alpha)^n`
+    carrying :math:`f(\ell_0)/(N\cos\alpha)^n`, each of mass
+    :math:`c_b\ell^2\sqrt f` (3.7), over :math:`m(\ell_0) = c_b\ell_0^2\sqrt{f(\ell_0)}`.
+    The string part: every unit of level i (there are :math:`(2N)^{i-1}`)
+    has axial strings sized by the prestress :math:`\bar t(s_i) = f(\ell_{i-1})`
+    (total length :math:`\ell_{i-1}`) and lateral strings whose length times
+    tension is :math:`\ell_{i-1} f(\ell_{i-1})\tan^2\alpha` (planar: two
+    halves :math:`s_{vi} = \ell_i\sin\alpha` at :math:`2 f(\ell_i)\sin\alpha`;
+    spatial: a ring of N, whose :math:`\sin(\pi/N)` cancels, ERRATA 14), so
+    level i weighs :math:`\epsilon\sec^2\alpha\,\sec^{2(i-1)}\alpha\,m(\ell_0)`
+    for every N; the geometric sum (3.18) gives the closed form.  n = 0 is
+    the single bar, :math:`\mu_0 = 1`.
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Order(s), n >= 0.
+    alpha : float or array_like
+        Bar angle of every level (rad), in :math:`(0, \pi/2)`.
+    eps : float
+        :math:`\epsilon \ge 0` of (3.11) (0 drops the strings).
+    N : int
+        Bars at each loaded node: 2 planar, >= 3 spatial.
+
+    Returns
+    -------
+    DBarMassRatio
+    """
+    n = _orders(n)
+    a = _angles("alpha", alpha)
+    eps = _eps(eps)
+    N = check_radial_count(N)
+    c = np.cos(a)
+    nn = np.asarray(n, dtype=float)
+    bars = (N / (4.0 * c**5)) ** (nn / 2.0)
+    # expm1 keeps the string part accurate for small angles, where cos^-2n - 1 ~ n a^2
+    strings = eps * np.expm1(-2.0 * nn * np.log(c)) / np.sin(a) ** 2
+    total = bars + strings
+    if np.ndim(total) == 0:
+        return DBarMassRatio(float(bars), float(strings), float(total))
+    return DBarMassRatio(bars, strings, total)
+
+
+def dbar_mass_ratio(n: Any, alpha: Any, eps: float, *, N: int = 2) -> Any:
+    r"""Mass ratio :math:`\mu_n = m_n/m(\ell_0)` of a D-Bar at a constant angle, (3.41), (3.46).
+
+    .. math:: \mu_n^N = \left(\frac{N}{4\cos^5\alpha}\right)^{n/2}
+              + \epsilon\,\frac{\cos^{-2n}\alpha - 1}{\sin^2\alpha}
+
+    (book lines 1975 and 2056; :func:`dbar_mass_parts` has the derivation).
+    n = 1 is the unit, (3.37) and (3.47).  Example 3.10 (book line 1941):
+    :math:`\epsilon = 0.001`, :math:`\alpha = 10^\circ` give
+    :math:`\mu_1 = 0.7357` (printed "0.73").
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Order(s), n >= 0 (0: the bar itself).
+    alpha : float or array_like
+        Bar angle (rad), in :math:`(0, \pi/2)`.
+    eps : float
+        :math:`\epsilon \ge 0`.
+    N : int
+        Bars per loaded node.
+
+    Returns
+    -------
+    float or numpy.ndarray
+    """
+    return dbar_mass_parts(n, alpha, eps, N=N).total
+
+
+def dbar_unit_mass_ratio(alpha: Any, eps: float = 0.0, *, N: int = 2) -> Any:
+    r"""Mass ratio of one D-Bar unit, (3.35)-(3.37) and (3.47) (book lines 1905-1930, 2062).
+
+    .. math:: \mu_1 = \left(\frac{N}{4\cos^5\alpha}\right)^{1/2}
+              + \epsilon(1 + \tan^2\alpha),
+
+    planar :math:`(2\cos^5\alpha)^{-1/2} + \epsilon(1 + \tan^2\alpha)` (3.37).
+    The bar part is at least :math:`1/\sqrt2` (N = 2) and below 1 only for
+    :math:`\alpha <` :func:`dbar_angle_limit`; with eps = 0 this is the
+    bar mass ratio (3.35).  Figure 3.19 plots it over :math:`\alpha` for
+    several :math:`\epsilon`.
+
+    Parameters
+    ----------
+    alpha : float or array_like
+        Bar angle (rad), in :math:`(0, \pi/2)`.
+    eps : float
+        :math:`\epsilon \ge 0` (0: bars only, (3.35)).
+    N : int
+        Bars per loaded node.
+
+    Returns
+    -------
+    float or numpy.ndarray
+    """
+    return dbar_mass_parts(1, alpha, eps, N=N).total
+
+
+def dbar_mass_ratio_levels(alphas: Any, eps: float, *, N: int = 2) -> float:
+    r"""Mass ratio of a D-Bar whose levels have their own angles :math:`\alpha_i`, (3.40).
+
+    Book line 1963, with :math:`P_i = \prod_{k=1}^{i}(N\cos\alpha_k)` and
+    :math:`Q_i = \prod_{k=1}^{i}(2\cos\alpha_k)`:
+
+    .. math:: \mu_n = (2N)^n\,Q_n^{-2}P_n^{-1/2}
+              + \epsilon\sum_{i=1}^n \frac{(2N)^{i-1}(1 + \tan^2\alpha_i)}{Q_{i-1}P_{i-1}},
+
+    which for N = 2 is the printed
+    :math:`2^{2n}Q_n^{-5/2} + \epsilon\sum_i 2^{2i-2}(1+\tan^2\alpha_i)/Q_{i-1}^2`.
+    Level i's units replace bars of length :math:`\ell_0/Q_{i-1}` carrying
+    :math:`f(\ell_0)/P_{i-1}`.
+
+    Parameters
+    ----------
+    alphas : sequence of float
+        :math:`\alpha_1, \dots, \alpha_n` (rad), each in :math:`(0, \pi/2)`.
+    eps : float
+        :math:`\epsilon \ge 0`.
+    N : int
+        Bars per loaded node.
+
+    Returns
+    -------
+    float
+    """
+    a = np.atleast_1d(_angles("alphas", np.atleast_1d(np.asarray(alphas, dtype=float))))
+    if a.ndim != 1:
+        raise StructureError(f"alphas must be one angle per level (a 1-D sequence); got shape "
+                             f"{a.shape}")
+    eps = _eps(eps)
+    N = check_radial_count(N)
+    c = np.cos(a)
+    n = a.size
+    P = np.concatenate([[1.0], np.cumprod(N * c)])
+    Q = np.concatenate([[1.0], np.cumprod(2 * c)])
+    units = (2.0 * N) ** np.arange(n)
+    bars = (2.0 * N) ** n / (Q[n] ** 2 * math.sqrt(P[n]))
+    strings = eps * float(np.sum(units * (1.0 + np.tan(a) ** 2) / (Q[:-1] * P[:-1])))
+    return float(bars + strings)
+
+
+class DBarComplexity(NamedTuple):
+    r"""The stationary complexity of (3.42), its floor (3.43) and :math:`\mu` there."""
+
+    continuous: float
+    floor: int
+    mass_ratio: float
+
+
+def dbar_optimal_complexity(alpha: float, eps: float, *, N: int = 2,
+                            printed: bool = False) -> DBarComplexity:
+    r"""The stationary point of (3.41)/(3.46) in n: (3.42) and (3.43), with ERRATA 13.
+
+    Setting :math:`d\mu_n/dn = 0` in (3.46) (book lines 1983-1991),
+    :math:`B^n\ln B = 2\epsilon\ln(\cos\alpha)\cos^{-2n}\alpha/\sin^2\alpha` with
+    :math:`B = \sqrt{N/(4\cos^5\alpha)}`, gives
+
+    .. math:: \left(\sqrt{\frac{N}{4\cos\alpha}}\right)^{n^*}
+              = \frac{-4\epsilon\ln\cos\alpha}{\sin^2\alpha\,[\ln(4/N) + 5\ln\cos\alpha]},
+              \qquad n^* = \left\lfloor\frac{\ln(\mathrm{rhs})}
+              {\ln\sqrt{N/(4\cos\alpha)}}\right\rfloor ,
+
+    for N = 2 the book's :math:`(1/\sqrt{2\cos\alpha})^{n^*}` and
+    :math:`\ln 2 + 5\ln\cos\alpha`.  The book prints :math:`\sin^2\alpha` in
+    the numerator (3.42)-(3.43); it belongs in the denominator (ERRATA 13),
+    ``printed=True`` evaluates the misprint.  Example 3.12 (book line 2010,
+    :math:`\epsilon = 0.05`): :math:`n^* = 5.32, 4.05, 2.03` for
+    :math:`\alpha = 10, 20, 25^\circ`, floors 5, 4, 2 (the book prints 4, 4,
+    3, which no :math:`\epsilon` reproduces).  The floor need not be the
+    integer optimum (it is the floor or the ceiling): :func:`dbar_complexity`
+    searches it.  A negative floor means n = 0, the bar itself.
+
+    Parameters
+    ----------
+    alpha : float
+        Bar angle (rad), below :func:`dbar_angle_limit`: beyond it the bar
+        mass grows with n and there is no stationary point.
+    eps : float
+        :math:`\epsilon > 0`.
+    N : int
+        Bars per loaded node (2 or 3: for N >= 4 no angle saves mass).
+    printed : bool
+        Evaluate the printed (3.42) (sin^2 in the numerator).
+
+    Returns
+    -------
+    DBarComplexity
+        ``continuous`` :math:`n^*` (real), ``floor`` (clipped at 0) and
+        ``mass_ratio`` :math:`\mu` at the floor.
+    """
+    N = check_radial_count(N)
+    limit = dbar_angle_limit(N)
+    if limit == 0.0:
+        raise StructureError(f"N = {N}: no bar angle lets a D-Bar with N >= 4 bars per node "
+                             "save mass (cos^5 alpha > N/4 is impossible), so (3.42) has no "
+                             "solution; use N = 2 or 3")
+    a = _angles("alpha", alpha, limit,
+                f"beyond the angle limit of (3.35)/(3.47) the bar mass grows with n and (3.42) "
+                f"has no solution (N = {N})")
+    eps = _eps(eps, positive=True)
+    c, s2 = math.cos(a), math.sin(a) ** 2
+    trig = 1.0 / s2 if printed else s2
+    rhs = -4.0 * eps * math.log(c) / (trig * (math.log(4.0 / N) + 5.0 * math.log(c)))
+    base = math.log(math.sqrt(N / (4.0 * c)))
+    n_star = math.log(rhs) / base
+    floor = max(0, math.floor(n_star))
+    return DBarComplexity(n_star, floor, float(dbar_mass_ratio(floor, a, eps, N=N)))
+
+
+def dbar_yield_limit(alpha: float, f: float, length: float = 1.0, *, N: int = 2,
+                     material: Material = STEEL) -> float:
+    r"""The order at which the last level's bars yield before they buckle, (3.44)-(3.45).
+
+    A bar sized for buckling (3.6) has the stress
+    :math:`\sqrt{\pi E f}/(2\ell)`; it reaches the yield stress when
+    :math:`f/\ell^2 = 4\sigma_b^2/(\pi E)` (book line 2022).  At level n,
+    :math:`f(\ell_n)/\ell_n^2 = (f(\ell_0)/\ell_0^2)\,(4\cos\alpha/N)^n`, so
+
+    .. math:: \left(\frac{4\cos\alpha}{N}\right)^{n} = \frac{4\sigma_b^2}{\pi E}
+              \frac{\ell_0^2}{f(\ell_0)},
+
+    for N = 2 the book's :math:`(2\cos\alpha)^n` (3.44).  Example 3.14 (book
+    line 2030): steel, :math:`\alpha = \pi/18`, :math:`\ell_0^2/f(\ell_0) = 1`
+    give :math:`n = 21.97` ("22", (3.45)).  For strings and bars of one
+    material the right-hand side is :math:`\epsilon^{-2}`.  For
+    :math:`n` above the limit (3.41) does not hold: the bars must be sized
+    by yield.
+
+    Parameters
+    ----------
+    alpha : float
+        Bar angle (rad), in :math:`(0, \pi/2)`.
+    f : float
+        Design load :math:`f(\ell_0)` (N).
+    length : float
+        :math:`\ell_0` (m).
+    N : int
+        Bars per loaded node.
+    material : Material
+        The bars' material.
+
+    Returns
+    -------
+    float
+        The real order n (the last buckling-governed order is its floor); inf
+        when :math:`4\cos\alpha \le N` (the level-n bars' buckling stress
+        does not grow with n) and the original bar does not yield.
+    """
+    a = _angles("alpha", alpha)
+    f = check_positive("f", f, "the compressive load f(l0), N")
+    length = check_positive("length", length, "l0, m")
+    N = check_radial_count(N)
+    if not isinstance(material, Material):
+        raise StructureError(f"material must be a tenseg.Material; got {type(material).__name__}")
+    ratio = 4.0 * material.yield_strength**2 / (math.pi * material.youngs_modulus) \
+        * length**2 / f
+    growth = math.log(4.0 * math.cos(a) / N)
+    if growth <= 0.0:
+        return math.inf if ratio >= 1.0 else 0.0
+    return math.log(ratio) / growth
+
+
+def _yield_cap(yield_limit: float | None, n_min: int) -> tuple[int | None, str]:
+    """limit_n and its reason from the real yield limit of (3.44)."""
+    if yield_limit is None or (isinstance(yield_limit, float) and yield_limit == math.inf):
+        return None, ""
+    n_y = check_real("yield_limit", yield_limit,
+                     hint="the real order of (3.44) at which the bars yield, or inf")
+    if n_y < max(n_min, 1):
+        raise StructureError(
+            f"yield_limit = {n_y:.4g}: the bars of every D-Bar order >= {max(n_min, 1)} yield "
+            "before they buckle (3.44), so the buckling mass (3.41) never applies; lower the "
+            "load (eps) or size the bars by yield")
+    return math.floor(n_y), (f"n <= {n_y:.4g} (3.44): beyond it the last level's bars yield "
+                             "before they buckle and (3.41) does not apply (Sec. 3.3.3)")
+
+
+def dbar_complexity(alpha: float, eps: float, *, N: int = 2, n_max: int | None = None,
+                    n_min: int = 0, yield_limit: float | None = None) -> ComplexityCurve:
+    r"""Mass ratio (3.41)/(3.46) over n = n_min..n_max and its true integer optimum.
+
+    The book's (3.43) floors the stationary point of the smooth extension;
+    this evaluates :math:`\mu_n` on every integer and returns the argmin
+    (:func:`~tenseg.design.complexity.optimal_complexity`).  Example 3.12
+    (book line 2010): :math:`\epsilon = 0.05` gives the optimum n = 5, 4, 2
+    for :math:`\alpha = 10, 20, 25^\circ` (printed 4, 4, 3, ERRATA 13).
+    With ``yield_limit`` (the real n of (3.44), :func:`dbar_yield_limit`) the
+    optimum is searched on :math:`n \le \lfloor n_y\rfloor`: the optimal
+    complexity is the smaller of the buckling optimum and the yield limit
+    (Sec. 3.3.3).  n = 0 (the bar itself, :math:`\mu_0 = 1`) is the optimum
+    when no D-Bar saves mass.
+
+    Parameters
+    ----------
+    alpha : float
+        Bar angle of every level (rad), in :math:`(0, \pi/2)`.
+    eps : float
+        :math:`\epsilon \ge 0`.
+    N : int
+        Bars per loaded node.
+    n_max : int, optional
+        Largest order evaluated (default: 12, or four past the stationary
+        point when there is one).
+    n_min : int
+        Smallest order evaluated, >= 0.
+    yield_limit : float, optional
+        The real order of (3.44).
+
+    Returns
+    -------
+    ComplexityCurve
+    """
+    a = _angles("alpha", alpha)
+    eps = _eps(eps)
+    N = check_radial_count(N)
+    n_min = check_int("n_min", n_min, 0, "the smallest D-Bar order searched")
+    if n_max is None:
+        guess = 0.0
+        if eps > 0 and a < dbar_angle_limit(N):
+            guess = dbar_optimal_complexity(a, eps, N=N).continuous
+        n_max = max(12, n_min + 2, math.ceil(guess) + 4)
+    n_max = check_int("n_max", n_max, n_min, f"the largest D-Bar order searched (>= n_min = "
+                      f"{n_min})")
+    limit_n, reason = _yield_cap(yield_limit, n_min)
+    formula = "(3.41)" if N == 2 else "(3.46)"
+    return optimal_complexity(lambda k: dbar_mass_ratio(k, a, eps, N=N), n_max=n_max,
+                              n_min=n_min, limit_n=limit_n, limit_reason=reason,
+                              formula=formula)
+
+
+# --------------------------------------------------------------------------------------
+# Design (tenseg design dbar) and cross-validation (tenseg design dbar --verify)
+# --------------------------------------------------------------------------------------
+
+#: Default bar angle of :func:`dbar_design` (deg): Fig. 3.17 (book line 1893).
+DEFAULT_ALPHA_DEG = 15.0
+#: Default :math:`\epsilon` of :func:`dbar_design`: Figs. 3.20 and 3.23 (book lines 1979, 2052).
+DEFAULT_EPS = 0.05
+#: :func:`dbar_design` builds and sizes the structure up to this many bars.
+MAX_BUILD_BARS = 1024
+
+
+def _material(name: str, value: Any) -> Material:
+    if not isinstance(value, Material):
+        raise StructureError(f"{name} must be a tenseg.Material; got {type(value).__name__}")
+    return value
+
+
+def _string_group(name: str, count: int, length: float, force: float,
+                  material: Material) -> MemberGroup:
+    """A group of strings sized by yield, (3.1)-(3.2)."""
+    return MemberGroup(name=name, kind="string", count=int(count), length=float(length),
+                       force=float(force),
+                       radius=math.sqrt(force / (math.pi * material.yield_strength)),
+                       mass=float(string_mass(force, length, material)))
+
+
+def _bar_group(name: str, count: int, length: float, force: float,
+               material: Material) -> MemberGroup:
+    """A group of solid bars sized by Euler buckling, (3.6)-(3.7)."""
+    return MemberGroup(name=name, kind="bar", count=int(count), length=float(length),
+                       force=float(force),
+                       radius=float(bar_radius_buckling(force, length, material)),
+                       mass=float(bar_mass_buckling(force, length, material)))
+
+
+def dbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: int = 2,
+                       material: Material = STEEL,
+                       strings: Material | None = None) -> tuple[MemberGroup, ...]:
+    r"""The members of a D-Bar of order n by kind, with their closed-form design (Sec. 3.3).
+
+    Level i (1..n) replaces :math:`(2N)^{i-1}` bars of length
+    :math:`\ell_{i-1}` carrying :math:`f(\ell_{i-1})`; its axial strings are
+    sized by the prestress :math:`\bar t(s_i) = f(\ell_{i-1})` (book lines
+    1912, 1955), its lateral strings by (3.32) (the same in both cases); the
+    :math:`(2N)^n` bars of the last level by buckling (3.7) under
+    :math:`f(\ell_n)` (3.38).  Planar units have two axial halves
+    :math:`s_i` and two lateral halves :math:`s_{vi}`; spatial units one
+    axial string :math:`2s_i` end to end and a ring of N strings (ERRATA 14).
+    n = 0 is the single bar.  The masses sum to :math:`\mu_n m(\ell_0)`,
+    (3.40).
+
+    Parameters
+    ----------
+    n : int
+        Order, >= 0.
+    alpha : float or sequence of n floats
+        Bar angle(s) (rad), in :math:`(0, \pi/2)`.
+    f, length : float
+        :math:`f(\ell_0)` (N) and :math:`\ell_0` (m).
+    N : int
+        Bars per loaded node.
+    material, strings : Material
+        Bar and string materials (strings default to the bars').
+
+    Returns
+    -------
+    tuple of MemberGroup
+        Level by level (axial, lateral), then the bars.
+    """
+    n = _orders(n)
+    N = check_radial_count(N)
+    f = check_positive("f", f, "the compressive load f(l0), N")
+    length = check_positive("length", length, "l0, m")
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    alphas = _angles("alpha", np.full(n, alpha, dtype=float) if np.ndim(alpha) == 0
+                     else np.asarray(alpha, dtype=float))
+    if np.shape(alphas) != (n,):
+        raise StructureError(f"alpha must be one angle or {n} angles (one per level); got "
+                             f"{np.size(alphas)}")
+    if n == 0:
+        return (_bar_group("bar l0", 1, length, f, mat),)
+    groups = []
+    ell, force = length, f
+    for i, a in enumerate(alphas, start=1):
+        units = (2 * N) ** (i - 1)
+        L = dbar_unit_lengths(ell, float(a), N=N)
+        F = dbar_unit_forces(float(a), force, N=N, case="unloaded")
+        if N == 2:
+            groups.append(_string_group(f"axial strings s_{i}", 2 * units, L.axial, F.axial, smat))
+            groups.append(_string_group(f"lateral strings s_v{i}", 2 * units, L.lateral,
+                                        F.lateral, smat))
+        else:
+            groups.append(_string_group(f"axial strings 2 s_{i}", units, 2 * L.axial, F.axial,
+                                        smat))
+            groups.append(_string_group(f"ring strings s_v{i}", N * units, L.lateral, F.lateral,
+                                        smat))
+        ell, force = L.bar, F.bar
+    groups.append(_bar_group(f"bars level {n}", (2 * N) ** n, ell, force, mat))
+    return tuple(groups)
+
+
+def _dbar_axial_strings(n: int, N: int) -> list[np.ndarray]:
+    """Member indices (bars first) of each level's axial strings in ``dbar(n, N=N)``.
+
+    The generator adds the last level's bars first, then per level: planar
+    [axial P-c, axial c-Q, lateral, lateral] (one block of units each);
+    spatial [axial, ring of N] per unit block.
+    """
+    start = (2 * N) ** n
+    out = []
+    for i in range(1, n + 1):
+        units = (2 * N) ** (i - 1)
+        axial = 2 * units if N == 2 else units
+        out.append(np.arange(start, start + axial))
+        start += 4 * units if N == 2 else (N + 1) * units
+    return out
+
+
+def _dbar_cases(structure: Any, n: int, alphas: np.ndarray, N: int, f: float) -> list[Any]:
+    r"""The design cases of a D-Bar, solved by :func:`~tenseg.statics.solve_member_forces`.
+
+    The loaded case (every axial string slack, :math:`t(s_i) = 0`) and, for
+    each level i, the unloaded case in which the units of level i hold the
+    prestress :math:`\bar t(s_i) = f(\ell_{i-1})` in their axial strings
+    (each unit with its sub-units is self-equilibrated) and every other
+    axial string is slack.  Sizing each member for its largest force over
+    these n + 1 cases is the book's sizing (book lines 1912, 1955).
+    """
+    from ..statics.forces import solve_member_forces
+
+    axial = _dbar_axial_strings(n, N)
+    every = np.concatenate(axial)
+    cases = [solve_member_forces(structure, zero=every)]
+    carried = f / np.concatenate([[1.0], np.cumprod(N * np.cos(alphas))])
+    for i, idx in enumerate(axial):
+        others = np.setdiff1d(every, idx)
+        cases.append(solve_member_forces(structure, loads=0,
+                                         given={int(k): float(carried[i]) for k in idx},
+                                         zero=others))
+    return cases
+
+
+def _check_alpha_deg(alpha_deg: Any) -> Any:
+    """Degrees in (0, 90): a float, or one per level."""
+    if np.ndim(alpha_deg) == 0:
+        return check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
+                          high_open=True, hint="bar angle to the axis, deg")
+    return _angles("alpha", np.radians(np.asarray(alpha_deg, dtype=float))) * _DEG
+
+
+def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
+                eps: float = DEFAULT_EPS, N: int = 2, material: Material = STEEL,
+                strings: Material | None = None, length: float = 1.0,
+                n_max: int | None = None, build: bool = True) -> DesignResult:
+    r"""Minimal-mass D-Bar design (Sec. 3.3): the optimal order, its members and structure.
+
+    The load follows from :math:`\epsilon` (3.11),
+    :math:`f(\ell_0) = (\epsilon c_b\ell_0/c_s)^2`; the mass ratio is (3.41)
+    (planar) or (3.46) (N bars per node) at a constant angle; the optimum is
+    the true integer argmin of :math:`\mu_n` (:func:`dbar_complexity`) up to
+    the yield limit (3.44) (:func:`dbar_yield_limit`).  The structure of
+    that order is built with :func:`tenseg.topologies.dbar`, its loaded case
+    and one prestress case per level are solved by
+    :func:`~tenseg.statics.solve_member_forces`, and every member is sized by
+    :func:`~tenseg.design.sizing.size_members` (bars by buckling, strings by
+    yield); its mass equals the closed form (see :func:`check_dbar`).
+
+    Parameters
+    ----------
+    n : int, optional
+        Order (>= 0; 0 is the bar itself); default the optimum.
+    alpha_deg : float, optional
+        Bar angle of every level (deg), in (0, 90); default 15 (Fig. 3.17).
+        Mass is saved only below :func:`dbar_angle_limit` (29.48 deg planar,
+        19.25 deg for N = 3).
+    eps : float
+        :math:`\epsilon > 0` of (3.11); default 0.05 (Figs. 3.20, 3.23).
+    N : int
+        Bars per loaded node: 2 planar, >= 3 spatial.
+    material, strings : Material
+        Bar and string materials (strings default to the bars').
+    length : float
+        :math:`\ell_0` (m).
+    n_max : int, optional
+        Largest order of the curve (default: 12 or four past the stationary
+        point).
+    build : bool
+        Build and size the structure (only up to :data:`MAX_BUILD_BARS` bars).
+
+    Returns
+    -------
+    DesignResult
+    """
+    alpha_deg = DEFAULT_ALPHA_DEG if alpha_deg is None else _check_alpha_deg(alpha_deg)
+    if np.ndim(alpha_deg) != 0:
+        raise StructureError("alpha_deg must be one angle (deg) for dbar_design: the closed "
+                             "forms (3.41)-(3.46) assume a constant angle")
+    a = math.radians(alpha_deg)
+    eps = _eps(eps, positive=True)
+    N = check_radial_count(N)
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    length = check_positive("length", length, "l0, m")
+    if n is not None:
+        n = check_int("n", n, 0, "order of the D-Bar, 0 = the bar itself")
+    if n_max is not None:
+        n_max = check_int("n_max", n_max, 1, "the largest D-Bar order of the curve")
+    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    n_y = dbar_yield_limit(a, f, length, N=N, material=mat)
+    curve = dbar_complexity(a, eps, N=N, n_max=n_max, yield_limit=n_y)
+    if n is not None and n > int(curve.n[-1]):
+        curve = dbar_complexity(a, eps, N=N, n_max=n, yield_limit=n_y)
+    n_used = curve.optimal_n if n is None else n
+    mu = float(dbar_mass_ratio(n_used, a, eps, N=N))
+    groups = dbar_member_groups(n_used, a, f, length, N=N, material=mat, strings=smat)
+    limit = dbar_angle_limit(N)
+    notes = [f"f(l0) = {f:.6g} N from eps = {eps:g} (3.11) on l0 = {length:g} m",
+             "bars sized by Euler buckling (3.7) in the loaded case; axial strings s_i by the "
+             "prestress t(s_i) = f(l_{i-1}) of their own unit (book lines 1912, 1955), lateral "
+             "strings by (3.32)"]
+    if N > 2:
+        notes.append("spatial unit: ring strings s_vi = 2 l_i sin(alpha) sin(pi/N) carrying "
+                     "f(l_i) sin(alpha) / sin(pi/N), the book's cos(pi/(2N)) corrected "
+                     "(ERRATA 14); the mass is unaffected")
+    if a >= limit:
+        notes.append(f"alpha = {alpha_deg:g} deg is not below the angle limit "
+                     f"{limit * _DEG:.4g} deg (3.35)/(3.47): every D-Bar of this angle is "
+                     "heavier than the bar it replaces")
+    else:
+        star = dbar_optimal_complexity(a, eps, N=N)
+        notes.append(f"stationary point (3.42) n* = {star.continuous:.4g}, floor (3.43) "
+                     f"{star.floor}, with sin^2(alpha) in the denominator (ERRATA 13); the "
+                     f"integer search gives n = {curve.optimal_n}")
+    if math.isfinite(n_y):
+        notes.append(f"yield limit (3.44): the last level's bars yield before they buckle for "
+                     f"n > {n_y:.4g}")
+        if n_used > n_y:
+            notes.append(f"n = {n_used} is beyond the yield limit: (3.41) underestimates the "
+                         "bar mass")
+    structure = None
+    if build and n_used >= 1 and (2 * N) ** n_used <= MAX_BUILD_BARS:
+        from ..topologies.dbar import dbar
+
+        s = dbar(n_used, a, N=N, length=length, f=f)
+        cases = _dbar_cases(s, n_used, np.full(n_used, a), N, f)
+        sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
+        structure = sizing.apply(s)
+    elif build and n_used >= 1:
+        notes.append(f"structure not built: {(2 * N) ** n_used} bars exceed {MAX_BUILD_BARS}")
+    parameters = {"n": n_used, "alpha_deg": float(alpha_deg), "eps": eps, "N": N,
+                  "length": length, "load": f, "material": mat.name, "strings": smat.name,
+                  "n_max": int(curve.n[-1])}
+    return DesignResult(family="dbar", parameters=parameters, n=n_used, mass_ratio=mu,
+                        curve=curve, groups=groups, structure=structure, notes=tuple(notes))
+
+
+@register_check("dbar")
+def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N: int = 2,
+               material: Material = STEEL, strings: Material | None = None,
+               length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
+    r"""Cross-validate (3.40)/(3.41)/(3.46) against the built, solved and sized D-Bar.
+
+    Build :func:`tenseg.topologies.dbar` of order n under
+    :math:`f(\ell_0)` from :math:`\epsilon` (3.11); solve the loaded case and
+    one prestress case per level (each level's units holding
+    :math:`\bar t(s_i) = f(\ell_{i-1})` in their axial strings, every other
+    axial string slack) with :func:`~tenseg.statics.solve_member_forces`;
+    size every member for its largest force (bars by buckling, strings by
+    yield) with :func:`~tenseg.design.sizing.size_members`; compare the total
+    with :math:`\mu_n m(\ell_0)`.  Nothing is dropped: they agree to
+    rounding.  (With only the generator's two cases, loaded and level-1
+    prestress, the axial strings of levels >= 2 carry nothing and the built
+    structure is lighter by :math:`\epsilon\sum_{i=2}^n\sec^{2(i-1)}\alpha\,m(\ell_0)`:
+    the book sizes them by their own unit's prestress.)
+
+    Parameters
+    ----------
+    n : int
+        Order, >= 1.
+    alpha_deg : float or sequence of n floats
+        Bar angle(s) (deg); a sequence checks (3.40).
+    eps, N, material, strings, length
+        As in :func:`dbar_design`.
+    rtol : float
+        Agreement asked for.
+
+    Returns
+    -------
+    DesignCheck
+    """
+    from ..topologies.dbar import dbar
+
+    n = check_int("n", n, 1, "order of the D-Bar")
+    deg = _check_alpha_deg(alpha_deg)
+    alphas = np.radians(np.full(n, deg) if np.ndim(deg) == 0 else np.asarray(deg))
+    if alphas.shape != (n,):
+        raise StructureError(f"alpha_deg must be one angle or {n} angles (one per level); got "
+                             f"{alphas.size}")
+    eps = _eps(eps, positive=True)
+    N = check_radial_count(N)
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    length = check_positive("length", length, "l0, m")
+    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    s = dbar(n, alphas if np.ndim(deg) else float(alphas[0]), N=N, length=length, f=f)
+    cases = _dbar_cases(s, n, alphas, N, f)
+    sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
+    mu = (dbar_mass_ratio(n, float(alphas[0]), eps, N=N) if np.ndim(deg) == 0
+          else dbar_mass_ratio_levels(alphas, eps, N=N))
+    closed = mu * mat.c_bar * length**2 * math.sqrt(f)
+    params = {"n": n, "alpha_deg": deg if np.ndim(deg) == 0 else [float(x) for x in deg],
+              "eps": eps, "N": N, "length": length, "load": f}
+    return DesignCheck.compare("dbar", params, closed_form=closed, numerical=sizing.total_mass,
+                               residuals=[c.residual for c in cases], members=s.n_members,
+                               cases=len(cases), rtol=rtol)
