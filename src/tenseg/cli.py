@@ -6,6 +6,7 @@
     tenseg generate NAME [--PARAM VALUE ...] -o FILE
     tenseg generate --list
     tenseg draw TARGET -o FILE.png [--PARAM VALUE ...]
+    tenseg design FAMILY [--n N] [--eps E] [--alpha-deg A] ... [--json] [--verify] [-o FILE]
 
 TARGET is a structure file (JSON, YAML, or the MATLAB tools' .mat / JSON) or
 the name of a built-in generator (``tenseg generate --list``).  Generator
@@ -234,6 +235,131 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
     save_figure(fig, output)
     plt.close(fig)
     click.echo(f"wrote {output}", err=True)
+
+
+_DESIGN_OPTIONS = (
+    ("--n", "n", int, "complexity: iterations, units or stages (default: the optimum)"),
+    ("--eps", "eps", float, "load parameter epsilon of (3.11), > 0"),
+    ("--alpha-deg", "alpha_deg", float, "angle alpha (deg)"),
+    ("--N", "N", int, "bars per node: 2 planar, >= 3 three-dimensional"),
+    ("--p", "p", int, "bars per prism"),
+    ("--aspect", "aspect", float, "aspect ratio l0/w of the space to fill"),
+    ("--rings", "rings", int, "rings n_r of a plate"),
+    ("--area-ratio", "area_ratio", float, "plate area over l0^2, A/l0^2"),
+    ("--length", "length", float, "length l0 (m)"),
+    ("--n-max", "n_max", int, "largest complexity of the mu_n table"),
+    ("--mode", "mode", str, "failure mode of the clothesline pole: buckling or yield"),
+)
+
+
+@main.command(context_settings=_EXTRA)
+@click.argument("family")
+@click.option("--material", default=None,
+              help="steel (default), or name:density,youngs_modulus,yield_strength in SI units.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option("--verify", is_flag=True,
+              help="Also build, solve and size the structure and compare with the closed form.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False),
+              help="Write the designed structure (materials, sections) to this file.")
+def design(family: str, material: str | None, as_json: bool, verify: bool,
+           output: str | None, **values: Any) -> None:
+    """Minimal-mass design of FAMILY (Chapter 3): mass ratio over n, optimum, members.
+
+    FAMILY is one of tbar, dbar, box, prism, prism-column, plate, clothesline.
+    Each takes the options that apply to it (an option it does not take is
+    an error listing the ones it does).  Angles are in degrees.
+
+    \b
+    Examples:
+      tenseg design tbar --eps 0.05 --alpha-deg 15
+      tenseg design tbar --aspect 10 --eps 0.02 --json
+      tenseg design dbar --N 3 --n 3 --verify -o dbar.json
+    """
+    from .design.families import design as run
+    from .design.families import family_options
+    from .errors import StructureError
+
+    try:
+        extra = click.get_current_context().args
+        if extra:
+            known = ", ".join(flag for flag, _, _, _ in _DESIGN_OPTIONS)
+            raise StructureError(f"design: unknown argument {extra[0]!r}; options: {known}, "
+                                 "--material, --json, --verify, -o (see tenseg design --help)")
+        kinds = {dest: (flag, kind) for flag, dest, kind, _ in _DESIGN_OPTIONS}
+        given = {k: _convert(*kinds[k], v) for k, v in values.items() if v is not None}
+        if material is not None:
+            from .materials import material_named
+
+            given["material"] = material_named(material)
+        allowed = family_options(family)
+        for key in given:
+            if key not in allowed:
+                opts = [o for o, k, _, _ in _DESIGN_OPTIONS if k in allowed]
+                opts += ["--material"] if "material" in allowed else []
+                raise StructureError(f"design {family} has no option "
+                                     f"--{key.replace('_', '-')}; its options: "
+                                     f"{', '.join(opts)}")
+        if output is not None and "build" in allowed:
+            given["build"] = True
+        result = run(family, **given)
+        check = None
+        if verify:
+            from .design.verification import check_options, verify_design
+
+            accepted = check_options(family)
+            check = verify_design(family, **{k: v for k, v in given.items() if k in accepted})
+        if output is not None:
+            if result.structure is None:
+                raise StructureError(f"design {family}: the structure at n = {result.n} was not "
+                                     "built (too many members); give a smaller --n to write it")
+            from .io import save
+
+            save(result.structure, output)
+    except TensegError as exc:
+        _fail(exc)
+        return
+    except (ArithmeticError, ValueError) as exc:
+        _fail(StructureError(f"design {family}: cannot evaluate these parameters "
+                             f"({type(exc).__name__}: {exc})"))
+        return
+    if as_json:
+        import json
+
+        data = result.to_dict()
+        if check is not None:
+            data["verify"] = check.to_dict()
+        click.echo(json.dumps(data, allow_nan=False))
+    else:
+        click.echo(result.to_text())
+        if check is not None:
+            click.echo("")
+            click.echo("verify: " + check.summary())
+    if output is not None:
+        s = result.structure
+        assert s is not None
+        click.echo(f"wrote the {family} design ({s.n_nodes} nodes, {s.n_bars} bars, "
+                   f"{s.n_strings} strings) to {output}", err=True)
+
+
+def _convert(flag: str, kind: type, raw: str) -> Any:
+    """A design option's value, or a one-line error naming the option."""
+    from .errors import StructureError
+
+    try:
+        value = kind(raw)
+    except ValueError:
+        raise StructureError(f"{flag} expects {'an integer' if kind is int else 'a number'}; "
+                             f"got {raw!r}") from None
+    if kind is float and value != value:
+        raise StructureError(f"{flag} is nan; give a number")
+    return value
+
+
+# values arrive as text and are converted in design(), so that a bad one is one line
+for _flag, _dest, _kind, _help in _DESIGN_OPTIONS:
+    _metavar = "INT" if _kind is int else ("FLOAT" if _kind is float else "TEXT")
+    design = click.option(_flag, _dest, type=str, default=None, metavar=_metavar,
+                          help=_help)(design)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from ..materials import Material
 from ..results import Result
 from ..structure import Structure
 from .complexity import ComplexityCurve
@@ -102,12 +103,77 @@ class DesignResult(Result):
         """Sum of the member groups' masses (kg)."""
         return float(sum(g.total_mass for g in self.groups))
 
+    def to_text(self, *, rows: int = 40) -> str:
+        """The report ``tenseg design`` prints: parameters, mu_n table, optimum, members.
+
+        Parameters
+        ----------
+        rows : int
+            Most rows of the mu_n table shown (the first ones, the optimum and
+            the chosen n are always shown).
+        """
+        out = [f"design {self.family}: " + ", ".join(
+            f"{k} = {_fmt(v)}" for k, v in self.parameters.items())]
+        c = self.curve
+        if c is not None:
+            out.append("")
+            out.append(f"mass ratio mu_n {c.formula} (mass / mass of the reference design):")
+            out.append(f"  {'n':>5}  {'mu_n':>12}")
+            keep = set(range(min(rows, c.n.size)))
+            for k in (c.optimal_n, self.n):
+                if k is not None and c.n[0] <= k <= c.n[-1]:
+                    keep.add(int(k - c.n[0]))
+            last = -1
+            for i in sorted(keep):
+                if i != last + 1:
+                    out.append(f"  {'...':>5}")
+                mark = []
+                if int(c.n[i]) == c.optimal_n:
+                    mark.append("optimum")
+                if self.n is not None and int(c.n[i]) == self.n:
+                    mark.append("chosen")
+                if c.limit_n is not None and int(c.n[i]) > c.limit_n:
+                    mark.append("beyond limit")
+                out.append(f"  {int(c.n[i]):>5}  {float(c.mass_ratio[i]):>12.6g}"
+                           + (f"   <- {', '.join(mark)}" if mark else ""))
+                last = i
+            if last != c.n.size - 1:
+                out.append(f"  {'...':>5}  (n up to {int(c.n[-1])})")
+            out.append("")
+            out.append(f"optimal complexity n* = {c.optimal_n}, mu = {c.optimal_mass_ratio:.6g}")
+            inner = [int(k) for k in c.local_minima if int(k) != c.optimal_n]
+            if inner:
+                out.append(f"  local minima that are not the optimum: n = {inner}")
+            if c.limit_n is not None:
+                out.append(f"  limited to n <= {c.limit_n}: {c.limit_reason}")
+        out.append("")
+        at = "" if self.n is None else f" at n = {self.n}"
+        out.append(f"design{at}: mass ratio {self.mass_ratio:.6g}")
+        if self.groups:
+            out.append(f"  {'members':<32} {'count':>7} {'length m':>11} {'force N':>11} "
+                       f"{'radius mm':>10} {'mass kg':>11}")
+            for g in self.groups:
+                out.append(f"  {g.name:<32} {g.count:>7} {g.length:>11.5g} {g.force:>11.5g} "
+                           f"{1e3 * g.radius:>10.4g} {g.mass:>11.4g}")
+            out.append(f"  {'total':<32} {sum(g.count for g in self.groups):>7} "
+                       f"{'':>11} {'':>11} {'':>10} {self.total_mass:>11.4g}")
+        s = self.structure
+        if s is not None:
+            out.append(f"structure: {s.n_nodes} nodes, {s.n_bars} bars, {s.n_strings} strings"
+                       + (f", {s.total_mass:.6g} kg" if s.sections is not None else ""))
+        if self.notes:
+            out.append("")
+            out.append("notes:")
+            out.extend(f"  - {note}" for note in self.notes)
+        return "\n".join(out)
+
     def _export(self) -> dict[str, Any]:
         curve = self.curve
         s = self.structure
         return {
             "family": self.family,
-            "parameters": dict(self.parameters),
+            "parameters": {k: (v.name if isinstance(v, Material) else v)
+                           for k, v in self.parameters.items()},
             "n": self.n,
             "mass_ratio": self.mass_ratio,
             "optimal_n": None if curve is None else curve.optimal_n,
@@ -124,3 +190,11 @@ class DesignResult(Result):
                 "total_mass": s.total_mass if s.sections is not None else None},
             "notes": list(self.notes),
         }
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.6g}"
+    if isinstance(value, Material):
+        return value.name
+    return str(value)

@@ -19,7 +19,7 @@ from typing import Any
 from ..errors import StructureError
 from ..results import Result
 
-__all__ = ["CHECKS", "DesignCheck", "register_check", "verify_design"]
+__all__ = ["CHECKS", "DesignCheck", "check_options", "register_check", "verify_design"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,3 +130,15 @@ def verify_design(name: str, **parameters: Any) -> DesignCheck:
         raise StructureError(f"no design check {name!r}; known: "
                              f"{', '.join(sorted(CHECKS))}") from None
     return check(**parameters)
+
+
+def check_options(name: str) -> list[str]:
+    """The keyword options the check of family ``name`` takes ([] when it has no check)."""
+    import inspect
+
+    _load_families()
+    check = CHECKS.get(name)
+    if check is None:
+        return []
+    return [p.name for p in inspect.signature(check).parameters.values()
+            if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
