@@ -81,3 +81,94 @@ def test_bad_input():
         tbar_unit_forces(0.3, N=1)
     with pytest.raises(StructureError, match="width 2 exceeds length 1"):
         constant_width_angles(2, 1.0, 2.0)
+
+
+# --- Example 3.2: the unit under both loads, solved by the general solver ---------------------
+
+@pytest.mark.parametrize("alpha_deg", [10.0, 25.0, 40.0])
+@pytest.mark.parametrize("zeta", [0.05, 0.3, 1.0])
+def test_two_load_forces_match_the_solved_unit(alpha_deg, zeta):
+    """Example 3.2 (book line 1628): f0 along, f1 = zeta f0 down on the upper tip, upper strings
+    slack; supports at the ends carry f1/2 each (given here as loads)."""
+    from tenseg.design.tbar import tbar_two_load_bar_mass_ratio, tbar_two_load_forces
+    from tenseg.statics import solve_member_forces
+
+    alpha, f0 = math.radians(alpha_deg), 2.0
+    s = tbar(1, alpha, f=f0)
+    upper = int(np.argmax(s.nodes[1]))                    # the tip above the axis
+    F = tbar_two_load_forces(alpha, f0, zeta)
+    W = s.loads.copy()
+    W[1, [0, 1]] = F.reaction
+    W[1, upper] = -zeta * f0
+    slack = [s.n_bars + k for k in range(s.n_strings) if upper in s.strings[k]]
+    r = solve_member_forces(s, loads=W, zero=slack)
+    assert r.residual < 1e-12
+    force = r.force
+    np.testing.assert_allclose(-force[:2], F.radial, rtol=1e-12)          # both radial bars
+    np.testing.assert_allclose(-force[2:4], F.axial, rtol=1e-12)
+    lower = [s.n_bars + k for k in range(s.n_strings) if upper not in s.strings[k]]
+    np.testing.assert_allclose(force[lower], F.lower_string, rtol=1e-12)
+    # bar part of (3.13): the bars sized by this case over m(l0) = c_b l0^2 sqrt(f0)
+    from tenseg.design.sizing import size_members
+    from tenseg.materials import STEEL
+
+    sized = size_members(s, cases=[force])
+    assert sized.bar_mass / (STEEL.c_bar * math.sqrt(f0)) == pytest.approx(
+        tbar_two_load_bar_mass_ratio(alpha, zeta), rel=1e-12)
+
+
+# --- cross-validation: generated, solved, sized and summed ------------------------------------
+
+@pytest.mark.parametrize("n", range(1, 9))
+def test_check_planar_tbar(n):
+    from tenseg.design.tbar import check_tbar
+
+    c = check_tbar(n, 20.0, eps=0.01)
+    assert c.agrees and c.relative_difference < 1e-12, c.summary()
+    assert c.cases == n + 1 and max(c.residuals) < 1e-12
+    assert c.members == 7 * 2**n - 6
+
+
+@pytest.mark.parametrize(("N", "n"), [(3, 1), (3, 3), (3, 5), (4, 1), (4, 4)])
+def test_check_3d_tbar_consistent_and_printed(N, n):
+    from tenseg.design.tbar import check_tbar, tbar_mass_ratio
+
+    c = check_tbar(n, 30.0, N=N, eps=0.02)
+    assert c.agrees and c.relative_difference < 1e-12, c.summary()
+    printed = check_tbar(n, 30.0, N=N, eps=0.02, printed=True)
+    assert not printed.agrees and "ERRATA 12" in printed.note
+    assert printed.numerical == pytest.approx(c.numerical, rel=1e-14)
+    # the size of the difference is that of the two closed forms
+    a = math.radians(30.0)
+    ratio = (tbar_mass_ratio(n, a, 0.02, N=N, printed=True) / tbar_mass_ratio(n, a, 0.02, N=N))
+    assert printed.relative_difference == pytest.approx(1 - 1 / ratio, rel=1e-10)
+    assert printed.relative_difference > 0.01
+
+
+@pytest.mark.parametrize(("aspect", "n"), [(2.3, 3), (10.0, 5), (10.0, 2), (4.0, 6)])
+def test_check_constant_width_column(aspect, n):
+    from tenseg.design.tbar import check_tbar
+
+    c = check_tbar(n, aspect=aspect, eps=0.02, length=3.0)
+    assert c.agrees and c.relative_difference < 1e-12, c.summary()
+
+
+def test_verify_design_finds_the_tbar_check():
+    from tenseg.design.tbar import check_tbar
+    from tenseg.design.verification import CHECKS, verify_design
+
+    assert CHECKS["tbar"] is check_tbar
+    pytest.importorskip("tenseg.design.clothesline")      # verify_design loads every family
+    c = verify_design("tbar", n=2, alpha_deg=15.0)
+    assert c.family == "tbar" and c.agrees
+
+
+def test_check_bad_input():
+    from tenseg.design.tbar import check_tbar
+
+    with pytest.raises(StructureError, match="aspect"):
+        check_tbar(2, 15.0, aspect=3.0)
+    with pytest.raises(StructureError, match=r"alpha_deg = 95 deg is outside \(0, 90\) deg"):
+        check_tbar(2, 95.0)
+    with pytest.raises(StructureError, match="eps must be positive"):
+        check_tbar(2, eps=0.0)

@@ -17,7 +17,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, load_for_epsilon
 from ..validation import check_int, check_real
 from ._checks import (
     check_angle,
@@ -27,14 +27,17 @@ from ._checks import (
     check_radial_count,
 )
 from .complexity import ComplexityCurve, optimal_complexity
+from .verification import DesignCheck, register_check
 
 __all__ = [
+    "DEFAULT_ALPHA_DEG",
     "PLANAR_ANGLE_LIMIT",
     "TBarComplexity",
     "TBarMassRatio",
     "TBarTwoLoadForces",
     "TBarUnitForces",
     "TBarUnitLengths",
+    "check_tbar",
     "constant_width_angles",
     "constant_width_bar_limit",
     "constant_width_complexity",
@@ -184,6 +187,9 @@ def constant_width_angles(n: int, length: float, width: float) -> tuple[np.ndarr
 # ---------------------------------------------------------------------------
 # Mass of T-Bar units and self-similar T-Bar columns (Secs. 3.1.1, 3.2)
 # ---------------------------------------------------------------------------
+
+#: Default angle of the designs (deg): tan(alpha) = 0.25, Examples 3.1-3.4 (book line 1624).
+DEFAULT_ALPHA_DEG = math.degrees(math.atan(0.25))
 
 #: Angle below which a planar T-Bar unit saves bar mass, 45 deg (book line 1596).
 PLANAR_ANGLE_LIMIT = math.pi / 4
@@ -895,3 +901,147 @@ def constant_width_complexity(aspect: float, eps: float, *, capped: bool = True,
     return optimal_complexity(mu, n_max=_n_max(n_max, guess, k), limit_n=limit_n,
                               limit_reason=reason,
                               formula="(3.23)" if capped else "(3.23), phi(n, n)")
+
+
+# ---------------------------------------------------------------------------
+# Member indices of the generated T-Bar and its design cases
+# ---------------------------------------------------------------------------
+
+def _member_levels(n: int, N: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""Level of each radial bar, slice of the axial bars, level of each string.
+
+    The order of :func:`tenseg.topologies.tbar`: radial bars level by level
+    (:math:`N 2^{i-1}` at level i), then the :math:`2^n` axial bars; strings
+    level by level (:math:`2N 2^{i-1}`).  Levels are 1-based.
+    """
+    i = np.arange(1, n + 1)
+    radial = np.repeat(i, N * 2 ** (i - 1))
+    strings = np.repeat(i, 2 * N * 2 ** (i - 1))
+    return radial, np.arange(radial.size, radial.size + 2**n), strings
+
+
+def _case_forces(n: int, alphas: np.ndarray, N: int, f: float) -> np.ndarray:
+    r"""Member forces (N, tension +) of the book's n + 1 design cases, one row each.
+
+    Row 0 the loaded case (axial bars :math:`-f`, all else 0, book line
+    1580); row i the prestress of level i: its strings
+    :math:`\bar t_i = f/(N\cos\alpha_i)`, its radial bars
+    :math:`-2 f\tan\alpha_i/N`, the axial bars :math:`-f` (the level-i units
+    balance themselves; every other member is slack).
+    """
+    radial, axial, strings = _member_levels(n, N)
+    nb = radial.size + axial.size
+    F = np.zeros((n + 1, nb + strings.size))
+    F[:, axial] = -f
+    rows = np.arange(1, n + 1)
+    lv = radial[None, :] == rows[:, None]
+    sv = strings[None, :] == rows[:, None]
+    F[1:, :radial.size] = np.where(lv, -2.0 * f * np.tan(alphas)[:, None] / N, 0.0)
+    F[1:, nb:] = np.where(sv, f / (N * np.cos(alphas))[:, None], 0.0)
+    return F
+
+
+# ---------------------------------------------------------------------------
+# Cross-validation against the general machinery
+# ---------------------------------------------------------------------------
+
+@register_check("tbar")
+def check_tbar(n: int = 3, alpha_deg: float | None = None, *, N: int = 2, eps: float = 1e-3,
+               aspect: float | None = None, length: float = 1.0, material: Material = STEEL,
+               printed: bool = False, rtol: float = 1e-9) -> DesignCheck:
+    r"""Build a T-Bar, solve its n + 1 design cases, size it and compare with (3.16)/(3.23)/(3.27).
+
+    The T-Bar of order n (constant angle ``alpha_deg``, or the constant-width
+    column of ``aspect`` = :math:`\ell_0/w`, (3.22)) is generated with
+    :func:`tenseg.topologies.tbar` under :math:`f(\ell_0)` =
+    :func:`~tenseg.materials.load_for_epsilon` ``(eps, length)``.  The general
+    solver :func:`~tenseg.statics.solve_member_forces` finds the forces of
+
+    * the loaded case: strings and radial bars slack (book line 1580);
+    * the n unloaded cases, one per level i: the level-i strings given the
+      prestress :math:`\bar t_i = f/(N\cos\alpha_i)` that keeps :math:`f` in
+      the axial bars (book line 1648), every other string and the radial bars
+      of the other levels slack, no load;
+
+    :func:`~tenseg.design.sizing.size_members` sizes every member by its
+    largest force (bars by buckling, strings by yield) and the total mass is
+    compared with :math:`\mu_n\, c_b\ell_0^2\sqrt f`.  They agree to
+    rounding for the planar T-Bar, the constant-width column and the
+    force-consistent 3-D form.  With ``printed=True`` and N > 2 the closed
+    form is the book's (3.27), which keeps the planar forces on N/2 times
+    the members (ERRATA 12): the check then reports the size of that
+    difference (``agrees`` is False, ``note`` says why).
+
+    Parameters
+    ----------
+    n : int
+        Order, n >= 1.
+    alpha_deg : float, optional
+        Angle of every level (deg), in (0, 90); default
+        :math:`\arctan 0.25 = 14.04^\circ` (Examples 3.1-3.4).  Not with ``aspect``.
+    N : int
+        Radial bars per unit.
+    eps : float
+        :math:`\epsilon > 0` of (3.11) (fixes the load).
+    aspect : float, optional
+        :math:`\ell_0/w \ge 1`: the constant-width column (N = 2).
+    length : float
+        :math:`\ell_0` (m).
+    material : Material
+        Bars and strings.
+    printed : bool
+        Compare with the printed (3.27) (N > 2).
+    rtol : float
+        Agreement asked for.
+
+    Returns
+    -------
+    DesignCheck
+    """
+    from ..statics.forces import solve_member_forces
+    from ..topologies.tbar import tbar
+    from .sizing import size_members
+
+    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+    N = check_radial_count(N)
+    eps = _eps(eps, positive=True)
+    length = check_positive("length", length, "the column length l0, m")
+    params: dict[str, Any] = {"n": n, "N": N, "eps": eps, "length": length,
+                              "material": material.name}
+    if aspect is not None:
+        if alpha_deg is not None or N != 2:
+            raise StructureError("aspect (the constant-width column, (3.22)) fixes the angles "
+                                 "of a planar T-Bar: give neither alpha_deg nor N != 2 with it")
+        aspect = _aspect(aspect)
+        alphas, _ = constant_width_angles(n, length, length / aspect)
+        params["aspect"] = aspect
+        mu = constant_width_mass_ratio(n, aspect, eps)
+    else:
+        alpha = _angles("alpha_deg", math.radians(DEFAULT_ALPHA_DEG if alpha_deg is None
+                                                  else check_real("alpha_deg", alpha_deg)))
+        alphas = np.full(n, alpha)
+        params["alpha_deg"] = math.degrees(alpha)
+        mu = tbar_mass_ratio(n, alpha, eps, N=N, printed=printed)
+    params["printed"] = bool(printed)
+    f = load_for_epsilon(eps, length, bars=material)
+    s = tbar(n, alphas, N=N, length=length, f=f)
+    radial, _, strings = _member_levels(n, N)
+    nb = s.n_bars
+    string_idx = nb + np.arange(strings.size)
+    cases = [solve_member_forces(s, zero=np.concatenate([np.arange(radial.size), string_idx]))]
+    for i in range(1, n + 1):
+        mine = string_idx[strings == i]
+        t_bar = f / (N * math.cos(float(alphas[i - 1])))
+        zero = np.concatenate([np.flatnonzero(radial != i), string_idx[strings != i]])
+        cases.append(solve_member_forces(s, loads=0, given=dict.fromkeys(mine.tolist(), t_bar),
+                                         zero=zero))
+    sized = size_members(s, material, cases=cases, bars="buckling")
+    closed = mu * material.c_bar * length**2 * math.sqrt(f)
+    note = ""
+    if printed and N > 2:
+        note = ("(3.27) as printed keeps the planar forces t = f/(2 cos a), f_v = f tan a on "
+                "N/2 times the members; the built unit in equilibrium carries f/(N cos a) and "
+                "2 f tan a/N (ERRATA 12), so the masses differ")
+    return DesignCheck.compare("tbar", params, closed_form=closed, numerical=sized.total_mass,
+                               residuals=[c.residual for c in cases], members=s.n_members,
+                               cases=len(cases), rtol=rtol, note=note)
