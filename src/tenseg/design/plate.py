@@ -13,11 +13,29 @@ import numpy as np
 
 from ..errors import StructureError
 from ..validation import check_choice, check_int, check_positive, check_real
-from .prism import PrismMassRatio, _out, _real_values, check_eps
+from .prism import (
+    PrismMassRatio,
+    _design_load,
+    _material_arg,
+    _member_group,
+    _out,
+    _real_values,
+    check_eps,
+    prism_design_force_densities,
+    prism_lengths,
+)
+from .verification import DesignCheck, register_check
 
-__all__ = ["PLATE_AREA_FACTOR_LIMIT", "PLATE_UNIT_SPACING", "PlateOffset", "check_area_ratio",
-           "hexagonal_plate_mass_ratio", "hexagonal_plate_units", "plate_area_factor",
-           "plate_mass_ratio", "plate_offset", "plate_unit_radius"]
+__all__ = ["PLATE_AREA_FACTOR_LIMIT", "PLATE_BUILD_LIMIT", "PLATE_DEFAULTS", "PLATE_UNIT_SPACING",
+           "PlateOffset", "check_area_ratio", "check_plate", "hexagonal_plate_mass_ratio",
+           "hexagonal_plate_units", "plate_area_factor", "plate_design", "plate_mass_ratio",
+           "plate_mass_ratios", "plate_offset", "plate_unit_radius"]
+
+#: Defaults of :func:`plate_design`: Fig. 3.42's epsilon and middle area ratio.
+PLATE_DEFAULTS = {"area_ratio": 10.0, "eps": 0.05}
+
+#: Plates of more rings than this are designed but not built.
+PLATE_BUILD_LIMIT = 12
 
 #: :math:`\|\mathbf t_3\|/r = 3\sqrt{2-\sqrt3}`, the centre distance of neighbouring
 #: units in both topologies (book line 2395).
@@ -105,6 +123,8 @@ def hexagonal_plate_units(rings: int) -> int:
 def _check_rings(rings: Any) -> Any:
     """Ring counts n_r >= 1: an int, or an int array."""
     if np.ndim(rings) == 0:
+        if isinstance(rings, np.ndarray):  # a 0-d array from a vectorised caller
+            rings = rings.item()
         return check_int("rings", rings, 1, "the number of rings of a hexagonal plate")
     arr = np.asarray(rings)
     ok = arr.dtype.kind in "iu" or (arr.dtype.kind == "f" and bool(
@@ -253,3 +273,195 @@ def plate_unit_radius(rings: int, area_ratio: float, length: float = 1.0) -> flo
     l0 = check_positive("length", length, "the plate thickness l0, m")
     n = hexagonal_plate_units(nr)
     return float(np.sqrt(ar * l0**2 / (plate_area_factor(nr) * n * np.pi)))
+
+
+def _check_design_rings(rings: Any, name: str = "rings") -> int:
+    return check_int(name, rings, 2, "rings of a hexagonal plate; (3.65) defines xi for n_r > 1, "
+                     "a single prism is prism_design")
+
+
+def plate_mass_ratios(area_ratio: float, eps: float, *, rings_max: int | None = None) -> Any:
+    r"""The curve :math:`\mu(n_r)`, :math:`n_r = 2..` ``rings_max``, of Example 3.18 (Fig. 3.42).
+
+    (3.62)-(3.63) with n of (3.64) and :math:`\xi` of (3.65)
+    (:func:`hexagonal_plate_mass_ratio`), and its integer optimum: 3, 4, 5 for
+    :math:`A/\ell_0^2` = 5, 10, 20 at :math:`\epsilon = 0.05` (book line 2412).
+
+    Parameters
+    ----------
+    area_ratio : float
+        :math:`A/\ell_0^2 = z^4 > 0`.
+    eps : float
+        :math:`\epsilon \ge 0`.
+    rings_max : int, optional
+        Largest :math:`n_r`; default :math:`\max(12, 2\lceil\sqrt{n_c/3}\rceil + 2)`,
+        :math:`n_c = 3(2+\sqrt3)z^4/(2\pi\xi_\infty)` the real minimiser of
+        the bar mass (3.62) at the limit :math:`\xi_\infty` of (3.65).
+
+    Returns
+    -------
+    ComplexityCurve
+        Over :math:`n_r` (``n`` holds ring counts).
+    """
+    from .complexity import optimal_complexity
+
+    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
+                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    e = check_eps(eps)
+    if rings_max is None:
+        n_c = 3 * (2 + np.sqrt(3.0)) * z4 / (2 * np.pi * PLATE_AREA_FACTOR_LIMIT)
+        rings_max = max(12, 2 * int(np.ceil(np.sqrt(n_c / 3))) + 2)
+    rings_max = _check_design_rings(rings_max, "rings_max")
+    return optimal_complexity(lambda nr: hexagonal_plate_mass_ratio(nr, z4, e).total,
+                              n_min=2, n_max=rings_max, formula="(3.62)-(3.65)")
+
+
+def _plate_cases(rings: int, topology: str, r: float, l0: float, f: float
+                 ) -> tuple[Any, list[Any]]:
+    """The generated plate and its prestress case: one vertical string given per prism."""
+    from ..statics.forces import solve_member_forces
+    from ..topologies.plate import plate
+
+    s = plate(rings, topology=topology, r=r, h=l0)
+    n = hexagonal_plate_units(rings)
+    fd = prism_design_force_densities(3, f / n, l0)
+    # members: 3n bars, then 9 strings per prism (bottom, top, vertical), then split pieces
+    kv = 3 * n + 9 * np.arange(n) + 6
+    given = {int(k): float(fd.gamma_v * s.lengths[k]) for k in kv}
+    return s, [solve_member_forces(s, loads=0, given=given)]
+
+
+def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
+                 eps: float = PLATE_DEFAULTS["eps"], material: Any = None, length: float = 1.0,
+                 topology: str = "A", rings_max: int | None = None, build: bool = True) -> Any:
+    r"""Minimal-mass hexagonal plate of three-bar prisms under a crushing load (Secs. 3.8.3-3.8.4).
+
+    The plate of thickness :math:`\ell_0` = ``length`` covers
+    :math:`A = (A/\ell_0^2)\,\ell_0^2` with :math:`n = 1 + 3n_r(n_r-1)` prisms
+    (3.64) of height :math:`\ell_0` and radius :math:`r = \sqrt{A/(\xi n\pi)}`
+    (:func:`plate_unit_radius`); the crushing load :math:`f(\ell_0)` of
+    :math:`\epsilon` (3.11) is shared by the n prisms, each designed by the
+    small-displacement rule of Sec. 3.6.2 (:math:`f_v^z = f/(3n)`).  The mass
+    ratio is (3.62)-(3.63) with (3.65) and :math:`z^4 = A/\ell_0^2` (ERRATA 17);
+    without ``rings`` the design takes the integer optimum over
+    :math:`n_r = 2..` ``rings_max`` (:func:`plate_mass_ratios`).  Topologies A
+    and B have the same mass.
+
+    Parameters
+    ----------
+    rings : int, optional
+        :math:`n_r \ge 2`; default the optimum.
+    area_ratio : float
+        :math:`A/\ell_0^2 > 0`; default 10 (Fig. 3.42).
+    eps : float
+        :math:`\epsilon > 0`; default 0.05 (Fig. 3.42).
+    material : Material, optional
+        Bars and strings (default steel).
+    length : float
+        Plate thickness :math:`\ell_0` (m).
+    topology : {"A", "B"}
+        How the prisms connect (Secs. 3.8.1-3.8.2); only the built plate differs.
+    rings_max : int, optional
+        Largest :math:`n_r` of the curve.
+    build : bool
+        Build, solve (one vertical string given per prism) and size the plate
+        (up to :data:`PLATE_BUILD_LIMIT` rings).
+
+    Returns
+    -------
+    DesignResult
+        ``n`` is the ring count :math:`n_r`; ``parameters["units"]`` the prism
+        count.  Groups: bars, top and bottom strings (whole; the built plate
+        splits those that hold a neighbour's node, with the same tension and
+        total length) and vertical strings.
+    """
+    from ..materials import STEEL
+    from .result import DesignResult
+    from .sizing import size_members
+
+    mat = _material_arg(STEEL if material is None else material)
+    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
+                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    e, l0, f = _design_load(eps, length, mat)
+    check_choice("topology", topology, ("A", "B"))
+    if rings is not None:
+        rings = _check_design_rings(rings)
+        if rings_max is not None:
+            rings_max = max(_check_design_rings(rings_max, "rings_max"), rings)
+    curve = plate_mass_ratios(z4, e, rings_max=rings_max)
+    if rings is not None and rings > int(curve.n[-1]):
+        curve = plate_mass_ratios(z4, e, rings_max=rings)
+    nr = curve.optimal_n if rings is None else rings
+    n = hexagonal_plate_units(nr)
+    r = plate_unit_radius(nr, z4, l0)
+    fd = prism_design_force_densities(3, f / n, l0)
+    lens = prism_lengths(3, radius=r, height=l0)
+    groups = (
+        _member_group("bars", "bar", 3 * n, lens.bar, fd.lambda_b * lens.bar, mat),
+        _member_group("bottom strings", "string", 3 * n, lens.ring, fd.gamma_b * lens.ring, mat),
+        _member_group("top strings", "string", 3 * n, lens.ring, fd.gamma_t * lens.ring, mat),
+        _member_group("vertical strings", "string", 3 * n, lens.vertical,
+                      fd.gamma_v * lens.vertical, mat),
+    )
+    structure = None
+    if build and nr <= PLATE_BUILD_LIMIT:
+        s, cases = _plate_cases(nr, topology, r, l0, f)
+        structure = size_members(s, mat, cases=cases).apply(s)
+    xi = float(plate_area_factor(nr))
+    mu = hexagonal_plate_mass_ratio(nr, z4, e).total
+    notes = (
+        "prisms by the small-displacement rule of Sec. 3.6.2 with f_v^z = f/(3n)",
+        "z^4 = A/l0^2 (ERRATA 17: the printed z^2 = sqrt(A/l0) is dimensionally inconsistent)",
+        f"xi(n_r) = {xi:.4g} from (3.65) with A = xi n pi r^2 of (3.62); (3.65) takes the unit "
+        "area as 3 r^2 cos(pi/6), not pi r^2",
+        "mu is relative to a single bar under the lumped load and need not be below 1 "
+        "(book line 2373)",
+    )
+    params = {"rings": nr, "units": n, "area_ratio": z4, "eps": e, "material": mat.name,
+              "length": l0, "area": z4 * l0**2, "radius": r, "xi": xi, "load": f,
+              "topology": topology, "alpha_deg": 30.0}
+    return DesignResult(family="plate", parameters=params, n=nr, mass_ratio=float(mu),
+                        curve=curve, groups=groups, structure=structure, notes=notes)
+
+
+@register_check("plate")
+def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
+                eps: float = PLATE_DEFAULTS["eps"], material: Any = None, length: float = 1.0,
+                topology: str = "A", rtol: float = 1e-9) -> DesignCheck:
+    r"""Cross-validate (3.62)-(3.65) against the generated, solved and sized hexagonal plate.
+
+    :func:`tenseg.topologies.plate` builds the plate of :math:`n_r` rings with
+    the design radius; its n self-stresses (one per prism) are fixed by giving
+    one vertical string of each prism its tension and the rest is solved by
+    :func:`tenseg.statics.solve_member_forces` (loads 0); every member is
+    sized by :func:`tenseg.design.sizing.size_members`.  Strings split at a
+    neighbour's node keep their tension and total length, so string mass is
+    unchanged and nothing is dropped: the two agree to rounding.
+
+    Parameters
+    ----------
+    rings, area_ratio, eps, material, length, topology
+        As :func:`plate_design` (``rings`` required here, default 3).
+    rtol : float
+
+    Returns
+    -------
+    DesignCheck
+    """
+    from ..materials import STEEL
+    from .sizing import size_members
+
+    mat = _material_arg(STEEL if material is None else material)
+    nr = _check_design_rings(rings)
+    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
+                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    e, l0, f = _design_load(eps, length, mat)
+    check_choice("topology", topology, ("A", "B"))
+    s, cases = _plate_cases(nr, topology, plate_unit_radius(nr, z4, l0), l0, f)
+    sized = size_members(s, mat, cases=cases)
+    numerical = sized.total_mass / (mat.c_bar * l0**2 * np.sqrt(f))
+    return DesignCheck.compare(
+        "plate", {"rings": nr, "area_ratio": z4, "eps": e, "material": mat.name, "length": l0,
+                  "topology": topology},
+        closed_form=hexagonal_plate_mass_ratio(nr, z4, e).total, numerical=numerical,
+        residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol)

@@ -17,12 +17,31 @@ import numpy as np
 
 from ..errors import StructureError
 from ..validation import check_int, check_positive, check_real
+from .verification import DesignCheck, register_check
 
-__all__ = ["TWIST_TOL", "PrismForceDensities", "PrismLengths", "PrismMassRatio", "check_aspect",
-           "check_bar_count", "check_design_bar_count", "check_eps", "check_loaded_twist",
-           "prism_admissible_twist", "prism_bar_mass", "prism_design_force_densities",
-           "prism_force_densities", "prism_lengths", "prism_loaded_force_densities",
-           "prism_loaded_twist_range", "prism_mass_ratio", "prism_twist"]
+__all__ = [
+    "PRISM_DEFAULTS",
+    "TWIST_TOL",
+    "PrismForceDensities",
+    "PrismLengths",
+    "PrismMassRatio",
+    "check_aspect",
+    "check_bar_count",
+    "check_design_bar_count",
+    "check_eps",
+    "check_loaded_twist",
+    "check_prism",
+    "prism_admissible_twist",
+    "prism_bar_mass",
+    "prism_design",
+    "prism_design_force_densities",
+    "prism_force_densities",
+    "prism_lengths",
+    "prism_loaded_force_densities",
+    "prism_loaded_twist_range",
+    "prism_mass_ratio",
+    "prism_twist",
+]
 
 #: Twists within this distance (rad) of an admissible bound are snapped to it, so
 #: that a twist typed in degrees on the command line is accepted.
@@ -568,3 +587,212 @@ def prism_mass_ratio(p: int, aspect: Any, eps: Any, *, alpha: Any = None,
         bars = np.sqrt(p * kappa) * (1 + (1 - np.cos(a + phi)) / (2 * z4)) ** 1.25
         strings = e * kappa * (2 * gr * s**2 / z4 + gv * (1 + (1 - np.cos(a)) / (2 * z4)))
     return PrismMassRatio(_out(bars), _out(strings), _out(bars + strings))
+
+
+# --------------------------------------------------------------------------------------------
+# Design results and cross-validation (the family "prism")
+# --------------------------------------------------------------------------------------------
+
+#: Defaults of :func:`prism_design`: Fig. 3.32's epsilon and its smallest aspect ratio.
+PRISM_DEFAULTS = {"eps": 0.001, "aspect": 5.0}
+
+
+def _material_arg(material: Any) -> Any:
+    from ..materials import Material
+
+    if not isinstance(material, Material):
+        raise StructureError(f"material must be a tenseg.Material (e.g. tenseg.STEEL); got "
+                             f"{type(material).__name__}")
+    return material
+
+
+def _design_load(eps: Any, length: Any, material: Any) -> tuple[float, float, float]:
+    r"""(eps, l0, f): the load :math:`f(\ell_0)` giving :math:`\epsilon` (3.11), eps > 0."""
+    from ..materials import load_for_epsilon
+
+    e = check_positive("eps", eps, "the string parameter epsilon of (3.11), > 0 for a design")
+    l0 = check_positive("length", length, "the length l0 of the design, m")
+    return e, l0, float(load_for_epsilon(e, l0, bars=material))
+
+
+def _member_group(name: str, kind: str, count: int, length: float, force: float,
+                  material: Any) -> Any:
+    """A MemberGroup sized as size_members sizes it: bars by Euler buckling, strings by yield."""
+    from .result import MemberGroup
+    from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
+
+    if kind == "bar":
+        radius = float(bar_radius_buckling(force, length, material))
+        mass = float(bar_mass_buckling(force, length, material))
+    else:
+        radius = float(np.sqrt(force / (np.pi * material.yield_strength)))
+        mass = float(string_mass(force, length, material))
+    return MemberGroup(name=name, kind=kind, count=int(count), length=float(length),
+                       force=float(force), radius=radius, mass=mass)
+
+
+def _prism_twist_deg(p: int, alpha_deg: Any) -> float | None:
+    """None for the small-displacement design at (3.50), else the loaded twist (rad)."""
+    if alpha_deg is None:
+        return None
+    lo, hi = prism_loaded_twist_range(p)
+    a = np.radians(check_real("alpha_deg", alpha_deg, hint="the twist, deg"))
+    if abs(a - lo) <= TWIST_TOL:
+        return None
+    if not lo < a <= hi + TWIST_TOL:
+        raise StructureError(
+            f"alpha_deg = {np.degrees(a):.6g} deg is outside [{np.degrees(lo):.6g}, "
+            f"{np.degrees(hi):.6g}] deg for p = {p}: {np.degrees(lo):.6g} deg (3.50) is the "
+            "small-displacement design (3.51), larger twists up to 180 - 360/p deg the exact "
+            "loaded prism (1.1) (book line 262); outside, a string would push")
+    return float(min(a, hi))
+
+
+def _prism_cases(p: int, alpha: float | None, r: float, l0: float, f: float
+                 ) -> tuple[Any, list[Any]]:
+    """The generated prism and its design cases solved by the general solver."""
+    from ..statics.forces import solve_member_forces
+    from ..topologies.prism import loaded_prism, regular_prism
+
+    if alpha is None:
+        s = regular_prism(p, rb=r, h=l0)
+        fd = prism_design_force_densities(p, f, l0)
+        kv = 3 * p  # the first vertical string: bars, bottom, top, vertical strings
+        return s, [solve_member_forces(s, loads=0, given={kv: fd.gamma_v * s.lengths[kv]})]
+    s = loaded_prism(p, alpha, load=f, r=r, h=l0)
+    return s, [solve_member_forces(s)]
+
+
+def prism_design(*, p: int = 3, alpha_deg: float | None = None,
+                 eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
+                 material: Any = None, length: float = 1.0, build: bool = True) -> Any:
+    r"""Minimal-mass minimal regular p-bar prism under a crushing load (Sec. 3.6.2, Chapter 1).
+
+    A prism of height :math:`\ell_0` = ``length`` and width
+    :math:`w = 2r = \ell_0/\text{aspect}` carries :math:`f(\ell_0)/p` on each of
+    its 2p nodes, the load that gives ``eps`` (3.11) with ``material``.
+
+    * ``alpha_deg=None`` (or :math:`90 - 180/p`): the book's small-displacement
+      design at the twist (3.50), prestress :math:`\lambda_b = \gamma_v =
+      f/(\ell_0 p)` (:func:`prism_design_force_densities`), mass (3.51) with
+      ERRATA 15 (:func:`prism_mass_ratio`);
+    * ``alpha_deg`` in :math:`(90 - 180/p,\ 180 - 360/p]`: the exact loaded
+      prism at that twist (:func:`prism_loaded_force_densities`), bars by (1.1).
+
+    Bars are sized by Euler buckling, strings by yield (3.1)-(3.7); a single
+    prism never saves mass (:math:`\mu_1 > \sqrt p`).
+
+    Parameters
+    ----------
+    p : int
+        Number of bars, p >= 3.
+    alpha_deg : float, optional
+        Twist (deg); see above.
+    eps : float
+        :math:`\epsilon > 0` of (3.11); default 0.001 (Fig. 3.32).
+    aspect : float
+        :math:`\ell_0/w = z^2 > 0`; default 5 (Fig. 3.32's smallest).
+    material : Material, optional
+        Bars and strings (default :data:`tenseg.STEEL`).
+    length : float
+        :math:`\ell_0` (m).
+    build : bool
+        Build the prism, solve its design case with
+        :func:`tenseg.statics.solve_member_forces` and size it with
+        :func:`tenseg.design.sizing.size_members`.
+
+    Returns
+    -------
+    DesignResult
+        ``n`` and ``curve`` are None (a single unit); ``mass_ratio`` is
+        :math:`\mu_1`; groups: bars, bottom, top and vertical strings.
+    """
+    from ..materials import STEEL
+    from .result import DesignResult
+    from .sizing import size_members
+
+    mat = _material_arg(STEEL if material is None else material)
+    p = check_design_bar_count(p)
+    alpha = _prism_twist_deg(p, alpha_deg)
+    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
+    e, l0, f = _design_load(eps, length, mat)
+    r = l0 / (2 * z2)
+    mu = prism_mass_ratio(p, z2, e, alpha=alpha)
+    notes: tuple[str, ...]
+    if alpha is None:
+        fd = prism_design_force_densities(p, f, l0)
+        ln = prism_lengths(p, radius=r, height=l0)
+        notes = ("small-displacement design of Sec. 3.6.2 at the twist (3.50): prestress "
+                 "lambda_b = gamma_v = f/(l0 p); the crushing load itself is not carried at "
+                 "this geometry (the twist mechanism)",
+                 "(3.51) with the 1/z^5 of the bar term (ERRATA 15); mu_1 > sqrt(p)")
+    else:
+        fd = prism_loaded_force_densities(p, alpha, f, height=l0)
+        ln = prism_lengths(p, alpha, radius=r, height=l0)
+        notes = ("exact loaded prism at the given twist (book line 262), bars by (1.1); no "
+                 "prestress: off the twist (3.50) a minimal prism has no self-stress",)
+    groups = (
+        _member_group("bars", "bar", p, ln.bar, fd.lambda_b * ln.bar, mat),
+        _member_group("bottom strings", "string", p, ln.ring, fd.gamma_b * ln.ring, mat),
+        _member_group("top strings", "string", p, ln.ring, fd.gamma_t * ln.ring, mat),
+        _member_group("vertical strings", "string", p, ln.vertical, fd.gamma_v * ln.vertical,
+                      mat),
+    )
+    structure = None
+    if build:
+        s, cases = _prism_cases(p, alpha, r, l0, f)
+        structure = size_members(s, mat, cases=cases).apply(s)
+    twist = prism_twist(p) if alpha is None else alpha
+    params = {"p": p, "alpha_deg": float(np.degrees(twist)), "eps": e, "aspect": z2,
+              "material": mat.name, "length": l0, "load": f, "radius": r,
+              "rule": "small-displacement (3.51)" if alpha is None else "loaded (1.1)"}
+    return DesignResult(family="prism", parameters=params, n=None, mass_ratio=float(mu.total),
+                        curve=None, groups=groups, structure=structure, notes=notes)
+
+
+@register_check("prism")
+def check_prism(*, p: int = 3, alpha_deg: float | None = None,
+                eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
+                material: Any = None, length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
+    r"""Cross-validate (3.51), or the loaded prism (1.1), against the general machinery.
+
+    Generates the prism (:func:`tenseg.topologies.regular_prism`, or
+    :func:`tenseg.topologies.prism.loaded_prism` at a loaded twist), solves
+    its design case with :func:`tenseg.statics.solve_member_forces` (the
+    prestress with one vertical string given :math:`\gamma_v\|\mathbf s_v\|`,
+    or the crushing load with every member free), sizes every member with
+    :func:`tenseg.design.sizing.size_members` and compares the summed mass
+    over :math:`c_b\ell_0^2\sqrt f` with the closed form.  No term is
+    dropped: they agree to rounding.  At the twist (3.50) the loaded case is
+    not in equilibrium (the load excites the twist mechanism), which is why
+    Sec. 3.6.2 designs for the prestress alone.
+
+    Parameters
+    ----------
+    p, alpha_deg, eps, aspect, material, length
+        As :func:`prism_design`.
+    rtol : float
+        Agreement asked for.
+
+    Returns
+    -------
+    DesignCheck
+    """
+    from ..materials import STEEL
+    from .sizing import size_members
+
+    mat = _material_arg(STEEL if material is None else material)
+    pp = check_design_bar_count(p)
+    alpha = _prism_twist_deg(pp, alpha_deg)
+    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
+    e, l0, f = _design_load(eps, length, mat)
+    s, cases = _prism_cases(pp, alpha, l0 / (2 * z2), l0, f)
+    sized = size_members(s, mat, cases=cases)
+    numerical = sized.total_mass / (mat.c_bar * l0**2 * np.sqrt(f))
+    closed = prism_mass_ratio(pp, z2, e, alpha=alpha).total
+    note = "" if alpha is None else "loaded case only: off (3.50) the prism has no self-stress"
+    return DesignCheck.compare(
+        "prism", {"p": pp, "alpha_deg": alpha_deg, "eps": e, "aspect": z2,
+                  "material": mat.name, "length": l0},
+        closed_form=closed, numerical=numerical, residuals=[c.residual for c in cases],
+        members=s.n_members, cases=len(cases), rtol=rtol, note=note)
