@@ -1,21 +1,35 @@
-r"""Unit-self-similar columns and the Box and C4T16 units (Secs. 3.1, 3.4).
+r"""Unit-self-similar columns and the Box and C4T16 units (Secs. 3.1, 3.4; Chapter 1).
 
 A unit-self-similar (USS) column fills an :math:`\ell_0\times w` space with
 n units of length :math:`\ell_0/n` whose members reach the boundary, so every
 unit has the angle :math:`\tan\alpha_n = n w/\ell_0` (book line 2090).
+Box units (Fig. 3.24), D-Bar units (Fig. 3.25) and T-Bar units (Fig. 3.26):
+forces, mass ratios with and without strings, the optimal number of units
+(3.48) and the same result for the two-bar-unit column of Chapter 1 (book
+line 474), :func:`box_design` (``tenseg design box``) and :func:`check_box`.
 """
 
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import Any, NamedTuple
+
+import numpy as np
 
 from ..errors import StructureError
-from ..validation import check_int
+from ..materials import STEEL, Material, load_for_epsilon
+from ..validation import check_choice, check_int
 from ._checks import check_angle, check_positive
+from .complexity import ComplexityCurve, optimal_complexity
+from .result import DesignResult, MemberGroup
+from .sizing import size_members
+from .verification import DesignCheck, register_check
 
-__all__ = ["BoxUnitForces", "C4T16Forces", "box_optimal_units", "box_unit_forces",
-           "c4t16_forces", "uss_unit_angle"]
+__all__ = ["DEFAULT_ASPECT", "USS_UNITS", "BoxUnitForces", "C4T16Forces", "USSMassRatio",
+           "box_column_bar_mass", "box_design", "box_optimal_units", "box_unit_forces",
+           "c4t16_forces", "check_box", "two_bar_column_units", "uss_complexity",
+           "uss_mass_parts", "uss_mass_ratio", "uss_member_groups", "uss_stationary_units",
+           "uss_unit_angle"]
 
 
 class BoxUnitForces(NamedTuple):
@@ -156,3 +170,459 @@ def c4t16_forces(length: float, width: float, overlap: float, h: float,
     a, c = length / 2 + o / 2, width / 2 + h / 2
     lam = f / a
     return C4T16Forces(lam * math.hypot(a, c), lam * c, f, lam * c)
+
+
+# --------------------------------------------------------------------------------------
+# Mass of unit-self-similar columns (Sec. 3.4) and the two-bar-unit column (Ch. 1)
+# --------------------------------------------------------------------------------------
+
+#: The units of a unit-self-similar column: Box (Fig. 3.24), D-Bar (Fig. 3.25), T-Bar (Fig. 3.26).
+USS_UNITS = ("box", "dbar", "tbar")
+#: Default aspect ratio l0 / w of :func:`box_design` (the generators' l0 = 1, w = 0.25).
+DEFAULT_ASPECT = 4.0
+
+
+class USSMassRatio(NamedTuple):
+    """The mass ratio of a unit-self-similar column split into bars and strings."""
+
+    bars: Any
+    strings: Any
+    total: Any
+
+
+def _aspect(aspect: Any) -> float:
+    return check_positive("aspect", aspect, "the column's aspect ratio l0 / w")
+
+
+def _unit(unit: Any) -> str:
+    return check_choice("unit", unit, USS_UNITS)
+
+
+def uss_mass_parts(n: Any, aspect: float, eps: float = 0.0, *,
+                   unit: str = "box") -> USSMassRatio:
+    r"""Bar and string mass of a column of n units filling :math:`\ell_0\times w` (Sec. 3.4).
+
+    Every unit spans :math:`\ell_0/n` and reaches the boundary, so its angle
+    is :math:`\tan\alpha_n = x = n w/\ell_0` (book line 2090).  With bars
+    sized by buckling (3.7) and strings by yield (3.2), in the loaded case
+    and the unloaded (prestressed) case of every unit:
+
+    * Box units (Fig. 3.24, book lines 2090-2100), loads :math:`f(\ell_0)`
+      on each of the four corners: 2n bars :math:`\sqrt{w^2 + (\ell_0/n)^2}`
+      carrying :math:`f/\cos\alpha_n`, verticals :math:`f\tan\alpha_n` (twice
+      that inside), sides :math:`f` (unloaded).  Over the mass of the two
+      bars of length :math:`\ell_0` carrying :math:`f(\ell_0)` each,
+      :math:`2c_b\ell_0^2\sqrt{f}`:
+
+      .. math:: \mu_n = \frac{(1 + x^2)^{5/4}}{n} + \epsilon(1 + x^2);
+
+    * D-Bar units (Fig. 3.25): n units (3.37) of length :math:`\ell_0/n`;
+      over :math:`c_b\ell_0^2\sqrt f`,
+
+      .. math:: \mu_n = \frac{(1 + x^2)^{5/4}}{\sqrt2\,n} + \epsilon(1 + x^2);
+
+    * T-Bar units (Fig. 3.26): n units (3.10),
+
+      .. math:: \mu_n = \frac{1 + x^{5/2}}{2n} + \epsilon(1 + x^2).
+
+    The stabilising boundary strings carry nothing in either case.  The bar
+    part of the Box column is the book's
+    :math:`m = 2nc_b[w^2 + (\ell_0/n)^2]\{f^2[1 + (nw/\ell_0)^2]\}^{1/4}`
+    (book line 2099, :func:`box_column_bar_mass`); the book drops the string
+    part, whose :math:`\epsilon x^2` grows with n and moves the optimum below
+    (3.48).
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Units, n >= 1.
+    aspect : float
+        :math:`\ell_0/w > 0`.
+    eps : float
+        :math:`\epsilon \ge 0` of (3.11) with :math:`f(\ell_0)` the load of one
+        loaded node (0 drops the strings).
+    unit : {"box", "dbar", "tbar"}
+
+    Returns
+    -------
+    USSMassRatio
+    """
+    from .dbar import _eps, _orders
+
+    n = _orders(n, 1, "units of the column")
+    aspect = _aspect(aspect)
+    eps = _eps(eps)
+    unit = _unit(unit)
+    nn = np.asarray(n, dtype=float)
+    x = nn / aspect
+    if unit == "box":
+        bars = (1.0 + x**2) ** 1.25 / nn
+    elif unit == "dbar":
+        bars = (1.0 + x**2) ** 1.25 / (math.sqrt(2.0) * nn)
+    else:
+        bars = (1.0 + x**2.5) / (2.0 * nn)
+    strings = eps * (1.0 + x**2)
+    total = bars + strings
+    if np.ndim(total) == 0:
+        return USSMassRatio(float(bars), float(strings), float(total))
+    return USSMassRatio(bars, strings, total)
+
+
+def uss_mass_ratio(n: Any, aspect: float, eps: float = 0.0, *, unit: str = "box") -> Any:
+    r"""Mass ratio of a column of n Box, D-Bar or T-Bar units (Sec. 3.4), :func:`uss_mass_parts`.
+
+    .. math:: \mu_n^{Box} = \frac{(1 + x^2)^{5/4}}{n} + \epsilon(1 + x^2),\quad
+              x = \frac{n w}{\ell_0}.
+    """
+    return uss_mass_parts(n, aspect, eps, unit=unit).total
+
+
+def box_column_bar_mass(n: Any, length: float, width: float, f: float = 1.0,
+                        material: Material = STEEL) -> Any:
+    r"""Bar mass (kg) of a column of n Box units, as printed on book line 2099.
+
+    .. math:: m = 2 n c_b\,[w^2 + (\ell_0/n)^2]\,\{f(\ell_0)^2[1 + (nw/\ell_0)^2]\}^{1/4}
+
+    (2n bars of length :math:`\sqrt{w^2 + (\ell_0/n)^2}` carrying
+    :math:`f/\cos\alpha_n`).
+
+    Parameters
+    ----------
+    n : int or array_like of int
+        Units, >= 1.
+    length, width : float
+        :math:`\ell_0` and w (m).
+    f : float
+        Load on each corner node (N).
+    material : Material
+
+    Returns
+    -------
+    float or numpy.ndarray
+    """
+    from .dbar import _material, _orders
+
+    n = _orders(n, 1, "units of the column")
+    length = check_positive("length", length, "the column length l0, m")
+    width = check_positive("width", width, "the column width w, m")
+    f = check_positive("f", f, "the load on each corner, N")
+    mat = _material("material", material)
+    nn = np.asarray(n, dtype=float)
+    m = 2 * nn * mat.c_bar * (width**2 + (length / nn) ** 2) \
+        * (f**2 * (1 + (nn * width / length) ** 2)) ** 0.25
+    return float(m) if np.ndim(m) == 0 else m
+
+
+def uss_stationary_units(aspect: float, *, unit: str = "box") -> float:
+    r"""The n at which the bar mass of a USS column is stationary: (3.48) and its T-Bar analogue.
+
+    Box and D-Bar units, bar mass :math:`\propto (1 + x^2)^{5/4}/x`,
+    :math:`x = nw/\ell_0`: zero slope at :math:`x^2 = 2/3`,
+
+    .. math:: n = \frac{\ell_0}{w}\sqrt{2/3}\qquad (3.48),
+
+    (book line 2103; Chapter 1, book line 474: :math:`p = (L/D)\sqrt{2/3}`).
+    T-Bar units, bar mass :math:`\propto 1/n + (w/\ell_0)^{5/2}n^{3/2}`:
+    :math:`n = (2/3)^{2/5}\,\ell_0/w`.  Strings are left out, as in the book.
+
+    Parameters
+    ----------
+    aspect : float
+        :math:`\ell_0/w`.
+    unit : {"box", "dbar", "tbar"}
+
+    Returns
+    -------
+    float
+    """
+    aspect = _aspect(aspect)
+    return aspect * ((2.0 / 3.0) ** 0.4 if _unit(unit) == "tbar" else math.sqrt(2.0 / 3.0))
+
+
+def two_bar_column_units(length: float, width: float) -> int:
+    r"""Optimal number p of two-bar units in a column L x D (Chapter 1, Fig. 1.38, book line 474).
+
+    "Subject to buckling constraints the optimal number is the closest
+    integer to the value :math:`p = L/D\sqrt{2/3}`": the two-bar unit of
+    Fig. 1.18 is the Box unit, and this is (3.48) (book line 2103) with
+    :math:`\ell_0 = L`, :math:`w = D`, rounded to the nearest integer (at
+    least 1).  The bar mass :math:`\propto(1 + x^2)^{5/4}/x` is not symmetric
+    about its minimum, so the closest integer can miss the integer optimum:
+    :func:`uss_complexity` finds the true one.
+
+    Parameters
+    ----------
+    length, width : float
+        L and D (m).
+
+    Returns
+    -------
+    int
+    """
+    return box_optimal_units(length, width)
+
+
+def uss_complexity(aspect: float, eps: float = 0.0, *, unit: str = "box",
+                   n_max: int | None = None) -> ComplexityCurve:
+    r"""The mass ratio of a USS column over n = 1..n_max and its integer optimum (Sec. 3.4).
+
+    :func:`uss_mass_ratio` on every integer n; with eps = 0 (bars only) the
+    optimum is the floor or the ceiling of (3.48) (:func:`uss_stationary_units`);
+    the strings (:math:`\epsilon(1 + x^2)`) move it lower.
+
+    Parameters
+    ----------
+    aspect : float
+        :math:`\ell_0/w`.
+    eps : float
+        :math:`\epsilon \ge 0`.
+    unit : {"box", "dbar", "tbar"}
+    n_max : int, optional
+        Default: twice the stationary n, at least 8.
+
+    Returns
+    -------
+    ComplexityCurve
+    """
+    aspect = _aspect(aspect)
+    unit = _unit(unit)
+    star = uss_stationary_units(aspect, unit=unit)
+    if n_max is None:
+        n_max = max(8, math.ceil(2 * star) + 2)
+    n_max = check_int("n_max", n_max, 1, "the largest number of units searched")
+    from .dbar import _eps
+
+    eps = _eps(eps)
+    return optimal_complexity(lambda k: uss_mass_ratio(k, aspect, eps, unit=unit), n_max=n_max,
+                              formula="(3.48)" if unit == "box" else "Sec. 3.4.2")
+
+
+def uss_member_groups(n: int, aspect: float, f: float, length: float = 1.0, *,
+                      unit: str = "box", material: Material = STEEL,
+                      strings: Material | None = None) -> tuple[MemberGroup, ...]:
+    r"""The members of a USS column of n units by kind, with their closed-form design.
+
+    See :func:`uss_mass_parts` for the forces; groups sum to
+    :math:`\mu_n` times the reference mass (:math:`2c_b\ell_0^2\sqrt f` for
+    Box units, :math:`c_b\ell_0^2\sqrt f` for D-Bar and T-Bar units).
+    Boundary strings carry nothing (mass 0).
+
+    Parameters
+    ----------
+    n : int
+        Units, >= 1.
+    aspect : float
+        :math:`\ell_0/w`.
+    f, length : float
+        Load on each loaded node (N) and :math:`\ell_0` (m).
+    unit : {"box", "dbar", "tbar"}
+    material, strings : Material
+
+    Returns
+    -------
+    tuple of MemberGroup
+    """
+    from .dbar import _bar_group, _material, _string_group
+
+    n = check_int("n", n, 1, "units of the column")
+    aspect = _aspect(aspect)
+    f = check_positive("f", f, "the load of a loaded node, N")
+    length = check_positive("length", length, "the column length l0, m")
+    unit = _unit(unit)
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    width = length / aspect
+    L = length / n
+    x = n / aspect
+    sec = math.sqrt(1 + x * x)
+    if unit == "box":
+        groups = [_bar_group("bars", 2 * n, L * sec, f * sec, mat),
+                  _string_group("end verticals", 2, width, f * x, smat)]
+        if n > 1:
+            groups.append(_string_group("inner verticals", n - 1, width, 2 * f * x, smat))
+        groups.append(_string_group("sides (unloaded case)", 2 * n, L, f, smat))
+        return tuple(groups)
+    if unit == "dbar":
+        groups = [_bar_group("bars", 4 * n, L * sec / 2, f * sec / 2, mat),
+                  _string_group("axial strings (unloaded case)", 2 * n, L / 2, f, smat),
+                  _string_group("lateral strings", 2 * n, width / 2, f * x, smat)]
+    else:
+        groups = [_bar_group("axial bars", 2 * n, L / 2, f, mat),
+                  _bar_group("radial bars (unloaded case)", 2 * n, width / 2, f * x, mat),
+                  _string_group("strings (unloaded case)", 4 * n, L * sec / 2, f * sec / 2,
+                                smat)]
+    if n > 1:
+        groups.append(_string_group("boundary strings", 2 * (n - 1), L, 0.0, smat))
+    return tuple(groups)
+
+
+def _uss_cases(structure: Any, unit: str, f: float, width: float, alpha: float) -> list[Any]:
+    """Loaded and unloaded cases of a USS column, solved by solve_member_forces.
+
+    Members are told apart by their geometry: Box sides are horizontal
+    strings; D-Bar axial strings lie on the axis (y = 0), boundary strings on
+    y = +-w/2; T-Bar radial bars are vertical, unit strings touch the axis.
+    """
+    from ..statics.forces import solve_member_forces
+
+    X = structure.nodes
+    ij = structure.members
+    y0, y1 = X[1, ij[:, 0]], X[1, ij[:, 1]]
+    tol = 1e-9 * width
+    string = ~structure.is_bar
+    on_axis = (np.abs(y0) < tol) & (np.abs(y1) < tol)
+    boundary = string & (np.abs(np.abs(y0) - width / 2) < tol) \
+        & (np.abs(np.abs(y1) - width / 2) < tol) & (np.abs(y1 - y0) < tol)
+    if unit == "box":
+        sides = np.flatnonzero(string & (np.abs(y1 - y0) < tol))
+        return [solve_member_forces(structure, zero=sides),
+                solve_member_forces(structure, loads=0, given={int(k): f for k in sides})]
+    idle = np.flatnonzero(boundary)
+    if unit == "dbar":
+        axial = np.flatnonzero(string & on_axis)
+        return [solve_member_forces(structure, zero=np.concatenate([axial, idle])),
+                solve_member_forces(structure, loads=0, given={int(k): f for k in axial},
+                                    zero=idle)]
+    x0, x1 = X[0, ij[:, 0]], X[0, ij[:, 1]]
+    radial = np.flatnonzero(structure.is_bar & (np.abs(x1 - x0) < tol))
+    unit_strings = np.flatnonzero(string & ~boundary)
+    t = f / (2 * math.cos(alpha))
+    return [solve_member_forces(structure, zero=np.concatenate([radial,
+                                                                np.flatnonzero(string)])),
+            solve_member_forces(structure, loads=0, given={int(k): t for k in unit_strings},
+                                zero=idle)]
+
+
+def _uss_build(n: int, unit: str, length: float, width: float, f: float) -> Any:
+    from ..topologies.selfsimilar import uss_box, uss_dbar, uss_tbar
+
+    gen = {"box": uss_box, "dbar": uss_dbar, "tbar": uss_tbar}[unit]
+    return gen(n, length=length, width=width, f=f)
+
+
+def _uss_reference(unit: str, length: float, f: float, material: Material) -> float:
+    """The reference mass: two bars l0 x f (Box), one bar l0 x f (D-Bar, T-Bar), (3.7)."""
+    return (2.0 if unit == "box" else 1.0) * material.c_bar * length**2 * math.sqrt(f)
+
+
+def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
+               unit: str = "box", material: Material = STEEL, strings: Material | None = None,
+               length: float = 1.0, build: bool = True) -> DesignResult:
+    r"""Minimal-mass unit-self-similar column of Box (or D-Bar, T-Bar) units (Sec. 3.4).
+
+    The load on each loaded node follows from :math:`\epsilon` (3.11); the
+    mass ratio is :func:`uss_mass_ratio` (bars and strings), the optimum its
+    true integer argmin (:func:`uss_complexity`); (3.48) (bars only) is in
+    the notes.  The column of that n is built (:func:`tenseg.topologies.uss_box`,
+    ``uss_dbar``, ``uss_tbar``), its loaded and unloaded cases solved by
+    :func:`~tenseg.statics.solve_member_forces` and sized by
+    :func:`~tenseg.design.sizing.size_members`.
+
+    Parameters
+    ----------
+    n : int, optional
+        Units (>= 1); default the optimum.
+    aspect : float
+        :math:`\ell_0/w > 0`; default 4 (the generators' 1 m x 0.25 m).
+    eps : float
+        :math:`\epsilon > 0`; default 0.05 (as Figs. 3.20, 3.23).
+    unit : {"box", "dbar", "tbar"}
+        Fig. 3.24, 3.25 or 3.26.
+    material, strings : Material
+    length : float
+        :math:`\ell_0` (m).
+    build : bool
+        Build and size the column.
+
+    Returns
+    -------
+    DesignResult
+    """
+    from .dbar import _eps, _material
+
+    aspect = _aspect(aspect)
+    eps = _eps(eps, positive=True)
+    unit = _unit(unit)
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    length = check_positive("length", length, "the column length l0, m")
+    if n is not None:
+        n = check_int("n", n, 1, "units of the column")
+    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    curve = uss_complexity(aspect, eps, unit=unit)
+    if n is not None and n > int(curve.n[-1]):
+        curve = uss_complexity(aspect, eps, unit=unit, n_max=n)
+    n_used = curve.optimal_n if n is None else n
+    width = length / aspect
+    mu = float(uss_mass_ratio(n_used, aspect, eps, unit=unit))
+    groups = uss_member_groups(n_used, aspect, f, length, unit=unit, material=mat,
+                               strings=smat)
+    star = uss_stationary_units(aspect, unit=unit)
+    bars_only = uss_complexity(aspect, 0.0, unit=unit).optimal_n
+    ref = "two bars l0 carrying f each" if unit == "box" else "one bar l0 carrying f"
+    notes = [f"f = {f:.6g} N on each loaded node from eps = {eps:g} (3.11); mass ratio over "
+             f"{ref} (3.7)",
+             f"bars only: stationary n = {star:.4g} "
+             + ("(3.48)" if unit != "tbar" else "((2/3)^(2/5) l0/w)")
+             + f", integer optimum {bars_only}; with the strings the optimum is "
+             f"n = {curve.optimal_n}"]
+    structure = None
+    if build:
+        s = _uss_build(n_used, unit, length, width, f)
+        cases = _uss_cases(s, unit, f, width, math.atan(n_used / aspect))
+        sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
+        if np.any(sizing.radius == 0):
+            rmin = float(sizing.radius[sizing.radius > 0].min())
+            notes.append(f"boundary strings carry nothing in both cases; the built structure "
+                         f"gives them the smallest sized radius {rmin:.3g} m (not in the mass "
+                         "ratio)")
+            structure = sizing.apply(s, minimum_radius=rmin)
+        else:
+            structure = sizing.apply(s)
+    parameters = {"n": n_used, "aspect": aspect, "eps": eps, "unit": unit, "length": length,
+                  "width": width, "load": f, "material": mat.name, "strings": smat.name}
+    return DesignResult(family="box", parameters=parameters, n=n_used, mass_ratio=mu,
+                        curve=curve, groups=groups, structure=structure, notes=tuple(notes))
+
+
+@register_check("box")
+def check_box(*, n: int = 3, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
+              unit: str = "box", material: Material = STEEL, strings: Material | None = None,
+              length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
+    r"""Cross-validate the USS column mass (:func:`uss_mass_ratio`) against the built column.
+
+    Build the column of n units (:func:`tenseg.topologies.uss_box`,
+    ``uss_dbar`` or ``uss_tbar``), solve the loaded case (Box sides, D-Bar
+    axial strings, T-Bar radial bars and strings slack) and the unloaded
+    case (Box sides at :math:`f`, D-Bar axial strings at :math:`f`, T-Bar
+    strings at :math:`f/(2\cos\alpha)`; boundary strings slack) with
+    :func:`~tenseg.statics.solve_member_forces`, size with
+    :func:`~tenseg.design.sizing.size_members`, and compare the total with
+    :math:`\mu_n` times the reference mass.  Nothing is dropped: they agree
+    to rounding.  The book's (3.48) drops the strings; see
+    :func:`uss_mass_parts`.
+
+    Returns
+    -------
+    DesignCheck
+    """
+    from .dbar import _eps, _material
+
+    n = check_int("n", n, 1, "units of the column")
+    aspect = _aspect(aspect)
+    eps = _eps(eps, positive=True)
+    unit = _unit(unit)
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    length = check_positive("length", length, "the column length l0, m")
+    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    width = length / aspect
+    s = _uss_build(n, unit, length, width, f)
+    cases = _uss_cases(s, unit, f, width, math.atan(n / aspect))
+    sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
+    closed = float(uss_mass_ratio(n, aspect, eps, unit=unit)) * _uss_reference(unit, length, f,
+                                                                               mat)
+    params = {"n": n, "aspect": aspect, "eps": eps, "unit": unit, "length": length, "load": f}
+    return DesignCheck.compare("box", params, closed_form=closed, numerical=sizing.total_mass,
+                               residuals=[c.residual for c in cases], members=s.n_members,
+                               cases=len(cases), rtol=rtol)
