@@ -104,15 +104,17 @@ def register_check(name: str) -> Callable[[Callable[..., DesignCheck]],
     return deco
 
 
-#: the modules that register checks when imported
-FAMILY_MODULES = ("tbar", "dbar", "selfsimilar", "clothesline", "prism", "column", "plate")
-
-
-def _load_families() -> None:
+def _load_family(name: str) -> None:
+    """Import the module of family ``name`` (:data:`~tenseg.design.families.FAMILIES`),
+    which registers its check; every family's module when the name is unknown."""
     import importlib
 
-    for name in FAMILY_MODULES:
-        importlib.import_module(f"{__package__}.{name}")
+    from .families import FAMILIES
+
+    modules = [FAMILIES[name][0]] if name in FAMILIES else sorted(
+        {module for module, _, _ in FAMILIES.values()})
+    for module in modules:
+        importlib.import_module(f"{__package__}.{module}")
 
 
 def verify_design(name: str, **parameters: Any) -> DesignCheck:
@@ -123,7 +125,7 @@ def verify_design(name: str, **parameters: Any) -> DesignCheck:
     StructureError
         For an unknown family (listing the known ones) or bad parameters.
     """
-    _load_families()
+    _load_family(name)
     try:
         check = CHECKS[name]
     except KeyError:
@@ -136,7 +138,7 @@ def check_options(name: str) -> list[str]:
     """The keyword options the check of family ``name`` takes ([] when it has no check)."""
     import inspect
 
-    _load_families()
+    _load_family(name)
     check = CHECKS.get(name)
     if check is None:
         return []
