@@ -7,6 +7,8 @@ import math
 import numpy as np
 import pytest
 
+import tenseg
+
 from tenseg import StructureError
 from tenseg.design import constant_width_angles, tbar_unit_forces, tbar_unit_lengths
 from tenseg.topologies import tbar, tbar_constant_width
@@ -172,3 +174,95 @@ def test_check_bad_input():
         check_tbar(2, 95.0)
     with pytest.raises(StructureError, match="eps must be positive"):
         check_tbar(2, eps=0.0)
+
+
+# --- tbar_design ---------------------------------------------------------------------------
+
+def test_design_example_3_4_default_angle():
+    """Example 3.4 (book line 1730): tan(alpha) = 0.25, eps = 0.001 -> n* = 9, mu = 0.0427."""
+    from tenseg.design.tbar import DEFAULT_ALPHA_DEG, tbar_design, tbar_mass_ratio
+    from tenseg.materials import STEEL
+
+    r = tbar_design(eps=1e-3)
+    assert r.parameters["alpha_deg"] == DEFAULT_ALPHA_DEG == pytest.approx(14.036, abs=5e-4)
+    assert (r.family, r.n, r.optimal_n) == ("tbar", 9, 9)
+    assert r.mass_ratio == pytest.approx(0.0427, abs=5e-5)
+    assert r.curve.limit_n == 9                                   # n** = 9.97 (3.26)
+    m0 = STEEL.c_bar * math.sqrt(r.parameters["load"])
+    # groups from the closed-form forces; the built structure sized over its n + 1 cases
+    assert r.total_mass == pytest.approx(r.mass_ratio * m0, rel=1e-12)
+    assert r.structure is not None and r.structure.n_members == 7 * 2**9 - 6
+    assert r.structure.total_mass == pytest.approx(r.total_mass, rel=1e-12)
+    assert r.mass_ratio == tbar_mass_ratio(9, math.radians(DEFAULT_ALPHA_DEG), 1e-3)
+    names = [g.name for g in r.groups]
+    assert names[:2] == ["radial bars l_v1", "strings s_1"] and names[-1] == "axial bars l_9"
+    assert [g.count for g in r.groups[-3:]] == [2**8 * 2, 2**8 * 4, 2**9]
+
+
+def test_design_constant_width_example_3_8():
+    """Example 3.8 (book line 1790): l0/w = 10, eps = 0.02 -> n* = 5, k = 4 (Fig. 3.13)."""
+    from tenseg.design.tbar import tbar_design
+
+    r = tbar_design(aspect=10.0, eps=0.02, length=2.0)
+    assert (r.n, r.parameters["k"]) == (5, 4)
+    assert list(r.curve.local_minima) == [3, 5]
+    assert any("Example 3.6" in note for note in r.notes)
+    assert np.abs(r.structure.nodes[1]).max() == pytest.approx(0.1, rel=1e-12)    # w / 2
+    m0 = r.structure.total_mass / r.mass_ratio
+    assert m0 == pytest.approx(
+        tenseg.STEEL.c_bar * 4.0 * math.sqrt(r.parameters["load"]), rel=1e-12)
+
+
+def test_design_3d_force_consistent_with_printed_note():
+    from tenseg.design.tbar import tbar_design, tbar_mass_ratio
+
+    r = tbar_design(N=3, alpha_deg=20.0, eps=0.01)
+    assert r.structure.dim == 3
+    assert r.mass_ratio == tbar_mass_ratio(r.n, math.radians(20.0), 0.01, N=3)
+    assert r.structure.total_mass == pytest.approx(r.total_mass, rel=1e-12)
+    assert any("ERRATA 12" in note for note in r.notes)
+    # 42 deg is admissible for N = 3 (force-consistent limit 42.68 deg) though above 40.374
+    assert tbar_design(N=3, alpha_deg=42.0, n=2, build=False).n == 2
+
+
+def test_design_given_n_yield_limit_and_size_limit():
+    from tenseg.design.tbar import MAX_BUILD_MEMBERS, tbar_design
+
+    r = tbar_design(n=7, eps=0.05, build=True)            # n** = 4.32 for eps = 0.05
+    assert r.n == 7 and r.optimal_n <= 4
+    assert any("beyond the yield limit" in note for note in r.notes)
+    big = tbar_design(n=10, eps=1e-4)
+    assert big.structure is None and any(str(MAX_BUILD_MEMBERS) in note for note in big.notes)
+    assert tbar_design(n=2, build=False).structure is None
+    assert tbar_design(n=20, n_max=12, build=False).curve.n[-1] == 20
+
+
+def test_design_to_dict():
+    from tenseg.design.tbar import tbar_design
+
+    d = tbar_design(n=3).to_dict()
+    assert d["family"] == "tbar" and d["n"] == 3 and len(d["groups"]) == 7
+    assert d["structure"]["bars"] == 22
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    (dict(alpha_deg=50.0), r"alpha_deg = 50 deg is outside \(0, 45\) deg"),
+    (dict(alpha_deg=43.0, N=3), r"alpha_deg = 43 deg is outside \(0, 42.6794\) deg"),
+    (dict(alpha_deg=0.0), r"alpha_deg = 0 deg is outside"),
+    (dict(alpha_deg="x"), "alpha_deg must be a finite number"),
+    (dict(n=0), "n must be an integer >= 1"),
+    (dict(eps=0.0), "eps must be positive"),
+    (dict(eps=-1.0), "eps must be positive"),
+    (dict(aspect=0.5), r"aspect must be a finite number with 1 <= aspect"),
+    (dict(aspect=3.0, alpha_deg=10.0), "not both"),
+    (dict(aspect=3.0, N=3), "planar"),
+    (dict(N=1), "N must be an integer >= 2"),
+    (dict(length=-1.0), "length must be positive"),
+    (dict(material="steel"), "material must be a tenseg.Material"),
+    (dict(n_max=1), "n_max must be an integer >= 2"),
+])
+def test_design_bad_input(kwargs, match):
+    from tenseg.design.tbar import tbar_design
+
+    with pytest.raises(StructureError, match=match):
+        tbar_design(build=False, **kwargs)

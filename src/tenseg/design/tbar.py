@@ -27,10 +27,13 @@ from ._checks import (
     check_radial_count,
 )
 from .complexity import ComplexityCurve, optimal_complexity
+from .result import DesignResult, MemberGroup
 from .verification import DesignCheck, register_check
 
 __all__ = [
     "DEFAULT_ALPHA_DEG",
+    "DEFAULT_EPS",
+    "MAX_BUILD_MEMBERS",
     "PLANAR_ANGLE_LIMIT",
     "TBarComplexity",
     "TBarMassRatio",
@@ -46,9 +49,11 @@ __all__ = [
     "constant_width_phi",
     "tbar_angle_limit",
     "tbar_complexity",
+    "tbar_design",
     "tbar_mass_parts",
     "tbar_mass_ratio",
     "tbar_member_counts",
+    "tbar_member_groups",
     "tbar_optimal_complexity",
     "tbar_two_load_bar_mass_ratio",
     "tbar_two_load_forces",
@@ -190,6 +195,12 @@ def constant_width_angles(n: int, length: float, width: float) -> tuple[np.ndarr
 
 #: Default angle of the designs (deg): tan(alpha) = 0.25, Examples 3.1-3.4 (book line 1624).
 DEFAULT_ALPHA_DEG = math.degrees(math.atan(0.25))
+
+#: Default epsilon of (3.11) of the designs: 0.05, Figs. 3.8 and 3.16 (book lines 1699, 1843).
+DEFAULT_EPS = 0.05
+
+#: Largest structure :func:`tbar_design` builds and sizes (members).
+MAX_BUILD_MEMBERS = 5000
 
 #: Angle below which a planar T-Bar unit saves bar mass, 45 deg (book line 1596).
 PLANAR_ANGLE_LIMIT = math.pi / 4
@@ -946,7 +957,8 @@ def _case_forces(n: int, alphas: np.ndarray, N: int, f: float) -> np.ndarray:
 # ---------------------------------------------------------------------------
 
 @register_check("tbar")
-def check_tbar(n: int = 3, alpha_deg: float | None = None, *, N: int = 2, eps: float = 1e-3,
+def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int = 2,
+               eps: float = DEFAULT_EPS,
                aspect: float | None = None, length: float = 1.0, material: Material = STEEL,
                printed: bool = False, rtol: float = 1e-9) -> DesignCheck:
     r"""Build a T-Bar, solve its n + 1 design cases, size it and compare with (3.16)/(3.23)/(3.27).
@@ -974,8 +986,10 @@ def check_tbar(n: int = 3, alpha_deg: float | None = None, *, N: int = 2, eps: f
 
     Parameters
     ----------
-    n : int
-        Order, n >= 1.
+    n : int, optional
+        Order, n >= 1; default the optimum of :func:`tbar_design` with these
+        parameters, at most the largest order with :data:`MAX_BUILD_MEMBERS`
+        members.
     alpha_deg : float, optional
         Angle of every level (deg), in (0, 90); default
         :math:`\arctan 0.25 = 14.04^\circ` (Examples 3.1-3.4).  Not with ``aspect``.
@@ -1002,8 +1016,12 @@ def check_tbar(n: int = 3, alpha_deg: float | None = None, *, N: int = 2, eps: f
     from ..topologies.tbar import tbar
     from .sizing import size_members
 
-    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
     N = check_radial_count(N)
+    if n is None:
+        best = tbar_design(alpha_deg=alpha_deg, eps=eps, N=N, aspect=aspect, material=material,
+                           length=length, build=False).n
+        n = max(1, min(int(best or 1), _largest_buildable(N)))
+    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
     eps = _eps(eps, positive=True)
     length = check_positive("length", length, "the column length l0, m")
     params: dict[str, Any] = {"n": n, "N": N, "eps": eps, "length": length,
@@ -1045,3 +1063,232 @@ def check_tbar(n: int = 3, alpha_deg: float | None = None, *, N: int = 2, eps: f
     return DesignCheck.compare("tbar", params, closed_form=closed, numerical=sized.total_mass,
                                residuals=[c.residual for c in cases], members=s.n_members,
                                cases=len(cases), rtol=rtol, note=note)
+
+
+# ---------------------------------------------------------------------------
+# The design: curve, optimum, member groups and the sized structure
+# ---------------------------------------------------------------------------
+
+def tbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: int = 2,
+                       material: Material = STEEL,
+                       strings: Material | None = None) -> tuple[MemberGroup, ...]:
+    r"""The members of a T-Bar of order n by level, sized from the closed-form forces.
+
+    Level i (book lines 1646-1689): :math:`N 2^{i-1}` radial bars of length
+    :math:`\ell_0 2^{-i}\tan\alpha_i` carrying :math:`2f\tan\alpha_i/N`
+    (buckling, (3.7)); :math:`2N 2^{i-1}` strings :math:`s_i` of length
+    :math:`\ell_0 2^{-i}/\cos\alpha_i` carrying :math:`f/(N\cos\alpha_i)`
+    (yield, (3.2)); and the :math:`2^n` axial bars :math:`\ell_n` carrying
+    :math:`f` (buckling).  The masses sum to :math:`\mu_n m(\ell_0)` of
+    :func:`tbar_mass_ratio` (force-consistent for N > 2).
+
+    Parameters
+    ----------
+    n : int
+        Order, n >= 1.
+    alpha : float or array_like
+        One angle (rad) or n angles.
+    f : float
+        Design load :math:`f(\ell_0)` (N).
+    length : float
+        :math:`\ell_0` (m).
+    N : int
+    material, strings : Material
+        Bar and string materials (strings default to the bars').
+
+    Returns
+    -------
+    tuple of MemberGroup
+        Radial bars and strings level by level, then the axial bars.
+    """
+    from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
+
+    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+    N = check_radial_count(N)
+    alphas = _angles("alpha", alpha)
+    alphas = np.full(n, alphas) if np.ndim(alphas) == 0 else alphas
+    if alphas.shape != (n,):
+        raise StructureError(f"alpha has {alphas.size} angles; n = {n} levels need {n} or one")
+    f = check_positive("f", f, "the compressive design load f(l0), N")
+    length = check_positive("length", length, "the column length l0, m")
+    smat = material if strings is None else strings
+    i = np.arange(1, n + 1)
+    ell = length * np.exp2(-i)
+    lv, fv = ell * np.tan(alphas), 2.0 * f * np.tan(alphas) / N
+    s, t = ell / np.cos(alphas), f / (N * np.cos(alphas))
+    rv, mv = bar_radius_buckling(fv, lv, material), bar_mass_buckling(fv, lv, material)
+    rs = np.sqrt(t / (math.pi * smat.yield_strength))
+    ms = string_mass(t, s, smat)
+    groups: list[MemberGroup] = []
+    for k in range(n):
+        units = 2**k
+        groups.append(MemberGroup(f"radial bars l_v{k + 1}", "bar", N * units, float(lv[k]),
+                                  float(fv[k]), float(rv[k]), float(mv[k])))
+        groups.append(MemberGroup(f"strings s_{k + 1}", "string", 2 * N * units, float(s[k]),
+                                  float(t[k]), float(rs[k]), float(ms[k])))
+    la = length * 2.0**-n
+    groups.append(MemberGroup(f"axial bars l_{n}", "bar", 2**n, la, f,
+                              float(bar_radius_buckling(f, la, material)),
+                              float(bar_mass_buckling(f, la, material))))
+    return tuple(groups)
+
+
+def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
+                eps: float = DEFAULT_EPS, N: int = 2, aspect: float | None = None,
+                material: Material = STEEL, strings: Material | None = None,
+                length: float = 1.0, n_max: int | None = None,
+                build: bool = True) -> DesignResult:
+    r"""Minimal-mass T-Bar design (Sec. 3.2): the optimal order, its members and structure.
+
+    The load follows from :math:`\epsilon` (3.11),
+    :math:`f(\ell_0) = (\epsilon c_b\ell_0/c_s)^2`.  Without ``aspect`` every
+    level has the angle ``alpha_deg`` and the mass ratio is (3.17) (planar)
+    or (3.29) with the force-consistent factors (N radial bars, ERRATA 12);
+    with ``aspect`` = :math:`\ell_0/w` it is the constant-width column,
+    angles (3.22), mass (3.23).  The optimum is the true integer argmin of
+    :math:`\mu_n` (:func:`tbar_complexity`, :func:`constant_width_complexity`)
+    on :math:`n \le n^{**}`, the yield limit (3.26) for this material, load
+    and length (Sec. 3.2.4, book line 1821).  The member groups come from the
+    closed-form forces (:func:`tbar_member_groups`); when the structure has at
+    most :data:`MAX_BUILD_MEMBERS` members it is generated
+    (:func:`tenseg.topologies.tbar`), sized for the loaded case and the n
+    prestress cases with :func:`~tenseg.design.sizing.size_members`, and
+    returned with its materials and sections (its mass is the closed form,
+    see :func:`check_tbar`).
+
+    Parameters
+    ----------
+    n : int, optional
+        Order, n >= 1; default the optimum.
+    alpha_deg : float, optional
+        Angle of every level (deg), in (0, limit): 45 deg planar, 42.68 deg
+        for N = 3 (:func:`tbar_angle_limit`); default
+        :math:`\arctan 0.25 = 14.04^\circ` (Examples 3.1-3.4).  Not with ``aspect``.
+    eps : float
+        :math:`\epsilon > 0` of (3.11); default 0.05 (Figs. 3.8, 3.16).
+    N : int
+        Radial bars per unit: 2 planar, >= 3 three-dimensional.
+    aspect : float, optional
+        :math:`\ell_0/w \ge 1` of the constant-width column (planar only).
+    material, strings : Material
+        Bar and string materials (strings default to the bars').
+    length : float
+        :math:`\ell_0` (m).
+    n_max : int, optional
+        Largest order of the curve (default: 12 or four past the stationary
+        point).
+    build : bool
+        Build and size the structure.
+
+    Returns
+    -------
+    DesignResult
+
+    Raises
+    ------
+    StructureError
+        alpha_deg outside (0, limit), n < 1, eps <= 0, aspect < 1, aspect
+        with alpha_deg or with N != 2, bad materials.
+
+    Examples
+    --------
+    >>> r = tbar_design(alpha_deg=DEFAULT_ALPHA_DEG, eps=1e-3, build=False)   # Example 3.4
+    >>> r.n, round(r.mass_ratio, 4)
+    (9, 0.0427)
+    """
+    N = check_radial_count(N)
+    eps = _eps(eps, positive=True)
+    length = check_positive("length", length, "the column length l0, m")
+    mat = _material("material", material)
+    smat = mat if strings is None else _material("strings", strings)
+    if n is not None:
+        n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+    if n_max is not None:
+        n_max = check_int("n_max", n_max, 2, "the largest T-Bar order of the curve")
+    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    n_y = tbar_yield_limit(f, length, material=mat)
+    notes = [f"f(l0) = {f:.6g} N from eps = {eps:g} (3.11) on l0 = {length:g} m",
+             "axial bars sized by Euler buckling (3.7) under f(l0) (loaded case); radial bars "
+             "(buckling) and strings (yield) by the prestress of their own level (book line "
+             "1648)"]
+    parameters: dict[str, Any] = {"eps": eps, "N": N, "length": length, "load": f,
+                                  "material": mat.name, "strings": smat.name}
+    if aspect is not None:
+        if alpha_deg is not None:
+            raise StructureError("give aspect (the constant-width column, whose angles (3.22) "
+                                 "fixes) or alpha_deg, not both")
+        if N != 2:
+            raise StructureError(f"aspect needs the planar T-Bar (N = 2): the constant-width "
+                                 f"column (3.22)-(3.23) is planar; got N = {N}")
+        aspect = _aspect(aspect)
+        k = constant_width_levels(aspect)
+        curve = constant_width_complexity(aspect, eps, n_max=n_max, yield_limit=n_y)
+        if n is not None and n > int(curve.n[-1]):
+            curve = constant_width_complexity(aspect, eps, n_max=n, yield_limit=n_y)
+        n_used = curve.optimal_n if n is None else n
+        alphas, _ = constant_width_angles(n_used, length, length / aspect)
+        mu = float(constant_width_mass_ratio(n_used, aspect, eps))
+        parameters |= {"aspect": aspect, "width": length / aspect, "k": k}
+        notes.append(f"constant width w = l0/{aspect:g}: levels 1..{k} reach the boundary "
+                     f"(3.22), deeper levels keep alpha_1 = {alphas[0] * _DEG:.4g} deg")
+        if curve.local_minima.size > 1:
+            notes.append("mu_n has several local minima "
+                         f"({', '.join(str(int(v)) for v in curve.local_minima)}): (3.23) is not "
+                         "differentiable at n = k, a zero slope need not be the optimum "
+                         "(Example 3.6)")
+    else:
+        limit = tbar_angle_limit(N)
+        deg = DEFAULT_ALPHA_DEG if alpha_deg is None else check_real("alpha_deg", alpha_deg)
+        alpha = _angles("alpha_deg", math.radians(deg), limit,
+                        f"a T-Bar with N = {N} saves mass only below this angle "
+                        + ("(book line 1596)" if N == 2 else "(tan alpha < (2/N)^(1/5), "
+                                                             "ERRATA 12)"))
+        curve = tbar_complexity(alpha, eps, N=N, n_max=n_max, yield_limit=n_y)
+        if n is not None and n > int(curve.n[-1]):
+            curve = tbar_complexity(alpha, eps, N=N, n_max=n, yield_limit=n_y)
+        n_used = curve.optimal_n if n is None else n
+        alphas = np.full(n_used, alpha)
+        mu = float(tbar_mass_ratio(n_used, alpha, eps, N=N))
+        parameters["alpha_deg"] = deg
+        star = tbar_optimal_complexity(alpha, eps, N=N)
+        notes.append(f"stationary point n* = {star.continuous:.4g} ((3.20)/(3.30)), floor (3.21) "
+                     f"{star.floor}; the integer search gives n = {curve.optimal_n}")
+        if N > 2:
+            printed = float(tbar_mass_ratio(n_used, alpha, eps, N=N, printed=True))
+            notes.append(f"N = {N}: force-consistent mass, radial bars 2 f tan(a)/N and strings "
+                         f"f/(N cos a) (ERRATA 12); the printed (3.27) gives mu = {printed:.6g}")
+    notes.append(f"yield limit (3.26): n** = {n_y:.4g}; the axial bars yield before they "
+                 "buckle beyond it")
+    if n_used > n_y:
+        notes.append(f"n = {n_used} is beyond the yield limit: the buckling mass (3.17) "
+                     "understates the axial bars")
+    groups = tbar_member_groups(n_used, alphas, f, length, N=N, material=mat, strings=smat)
+    structure = None
+    members = tbar_member_counts(n_used, N)["members"]
+    if build and members <= MAX_BUILD_MEMBERS:
+        from ..topologies.tbar import tbar
+        from .sizing import size_members
+
+        s = tbar(n_used, alphas, N=N, length=length, f=f)
+        cases = list(_case_forces(n_used, alphas, N, f))
+        structure = size_members(s, mat, strings=smat, cases=cases, bars="buckling").apply(s)
+    elif build:
+        notes.append(f"structure not built: {members} members exceed {MAX_BUILD_MEMBERS}")
+    parameters |= {"n": n_used, "n_max": int(curve.n[-1])}
+    return DesignResult(family="tbar", parameters=parameters, n=n_used, mass_ratio=mu,
+                        curve=curve, groups=groups, structure=structure, notes=tuple(notes))
+
+
+def _largest_buildable(N: int) -> int:
+    """The largest order whose T-Bar has at most MAX_BUILD_MEMBERS members."""
+    n = 1
+    while tbar_member_counts(n + 1, N)["members"] <= MAX_BUILD_MEMBERS:
+        n += 1
+    return n
+
+
+def _material(name: str, value: Any) -> Material:
+    if not isinstance(value, Material):
+        raise StructureError(f"{name} must be a tenseg.Material (e.g. tenseg.STEEL); got "
+                             f"{type(value).__name__}")
+    return value
