@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 import tenseg
-
 from tenseg import StructureError
 from tenseg.design import constant_width_angles, tbar_unit_forces, tbar_unit_lengths
 from tenseg.topologies import tbar, tbar_constant_width
