@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..design.clothesline import clothesline_forces, clothesline_pole_angle
 from ..errors import StructureError
 from ..structure import Structure
 from ..validation import check_positive, check_real
@@ -30,27 +31,6 @@ __all__ = ["class1_prism", "clothesline", "clothesline_pole_angle", "pinned_rod"
 def _positive(**values: float) -> None:
     for name, v in values.items():
         check_positive(name, v)
-
-
-def clothesline_pole_angle(alpha: float) -> float:
-    r"""Pole angle of the minimal-mass clothesline under buckling (Fig. 1.7, book line 113).
-
-    The positive root of :math:`4\tan^2\beta + 5\tan\alpha\tan\beta = 1`,
-
-    .. math:: \tan\beta = \frac{-5\tan\alpha + \sqrt{25\tan^2\alpha + 16}}{8},
-
-    with both angles measured from the vertical (ERRATA 1): for
-    :math:`\alpha = 45^\circ`, :math:`\beta = 9.95^\circ` (the book's "80 deg" is
-    measured from the ground).  It minimises the pole's buckling mass
-    :math:`\propto L^2\sqrt{C}` at fixed height when the pole leans away from
-    the line, towards the guy anchor.
-    """
-    alpha = check_real("alpha", alpha, hint="the guy wire angle from the vertical, rad")
-    if not 0 < alpha < np.pi / 2:
-        raise StructureError(f"guy wire angle alpha must lie in (0, 90) deg from the vertical; "
-                             f"got {np.degrees(alpha):.6g} deg")
-    ta = np.tan(alpha)
-    return float(np.arctan((-5 * ta + np.sqrt(25 * ta * ta + 16)) / 8))
 
 
 @register("clothesline",
@@ -108,8 +88,7 @@ def clothesline(alpha: float = np.pi / 4, beta: float | None = None, *, h: float
     anchor = np.array([top[0] - h * np.tan(alpha), 0.0])
     far = top + np.array([span, 0.0])
     nodes = np.column_stack([[0.0, 0.0], top, anchor, far])
-    C = t / (np.cos(beta) * np.tan(alpha) + np.sin(beta))
-    T = C * np.cos(beta) / np.cos(alpha)
+    C, T = clothesline_forces(alpha, beta, t)
     sigma = np.array([-C * np.cos(beta) / h, T * np.cos(alpha) / h, t / span])
     return Structure(nodes, bars=[[0, 1]], strings=[[1, 2], [1, 3]], force_density=sigma,
                      supports=[(0, "xy"), (2, "xy"), (3, "xy")],
