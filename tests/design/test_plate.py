@@ -56,3 +56,52 @@ def test_bad_input():
         plate_offset("C")
     with pytest.raises(StructureError, match="rings must be an integer >= 1"):
         hexagonal_plate_units(0)
+
+
+# ------------------------------------------------------------ mass (3.62)-(3.65), design
+from tenseg.design.plate import (  # noqa: E402
+    hexagonal_plate_mass_ratio,
+    plate_area_factor,
+    plate_design,
+    plate_mass_ratio,
+    plate_mass_ratios,
+)
+from tenseg.design.verification import verify_design  # noqa: E402
+
+
+def test_mass_vectorised_and_curve():
+    nr = np.arange(2, 9)
+    mu = hexagonal_plate_mass_ratio(nr, 10.0, 0.05)
+    np.testing.assert_allclose(mu.total, [hexagonal_plate_mass_ratio(int(k), 10.0, 0.05).total
+                                          for k in nr], rtol=1e-15)
+    c = plate_mass_ratios(10.0, 0.05)
+    assert c.n[0] == 2 and c.n[-1] == 12
+    assert plate_area_factor(1) == 0.25
+
+
+def test_design_results():
+    d = plate_design(rings=3, area_ratio=5.0, topology="B", length=0.5)
+    assert d.family == "plate" and d.n == 3 and d.parameters["units"] == 19
+    assert [g.count for g in d.groups] == [57] * 4
+    assert d.structure is not None
+    assert d.structure.total_mass == pytest.approx(d.total_mass, rel=1e-12)
+    assert plate_design(rings=3, area_ratio=5.0, build=False).mass_ratio == d.mass_ratio
+    assert plate_design(rings=20, build=False).curve.n[-1] == 20
+    assert verify_design("plate", rings=2, topology="B").agrees
+
+
+def test_design_bad_input():
+    with pytest.raises(StructureError, match="rings must be an integer >= 2"):
+        plate_design(rings=1)
+    with pytest.raises(StructureError, match="area_ratio must be positive"):
+        plate_design(area_ratio=0.0)
+    with pytest.raises(StructureError, match="eps must be positive"):
+        plate_design(eps=0.0)
+    with pytest.raises(StructureError, match="topology must be one of"):
+        plate_design(topology="C")
+    with pytest.raises(StructureError, match=r"rings\[0\] = 0: rings must be integers >= 1"):
+        plate_area_factor(np.array([0, 2]))
+    with pytest.raises(StructureError, match=r"xi must be a finite number with 0 < xi <= 1"):
+        plate_mass_ratio(7, 10.0, 0.05, xi=1.5)
+    with pytest.raises(StructureError, match=r"n must be a finite number with 1 <= n"):
+        plate_mass_ratio(0.5, 10.0, 0.05, xi=0.5)

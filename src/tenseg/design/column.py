@@ -132,7 +132,7 @@ def _check_units(n: Any) -> Any:
     bad = np.flatnonzero(np.asarray(arr).ravel() < 1)
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"n[{k}] = {arr.ravel()[k]!r}: n must be integers >= 1 (the "
+        raise StructureError(f"n[{k}] = {arr.ravel()[k].item()!r}: n must be integers >= 1 (the "
                              "number of units of a column)")
     return arr.astype(float)
 

@@ -135,7 +135,7 @@ def _check_rings(rings: Any) -> Any:
     bad = np.flatnonzero(arr.ravel() < 1)
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"rings[{k}] = {arr.ravel()[k]!r}: rings must be integers >= 1 "
+        raise StructureError(f"rings[{k}] = {arr.ravel()[k].item()!r}: rings must be integers >= 1 "
                              "(rings of a hexagonal plate)")
     return arr.astype(np.int64)
 

@@ -259,7 +259,7 @@ def _real_values(name: str, value: Any, *, low: float | None = None, high: float
         k = int(bad[0])
         lo = "" if low is None else f"{low:g} {'<' if low_open else '<='} "
         hi = "" if high is None else f" {'<' if high_open else '<='} {high:g}"
-        raise StructureError(f"{name}[{k}] = {arr.ravel()[k]!r} is outside {lo}{name}{hi} "
+        raise StructureError(f"{name}[{k}] = {arr.ravel()[k].item()!r} is outside {lo}{name}{hi} "
                              f"({hint})")
     return arr
 
