@@ -278,7 +278,8 @@ def clothesline_optimal_angle(alpha: float = math.pi / 4, *, mode: str = "buckli
 
     Buckling: with ``guy=False`` this is the book's relation
     (:func:`clothesline_pole_angle`); with the guy it is found numerically
-    (bounded Brent search to :math:`10^{-12}` rad) and lies slightly above.
+    (bounded Brent search; a smooth minimum is located to about
+    :math:`10^{-8}` rad) and lies slightly above.
     Yield: :func:`clothesline_yield_angle` with :math:`k = c_y/c_s` (exact);
     with ``guy=False`` the pole's :math:`\sec^2\beta/(\tan\alpha + \tan\beta)`
     alone is smallest at :math:`\tan\beta = \sec\alpha - \tan\alpha`, i.e.
