@@ -7,8 +7,20 @@ import math
 import numpy as np
 import pytest
 
-from tenseg import StructureError
+from tenseg import STEEL, StructureError
 from tenseg.design import box_optimal_units, box_unit_forces, c4t16_forces, uss_unit_angle
+from tenseg.design.selfsimilar import (
+    box_column_bar_mass,
+    box_design,
+    check_box,
+    uss_complexity,
+    uss_mass_parts,
+    uss_mass_ratio,
+    uss_member_groups,
+    uss_stationary_units,
+)
+from tenseg.design.verification import verify_design
+from tenseg.materials import load_for_epsilon
 from tenseg.topologies import c4t16, uss_box, uss_dbar, uss_tbar
 
 
@@ -77,3 +89,93 @@ def test_bad_input():
         box_unit_forces(-0.1)
     with pytest.raises(StructureError, match="overlap 1 must be smaller than length 1"):
         c4t16_forces(1.0, 0.5, 1.0, 0.5)
+
+
+# ---- USS column masses, design and cross-validation (Sec. 3.4, Chapter 1) ----
+
+
+@pytest.mark.parametrize("unit", ["box", "dbar", "tbar"])
+@pytest.mark.parametrize("n", [1, 2, 3, 5, 8])
+def test_uss_column_cross_validation(unit, n):
+    # generate, solve loaded and unloaded cases, size, sum: exact apart from rounding
+    c = check_box(n=n, unit=unit, aspect=4.0, eps=0.05)
+    assert c.agrees and c.relative_difference < 1e-12, c.summary()
+    assert c.cases == 2
+
+
+def test_uss_mass_parts_formulas():
+    n = np.arange(1, 9)
+    aspect, eps = 5.0, 0.02
+    x = n / aspect
+    box = uss_mass_parts(n, aspect, eps)
+    np.testing.assert_allclose(box.bars, (1 + x**2) ** 1.25 / n, rtol=1e-15)
+    np.testing.assert_allclose(box.strings, eps * (1 + x**2), rtol=1e-15)
+    # a D-Bar column's bars: n units (3.37) of length l0/n at tan(alpha) = n w / l0
+    d = uss_mass_parts(n, aspect, 0.0, unit="dbar").bars
+    alpha = np.arctan(x)
+    np.testing.assert_allclose(d, (2 * np.cos(alpha) ** 5) ** -0.5 / n, rtol=1e-14)
+    # a T-Bar column's bars: n units (3.10)
+    t = uss_mass_parts(n, aspect, 0.0, unit="tbar").bars
+    np.testing.assert_allclose(t, 0.5 * (x**2.5 + 1) / n, rtol=1e-14)
+    # the Box bar part is the printed mass (book line 2099) over 2 c_b l0^2 sqrt(f)
+    f = 3.0
+    np.testing.assert_allclose(box_column_bar_mass(n, 2.0, 2.0 / aspect, f),
+                               box.bars * 2 * STEEL.c_bar * 4.0 * math.sqrt(f), rtol=1e-14)
+
+
+def test_uss_optima_bars_only_and_with_strings():
+    for aspect in (3.0, 6.0, 10.0):
+        for unit in ("box", "dbar", "tbar"):
+            star = uss_stationary_units(aspect, unit=unit)
+            best = uss_complexity(aspect, 0.0, unit=unit).optimal_n
+            assert best in (math.floor(star), math.ceil(star))
+        # the strings (eps (1 + x^2), growing with n) move the optimum down
+        assert uss_complexity(aspect, 0.2).optimal_n <= uss_complexity(aspect, 0.0).optimal_n
+    assert uss_stationary_units(10.0, unit="tbar") == pytest.approx(10 * (2 / 3) ** 0.4)
+    assert uss_complexity(10.0, 0.2).optimal_n < uss_complexity(10.0, 0.0).optimal_n
+
+
+def test_uss_member_groups_sum_to_the_closed_form():
+    f, length = load_for_epsilon(0.05, 1.5), 1.5
+    for unit, ref in (("box", 2.0), ("dbar", 1.0), ("tbar", 1.0)):
+        groups = uss_member_groups(4, 4.0, f, length, unit=unit)
+        total = sum(g.total_mass for g in groups)
+        assert total == pytest.approx(uss_mass_ratio(4, 4.0, 0.05, unit=unit) * ref
+                                      * STEEL.c_bar * length**2 * math.sqrt(f), rel=1e-13)
+
+
+def test_box_design():
+    r = box_design()
+    assert r.family == "box" and r.parameters["aspect"] == 4.0 and r.n == r.curve.optimal_n
+    assert r.structure is not None
+    assert r.structure.total_mass == pytest.approx(r.total_mass, rel=1e-9)
+    assert any("(3.48)" in note for note in r.notes)
+    rd = box_design(n=4, unit="dbar")
+    assert rd.n == 4 and rd.structure is not None
+    # boundary strings carry nothing; the built column gives them a nominal radius
+    assert rd.structure.total_mass > rd.total_mass
+    assert any("boundary strings" in note for note in rd.notes)
+    rt = box_design(n=12, unit="tbar", build=False)
+    assert rt.n == 12 and rt.structure is None and rt.curve.n[-1] >= 12
+
+
+def test_box_design_bad_input():
+    with pytest.raises(StructureError, match="aspect must be positive"):
+        box_design(aspect=0.0)
+    with pytest.raises(StructureError, match="aspect must be positive"):
+        box_design(aspect=float("inf"))
+    with pytest.raises(StructureError, match="n must be an integer >= 1"):
+        box_design(n=0)
+    with pytest.raises(StructureError, match="eps must be positive"):
+        box_design(eps=-0.1)
+    with pytest.raises(StructureError, match="unit must be one of"):
+        box_design(unit="prism")
+    with pytest.raises(StructureError, match="n must be integers >= 1"):
+        uss_mass_ratio(np.array([0, 1]), 2.0)
+    with pytest.raises(StructureError, match="width must be positive"):
+        box_column_bar_mass(2, 1.0, -1.0)
+
+
+def test_verify_design_runs_the_box_check():
+    c = verify_design("box", n=2, unit="tbar")
+    assert c.family == "box" and c.agrees
