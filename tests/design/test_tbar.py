@@ -265,3 +265,61 @@ def test_design_bad_input(kwargs, match):
 
     with pytest.raises(StructureError, match=match):
         tbar_design(build=False, **kwargs)
+
+
+@pytest.mark.parametrize(("call", "match"), [
+    (lambda tb: tb.tbar_mass_ratio(3, [0.1, 0.2], 0.01), "alpha has 2 angles; n = 3"),
+    (lambda tb: tb.tbar_mass_ratio(np.arange(1, 4), [0.1, 0.2, 0.3], 0.01), "n must be one"),
+    (lambda tb: tb.tbar_mass_ratio(0, 0.2, 0.01), "n must be an integer >= 1"),
+    (lambda tb: tb.tbar_mass_ratio(np.array([0, 1]), 0.2, 0.01), "n must be integers >= 1"),
+    (lambda tb: tb.tbar_mass_ratio(2, [0.1, 1.6], 0.01),
+     r"alpha\[1\] = 91.6732 deg is outside \(0, 90\) deg"),
+    (lambda tb: tb.tbar_mass_ratio(2, 0.2, -0.1), "eps must be a finite number with 0 <= eps"),
+    (lambda tb: tb.tbar_unit_mass_ratio(np.radians([10.0, 95.0])), r"alpha\[1\] = 95 deg"),
+    (lambda tb: tb.tbar_optimal_complexity(math.radians(46.0), 0.01),
+     r"alpha = 46 deg is outside \(0, 45\) deg"),
+    (lambda tb: tb.tbar_optimal_complexity(math.radians(41.0), 0.01, N=3, printed=True),
+     r"alpha = 41 deg is outside \(0, 40.3739\) deg"),
+    (lambda tb: tb.tbar_optimal_complexity(0.2, 0.0), "eps must be positive"),
+    (lambda tb: tb.tbar_angle_limit(1), "N must be an integer >= 2"),
+    (lambda tb: tb.tbar_yield_volume(0.3, -0.1), "t_hat must be a finite number with 0 <="),
+    (lambda tb: tb.tbar_yield_volume(0.3, [0.1, -0.1]), "t_hat must be >= 0"),
+    (lambda tb: tb.tbar_two_load_forces(0.3, 1.0, -0.5), "zeta must be a finite number"),
+    (lambda tb: tb.tbar_two_load_forces(0.3, 0.0, 0.5), "f0 must be positive"),
+    (lambda tb: tb.tbar_two_load_bar_mass_ratio(0.3, [0.1, -1.0]), "zeta must be >= 0"),
+    (lambda tb: tb.constant_width_levels(0.9), "aspect must be a finite number with 1 <= aspect"),
+    (lambda tb: tb.constant_width_mass_ratio(3, 10.0, -1.0), "eps must be"),
+    (lambda tb: tb.constant_width_phi(3, 0, 10.0, 0.01), "k must be an integer >= 1"),
+    (lambda tb: tb.tbar_yield_limit(0.0), "f must be positive"),
+    (lambda tb: tb.tbar_yield_limit(1.0, material="steel"), "material must be a tenseg"),
+    (lambda tb: tb.tbar_complexity(0.2, 0.01, n_max=1), "n_max must be an integer >= 2"),
+    (lambda tb: tb.tbar_complexity(0.2, 0.01, yield_limit=math.nan), "yield_limit must be"),
+    (lambda tb: tb.tbar_member_counts(0), "n must be an integer >= 1"),
+    (lambda tb: tb.tbar_member_groups(2, [0.1], 1.0), "alpha has 1 angles; n = 2"),
+])
+def test_closed_forms_bad_input(call, match):
+    from tenseg.design import tbar as tb
+
+    with pytest.raises(StructureError, match=match):
+        call(tb)
+
+
+def test_yield_limit_below_one_caps_at_one():
+    from tenseg.design.tbar import tbar_complexity
+
+    c = tbar_complexity(0.2, 0.01, yield_limit=0.4)
+    assert c.limit_n == 1 and c.optimal_n == 1 and "< 1" in c.limit_reason
+
+
+def test_member_groups_sum_to_the_mass_ratio():
+    from tenseg.design.tbar import tbar_mass_ratio, tbar_member_counts, tbar_member_groups
+    from tenseg.materials import STEEL
+
+    alphas = np.radians([30.0, 20.0, 10.0])
+    for N in (2, 3, 5):
+        groups = tbar_member_groups(3, alphas, 5.0, 2.0, N=N)
+        total = sum(g.total_mass for g in groups)
+        eps = STEEL.c_string * math.sqrt(5.0) / (STEEL.c_bar * 2.0)
+        assert total == pytest.approx(tbar_mass_ratio(3, alphas, eps, N=N)
+                                      * STEEL.c_bar * 4.0 * math.sqrt(5.0), rel=1e-13)
+        assert sum(g.count for g in groups) == tbar_member_counts(3, N)["members"]
