@@ -209,8 +209,13 @@ _DEG = 180.0 / math.pi
 
 
 def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
-    """Angles (rad) in (0, high): a float, or an array checked entry by entry."""
-    why = why or "string angle to the axis"
+    """Angles (rad) in (0, high): a float, or an array checked entry by entry.
+
+    Messages give the angle in degrees; a ``name`` ending in ``_deg`` was given
+    in degrees (converted by the caller), other names take radians.
+    """
+    why = (why or "string angle to the axis") + ("" if name.endswith("_deg")
+                                                 else " (angles in rad)")
     if np.ndim(value) == 0:
         try:
             v = float(value) if not isinstance(value, bool | str | bytes) else math.nan
@@ -218,8 +223,7 @@ def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> 
             v = math.nan
         if not (math.isfinite(v) and 0.0 < v < high):
             raise StructureError(
-                f"{name} = {_show_deg(value)} is outside (0, {high * _DEG:.6g}) deg: {why} "
-                "(angles in rad)")
+                f"{name} = {_show_deg(value)} is outside (0, {high * _DEG:.6g}) deg: {why}")
         return v
     try:
         arr = np.asarray(value, dtype=float)
@@ -230,7 +234,7 @@ def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> 
         k = int(bad[0])
         raise StructureError(
             f"{name}[{k}] = {_show_deg(arr.ravel()[k])} is outside (0, {high * _DEG:.6g}) deg: "
-            f"{why} (angles in rad)")
+            f"{why}")
     return arr
 
 
