@@ -1,4 +1,4 @@
-r"""T-Bar units and self-similar T-Bar columns: geometry and forces (Sec. 3.2).
+r"""T-Bar units and self-similar T-Bar columns: geometry, forces, mass and design (Secs. 3.1-3.2).
 
 A T-Bar unit (Fig. 3.3, book line 1471) replaces a bar of length
 :math:`\ell_{i-1}` by two axial bars :math:`\ell_i = \ell_{i-1}/2`, N radial
@@ -7,6 +7,25 @@ self-similar rule (Sec. 3.2.2, book line 1646):
 
 .. math:: \ell_{i+1} = \tfrac12\ell_i,\qquad s_i = \ell_i/\cos\alpha_i,\qquad
           \ell_{vi} = \ell_i\tan\alpha_i .
+
+Contents: the yield-only volume of the unit (Sec. 3.1.1,
+:func:`tbar_yield_volume`); the mass ratios (3.10) and (3.14)-(3.17)
+(:func:`tbar_unit_mass_ratio`, :func:`tbar_mass_parts`,
+:func:`tbar_mass_ratio`), with N radial bars as (3.27)-(3.29) print them
+(``printed=True``) or force-consistent (default, ERRATA 12); the angle limits
+(:func:`tbar_angle_limit`); the two-load unit of Example 3.2
+(:func:`tbar_two_load_forces`, :func:`tbar_two_load_bar_mass_ratio`, the bar
+part of (3.13)); the stationary point (3.20)-(3.21)/(3.30)
+(:func:`tbar_optimal_complexity`) and the integer search
+(:func:`tbar_complexity`); the constant-width column (3.22)-(3.23) and
+Example 3.7 (:func:`constant_width_levels`, :func:`constant_width_phi`,
+:func:`constant_width_mass_ratio`, :func:`constant_width_complexity`,
+:func:`constant_width_bar_limit`); the yield limit (3.26)
+(:func:`tbar_yield_limit`); the design (:func:`tbar_design`,
+:func:`tbar_member_groups`) and its cross-validation against the built,
+solved and sized structure (:func:`check_tbar`, registered as ``"tbar"``).
+Angles are in radians except the ``alpha_deg`` options of the design and the
+check.
 """
 
 from __future__ import annotations
