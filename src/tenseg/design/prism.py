@@ -1,4 +1,4 @@
-r"""Regular tensegrity prisms: equilibrium twist and force densities (Secs. 3.6, 3.9, 3.11.1).
+r"""Regular tensegrity prisms: equilibrium, design under a crushing load (Secs. 3.6, 3.9, 3.11.1).
 
 With :math:`p` bars, :math:`\phi = 2\pi/p`, twist :math:`\alpha` and radius
 ratio :math:`\rho = r_t/r_b`, a minimal regular prism (p bars, 3p strings) is
@@ -7,6 +7,16 @@ in self-equilibrium only at the twist (3.50); adding p diagonal strings
 densities are (3.49) and (3.66).  These closed forms hold for the node
 placement of Sec. 3.11.1 with the sign of ERRATA 16, the one
 :func:`tenseg.topologies.regular_prism` builds.
+
+Under the crushing load :math:`f/p` on each of its 2p nodes a minimal prism
+(:math:`r_t = r_b`) is in equilibrium at any twist in
+:math:`(\pi/2-\pi/p,\ \pi-2\pi/p]` (Sec. 1.4.1), with the forces of
+:func:`prism_loaded_force_densities` and the bar mass (1.1); the book's design
+(Sec. 3.6.2) instead keeps the twist (3.50) and sizes the members for a
+prestress whose vertical strings carry the load in z
+(:func:`prism_design_force_densities`), with the mass (3.51) corrected as in
+ERRATA 15 (:func:`prism_mass_ratio`).  :func:`prism_design` returns the design,
+:func:`check_prism` cross-validates it against the general machinery.
 """
 
 from __future__ import annotations
