@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
+from ..materials import STEEL, Material
 from ..validation import check_int, check_positive
 from .prism import (
     PrismMassRatio,
@@ -273,7 +274,7 @@ def _column_cases(n: int, p: int, l0: float, w: float, f: float) -> tuple[Any, l
 
 def prism_column_design(*, n: int | None = None, p: int = 3,
                         aspect: float = COLUMN_DEFAULTS["aspect"],
-                        eps: float = COLUMN_DEFAULTS["eps"], material: Any = None,
+                        eps: float = COLUMN_DEFAULTS["eps"], material: Material = STEEL,
                         length: float = 1.0, n_max: int | None = None,
                         build: bool = True) -> Any:
     r"""Minimal-mass class-2 column of n stacked minimal regular prisms (Sec. 3.7).
@@ -297,7 +298,7 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
         :math:`\ell_0/w > 0`; default 10 (Fig. 3.33).
     eps : float
         :math:`\epsilon > 0`; default 0.001 (Fig. 3.32).
-    material : Material, optional
+    material : Material
         Bars and strings (default steel).
     length : float
         :math:`\ell_0` (m).
@@ -313,11 +314,10 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
         Groups: bars, vertical strings, end rings and interior rings (shared
         by two units, so carrying twice the ring tension).
     """
-    from ..materials import STEEL
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     p = check_design_bar_count(p)
     z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0")
     e, l0, f = _design_load(eps, length, mat)
@@ -363,7 +363,7 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
 
 @register_check("prism-column")
 def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULTS["aspect"],
-                       eps: float = COLUMN_DEFAULTS["eps"], material: Any = None,
+                       eps: float = COLUMN_DEFAULTS["eps"], material: Material = STEEL,
                        length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
     r"""Cross-validate (3.52)-(3.53) against the generated, solved and sized column.
 
@@ -386,10 +386,9 @@ def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULT
     -------
     DesignCheck
     """
-    from ..materials import STEEL
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     nn = check_int("n", n, 1, "the number of units of a column")
     pp = check_design_bar_count(p)
     z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0")

@@ -12,6 +12,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
+from ..materials import STEEL, Material
 from ..validation import check_choice, check_int, check_positive, check_real
 from .prism import (
     PrismMassRatio,
@@ -332,8 +333,9 @@ def _plate_cases(rings: int, topology: str, r: float, l0: float, f: float
 
 
 def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
-                 eps: float = PLATE_DEFAULTS["eps"], material: Any = None, length: float = 1.0,
-                 topology: str = "A", rings_max: int | None = None, build: bool = True) -> Any:
+                 eps: float = PLATE_DEFAULTS["eps"], material: Material = STEEL,
+                 length: float = 1.0, topology: str = "A", rings_max: int | None = None,
+                 build: bool = True) -> Any:
     r"""Minimal-mass hexagonal plate of three-bar prisms under a crushing load (Secs. 3.8.3-3.8.4).
 
     The plate of thickness :math:`\ell_0` = ``length`` covers
@@ -355,7 +357,7 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
         :math:`A/\ell_0^2 > 0`; default 10 (Fig. 3.42).
     eps : float
         :math:`\epsilon > 0`; default 0.05 (Fig. 3.42).
-    material : Material, optional
+    material : Material
         Bars and strings (default steel).
     length : float
         Plate thickness :math:`\ell_0` (m).
@@ -375,11 +377,10 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
         splits those that hold a neighbour's node, with the same tension and
         total length) and vertical strings.
     """
-    from ..materials import STEEL
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
                     hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
     e, l0, f = _design_load(eps, length, mat)
@@ -426,8 +427,8 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
 
 @register_check("plate")
 def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
-                eps: float = PLATE_DEFAULTS["eps"], material: Any = None, length: float = 1.0,
-                topology: str = "A", rtol: float = 1e-9) -> DesignCheck:
+                eps: float = PLATE_DEFAULTS["eps"], material: Material = STEEL,
+                length: float = 1.0, topology: str = "A", rtol: float = 1e-9) -> DesignCheck:
     r"""Cross-validate (3.62)-(3.65) against the generated, solved and sized hexagonal plate.
 
     :func:`tenseg.topologies.plate` builds the plate of :math:`n_r` rings with
@@ -448,10 +449,9 @@ def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_rati
     -------
     DesignCheck
     """
-    from ..materials import STEEL
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     nr = _check_design_rings(rings)
     z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
                     hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")

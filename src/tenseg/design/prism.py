@@ -26,6 +26,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
+from ..materials import STEEL, Material
 from ..validation import check_int, check_positive, check_real
 from .verification import DesignCheck, register_check
 
@@ -482,7 +483,7 @@ def prism_loaded_force_densities(p: int, alpha: Any, load: float = 1.0, *,
 
 
 def prism_bar_mass(p: int, alpha: Any, load: float = 1.0, *, radius: float = 1.0,
-                   height: float = 1.0, material: Any = None) -> Any:
+                   height: float = 1.0, material: Material = STEEL) -> Any:
     r"""Least mass of each bar of a crushed minimal regular prism, (1.1) (book line 270).
 
     .. math:: m^2 = \frac{4 f\rho^2\sin\alpha\,\bigl[h^2 + 2r^2(1-\cos(\alpha+2\pi/p))\bigr]^{5/2}}
@@ -503,7 +504,7 @@ def prism_bar_mass(p: int, alpha: Any, load: float = 1.0, *, radius: float = 1.0
         Total crushing load f > 0 (N), f/p on each node.
     radius, height : float
         r and h (m).
-    material : Material, optional
+    material : Material
         Bar material (default :data:`tenseg.materials.STEEL`).
 
     Returns
@@ -511,9 +512,8 @@ def prism_bar_mass(p: int, alpha: Any, load: float = 1.0, *, radius: float = 1.0
     float or numpy.ndarray
         Mass of one bar (kg), shaped like ``alpha``.
     """
-    from ..materials import STEEL, Material
 
-    mat = STEEL if material is None else material
+    mat = material
     if not isinstance(mat, Material):
         raise StructureError(f"material must be a tenseg.materials.Material; got {mat!r}")
     p = check_design_bar_count(p)
@@ -675,7 +675,7 @@ def _prism_cases(p: int, alpha: float | None, r: float, l0: float, f: float
 
 def prism_design(*, p: int = 3, alpha_deg: float | None = None,
                  eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
-                 material: Any = None, length: float = 1.0, build: bool = True) -> Any:
+                 material: Material = STEEL, length: float = 1.0, build: bool = True) -> Any:
     r"""Minimal-mass minimal regular p-bar prism under a crushing load (Sec. 3.6.2, Chapter 1).
 
     A prism of height :math:`\ell_0` = ``length`` and width
@@ -702,7 +702,7 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
         :math:`\epsilon > 0` of (3.11); default 0.001 (Fig. 3.32).
     aspect : float
         :math:`\ell_0/w = z^2 > 0`; default 5 (Fig. 3.32's smallest).
-    material : Material, optional
+    material : Material
         Bars and strings (default :data:`tenseg.STEEL`).
     length : float
         :math:`\ell_0` (m).
@@ -717,11 +717,10 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
         ``n`` and ``curve`` are None (a single unit); ``mass_ratio`` is
         :math:`\mu_1`; groups: bars, bottom, top and vertical strings.
     """
-    from ..materials import STEEL
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     p = check_design_bar_count(p)
     alpha = _prism_twist_deg(p, alpha_deg)
     z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
@@ -763,7 +762,7 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
 @register_check("prism")
 def check_prism(*, p: int = 3, alpha_deg: float | None = None,
                 eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
-                material: Any = None, length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
+                material: Material = STEEL, length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
     r"""Cross-validate (3.51), or the loaded prism (1.1), against the general machinery.
 
     Generates the prism (:func:`tenseg.topologies.regular_prism`, or
@@ -788,10 +787,9 @@ def check_prism(*, p: int = 3, alpha_deg: float | None = None,
     -------
     DesignCheck
     """
-    from ..materials import STEEL
     from .sizing import size_members
 
-    mat = _material_arg(STEEL if material is None else material)
+    mat = _material_arg(material)
     pp = check_design_bar_count(p)
     alpha = _prism_twist_deg(pp, alpha_deg)
     z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
