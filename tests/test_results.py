@@ -108,10 +108,35 @@ def vibration() -> Result:
 
 BUILDERS[VibrationResult] = vibration
 
+
+def _design_results() -> None:
+    from tenseg.design import (
+        ComplexityCurve,
+        DesignCheck,
+        DesignResult,
+        SizingResult,
+        optimal_complexity,
+        size_members,
+        tbar_design,
+        verify_design,
+    )
+    from tenseg.statics import MemberForces, solve_member_forces
+
+    BUILDERS[MemberForces] = lambda: solve_member_forces(planar_cross(), loads=0,
+                                                         given={2: 1.0})
+    BUILDERS[SizingResult] = lambda: size_members(planar_cross())
+    BUILDERS[ComplexityCurve] = lambda: optimal_complexity(lambda n: 1.0 / n + 0.1 * n,
+                                                           n_max=8)
+    BUILDERS[DesignResult] = lambda: tbar_design(n=2)
+    BUILDERS[DesignCheck] = lambda: verify_design("tbar", n=2)
+
+
+_design_results()
+
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
 NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
-               "MemberProperties", "CrossSection", "Sections", "Roller"}
+               "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup"}
 
 
 def _all_subclasses(cls: type) -> set[type]:

@@ -159,7 +159,6 @@ def test_verify_design_finds_the_tbar_check():
     from tenseg.design.verification import CHECKS, verify_design
 
     assert CHECKS["tbar"] is check_tbar
-    pytest.importorskip("tenseg.design.clothesline")      # verify_design loads every family
     c = verify_design("tbar", n=2, alpha_deg=15.0)
     assert c.family == "tbar" and c.agrees
 

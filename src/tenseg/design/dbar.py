@@ -874,7 +874,7 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
     smat = mat if strings is None else _material("strings", strings)
     length = check_positive("length", length, "l0, m")
     if n is not None:
-        n = check_int("n", n, 0, "order of the D-Bar, 0 = the bar itself")
+        n = check_int("n", n, 1, "order of the D-Bar: levels of D-Bar units")
     if n_max is not None:
         n_max = check_int("n_max", n_max, 1, "the largest D-Bar order of the curve")
     f = load_for_epsilon(eps, length, bars=mat, strings=smat)

@@ -22,9 +22,9 @@ from .complexity import ComplexityCurve
 __all__ = ["DesignResult", "MemberGroup"]
 
 
-@dataclass(frozen=True, eq=False)
-class MemberGroup(Result):
-    """One kind of member of a design ("axial bars, level 3", "strings s_2").
+@dataclass(frozen=True)
+class MemberGroup:
+    """One kind of member of a design ("axial bars, level 3", "strings s_2"): a table row.
 
     Attributes
     ----------
@@ -55,6 +55,13 @@ class MemberGroup(Result):
     def total_mass(self) -> float:
         """``count * mass`` (kg)."""
         return self.count * self.mass
+
+    def as_dict(self) -> dict[str, Any]:
+        """The row as plain data (with ``total_mass``)."""
+        return {"name": self.name, "kind": self.kind, "count": int(self.count),
+                "length": float(self.length), "force": float(self.force),
+                "radius": float(self.radius), "mass": float(self.mass),
+                "total_mass": float(self.total_mass)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -183,7 +190,7 @@ class DesignResult(Result):
             "limit_n": None if curve is None else curve.limit_n,
             "limit_reason": "" if curve is None else curve.limit_reason,
             "formula": "" if curve is None else curve.formula,
-            "groups": [g._export() | {"total_mass": g.total_mass} for g in self.groups],
+            "groups": [g.as_dict() for g in self.groups],
             "total_mass": self.total_mass,
             "structure": None if s is None else {
                 "nodes": s.n_nodes, "bars": s.n_bars, "strings": s.n_strings,

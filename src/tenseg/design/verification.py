@@ -96,7 +96,10 @@ def register_check(name: str) -> Callable[[Callable[..., DesignCheck]],
     """Decorator recording the cross-validation of family ``name`` for :func:`verify_design`."""
 
     def deco(func: Callable[..., DesignCheck]) -> Callable[..., DesignCheck]:
-        if name in CHECKS and CHECKS[name] is not func:
+        old = CHECKS.get(name)
+        # a module imported twice (doctest collection) registers its own function again
+        if old is not None and (old.__module__, old.__qualname__) != (func.__module__,
+                                                                     func.__qualname__):
             raise RuntimeError(f"design check {name!r} registered twice")
         CHECKS[name] = func
         return func

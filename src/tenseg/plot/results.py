@@ -22,6 +22,8 @@ result                        figure
 ``ComplexityCurve``           :func:`plot_complexity`: mu_n over n, the optimum marked
 ``DesignResult``              :func:`plot_design`: its complexity curve
 ``SizingResult``              :func:`plot_sizing`: mass of each member
+``MemberForces``              :func:`plot_member_forces`: force of each member
+``DesignCheck``               :func:`plot_design_check`: closed form and numerical mass
 ============================  ====================================================
 
 The dispatch goes by class name, so this module imports no result module.
@@ -41,10 +43,12 @@ if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..design.complexity import ComplexityCurve
     from ..design.result import DesignResult
     from ..design.sizing import SizingResult
+    from ..design.verification import DesignCheck
     from ..report import AnalysisReport
     from ..statics.class1 import Class1Partition, Class1Residuals
     from ..statics.condensation import CondensationResult
     from ..statics.displacement import DisplacementResult
+    from ..statics.forces import MemberForces
     from ..statics.modes import ModesResult
     from ..statics.prestress import PrestressResult
     from ..statics.selfstress import SelfStressResult
@@ -57,7 +61,9 @@ __all__ = [
     "plot_complexity",
     "plot_condensation",
     "plot_design",
+    "plot_design_check",
     "plot_displacements",
+    "plot_member_forces",
     "plot_modes",
     "plot_prestress",
     "plot_report",
@@ -290,8 +296,9 @@ def plot_complexity(curve: ComplexityCurve, ax: Any = None, *, label: str | None
             label=f"optimum n* = {curve.optimal_n}, mu = {curve.optimal_mass_ratio:.4g}")
     if curve.limit_n is not None and curve.limit_n < int(curve.n[-1]):
         ax.axvline(curve.limit_n + 0.5, ls="--", color=line.get_color(), lw=0.8,
-                   label=f"limit n <= {curve.limit_n}" +
-                   (f" ({curve.limit_reason})" if curve.limit_reason else ""))
+                   label=f"limit n <= {curve.limit_n}" + (
+                       f" ({curve.limit_reason.split(':')[0][:40]})" if curve.limit_reason
+                       else ""))
     _integer_ticks(ax)
     ax.set_xlabel("complexity n")
     ax.set_ylabel("mass ratio mu_n")
@@ -322,6 +329,26 @@ def plot_sizing(result: SizingResult, ax: Any = None) -> Any:
     return ax
 
 
+def plot_member_forces(result: MemberForces, ax: Any = None) -> Any:
+    """Force of every member of the load case (bars first, tension positive)."""
+    ax = _axes(ax)
+    _member_bars(ax, np.asarray(result.force), np.asarray(result.is_bar),
+                 "member force (N, tension > 0)")
+    ax.set_title(f"{result.n_unknown} forces from equilibrium, residual {result.residual:.2g}")
+    return ax
+
+
+def plot_design_check(check: DesignCheck, ax: Any = None) -> Any:
+    """The closed-form and the numerical mass side by side, titled with their difference."""
+    ax = _axes(ax)
+    ax.bar([0, 1], [check.closed_form, check.numerical], color=[BAR_COLOR, STRING_COLOR])
+    ax.set_xticks([0, 1], ["closed form", "built, solved, sized"])
+    ax.set_ylabel("mass")
+    ax.set_title(f"{check.family}: relative difference {check.relative_difference:.2e} "
+                 f"({'agrees' if check.agrees else 'differs'})")
+    return ax
+
+
 # Class name -> figure; names, not classes, so that drawing imports no result module.
 _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SelfStressResult": plot_self_stress,
@@ -338,6 +365,8 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "ComplexityCurve": plot_complexity,
     "DesignResult": plot_design,
     "SizingResult": plot_sizing,
+    "MemberForces": plot_member_forces,
+    "DesignCheck": plot_design_check,
 }
 
 

@@ -11,13 +11,13 @@ from .condensation import CondensationResult as CondensationResult
 from .condensation import condense as condense
 from .displacement import DisplacementResult as DisplacementResult
 from .displacement import static_displacements as static_displacements
-from .forces import MemberForces as MemberForces
-from .forces import solve_member_forces as solve_member_forces
 from .equilibrium import equilibrium_matrix as equilibrium_matrix
 from .equilibrium import equilibrium_residual as equilibrium_residual
 from .equilibrium import free_dof_residual as free_dof_residual
 from .equilibrium import resolve_loads as resolve_loads
 from .equilibrium import support_reactions as support_reactions
+from .forces import MemberForces as MemberForces
+from .forces import solve_member_forces as solve_member_forces
 from .modes import ModesResult as ModesResult
 from .modes import modes as modes
 from .prestress import PrestressResult as PrestressResult

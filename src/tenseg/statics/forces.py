@@ -38,7 +38,7 @@ from .equilibrium import resolve_loads, shared_equilibrium_matrix
 __all__ = ["MemberForces", "solve_member_forces"]
 
 #: Largest unknown block (rows x columns) solved densely with an SVD rank check.
-DENSE_LIMIT = 1_000_000
+DENSE_LIMIT = 250_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,6 +63,8 @@ class MemberForces(Result):
         Members (indices, bars first) that are strings yet pushed in this case
         (force below ``-rtol`` times the largest force): not a tensegrity
         design case; :func:`tenseg.design.sizing.size_members` refuses it.
+    is_bar : numpy.ndarray of bool, shape (m,)
+        Which members are bars.
     """
 
     force: np.ndarray
@@ -71,6 +73,7 @@ class MemberForces(Result):
     n_unknown: int
     condition: float
     compressed_strings: np.ndarray
+    is_bar: np.ndarray
 
 
 def _member_mask(structure: Structure, value: Any, what: str) -> np.ndarray:
@@ -253,4 +256,5 @@ def solve_member_forces(structure: Structure, *, loads: Any = None, given: Any =
             "members slack (zero=) or change the loads")
     pushed = np.flatnonzero((~structure.is_bar) & (x < -rtol * scale))
     return MemberForces(force=x, force_density=x / structure.lengths, residual=residual,
-                        n_unknown=int(unknown.size), condition=cond, compressed_strings=pushed)
+                        n_unknown=int(unknown.size), condition=cond, compressed_strings=pushed,
+                        is_bar=structure.is_bar)

@@ -29,6 +29,7 @@ from .plate import plate as plate
 from .plate import plate_offset as plate_offset
 from .plate import plate_units as plate_units
 from .prism import PrismForceDensities as PrismForceDensities
+from .prism import loaded_prism as loaded_prism
 from .prism import prism_force_densities as prism_force_densities
 from .prism import prism_twist as prism_twist
 from .prism import regular_prism as regular_prism
