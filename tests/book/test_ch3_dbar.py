@@ -172,3 +172,26 @@ def test_chapter_1_two_bar_unit_column_is_eq_3_48():
     assert curve.optimal_n == 2
     assert curve.at(1) == pytest.approx(1.3997, abs=5e-5)
     assert curve.at(2) == pytest.approx(1.3660, abs=5e-5)
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_example_3_11_dbars_of_fig_3_17(n):
+    # Example 3.11 (book line 2006): the D-Bars of order n = 3, 4, 5, 6 of Fig. 3.17.  The book
+    # shows them only as pictures; built, solved in their n + 1 design cases and sized, each
+    # weighs mu_n m(l0) of (3.41), and has 2^(2n) bars (the bars of level n, Sec. 3.3.2).
+    from tenseg.design import verify_design
+    from tenseg.topologies import dbar
+
+    check = verify_design("dbar", n=n, alpha_deg=15.0, eps=0.05)
+    assert check.agrees and check.relative_difference < 1e-12
+    assert check.closed_form == pytest.approx(
+        dbar_mass_ratio(n, 15 * DEG, 0.05) * STEEL.c_bar * math.sqrt(check_load(0.05)),
+        rel=1e-12)
+    assert dbar(n, 15 * DEG).n_bars == 4**n
+
+
+def check_load(eps: float) -> float:
+    """f(l0) for eps on l0 = 1 m of steel, (3.11)."""
+    from tenseg.materials import load_for_epsilon
+
+    return load_for_epsilon(eps, 1.0)

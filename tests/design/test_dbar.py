@@ -116,7 +116,7 @@ def test_planar_dbar_cross_validation(n):
     assert c.cases == n + 1 and max(c.residuals) < 1e-12
 
 
-@pytest.mark.parametrize(("N", "n_top"), [(3, 4), (4, 3), (5, 3)])
+@pytest.mark.parametrize(("N", "n_top"), [(3, 5), (4, 4), (5, 4)])
 def test_spatial_dbar_cross_validation(N, n_top):
     # (3.46) with the ring strings of ERRATA 14, N = 3, 4, 5
     for n in range(1, n_top + 1):
