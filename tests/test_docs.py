@@ -40,3 +40,29 @@ def test_api_reference_is_up_to_date():
     spec.loader.exec_module(make_api)
     assert (ROOT / "docs" / "api.md").read_text() == make_api.render(), (
         "docs/api.md is stale: run .venv/bin/python docs/make_api.py")
+
+
+def test_design_guide_shows_every_figure_and_its_code_runs(tmp_path, monkeypatch):
+    text = (ROOT / "docs" / "design.md").read_text()
+    figures = sorted(p.name for p in (ROOT / "docs" / "gallery" / "design").glob("*.png"))
+    shown = re.findall(r"\]\(gallery/design/([^)]+\.png)\)", text)
+    assert sorted(shown) == figures, "docs/design.md must show every design figure once"
+    # the Python block runs as written (in a scratch folder)
+    monkeypatch.chdir(tmp_path)
+    for block in re.findall(r"```python\n(.*?)```", text, re.S):
+        exec(compile(block, "docs/design.md", "exec"), {})
+
+
+def test_design_guide_commands_run(tmp_path, monkeypatch):
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+
+    text = (ROOT / "docs" / "design.md").read_text()
+    block = re.search(r"```\n(tenseg design .*?)```", text, re.S).group(1)
+    monkeypatch.chdir(tmp_path)
+    for line in block.strip().splitlines():
+        args = line.split("#")[0].split()[1:]
+        res = CliRunner().invoke(main, args)
+        assert res.exit_code == 0, (line, res.output)
+    assert (tmp_path / "dbar3.json").is_file()

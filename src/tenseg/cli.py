@@ -249,6 +249,8 @@ _DESIGN_OPTIONS = (
     ("--length", "length", float, "length l0 (m)"),
     ("--n-max", "n_max", int, "largest complexity of the mu_n table"),
     ("--mode", "mode", str, "failure mode of the clothesline pole: buckling or yield"),
+    ("--unit", "unit", str, "unit of a unit-self-similar column: box, dbar or tbar"),
+    ("--topology", "topology", str, "plate topology: A or B"),
 )
 
 
@@ -307,7 +309,12 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
             from .design.verification import check_options, verify_design
 
             accepted = check_options(family)
-            check = verify_design(family, **{k: v for k, v in given.items() if k in accepted})
+            chosen = {k: v for k, v in given.items() if k in accepted}
+            # check the design that was printed: its complexity when the user gave none
+            key = "rings" if family == "plate" else "n"
+            if key in accepted and key not in chosen and result.n is not None:
+                chosen[key] = result.n
+            check = verify_design(family, **chosen)
         if output is not None:
             if result.structure is None:
                 raise StructureError(f"design {family}: the structure at n = {result.n} was not "

@@ -130,7 +130,8 @@ def test_check_planar_tbar(n):
     assert c.members == 7 * 2**n - 6
 
 
-@pytest.mark.parametrize(("N", "n"), [(3, 1), (3, 3), (3, 5), (3, 8), (4, 1), (4, 4), (4, 8), (5, 8)])
+@pytest.mark.parametrize(("N", "n"),
+                         [(3, 1), (3, 3), (3, 5), (3, 8), (4, 1), (4, 4), (4, 8), (5, 8)])
 def test_check_3d_tbar_consistent_and_printed(N, n):
     from tenseg.design.tbar import check_tbar, tbar_mass_ratio
 

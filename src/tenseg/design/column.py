@@ -11,7 +11,7 @@ regular p-bar prism designed by the small-displacement rule of Sec. 3.6.2
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -33,6 +33,9 @@ from .prism import (
     prism_lengths,
 )
 from .verification import DesignCheck, register_check
+
+if TYPE_CHECKING:
+    from .result import DesignResult
 
 __all__ = ["COLUMN_BUILD_LIMIT", "COLUMN_DEFAULTS", "check_prism_column", "column_bar_optimum",
            "column_mass_ratio", "column_mass_ratios", "column_optimal_mass_ratio",
@@ -276,7 +279,7 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
                         aspect: float = COLUMN_DEFAULTS["aspect"],
                         eps: float = COLUMN_DEFAULTS["eps"], material: Material = STEEL,
                         length: float = 1.0, n_max: int | None = None,
-                        build: bool = True) -> Any:
+                        build: bool = True) -> DesignResult:
     r"""Minimal-mass class-2 column of n stacked minimal regular prisms (Sec. 3.7).
 
     The column of length :math:`\ell_0` = ``length`` and width
@@ -400,4 +403,5 @@ def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULT
         "prism-column", {"n": nn, "p": pp, "aspect": z2, "eps": e, "material": mat.name,
                          "length": l0},
         closed_form=column_mass_ratio(nn, z2, e, p=pp).total, numerical=numerical,
-        residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol)
+        residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol,
+        quantity="mass ratio")

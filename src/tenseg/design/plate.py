@@ -7,7 +7,7 @@ one lie on strings of the other (topology A: (3.56)-(3.57); topology B:
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -26,6 +26,9 @@ from .prism import (
     prism_lengths,
 )
 from .verification import DesignCheck, register_check
+
+if TYPE_CHECKING:
+    from .result import DesignResult
 
 __all__ = ["PLATE_AREA_FACTOR_LIMIT", "PLATE_BUILD_LIMIT", "PLATE_DEFAULTS", "PLATE_UNIT_SPACING",
            "PlateOffset", "check_area_ratio", "check_plate", "hexagonal_plate_mass_ratio",
@@ -335,7 +338,7 @@ def _plate_cases(rings: int, topology: str, r: float, l0: float, f: float
 def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
                  eps: float = PLATE_DEFAULTS["eps"], material: Material = STEEL,
                  length: float = 1.0, topology: str = "A", rings_max: int | None = None,
-                 build: bool = True) -> Any:
+                 build: bool = True) -> DesignResult:
     r"""Minimal-mass hexagonal plate of three-bar prisms under a crushing load (Secs. 3.8.3-3.8.4).
 
     The plate of thickness :math:`\ell_0` = ``length`` covers
@@ -464,4 +467,5 @@ def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_rati
         "plate", {"rings": nr, "area_ratio": z4, "eps": e, "material": mat.name, "length": l0,
                   "topology": topology},
         closed_form=hexagonal_plate_mass_ratio(nr, z4, e).total, numerical=numerical,
-        residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol)
+        residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol,
+        quantity="mass ratio")

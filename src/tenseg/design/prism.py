@@ -21,7 +21,7 @@ ERRATA 15 (:func:`prism_mass_ratio`).  :func:`prism_design` returns the design,
 
 from __future__ import annotations
 
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -29,6 +29,9 @@ from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_int, check_positive, check_real
 from .verification import DesignCheck, register_check
+
+if TYPE_CHECKING:
+    from .result import DesignResult
 
 __all__ = [
     "PRISM_DEFAULTS",
@@ -675,7 +678,8 @@ def _prism_cases(p: int, alpha: float | None, r: float, l0: float, f: float
 
 def prism_design(*, p: int = 3, alpha_deg: float | None = None,
                  eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
-                 material: Material = STEEL, length: float = 1.0, build: bool = True) -> Any:
+                 material: Material = STEEL, length: float = 1.0,
+                 build: bool = True) -> DesignResult:
     r"""Minimal-mass minimal regular p-bar prism under a crushing load (Sec. 3.6.2, Chapter 1).
 
     A prism of height :math:`\ell_0` = ``length`` and width
@@ -803,4 +807,5 @@ def check_prism(*, p: int = 3, alpha_deg: float | None = None,
         "prism", {"p": pp, "alpha_deg": alpha_deg, "eps": e, "aspect": z2,
                   "material": mat.name, "length": l0},
         closed_form=closed, numerical=numerical, residuals=[c.residual for c in cases],
-        members=s.n_members, cases=len(cases), rtol=rtol, note=note)
+        members=s.n_members, cases=len(cases), rtol=rtol, note=note,
+        quantity="mass ratio")

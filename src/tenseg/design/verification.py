@@ -49,6 +49,9 @@ class DesignCheck(Result):
         Members of the built structure.
     cases : int
         Load cases solved.
+    quantity : str
+        What is compared: ``"mass (kg)"`` or ``"mass ratio"`` (mass over the
+        mass of the reference design).
     """
 
     family: str
@@ -62,11 +65,13 @@ class DesignCheck(Result):
     residuals: tuple[float, ...]
     members: int
     cases: int
+    quantity: str = "mass (kg)"
 
     @classmethod
     def compare(cls, family: str, parameters: dict[str, Any], *, closed_form: float,
                 numerical: float, residuals: Any = (), members: int = 0, cases: int = 0,
-                rtol: float = 1e-9, note: str = "") -> DesignCheck:
+                rtol: float = 1e-9, note: str = "", quantity: str = "mass (kg)"
+                ) -> DesignCheck:
         """Build the check from the two numbers."""
         cf, nu = float(closed_form), float(numerical)
         if not (math.isfinite(cf) and math.isfinite(nu)) or cf == 0:
@@ -76,14 +81,15 @@ class DesignCheck(Result):
         return cls(family=family, parameters=dict(parameters), closed_form=cf, numerical=nu,
                    relative_difference=rel, rtol=float(rtol), agrees=rel <= rtol, note=note,
                    residuals=tuple(float(r) for r in residuals), members=int(members),
-                   cases=int(cases))
+                   cases=int(cases), quantity=quantity)
 
     def summary(self) -> str:
         """One line: the two masses, their difference and the verdict."""
         verdict = "agrees" if self.agrees else "differs"
-        line = (f"{self.family}: closed form {self.closed_form:.10g}, numerical "
-                f"{self.numerical:.10g}, relative difference {self.relative_difference:.2e} "
-                f"({verdict}, rtol {self.rtol:g}; {self.cases} cases, {self.members} members)")
+        line = (f"{self.family} {self.quantity}: closed form {self.closed_form:.10g}, built "
+                f"and sized {self.numerical:.10g}, relative difference "
+                f"{self.relative_difference:.2e} ({verdict}, rtol {self.rtol:g}; "
+                f"{self.cases} cases, {self.members} members)")
         return line + (f" -- {self.note}" if self.note else "")
 
 

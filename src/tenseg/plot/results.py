@@ -343,7 +343,7 @@ def plot_design_check(check: DesignCheck, ax: Any = None) -> Any:
     ax = _axes(ax)
     ax.bar([0, 1], [check.closed_form, check.numerical], color=[BAR_COLOR, STRING_COLOR])
     ax.set_xticks([0, 1], ["closed form", "built, solved, sized"])
-    ax.set_ylabel("mass")
+    ax.set_ylabel(check.quantity)
     ax.set_title(f"{check.family}: relative difference {check.relative_difference:.2e} "
                  f"({'agrees' if check.agrees else 'differs'})")
     return ax
