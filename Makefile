@@ -27,6 +27,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_tower.py
 	$(PY) benchmarks/bench_stiffness.py
 	$(PY) benchmarks/bench_generators.py
+	$(PY) benchmarks/bench_design.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info src/*.egg-info
