@@ -251,6 +251,9 @@ _DESIGN_OPTIONS = (
     ("--mode", "mode", str, "failure mode of the clothesline pole: buckling or yield"),
     ("--unit", "unit", str, "unit of a unit-self-similar column: box, dbar or tbar"),
     ("--topology", "topology", str, "plate topology: A or B"),
+    ("--rho", "rho", float, "Michell radius ratio r_q / r_0, in (0, 1)"),
+    ("--q", "q", int, "order of the Michell topology"),
+    ("--joint-mass", "joint_mass", float, "Michell joint-mass ratio mu: choose the optimal q"),
 )
 
 

@@ -11,7 +11,7 @@ with materials and sections (sized by :func:`~tenseg.design.sizing.size_members`
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from ..materials import Material
@@ -89,6 +89,11 @@ class DesignResult(Result):
         not built (too many members, or ``build=False``).
     notes : tuple of str
         Assumptions, validity limits and errata followed.
+    values : dict
+        Results particular to the family (numbers or short strings), printed
+        after the parameters and exported at the top level of
+        :meth:`to_dict` (the Michell design's ``phi``, ``beta``, ``J_prime``,
+        ...); their keys must not clash with the common ones.
     """
 
     family: str
@@ -99,6 +104,7 @@ class DesignResult(Result):
     groups: tuple[MemberGroup, ...]
     structure: Structure | None
     notes: tuple[str, ...] = ()
+    values: dict[str, Any] = field(default_factory=dict)
 
     @property
     def optimal_n(self) -> int | None:
@@ -121,6 +127,9 @@ class DesignResult(Result):
         """
         out = [f"design {self.family}: " + ", ".join(
             f"{k} = {_fmt(v)}" for k, v in self.parameters.items())]
+        if self.values:
+            out.append("")
+            out.extend(f"  {k:<24} {_fmt(v)}" for k, v in self.values.items())
         c = self.curve
         if c is not None:
             out.append("")
@@ -177,6 +186,13 @@ class DesignResult(Result):
     def _export(self) -> dict[str, Any]:
         curve = self.curve
         s = self.structure
+        common = self._common(curve, s)
+        clash = sorted(set(common) & set(self.values))
+        if clash:
+            raise ValueError(f"DesignResult.values may not use the keys {clash}")
+        return common | dict(self.values)
+
+    def _common(self, curve: ComplexityCurve | None, s: Structure | None) -> dict[str, Any]:
         return {
             "family": self.family,
             "parameters": {k: (v.name if isinstance(v, Material) else v)
