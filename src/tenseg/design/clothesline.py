@@ -49,6 +49,8 @@ import numpy as np
 from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_choice, check_positive, check_real
+from ._checks import DEG, check_materials
+from ._common import bar_group, string_group
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
 from .verification import DesignCheck, register_check
@@ -60,7 +62,6 @@ __all__ = ["MODES", "ClotheslineForces", "ClotheslineMass", "check_clothesline",
 
 #: How the pole fails.
 MODES = ("buckling", "yield")
-_DEG = 180.0 / math.pi
 
 
 class ClotheslineForces(NamedTuple):
@@ -78,10 +79,12 @@ class ClotheslineMass(NamedTuple):
     total: Any
 
 
+# The clothesline's own angle checks, not _checks.check_angles: both angles are measured from
+# the vertical (ERRATA 1), alpha is one number and the pole may stand upright (beta = 0).
 def _alpha(alpha: Any) -> float:
     a = check_real("alpha", alpha, hint="the guy wire angle from the vertical, rad")
     if not 0 < a < math.pi / 2:
-        raise StructureError(f"alpha = {a * _DEG:.6g} deg is outside (0, 90) deg: the guy wire "
+        raise StructureError(f"alpha = {a * DEG:.6g} deg is outside (0, 90) deg: the guy wire "
                              "angle is measured from the vertical (ERRATA 1)")
     return a
 
@@ -91,22 +94,16 @@ def _beta(beta: Any) -> Any:
     if np.ndim(beta) == 0:
         b = check_real("beta", beta, hint="the pole angle from the vertical, rad")
         if not 0 <= b < math.pi / 2:
-            raise StructureError(f"beta = {b * _DEG:.6g} deg is outside [0, 90) deg: the pole "
+            raise StructureError(f"beta = {b * DEG:.6g} deg is outside [0, 90) deg: the pole "
                                  "angle is measured from the vertical (ERRATA 1)")
         return b
     arr = np.asarray(beta, dtype=float)
     bad = np.flatnonzero(~(np.isfinite(arr) & (arr >= 0) & (arr < math.pi / 2)))
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"beta[{k}] = {arr.ravel()[k] * _DEG:.6g} deg is outside [0, 90) "
+        raise StructureError(f"beta[{k}] = {arr.ravel()[k] * DEG:.6g} deg is outside [0, 90) "
                              "deg: the pole angle is measured from the vertical (ERRATA 1)")
     return arr
-
-
-def _material(name: str, value: Any) -> Material:
-    if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material; got {type(value).__name__}")
-    return value
 
 
 def clothesline_forces(alpha: float, beta: Any, t: float = 1.0) -> ClotheslineForces:
@@ -172,8 +169,7 @@ def clothesline_mass(beta: Any, alpha: float = math.pi / 4, *, mode: str = "buck
     """
     mode = check_choice("mode", mode, MODES)
     h = check_positive("h", h, "the pole height, m")
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
+    mat, smat = check_materials(material, strings)
     C, T = clothesline_forces(alpha, beta, t)
     b = _beta(beta)
     L = h / np.cos(b)
@@ -306,8 +302,7 @@ def clothesline_optimal_angle(alpha: float = math.pi / 4, *, mode: str = "buckli
 
     a = _alpha(alpha)
     mode = check_choice("mode", mode, MODES)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
+    mat, smat = check_materials(material, strings)
     if mode == "yield":
         if not guy:
             return math.pi / 4 - a / 2
@@ -325,10 +320,32 @@ def clothesline_optimal_angle(alpha: float = math.pi / 4, *, mode: str = "buckli
     return float(res.x)
 
 
-def _line_group(t: float, span: float, smat: Material) -> MemberGroup:
-    from .dbar import _string_group
+def _inputs(alpha_deg: Any, mode: Any, material: Any, strings: Any, h: Any, t: Any
+            ) -> tuple[float, float, str, Material, Material, float, float]:
+    """The checked inputs of :func:`clothesline_design` and :func:`check_clothesline`.
 
-    return _string_group("clothesline (given tension)", 1, span, t, smat)
+    ``(alpha_deg, alpha (rad), mode, pole material, guy material, h, t)``.
+    """
+    alpha_deg = check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
+                           high_open=True, hint="guy wire angle from the vertical, deg")
+    mode = check_choice("mode", mode, MODES)
+    mat, smat = check_materials(material, strings)
+    h = check_positive("h", h, "the pole height, m")
+    t = check_positive("t", t, "the clothesline tension, N")
+    return alpha_deg, math.radians(alpha_deg), mode, mat, smat, h, t
+
+
+def _beta_deg(beta_deg: Any) -> float:
+    """A given pole angle (deg) from the vertical, in [0, 90), as radians."""
+    return math.radians(check_real("beta_deg", beta_deg, low=0.0, high=90.0, high_open=True,
+                                   hint="pole angle from the vertical, deg"))
+
+
+def _book_angle(alpha: float, mode: str, mat: Material, smat: Material) -> float:
+    """The book's closed-form pole angle: buckling (guy neglected) or yield (pole and guy)."""
+    if mode == "buckling":
+        return clothesline_pole_angle(alpha)
+    return clothesline_yield_angle(alpha, mat.c_yield / smat.c_string)
 
 
 def clothesline_design(*, alpha_deg: float = 45.0, mode: str = "buckling",
@@ -368,35 +385,25 @@ def clothesline_design(*, alpha_deg: float = 45.0, mode: str = "buckling",
     -------
     DesignResult
     """
-    alpha_deg = check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
-                           high_open=True, hint="guy wire angle from the vertical, deg")
-    a = math.radians(alpha_deg)
-    mode = check_choice("mode", mode, MODES)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    h = check_positive("h", h, "the pole height, m")
-    t = check_positive("t", t, "the clothesline tension, N")
+    alpha_deg, a, mode, mat, smat, h, t = _inputs(alpha_deg, mode, material, strings, h, t)
     span = 2.0 * h if span is None else check_positive("span", span, "the line drawn, m")
-    book = clothesline_pole_angle(a) if mode == "buckling" else \
-        clothesline_yield_angle(a, mat.c_yield / smat.c_string)
+    book = _book_angle(a, mode, mat, smat)
     if beta_deg is None:
         b = clothesline_optimal_angle(a, mode=mode, h=h, t=t, material=mat, strings=smat)
     else:
-        b = math.radians(check_real("beta_deg", beta_deg, low=0.0, high=90.0, high_open=True,
-                                    hint="pole angle from the vertical, deg"))
+        b = _beta_deg(beta_deg)
     m = clothesline_mass(b, a, mode=mode, h=h, t=t, material=mat, strings=smat)
     m0 = clothesline_mass(0.0, a, mode=mode, h=h, t=t, material=mat, strings=smat)
     C, T = clothesline_forces(a, b, t)
-    from .dbar import _bar_group, _string_group
-
     L, G = h / math.cos(b), h / math.cos(a)
     if mode == "buckling":
-        pole = _bar_group("pole", 1, L, C, mat)
+        pole = bar_group("pole", 1, L, C, mat)
     else:
         pole = MemberGroup(name="pole", kind="bar", count=1, length=L, force=C,
                            radius=math.sqrt(C / (math.pi * mat.yield_strength)),
                            mass=mat.c_yield * L * C)
-    groups = (pole, _string_group("guy wire", 1, G, T, smat), _line_group(t, span, smat))
+    groups = (pole, string_group("guy wire", 1, G, T, smat),
+              string_group("clothesline (given tension)", 1, span, t, smat))
     notes = [f"angles from the vertical (ERRATA 1): beta = {math.degrees(b):.6g} deg, "
              f"{90 - math.degrees(b):.6g} deg from the ground",
              f"the book's closed form gives beta = {math.degrees(book):.6g} deg"
@@ -441,20 +448,8 @@ def check_clothesline(*, alpha_deg: float = 45.0, beta_deg: float | None = None,
     from ..statics.forces import solve_member_forces
     from ..topologies.small import clothesline
 
-    alpha_deg = check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
-                           high_open=True, hint="guy wire angle from the vertical, deg")
-    a = math.radians(alpha_deg)
-    mode = check_choice("mode", mode, MODES)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    if beta_deg is None:
-        b = clothesline_pole_angle(a) if mode == "buckling" else \
-            clothesline_yield_angle(a, mat.c_yield / smat.c_string)
-    else:
-        b = math.radians(check_real("beta_deg", beta_deg, low=0.0, high=90.0, high_open=True,
-                                    hint="pole angle from the vertical, deg"))
-    h = check_positive("h", h, "the pole height, m")
-    t = check_positive("t", t, "the clothesline tension, N")
+    alpha_deg, a, mode, mat, smat, h, t = _inputs(alpha_deg, mode, material, strings, h, t)
+    b = _book_angle(a, mode, mat, smat) if beta_deg is None else _beta_deg(beta_deg)
     s = clothesline(a, b, h=h, t=t)
     case = solve_member_forces(s, loads=0, given={2: t})
     sizing = size_members(s, mat, strings=smat, cases=[case], bars=mode)

@@ -25,18 +25,33 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material, load_for_epsilon
+from ..materials import STEEL, Material
 from ..validation import check_int, check_real
 from ._checks import (
+    DEG,
     check_angle,
+    check_angles,
     check_case,
+    check_counts,
+    check_epsilon,
+    check_material,
+    check_materials,
     check_positive,
     check_positive_values,
     check_radial_count,
 )
+from ._common import (
+    as_output,
+    bar_group,
+    design_curve,
+    design_load,
+    reference_mass,
+    string_group,
+    yield_cap,
+)
 from .complexity import ComplexityCurve, optimal_complexity
 from .result import DesignResult, MemberGroup
-from .sizing import bar_mass_buckling, bar_radius_buckling, size_members, string_mass
+from .sizing import size_members
 from .verification import DesignCheck, register_check
 
 __all__ = [
@@ -196,56 +211,15 @@ def dbar_bar_force_ratio(alphas: Any, *, N: int = 2) -> float:
 # Mass, yield volume and optimal complexity (Secs. 3.1.1, 3.3.1-3.3.4)
 # --------------------------------------------------------------------------------------
 
-_DEG = 180.0 / math.pi
-
-
-def _show_deg(value: Any) -> str:
-    try:
-        return f"{float(value) * _DEG:.6g} deg"
-    except (TypeError, ValueError):
-        return repr(value)
-
-
 def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
-    """Angles (rad) in (0, high): a float, or a float array checked entry by entry."""
-    why = why or "bar angle to the axis"
-    if np.ndim(value) == 0:
-        try:
-            v = float(value) if not isinstance(value, bool | str | bytes) else math.nan
-        except (TypeError, ValueError):
-            v = math.nan
-        if not (math.isfinite(v) and 0.0 < v < high):
-            raise StructureError(f"{name} = {_show_deg(value)} is outside "
-                                 f"(0, {high * _DEG:.6g}) deg: {why} (angles in rad)")
-        return v
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be angles in rad; got {value!r}") from None
-    bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0.0) & (arr < high)))
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(f"{name}[{k}] = {_show_deg(arr.ravel()[k])} is outside "
-                             f"(0, {high * _DEG:.6g}) deg: {why} (angles in rad)")
-    return arr
-
-
-def _eps(value: Any, *, positive: bool = False) -> float:
-    """The string-to-bar parameter epsilon of (3.11): >= 0 (0 neglects the strings)."""
-    return check_real("eps", value, low=0.0, low_open=positive,
-                      hint="epsilon of (3.11), c_s sqrt(f) / (c_b l0)"
-                      + ("; > 0 for an optimal complexity" if positive else "; 0 drops strings"))
+    """Angles (rad) in (0, high), a float or an array: :func:`._checks.check_angles`."""
+    return check_angles(name, value, high, why or "bar angle to the axis")
 
 
 def _orders(n: Any, minimum: int = 0, what: str = "order: number of D-Bar self-similar levels"
             ) -> Any:
     """n >= minimum as an int, or an int64 array of them (a complexity curve)."""
-    if np.ndim(n) == 0:
-        return check_int("n", n, minimum, what)
-    arr = np.asarray(n)
-    if arr.dtype.kind not in "iu" or arr.size == 0 or arr.min() < minimum:
-        raise StructureError(f"n must be integers >= {minimum} ({what}); got {n!r}")
-    return arr.astype(np.int64)
+    return check_counts("n", n, minimum, what)
 
 
 def dbar_angle_limit(N: int = 2) -> float:
@@ -314,7 +288,7 @@ def dbar_yield_volume(alpha: Any, t_hat: Any = 0.0) -> Any:
             raise StructureError(f"t_hat must be numbers >= 0 (t(s_1) / f(l0)); got {t_hat!r}")
     c = np.cos(a)
     out = 1.0 + 2.0 * np.tan(a) ** 2 + 2.0 * t / c**2
-    return float(out) if np.ndim(out) == 0 else out
+    return as_output(out)
 
 
 class DBarMassRatio(NamedTuple):
@@ -366,7 +340,7 @@ def dbar_mass_parts(n: Any, alpha: Any, eps: float, *, N: int = 2) -> DBarMassRa
     """
     n = _orders(n)
     a = _angles("alpha", alpha)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     N = check_radial_count(N)
     c = np.cos(a)
     nn = np.asarray(n, dtype=float)
@@ -467,7 +441,7 @@ def dbar_mass_ratio_levels(alphas: Any, eps: float, *, N: int = 2) -> float:
     if a.ndim != 1:
         raise StructureError(f"alphas must be one angle per level (a 1-D sequence); got shape "
                              f"{a.shape}")
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     N = check_radial_count(N)
     c = np.cos(a)
     n = a.size
@@ -537,7 +511,7 @@ def dbar_optimal_complexity(alpha: float, eps: float, *, N: int = 2,
     a = _angles("alpha", alpha, limit,
                 f"beyond the angle limit of (3.35)/(3.47) the bar mass grows with n and (3.42) "
                 f"has no solution (N = {N})")
-    eps = _eps(eps, positive=True)
+    eps = check_epsilon(eps, positive=True)
     c, s2 = math.cos(a), math.sin(a) ** 2
     trig = 1.0 / s2 if printed else s2
     rhs = -4.0 * eps * math.log(c) / (trig * (math.log(4.0 / N) + 5.0 * math.log(c)))
@@ -590,8 +564,7 @@ def dbar_yield_limit(alpha: float, f: float, length: float = 1.0, *, N: int = 2,
     f = check_positive("f", f, "the compressive load f(l0), N")
     length = check_positive("length", length, "l0, m")
     N = check_radial_count(N)
-    if not isinstance(material, Material):
-        raise StructureError(f"material must be a tenseg.Material; got {type(material).__name__}")
+    material = check_material("material", material)
     ratio = 4.0 * material.yield_strength**2 / (math.pi * material.youngs_modulus) \
         * length**2 / f
     growth = math.log(4.0 * math.cos(a) / N)
@@ -602,17 +575,16 @@ def dbar_yield_limit(alpha: float, f: float, length: float = 1.0, *, N: int = 2,
 
 def _yield_cap(yield_limit: float | None, n_min: int) -> tuple[int | None, str]:
     """limit_n and its reason from the real yield limit of (3.44)."""
-    if yield_limit is None or (isinstance(yield_limit, float) and yield_limit == math.inf):
-        return None, ""
-    n_y = check_real("yield_limit", yield_limit,
-                     hint="the real order of (3.44) at which the bars yield, or inf")
-    if n_y < max(n_min, 1):
+    limit_n, reason, n_y = yield_cap(
+        yield_limit, equation="(3.44)", members="the last level's bars", formula="(3.41)",
+        section="Sec. 3.3.3", hint="the real order of (3.44) at which the bars yield, or inf")
+    if n_y is not None and n_y < max(n_min, 1):
+        # no D-Bar of the curve is buckling-governed: refuse rather than cap at the bar (n = 0)
         raise StructureError(
             f"yield_limit = {n_y:.4g}: the bars of every D-Bar order >= {max(n_min, 1)} yield "
             "before they buckle (3.44), so the buckling mass (3.41) never applies; lower the "
             "load (eps) or size the bars by yield")
-    return math.floor(n_y), (f"n <= {n_y:.4g} (3.44): beyond it the last level's bars yield "
-                             "before they buckle and (3.41) does not apply (Sec. 3.3.3)")
+    return limit_n, reason
 
 
 def dbar_complexity(alpha: float, eps: float, *, N: int = 2, n_max: int | None = None,
@@ -651,7 +623,7 @@ def dbar_complexity(alpha: float, eps: float, *, N: int = 2, n_max: int | None =
     ComplexityCurve
     """
     a = _angles("alpha", alpha)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     N = check_radial_count(N)
     n_min = check_int("n_min", n_min, 0, "the smallest D-Bar order searched")
     if n_max is None:
@@ -678,30 +650,6 @@ DEFAULT_ALPHA_DEG = 15.0
 DEFAULT_EPS = 0.05
 #: :func:`dbar_design` builds and sizes the structure up to this many bars.
 MAX_BUILD_BARS = 1024
-
-
-def _material(name: str, value: Any) -> Material:
-    if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material; got {type(value).__name__}")
-    return value
-
-
-def _string_group(name: str, count: int, length: float, force: float,
-                  material: Material) -> MemberGroup:
-    """A group of strings sized by yield, (3.1)-(3.2)."""
-    return MemberGroup(name=name, kind="string", count=int(count), length=float(length),
-                       force=float(force),
-                       radius=math.sqrt(force / (math.pi * material.yield_strength)),
-                       mass=float(string_mass(force, length, material)))
-
-
-def _bar_group(name: str, count: int, length: float, force: float,
-               material: Material) -> MemberGroup:
-    """A group of solid bars sized by Euler buckling, (3.6)-(3.7)."""
-    return MemberGroup(name=name, kind="bar", count=int(count), length=float(length),
-                       force=float(force),
-                       radius=float(bar_radius_buckling(force, length, material)),
-                       mass=float(bar_mass_buckling(force, length, material)))
 
 
 def dbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: int = 2,
@@ -742,15 +690,14 @@ def dbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: 
     N = check_radial_count(N)
     f = check_positive("f", f, "the compressive load f(l0), N")
     length = check_positive("length", length, "l0, m")
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
+    mat, smat = check_materials(material, strings)
     alphas = _angles("alpha", np.full(n, alpha, dtype=float) if np.ndim(alpha) == 0
                      else np.asarray(alpha, dtype=float))
     if np.shape(alphas) != (n,):
         raise StructureError(f"alpha must be one angle or {n} angles (one per level); got "
                              f"{np.size(alphas)}")
     if n == 0:
-        return (_bar_group("bar l0", 1, length, f, mat),)
+        return (bar_group("bar l0", 1, length, f, mat),)
     groups = []
     ell, force = length, f
     for i, a in enumerate(alphas, start=1):
@@ -758,16 +705,16 @@ def dbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: 
         L = dbar_unit_lengths(ell, float(a), N=N)
         F = dbar_unit_forces(float(a), force, N=N, case="unloaded")
         if N == 2:
-            groups.append(_string_group(f"axial strings s_{i}", 2 * units, L.axial, F.axial, smat))
-            groups.append(_string_group(f"lateral strings s_v{i}", 2 * units, L.lateral,
-                                        F.lateral, smat))
+            groups.append(string_group(f"axial strings s_{i}", 2 * units, L.axial, F.axial, smat))
+            groups.append(string_group(f"lateral strings s_v{i}", 2 * units, L.lateral,
+                                       F.lateral, smat))
         else:
-            groups.append(_string_group(f"axial strings 2 s_{i}", units, 2 * L.axial, F.axial,
-                                        smat))
-            groups.append(_string_group(f"ring strings s_v{i}", N * units, L.lateral, F.lateral,
-                                        smat))
+            groups.append(string_group(f"axial strings 2 s_{i}", units, 2 * L.axial, F.axial,
+                                       smat))
+            groups.append(string_group(f"ring strings s_v{i}", N * units, L.lateral, F.lateral,
+                                       smat))
         ell, force = L.bar, F.bar
-    groups.append(_bar_group(f"bars level {n}", (2 * N) ** n, ell, force, mat))
+    groups.append(bar_group(f"bars level {n}", (2 * N) ** n, ell, force, mat))
     return tuple(groups)
 
 
@@ -817,7 +764,7 @@ def _check_alpha_deg(alpha_deg: Any) -> Any:
     if np.ndim(alpha_deg) == 0:
         return check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
                           high_open=True, hint="bar angle to the axis, deg")
-    return _angles("alpha", np.radians(np.asarray(alpha_deg, dtype=float))) * _DEG
+    return _angles("alpha", np.radians(np.asarray(alpha_deg, dtype=float))) * DEG
 
 
 def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
@@ -868,21 +815,16 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
         raise StructureError("alpha_deg must be one angle (deg) for dbar_design: the closed "
                              "forms (3.41)-(3.46) assume a constant angle")
     a = math.radians(alpha_deg)
-    eps = _eps(eps, positive=True)
     N = check_radial_count(N)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    length = check_positive("length", length, "l0, m")
+    mat, smat = check_materials(material, strings)
+    eps, length, f = design_load(eps, length, mat, smat)
     if n is not None:
         n = check_int("n", n, 1, "order of the D-Bar: levels of D-Bar units")
     if n_max is not None:
         n_max = check_int("n_max", n_max, 1, "the largest D-Bar order of the curve")
-    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
     n_y = dbar_yield_limit(a, f, length, N=N, material=mat)
-    curve = dbar_complexity(a, eps, N=N, n_max=n_max, yield_limit=n_y)
-    if n is not None and n > int(curve.n[-1]):
-        curve = dbar_complexity(a, eps, N=N, n_max=n, yield_limit=n_y)
-    n_used = curve.optimal_n if n is None else n
+    curve, n_used = design_curve(
+        lambda top: dbar_complexity(a, eps, N=N, n_max=top, yield_limit=n_y), n, n_max)
     mu = float(dbar_mass_ratio(n_used, a, eps, N=N))
     groups = dbar_member_groups(n_used, a, f, length, N=N, material=mat, strings=smat)
     limit = dbar_angle_limit(N)
@@ -896,7 +838,7 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
                      "(ERRATA 14); the mass is unaffected")
     if a >= limit:
         notes.append(f"alpha = {alpha_deg:g} deg is not below the angle limit "
-                     f"{limit * _DEG:.4g} deg (3.35)/(3.47): every D-Bar of this angle is "
+                     f"{limit * DEG:.4g} deg (3.35)/(3.47): every D-Bar of this angle is "
                      "heavier than the bar it replaces")
     else:
         star = dbar_optimal_complexity(a, eps, N=N)
@@ -968,18 +910,15 @@ def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N
     if alphas.shape != (n,):
         raise StructureError(f"alpha_deg must be one angle or {n} angles (one per level); got "
                              f"{alphas.size}")
-    eps = _eps(eps, positive=True)
     N = check_radial_count(N)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    length = check_positive("length", length, "l0, m")
-    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    mat, smat = check_materials(material, strings)
+    eps, length, f = design_load(eps, length, mat, smat)
     s = dbar(n, alphas if np.ndim(deg) else float(alphas[0]), N=N, length=length, f=f)
     cases = _dbar_cases(s, n, alphas, N, f)
     sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
     mu = (dbar_mass_ratio(n, float(alphas[0]), eps, N=N) if np.ndim(deg) == 0
           else dbar_mass_ratio_levels(alphas, eps, N=N))
-    closed = mu * mat.c_bar * length**2 * math.sqrt(f)
+    closed = mu * reference_mass(length, f, mat)
     params = {"n": n, "alpha_deg": deg if np.ndim(deg) == 0 else [float(x) for x in deg],
               "eps": eps, "N": N, "length": length, "load": f}
     return DesignCheck.compare("dbar", params, closed_form=closed, numerical=sizing.total_mass,

@@ -17,9 +17,10 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material, load_for_epsilon
+from ..materials import STEEL, Material
 from ..validation import check_choice, check_int
-from ._checks import check_angle, check_positive
+from ._checks import check_angle, check_counts, check_epsilon, check_materials, check_positive
+from ._common import bar_group, design_curve, design_load, reference_mass, string_group
 from .complexity import ComplexityCurve, optimal_complexity
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
@@ -190,7 +191,13 @@ class USSMassRatio(NamedTuple):
     total: Any
 
 
+#: What the n of a unit-self-similar column counts (messages).
+_UNITS = "units of the column"
+
+
 def _aspect(aspect: Any) -> float:
+    # any l0/w > 0: a column of n units reaches its boundary at every n (tan alpha_n = n w/l0);
+    # the constant-width T-Bar column needs l0/w >= 1 instead (tbar._aspect)
     return check_positive("aspect", aspect, "the column's aspect ratio l0 / w")
 
 
@@ -247,11 +254,9 @@ def uss_mass_parts(n: Any, aspect: float, eps: float = 0.0, *,
     -------
     USSMassRatio
     """
-    from .dbar import _eps, _orders
-
-    n = _orders(n, 1, "units of the column")
+    n = check_counts("n", n, 1, _UNITS)
     aspect = _aspect(aspect)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     unit = _unit(unit)
     nn = np.asarray(n, dtype=float)
     x = nn / aspect
@@ -300,13 +305,11 @@ def box_column_bar_mass(n: Any, length: float, width: float, f: float = 1.0,
     -------
     float or numpy.ndarray
     """
-    from .dbar import _material, _orders
-
-    n = _orders(n, 1, "units of the column")
+    n = check_counts("n", n, 1, _UNITS)
     length = check_positive("length", length, "the column length l0, m")
     width = check_positive("width", width, "the column width w, m")
     f = check_positive("f", f, "the load on each corner, N")
-    mat = _material("material", material)
+    mat, _ = check_materials(material)
     nn = np.asarray(n, dtype=float)
     m = 2 * nn * mat.c_bar * (width**2 + (length / nn) ** 2) \
         * (f**2 * (1 + (nn * width / length) ** 2)) ** 0.25
@@ -390,9 +393,7 @@ def uss_complexity(aspect: float, eps: float = 0.0, *, unit: str = "box",
     if n_max is None:
         n_max = max(8, math.ceil(2 * star) + 2)
     n_max = check_int("n_max", n_max, 1, "the largest number of units searched")
-    from .dbar import _eps
-
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     return optimal_complexity(lambda k: uss_mass_ratio(k, aspect, eps, unit=unit), n_max=n_max,
                               formula="(3.48)" if unit == "box" else "Sec. 3.4.2")
 
@@ -422,37 +423,34 @@ def uss_member_groups(n: int, aspect: float, f: float, length: float = 1.0, *,
     -------
     tuple of MemberGroup
     """
-    from .dbar import _bar_group, _material, _string_group
-
-    n = check_int("n", n, 1, "units of the column")
+    n = check_int("n", n, 1, _UNITS)
     aspect = _aspect(aspect)
     f = check_positive("f", f, "the load of a loaded node, N")
     length = check_positive("length", length, "the column length l0, m")
     unit = _unit(unit)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
+    mat, smat = check_materials(material, strings)
     width = length / aspect
     L = length / n
     x = n / aspect
     sec = math.sqrt(1 + x * x)
     if unit == "box":
-        groups = [_bar_group("bars", 2 * n, L * sec, f * sec, mat),
-                  _string_group("end verticals", 2, width, f * x, smat)]
+        groups = [bar_group("bars", 2 * n, L * sec, f * sec, mat),
+                  string_group("end verticals", 2, width, f * x, smat)]
         if n > 1:
-            groups.append(_string_group("inner verticals", n - 1, width, 2 * f * x, smat))
-        groups.append(_string_group("sides (unloaded case)", 2 * n, L, f, smat))
+            groups.append(string_group("inner verticals", n - 1, width, 2 * f * x, smat))
+        groups.append(string_group("sides (unloaded case)", 2 * n, L, f, smat))
         return tuple(groups)
     if unit == "dbar":
-        groups = [_bar_group("bars", 4 * n, L * sec / 2, f * sec / 2, mat),
-                  _string_group("axial strings (unloaded case)", 2 * n, L / 2, f, smat),
-                  _string_group("lateral strings", 2 * n, width / 2, f * x, smat)]
+        groups = [bar_group("bars", 4 * n, L * sec / 2, f * sec / 2, mat),
+                  string_group("axial strings (unloaded case)", 2 * n, L / 2, f, smat),
+                  string_group("lateral strings", 2 * n, width / 2, f * x, smat)]
     else:
-        groups = [_bar_group("axial bars", 2 * n, L / 2, f, mat),
-                  _bar_group("radial bars (unloaded case)", 2 * n, width / 2, f * x, mat),
-                  _string_group("strings (unloaded case)", 4 * n, L * sec / 2, f * sec / 2,
-                                smat)]
+        groups = [bar_group("axial bars", 2 * n, L / 2, f, mat),
+                  bar_group("radial bars (unloaded case)", 2 * n, width / 2, f * x, mat),
+                  string_group("strings (unloaded case)", 4 * n, L * sec / 2, f * sec / 2,
+                               smat)]
     if n > 1:
-        groups.append(_string_group("boundary strings", 2 * (n - 1), L, 0.0, smat))
+        groups.append(string_group("boundary strings", 2 * (n - 1), L, 0.0, smat))
     return tuple(groups)
 
 
@@ -502,7 +500,15 @@ def _uss_build(n: int, unit: str, length: float, width: float, f: float) -> Any:
 
 def _uss_reference(unit: str, length: float, f: float, material: Material) -> float:
     """The reference mass: two bars l0 x f (Box), one bar l0 x f (D-Bar, T-Bar), (3.7)."""
-    return (2.0 if unit == "box" else 1.0) * material.c_bar * length**2 * math.sqrt(f)
+    return (2.0 if unit == "box" else 1.0) * reference_mass(length, f, material)
+
+
+def _uss_inputs(aspect: Any, unit: Any, material: Any, strings: Any, eps: Any, length: Any
+                ) -> tuple[float, str, Material, Material, float, float, float]:
+    """The checked inputs of :func:`box_design` and :func:`check_box`, and the load (3.11)."""
+    aspect, unit = _aspect(aspect), _unit(unit)
+    mat, smat = check_materials(material, strings)
+    return (aspect, unit, mat, smat, *design_load(eps, length, mat, smat))
 
 
 def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
@@ -538,21 +544,12 @@ def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: flo
     -------
     DesignResult
     """
-    from .dbar import _eps, _material
-
-    aspect = _aspect(aspect)
-    eps = _eps(eps, positive=True)
-    unit = _unit(unit)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    length = check_positive("length", length, "the column length l0, m")
+    aspect, unit, mat, smat, eps, length, f = _uss_inputs(aspect, unit, material, strings, eps,
+                                                          length)
     if n is not None:
-        n = check_int("n", n, 1, "units of the column")
-    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
-    curve = uss_complexity(aspect, eps, unit=unit)
-    if n is not None and n > int(curve.n[-1]):
-        curve = uss_complexity(aspect, eps, unit=unit, n_max=n)
-    n_used = curve.optimal_n if n is None else n
+        n = check_int("n", n, 1, _UNITS)
+    curve, n_used = design_curve(lambda top: uss_complexity(aspect, eps, unit=unit, n_max=top),
+                                 n)
     width = length / aspect
     mu = float(uss_mass_ratio(n_used, aspect, eps, unit=unit))
     groups = uss_member_groups(n_used, aspect, f, length, unit=unit, material=mat,
@@ -606,16 +603,9 @@ def check_box(*, n: int = 3, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
     -------
     DesignCheck
     """
-    from .dbar import _eps, _material
-
-    n = check_int("n", n, 1, "units of the column")
-    aspect = _aspect(aspect)
-    eps = _eps(eps, positive=True)
-    unit = _unit(unit)
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
-    length = check_positive("length", length, "the column length l0, m")
-    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
+    n = check_int("n", n, 1, _UNITS)
+    aspect, unit, mat, smat, eps, length, f = _uss_inputs(aspect, unit, material, strings, eps,
+                                                          length)
     width = length / aspect
     s = _uss_build(n, unit, length, width, f)
     cases = _uss_cases(s, unit, f, width, math.atan(n / aspect))

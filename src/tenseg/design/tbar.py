@@ -36,14 +36,28 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material, load_for_epsilon
+from ..materials import STEEL, Material
 from ..validation import check_int, check_real
 from ._checks import (
+    DEG,
     check_angle,
+    check_angles,
     check_case,
+    check_counts,
+    check_epsilon,
+    check_material,
+    check_materials,
     check_positive,
     check_positive_values,
     check_radial_count,
+)
+from ._common import (
+    as_output,
+    design_curve,
+    design_load,
+    member_group,
+    reference_mass,
+    yield_cap,
 )
 from .complexity import ComplexityCurve, optimal_complexity
 from .result import DesignResult, MemberGroup
@@ -224,61 +238,18 @@ MAX_BUILD_MEMBERS = 5000
 #: Angle below which a planar T-Bar unit saves bar mass, 45 deg (book line 1596).
 PLANAR_ANGLE_LIMIT = math.pi / 4
 
-_DEG = 180.0 / math.pi
+#: What the order n of a T-Bar counts (messages).
+_ORDER = "order: number of T-Bar self-similar levels"
 
 
 def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
-    """Angles (rad) in (0, high): a float, or an array checked entry by entry.
-
-    Messages give the angle in degrees; a ``name`` ending in ``_deg`` was given
-    in degrees (converted by the caller), other names take radians.
-    """
-    why = (why or "string angle to the axis") + ("" if name.endswith("_deg")
-                                                 else " (angles in rad)")
-    if np.ndim(value) == 0:
-        try:
-            v = float(value) if not isinstance(value, bool | str | bytes) else math.nan
-        except (TypeError, ValueError):
-            v = math.nan
-        if not (math.isfinite(v) and 0.0 < v < high):
-            raise StructureError(
-                f"{name} = {_show_deg(value)} is outside (0, {high * _DEG:.6g}) deg: {why}")
-        return v
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be angles in rad; got {value!r}") from None
-    bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0.0) & (arr < high)))
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(
-            f"{name}[{k}] = {_show_deg(arr.ravel()[k])} is outside (0, {high * _DEG:.6g}) deg: "
-            f"{why}")
-    return arr
-
-
-def _show_deg(value: Any) -> str:
-    try:
-        return f"{float(value) * _DEG:.6g} deg"
-    except (TypeError, ValueError):
-        return repr(value)
-
-
-def _eps(value: Any, *, positive: bool = False) -> float:
-    """The string-to-bar parameter epsilon of (3.11): >= 0 (0 neglects the strings)."""
-    return check_real("eps", value, low=0.0, low_open=positive,
-                      hint="epsilon of (3.11), c_s sqrt(f) / (c_b l0)"
-                      + ("; > 0 for an optimal complexity" if positive else "; 0 drops strings"))
+    """Angles (rad) in (0, high), a float or an array: :func:`._checks.check_angles`."""
+    return check_angles(name, value, high, why or "string angle to the axis")
 
 
 def _levels(n: Any) -> Any:
     """n >= 1 as an int, or an int64 array of them (a complexity curve)."""
-    if np.ndim(n) == 0:
-        return check_int("n", n, 1, "order: number of T-Bar self-similar levels")
-    arr = np.asarray(n)
-    if arr.dtype.kind not in "iu" or arr.size == 0 or arr.min() < 1:
-        raise StructureError(f"n must be integers >= 1 (T-Bar levels); got {n!r}")
-    return arr.astype(np.int64)
+    return check_counts("n", n, 1, _ORDER)
 
 
 def _factors(N: int, printed: bool) -> tuple[float, float]:
@@ -352,7 +323,7 @@ def tbar_yield_volume(alpha: Any, t_hat: Any) -> Any:
     if np.ndim(t) and not np.all(np.isfinite(t) & (t >= 0)):
         raise StructureError(f"t_hat must be >= 0 (normalised string tension); got {t_hat!r}")
     out = 1.0 + 4.0 * t / np.cos(alpha)
-    return float(out) if np.ndim(out) == 0 else out
+    return as_output(out)
 
 
 class TBarMassRatio(NamedTuple):
@@ -416,7 +387,7 @@ def tbar_mass_parts(n: Any, alpha: Any, eps: float, *, N: int = 2,
     TBarMassRatio
     """
     n = _levels(n)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     a, b = _factors(N, printed)
     if np.ndim(alpha) == 0:
         alpha = _angles("alpha", alpha)
@@ -486,11 +457,11 @@ def tbar_unit_mass_ratio(alpha: Any, eps: float = 0.0, *, N: int = 2,
         Shaped like ``alpha``.
     """
     alpha = _angles("alpha", alpha)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     a, b = _factors(N, printed)
     t = np.tan(alpha)
     out = 0.5 * (a * t**2.5 + 1.0) + b * eps * (1.0 + t * t)
-    return float(out) if np.ndim(out) == 0 else out
+    return as_output(out)
 
 
 class TBarComplexity(NamedTuple):
@@ -549,7 +520,7 @@ def tbar_optimal_complexity(alpha: float, eps: float, *, N: int = 2,
     limit = tbar_angle_limit(N, printed=printed)
     alpha = _angles("alpha", alpha, limit,
                     f"a T-Bar with N = {N} saves mass only below this angle (tbar_angle_limit)")
-    eps = _eps(eps, positive=True)
+    eps = check_epsilon(eps, positive=True)
     tau, c = math.tan(alpha) ** 2.5, 1.0 + math.tan(alpha) ** 2
     power = math.log(2.0) * (1.0 - a * tau) / (b * eps * c)
     n_star = math.log2(power)
@@ -571,7 +542,7 @@ def tbar_member_counts(n: int, N: int = 2) -> dict[str, int]:
     dict
         ``axial``, ``radial``, ``bars``, ``strings``, ``members``.
     """
-    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+    n = check_int("n", n, 1, _ORDER)
     N = check_radial_count(N)
     units = 2**n - 1
     counts = {"axial": 2**n, "radial": N * units, "strings": 2 * N * units}
@@ -669,7 +640,7 @@ def tbar_two_load_bar_mass_ratio(alpha: Any, zeta: Any, *, with_prestress: bool 
     t = np.tan(alpha)
     radial = np.maximum(z, t) if with_prestress else z
     out = 0.5 * (np.sqrt(1.0 + z / (2.0 * t)) + t * t * np.sqrt(radial))
-    return float(out) if np.ndim(out) == 0 else out
+    return as_output(out)
 
 
 # ---------------------------------------------------------------------------
@@ -677,6 +648,8 @@ def tbar_two_load_bar_mass_ratio(alpha: Any, zeta: Any, *, with_prestress: bool 
 # ---------------------------------------------------------------------------
 
 def _aspect(aspect: Any) -> float:
+    # l0/w >= 1, not only > 0 as for the unit-self-similar columns (selfsimilar._aspect):
+    # the constant-width rule (3.22) starts from tan(alpha_1) = w/l0 <= 1
     return check_real("aspect", aspect, low=1.0,
                       hint="aspect = l0/w of the constant-width column; (3.22) needs w <= l0")
 
@@ -723,13 +696,13 @@ def constant_width_phi(n: Any, k: Any, aspect: float, eps: float) -> Any:
     """
     n = _levels(n)
     k = _levels(k) if np.ndim(k) else check_int("k", k, 1, "levels reaching the boundary")
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     z = math.sqrt(_aspect(aspect))
     nf, kf = np.asarray(n, dtype=float), np.asarray(k, dtype=float)
     bars = (np.exp2(1.5 * kf) - 1.0) / (2.0 * (2.0**1.5 - 1.0)) + np.exp2(-kf) - np.exp2(-nf)
     out = (np.exp2(-nf) + nf * eps + bars * z**-5
            + eps * z**-4 * ((4.0**kf - 1.0) / 3.0 + nf - kf))
-    return float(out) if np.ndim(out) == 0 else out
+    return as_output(out)
 
 
 def constant_width_mass_ratio(n: Any, aspect: float, eps: float, *, capped: bool = True) -> Any:
@@ -808,8 +781,7 @@ def tbar_yield_limit(f: float, length: float = 1.0, *, material: Material = STEE
     """
     f = check_positive("f", f, "the compressive design load f(l0), N")
     length = check_positive("length", length, "the column length l0, m")
-    if not isinstance(material, Material):
-        raise StructureError(f"material must be a tenseg.materials.Material; got {material!r}")
+    material = check_material("material", material)
     power = 2.0 * length * material.yield_strength / math.sqrt(
         math.pi * material.youngs_modulus * f)
     return math.log2(power)
@@ -821,14 +793,15 @@ def tbar_yield_limit(f: float, length: float = 1.0, *, material: Material = STEE
 
 def _yield_cap(yield_limit: float | None) -> tuple[int | None, str]:
     """limit_n and its reason from the real yield limit n** of (3.26)."""
-    if yield_limit is None:
-        return None, ""
-    n2 = check_real("yield_limit", yield_limit, hint="the real n** of (3.26)")
-    if n2 < 1.0:
+    limit_n, reason, n2 = yield_cap(yield_limit, equation="(3.26)", members="the axial bars",
+                                    formula="(3.17)", section="Sec. 3.2.4", symbol="n** = ",
+                                    hint="the real n** of (3.26)")
+    if n2 is not None and n2 < 1.0:
+        # a T-Bar search starts at n = 1 (n = 0 is no T-Bar), so the cap stays there, where
+        # a D-Bar (whose n = 0 is the bar itself) refuses the design (dbar._yield_cap)
         return 1, (f"n** = {n2:.4g} < 1 (3.26): the axial bars of every T-Bar yield before "
                    "they buckle; (3.17) overstates what n = 1 saves")
-    return math.floor(n2), (f"n <= n** = {n2:.4g} (3.26): beyond it the axial bars yield "
-                            "before they buckle and (3.17) does not apply (Sec. 3.2.4)")
+    return limit_n, reason
 
 
 def _n_max(n_max: int | None, *guesses: float) -> int:
@@ -873,7 +846,7 @@ def tbar_complexity(alpha: float, eps: float, *, N: int = 2, printed: bool = Fal
     ComplexityCurve
     """
     alpha = _angles("alpha", alpha)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     a, _ = _factors(N, printed)
     guess = math.nan
     if eps > 0 and a * math.tan(alpha) ** 2.5 < 1.0:
@@ -920,7 +893,7 @@ def constant_width_complexity(aspect: float, eps: float, *, capped: bool = True,
     ComplexityCurve
     """
     aspect = _aspect(aspect)
-    eps = _eps(eps)
+    eps = check_epsilon(eps)
     k = constant_width_levels(aspect)
     z = math.sqrt(aspect)
     guess = math.nan
@@ -1044,9 +1017,9 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
         best = tbar_design(alpha_deg=alpha_deg, eps=eps, N=N, aspect=aspect, material=material,
                            length=length, build=False).n
         n = max(1, min(int(best or 1), _largest_buildable(N)))
-    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
-    eps = _eps(eps, positive=True)
-    length = check_positive("length", length, "the column length l0, m")
+    n = check_int("n", n, 1, _ORDER)
+    material = check_material("material", material)
+    eps, length, f = design_load(eps, length, material)
     params: dict[str, Any] = {"n": n, "N": N, "eps": eps, "length": length,
                               "material": material.name}
     if aspect is not None:
@@ -1064,7 +1037,6 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
         params["alpha_deg"] = math.degrees(alpha)
         mu = tbar_mass_ratio(n, alpha, eps, N=N, printed=printed)
     params["printed"] = bool(printed)
-    f = load_for_epsilon(eps, length, bars=material)
     s = tbar(n, alphas, N=N, length=length, f=f)
     radial, _, strings = _member_levels(n, N)
     nb = s.n_bars
@@ -1077,7 +1049,7 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
         cases.append(solve_member_forces(s, loads=0, given=dict.fromkeys(mine.tolist(), t_bar),
                                          zero=zero))
     sized = size_members(s, material, cases=cases, bars="buckling")
-    closed = mu * material.c_bar * length**2 * math.sqrt(f)
+    closed = mu * reference_mass(length, f, material)
     note = ""
     if printed and N > 2:
         note = ("(3.27) as printed keeps the planar forces t = f/(2 cos a), f_v = f tan a on "
@@ -1124,9 +1096,7 @@ def tbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: 
     tuple of MemberGroup
         Radial bars and strings level by level, then the axial bars.
     """
-    from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
-
-    n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+    n = check_int("n", n, 1, _ORDER)
     N = check_radial_count(N)
     alphas = _angles("alpha", alpha)
     alphas = np.full(n, alphas) if np.ndim(alphas) == 0 else alphas
@@ -1134,25 +1104,18 @@ def tbar_member_groups(n: int, alpha: Any, f: float, length: float = 1.0, *, N: 
         raise StructureError(f"alpha has {alphas.size} angles; n = {n} levels need {n} or one")
     f = check_positive("f", f, "the compressive design load f(l0), N")
     length = check_positive("length", length, "the column length l0, m")
-    smat = material if strings is None else strings
-    i = np.arange(1, n + 1)
-    ell = length * np.exp2(-i)
+    mat, smat = check_materials(material, strings)
+    ell = length * np.exp2(-np.arange(1, n + 1))
     lv, fv = ell * np.tan(alphas), 2.0 * f * np.tan(alphas) / N
     s, t = ell / np.cos(alphas), f / (N * np.cos(alphas))
-    rv, mv = bar_radius_buckling(fv, lv, material), bar_mass_buckling(fv, lv, material)
-    rs = np.sqrt(t / (math.pi * smat.yield_strength))
-    ms = string_mass(t, s, smat)
     groups: list[MemberGroup] = []
-    for k in range(n):
+    for k in range(n):  # one pair of rows per level (n levels, not members)
         units = 2**k
-        groups.append(MemberGroup(f"radial bars l_v{k + 1}", "bar", N * units, float(lv[k]),
-                                  float(fv[k]), float(rv[k]), float(mv[k])))
-        groups.append(MemberGroup(f"strings s_{k + 1}", "string", 2 * N * units, float(s[k]),
-                                  float(t[k]), float(rs[k]), float(ms[k])))
-    la = length * 2.0**-n
-    groups.append(MemberGroup(f"axial bars l_{n}", "bar", 2**n, la, f,
-                              float(bar_radius_buckling(f, la, material)),
-                              float(bar_mass_buckling(f, la, material))))
+        groups.append(member_group(f"radial bars l_v{k + 1}", "bar", N * units, float(lv[k]),
+                                   float(fv[k]), mat))
+        groups.append(member_group(f"strings s_{k + 1}", "string", 2 * N * units, float(s[k]),
+                                   float(t[k]), smat))
+    groups.append(member_group(f"axial bars l_{n}", "bar", 2**n, length * 2.0**-n, f, mat))
     return tuple(groups)
 
 
@@ -1220,15 +1183,12 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
     (9, 0.0427)
     """
     N = check_radial_count(N)
-    eps = _eps(eps, positive=True)
-    length = check_positive("length", length, "the column length l0, m")
-    mat = _material("material", material)
-    smat = mat if strings is None else _material("strings", strings)
+    mat, smat = check_materials(material, strings)
+    eps, length, f = design_load(eps, length, mat, smat)
     if n is not None:
-        n = check_int("n", n, 1, "order: number of T-Bar self-similar levels")
+        n = check_int("n", n, 1, _ORDER)
     if n_max is not None:
         n_max = check_int("n_max", n_max, 2, "the largest T-Bar order of the curve")
-    f = load_for_epsilon(eps, length, bars=mat, strings=smat)
     n_y = tbar_yield_limit(f, length, material=mat)
     notes = [f"f(l0) = {f:.6g} N from eps = {eps:g} (3.11) on l0 = {length:g} m",
              "axial bars sized by Euler buckling (3.7) under f(l0) (loaded case); radial bars "
@@ -1245,15 +1205,14 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
                                  f"column (3.22)-(3.23) is planar; got N = {N}")
         aspect = _aspect(aspect)
         k = constant_width_levels(aspect)
-        curve = constant_width_complexity(aspect, eps, n_max=n_max, yield_limit=n_y)
-        if n is not None and n > int(curve.n[-1]):
-            curve = constant_width_complexity(aspect, eps, n_max=n, yield_limit=n_y)
-        n_used = curve.optimal_n if n is None else n
+        curve, n_used = design_curve(
+            lambda top: constant_width_complexity(aspect, eps, n_max=top, yield_limit=n_y), n,
+            n_max)
         alphas, _ = constant_width_angles(n_used, length, length / aspect)
         mu = float(constant_width_mass_ratio(n_used, aspect, eps))
         parameters |= {"aspect": aspect, "width": length / aspect, "k": k}
         notes.append(f"constant width w = l0/{aspect:g}: levels 1..{k} reach the boundary "
-                     f"(3.22), deeper levels keep alpha_1 = {alphas[0] * _DEG:.4g} deg")
+                     f"(3.22), deeper levels keep alpha_1 = {alphas[0] * DEG:.4g} deg")
         if curve.local_minima.size > 1:
             notes.append("mu_n has several local minima "
                          f"({', '.join(str(int(v)) for v in curve.local_minima)}): (3.23) is not "
@@ -1266,10 +1225,8 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
                         f"a T-Bar with N = {N} saves mass only below this angle "
                         + ("(book line 1596)" if N == 2 else "(tan alpha < (2/N)^(1/5), "
                                                              "ERRATA 12)"))
-        curve = tbar_complexity(alpha, eps, N=N, n_max=n_max, yield_limit=n_y)
-        if n is not None and n > int(curve.n[-1]):
-            curve = tbar_complexity(alpha, eps, N=N, n_max=n, yield_limit=n_y)
-        n_used = curve.optimal_n if n is None else n
+        curve, n_used = design_curve(
+            lambda top: tbar_complexity(alpha, eps, N=N, n_max=top, yield_limit=n_y), n, n_max)
         alphas = np.full(n_used, alpha)
         mu = float(tbar_mass_ratio(n_used, alpha, eps, N=N))
         parameters["alpha_deg"] = deg
@@ -1309,9 +1266,3 @@ def _largest_buildable(N: int) -> int:
         n += 1
     return n
 
-
-def _material(name: str, value: Any) -> Material:
-    if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material (e.g. tenseg.STEEL); got "
-                             f"{type(value).__name__}")
-    return value
