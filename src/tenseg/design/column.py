@@ -18,13 +18,11 @@ import numpy as np
 from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_int, check_positive
+from ._checks import check_counts, check_material, check_real_values
+from ._common import as_output as _out
+from ._common import design_curve, design_load, member_group, reference_mass
 from .prism import (
     PrismMassRatio,
-    _design_load,
-    _material_arg,
-    _member_group,
-    _out,
-    _real_values,
     check_aspect,
     check_bar_count,
     check_design_bar_count,
@@ -119,26 +117,14 @@ def column_bar_optimum(aspect: Any, p: int = 3) -> Any:
     return _out(2 * z2 / np.sqrt(3 * (1 + np.sin(np.pi / p))))
 
 
-def _check_units(n: Any) -> Any:
-    if np.ndim(n) == 0:
-        if isinstance(n, np.ndarray):  # a 0-d array from a vectorised caller
-            n = n.item()
-        return check_int("n", n, 1, "the number of units of a column")
-    try:
-        arr = np.asarray(n)
-        ok = arr.dtype.kind in "iu" or (arr.dtype.kind == "f" and bool(
-            np.all(np.isfinite(arr) & (arr == np.round(arr)))))
-    except (TypeError, ValueError):
-        ok = False
-    if not ok:
-        raise StructureError(f"n must be integers >= 1 (the number of units of a column); "
-                             f"got {n!r}")
-    bad = np.flatnonzero(np.asarray(arr).ravel() < 1)
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(f"n[{k}] = {arr.ravel()[k].item()!r}: n must be integers >= 1 (the "
-                             "number of units of a column)")
-    return arr.astype(float)
+#: What the n of a prism column counts (messages).
+_UNITS = "the number of units of a column"
+
+
+def _column_inputs(p: Any, aspect: Any) -> tuple[int, float]:
+    """Bars per unit p >= 3 and the aspect ratio l0/w > 0 of a column (scalars)."""
+    return (check_design_bar_count(p),
+            check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0"))
 
 
 def column_mass_ratio(n: Any, aspect: Any, eps: Any, *, p: int = 3,
@@ -179,10 +165,10 @@ def column_mass_ratio(n: Any, aspect: Any, eps: Any, *, p: int = 3,
     """
     p = check_design_bar_count(p)
     if continuous:
-        nn = np.asarray(_real_values("n", n, low=0.0, low_open=True,
-                                     hint="the number of units, continued to real values > 0"))
+        nn = np.asarray(check_real_values("n", n, low=0.0, low_open=True,
+                                          hint="the number of units, continued to real values > 0"))
     else:
-        nn = np.asarray(_check_units(n), dtype=float)
+        nn = np.asarray(check_counts("n", n, 1, _UNITS, whole_floats=True), dtype=float)
     z4 = np.asarray(check_aspect(aspect)) ** 2
     e = np.asarray(check_eps(eps))
     s = np.sin(np.pi / p)
@@ -252,8 +238,7 @@ def column_mass_ratios(aspect: float, eps: float, *, p: int = 3, n_max: int | No
     """
     from .complexity import optimal_complexity
 
-    p = check_design_bar_count(p)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0")
+    p, z2 = _column_inputs(p, aspect)
     e = check_eps(eps)
     if n_max is None:
         n_max = max(20, 2 * int(np.ceil(column_bar_optimum(z2, p))))
@@ -320,32 +305,28 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(material)
-    p = check_design_bar_count(p)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    mat = check_material("material", material)
+    p, z2 = _column_inputs(p, aspect)
+    e, l0, f = design_load(eps, length, mat)
     if n is not None:
-        n = check_int("n", n, 1, "the number of units of a column")
+        n = check_int("n", n, 1, _UNITS)
         if n_max is not None:
             n_max = max(check_int("n_max", n_max, 1, "the largest number of units searched"), n)
-    curve = column_mass_ratios(z2, e, p=p, n_max=n_max)
-    if n is not None and n > int(curve.n[-1]):
-        curve = column_mass_ratios(z2, e, p=p, n_max=n)
-    n_used = curve.optimal_n if n is None else n
+    curve, n_used = design_curve(lambda top: column_mass_ratios(z2, e, p=p, n_max=top), n, n_max)
     w = l0 / z2
     ln = l0 / n_used
     fd = prism_design_force_densities(p, f, ln)
     lens = prism_lengths(p, radius=w / 2, height=ln)
     ring_t = fd.gamma_b * lens.ring
     groups = [
-        _member_group("bars", "bar", n_used * p, lens.bar, fd.lambda_b * lens.bar, mat),
-        _member_group("vertical strings", "string", n_used * p, lens.vertical,
-                      fd.gamma_v * lens.vertical, mat),
-        _member_group("end rings", "string", 2 * p, lens.ring, ring_t, mat),
+        member_group("bars", "bar", n_used * p, lens.bar, fd.lambda_b * lens.bar, mat),
+        member_group("vertical strings", "string", n_used * p, lens.vertical,
+                     fd.gamma_v * lens.vertical, mat),
+        member_group("end rings", "string", 2 * p, lens.ring, ring_t, mat),
     ]
     if n_used > 1:
-        groups.append(_member_group("interior rings", "string", (n_used - 1) * p, lens.ring,
-                                    2 * ring_t, mat))
+        groups.append(member_group("interior rings", "string", (n_used - 1) * p, lens.ring,
+                                   2 * ring_t, mat))
     structure = None
     if build and n_used * p * 2 + (n_used + 1) * p <= COLUMN_BUILD_LIMIT:
         s, cases = _column_cases(n_used, p, l0, w, f)
@@ -391,14 +372,13 @@ def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULT
     """
     from .sizing import size_members
 
-    mat = _material_arg(material)
-    nn = check_int("n", n, 1, "the number of units of a column")
-    pp = check_design_bar_count(p)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    mat = check_material("material", material)
+    nn = check_int("n", n, 1, _UNITS)
+    pp, z2 = _column_inputs(p, aspect)
+    e, l0, f = design_load(eps, length, mat)
     s, cases = _column_cases(nn, pp, l0, l0 / z2, f)
     sized = size_members(s, mat, cases=cases)
-    numerical = sized.total_mass / (mat.c_bar * l0**2 * np.sqrt(f))
+    numerical = sized.total_mass / reference_mass(l0, f, mat)
     return DesignCheck.compare(
         "prism-column", {"n": nn, "p": pp, "aspect": z2, "eps": e, "material": mat.name,
                          "length": l0},

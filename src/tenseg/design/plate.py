@@ -11,16 +11,13 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_choice, check_int, check_positive, check_real
+from ._checks import check_counts, check_material, check_real_values
+from ._common import as_output as _out
+from ._common import design_curve, design_load, member_group, reference_mass
 from .prism import (
     PrismMassRatio,
-    _design_load,
-    _material_arg,
-    _member_group,
-    _out,
-    _real_values,
     check_eps,
     prism_design_force_densities,
     prism_lengths,
@@ -125,29 +122,20 @@ def hexagonal_plate_units(rings: int) -> int:
 
 
 def _check_rings(rings: Any) -> Any:
-    """Ring counts n_r >= 1: an int, or an int array."""
-    if np.ndim(rings) == 0:
-        if isinstance(rings, np.ndarray):  # a 0-d array from a vectorised caller
-            rings = rings.item()
-        return check_int("rings", rings, 1, "the number of rings of a hexagonal plate")
-    arr = np.asarray(rings)
-    ok = arr.dtype.kind in "iu" or (arr.dtype.kind == "f" and bool(
-        np.all(np.isfinite(arr) & (arr == np.round(arr)))))
-    if not ok:
-        raise StructureError(f"rings must be integers >= 1 (rings of a hexagonal plate); got "
-                             f"{rings!r}")
-    bad = np.flatnonzero(arr.ravel() < 1)
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(f"rings[{k}] = {arr.ravel()[k].item()!r}: rings must be integers >= 1 "
-                             "(rings of a hexagonal plate)")
-    return arr.astype(np.int64)
+    """Ring counts n_r >= 1: an int, or an int array (whole floats accepted)."""
+    return check_counts("rings", rings, 1, "rings of a hexagonal plate", whole_floats=True)
 
 
 def check_area_ratio(area_ratio: Any) -> Any:
     r"""The plate's area parameter :math:`A/\ell_0^2 = z^4 > 0` (a number or an array)."""
-    return _real_values("area_ratio", area_ratio, low=0.0, low_open=True,
-                        hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    return check_real_values("area_ratio", area_ratio, low=0.0, low_open=True,
+                             hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+
+
+def _area_ratio(area_ratio: Any) -> float:
+    """One area ratio A/l0^2 = z^4 > 0 (a design's; :func:`check_area_ratio` takes arrays)."""
+    return check_real("area_ratio", area_ratio, low=0.0, low_open=True,
+                      hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
 
 
 def plate_area_factor(rings: Any) -> Any:
@@ -209,11 +197,12 @@ def plate_mass_ratio(n: Any, area_ratio: Any, eps: Any, *, xi: Any) -> PrismMass
     -------
     PrismMassRatio
     """
-    nn = np.asarray(_real_values("n", n, low=1.0, hint="the number of prisms of a plate, >= 1"))
+    nn = np.asarray(check_real_values("n", n, low=1.0,
+                                      hint="the number of prisms of a plate, >= 1"))
     z4 = np.asarray(check_area_ratio(area_ratio))
     e = np.asarray(check_eps(eps))
-    x = np.asarray(_real_values("xi", xi, low=0.0, high=1.0, low_open=True,
-                                hint="the area factor of (3.62), 0 < xi <= 1"))
+    x = np.asarray(check_real_values("xi", xi, low=0.0, high=1.0, low_open=True,
+                                     hint="the area factor of (3.62), 0 < xi <= 1"))
     k = 2 + np.sqrt(3.0)
     bars = np.sqrt(3.0) / (nn**0.75 * np.pi**1.25) * (nn * np.pi + k * z4 / x) ** 1.25
     strings = e * (1 + k * z4 / (nn * np.pi * x))
@@ -309,8 +298,7 @@ def plate_mass_ratios(area_ratio: float, eps: float, *, rings_max: int | None = 
     """
     from .complexity import optimal_complexity
 
-    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
-                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    z4 = _area_ratio(area_ratio)
     e = check_eps(eps)
     if rings_max is None:
         n_c = 3 * (2 + np.sqrt(3.0)) * z4 / (2 * np.pi * PLATE_AREA_FACTOR_LIMIT)
@@ -383,29 +371,26 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(material)
-    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
-                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    mat = check_material("material", material)
+    z4 = _area_ratio(area_ratio)
+    e, l0, f = design_load(eps, length, mat)
     check_choice("topology", topology, ("A", "B"))
     if rings is not None:
         rings = _check_design_rings(rings)
         if rings_max is not None:
             rings_max = max(_check_design_rings(rings_max, "rings_max"), rings)
-    curve = plate_mass_ratios(z4, e, rings_max=rings_max)
-    if rings is not None and rings > int(curve.n[-1]):
-        curve = plate_mass_ratios(z4, e, rings_max=rings)
-    nr = curve.optimal_n if rings is None else rings
+    curve, nr = design_curve(lambda top: plate_mass_ratios(z4, e, rings_max=top), rings,
+                             rings_max)
     n = hexagonal_plate_units(nr)
     r = plate_unit_radius(nr, z4, l0)
     fd = prism_design_force_densities(3, f / n, l0)
     lens = prism_lengths(3, radius=r, height=l0)
     groups = (
-        _member_group("bars", "bar", 3 * n, lens.bar, fd.lambda_b * lens.bar, mat),
-        _member_group("bottom strings", "string", 3 * n, lens.ring, fd.gamma_b * lens.ring, mat),
-        _member_group("top strings", "string", 3 * n, lens.ring, fd.gamma_t * lens.ring, mat),
-        _member_group("vertical strings", "string", 3 * n, lens.vertical,
-                      fd.gamma_v * lens.vertical, mat),
+        member_group("bars", "bar", 3 * n, lens.bar, fd.lambda_b * lens.bar, mat),
+        member_group("bottom strings", "string", 3 * n, lens.ring, fd.gamma_b * lens.ring, mat),
+        member_group("top strings", "string", 3 * n, lens.ring, fd.gamma_t * lens.ring, mat),
+        member_group("vertical strings", "string", 3 * n, lens.vertical,
+                     fd.gamma_v * lens.vertical, mat),
     )
     structure = None
     if build and nr <= PLATE_BUILD_LIMIT:
@@ -454,15 +439,14 @@ def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_rati
     """
     from .sizing import size_members
 
-    mat = _material_arg(material)
+    mat = check_material("material", material)
     nr = _check_design_rings(rings)
-    z4 = check_real("area_ratio", area_ratio, low=0.0, low_open=True,
-                    hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    z4 = _area_ratio(area_ratio)
+    e, l0, f = design_load(eps, length, mat)
     check_choice("topology", topology, ("A", "B"))
     s, cases = _plate_cases(nr, topology, plate_unit_radius(nr, z4, l0), l0, f)
     sized = size_members(s, mat, cases=cases)
-    numerical = sized.total_mass / (mat.c_bar * l0**2 * np.sqrt(f))
+    numerical = sized.total_mass / reference_mass(l0, f, mat)
     return DesignCheck.compare(
         "plate", {"rings": nr, "area_ratio": z4, "eps": e, "material": mat.name, "length": l0,
                   "topology": topology},

@@ -28,6 +28,9 @@ import numpy as np
 from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_int, check_positive, check_real
+from ._checks import check_material, check_real_values
+from ._common import as_output as _out
+from ._common import design_load, member_group, reference_mass
 from .verification import DesignCheck, register_check
 
 if TYPE_CHECKING:
@@ -243,41 +246,6 @@ class PrismMassRatio(NamedTuple):
     total: Any
 
 
-def _out(x: Any) -> Any:
-    """A float for a 0-d result, the array otherwise (the shape of the inputs)."""
-    arr = np.asarray(x, dtype=float)
-    return float(arr) if arr.ndim == 0 else arr
-
-
-def _real_values(name: str, value: Any, *, low: float | None = None, high: float | None = None,
-                 low_open: bool = False, high_open: bool = False, hint: str = "") -> Any:
-    """A finite number, or an array of them, in the interval given; else a StructureError.
-
-    Scalars go through :func:`tenseg.validation.check_real`; for arrays the
-    message names the first offending element, its value and the interval.
-    """
-    if np.ndim(value) == 0:
-        return check_real(name, value, low=low, high=high, low_open=low_open,
-                          high_open=high_open, hint=hint)
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be numbers ({hint}); got {value!r}") from None
-    ok = np.isfinite(arr)
-    if low is not None:
-        ok &= (arr > low) if low_open else (arr >= low)
-    if high is not None:
-        ok &= (arr < high) if high_open else (arr <= high)
-    bad = np.flatnonzero(~ok.ravel())
-    if bad.size:
-        k = int(bad[0])
-        lo = "" if low is None else f"{low:g} {'<' if low_open else '<='} "
-        hi = "" if high is None else f" {'<' if high_open else '<='} {high:g}"
-        raise StructureError(f"{name}[{k}] = {arr.ravel()[k].item()!r} is outside {lo}{name}{hi} "
-                             f"({hint})")
-    return arr
-
-
 def check_design_bar_count(p: Any) -> int:
     """Bars p of a prism designed under load: an integer >= 3 (a 2-bar prism is planar)."""
     return check_int("p", p, 3, "the number of bars of a prism under a compressive load")
@@ -285,14 +253,14 @@ def check_design_bar_count(p: Any) -> int:
 
 def check_aspect(aspect: Any) -> Any:
     r"""The aspect ratio :math:`\ell_0/w = z^2 > 0` (a number or an array)."""
-    return _real_values("aspect", aspect, low=0.0, low_open=True,
-                        hint="the aspect ratio l0/w = z^2 of the design, > 0")
+    return check_real_values("aspect", aspect, low=0.0, low_open=True,
+                             hint="the aspect ratio l0/w = z^2 of the design, > 0")
 
 
 def check_eps(eps: Any) -> Any:
     r"""The string/bar parameter :math:`\epsilon \ge 0` of (3.11) (a number or an array)."""
-    return _real_values("eps", eps, low=0.0,
-                        hint="the string parameter epsilon of (3.11), >= 0")
+    return check_real_values("eps", eps, low=0.0,
+                             hint="the string parameter epsilon of (3.11), >= 0")
 
 
 def prism_loaded_twist_range(p: int) -> tuple[float, float]:
@@ -336,9 +304,9 @@ def check_loaded_twist(p: int, alpha: Any) -> Any:
             f"(pi/2 - pi/p, pi - 2pi/p] = ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg "
             f"for p = {p} (book line 262): at the lower bound (3.50) the prism cannot carry "
             "a crushing load, above the upper one the vertical strings would push")
-    a = _real_values("alpha", a, low=lo, high=hi + TWIST_TOL, low_open=True,
-                     hint=f"twist in ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad) "
-                          "for a loaded prism, book line 262")
+    a = check_real_values("alpha", a, low=lo, high=hi + TWIST_TOL, low_open=True,
+                          hint=f"twist in ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad) "
+                               "for a loaded prism, book line 262")
     return _out(np.minimum(a, hi))
 
 
@@ -380,8 +348,9 @@ def prism_lengths(p: int, alpha: Any = None, *, radius: float = 1.0,
         a: Any = prism_twist(p)
     else:
         lo, hi = prism_loaded_twist_range(p)
-        a = _real_values("alpha", alpha, low=lo - TWIST_TOL, high=hi + TWIST_TOL,
-                         hint=f"twist in [{np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad)")
+        a = check_real_values("alpha", alpha, low=lo - TWIST_TOL, high=hi + TWIST_TOL,
+                              hint=f"twist in [{np.degrees(lo):.6g}, {np.degrees(hi):.6g}] "
+                                   "deg (rad)")
     bar = np.sqrt(h**2 + 2 * r**2 * (1 - np.cos(np.asarray(a) + 2 * np.pi / p)))
     vert = np.sqrt(h**2 + 2 * r**2 * (1 - np.cos(a)))
     return PrismLengths(_out(bar), _out(vert), float(2 * r * np.sin(np.pi / p)))
@@ -610,38 +579,17 @@ def prism_mass_ratio(p: int, aspect: Any, eps: Any, *, alpha: Any = None,
 PRISM_DEFAULTS = {"eps": 0.001, "aspect": 5.0}
 
 
-def _material_arg(material: Any) -> Any:
-    from ..materials import Material
+def _design_inputs(p: Any, alpha_deg: Any, aspect: Any, eps: Any, length: Any, material: Any
+                   ) -> tuple[Material, int, float | None, float, float, float, float]:
+    """The checked inputs of :func:`prism_design` and :func:`check_prism`, and the load (3.11).
 
-    if not isinstance(material, Material):
-        raise StructureError(f"material must be a tenseg.Material (e.g. tenseg.STEEL); got "
-                             f"{type(material).__name__}")
-    return material
-
-
-def _design_load(eps: Any, length: Any, material: Any) -> tuple[float, float, float]:
-    r"""(eps, l0, f): the load :math:`f(\ell_0)` giving :math:`\epsilon` (3.11), eps > 0."""
-    from ..materials import load_for_epsilon
-
-    e = check_positive("eps", eps, "the string parameter epsilon of (3.11), > 0 for a design")
-    l0 = check_positive("length", length, "the length l0 of the design, m")
-    return e, l0, float(load_for_epsilon(e, l0, bars=material))
-
-
-def _member_group(name: str, kind: str, count: int, length: float, force: float,
-                  material: Any) -> Any:
-    """A MemberGroup sized as size_members sizes it: bars by Euler buckling, strings by yield."""
-    from .result import MemberGroup
-    from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
-
-    if kind == "bar":
-        radius = float(bar_radius_buckling(force, length, material))
-        mass = float(bar_mass_buckling(force, length, material))
-    else:
-        radius = float(np.sqrt(force / (np.pi * material.yield_strength)))
-        mass = float(string_mass(force, length, material))
-    return MemberGroup(name=name, kind=kind, count=int(count), length=float(length),
-                       force=float(force), radius=radius, mass=mass)
+    ``(material, p, twist or None, aspect z^2, eps, l0, f(l0))``.
+    """
+    mat = check_material("material", material)
+    p = check_design_bar_count(p)
+    alpha = _prism_twist_deg(p, alpha_deg)
+    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
+    return (mat, p, alpha, z2, *design_load(eps, length, mat))
 
 
 def _prism_twist_deg(p: int, alpha_deg: Any) -> float | None:
@@ -724,11 +672,7 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
     from .result import DesignResult
     from .sizing import size_members
 
-    mat = _material_arg(material)
-    p = check_design_bar_count(p)
-    alpha = _prism_twist_deg(p, alpha_deg)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    mat, p, alpha, z2, e, l0, f = _design_inputs(p, alpha_deg, aspect, eps, length, material)
     r = l0 / (2 * z2)
     mu = prism_mass_ratio(p, z2, e, alpha=alpha)
     notes: tuple[str, ...]
@@ -745,11 +689,11 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
         notes = ("exact loaded prism at the given twist (book line 262), bars by (1.1); no "
                  "prestress: off the twist (3.50) a minimal prism has no self-stress",)
     groups = (
-        _member_group("bars", "bar", p, ln.bar, fd.lambda_b * ln.bar, mat),
-        _member_group("bottom strings", "string", p, ln.ring, fd.gamma_b * ln.ring, mat),
-        _member_group("top strings", "string", p, ln.ring, fd.gamma_t * ln.ring, mat),
-        _member_group("vertical strings", "string", p, ln.vertical, fd.gamma_v * ln.vertical,
-                      mat),
+        member_group("bars", "bar", p, ln.bar, fd.lambda_b * ln.bar, mat),
+        member_group("bottom strings", "string", p, ln.ring, fd.gamma_b * ln.ring, mat),
+        member_group("top strings", "string", p, ln.ring, fd.gamma_t * ln.ring, mat),
+        member_group("vertical strings", "string", p, ln.vertical, fd.gamma_v * ln.vertical,
+                     mat),
     )
     structure = None
     if build:
@@ -793,14 +737,10 @@ def check_prism(*, p: int = 3, alpha_deg: float | None = None,
     """
     from .sizing import size_members
 
-    mat = _material_arg(material)
-    pp = check_design_bar_count(p)
-    alpha = _prism_twist_deg(pp, alpha_deg)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
-    e, l0, f = _design_load(eps, length, mat)
+    mat, pp, alpha, z2, e, l0, f = _design_inputs(p, alpha_deg, aspect, eps, length, material)
     s, cases = _prism_cases(pp, alpha, l0 / (2 * z2), l0, f)
     sized = size_members(s, mat, cases=cases)
-    numerical = sized.total_mass / (mat.c_bar * l0**2 * np.sqrt(f))
+    numerical = sized.total_mass / reference_mass(l0, f, mat)
     closed = prism_mass_ratio(pp, z2, e, alpha=alpha).total
     note = "" if alpha is None else "loaded case only: off (3.50) the prism has no self-stress"
     return DesignCheck.compare(
