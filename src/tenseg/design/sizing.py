@@ -39,6 +39,7 @@ from ..materials import STEEL, Material
 from ..results import Result
 from ..structure import Structure, as_structure
 from ..validation import check_choice, check_real
+from ._checks import check_material as _material
 
 __all__ = ["SizingResult", "bar_mass_buckling", "bar_mass_yield", "bar_radius_buckling",
            "hollow_bar_mass", "size_members", "string_mass"]
@@ -59,13 +60,6 @@ def _values(name: str, value: Any, what: str, *, allow_zero: bool = True) -> np.
         raise StructureError(f"{name}{where} is {arr.ravel()[k]!r}; it must be "
                              f"{'non-negative' if allow_zero else 'positive'} and finite ({what})")
     return arr
-
-
-def _material(name: str, value: Any) -> Material:
-    if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material (e.g. tenseg.STEEL); got "
-                             f"{type(value).__name__}")
-    return value
 
 
 def string_mass(force: Any, length: Any, material: Material = STEEL) -> Any:
