@@ -168,3 +168,28 @@ def test_registry_michell() -> None:
 def test_bad_input(call, match: str) -> None:
     with pytest.raises(StructureError, match=match):
         call()
+
+
+@pytest.mark.parametrize("q", [1, 3, 6])
+def test_loads_at_any_nodes(q: int) -> None:
+    """Theorem 4.1 (line 2786): loads at any free nodes balance with the recursion's forces;
+    the members in compression are the bars; loads on the foundation go to the supports."""
+    rng = np.random.default_rng(q)
+    idx = michell_node_index(q)
+    loads = {(i, k): complex(*rng.normal(size=2)) for i in range(q + 1)
+             for k in range(q + 1 - i)}
+    s = michell_topology(q, 0.2, 0.6, r0=1.5, loads=loads)
+    assert s.loads[0, idx[q, 0]] == pytest.approx(loads[(q, 0)].real)
+    scale = np.abs(s.force_density * s.lengths).max()
+    assert np.abs(free_dof_residual(s)).max() < 1e-12 * scale
+    assert np.all(s.force_density[: s.n_bars] < 0) and np.all(s.force_density[s.n_bars:] >= 0)
+
+
+def test_closed_forms_live_in_the_design_package() -> None:
+    """The generator re-exports tenseg.design.michell's closed forms under the old names."""
+    import tenseg.design.michell as dm
+    import tenseg.topologies as tp
+
+    for name in ("michell_angles", "michell_forces", "michell_node_index",
+                 "michell_parameters"):
+        assert getattr(tp, name) is getattr(dm, name)
