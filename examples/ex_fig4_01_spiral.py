@@ -73,7 +73,9 @@ def draw(out: dict[str, Any]) -> Any:
     for ell in range(Q):
         mid = 0.5 * (N[:, ell] + N[:, ell + 1])
         normal = np.array([N[1, ell + 1] - N[1, ell], N[0, ell] - N[0, ell + 1]])
-        ax.annotate(f"$p_{ell}$", mid - 0.04 * normal / np.linalg.norm(normal),
+        # above the line (towards 0), except p_0, whose upper side holds the beta arc
+        side = -0.045 if ell == 0 else 0.035
+        ax.annotate(f"$p_{ell}$", mid + side * normal / np.linalg.norm(normal),
                     ha="center", va="center", fontsize=11)
     for ell in range(Q + 1):
         ax.annotate(f"$\\mathbf{{n}}_{{0{ell}}}$", N[:, ell], textcoords="offset points",
