@@ -1,0 +1,475 @@
+r"""Helpers for the book's figures: off-screen rendering and mass-ratio curves.
+
+The Chapter 3 figures (Figs. 3.6-3.42 of Skelton & de Oliveira 2009) all plot a
+mass ratio
+
+.. math:: \mu_n = \frac{m_n}{m(\ell_0)}
+
+over a complexity n (self-similar iterations, units, rings) or over an angle,
+one curve per parameter value, with the optimum of each curve marked by an
+open square of the curve's colour.  :func:`plot_mass_ratio_curves` draws such a
+family of curves with its markers, legend and labels;
+:func:`render_figure` draws a figure off-screen and saves it atomically;
+:func:`drawn_figure`, :func:`example_figure`, :func:`labelled_lines` and
+:func:`marked_lines` let a test look at what a figure holds.
+
+matplotlib is imported only inside the functions: ``tenseg`` itself never
+needs it.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from typing import Any, NamedTuple
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ..errors import StructureError
+
+__all__ = [
+    "MU_LABEL",
+    "ORDER_LABEL",
+    "MarkedPoints",
+    "drawn_figure",
+    "example_figure",
+    "labelled_lines",
+    "marked_lines",
+    "plot_mass_ratio_curves",
+    "render_figure",
+    "use_headless_backend",
+]
+
+#: The y label of every mass-ratio figure of Chapter 3.
+MU_LABEL = "mass ratio $\\mu_n = m_n/m(\\ell_0)$"
+#: The x label of the self-similar (T-Bar, D-Bar) figures.
+ORDER_LABEL = "order n (self-similar iterations)"
+
+# Above this many integers on the x axis every integer tick would crowd the axis.
+_MAX_INTEGER_TICKS = 16
+
+
+def use_headless_backend() -> str:
+    """Select matplotlib's Agg backend unless a backend is already set up.
+
+    A backend counts as set up when the user chose one (``MPLBACKEND``, a
+    ``matplotlibrc``, :func:`matplotlib.use`) or when pyplot already resolved
+    one; that choice, an interactive one included, is kept.  Only when
+    matplotlib would still auto-select (and might open a window or fail on a
+    machine without a display) is Agg chosen.
+
+    Returns
+    -------
+    str
+        The name of the backend in use afterwards.
+    """
+    import matplotlib
+
+    try:
+        # matplotlib >= 3.10: None while the backend is still to be auto-selected
+        chosen = matplotlib.get_backend(auto_select=False)
+    except TypeError:  # matplotlib 3.8-3.9: the same test, through rcParams
+        chosen = getattr(matplotlib.rcParams, "_get_backend_or_none", lambda: None)()
+    if chosen is None:
+        matplotlib.use("Agg")
+    return str(matplotlib.get_backend())
+
+
+def render_figure(draw: Callable[..., Any], path: str | os.PathLike[str], *args: Any,
+                  **kwargs: Any) -> str:
+    """Draw a figure off-screen, save it atomically and close it.
+
+    Parameters
+    ----------
+    draw : callable
+        Called as ``draw(*args, **kwargs)``; returns a matplotlib Figure.
+    path : str or path-like
+        Where to save (the format follows the suffix; PNG without one).  The
+        file appears complete or not at all (:func:`tenseg.plot.save_figure`).
+    *args, **kwargs
+        Passed to ``draw``.
+
+    Returns
+    -------
+    str
+        ``path`` as a string.
+
+    Raises
+    ------
+    StructureError
+        If ``path`` is empty or its folder does not exist, or ``draw`` does not
+        return a Figure.
+    """
+    target = os.fspath(path)
+    if not isinstance(target, str) or not target:
+        raise StructureError(f"path = {target!r} is not admissible: a non-empty file name "
+                             "is needed to save the figure")
+    folder = os.path.dirname(os.path.abspath(target))
+    if not os.path.isdir(folder):
+        raise StructureError(f"path = {target!r} is not admissible: its folder {folder!r} "
+                             "does not exist")
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+    from matplotlib.figure import Figure
+
+    from .structure import save_figure
+
+    fig = draw(*args, **kwargs)
+    if not isinstance(fig, Figure):
+        raise StructureError(f"draw = {draw!r} returned {type(fig).__name__}, not a "
+                             "matplotlib Figure")
+    try:
+        save_figure(fig, target)
+    finally:
+        plt.close(fig)   # a loop over many figures must not keep them all alive
+    return target
+
+
+@contextmanager
+def drawn_figure(draw: Callable[..., Any], *args: Any, **kwargs: Any) -> Iterator[Any]:
+    """Draw a figure off-screen for inspection and close it afterwards.
+
+    ``with drawn_figure(draw, out) as fig: ax = fig.axes[0]`` - for tests that
+    check the lines a figure holds.  The backend is chosen as in
+    :func:`use_headless_backend`.
+    """
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+
+    fig = draw(*args, **kwargs)
+    try:
+        yield fig
+    finally:
+        plt.close(fig)
+
+
+@contextmanager
+def example_figure(main: Callable[[str], Any], draw: Callable[[Any], Any],
+                   path: str | os.PathLike[str]) -> Iterator[tuple[Any, Any]]:
+    """Run an example's ``main(path)``, check the file it saved, and draw its figure again.
+
+    For the tests of the ``examples/ex_*.py`` scripts:
+    ``with example_figure(main, draw, tmp_path / "f.png") as (out, ax): ...``
+    yields the numbers ``main`` returned and the first axes of ``draw(out)``,
+    and closes that figure afterwards.
+
+    Raises
+    ------
+    AssertionError
+        If ``main`` left no file, or an empty one, at ``path``.
+    """
+    target = os.fspath(path)
+    out = main(target)
+    if not os.path.isfile(target) or os.path.getsize(target) == 0:
+        raise AssertionError(f"main({target!r}) saved no figure (or an empty file) there")
+    with drawn_figure(draw, out) as fig:
+        yield out, fig.axes[0]
+
+
+def labelled_lines(ax: Any, prefix: str) -> list[Any]:
+    """The lines of ``ax`` whose legend label starts with ``prefix``, in drawing order."""
+    return [ln for ln in ax.lines if str(ln.get_label()).startswith(prefix)]
+
+
+def marked_lines(ax: Any, marker: str) -> list[Any]:
+    """The lines of ``ax`` drawn with ``marker`` that hold data, in drawing order.
+
+    Legend proxies (lines without data) are left out, so
+    ``marked_lines(ax, "s")`` are the optimum squares of
+    :func:`plot_mass_ratio_curves`.
+    """
+    return [ln for ln in ax.lines if ln.get_marker() == marker and len(ln.get_xdata())]
+
+
+class MarkedPoints(NamedTuple):
+    """Points marked on each curve of :func:`plot_mass_ratio_curves`, in its colour.
+
+    An immutable value (a named tuple: a drawing option, not a result).
+
+    Parameters
+    ----------
+    x : sequence
+        One entry per curve: the abscissa (a number or an array) of the points
+        on that curve, or None (or an empty array) for no point.
+    label : str
+        The one legend entry of these points (drawn in black).
+    y : sequence, optional
+        One entry per curve: the ordinates.  None (the default), or a None
+        entry, reads them off the curve (linear interpolation in n), which is
+        exact at integer n.
+    marker : str
+        matplotlib marker, e.g. ``"x"``, ``"^"``, ``"*"``, ``"o"``.
+    size : float
+        Marker size in points.
+    filled : bool
+        False draws open markers (``mfc="none"``).
+    """
+
+    x: Sequence[ArrayLike | None]
+    label: str
+    y: Sequence[ArrayLike | None] | None = None
+    marker: str = "x"
+    size: float = 6.0
+    filled: bool = True
+
+
+_Curve = tuple[np.ndarray, np.ndarray, "float | None", "float | None"]
+
+
+def _curve_data(curve: Any, name: str) -> _Curve:
+    """(n, mu, optimal n, optimal mu) of a ComplexityCurve or a 2- or 4-tuple."""
+    if hasattr(curve, "mass_ratio") and hasattr(curve, "n"):
+        raw: tuple[Any, ...] = (curve.n, curve.mass_ratio, getattr(curve, "optimal_n", None),
+                                getattr(curve, "optimal_mass_ratio", None))
+    elif isinstance(curve, (tuple, list)) and len(curve) in (2, 4):
+        raw = (*curve, None, None) if len(curve) == 2 else tuple(curve)
+    else:
+        raise StructureError(f"{name} = {type(curve).__name__} is not admissible: a "
+                             "ComplexityCurve, (n, mu) or (n, mu, optimal_n, optimal_mu) "
+                             "is needed")
+    n = np.asarray(raw[0], dtype=float).ravel()
+    mu = np.asarray(raw[1], dtype=float).ravel()
+    if n.shape != mu.shape or n.size == 0:
+        raise StructureError(f"{name} has {n.size} abscissae and {mu.size} mass ratios: "
+                             "the same positive number is needed")
+    if (raw[2] is None) != (raw[3] is None):
+        raise StructureError(f"{name}: optimal_n = {raw[2]!r} and optimal_mu = {raw[3]!r} "
+                             "must be given together or both be None")
+    opt_n = None if raw[2] is None else float(raw[2])
+    opt_mu = None if raw[3] is None else float(raw[3])
+    return n, mu, opt_n, opt_mu
+
+
+def _per_curve(value: Any, count: int, name: str) -> list[Any]:
+    """A scalar option repeated for every curve, or a sequence of one per curve."""
+    if value is None or isinstance(value, (str, bool, int, float)):
+        return [value] * count
+    items = list(value)
+    if len(items) != count:
+        raise StructureError(f"{name} has {len(items)} entries: one per curve ({count}) "
+                             "is needed")
+    return items
+
+
+def _points(x: ArrayLike | None, y: ArrayLike | None, n: np.ndarray,
+            mu: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    xs = np.atleast_1d(np.asarray([] if x is None else x, dtype=float))
+    ys = np.interp(xs, n, mu) if y is None else np.atleast_1d(np.asarray(y, dtype=float))
+    return xs, ys
+
+
+def plot_mass_ratio_curves(
+    ax: Any,
+    curves: Sequence[Any],
+    *,
+    labels: Sequence[str],
+    colors: Sequence[Any] | None = None,
+    styles: str | Sequence[str] = "-",
+    linewidths: float | Sequence[float] = 1.5,
+    marker: str | None = ".",
+    marker_size: float | None = None,
+    optimum: bool | Sequence[bool] = True,
+    optimum_label: str | Sequence[str] | None = "integer optimum $n^*$",
+    optimum_size: float = 8.0,
+    companions: Sequence[Any] | None = None,
+    companion_labels: str | Sequence[str] | None = None,
+    companion_style: str = "--",
+    companion_width: float = 1.0,
+    marks: Sequence[MarkedPoints] = (),
+    figsize: tuple[float, float] = (7.0, 4.8),
+    reference: float | None = 1.0,
+    reference_style: str = "--",
+    reference_label: str | None = None,
+    xlabel: str = ORDER_LABEL,
+    ylabel: str = MU_LABEL,
+    title: str | None = None,
+    title_size: float = 11.0,
+    xscale: str = "linear",
+    yscale: str = "linear",
+    xticks: str | Sequence[float] | None = "auto",
+    xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None,
+    legend: Mapping[str, Any] | None = None,
+) -> Any:
+    r"""Draw several mass-ratio curves :math:`\mu_n` with their optima, as in Figs. 3.6-3.42.
+
+    Each curve is drawn in its colour, then its companion (a second curve of
+    the same colour, e.g. the dashed :math:`\phi(n, n)` of Fig. 3.11 or the
+    T-Bar of Fig. 3.20), then its :class:`MarkedPoints`, then its optimum as an
+    open square.  Markers that mean the same on every curve get one legend
+    entry in black (a proxy that is not an artist of ``ax``), after the labelled
+    artists already on ``ax`` (draw a labelled guide line or area first to list
+    it first).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes or None
+        Where to draw; None draws on a new figure of size ``figsize`` (inches)
+        and lays it out (``tight_layout``) at the end.
+    curves : sequence
+        Each a :class:`~tenseg.design.complexity.ComplexityCurve` (its
+        ``n``, ``mass_ratio``, ``optimal_n``, ``optimal_mass_ratio``), a tuple
+        ``(n, mu, optimal_n, optimal_mu)``, or ``(n, mu)`` (no optimum).  The
+        abscissa need not be an integer (an angle, an aspect ratio).
+    labels : sequence of str
+        One legend label per curve.
+    colors : sequence, optional
+        One matplotlib colour per curve; default ``"C0"``, ``"C1"``, ...
+    styles, linewidths : str or float, or one per curve
+        Line style and width of the curves.
+    marker, marker_size : optional
+        Marker on every point of the curves (None: a plain line).
+    optimum : bool or one per curve
+        Whether to mark the optimum (where the curve has one).
+    optimum_label : str, sequence of str, or None
+        A str: one legend entry for all squares; a sequence: a label per
+        square (one per curve); None: no legend entry.
+    optimum_size : float
+        Size of the squares in points.
+    companions : sequence, optional
+        One per curve (or None for none): a second curve in the same colour,
+        drawn with ``companion_style`` and ``companion_width``, without optimum.
+    companion_labels : str, sequence of str, or None
+        As ``optimum_label``, for the companions.
+    marks : sequence of MarkedPoints
+        Further points on the curves (stationary points, limits, local minima).
+    reference : float or None
+        A horizontal guide (grey, ``reference_style``) at this mass ratio; the
+        default 1 is "as heavy as the reference bar".  None: no guide.
+    reference_label : str, optional
+        Legend entry of the guide.
+    xlabel, ylabel, title, title_size : optional
+        Axis labels and title (the title should cite the book's figure).
+    xscale, yscale : str
+        ``"linear"`` or ``"log"``.
+    xticks : "auto", None or a sequence
+        ``"auto"``: every integer of the first curve when it has at most 16
+        integer abscissae, else matplotlib's integer locator (linear axes only);
+        None: matplotlib's default; a sequence: those ticks.
+    xlim, ylim : (float, float), optional
+        Axis limits.
+    legend : mapping, optional
+        Keyword arguments of :meth:`~matplotlib.axes.Axes.legend`
+        (``fontsize`` defaults to 8).  ``{"show": False}`` draws no legend;
+        ``{"below": k}`` puts it under the axes in k columns.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on (``ax.figure`` is the figure).  Each curve's lines
+        follow one another in ``ax.lines`` (curve, companion, marks, square),
+        so find the curves by label (:func:`labelled_lines`).
+
+    Raises
+    ------
+    StructureError
+        If a curve is not one of the forms above, or a per-curve option does not
+        have one entry per curve.
+    """
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import MaxNLocator
+
+    count = len(curves)
+    if count == 0:
+        raise StructureError("curves = [] is not admissible: at least one curve is needed")
+    data = [_curve_data(c, f"curves[{j}]") for j, c in enumerate(curves)]
+    names = _per_curve([labels] if isinstance(labels, str) else labels, count, "labels")
+    cols = _per_curve(colors, count, "colors") if colors is not None else [
+        f"C{j % 10}" for j in range(count)]
+    line_styles = _per_curve(styles, count, "styles")
+    widths = _per_curve(linewidths, count, "linewidths")
+    show_opt = _per_curve(optimum, count, "optimum")
+    opt_labels = (_per_curve(optimum_label, count, "optimum_label")
+                  if optimum_label is not None and not isinstance(optimum_label, str)
+                  else None)
+    partners = [None] * count if companions is None else _per_curve(
+        companions, count, "companions")
+    partner_data = [None if p is None else _curve_data(p, f"companions[{j}]")
+                    for j, p in enumerate(partners)]
+    partner_labels = (_per_curve(companion_labels, count, "companion_labels")
+                      if companion_labels is not None and not isinstance(companion_labels, str)
+                      else None)
+    for k, mk in enumerate(marks):
+        _per_curve(mk.x, count, f"marks[{k}].x")
+        if mk.y is not None:
+            _per_curve(mk.y, count, f"marks[{k}].y")
+
+    if isinstance(xticks, str) and xticks != "auto":
+        raise StructureError(f"xticks = {xticks!r} is not admissible: 'auto', None or a "
+                             "sequence of ticks is needed")
+
+    fresh = ax is None
+    if fresh:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=figsize)
+    for j, (n, mu, opt_n, opt_mu) in enumerate(data):
+        color = cols[j]
+        style: dict[str, Any] = {} if marker is None else {"marker": marker}
+        if marker_size is not None:
+            style["ms"] = marker_size
+        ax.plot(n, mu, line_styles[j], color=color, lw=widths[j], label=names[j], **style)
+        partner = partner_data[j]
+        if partner is not None:
+            ax.plot(partner[0], partner[1], companion_style, color=color, lw=companion_width,
+                    label=partner_labels[j] if partner_labels else "_nolegend_")
+        for mk in marks:
+            xs, ys = _points(mk.x[j], None if mk.y is None else mk.y[j], n, mu)
+            if xs.size:
+                ax.plot(xs, ys, mk.marker, ms=mk.size, color=color, ls="none",
+                        mfc=color if mk.filled else "none", mew=1.5, label="_nolegend_")
+        if show_opt[j] and opt_n is not None:
+            ax.plot([opt_n], [opt_mu], "s", ms=optimum_size, mfc="none", mew=1.5, color=color,
+                    label=opt_labels[j] if opt_labels else "_nolegend_")
+
+    # after the curves: ax.lines[0] is the first curve
+    if reference is not None:
+        ax.axhline(reference, color="0.4", lw=0.8, ls=reference_style,
+                   label=reference_label or "_nolegend_")
+
+    # One black proxy per kind of marker: the legend explains the symbol once.
+    proxies = []
+    if isinstance(companion_labels, str) and any(p is not None for p in partner_data):
+        proxies.append(Line2D([], [], color="k", ls=companion_style, lw=companion_width,
+                              label=companion_labels))
+    if isinstance(optimum_label, str) and any(show_opt):
+        proxies.append(Line2D([], [], color="k", marker="s", ls="none", mfc="none", mew=1.5,
+                              label=optimum_label))
+    for mk in marks:
+        proxies.append(Line2D([], [], color="k", marker=mk.marker, ls="none",
+                              mfc="k" if mk.filled else "none", label=mk.label))
+
+    ax.set_xscale(xscale)
+    ax.set_yscale(yscale)
+    if isinstance(xticks, str):
+        n0 = data[0][0]
+        if xscale == "linear" and np.all(n0 == np.round(n0)):
+            if n0.size <= _MAX_INTEGER_TICKS:
+                ax.set_xticks(n0)
+            else:
+                # round steps (1, 2, 5, 10 times a power of ten) read best on an n axis
+                ax.xaxis.set_major_locator(MaxNLocator(integer=True, steps=[1, 2, 5, 10]))
+    elif xticks is not None:
+        ax.set_xticks(list(xticks))
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title, fontsize=title_size)
+    ax.grid(alpha=0.3, which="both" if "log" in (xscale, yscale) else "major")
+    options = {"fontsize": 8, **(legend or {})}
+    below = options.pop("below", None)
+    if below is not None:   # under the axes, in columns: room for long labels
+        options = {"loc": "upper center", "bbox_to_anchor": (0.5, -0.13), "ncol": below,
+                   **options}
+    if options.pop("show", True):
+        handles, texts = ax.get_legend_handles_labels()
+        ax.legend(handles + proxies, texts + [p.get_label() for p in proxies], **options)
+    if fresh:
+        ax.figure.tight_layout()
+    return ax
