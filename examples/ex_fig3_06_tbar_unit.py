@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.tbar import tbar_unit_mass_ratio
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = (0.0, 0.001, 0.01, 0.05, 0.1, 0.2)
 EXAMPLE = (math.degrees(math.atan(0.25)), 0.001)      # Example 3.1: alpha_1 (deg), eps
@@ -27,26 +28,18 @@ EXAMPLE = (math.degrees(math.atan(0.25)), 0.001)      # Example 3.1: alpha_1 (de
 
 def draw(out: dict[str, np.ndarray]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    alpha_deg = out["alpha_deg"]
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    for eps in EPS:
-        ax.plot(alpha_deg, out[f"eps={eps:g}"], label=f"$\\epsilon$ = {eps:g}")
-    ax.plot(*out["example_3_1"], "ks", ms=8, mfc="none", mew=1.5,
-            label="Example 3.1: $\\tan\\alpha_1$ = 0.25, $\\epsilon$ = 0.001")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
+    ax = plot_mass_ratio_curves(
+        None, [(out["alpha_deg"], out[f"eps={eps:g}"]) for eps in EPS],
+        labels=[f"$\\epsilon$ = {eps:g}" for eps in EPS], marker=None,
+        xlabel="string angle $\\alpha_1$ (deg)", ylabel="mass ratio $\\mu_1 = m/m(\\ell_0)$",
+        title="T-Bar unit: $\\mu_1$ versus $\\alpha_1$, (3.10) (book Fig. 3.6)", title_size=12,
+        xlim=(0, 50), ylim=(0.45, 1.6), legend={"show": False})
     ax.axvline(45.0, color="0.4", lw=0.8, ls=":")
     ax.text(45.3, 0.56, "45°", color="0.3")
-    ax.set_xlabel("string angle $\\alpha_1$ (deg)")
-    ax.set_ylabel("mass ratio $\\mu_1 = m/m(\\ell_0)$")
-    ax.set_title("T-Bar unit: $\\mu_1$ versus $\\alpha_1$, (3.10) (book Fig. 3.6)")
-    ax.set_xlim(0, 50)
-    ax.set_ylim(0.45, 1.6)
-    ax.grid(alpha=0.3)
+    ax.plot(*out["example_3_1"], "ks", ms=8, mfc="none", mew=1.5,
+            label="Example 3.1: $\\tan\\alpha_1$ = 0.25, $\\epsilon$ = 0.001")
     ax.legend(fontsize=8, loc="upper left")
-    fig.tight_layout()
-    return fig
+    return ax.figure
 
 
 def main(path: str | None = None) -> dict[str, np.ndarray]:
@@ -57,16 +50,7 @@ def main(path: str | None = None) -> dict[str, np.ndarray]:
     out["example_3_1"] = np.array([EXAMPLE[0],
                                    tbar_unit_mass_ratio(math.radians(EXAMPLE[0]), EXAMPLE[1])])
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
@@ -82,22 +66,15 @@ def test_fig3_06_numbers():
 
 
 def test_fig3_06_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_06.png") as (out, ax):
+        lines = [ln for ln in ax.lines if not ln.get_label().startswith("_")]
+        assert [ln.get_label() for ln in lines[:len(EPS)]] == [f"$\\epsilon$ = {e:g}" for e in EPS]
+        np.testing.assert_array_equal(lines[1].get_ydata(), out["eps=0.001"])
+        assert lines[-1].get_marker() == "s" and "Example 3.1" in lines[-1].get_label()
+        assert "Fig. 3.6" in ax.get_title() and "alpha" in ax.get_xlabel()
 
-    path = tmp_path / "fig3_06.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    lines = [ln for ln in ax.lines if not ln.get_label().startswith("_")]
-    assert [ln.get_label() for ln in lines[:len(EPS)]] == [f"$\\epsilon$ = {e:g}" for e in EPS]
-    np.testing.assert_array_equal(lines[1].get_ydata(), out["eps=0.001"])
-    assert lines[-1].get_marker() == "s" and "Example 3.1" in lines[-1].get_label()
-    assert "Fig. 3.6" in ax.get_title() and "alpha" in ax.get_xlabel()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

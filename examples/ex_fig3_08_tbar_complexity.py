@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.tbar import tbar_complexity, tbar_optimal_complexity
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 EPS = 0.05
 ALPHAS_DEG = (5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
@@ -35,44 +36,22 @@ def main(path: str | None = None) -> dict[str, Any]:
                     "optimal_mu": curve.optimal_mass_ratio, "n_star": star.continuous,
                     "mu_star": star.mass_ratio, "floor": star.floor}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    n = out["n"]
-    for deg in ALPHAS_DEG:
-        c = out[deg]
-        (line,) = ax.plot(n, c["mu"], "-", marker=".", label=f"$\\alpha$ = {deg:g}°")
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=8, mfc="none", mew=1.5,
-                color=line.get_color())
-        ax.plot(c["n_star"], c["mu_star"], "x", ms=6, color=line.get_color())
-    ax.plot([], [], "ks", mfc="none", label="integer optimum $n^*$")
-    ax.plot([], [], "kx", label="stationary point (3.20)")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xlabel("order n (self-similar iterations)")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"T-Bar, constant $\\alpha$: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, (3.17) "
-                 "(book Fig. 3.8)", fontsize=11)
-    ax.set_xticks(n)
-    ax.set_ylim(0, 1.05)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, ncol=2, loc="upper right")
-    fig.tight_layout()
-    return fig
+    n, cs = out["n"], [out[deg] for deg in ALPHAS_DEG]
+    ax = plot_mass_ratio_curves(
+        None, [(n, c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        figsize=(7, 4.8), labels=[f"$\\alpha$ = {deg:g}°" for deg in ALPHAS_DEG],
+        marks=[MarkedPoints([c["n_star"] for c in cs], "stationary point (3.20)",
+                            y=[c["mu_star"] for c in cs])],
+        title=f"T-Bar, constant $\\alpha$: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, (3.17) "
+              "(book Fig. 3.8)",
+        ylim=(0, 1.05), legend={"ncol": 2, "loc": "upper right"})
+    return ax.figure
 
 
 def test_fig3_08_numbers():
@@ -92,24 +71,15 @@ def test_fig3_08_numbers():
 
 
 def test_fig3_08_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    path = tmp_path / "fig3_08.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$\\alpha$")]
-    assert len(curves) == len(ALPHAS_DEG)
-    np.testing.assert_array_equal(curves[2].get_ydata(), out[15.0]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    assert [int(ln.get_xdata()[0]) for ln in squares] == [out[d]["optimal_n"]
-                                                          for d in ALPHAS_DEG]
-    assert "Fig. 3.8" in ax.get_title()
-    plt.close(fig)
+    with example_figure(main, draw, tmp_path / "fig3_08.png") as (out, ax):
+        curves = labelled_lines(ax, "$\\alpha$")
+        assert len(curves) == len(ALPHAS_DEG)
+        np.testing.assert_array_equal(curves[2].get_ydata(), out[15.0]["mu"])
+        assert [int(ln.get_xdata()[0]) for ln in marked_lines(ax, "s")] == [
+            out[d]["optimal_n"] for d in ALPHAS_DEG]
+        assert "Fig. 3.8" in ax.get_title()
 
 
 if __name__ == "__main__":

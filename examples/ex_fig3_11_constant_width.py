@@ -22,6 +22,7 @@ from tenseg.design.tbar import (
     constant_width_levels,
     constant_width_mass_ratio,
 )
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 EPS = 0.001
 ASPECTS = (2.3, 5.0, 10.0, 20.0, 50.0)
@@ -37,46 +38,25 @@ def main(path: str | None = None) -> dict[str, Any]:
             n, aspect, EPS, capped=False), "k": constant_width_levels(aspect),
             "optimal_n": c.optimal_n, "optimal_mu": c.optimal_mass_ratio}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7.5, 5.2))
-    n = out["n"]
-    for j, aspect in enumerate(ASPECTS):
-        c, color = out[aspect], f"C{j}"
-        ax.plot(n, c["mu"], "-", marker=".", color=color,
-                label=f"$\\ell_0/w$ = {aspect:g} (k = {c['k']})")
-        ax.plot(n, c["phi_nn"], "--", color=color, lw=1)
-        ax.plot(c["k"], c["mu"][c["k"] - 1], "*", ms=11, color=color)
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=8, mfc="none", mew=1.5, color=color)
-    ax.plot([], [], "k--", lw=1, label="$\\phi(n, n)$: all levels on the boundary")
-    ax.plot([], [], "k*", ms=9, label="n = k")
-    ax.plot([], [], "ks", mfc="none", label="optimum $n^*$")
-    ax.set_yscale("log")
-    ax.set_ylim(0.01, 1.5)
-    ax.set_xticks(n)
-    ax.set_xlabel("order n (self-similar iterations)")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Constant-width T-Bar column: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, (3.23)"
-                 " (book Fig. 3.11)", fontsize=10.5)
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
-    fig.tight_layout()
-    return fig
+    n, cs = out["n"], [out[aspect] for aspect in ASPECTS]
+    ax = plot_mass_ratio_curves(
+        None, [(n, c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        figsize=(7.5, 5.2),
+        labels=[f"$\\ell_0/w$ = {a:g} (k = {c['k']})" for a, c in zip(ASPECTS, cs, strict=True)],
+        companions=[(n, c["phi_nn"]) for c in cs],
+        companion_labels="$\\phi(n, n)$: all levels on the boundary",
+        marks=[MarkedPoints([c["k"] for c in cs], "n = k", marker="*", size=11)],
+        optimum_label="optimum $n^*$", reference=None, yscale="log", ylim=(0.01, 1.5),
+        title=f"Constant-width T-Bar column: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, (3.23)"
+              " (book Fig. 3.11)", title_size=10.5,
+        legend={"below": 3})
+    return ax.figure
 
 
 def test_fig3_11_numbers():
@@ -92,23 +72,16 @@ def test_fig3_11_numbers():
 
 
 def test_fig3_11_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_11.png") as (out, ax):
+        solid = labelled_lines(ax, "$\\ell_0/w$")
+        assert len(solid) == len(ASPECTS)
+        np.testing.assert_array_equal(solid[2].get_ydata(), out[10.0]["mu"])
+        squares = marked_lines(ax, "s")
+        assert [int(ln.get_xdata()[0]) for ln in squares] == [9] * len(ASPECTS)
+        assert ax.get_yscale() == "log" and "Fig. 3.11" in ax.get_title()
 
-    path = tmp_path / "fig3_11.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    solid = [ln for ln in ax.lines if ln.get_label().startswith("$\\ell_0/w$")]
-    assert len(solid) == len(ASPECTS)
-    np.testing.assert_array_equal(solid[2].get_ydata(), out[10.0]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    assert [int(ln.get_xdata()[0]) for ln in squares] == [9] * len(ASPECTS)
-    assert ax.get_yscale() == "log" and "Fig. 3.11" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ from tenseg.design.tbar import (
     constant_width_levels,
     constant_width_mass_ratio,
 )
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 ASPECT = 10.0
 EPS = (0.001, 0.005, 0.01, 0.02, 0.05)
@@ -41,49 +42,29 @@ def main(path: str | None = None) -> dict[str, Any]:
                     "optimal_n": c.optimal_n, "optimal_mu": c.optimal_mass_ratio,
                     "local_minima": c.local_minima}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7.5, 5.4))
-    n, k = out["n"], out["k"]
-    for eps in EPS:
-        c, color = out[eps], COLORS[eps]
-        ax.plot(n, c["mu"], "-", marker=".", color=color, label=f"$\\epsilon$ = {eps:g}")
-        ax.plot(n, c["phi_nn"], "--", color=color, lw=1)
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=9, mfc="none", mew=1.5, color=color)
-        local = [m for m in c["local_minima"] if m != c["optimal_n"]]
-        if local:
-            ax.plot(local, c["mu"][np.asarray(local) - 1], "o", ms=11, mfc="none", mew=1.5,
-                    color=color)
+    n, k, cs = out["n"], out["k"], [out[eps] for eps in EPS]
+    # a local minimum that is not the optimum: the zero slope that misleads (Example 3.6)
+    local = [[m for m in c["local_minima"] if m != c["optimal_n"]] for c in cs]
+    ax = plot_mass_ratio_curves(
+        None, [(n, c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs], figsize=(7.5, 5.4),
+        labels=[f"$\\epsilon$ = {eps:g}" for eps in EPS], colors=[COLORS[e] for e in EPS],
+        companions=[(n, c["phi_nn"]) for c in cs], companion_labels="$\\phi(n, n)$",
+        optimum_label="optimum $n^*$", optimum_size=9, reference=None,
+        marks=[MarkedPoints(local, "local, not global minimum", marker="o", size=11,
+                            filled=False)],
+        ylim=(0, 0.7),
+        title=f"Constant-width T-Bar column: $\\mu_n$ versus n, $\\ell_0/w$ = {ASPECT:g}, "
+              "(3.23) (book Fig. 3.12)", title_size=10.5,
+        legend={"below": 4})
     ax.axvline(k, color="0.4", lw=0.8, ls=":")
     ax.text(k + 0.08, 0.015, f"n = k = {k}", color="0.3", fontsize=9)
-    ax.plot([], [], "k--", lw=1, label="$\\phi(n, n)$")
-    ax.plot([], [], "ks", mfc="none", label="optimum $n^*$")
-    ax.plot([], [], "ko", mfc="none", label="local, not global minimum")
-    ax.set_ylim(0, 0.7)
-    ax.set_xticks(n)
-    ax.set_xlabel("order n (self-similar iterations)")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Constant-width T-Bar column: $\\mu_n$ versus n, $\\ell_0/w$ = {ASPECT:g}, "
-                 "(3.23) (book Fig. 3.12)", fontsize=10.5)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=4)
-    fig.tight_layout()
-    return fig
+    return ax.figure
 
 
 def test_fig3_12_numbers():
@@ -98,24 +79,17 @@ def test_fig3_12_numbers():
 
 
 def test_fig3_12_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_12.png") as (out, ax):
+        solid = labelled_lines(ax, "$\\epsilon$")
+        assert [ln.get_color() for ln in solid[-2:]] == ["green", "red"]
+        np.testing.assert_array_equal(solid[3].get_ydata(), out[0.02]["mu"])
+        circles = marked_lines(ax, "o")
+        assert len(circles) == 1 and list(circles[0].get_xdata()) == [3]
+        assert circles[0].get_color() == "green"
+        assert "Fig. 3.12" in ax.get_title()
 
-    path = tmp_path / "fig3_12.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    solid = [ln for ln in ax.lines if ln.get_label().startswith("$\\epsilon$")]
-    assert [ln.get_color() for ln in solid[-2:]] == ["green", "red"]
-    np.testing.assert_array_equal(solid[3].get_ydata(), out[0.02]["mu"])
-    circles = [ln for ln in ax.lines if ln.get_marker() == "o" and len(ln.get_xdata())]
-    assert len(circles) == 1 and list(circles[0].get_xdata()) == [3]
-    assert circles[0].get_color() == "green"
-    assert "Fig. 3.12" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

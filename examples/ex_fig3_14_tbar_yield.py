@@ -21,6 +21,7 @@ import numpy as np
 
 from tenseg.design.tbar import constant_width_complexity, tbar_yield_limit
 from tenseg.materials import STEEL, load_for_epsilon
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 ASPECT = 10.0
 LENGTH = 1.0
@@ -42,16 +43,7 @@ def main(path: str | None = None) -> dict[str, Any]:
                     "optimal_n": c.optimal_n, "optimal_mu": c.optimal_mass_ratio,
                     "buckling_optimal_n": free.optimal_n, "limit_n": c.limit_n}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
@@ -60,31 +52,26 @@ def draw(out: dict[str, Any]) -> Any:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.5, 5.4))
-    n = out["n"]
+    n, cs = out["n"], [out[eps] for eps in EPS]
     top = 0.7
-    locus = sorted((out[e]["n_yield"], out[e]["mu_yield"]) for e in EPS)
+    locus = sorted((c["n_yield"], c["mu_yield"]) for c in cs)
     # right of the points (n**, mu(n**)), down to the axis and up to the top of the frame
     right = n[-1] + 0.5
     xs = [p[0] for p in locus] + [locus[-1][0], right, right, locus[0][0]]
     ys = [p[1] for p in locus] + [0.0, 0.0, top, top]
     ax.fill(xs, ys, color="green", alpha=0.15, lw=0, label="yielding governs ($n > n^{**}$)")
-    for eps in EPS:
-        c, color = out[eps], COLORS[eps]
-        ax.plot(n, c["mu"], "-", marker=".", color=color,
-                label=f"$\\epsilon$ = {eps:g}: $n^{{**}}$ = {c['n_yield']:.2f}")
-        ax.plot(c["n_yield"], c["mu_yield"], "^", ms=8, color=color)
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=9, mfc="none", mew=1.5, color=color)
-    ax.plot([], [], "k^", label="$n^{**}$ (3.26)")
-    ax.plot([], [], "ks", mfc="none", label="optimum on $n \\leq n^{**}$")
-    ax.set_xlim(0.5, n[-1] + 0.5)
-    ax.set_ylim(0, top)
-    ax.set_xticks(n)
-    ax.set_xlabel("order n (self-similar iterations)")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Constant-width T-Bar column, steel: $\\mu_n$ versus n, $\\ell_0/w$ = "
-                 f"{ASPECT:g}, yield limit (book Fig. 3.14)", fontsize=10.5)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
+    plot_mass_ratio_curves(
+        ax, [(n, c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        labels=[f"$\\epsilon$ = {eps:g}: $n^{{**}}$ = {c['n_yield']:.2f}"
+                for eps, c in zip(EPS, cs, strict=True)],
+        colors=[COLORS[e] for e in EPS],
+        marks=[MarkedPoints([c["n_yield"] for c in cs], "$n^{**}$ (3.26)",
+                            y=[c["mu_yield"] for c in cs], marker="^", size=8)],
+        optimum_label="optimum on $n \\leq n^{**}$", optimum_size=9, reference=None,
+        xlim=(0.5, n[-1] + 0.5), ylim=(0, top),
+        title=f"Constant-width T-Bar column, steel: $\\mu_n$ versus n, $\\ell_0/w$ = "
+              f"{ASPECT:g}, yield limit (book Fig. 3.14)", title_size=10.5,
+        legend={"below": 3})
     fig.tight_layout()
     return fig
 
@@ -102,22 +89,15 @@ def test_fig3_14_numbers():
 
 
 def test_fig3_14_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_14.png") as (out, ax):
+        curves = labelled_lines(ax, "$\\epsilon$")
+        assert len(curves) == len(EPS)
+        np.testing.assert_array_equal(curves[0].get_ydata(), out[0.001]["mu"])
+        assert len(ax.patches) == 1 and ax.patches[0].get_facecolor()[1] > 0.4  # the green area
+        assert "Fig. 3.14" in ax.get_title()
 
-    path = tmp_path / "fig3_14.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$\\epsilon$")]
-    assert len(curves) == len(EPS)
-    np.testing.assert_array_equal(curves[0].get_ydata(), out[0.001]["mu"])
-    assert len(ax.patches) == 1 and ax.patches[0].get_facecolor()[1] > 0.4   # the green area
-    assert "Fig. 3.14" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

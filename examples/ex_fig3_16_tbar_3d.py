@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.tbar import tbar_complexity
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = 0.05
 ALPHAS_DEG = (10.0, 20.0, 30.0)
@@ -39,47 +40,29 @@ def main(path: str | None = None) -> dict[str, Any]:
             out[(kind, deg)] = {"mu": c.mass_ratio, "optimal_n": c.optimal_n,
                                 "optimal_mu": c.optimal_mass_ratio}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7.5, 6.2))
-    n = out["n"]
     names = {"planar": "N = 2, (3.17)", "printed": "N = 3, (3.28) printed",
              "consistent": "N = 3, force-consistent"}
-    for j, deg in enumerate(ALPHAS_DEG):
-        color = f"C{j}"
-        for kind, _, _, style in KINDS:
-            c = out[(kind, deg)]
-            ax.plot(n, c["mu"], style, color=color, lw=1.6 if style == "-" else 1.2,
-                    label=f"$\\alpha$ = {deg:g}°, {names[kind]}")
-            ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=7, mfc="none", mew=1.3,
-                    color=color)
-    ax.plot([], [], "ks", mfc="none", label="integer optimum")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xlabel("order n (self-similar iterations)")
-    ax.set_ylabel("mass ratio $\\mu_n^N = m_n/m(\\ell_0)$")
-    ax.set_title(f"T-Bar, planar and 3-D: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g} "
-                 "(book Fig. 3.16)", fontsize=11)
-    ax.set_xticks(n)
-    ax.set_ylim(0, 1.3)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=7.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
-    fig.tight_layout()
-    return fig
+    # per angle one colour; per kind one line style (the solid one drawn heavier)
+    keys = [(kind, deg, style, f"C{j}") for j, deg in enumerate(ALPHAS_DEG)
+            for kind, _, _, style in KINDS]
+    cs = [out[(kind, deg)] for kind, deg, _, _ in keys]
+    ax = plot_mass_ratio_curves(
+        None, [(out["n"], c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        figsize=(7.5, 6.2), labels=[f"$\\alpha$ = {d:g}°, {names[kind]}" for kind, d, _, _ in keys],
+        colors=[k[3] for k in keys], styles=[k[2] for k in keys],
+        linewidths=[1.6 if k[2] == "-" else 1.2 for k in keys], marker=None,
+        optimum_label="integer optimum", optimum_size=7,
+        ylabel="mass ratio $\\mu_n^N = m_n/m(\\ell_0)$", ylim=(0, 1.3),
+        title=f"T-Bar, planar and 3-D: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g} "
+              "(book Fig. 3.16)",
+        legend={"below": 3, "fontsize": 7.5})
+    return ax.figure
 
 
 def test_fig3_16_numbers():
@@ -97,22 +80,15 @@ def test_fig3_16_numbers():
 
 
 def test_fig3_16_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_16.png") as (out, ax):
+        curves = labelled_lines(ax, "$\\alpha$")
+        assert len(curves) == 3 * len(ALPHAS_DEG)
+        assert [ln.get_linestyle() for ln in curves[:3]] == ["--", "-", ":"]
+        np.testing.assert_array_equal(curves[1].get_ydata(), out[("printed", 10.0)]["mu"])
+        assert "Fig. 3.16" in ax.get_title()
 
-    path = tmp_path / "fig3_16.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$\\alpha$")]
-    assert len(curves) == 3 * len(ALPHAS_DEG)
-    assert [ln.get_linestyle() for ln in curves[:3]] == ["--", "-", ":"]
-    np.testing.assert_array_equal(curves[1].get_ydata(), out[("printed", 10.0)]["mu"])
-    assert "Fig. 3.16" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.dbar import dbar_angle_limit, dbar_unit_mass_ratio
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = (0.001, 0.01, 0.05, 0.1, 1 / 3)
 EXAMPLE = (10.0, 0.001)  # Example 3.10: alpha_1 (deg), eps
@@ -27,34 +28,30 @@ def main(path: str | None = None) -> dict[str, Any]:
     curves = {eps: dbar_unit_mass_ratio(np.radians(alpha_deg), eps) for eps in EPS}
     limit = math.degrees(dbar_angle_limit(2))
     point = float(dbar_unit_mass_ratio(math.radians(EXAMPLE[0]), EXAMPLE[1]))
+    out = {"alpha_deg": alpha_deg, "mass_ratio": curves, "angle_limit_deg": limit,
+           "example_3_10": point}
     if path:
-        import matplotlib
+        render_figure(draw, path, out)
+    return out
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
 
-        from tenseg.plot import save_figure
-
-        fig, ax = plt.subplots(figsize=(7, 4.8))
-        for eps, mu in curves.items():
-            label = "1/3" if eps == 1 / 3 else f"{eps:g}"
-            ax.plot(alpha_deg, mu, label=rf"$\epsilon$ = {label}")
-        ax.axhline(1.0, color="0.4", lw=0.8, ls=":", label=r"$\mu_1 = 1$ (the bar)")
-        ax.axvline(limit, color="0.4", lw=0.8, ls="--",
-                   label=rf"$\alpha_1$ = {limit:.3f}$^\circ$ (bars alone save mass below)")
-        ax.plot([EXAMPLE[0]], [point], "ks", ms=7,
-                label=rf"Example 3.10: $\mu_1$ = {point:.4f}")
-        ax.set_xlabel(r"bar angle $\alpha_1$ (deg)")
-        ax.set_ylabel(r"mass ratio $\mu_1 = m_1 / m(\ell_0)$")
-        ax.set_title("Fig. 3.19: D-Bar unit, $\\mu_1$ versus $\\alpha_1$, (3.37)")
-        ax.set_ylim(0.6, 1.6)
-        ax.set_xlim(0, 45)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper left")
-        fig.tight_layout()
-        save_figure(fig, path)
-    return {"alpha_deg": alpha_deg, "mass_ratio": curves, "angle_limit_deg": limit,
-            "example_3_10": point}
+def draw(out: dict[str, Any]) -> Any:
+    """The figure of the numbers ``main`` returns."""
+    limit = out["angle_limit_deg"]
+    ax = plot_mass_ratio_curves(
+        None, [(out["alpha_deg"], mu) for mu in out["mass_ratio"].values()],
+        figsize=(7, 4.8), labels=[rf"$\epsilon$ = {'1/3' if e == 1 / 3 else f'{e:g}'}"
+                                  for e in EPS],
+        marker=None, reference_style=":", reference_label=r"$\mu_1 = 1$ (the bar)",
+        xlabel=r"bar angle $\alpha_1$ (deg)", ylabel=r"mass ratio $\mu_1 = m_1 / m(\ell_0)$",
+        title="Fig. 3.19: D-Bar unit, $\\mu_1$ versus $\\alpha_1$, (3.37)", title_size=12,
+        xlim=(0, 45), ylim=(0.6, 1.6), legend={"show": False})
+    ax.axvline(limit, color="0.4", lw=0.8, ls="--",
+               label=rf"$\alpha_1$ = {limit:.3f}$^\circ$ (bars alone save mass below)")
+    ax.plot([EXAMPLE[0]], [out["example_3_10"]], "ks", ms=7,
+            label=rf"Example 3.10: $\mu_1$ = {out['example_3_10']:.4f}")
+    ax.legend(fontsize=8, loc="upper left")
+    return ax.figure
 
 
 def test_fig3_19_numbers():
@@ -69,21 +66,17 @@ def test_fig3_19_numbers():
 
 
 def test_fig3_19_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure
 
-    out = tmp_path / "fig3_19.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    # one curve per eps, the mu = 1 and angle-limit guides, the Example 3.10 square
-    assert len(ax.lines) == len(EPS) + 3
-    for line, mu in zip(ax.lines, r["mass_ratio"].values(), strict=False):
-        np.testing.assert_allclose(line.get_ydata(), mu)
-    square = ax.lines[-1]
-    assert square.get_marker() == "s"
-    assert float(square.get_ydata()[0]) == r["example_3_10"]
-    assert "Fig. 3.19" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig3_19.png") as (r, ax):
+        # one curve per eps, the mu = 1 and angle-limit guides, the Example 3.10 square
+        assert len(ax.lines) == len(EPS) + 3
+        for line, mu in zip(ax.lines, r["mass_ratio"].values(), strict=False):
+            np.testing.assert_allclose(line.get_ydata(), mu)
+        square = ax.lines[-1]
+        assert square.get_marker() == "s"
+        assert float(square.get_ydata()[0]) == r["example_3_10"]
+        assert "Fig. 3.19" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

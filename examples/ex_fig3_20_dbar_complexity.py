@@ -19,6 +19,7 @@ import numpy as np
 
 from tenseg.design.dbar import dbar_complexity, dbar_optimal_complexity
 from tenseg.design.tbar import tbar_mass_ratio
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = 0.05
 ALPHAS_DEG = (10.0, 20.0, 25.0)
@@ -30,37 +31,29 @@ def main(path: str | None = None) -> dict[str, Any]:
     dbar = {a: dbar_complexity(math.radians(a), EPS, n_min=1, n_max=N_MAX) for a in ALPHAS_DEG}
     tbar = {a: tbar_mass_ratio(n, math.radians(a), EPS) for a in ALPHAS_DEG}
     floor = {a: dbar_optimal_complexity(math.radians(a), EPS).floor for a in ALPHAS_DEG}
+    out = {"n": n, "dbar": {a: c.mass_ratio for a, c in dbar.items()},
+           "tbar": tbar, "optimal_n": {a: c.optimal_n for a, c in dbar.items()},
+           "floor_3_43": floor}
     if path:
-        import matplotlib
+        render_figure(draw, path, out)
+    return out
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
 
-        from tenseg.plot import save_figure
-
-        fig, ax = plt.subplots(figsize=(7, 5.6))
-        for k, a in enumerate(ALPHAS_DEG):
-            color = f"C{k}"
-            c = dbar[a]
-            ax.plot(c.n, c.mass_ratio, "-o", color=color, ms=3,
-                    label=rf"D-Bar, $\alpha$ = {a:g}$^\circ$ (3.41)")
-            ax.plot(n, tbar[a], "--", color=color, label=rf"T-Bar, $\alpha$ = {a:g}$^\circ$ (3.17)")
-            ax.plot([c.optimal_n], [c.optimal_mass_ratio], "s", color=color, ms=8, mfc="none",
-                    mew=1.5, label=rf"optimum n = {c.optimal_n}")
-        ax.axhline(1.0, color="0.4", lw=0.8, ls=":")
-        ax.set_xlabel("complexity n (self-similar iterations)")
-        ax.set_ylabel(r"mass ratio $\mu_n = m_n / m(\ell_0)$")
-        ax.set_title(rf"Fig. 3.20: $\mu_n$ versus n, $\epsilon$ = {EPS:g} (D-Bar solid, "
-                     "T-Bar dashed)")
-        ax.set_xticks(n)
-        ax.set_ylim(0, 1.5)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
-        fig.tight_layout()
-        save_figure(fig, path)
-    return {"n": n, "dbar": {a: c.mass_ratio for a, c in dbar.items()},
-            "tbar": tbar, "optimal_n": {a: c.optimal_n for a, c in dbar.items()},
-            "floor_3_43": floor}
+def draw(out: dict[str, Any]) -> Any:
+    """The figure of the numbers ``main`` returns."""
+    n, opt = out["n"], out["optimal_n"]
+    ax = plot_mass_ratio_curves(
+        None, [(n, out["dbar"][a], opt[a], np.interp(opt[a], n, out["dbar"][a]))
+             for a in ALPHAS_DEG],
+        figsize=(7, 5.6), labels=[rf"D-Bar, $\alpha$ = {a:g}$^\circ$ (3.41)" for a in ALPHAS_DEG],
+        marker="o", marker_size=3, companions=[(n, out["tbar"][a]) for a in ALPHAS_DEG],
+        companion_labels=[rf"T-Bar, $\alpha$ = {a:g}$^\circ$ (3.17)" for a in ALPHAS_DEG],
+        companion_width=1.5, optimum_label=[f"optimum n = {opt[a]}" for a in ALPHAS_DEG],
+        reference_style=":", xlabel="complexity n (self-similar iterations)",
+        ylabel=r"mass ratio $\mu_n = m_n / m(\ell_0)$", ylim=(0, 1.5), title_size=12,
+        title=rf"Fig. 3.20: $\mu_n$ versus n, $\epsilon$ = {EPS:g} (D-Bar solid, T-Bar dashed)",
+        legend={"below": 3, "fontsize": 7.5})
+    return ax.figure
 
 
 def test_fig3_20_numbers():
@@ -74,21 +67,17 @@ def test_fig3_20_numbers():
 
 
 def test_fig3_20_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure
 
-    out = tmp_path / "fig3_20.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    # per angle: D-Bar curve, T-Bar curve, optimum marker; plus the mu = 1 guide
-    assert len(ax.lines) == 3 * len(ALPHAS_DEG) + 1
-    for k, a in enumerate(ALPHAS_DEG):
-        d, t, opt = ax.lines[3 * k: 3 * k + 3]
-        np.testing.assert_allclose(d.get_ydata(), r["dbar"][a])
-        np.testing.assert_allclose(t.get_ydata(), r["tbar"][a])
-        assert opt.get_marker() == "s" and int(opt.get_xdata()[0]) == r["optimal_n"][a]
-    assert "Fig. 3.20" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig3_20.png") as (r, ax):
+        # per angle: D-Bar curve, T-Bar curve, optimum marker; plus the mu = 1 guide
+        assert len(ax.lines) == 3 * len(ALPHAS_DEG) + 1
+        for k, a in enumerate(ALPHAS_DEG):
+            d, t, opt = ax.lines[3 * k: 3 * k + 3]
+            np.testing.assert_allclose(d.get_ydata(), r["dbar"][a])
+            np.testing.assert_allclose(t.get_ydata(), r["tbar"][a])
+            assert opt.get_marker() == "s" and int(opt.get_xdata()[0]) == r["optimal_n"][a]
+        assert "Fig. 3.20" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.dbar import dbar_angle_limit, dbar_complexity, dbar_optimal_complexity
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = 0.05
 ALPHAS_DEG = (5.0, 10.0, 15.0)
@@ -26,38 +27,34 @@ N_MAX = 8
 def main(path: str | None = None) -> dict[str, Any]:
     curves = {(N, a): dbar_complexity(math.radians(a), EPS, N=N, n_min=1, n_max=N_MAX)
               for N in (2, 3) for a in ALPHAS_DEG}
+    out = {"mass_ratio": {key: c.mass_ratio for key, c in curves.items()},
+           "optimal_n": {key: c.optimal_n for key, c in curves.items()},
+           "limit_deg": math.degrees(dbar_angle_limit(3))}
     if path:
-        import matplotlib
+        render_figure(draw, path, out)
+    return out
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
 
-        from tenseg.plot import save_figure
-
-        fig, ax = plt.subplots(figsize=(7, 5.6))
-        for k, a in enumerate(ALPHAS_DEG):
-            for N, style in ((3, "-o"), (2, "--")):
-                c = curves[(N, a)]
-                what = "3-D, N = 3 (3.46)" if N == 3 else "planar, N = 2 (3.41)"
-                ax.plot(c.n, c.mass_ratio, style, color=f"C{k}", ms=3,
-                        label=rf"{what}, $\alpha$ = {a:g}$^\circ$")
-            c3 = curves[(3, a)]
-            ax.plot([c3.optimal_n], [c3.optimal_mass_ratio], "s", color=f"C{k}", ms=8,
-                    mfc="none", mew=1.5, label=f"3-D optimum n = {c3.optimal_n}")
-        ax.axhline(1.0, color="0.4", lw=0.8, ls=":")
-        ax.set_xlabel("complexity n (self-similar iterations)")
-        ax.set_ylabel(r"mass ratio $\mu_n = m_n / m(\ell_0)$")
-        ax.set_title(rf"Fig. 3.23: D-Bar $\mu_n$ versus n, $\epsilon$ = {EPS:g}: "
-                     "N = 3 solid, N = 2 dashed")
-        ax.set_xticks(np.arange(1, N_MAX + 1))
-        ax.set_ylim(0, 1.6)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7.5, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
-        fig.tight_layout()
-        save_figure(fig, path)
-    return {"mass_ratio": {key: c.mass_ratio for key, c in curves.items()},
-            "optimal_n": {key: c.optimal_n for key, c in curves.items()},
-            "limit_deg": math.degrees(dbar_angle_limit(3))}
+def draw(out: dict[str, Any]) -> Any:
+    """The figure of the numbers ``main`` returns."""
+    n, mu, opt = np.arange(1, N_MAX + 1), out["mass_ratio"], out["optimal_n"]
+    # solid: 3-D (N = 3) with its optimum; dashed companion: the planar D-Bar (N = 2)
+    ax = plot_mass_ratio_curves(
+        None, [(n, mu[(3, a)], opt[(3, a)], np.interp(opt[(3, a)], n, mu[(3, a)]))
+             for a in ALPHAS_DEG],
+        figsize=(7, 5.6), labels=[rf"3-D, N = 3 (3.46), $\alpha$ = {a:g}$^\circ$"
+                                  for a in ALPHAS_DEG],
+        marker="o", marker_size=3, companions=[(n, mu[(2, a)]) for a in ALPHAS_DEG],
+        companion_labels=[rf"planar, N = 2 (3.41), $\alpha$ = {a:g}$^\circ$"
+                          for a in ALPHAS_DEG],
+        companion_width=1.5, optimum_label=[f"3-D optimum n = {opt[(3, a)]}"
+                                            for a in ALPHAS_DEG],
+        reference_style=":", xlabel="complexity n (self-similar iterations)",
+        ylabel=r"mass ratio $\mu_n = m_n / m(\ell_0)$", ylim=(0, 1.6), title_size=12,
+        title=rf"Fig. 3.23: D-Bar $\mu_n$ versus n, $\epsilon$ = {EPS:g}: "
+              "N = 3 solid, N = 2 dashed",
+        legend={"below": 3, "fontsize": 7.5})
+    return ax.figure
 
 
 def test_fig3_23_numbers():
@@ -81,20 +78,16 @@ def test_fig3_23_numbers():
 
 
 def test_fig3_23_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure
 
-    out = tmp_path / "fig3_23.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    assert len(ax.lines) == 3 * len(ALPHAS_DEG) + 1
-    for k, a in enumerate(ALPHAS_DEG):
-        three, two, opt = ax.lines[3 * k: 3 * k + 3]
-        np.testing.assert_allclose(three.get_ydata(), r["mass_ratio"][(3, a)])
-        np.testing.assert_allclose(two.get_ydata(), r["mass_ratio"][(2, a)])
-        assert opt.get_marker() == "s" and int(opt.get_xdata()[0]) == r["optimal_n"][(3, a)]
-    assert "Fig. 3.23" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig3_23.png") as (r, ax):
+        assert len(ax.lines) == 3 * len(ALPHAS_DEG) + 1
+        for k, a in enumerate(ALPHAS_DEG):
+            three, two, opt = ax.lines[3 * k: 3 * k + 3]
+            np.testing.assert_allclose(three.get_ydata(), r["mass_ratio"][(3, a)])
+            np.testing.assert_allclose(two.get_ydata(), r["mass_ratio"][(2, a)])
+            assert opt.get_marker() == "s" and int(opt.get_xdata()[0]) == r["optimal_n"][(3, a)]
+        assert "Fig. 3.23" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.column import column_mass_ratios, column_optimal_units
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 EPS = 0.001
 ASPECTS = (5.0, 10.0, 100.0)
@@ -33,46 +34,29 @@ def main(path: str | None = None) -> dict[str, Any]:
                   "optimal_mu": c.optimal_mass_ratio, "n_star": n_star,
                   "mu_star": c.at(n_star)}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    for a in ASPECTS:
-        c = out[a]
-        (line,) = ax.loglog(c["n"], c["mu"], "-", label=f"$\\ell_0/w$ = {a:g}")
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=8, mfc="none", mew=1.5,
-                color=line.get_color())
-        ax.plot(c["n_star"], c["mu_star"], "^", ms=5, color=line.get_color())
-    rows = [f"$\\ell_0/w$ = {a:g}: minimum $\\mu_{{{out[a]['optimal_n']}}}$ = "
-            f"{out[a]['optimal_mu']:.4f}; $n^*$ = {out[a]['n_star']}" for a in ASPECTS]
+    cs = [out[a] for a in ASPECTS]
+    ax = plot_mass_ratio_curves(
+        None, [(c["n"], c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        figsize=(7, 4.8), labels=[f"$\\ell_0/w$ = {a:g}" for a in ASPECTS], marker=None,
+        optimum_label="global minimum",
+        marks=[MarkedPoints([c["n_star"] for c in cs], "$n^*$ of (3.54)",
+                            y=[c["mu_star"] for c in cs], marker="^", size=5)],
+        xscale="log", yscale="log", ylim=(0.015, 150), xlabel="number of units n",
+        title=f"Three-bar prism column: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, "
+              "(3.52)-(3.53) (book Fig. 3.32)",
+        legend={"loc": "upper left"})
+    rows = [f"$\\ell_0/w$ = {a:g}: minimum $\\mu_{{{c['optimal_n']}}}$ = "
+            f"{c['optimal_mu']:.4f}; $n^*$ = {c['n_star']}" for a, c in zip(ASPECTS, cs,
+                                                                           strict=True)]
     ax.text(0.03, 0.04, "\n".join(rows), transform=ax.transAxes, fontsize=8, va="bottom",
             bbox={"fc": "white", "ec": "0.7", "alpha": 0.9})
-    ax.plot([], [], "ks", mfc="none", label="global minimum")
-    ax.plot([], [], "k^", ms=5, label="$n^*$ of (3.54)")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xlabel("number of units n")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Three-bar prism column: $\\mu_n$ versus n, $\\epsilon$ = {EPS:g}, "
-                 "(3.52)-(3.53) (book Fig. 3.32)", fontsize=11)
-    ax.set_ylim(0.015, 150)
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="upper left")
-    fig.tight_layout()
-    return fig
+    return ax.figure
 
 
 def test_fig3_32_numbers():
@@ -94,23 +78,15 @@ def test_fig3_32_numbers():
 
 
 def test_fig3_32_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_32.png") as (out, ax):
+        curves = labelled_lines(ax, "$\\ell_0/w$")
+        assert len(curves) == len(ASPECTS)
+        np.testing.assert_array_equal(curves[2].get_ydata(), out[100.0]["mu"])
+        assert [int(ln.get_xdata()[0]) for ln in marked_lines(ax, "s")] == [4, 8, 82]
+        assert "Fig. 3.32" in ax.get_title()
 
-    path = tmp_path / "fig3_32.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$\\ell_0/w$")]
-    assert len(curves) == len(ASPECTS)
-    np.testing.assert_array_equal(curves[2].get_ydata(), out[100.0]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    assert [int(ln.get_xdata()[0]) for ln in squares] == [4, 8, 82]
-    assert "Fig. 3.32" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.column import column_mass_ratios, column_optimal_units
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 ASPECT = 10.0
 EPSILONS = (0.001, 0.01, 0.05, 0.1)
@@ -29,16 +30,7 @@ def main(path: str | None = None) -> dict[str, Any]:
         out[e] = {"n": c.n, "mu": c.mass_ratio, "optimal_n": c.optimal_n,
                   "optimal_mu": c.optimal_mass_ratio}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
@@ -47,23 +39,16 @@ def draw(out: dict[str, Any]) -> Any:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.8))
-    for e in EPSILONS:
-        c = out[e]
-        (line,) = ax.plot(c["n"], c["mu"], "-", marker=".", label=f"$\\epsilon$ = {e:g}")
-        ax.plot(c["optimal_n"], c["optimal_mu"], "s", ms=8, mfc="none", mew=1.5,
-                color=line.get_color())
-    ax.plot([], [], "ks", mfc="none", label="global minimum")
-    ax.axvline(out["n_star"], color="0.5", lw=0.8, ls=":", label=f"$n^*$ = {out['n_star']} "
-               "(3.54)")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xlabel("number of units n")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Three-bar prism column: $\\mu_n$ versus n, $\\ell_0/w$ = {ASPECT:g}, "
-                 "(3.52)-(3.53) (book Fig. 3.33)", fontsize=11)
-    ax.set_ylim(0, 2.0)
-    ax.set_xlim(0.5, out[EPSILONS[0]]["n"][-1] + 0.5)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper center", ncol=2)
+    cs = [out[e] for e in EPSILONS]
+    ax.axvline(out["n_star"], color="0.5", lw=0.8, ls=":",
+               label=f"$n^*$ = {out['n_star']} (3.54)")
+    plot_mass_ratio_curves(
+        ax, [(c["n"], c["mu"], c["optimal_n"], c["optimal_mu"]) for c in cs],
+        labels=[f"$\\epsilon$ = {e:g}" for e in EPSILONS], optimum_label="global minimum",
+        xlabel="number of units n", ylim=(0, 2.0), xlim=(0.5, cs[0]["n"][-1] + 0.5),
+        title=f"Three-bar prism column: $\\mu_n$ versus n, $\\ell_0/w$ = {ASPECT:g}, "
+              "(3.52)-(3.53) (book Fig. 3.33)",
+        legend={"loc": "upper center", "ncol": 2})
     fig.tight_layout()
     return fig
 
@@ -80,23 +65,15 @@ def test_fig3_33_numbers():
 
 
 def test_fig3_33_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_33.png") as (out, ax):
+        curves = labelled_lines(ax, "$\\epsilon$")
+        assert len(curves) == len(EPSILONS)
+        np.testing.assert_array_equal(curves[2].get_ydata(), out[0.05]["mu"])
+        assert [int(ln.get_xdata()[0]) for ln in marked_lines(ax, "s")] == [8, 8, 8, 7]
+        assert "Fig. 3.33" in ax.get_title()
 
-    path = tmp_path / "fig3_33.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$\\epsilon$")]
-    assert len(curves) == len(EPSILONS)
-    np.testing.assert_array_equal(curves[2].get_ydata(), out[0.05]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    assert [int(ln.get_xdata()[0]) for ln in squares] == [8, 8, 8, 7]
-    assert "Fig. 3.33" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

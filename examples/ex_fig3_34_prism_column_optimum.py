@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.column import column_mass_ratios, column_optimal_mass_ratio
+from tenseg.plot import MarkedPoints, plot_mass_ratio_curves, render_figure
 
 EPS = 0.001
 PS = (3, 4, 5, 6)
@@ -39,40 +40,26 @@ def main(path: str | None = None) -> dict[Any, Any]:
                   "integer": np.array([column_mass_ratios(a, EPS, p=p).optimal_mass_ratio
                                        for a in SAMPLES])}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[Any, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    for p in PS:
-        c = out[p]
-        (line,) = ax.loglog(out["aspect"], c["mu"], "-", label=f"p = {p}")
-        ax.plot(c["aspect_min"], 1.0, "s", ms=8, mfc="none", mew=1.5, color=line.get_color())
-        ax.plot(out["samples"], c["integer"], ".", ms=7, color=line.get_color())
-    ax.plot([], [], "ks", mfc="none", label="$\\mu_{n^*}$ = 1: least $\\ell_0/w$ saving mass")
-    ax.plot([], [], "k.", label="integer optimum of (3.52)-(3.53)")
-    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xlabel("aspect ratio $\\ell_0/w$")
-    ax.set_ylabel("optimal mass ratio $\\mu_{n^*}$")
-    ax.set_title(f"p-bar prism column: $\\mu_{{n^*}}$ versus $\\ell_0/w$, $\\epsilon$ = {EPS:g}, "
-                 "(3.55) (book Fig. 3.34)", fontsize=11)
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
-    return fig
+    cs = [out[p] for p in PS]
+    # the square is where (3.55) reaches 1: the least aspect ratio that saves mass
+    ax = plot_mass_ratio_curves(
+        None, [(out["aspect"], c["mu"], c["aspect_min"], 1.0) for c in cs],
+        figsize=(7, 4.8), labels=[f"p = {p}" for p in PS], marker=None,
+        optimum_label="$\\mu_{n^*}$ = 1: least $\\ell_0/w$ saving mass",
+        marks=[MarkedPoints([out["samples"]] * len(PS), "integer optimum of (3.52)-(3.53)",
+                            y=[c["integer"] for c in cs], marker=".", size=7)],
+        xscale="log", yscale="log", xlabel="aspect ratio $\\ell_0/w$",
+        ylabel="optimal mass ratio $\\mu_{n^*}$",
+        title=f"p-bar prism column: $\\mu_{{n^*}}$ versus $\\ell_0/w$, $\\epsilon$ = {EPS:g}, "
+              "(3.55) (book Fig. 3.34)",
+        legend={"loc": "lower left"})
+    return ax.figure
 
 
 def test_fig3_34_numbers():
@@ -91,24 +78,16 @@ def test_fig3_34_numbers():
 
 
 def test_fig3_34_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_34.png") as (out, ax):
+        curves = labelled_lines(ax, "p = ")
+        assert len(curves) == len(PS)
+        np.testing.assert_array_equal(curves[0].get_ydata(), out[3]["mu"])
+        np.testing.assert_allclose([ln.get_xdata()[0] for ln in marked_lines(ax, "s")],
+                                   [out[p]["aspect_min"] for p in PS])
+        assert "Fig. 3.34" in ax.get_title()
 
-    path = tmp_path / "fig3_34.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("p = ")]
-    assert len(curves) == len(PS)
-    np.testing.assert_array_equal(curves[0].get_ydata(), out[3]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    np.testing.assert_allclose([ln.get_xdata()[0] for ln in squares],
-                               [out[p]["aspect_min"] for p in PS])
-    assert "Fig. 3.34" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.plate import plate_area_factor, plate_mass_ratios
+from tenseg.plot import plot_mass_ratio_curves, render_figure
 
 EPS = 0.05
 AREA_RATIOS = (5.0, 10.0, 20.0)
@@ -32,43 +33,27 @@ def main(path: str | None = None) -> dict[Any, Any]:
                   "optimal_mu": c.optimal_mass_ratio}
     out["xi"] = plate_area_factor(out[AREA_RATIOS[0]]["rings"])
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
-        plt.close(fig)
+        render_figure(draw, path, out)
     return out
 
 
 def draw(out: dict[Any, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    for a in AREA_RATIOS:
-        c = out[a]
-        (line,) = ax.plot(c["rings"], c["mu"], "-", marker=".", label=f"$A/\\ell_0^2$ = {a:g}")
-        ax.plot(c["optimal_rings"], c["optimal_mu"], "s", ms=8, mfc="none", mew=1.5,
-                color=line.get_color())
+    cs = [out[a] for a in AREA_RATIOS]
+    # no guide at mu = 1: the ratio is to a bar under the lumped load (book line 2373)
+    ax = plot_mass_ratio_curves(
+        None, [(c["rings"], c["mu"], c["optimal_rings"], c["optimal_mu"]) for c in cs],
+        figsize=(7, 4.8), labels=[f"$A/\\ell_0^2$ = {a:g}" for a in AREA_RATIOS],
+        optimum_label="minimum", reference=None, ylim=(0, 55),
+        xlabel="number of rings $n_r$  (n = 1 + 3 $n_r$($n_r$ - 1) prisms, (3.64))",
+        title=f"Three-bar tensegrity plate: $\\mu_n$ versus $n_r$, $\\epsilon$ = {EPS:g}, "
+              "(3.62)-(3.65) (book Fig. 3.42)",
+        legend={"loc": "upper right"})
+    for j, c in enumerate(cs):   # the helper's default colours: C0, C1, ...
         ax.annotate(f"$n_r$ = {c['optimal_rings']}", (c["optimal_rings"], c["optimal_mu"]),
                     textcoords="offset points", xytext=(0, 9), ha="center", fontsize=8,
-                    color=line.get_color())
-    ax.plot([], [], "ks", mfc="none", label="minimum")
-    ax.set_xlabel("number of rings $n_r$  (n = 1 + 3 $n_r$($n_r$ - 1) prisms, (3.64))")
-    ax.set_ylabel("mass ratio $\\mu_n = m_n/m(\\ell_0)$")
-    ax.set_title(f"Three-bar tensegrity plate: $\\mu_n$ versus $n_r$, $\\epsilon$ = {EPS:g}, "
-                 "(3.62)-(3.65) (book Fig. 3.42)", fontsize=11)
-    ax.set_xticks(out[AREA_RATIOS[0]]["rings"])
-    ax.set_ylim(0, 55)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
-    return fig
+                    color=f"C{j}")
+    return ax.figure
 
 
 def test_fig3_42_numbers():
@@ -83,23 +68,15 @@ def test_fig3_42_numbers():
 
 
 def test_fig3_42_draws(tmp_path):
-    import matplotlib
+    from tenseg.plot import example_figure, labelled_lines, marked_lines
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    with example_figure(main, draw, tmp_path / "fig3_42.png") as (out, ax):
+        curves = labelled_lines(ax, "$A/")
+        assert len(curves) == len(AREA_RATIOS)
+        np.testing.assert_array_equal(curves[1].get_ydata(), out[10.0]["mu"])
+        assert [int(ln.get_xdata()[0]) for ln in marked_lines(ax, "s")] == [3, 4, 5]
+        assert "Fig. 3.42" in ax.get_title()
 
-    path = tmp_path / "fig3_42.png"
-    out = main(str(path))
-    assert path.stat().st_size > 0
-    fig = draw(out)
-    ax = fig.axes[0]
-    curves = [ln for ln in ax.lines if ln.get_label().startswith("$A/")]
-    assert len(curves) == len(AREA_RATIOS)
-    np.testing.assert_array_equal(curves[1].get_ydata(), out[10.0]["mu"])
-    squares = [ln for ln in ax.lines if ln.get_marker() == "s" and len(ln.get_xdata())]
-    assert [int(ln.get_xdata()[0]) for ln in squares] == [3, 4, 5]
-    assert "Fig. 3.42" in ax.get_title()
-    plt.close(fig)
 
 
 if __name__ == "__main__":
