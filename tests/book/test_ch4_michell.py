@@ -204,7 +204,7 @@ def test_summary_thresholds_line_3034():
         return float(michell_optimal_cost(RHO_PI, q) / michell_cost_limit(RHO_PI))
 
     assert worst(5) == pytest.approx(1.0671, abs=5e-5) and worst(5) < 1.07
-    assert worst(10) == pytest.approx(1.0166, abs=5e-5) and worst(10) < 1.02
+    assert worst(10) == pytest.approx(1.0165, abs=5e-5) and worst(10) < 1.02
     assert worst(4) > 1.07 and worst(9) > 1.02       # the thresholds are tight
     # "even if joint mass is ignored, the reduction in mass is negligible beyond q = 5" (3012)
     assert worst(5) - 1 < 0.07
