@@ -86,6 +86,11 @@ def test_recursion_equals_general_solver_single_load(q: int, beta: float) -> Non
         r = tenseg.solve_member_forces(s, loads=s.loads)
         np.testing.assert_allclose(r.force, x, rtol=0, atol=1e-10 * np.abs(x).max())
         assert r.residual < 1e-12
+        if theta == math.pi / 2:      # and the LP prestress with the same loads and supports
+            p = tenseg.prestress(s, loads=s.loads)
+            assert p.feasible
+            np.testing.assert_allclose(p.force_density * s.lengths, x, rtol=0,
+                                       atol=1e-10 * np.abs(x).max())
 
 
 @pytest.mark.parametrize("q", range(1, 13))

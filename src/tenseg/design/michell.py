@@ -795,8 +795,9 @@ def michell_band_matrices(alpha: int, phi: float, beta: float,
     J = _omega(phi, beta)[:, ::-1]
     A = np.zeros((2 * (alpha + 2), 2 * (alpha + 1)))
     A[0:2, 0] = J[:, 1]                                     # J_2 on t of node 0
-    for k in range(1, alpha + 1):
-        A[2 * k:2 * k + 2, 2 * k - 1:2 * k + 1] = J
+    k = np.arange(1, alpha + 1)[:, None, None]              # J on (f of node k-1, t of node k)
+    r, c = np.meshgrid(np.arange(2), np.arange(2), indexing="ij")
+    A[2 * k + r, 2 * k - 1 + c] = J
     A[2 * alpha + 2:, 2 * alpha + 1] = J[:, 0]              # J_1 on f of the last node
     B = np.zeros((2 * (alpha + 2), alpha + 2))
     node = np.arange(alpha + 2)
