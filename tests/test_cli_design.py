@@ -27,6 +27,7 @@ CALLS = {
     "prism-column": ["--aspect", "10", "--eps", "0.001", "--n", "3"],
     "plate": ["--area-ratio", "10", "--eps", "0.05", "--rings", "2"],
     "clothesline": ["--alpha-deg", "45", "--mode", "buckling"],
+    "michell": ["--rho", "0.2", "--q", "6"],
 }
 
 
@@ -80,6 +81,9 @@ def test_dbar_writes_the_designed_structure(tmp_path):
     (["prism", "--p", "2"], "p"),
     (["prism-column", "--aspect", "-3"], "aspect"),
     (["plate", "--area-ratio", "0"], "area"),
+    (["michell", "--rho", "1.5"], "rho"),
+    (["michell", "--rho", "0.2", "--q", "0"], "q"),
+    (["michell", "--q", "3"], "rho"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, message):
     res = _run(*args)

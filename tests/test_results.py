@@ -130,6 +130,23 @@ def _design_results() -> None:
     BUILDERS[DesignResult] = lambda: tbar_design(n=2)
     BUILDERS[DesignCheck] = lambda: verify_design("tbar", n=2)
 
+    from tenseg.design.michell import (
+        MichellForces,
+        MichellGeometry,
+        MichellOptimum,
+        MichellSigns,
+        michell_geometry,
+        michell_load_forces,
+        michell_optimum,
+        michell_sign_pattern,
+    )
+
+    phi, beta = math.pi / 16, math.pi / 6
+    BUILDERS[MichellGeometry] = lambda: michell_geometry(4, phi, beta)
+    BUILDERS[MichellForces] = lambda: michell_load_forces(4, phi, beta, {(0, 0): 1j, (1, 1): 0.5})
+    BUILDERS[MichellSigns] = lambda: michell_sign_pattern(4, phi, beta, 0.2)
+    BUILDERS[MichellOptimum] = lambda: michell_optimum(0.2, 5)
+
 
 _design_results()
 

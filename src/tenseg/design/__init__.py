@@ -1,4 +1,4 @@
-"""Closed-form minimal-mass design of tensegrity structures (Chapters 1 and 3).
+"""Closed-form minimal-mass design of tensegrity structures (Chapters 1, 3 and 4).
 
 The closed forms are pure functions: numbers in, numbers out, validated, each
 named after what it computes with the book's equation number in its
@@ -13,7 +13,8 @@ per family:
   (Secs. 3.6, 3.9, 3.11.1);
 - :mod:`~tenseg.design.column`: prism columns, (1.3) (Sec. 3.7);
 - :mod:`~tenseg.design.plate`: tensegrity plates (Sec. 3.8);
-- :mod:`~tenseg.design.clothesline`: the clothesline of Fig. 1.7.
+- :mod:`~tenseg.design.clothesline`: the clothesline of Fig. 1.7;
+- :mod:`~tenseg.design.michell`: Michell topologies under bending (Chapter 4).
 
 And the general machinery they are checked against:
 
@@ -64,6 +65,34 @@ from .dbar import dbar_unit_lengths as dbar_unit_lengths
 from .dbar import dbar_unit_mass_ratio as dbar_unit_mass_ratio
 from .dbar import dbar_yield_limit as dbar_yield_limit
 from .dbar import dbar_yield_volume as dbar_yield_volume
+from .michell import MichellForces as MichellForces
+from .michell import MichellGeometry as MichellGeometry
+from .michell import MichellOptimum as MichellOptimum
+from .michell import MichellSigns as MichellSigns
+from .michell import michell_angles as michell_angles
+from .michell import michell_band_matrices as michell_band_matrices
+from .michell import michell_continuous_spiral as michell_continuous_spiral
+from .michell import michell_cost as michell_cost
+from .michell import michell_cost_limit as michell_cost_limit
+from .michell import michell_design as michell_design
+from .michell import michell_forces as michell_forces
+from .michell import michell_geometry as michell_geometry
+from .michell import michell_joint_complexity as michell_joint_complexity
+from .michell import michell_joint_cost as michell_joint_cost
+from .michell import michell_load_forces as michell_load_forces
+from .michell import michell_node_index as michell_node_index
+from .michell import michell_normalized_cost as michell_normalized_cost
+from .michell import michell_optimal_beta as michell_optimal_beta
+from .michell import michell_optimal_cost as michell_optimal_cost
+from .michell import michell_optimal_phi as michell_optimal_phi
+from .michell import michell_optimum as michell_optimum
+from .michell import michell_overlap_rho as michell_overlap_rho
+from .michell import michell_parameters as michell_parameters
+from .michell import michell_sign_pattern as michell_sign_pattern
+from .michell import michell_spiral as michell_spiral
+from .michell import michell_total_angle as michell_total_angle
+from .michell import michell_total_angle_limit as michell_total_angle_limit
+from .michell import michell_volume as michell_volume
 from .plate import PlateOffset as PlateOffset
 from .plate import hexagonal_plate_mass_ratio as hexagonal_plate_mass_ratio
 from .plate import hexagonal_plate_units as hexagonal_plate_units
@@ -153,6 +182,10 @@ __all__ = [
     "DesignCheck",
     "DesignResult",
     "MemberGroup",
+    "MichellForces",
+    "MichellGeometry",
+    "MichellOptimum",
+    "MichellSigns",
     "PlateOffset",
     "PrismForceDensities",
     "PrismLengths",
@@ -207,6 +240,30 @@ __all__ = [
     "hexagonal_plate_mass_ratio",
     "hexagonal_plate_units",
     "hollow_bar_mass",
+    "michell_angles",
+    "michell_band_matrices",
+    "michell_continuous_spiral",
+    "michell_cost",
+    "michell_cost_limit",
+    "michell_design",
+    "michell_forces",
+    "michell_geometry",
+    "michell_joint_complexity",
+    "michell_joint_cost",
+    "michell_load_forces",
+    "michell_node_index",
+    "michell_normalized_cost",
+    "michell_optimal_beta",
+    "michell_optimal_cost",
+    "michell_optimal_phi",
+    "michell_optimum",
+    "michell_overlap_rho",
+    "michell_parameters",
+    "michell_sign_pattern",
+    "michell_spiral",
+    "michell_total_angle",
+    "michell_total_angle_limit",
+    "michell_volume",
     "optimal_complexity",
     "plate_area_factor",
     "plate_design",

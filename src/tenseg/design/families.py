@@ -28,6 +28,8 @@ FAMILIES: dict[str, tuple[str, str, str]] = {
     "plate": ("plate", "plate_design", "three-bar tensegrity plates (Sec. 3.8)"),
     "clothesline": ("clothesline", "clothesline_design",
                     "the clothesline of Fig. 1.7 (Chapter 1)"),
+    "michell": ("michell", "michell_design",
+                "Michell topologies under a bending load (Chapter 4)"),
 }
 
 

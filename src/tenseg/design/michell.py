@@ -467,6 +467,12 @@ def _omega(phi: float, beta: float) -> np.ndarray:
     return 0.5 * np.array([[g, -h], [-h, g]])
 
 
+
+def _triangle_rows(x: np.ndarray) -> list[list[float]]:
+    """A (q, q) array defined on i + k < q as its rows ``x[i, :q - i]`` (no NaN padding)."""
+    q = x.shape[0]
+    return [[float(v) for v in x[i, : q - i]] for i in range(q)]
+
 @dataclass(frozen=True, eq=False)
 class MichellForces(Result):
     r"""Member forces of a loaded Michell topology (Theorem 4.1, (4.14)-(4.23)).
@@ -517,6 +523,13 @@ class MichellForces(Result):
     order: np.ndarray
     member_force: np.ndarray
     lengths: np.ndarray
+
+    def _export(self) -> dict[str, Any]:
+        # the triangular arrays as ragged rows: JSON has no NaN to pad them with
+        data = super()._export()
+        data["spiral"] = _triangle_rows(self.spiral)
+        data["conjugate"] = _triangle_rows(self.conjugate)
+        return data
 
     @property
     def bar_names(self) -> tuple[str, ...]:
@@ -844,6 +857,13 @@ class MichellSigns(Result):
     changed: tuple[str, ...]
     spiral: np.ndarray
     conjugate: np.ndarray
+
+    def _export(self) -> dict[str, Any]:
+        # the triangular arrays as ragged rows: JSON has no NaN to pad them with
+        data = super()._export()
+        data["spiral"] = _triangle_rows(self.spiral)
+        data["conjugate"] = _triangle_rows(self.conjugate)
+        return data
 
 
 def michell_sign_pattern(q: int, phi: float, beta: float, theta: float,

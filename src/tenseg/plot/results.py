@@ -24,6 +24,10 @@ result                        figure
 ``SizingResult``              :func:`plot_sizing`: mass of each member
 ``MemberForces``              :func:`plot_member_forces`: force of each member
 ``DesignCheck``               :func:`plot_design_check`: closed form and numerical mass
+``MichellGeometry``           :func:`plot_michell_geometry`: nodes, spirals and conjugates
+``MichellForces``             :func:`plot_michell_forces`: the truss coloured by force
+``MichellSigns``              :func:`plot_michell_signs`: sign of every member force
+``MichellOptimum``            :func:`plot_michell_optimum`: J'_q* over q and its limit
 ============================  ====================================================
 
 The dispatch goes by class name, so this module imports no result module.
@@ -41,6 +45,7 @@ from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..design.complexity import ComplexityCurve
+    from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, MichellSigns
     from ..design.result import DesignResult
     from ..design.sizing import SizingResult
     from ..design.verification import DesignCheck
@@ -64,6 +69,10 @@ __all__ = [
     "plot_design_check",
     "plot_displacements",
     "plot_member_forces",
+    "plot_michell_forces",
+    "plot_michell_geometry",
+    "plot_michell_optimum",
+    "plot_michell_signs",
     "plot_modes",
     "plot_prestress",
     "plot_report",
@@ -349,6 +358,77 @@ def plot_design_check(check: DesignCheck, ax: Any = None) -> Any:
     return ax
 
 
+def _segments(nodes: np.ndarray, pairs: np.ndarray) -> np.ndarray:
+    return np.stack([nodes[:, pairs[:, 0]].T, nodes[:, pairs[:, 1]].T], axis=1)
+
+
+def plot_michell_geometry(geometry: MichellGeometry, ax: Any = None) -> Any:
+    """The Michell topology: spirals and conjugates, foundation nodes marked (Fig. 4.3)."""
+    from matplotlib.collections import LineCollection
+
+    ax = _axes(ax)
+    N = np.asarray(geometry.nodes)
+    ax.add_collection(LineCollection(list(_segments(N, np.asarray(geometry.spiral))),
+                                     colors=BAR_COLOR,
+                                     lw=1.2, label="spirals m_ik"))
+    ax.add_collection(LineCollection(list(_segments(N, np.asarray(geometry.conjugate))),
+                                     colors=STRING_COLOR, lw=1.2, label="conjugates"))
+    found = np.asarray(geometry.foundation)
+    ax.plot(N[0], N[1], "k.", ms=4)
+    ax.plot(N[0, found], N[1, found], "^", color="green", ms=7, label="foundation")
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_title(f"Michell topology of order {geometry.q}: phi = "
+                 f"{np.degrees(geometry.phi):.4g} deg, beta = {np.degrees(geometry.beta):.4g} deg")
+    ax.legend(fontsize=8)
+    return ax
+
+
+def plot_michell_forces(forces: MichellForces, ax: Any = None) -> Any:
+    """Member forces, tension positive, bars (compressed) and strings (generator order)."""
+    ax = _axes(ax)
+    _member_bars(ax, np.asarray(forces.member_force), np.asarray(forces.is_bar),
+                 "member force (N, tension > 0)")
+    ax.set_title(f"Michell order {forces.q}: {int(np.count_nonzero(forces.is_bar))} bars, "
+                 f"{int(np.count_nonzero(~np.asarray(forces.is_bar)))} strings")
+    return ax
+
+
+def plot_michell_signs(signs: MichellSigns, ax: Any = None) -> Any:
+    """Sign of f_ik (spirals, left) and t_ik (conjugates, right) over the index triangle."""
+    ax = _axes(ax)
+    q = signs.q
+    grid = np.full((q, 2 * q + 1), np.nan)
+    grid[:, :q] = np.sign(np.asarray(signs.spiral, dtype=float))
+    grid[:, q + 1:] = np.sign(np.asarray(signs.conjugate, dtype=float))
+    ax.imshow(grid, cmap="coolwarm_r", vmin=-1, vmax=1)
+    ax.set_xticks([(q - 1) / 2, q + 1 + (q - 1) / 2], ["spirals f_ik", "conjugates t_ik"])
+    ax.set_ylabel("i")
+    verdict = (f"unidirectional, {signs.compressed} compressed" if signs.theorem_applies
+               else f"signs mix ({len(signs.changed)} members change sign)")
+    ax.set_title(f"theta = {np.degrees(signs.theta):.4g} deg: {verdict} (blue: compression)",
+                 fontsize=9)
+    return ax
+
+
+def plot_michell_optimum(optimum: MichellOptimum, ax: Any = None) -> Any:
+    """J'_q* = q (rho^(-1/q) - rho^(1/q)) over q, this q marked, the limit 2 ln(1/rho) dashed."""
+    ax = _axes(ax)
+    q = np.arange(1, max(2 * optimum.q, 12) + 1)
+    rho = optimum.rho
+    cost = q * (rho ** (-1.0 / q) - rho ** (1.0 / q))
+    ax.plot(q, cost, "o-", ms=3, label="J'_q*")
+    ax.plot([optimum.q], [optimum.J_prime], "s", ms=9, mfc="none", label=f"q = {optimum.q}")
+    ax.axhline(optimum.J_prime_limit, ls="--", color="k", lw=0.8, label="limit 2 ln(1/rho)")
+    _integer_ticks(ax)
+    ax.set_xlabel("order q")
+    ax.set_ylabel("optimal cost J'_q*")
+    ax.set_title(f"rho = {rho:.4g}: phi* = {np.degrees(optimum.phi):.4g} deg, beta* = "
+                 f"{np.degrees(optimum.beta):.4g} deg")
+    ax.legend(fontsize=8)
+    return ax
+
+
 # Class name -> figure; names, not classes, so that drawing imports no result module.
 _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SelfStressResult": plot_self_stress,
@@ -367,6 +447,10 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SizingResult": plot_sizing,
     "MemberForces": plot_member_forces,
     "DesignCheck": plot_design_check,
+    "MichellGeometry": plot_michell_geometry,
+    "MichellForces": plot_michell_forces,
+    "MichellSigns": plot_michell_signs,
+    "MichellOptimum": plot_michell_optimum,
 }
 
 
