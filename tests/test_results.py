@@ -463,3 +463,12 @@ def test_render_the_result_plots(tmp_path):
         path = tmp_path / f"{cls.__name__}.png"
         ax.figure.savefig(path, dpi=60)
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_michell_forces_colours_bars_by_their_own_order():
+    # member_force is in the generator's order (bars first), is_bar in the natural order
+    res = BUILDERS[next(c for c in BUILDERS if c.__name__ == "MichellForces")]()
+    ax = res.plot()
+    bars, strings = ax.containers[0], ax.containers[1]
+    assert all(p.get_height() < 0 for p in bars) and all(p.get_height() >= 0 for p in strings)
+    assert len(bars) == int(res.is_bar.sum())

@@ -387,8 +387,9 @@ def plot_michell_geometry(geometry: MichellGeometry, ax: Any = None) -> Any:
 def plot_michell_forces(forces: MichellForces, ax: Any = None) -> Any:
     """Member forces, tension positive, bars (compressed) and strings (generator order)."""
     ax = _axes(ax)
-    _member_bars(ax, np.asarray(forces.member_force), np.asarray(forces.is_bar),
-                 "member force (N, tension > 0)")
+    # member_force is in the generator's order, is_bar in the natural one
+    is_bar = np.asarray(forces.is_bar)[np.asarray(forces.order)]
+    _member_bars(ax, np.asarray(forces.member_force), is_bar, "member force (N, tension > 0)")
     ax.set_title(f"Michell order {forces.q}: {int(np.count_nonzero(forces.is_bar))} bars, "
                  f"{int(np.count_nonzero(~np.asarray(forces.is_bar)))} strings")
     return ax
