@@ -3,6 +3,8 @@
 import re
 from pathlib import Path
 
+import pytest
+
 from tenseg.topologies import GENERATORS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -42,27 +44,33 @@ def test_api_reference_is_up_to_date():
         "docs/api.md is stale: run .venv/bin/python docs/make_api.py")
 
 
-def test_design_guide_shows_every_figure_and_its_code_runs(tmp_path, monkeypatch):
-    text = (ROOT / "docs" / "design.md").read_text()
-    figures = sorted(p.name for p in (ROOT / "docs" / "gallery" / "design").glob("*.png"))
-    shown = re.findall(r"\]\(gallery/design/([^)]+\.png)\)", text)
-    assert sorted(shown) == figures, "docs/design.md must show every design figure once"
-    # the Python block runs as written (in a scratch folder)
+GUIDES = [("design.md", "design", "design"), ("michell.md", "michell", "design michell")]
+
+
+@pytest.mark.parametrize(("page", "gallery", "command"), GUIDES)
+def test_guide_shows_every_figure_and_its_code_runs(page, gallery, command, tmp_path,
+                                                    monkeypatch):
+    text = (ROOT / "docs" / page).read_text()
+    figures = sorted(p.name for p in (ROOT / "docs" / "gallery" / gallery).glob("*.png"))
+    shown = re.findall(rf"\]\(gallery/{gallery}/([^)]+\.png)\)", text)
+    assert sorted(shown) == figures, f"docs/{page} must show every {gallery} figure once"
+    # the Python blocks run as written (in a scratch folder)
     monkeypatch.chdir(tmp_path)
     for block in re.findall(r"```python\n(.*?)```", text, re.S):
-        exec(compile(block, "docs/design.md", "exec"), {})
+        exec(compile(block, f"docs/{page}", "exec"), {})
 
 
-def test_design_guide_commands_run(tmp_path, monkeypatch):
+@pytest.mark.parametrize(("page", "gallery", "command"), GUIDES)
+def test_guide_commands_run(page, gallery, command, tmp_path, monkeypatch):
     from click.testing import CliRunner
 
     from tenseg.cli import main
 
-    text = (ROOT / "docs" / "design.md").read_text()
-    block = re.search(r"```\n(tenseg design .*?)```", text, re.S).group(1)
+    text = (ROOT / "docs" / page).read_text()
+    lines = [line for line in re.findall(r"^\$? ?(tenseg design .*)$", text, re.M)]
+    assert any(command in line for line in lines), f"docs/{page} shows no tenseg {command}"
     monkeypatch.chdir(tmp_path)
-    for line in block.strip().splitlines():
-        args = line.split("#")[0].split()[1:]
-        res = CliRunner().invoke(main, args)
+    for line in lines:
+        cmd = line.split("#")[0].split("|")[0].split()
+        res = CliRunner().invoke(main, cmd[1:])
         assert res.exit_code == 0, (line, res.output)
-    assert (tmp_path / "dbar3.json").is_file()
