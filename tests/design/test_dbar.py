@@ -275,3 +275,10 @@ def test_design_bad_input():
         dbar_yield_limit(0.2, 0.0)
     with pytest.raises(StructureError, match="alpha_deg must be one angle or 3 angles"):
         check_dbar(n=3, alpha_deg=[10.0, 12.0])
+
+
+def test_spatial_dbar_of_order_6_cross_validates():
+    # the acceptance's largest 3-D case: N = 3, n = 6 (83,980 members, 7 load cases) in seconds
+    c = check_dbar(n=6, alpha_deg=12.0, eps=0.01, N=3)
+    assert c.members == 83980 and c.cases == 7
+    assert c.agrees and c.relative_difference < 1e-12
