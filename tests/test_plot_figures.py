@@ -1,4 +1,4 @@
-"""Figure helpers (tenseg.plot.figures): backend choice, atomic rendering, mass-ratio curves."""
+"""Figure helpers (tenseg.plot.figures): backend choice, atomic rendering, curve families."""
 
 from __future__ import annotations
 
@@ -20,9 +20,11 @@ from tenseg.plot import (
     ORDER_LABEL,
     MarkedPoints,
     drawn_figure,
+    evaluate_curves,
     example_figure,
     labelled_lines,
     marked_lines,
+    plot_curves_over,
     plot_mass_ratio_curves,
     render_figure,
 )
@@ -148,3 +150,90 @@ def test_example_figure_checks_the_saved_file(tmp_path):
     with pytest.raises(AssertionError, match="saved no figure"):
         with example_figure(lambda path: {}, _draw, tmp_path / "none.png"):
             pass
+
+
+def _phi_star(rho, q):
+    # (4.26), book line 2912: the optimal angle phi* of the Michell truss
+    x = np.asarray(rho, dtype=float) ** (1.0 / q)
+    return np.arccos(2.0 / (1.0 / x + x))
+
+
+def test_evaluate_curves_one_per_parameter_and_floats_at_a_point():
+    rho = np.geomspace(1e-3, 0.999, 7)
+    deg = 180.0 / np.pi
+    out = evaluate_curves(_phi_star, rho, (1, 2, 5), scale=deg)
+    assert list(out) == [1, 2, 5]                              # the order of params
+    for q in (1, 2, 5):
+        np.testing.assert_array_equal(out[q], _phi_star(rho, q) * deg)   # bit for bit
+    at = evaluate_curves(_phi_star, np.exp(-np.pi), (1, 2))
+    assert all(type(v) is float for v in at.values())
+    assert at[1] == float(_phi_star(np.exp(-np.pi), 1))
+
+
+@pytest.mark.parametrize(("args", "kwargs", "message"), [
+    ((1.0, [0.5], [1]), {}, "func = 1.0"),
+    ((_phi_star, [0.5], []), {}, "params = \\[\\]"),
+    ((_phi_star, [0.5], [1]), {"scale": float("nan")}, "scale = nan"),
+])
+def test_evaluate_curves_rejects_bad_input(args, kwargs, message):
+    with pytest.raises(StructureError, match=message):
+        evaluate_curves(*args, **kwargs)
+
+
+def test_curves_over_a_log_axis_with_shade_limit_points_and_guides():
+    rho = np.geomspace(1e-3, 0.999, 50)
+    rho_pi = float(np.exp(-np.pi))
+    ys = [_phi_star(rho, q) for q in (1, 2)]
+    fig, ax = plt.subplots()
+    out = plot_curves_over(
+        ax, rho, ys, labels=["q = 1", "q = 2"], limit=(np.zeros_like(rho), "limit"),
+        points=(rho_pi, [1.0, 0.5], "at e^-pi"), point_size=7,
+        shade=(1e-3, rho_pi, "overlap"), hlines={1.0: {"ls": "-.", "label": "guide"}},
+        vlines=(rho_pi,), xlim=(1e-3, 1), ylim=(0, 2), xlabel="rho", ylabel="phi",
+        title="Fig. 4.7", legend={"loc": "upper right"})
+    assert out is ax and ax.get_xscale() == "log" and ax.get_yscale() == "linear"
+    q1, q2 = labelled_lines(ax, "q = ")
+    np.testing.assert_array_equal(q1.get_ydata(), ys[0])
+    assert (q1.get_color(), q2.get_color()) == ("C0", "C1")
+    (limit,) = labelled_lines(ax, "limit")
+    assert limit.get_linestyle() == "--" and limit.get_color() == "k"
+    (marks,) = labelled_lines(ax, "at e^-pi")
+    # a scalar abscissa is broadcast against the ordinates; open black circles
+    np.testing.assert_array_equal(marks.get_xdata(), [rho_pi, rho_pi])
+    assert marks.get_marker() == "o" and marks.get_markerfacecolor() == "none"
+    assert marks.get_markersize() == 7
+    # the shaded band heads the legend, then curves, limit, points, styled guide
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert texts == ["overlap", "q = 1", "q = 2", "limit", "at e^-pi", "guide"]
+    guide, vline = ax.lines[-2:]
+    assert guide.get_linestyle() == "-." and vline.get_linestyle() == ":"
+    assert vline.get_color() == "0.4"                   # the dotted grey default
+    assert len(ax.patches) == 1 and ax.get_xlim() == (1e-3, 1)
+    assert ax.get_title() == "Fig. 4.7" and ax.get_xlabel() == "rho"
+    plt.close(fig)
+
+
+def test_curves_over_a_new_figure_without_legend():
+    x = np.linspace(0.0, 1.0, 5)
+    with drawn_figure(lambda: plot_curves_over(None, x, [x, x**2], labels=["a", "b"],
+                                               xscale="linear", figsize=(5.0, 3.0),
+                                               legend={"show": False}).figure) as fig:
+        ax = fig.axes[0]
+        assert tuple(fig.get_size_inches()) == (5.0, 3.0)
+        assert ax.get_legend() is None and ax.get_xscale() == "linear"
+        assert len(ax.lines) == 2 and not ax.patches
+
+
+@pytest.mark.parametrize(("kwargs", "message"), [
+    ({"curves": [], "labels": []}, "curves = \\[\\]"),
+    ({"curves": [[1.0, 2.0]], "labels": ["a", "b"]}, "labels has 2 entries"),
+    ({"curves": [[1.0]], "labels": ["a"]}, "curves\\[0\\] has shape \\(1,\\)"),
+    ({"curves": [[1.0, 2.0]], "labels": ["a"], "shade": (2.0, 1.0, "s")}, "lo < hi"),
+    ({"curves": [[1.0, 2.0]], "labels": ["a"], "vlines": (float("inf"),)}, "vlines holds inf"),
+    ({"curves": [[1.0, 2.0]], "labels": ["a"], "colors": ["r"] * 3}, "colors has 3 entries"),
+])
+def test_curves_over_reject_bad_input(kwargs, message):
+    fig, ax = plt.subplots()
+    with pytest.raises(StructureError, match=message):
+        plot_curves_over(ax, [0.1, 0.2], **kwargs)
+    plt.close(fig)

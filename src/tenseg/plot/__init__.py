@@ -4,9 +4,11 @@ from .figures import MU_LABEL as MU_LABEL
 from .figures import ORDER_LABEL as ORDER_LABEL
 from .figures import MarkedPoints as MarkedPoints
 from .figures import drawn_figure as drawn_figure
+from .figures import evaluate_curves as evaluate_curves
 from .figures import example_figure as example_figure
 from .figures import labelled_lines as labelled_lines
 from .figures import marked_lines as marked_lines
+from .figures import plot_curves_over as plot_curves_over
 from .figures import plot_mass_ratio_curves as plot_mass_ratio_curves
 from .figures import render_figure as render_figure
 from .figures import use_headless_backend as use_headless_backend

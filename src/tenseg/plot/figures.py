@@ -8,7 +8,12 @@ mass ratio
 over a complexity n (self-similar iterations, units, rings) or over an angle,
 one curve per parameter value, with the optimum of each curve marked by an
 open square of the curve's colour.  :func:`plot_mass_ratio_curves` draws such a
-family of curves with its markers, legend and labels;
+family of curves with its markers, legend and labels.  The Chapter 4 figures
+(Figs. 4.7-4.12) plot one quantity of the Michell truss over the radius ratio
+:math:`\rho = r_q/r_0` on a log axis, one curve per order q, with the region
+:math:`\rho \leq e^{-\pi}` of overlapping material shaded:
+:func:`evaluate_curves` computes such a family and :func:`plot_curves_over`
+draws it;
 :func:`render_figure` draws a figure off-screen and saves it atomically;
 :func:`drawn_figure`, :func:`example_figure`, :func:`labelled_lines` and
 :func:`marked_lines` let a test look at what a figure holds.
@@ -34,9 +39,11 @@ __all__ = [
     "ORDER_LABEL",
     "MarkedPoints",
     "drawn_figure",
+    "evaluate_curves",
     "example_figure",
     "labelled_lines",
     "marked_lines",
+    "plot_curves_over",
     "plot_mass_ratio_curves",
     "render_figure",
     "use_headless_backend",
@@ -470,6 +477,209 @@ def plot_mass_ratio_curves(
     if options.pop("show", True):
         handles, texts = ax.get_legend_handles_labels()
         ax.legend(handles + proxies, texts + [p.get_label() for p in proxies], **options)
+    if fresh:
+        ax.figure.tight_layout()
+    return ax
+
+
+def evaluate_curves(func: Callable[[Any, Any], Any], x: ArrayLike, params: Sequence[Any], *,
+                    scale: float = 1.0) -> dict[Any, Any]:
+    r"""Evaluate a family of curves: one curve :math:`y_p(x)` per parameter value p.
+
+    .. math:: y_p = s\, f(x, p), \qquad p \in \text{params},
+
+    e.g. the optimal angle :math:`\phi^*(\rho, q)` of (4.26) over
+    :math:`\rho` for q = 1, 2, 3, ... (Fig. 4.7), in degrees with
+    :math:`s = 180/\pi`.
+
+    Parameters
+    ----------
+    func : callable
+        Called as ``func(x, p)`` for each p; vectorised over ``x``.
+    x : array_like or float
+        The abscissae, passed to ``func`` as given.
+    params : sequence
+        The parameter values, in order (they become the keys).
+    scale : float
+        A factor applied to every value (a unit conversion); default 1.
+
+    Returns
+    -------
+    dict
+        ``{p: func(x, p) * scale}`` in the order of ``params``; where ``func``
+        returns a scalar (a scalar ``x``: one point per curve) the value is a
+        Python float ``float(func(x, p)) * scale``.
+
+    Raises
+    ------
+    StructureError
+        If ``func`` is not callable, ``params`` is empty or ``scale`` is not a
+        finite number.
+    """
+    if not callable(func):
+        raise StructureError(f"func = {func!r} is not admissible: a callable f(x, p) is needed")
+    values = list(params)
+    if not values:
+        raise StructureError("params = [] is not admissible: at least one parameter value "
+                             "is needed")
+    if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not np.isfinite(scale):
+        raise StructureError(f"scale = {scale!r} is not admissible: a finite number is needed")
+    out: dict[Any, Any] = {}
+    for p in values:   # one call per curve: each call is vectorised over x
+        y = func(x, p)
+        out[p] = float(y) * scale if np.ndim(y) == 0 else y * scale
+    return out
+
+
+# The dotted grey guide lines of plot_curves_over, unless a line's style says otherwise.
+_GUIDE_STYLE: dict[str, Any] = {"color": "0.4", "ls": ":", "lw": 1}
+
+
+def _guides(lines: Sequence[float] | Mapping[float, Mapping[str, Any]],
+            name: str) -> list[tuple[float, dict[str, Any]]]:
+    """(position, style) of each guide line: a sequence of positions or {position: style}."""
+    items = (list(lines.items()) if isinstance(lines, Mapping)
+             else [(value, {}) for value in lines])
+    out = []
+    for value, style in items:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(
+                value):
+            raise StructureError(f"{name} holds {value!r}: a finite position is needed")
+        out.append((float(value), {**_GUIDE_STYLE, **style}))
+    return out
+
+
+def plot_curves_over(
+    ax: Any,
+    x: ArrayLike,
+    curves: Sequence[ArrayLike],
+    *,
+    labels: Sequence[str],
+    colors: Sequence[Any] | None = None,
+    limit: tuple[ArrayLike, str] | None = None,
+    points: tuple[ArrayLike, ArrayLike, str] | None = None,
+    point_size: float = 6.0,
+    shade: tuple[float, float, str] | None = None,
+    hlines: Sequence[float] | Mapping[float, Mapping[str, Any]] = (),
+    vlines: Sequence[float] | Mapping[float, Mapping[str, Any]] = (),
+    xscale: str = "log",
+    yscale: str = "linear",
+    xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None,
+    xlabel: str = "",
+    ylabel: str = "",
+    title: str | None = None,
+    legend: Mapping[str, Any] | None = None,
+    figsize: tuple[float, float] = (7.0, 4.8),
+) -> Any:
+    r"""Draw one curve per parameter over a common abscissa, as in Figs. 4.7-4.12.
+
+    In this order: the shaded band ``shade`` (first, so that it lies under
+    the curves and heads the legend), the curves in the colours ``C0``,
+    ``C1``, ..., the limit curve (black, dashed, e.g. :math:`q \to \infty`),
+    the marked points (open black circles), then the guide lines (grey,
+    dotted, unless styled) at ``hlines`` and ``vlines``.  The legend lists the
+    labelled artists in that order.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes or None
+        Where to draw; None draws on a new figure of size ``figsize`` (inches)
+        and lays it out (``tight_layout``) at the end.
+    x : array_like
+        The common abscissa, e.g. :math:`\rho = r_q/r_0`.
+    curves : sequence of array_like
+        The ordinates of each curve, each of the shape of ``x``.
+    labels : sequence of str
+        One legend label per curve.
+    colors : sequence, optional
+        One matplotlib colour per curve; default ``"C0"``, ``"C1"``, ...
+    limit : (array_like, str), optional
+        A limit curve over ``x`` and its label, drawn ``"k--"``.
+    points : (array_like, array_like, str), optional
+        Abscissae, ordinates (either may be a scalar, broadcast against the
+        other) and the one label of points marked by open black circles of
+        size ``point_size`` (points).
+    shade : (float, float, str), optional
+        A vertical band ``lo <= x <= hi`` in light grey and its label, e.g.
+        the material overlap :math:`\rho \leq e^{-\pi}`.
+    hlines, vlines : sequence of float, or mapping of float to style
+        Horizontal / vertical guide lines at these positions; a mapping gives
+        each one keyword arguments of :meth:`~matplotlib.axes.Axes.axhline`
+        (``label``, ``color``, ``ls``, ``lw``) over the dotted grey default.
+    xscale, yscale : str
+        ``"log"`` or ``"linear"``; the x axis is logarithmic by default.
+    xlim, ylim : (float, float), optional
+        Axis limits.
+    xlabel, ylabel, title : str, optional
+        Axis labels and title (the title should cite the book's figure).
+    legend : mapping, optional
+        Keyword arguments of :meth:`~matplotlib.axes.Axes.legend`
+        (``fontsize`` defaults to 9); ``{"show": False}`` draws no legend.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on; ``ax.lines`` begins with the curves, in order.
+
+    Raises
+    ------
+    StructureError
+        If there is no curve, ``labels`` or ``colors`` do not have one entry
+        per curve, a curve does not have the shape of ``x``, ``shade`` is not
+        ``lo < hi``, or a guide position is not finite.
+    """
+    xs = np.asarray(x, dtype=float)
+    ys = [np.asarray(y, dtype=float) for y in curves]
+    count = len(ys)
+    if count == 0:
+        raise StructureError("curves = [] is not admissible: at least one curve is needed")
+    names = _per_curve([labels] if isinstance(labels, str) else labels, count, "labels")
+    cols = _per_curve(colors, count, "colors") if colors is not None else [
+        f"C{j % 10}" for j in range(count)]
+    for j, y in enumerate(ys):
+        if y.shape != xs.shape:
+            raise StructureError(f"curves[{j}] has shape {y.shape}: the shape of x, "
+                                 f"{xs.shape}, is needed")
+    if shade is not None and not float(shade[0]) < float(shade[1]):
+        raise StructureError(f"shade = ({shade[0]!r}, {shade[1]!r}, ...) is not admissible: "
+                             "lo < hi is needed")
+    rows = _guides(hlines, "hlines")
+    columns = _guides(vlines, "vlines")
+
+    fresh = ax is None
+    if fresh:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots(figsize=figsize)
+    if shade is not None:
+        ax.axvspan(shade[0], shade[1], color="0.88", label=shade[2])
+    for y, color, name in zip(ys, cols, names, strict=True):
+        ax.plot(xs, y, color=color, label=name)
+    if limit is not None:
+        ax.plot(xs, np.asarray(limit[0], dtype=float), "k--", label=limit[1])
+    if points is not None:
+        px, py = np.broadcast_arrays(np.asarray(points[0], dtype=float),
+                                     np.asarray(points[1], dtype=float))
+        ax.plot(px, py, "o", mfc="none", mec="k", ms=point_size, label=points[2])
+    for value, style in rows:
+        ax.axhline(value, **style)
+    for value, style in columns:
+        ax.axvline(value, **style)
+    ax.set_xscale(xscale)
+    ax.set_yscale(yscale)
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title is not None:
+        ax.set_title(title)
+    options = {"fontsize": 9, **(legend or {})}
+    if options.pop("show", True):
+        ax.legend(**options)
+    ax.grid(True, which="major", alpha=0.3)
     if fresh:
         ax.figure.tight_layout()
     return ax
