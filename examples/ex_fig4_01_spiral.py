@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from tenseg.plot import render_figure
 from tenseg.topologies import michell_node_index, michell_parameters, michell_topology
 
 Q = 4
@@ -37,13 +38,7 @@ def main(path: str | None = None) -> dict[str, Any]:
     out = {"phi": PHI, "beta": BETA, "a": a, "c": c, "nodes": nodes, "radius": radius,
            "length": length, "phase": np.arctan2(nodes[1], nodes[0])}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        fig = draw(out)
-        save_figure(fig, path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -129,19 +124,15 @@ def test_fig4_01_spiral_geometry():
 
 
 def test_fig4_01_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure, marked_lines
 
-    out = tmp_path / "fig4_01.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    spiral = [ln for ln in ax.lines if ln.get_marker() == "o"]
-    assert len(spiral) == 1
-    np.testing.assert_allclose(spiral[0].get_xydata().T, r["nodes"])
-    # Q + 1 dashed radii, the two angle arcs, the origin
-    assert sum(ln.get_linestyle() == "--" for ln in ax.lines) == Q + 1
-    assert "Fig. 4.1" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig4_01.png") as (r, ax):
+        spiral = marked_lines(ax, "o")
+        assert len(spiral) == 1
+        np.testing.assert_allclose(spiral[0].get_xydata().T, r["nodes"])
+        # Q + 1 dashed radii, the two angle arcs, the origin
+        assert sum(ln.get_linestyle() == "--" for ln in ax.lines) == Q + 1
+        assert "Fig. 4.1" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from tenseg.plot import render_figure
 from tenseg.topologies import michell_node_index, michell_parameters, michell_topology
 
 Q = 4
@@ -36,12 +37,7 @@ def main(path: str | None = None) -> dict[str, Any]:
     out = {"phi": PHI, "beta": BETA, "a": michell_parameters(PHI, BETA)[0], "spirals": spirals,
            "node": node}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        save_figure(draw(out), path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -103,18 +99,14 @@ def test_fig4_02_spirals():
 
 
 def test_fig4_02_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure, marked_lines
 
-    out = tmp_path / "fig4_02.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    drawn = [ln for ln in ax.lines if ln.get_marker() == "o"]
-    assert len(drawn) == Q + 1          # one line per spiral, order 4 down to 0
-    for ln, order in zip(drawn, range(Q, -1, -1), strict=True):
-        np.testing.assert_allclose(ln.get_xydata().T, r["spirals"][order])
-    assert "Fig. 4.2" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig4_02.png") as (r, ax):
+        drawn = marked_lines(ax, "o")
+        assert len(drawn) == Q + 1          # one line per spiral, order 4 down to 0
+        for ln, order in zip(drawn, range(Q, -1, -1), strict=True):
+            np.testing.assert_allclose(ln.get_xydata().T, r["spirals"][order])
+        assert "Fig. 4.2" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

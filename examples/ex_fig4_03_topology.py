@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from tenseg.plot import render_figure
 from tenseg.topologies import michell_node_index, michell_parameters, michell_topology
 
 Q = 4
@@ -46,12 +47,7 @@ def topology_numbers(q: int, phi: float, beta: float, r0: float = R0) -> dict[st
 def main(path: str | None = None) -> dict[str, Any]:
     out = topology_numbers(Q, PHI, BETA)
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        save_figure(draw(out), path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -142,20 +138,17 @@ def test_fig4_03_topology():
 
 
 def test_fig4_03_draws(tmp_path):
-    import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
 
-    out = tmp_path / "fig4_03.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    segs = [c.get_segments() for c in ax.collections if isinstance(c, LineCollection)]
-    assert [len(s) for s in segs] == [10, 10]       # spirals, conjugates
-    # the foundation arc, the support span, the axis 0 - n_00, the origin
-    assert len(ax.lines) == 4
-    assert "Fig. 4.3" in ax.get_title() and ax.get_legend() is not None
-    assert int(r["support"].sum()) == 5
-    plt.close("all")
+    from tenseg.plot import example_figure
+
+    with example_figure(main, draw, tmp_path / "fig4_03.png") as (r, ax):
+        segs = [c.get_segments() for c in ax.collections if isinstance(c, LineCollection)]
+        assert [len(s) for s in segs] == [10, 10]       # spirals, conjugates
+        # the foundation arc, the support span, the axis 0 - n_00, the origin
+        assert len(ax.lines) == 4
+        assert "Fig. 4.3" in ax.get_title() and ax.get_legend() is not None
+        assert int(r["support"].sum()) == 5
 
 
 if __name__ == "__main__":

@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from tenseg.plot import render_figure
 from tenseg.topologies import michell_node_index, michell_parameters, michell_topology
 
 Q = 8
@@ -54,12 +55,7 @@ def main(path: str | None = None, *, half_span: bool = True) -> dict[str, Any]:
     scale = 1.0 if half_span else 0.5
     out = {key: case_numbers(scale * angle) for key, angle in TOTAL_ANGLES.items()}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        save_figure(draw(out), path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -145,20 +141,18 @@ def test_fig4_04_whole_span_reading():
 
 
 def test_fig4_04_draws(tmp_path):
-    import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
 
-    out = tmp_path / "fig4_04.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    fig = plt.gcf()
-    assert len(fig.axes) == 2 and "Fig. 4.4" in fig.texts[0].get_text() and fig.legends
-    for ax, case in zip(fig.axes, r.values(), strict=True):
-        segs = [c.get_segments() for c in ax.collections if isinstance(c, LineCollection)]
-        assert [len(s) for s in segs] == [36, 36]
-        np.testing.assert_allclose(np.vstack(segs[0] + segs[1])[:, 0].max(), R0)
-        assert f"{math.degrees(case['total_angle']):g}" in ax.get_title()
-    plt.close("all")
+    from tenseg.plot import example_figure
+
+    with example_figure(main, draw, tmp_path / "fig4_04.png") as (r, first):
+        fig = first.figure
+        assert len(fig.axes) == 2 and "Fig. 4.4" in fig.texts[0].get_text() and fig.legends
+        for ax, case in zip(fig.axes, r.values(), strict=True):
+            segs = [c.get_segments() for c in ax.collections if isinstance(c, LineCollection)]
+            assert [len(s) for s in segs] == [36, 36]
+            np.testing.assert_allclose(np.vstack(segs[0] + segs[1])[:, 0].max(), R0)
+            assert f"{math.degrees(case['total_angle']):g}" in ax.get_title()
 
 
 if __name__ == "__main__":

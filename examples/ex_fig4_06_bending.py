@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 import tenseg
+from tenseg.plot import render_figure
 from tenseg.topologies import michell_forces, michell_topology
 
 Q = 4
@@ -53,12 +54,7 @@ def main(path: str | None = None) -> dict[str, Any]:
            "solver_compression": -solved.force, "solver_residual": solved.residual,
            "cone_deg": (math.degrees(BETA), math.degrees(math.pi - BETA))}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        save_figure(draw(out), path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -167,23 +163,20 @@ def test_fig4_06_example_4_1_and_volume():
 
 
 def test_fig4_06_draws(tmp_path):
-    import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
     from matplotlib.colors import to_rgba
 
-    out = tmp_path / "fig4_06.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    comp, tens = [c for c in ax.collections if isinstance(c, LineCollection)]
-    # compression blue, tension red, as the book's caption
-    assert tuple(comp.get_colors()[0]) == to_rgba(COMPRESSION)
-    assert tuple(tens.get_colors()[0]) == to_rgba(TENSION)
-    n_comp = int((r["compression"] > 0).sum())
-    assert len(comp.get_segments()) == n_comp == 10 and len(tens.get_segments()) == 10
-    assert len(ax.patches) == 2          # the shaded and the hatched cones
-    assert "Fig. 4.6" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    from tenseg.plot import example_figure
+
+    with example_figure(main, draw, tmp_path / "fig4_06.png") as (r, ax):
+        comp, tens = [c for c in ax.collections if isinstance(c, LineCollection)]
+        # compression blue, tension red, as the book's caption
+        assert tuple(comp.get_colors()[0]) == to_rgba(COMPRESSION)
+        assert tuple(tens.get_colors()[0]) == to_rgba(TENSION)
+        n_comp = int((r["compression"] > 0).sum())
+        assert len(comp.get_segments()) == n_comp == 10 and len(tens.get_segments()) == 10
+        assert len(ax.patches) == 2          # the shaded and the hatched cones
+        assert "Fig. 4.6" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.michell import michell_optimal_phi
-from tenseg.plot import render_figure
+from tenseg.plot import evaluate_curves, plot_curves_over, render_figure
 
 ORDERS = (1, 2, 3, 4, 5, 10, 20)
 RHO_PI = math.exp(-math.pi)
@@ -29,10 +29,9 @@ DEG = 180.0 / math.pi
 
 def main(path: str | None = None) -> dict[str, Any]:
     rho = np.geomspace(1e-3, 0.999, 500)
-    out: dict[str, Any] = {"rho": rho}
-    for q in ORDERS:
-        out[q] = michell_optimal_phi(rho, q) * DEG
-    out["at_rho_pi"] = {q: float(michell_optimal_phi(RHO_PI, q)) * DEG for q in ORDERS}
+    out: dict[str, Any] = {"rho": rho, **evaluate_curves(michell_optimal_phi, rho, ORDERS,
+                                                         scale=DEG)}
+    out["at_rho_pi"] = evaluate_curves(michell_optimal_phi, RHO_PI, ORDERS, scale=DEG)
     if path:
         render_figure(draw, path, out)
     return out
@@ -40,27 +39,14 @@ def main(path: str | None = None) -> dict[str, Any]:
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    rho = out["rho"]
-    ax.axvspan(1e-3, RHO_PI, color="0.88", label=r"material overlap, $\rho \leq e^{-\pi}$")
-    for j, q in enumerate(ORDERS):
-        ax.plot(rho, out[q], color=f"C{j}", label=f"q = {q}")
-    pts = out["at_rho_pi"]
-    ax.plot([RHO_PI] * len(pts), list(pts.values()), "o", mfc="none", mec="k", ms=6,
-            label=r"$\phi^*$ at $\rho = e^{-\pi}$")
-    ax.axvline(RHO_PI, color="0.4", ls=":", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlim(1e-3, 1)
-    ax.set_ylim(0, 90)
-    ax.set_xlabel(r"$\rho = r_q / r_0$")
-    ax.set_ylabel(r"optimal angle $\phi^*$ (deg)")
-    ax.set_title(r"Optimal angle $\phi^*$ (4.26) (book Fig. 4.7)")
-    ax.legend(fontsize=9, loc="upper right")
-    ax.grid(True, which="major", alpha=0.3)
-    fig.tight_layout()
-    return fig
+    return plot_curves_over(
+        None, out["rho"], [out[q] for q in ORDERS], labels=[f"q = {q}" for q in ORDERS],
+        shade=(1e-3, RHO_PI, r"material overlap, $\rho \leq e^{-\pi}$"),
+        points=(RHO_PI, list(out["at_rho_pi"].values()), r"$\phi^*$ at $\rho = e^{-\pi}$"),
+        vlines=(RHO_PI,), xlim=(1e-3, 1), ylim=(0, 90), xlabel=r"$\rho = r_q / r_0$",
+        ylabel=r"optimal angle $\phi^*$ (deg)",
+        title=r"Optimal angle $\phi^*$ (4.26) (book Fig. 4.7)",
+        legend={"loc": "upper right"}).figure
 
 
 def test_fig4_07_numbers():

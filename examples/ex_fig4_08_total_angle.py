@@ -25,7 +25,7 @@ from tenseg.design.michell import (
     michell_total_angle,
     michell_total_angle_limit,
 )
-from tenseg.plot import render_figure
+from tenseg.plot import evaluate_curves, plot_curves_over, render_figure
 
 ORDERS = (1, 2, 3, 4, 5, 10)
 RHO_PI = math.exp(-math.pi)
@@ -34,9 +34,8 @@ DEG = 180.0 / math.pi
 
 def main(path: str | None = None) -> dict[str, Any]:
     rho = np.geomspace(1e-3, 0.999, 500)
-    out: dict[str, Any] = {"rho": rho, "limit": michell_total_angle_limit(rho) * DEG}
-    for q in ORDERS:
-        out[q] = michell_total_angle(rho, q) * DEG
+    out: dict[str, Any] = {"rho": rho, "limit": michell_total_angle_limit(rho) * DEG,
+                           **evaluate_curves(michell_total_angle, rho, ORDERS, scale=DEG)}
     out["rho_pi"] = {q: float(michell_overlap_rho(q)) for q in ORDERS if q >= 3}
     if path:
         render_figure(draw, path, out)
@@ -45,29 +44,15 @@ def main(path: str | None = None) -> dict[str, Any]:
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    rho = out["rho"]
-    ax.axvspan(1e-3, RHO_PI, color="0.88", label=r"material overlap, $\rho \leq e^{-\pi}$")
-    for j, q in enumerate(ORDERS):
-        ax.plot(rho, out[q], color=f"C{j}", label=f"q = {q}")
-    ax.plot(rho, out["limit"], "k--", label=r"q $\to\infty$: $\ln\rho^{-1}$")
-    rp = out["rho_pi"]
-    ax.plot(list(rp.values()), [180.0] * len(rp), "o", mfc="none", mec="k", ms=7,
-            label=r"$\rho_\pi$ (4.27), $q \geq 3$")
-    ax.axhline(180.0, color="0.4", ls=":", lw=1)
-    ax.axvline(RHO_PI, color="0.4", ls=":", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlim(1e-3, 1)
-    ax.set_ylim(0, 270)
-    ax.set_xlabel(r"$\rho = r_q / r_0$")
-    ax.set_ylabel(r"total angle $q\,\phi^*$ (deg)")
-    ax.set_title(r"Optimal total angle $q\phi^*$ (book Fig. 4.8)")
-    ax.legend(fontsize=9, loc="upper right")
-    ax.grid(True, which="major", alpha=0.3)
-    fig.tight_layout()
-    return fig
+    return plot_curves_over(
+        None, out["rho"], [out[q] for q in ORDERS], labels=[f"q = {q}" for q in ORDERS],
+        shade=(1e-3, RHO_PI, r"material overlap, $\rho \leq e^{-\pi}$"),
+        limit=(out["limit"], r"q $\to\infty$: $\ln\rho^{-1}$"),
+        points=(list(out["rho_pi"].values()), 180.0, r"$\rho_\pi$ (4.27), $q \geq 3$"),
+        point_size=7, hlines=(180.0,), vlines=(RHO_PI,), xlim=(1e-3, 1), ylim=(0, 270),
+        xlabel=r"$\rho = r_q / r_0$", ylabel=r"total angle $q\,\phi^*$ (deg)",
+        title=r"Optimal total angle $q\phi^*$ (book Fig. 4.8)",
+        legend={"loc": "upper right"}).figure
 
 
 def test_fig4_08_numbers():

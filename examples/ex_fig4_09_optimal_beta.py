@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.michell import michell_optimal_beta, michell_optimal_phi
-from tenseg.plot import render_figure
+from tenseg.plot import evaluate_curves, plot_curves_over, render_figure
 
 ORDERS = (1, 2, 3, 4, 5, 10, 20)
 RHO_PI = math.exp(-math.pi)
@@ -27,9 +27,8 @@ DEG = 180.0 / math.pi
 
 def main(path: str | None = None) -> dict[str, Any]:
     rho = np.geomspace(1e-3, 0.999, 500)
-    out: dict[str, Any] = {"rho": rho, "limit": np.full_like(rho, 45.0)}
-    for q in ORDERS:
-        out[q] = michell_optimal_beta(rho, q) * DEG
+    out: dict[str, Any] = {"rho": rho, "limit": np.full_like(rho, 45.0),
+                           **evaluate_curves(michell_optimal_beta, rho, ORDERS, scale=DEG)}
     if path:
         render_figure(draw, path, out)
     return out
@@ -37,25 +36,14 @@ def main(path: str | None = None) -> dict[str, Any]:
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    rho = out["rho"]
-    ax.axvspan(1e-3, RHO_PI, color="0.88", label=r"material overlap, $\rho \leq e^{-\pi}$")
-    for j, q in enumerate(ORDERS):
-        ax.plot(rho, out[q], color=f"C{j}", label=f"q = {q}")
-    ax.plot(rho, out["limit"], "k--", label=r"q $\to\infty$: $45^\circ$")
-    ax.axvline(RHO_PI, color="0.4", ls=":", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlim(1e-3, 1)
-    ax.set_ylim(0, 62)
-    ax.set_xlabel(r"$\rho = r_q / r_0$")
-    ax.set_ylabel(r"optimal angle $\beta^*$ (deg)")
-    ax.set_title(r"Optimal angle $\beta^* = \arctan\rho^{1/q}$ (4.33) (book Fig. 4.9)")
-    ax.legend(fontsize=8.5, loc="upper left", ncol=3)
-    ax.grid(True, which="major", alpha=0.3)
-    fig.tight_layout()
-    return fig
+    return plot_curves_over(
+        None, out["rho"], [out[q] for q in ORDERS], labels=[f"q = {q}" for q in ORDERS],
+        shade=(1e-3, RHO_PI, r"material overlap, $\rho \leq e^{-\pi}$"),
+        limit=(out["limit"], r"q $\to\infty$: $45^\circ$"), vlines=(RHO_PI,),
+        xlim=(1e-3, 1), ylim=(0, 62), xlabel=r"$\rho = r_q / r_0$",
+        ylabel=r"optimal angle $\beta^*$ (deg)",
+        title=r"Optimal angle $\beta^* = \arctan\rho^{1/q}$ (4.33) (book Fig. 4.9)",
+        legend={"fontsize": 8.5, "loc": "upper left", "ncol": 3}).figure
 
 
 def test_fig4_09_numbers():

@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.michell import michell_continuous_spiral, michell_parameters, michell_spiral
+from tenseg.plot import render_figure
 
 ORDERS = (3, 4, 6, 12)
 SWEEP = math.pi            # q phi
@@ -46,12 +47,7 @@ def main(path: str | None = None) -> dict[str, Any]:
            "end_radius": {q: float(np.hypot(*discrete[q][:, -1])) for q in ORDERS},
            "continuous_end_radius": float(np.hypot(*curve[:, -1]))}
     if path:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        from tenseg.plot import save_figure
-
-        save_figure(draw(out), path)
+        render_figure(draw, path, out)
     return out
 
 
@@ -135,19 +131,15 @@ def test_fig4_11_continuous_spiral():
 
 
 def test_fig4_11_draws(tmp_path):
-    import matplotlib.pyplot as plt
+    from tenseg.plot import example_figure, marked_lines
 
-    out = tmp_path / "fig4_11.png"
-    r = main(str(out))
-    assert out.exists() and out.stat().st_size > 0
-    ax = plt.gcf().axes[0]
-    drawn = [ln for ln in ax.lines if ln.get_marker() == "o"]
-    assert len(drawn) == len(ORDERS)
-    for ln, N in zip(drawn, r["discrete"].values(), strict=True):
-        np.testing.assert_allclose(ln.get_xydata().T, N)
-    np.testing.assert_allclose(ax.lines[len(ORDERS)].get_xydata().T, r["continuous"])
-    assert "Fig. 4.11" in ax.get_title() and ax.get_legend() is not None
-    plt.close("all")
+    with example_figure(main, draw, tmp_path / "fig4_11.png") as (r, ax):
+        drawn = marked_lines(ax, "o")
+        assert len(drawn) == len(ORDERS)
+        for ln, N in zip(drawn, r["discrete"].values(), strict=True):
+            np.testing.assert_allclose(ln.get_xydata().T, N)
+        np.testing.assert_allclose(ax.lines[len(ORDERS)].get_xydata().T, r["continuous"])
+        assert "Fig. 4.11" in ax.get_title() and ax.get_legend() is not None
 
 
 if __name__ == "__main__":

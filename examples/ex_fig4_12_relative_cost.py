@@ -23,20 +23,22 @@ from typing import Any
 import numpy as np
 
 from tenseg.design.michell import michell_cost_limit, michell_optimal_cost
-from tenseg.plot import render_figure
+from tenseg.plot import evaluate_curves, plot_curves_over, render_figure
 
 ORDERS = (1, 2, 3, 4, 5, 9, 10, 20)
 MARKED = (4, 5, 9, 10)
 RHO_PI = math.exp(-math.pi)
 
 
+def _relative_cost(rho: Any, q: int) -> Any:
+    """J'*_q / J'*_inf, the discrete optimum over the continuum's."""
+    return michell_optimal_cost(rho, q) / michell_cost_limit(rho)
+
+
 def main(path: str | None = None) -> dict[str, Any]:
     rho = np.geomspace(1e-3, 0.999, 500)
-    out: dict[str, Any] = {"rho": rho}
-    for q in ORDERS:
-        out[q] = michell_optimal_cost(rho, q) / michell_cost_limit(rho)
-    out["at_rho_pi"] = {q: float(michell_optimal_cost(RHO_PI, q) / michell_cost_limit(RHO_PI))
-                        for q in MARKED}
+    out: dict[str, Any] = {"rho": rho, **evaluate_curves(_relative_cost, rho, ORDERS)}
+    out["at_rho_pi"] = evaluate_curves(_relative_cost, RHO_PI, MARKED)
     if path:
         render_figure(draw, path, out)
     return out
@@ -44,30 +46,17 @@ def main(path: str | None = None) -> dict[str, Any]:
 
 def draw(out: dict[str, Any]) -> Any:
     """The figure of the numbers ``main`` returns."""
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4.8))
-    rho = out["rho"]
-    ax.axvspan(1e-3, RHO_PI, color="0.88", label=r"material overlap, $\rho \leq e^{-\pi}$")
-    for j, q in enumerate(ORDERS):
-        ax.plot(rho, out[q], color=f"C{j}", label=f"q = {q}")
-    pts = out["at_rho_pi"]
-    ax.plot([RHO_PI] * len(pts), list(pts.values()), "o", mfc="none", mec="k", ms=6,
-            label=r"q = 4, 5, 9, 10 at $\rho = e^{-\pi}$")
-    ax.axhline(1.07, color="0.3", ls="-.", lw=1, label="7 % (q >= 5) and 2 % (q >= 10)")
-    ax.axhline(1.02, color="0.3", ls="-.", lw=1)
-    ax.axhline(1.0, color="k", ls="--", lw=1)
-    ax.axvline(RHO_PI, color="0.4", ls=":", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlim(1e-3, 1)
-    ax.set_ylim(0.98, 1.5)
-    ax.set_xlabel(r"$\rho = r_q / r_0$")
-    ax.set_ylabel(r"relative cost $J'^*_q / J'^*_\infty$")
-    ax.set_title(r"Relative optimal discrete cost $J'^*_q/J'^*_\infty$ (book Fig. 4.12)")
-    ax.legend(fontsize=8.5, loc="upper right", ncol=2)
-    ax.grid(True, which="major", alpha=0.3)
-    fig.tight_layout()
-    return fig
+    return plot_curves_over(
+        None, out["rho"], [out[q] for q in ORDERS], labels=[f"q = {q}" for q in ORDERS],
+        shade=(1e-3, RHO_PI, r"material overlap, $\rho \leq e^{-\pi}$"),
+        points=(RHO_PI, list(out["at_rho_pi"].values()),
+                r"q = 4, 5, 9, 10 at $\rho = e^{-\pi}$"),
+        hlines={1.07: {"color": "0.3", "ls": "-.", "label": "7 % (q >= 5) and 2 % (q >= 10)"},
+                1.02: {"color": "0.3", "ls": "-."}, 1.0: {"color": "k", "ls": "--"}},
+        vlines=(RHO_PI,), xlim=(1e-3, 1), ylim=(0.98, 1.5), xlabel=r"$\rho = r_q / r_0$",
+        ylabel=r"relative cost $J'^*_q / J'^*_\infty$",
+        title=r"Relative optimal discrete cost $J'^*_q/J'^*_\infty$ (book Fig. 4.12)",
+        legend={"fontsize": 8.5, "loc": "upper right", "ncol": 2}).figure
 
 
 def test_fig4_12_numbers():

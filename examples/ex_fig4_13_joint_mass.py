@@ -32,14 +32,17 @@ MUS = (0.001, 0.01, 0.05)
 Q_MAX = 20
 
 
+def _joint_optimum(mu: float) -> dict[str, Any]:
+    """J*_total over q = 1 .. Q_MAX for joint mass mu, and its integer optimum."""
+    c = michell_joint_complexity(RHO, mu, q_max=Q_MAX)
+    return {"J_total": c.mass_ratio, "optimal_q": c.optimal_n, "optimal_J": c.optimal_mass_ratio}
+
+
 def main(path: str | None = None) -> dict[str, Any]:
     q = np.arange(1, Q_MAX + 1)
     out: dict[str, Any] = {"q": q, "no_joints": michell_optimal_cost(RHO, q),
-                           "limit": float(michell_cost_limit(RHO))}
-    for mu in MUS:
-        c = michell_joint_complexity(RHO, mu, q_max=Q_MAX)
-        out[mu] = {"J_total": c.mass_ratio, "optimal_q": c.optimal_n,
-                   "optimal_J": c.optimal_mass_ratio}
+                           "limit": float(michell_cost_limit(RHO)),
+                           **{mu: _joint_optimum(mu) for mu in MUS}}
     if path:
         render_figure(draw, path, out)
     return out
