@@ -1427,7 +1427,9 @@ def michell_design(*, rho: float | None = None, q: int | None = None,
                          f"({q_used * (q_used + 1)} members)")
     return DesignResult(family="michell", parameters=parameters, n=q_used,
                         mass_ratio=float(mass_ratio), curve=curve, groups=groups,
-                        structure=structure, notes=tuple(notes), values=values)
+                        structure=structure, notes=tuple(notes), values=values,
+                        quantity=("J_total = J'_q* + mu q (q + 1)" if joint_mass is not None
+                                  else "normalised volume J'_q*"))
 
 
 @register_check("michell")

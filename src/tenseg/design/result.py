@@ -89,6 +89,10 @@ class DesignResult(Result):
         not built (too many members, or ``build=False``).
     notes : tuple of str
         Assumptions, validity limits and errata followed.
+    quantity : str
+        What ``mass_ratio`` and the curve measure, as printed: ``"mass ratio"``
+        (mass over the reference design's mass) unless the family says
+        otherwise (the Michell design's normalised volume J'_q).
     values : dict
         Results particular to the family (numbers or short strings), printed
         after the parameters and exported at the top level of
@@ -105,6 +109,7 @@ class DesignResult(Result):
     structure: Structure | None
     notes: tuple[str, ...] = ()
     values: dict[str, Any] = field(default_factory=dict)
+    quantity: str = "mass ratio"
 
     @property
     def optimal_n(self) -> int | None:
@@ -133,8 +138,12 @@ class DesignResult(Result):
         c = self.curve
         if c is not None:
             out.append("")
-            out.append(f"mass ratio mu_n {c.formula} (mass / mass of the reference design):")
-            out.append(f"  {'n':>5}  {'mu_n':>12}")
+            if self.quantity == "mass ratio":
+                out.append(f"mass ratio mu_n {c.formula} (mass / mass of the reference "
+                           "design):")
+            else:
+                out.append(f"{self.quantity} {c.formula} over the complexity:")
+            out.append(f"  {'n':>5}  {'value':>12}")
             keep = set(range(min(rows, c.n.size)))
             for k in (c.optimal_n, self.n):
                 if k is not None and c.n[0] <= k <= c.n[-1]:
@@ -156,7 +165,9 @@ class DesignResult(Result):
             if last != c.n.size - 1:
                 out.append(f"  {'...':>5}  (n up to {int(c.n[-1])})")
             out.append("")
-            out.append(f"optimal complexity n* = {c.optimal_n}, mu = {c.optimal_mass_ratio:.6g}")
+            sym = "mu" if self.quantity == "mass ratio" else "value"
+            out.append(f"optimal complexity n* = {c.optimal_n}, {sym} = "
+                       f"{c.optimal_mass_ratio:.6g}")
             inner = [int(k) for k in c.local_minima if int(k) != c.optimal_n]
             if inner:
                 out.append(f"  local minima that are not the optimum: n = {inner}")
@@ -164,7 +175,7 @@ class DesignResult(Result):
                 out.append(f"  limited to n <= {c.limit_n}: {c.limit_reason}")
         out.append("")
         at = "" if self.n is None else f" at n = {self.n}"
-        out.append(f"design{at}: mass ratio {self.mass_ratio:.6g}")
+        out.append(f"design{at}: {self.quantity}: {self.mass_ratio:.6g}")
         if self.groups:
             out.append(f"  {'members':<32} {'count':>7} {'length m':>11} {'force N':>11} "
                        f"{'radius mm':>10} {'mass kg':>11}")
@@ -206,6 +217,7 @@ class DesignResult(Result):
             "limit_n": None if curve is None else curve.limit_n,
             "limit_reason": "" if curve is None else curve.limit_reason,
             "formula": "" if curve is None else curve.formula,
+            "quantity": self.quantity,
             "groups": [g.as_dict() for g in self.groups],
             "total_mass": self.total_mass,
             "structure": None if s is None else {
