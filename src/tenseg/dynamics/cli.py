@@ -1,0 +1,522 @@
+r"""The logic of ``tenseg simulate`` (Chapter 5 dynamics from the command line).
+
+::
+
+    tenseg simulate TARGET [--t 5] [--dt 1e-4] [--gravity] [--damping C] [--perturb EPS]
+                           [--seed S] [--adaptive] [--save-every K] [--json] [-o run.npz]
+                           [--PARAM VALUE ...]
+
+TARGET is a structure file or a built-in generator (its parameters follow as
+``--PARAM VALUE``, as for ``tenseg analyze``).  The structure becomes a rod
+model (:func:`tenseg.dynamics.rod_model`: each bar a rigid rod in the
+coordinates :math:`q = (r, b)`, :math:`\|b\| = 1`, strings that pull only when
+longer than their rest length (5.18)); its motion over ``[0, t]`` is
+integrated by fixed-step RK4 (or DOP853 with ``--adaptive``) from the
+structure's own configuration, or from one displaced by a reproducible
+random amount of relative size ``--perturb``.  The summary gives the energies
+(kinetic, string potential, gravity) at the start and the end and their
+drift, the largest :math:`|\|b_j\| - 1|`, and the number of times a string
+went slack.
+
+:func:`run_simulate` does the work and prints the summary through ``echo``;
+:data:`simulate_command` is the click command that calls it (registered as
+``tenseg simulate`` by :mod:`tenseg.cli`).  Every bad input raises a
+:class:`~tenseg.errors.TensegError` whose message is one line naming the
+option, its value and what is admissible; the command prints it and exits
+with status 2.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import IO, Any
+
+import click
+import numpy as np
+
+from ..errors import StructureError, TensegError
+from ..results import Result, strict_data
+from ..validation import check_int, check_real
+
+__all__ = ["SIMULATE_OPTIONS", "STANDARD_GRAVITY", "SimulationRun", "run_simulate",
+           "simulate_command"]
+
+#: Gravitational acceleration of ``--gravity`` (m/s^2), along the last axis, downwards.
+STANDARD_GRAVITY = 9.80665
+
+#: The options of ``tenseg simulate``: (flag, keyword of run_simulate, kind, help).
+SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
+    ("--t", "t", float, "simulated time (s), > 0 [default 5]"),
+    ("--dt", "dt", float, "time step of RK4 (s), > 0 [default 1e-4]; with --adaptive the "
+                          "largest step (default: none)"),
+    ("--damping", "damping", float, "linear string damping c (N s/m), active while a string "
+                                    "is taut, >= 0 [default 0]"),
+    ("--perturb", "perturb", float, "displace every node by a random amount of relative size "
+                                    "EPS, >= 0 [default 0: start at rest in the given "
+                                    "configuration]"),
+    ("--seed", "seed", int, "seed of the --perturb displacement, >= 0 [default 0]"),
+    ("--save-every", "save_every", int, "keep every K-th step, >= 1 [default: about 1000 "
+                                        "states in all]"),
+)
+
+#: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days).
+MAX_STEPS = 100_000_000
+
+
+def _number(flag: str, kind: type, value: Any) -> Any:
+    """A number given as text or number, or a one-line StructureError naming the option."""
+    if value is None or (not isinstance(value, str)):
+        return value
+    try:
+        return kind(value)
+    except ValueError:
+        what = "an integer" if kind is int else "a number"
+        raise StructureError(f"{flag} expects {what}; got {value!r}") from None
+
+
+# --------------------------------------------------------------------------- the summary
+@dataclass(frozen=True, eq=False)
+class SimulationRun(Result):
+    r"""What ``tenseg simulate`` reports: the run's settings, cost, energies and checks.
+
+    Attributes
+    ----------
+    label : str
+        The structure (file name, or generator with its parameters).
+    dim, nodes, rods, strings : int
+        Dimension and counts of the structure.
+    formulation : str
+        ``"free"`` (Theorem 5.1, :math:`(\ddot Q + Q \Xi) M = F_Q`, (5.37)) or
+        ``"constrained"`` (:math:`M(q)\ddot q + g = H f_q`, (5.49)-(5.51)).
+    n_state : int
+        Length of the state :math:`x = (q, \dot q)`.
+    integrator : str
+        As the simulation names it (``"RK4(dt=0.0001)"``, ``"DOP853"`` ...).
+    t_end : float
+        Simulated time (s).
+    dt : float or None
+        RK4 step (s); the largest step of an adaptive run, or None.
+    steps : int
+        Integrator steps taken.
+    saved : int
+        States kept in the result (``save_every``).
+    wall_s : float
+        Wall time of the integration (s), without building the model.
+    steps_per_s, simulated_per_wall_s : float
+        ``steps / wall_s`` and ``t_end / wall_s``.
+    perturb : float
+        Relative size of the initial displacement (0: none).
+    seed : int
+    gravity : tuple of float
+        The gravity vector used (zeros without ``--gravity``).
+    damping : float
+        Linear string damping (N s/m).
+    energy_initial, energy_final : float
+        Total energy T + V_strings + V_gravity at the start and the end (J).
+    energy_parts_initial, energy_parts_final : dict
+        ``{"kinetic": T, "strings": V_s, "gravity": V_g}`` (J).
+    energy_drift : float
+        ``energy_final - energy_initial`` (J).  Zero up to the integration
+        error when there is no damping (the strings are conservative, slack
+        or not); negative with damping (dissipation, not an error).
+    energy_scale : float
+        The largest magnitude of any energy term over the run (J): the scale
+        against which the drift is judged.
+    relative_energy_drift : float
+        ``|energy_drift| / energy_scale`` (0 when nothing has energy).
+    max_unit_error : float
+        Largest :math:`\max_j |\|b_j\| - 1|` over the saved states: how far
+        the integration left the rod-length constraint (5.6).
+    slack_events : int
+        Number of taut-to-slack switches of any string over the saved states.
+    slack_final : int
+        Strings slack at the end.
+    tension_final_min, tension_final_max : float
+        Smallest and largest string tension at the end (N).
+    notes : tuple of str
+        The defaults the model applied (member data the structure lacks) and
+        remarks on the run.
+    output : str or None
+        The ``.npz`` file written, if any.
+    """
+
+    label: str
+    dim: int
+    nodes: int
+    rods: int
+    strings: int
+    formulation: str
+    n_state: int
+    integrator: str
+    t_end: float
+    dt: float | None
+    steps: int
+    saved: int
+    wall_s: float
+    steps_per_s: float
+    simulated_per_wall_s: float
+    perturb: float
+    seed: int
+    gravity: tuple[float, ...]
+    damping: float
+    energy_initial: float
+    energy_final: float
+    energy_parts_initial: dict[str, float]
+    energy_parts_final: dict[str, float]
+    energy_drift: float
+    energy_scale: float
+    relative_energy_drift: float
+    max_unit_error: float
+    slack_events: int
+    slack_final: int
+    tension_final_min: float
+    tension_final_max: float
+    notes: tuple[str, ...] = ()
+    output: str | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def _export(self) -> dict[str, Any]:
+        data = super()._export()
+        extra = data.pop("extra")
+        # the simulation's own summary keys that this one does not already hold
+        for key, value in extra.items():
+            data.setdefault(key, value)
+        return data
+
+    def to_dict(self) -> dict[str, Any]:
+        """Strict JSON data (see :class:`tenseg.results.Result`)."""
+        return strict_data(self._export())
+
+    def to_text(self) -> str:
+        """The text summary ``tenseg simulate`` prints."""
+        g = "none" if not any(self.gravity) else "(" + ", ".join(
+            f"{v:.6g}" for v in self.gravity) + ") m/s^2"
+        lines = [f"tenseg simulate: {self.label}", ""]
+        lines.append(f"  structure           {self.dim}-D, {self.nodes} nodes, {self.rods} rods, "
+                     f"{self.strings} strings")
+        form = {"free": "free rods, Theorem 5.1 (5.37)",
+                "constrained": "constrained rods, (5.49)-(5.51)"}.get(self.formulation,
+                                                                    self.formulation)
+        lines.append(f"  formulation         {form}; {self.n_state} state variables")
+        lines.append(f"  integrator          {self.integrator}")
+        start = ("the structure's configuration, at rest" if self.perturb == 0 else
+                 f"perturbed, eps = {self.perturb:g} (seed {self.seed}), at rest")
+        lines.append(f"  initial state       {start}")
+        lines.append(f"  gravity, damping    {g}; {self.damping:g} N s/m")
+        lines.append("")
+        lines.append("Run")
+        lines.append(f"  time span           0 .. {self.t_end:g} s")
+        lines.append(f"  steps               {self.steps} ({self.saved} states saved)")
+        lines.append(f"  wall time           {self.wall_s:.3g} s: {self.steps_per_s:,.0f} steps/s, "
+                     f"{self.simulated_per_wall_s:.3g} simulated s per wall s")
+        lines.append("")
+        lines.append(f"Energy (J)            {'initial':>13} {'final':>13}")
+        for key, name in (("kinetic", "kinetic"), ("strings", "string potential"),
+                          ("gravity", "gravity")):
+            a = self.energy_parts_initial.get(key, math.nan)
+            b = self.energy_parts_final.get(key, math.nan)
+            lines.append(f"  {name:<19} {a:>13.6g} {b:>13.6g}")
+        lines.append(f"  {'total':<19} {self.energy_initial:>13.6g} {self.energy_final:>13.6g}")
+        why = ("damping dissipates energy" if self.damping > 0 else
+               "integration error: no damping, so the energy is conserved")
+        lines.append(f"  drift               {self.energy_drift:.3g} J "
+                     f"({self.relative_energy_drift:.2g} of the largest energy term; {why})")
+        lines.append("")
+        lines.append("Checks")
+        lines.append(f"  max | ||b|| - 1 |   {self.max_unit_error:.3g}  (rod-length constraint "
+                     "(5.6), not projected)")
+        lines.append(f"  slack events        {self.slack_events}  (taut -> slack switches of any "
+                     "string)")
+        lines.append(f"  slack at the end    {self.slack_final} of {self.strings} strings; "
+                     f"tensions {self.tension_final_min:.4g} .. {self.tension_final_max:.4g} N")
+        if self.notes:
+            lines.append("")
+            lines.append("Defaults and notes")
+            lines.extend(f"  - {n}" for n in self.notes)
+        return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------- progress
+class _Progress:
+    """A one-line progress bar on stderr, drawn only on a terminal and after ~1 s.
+
+    ``force``: True draws it whatever stderr is; False never; None (default)
+    on a terminal, once the run has lasted ``delay`` seconds (short runs stay
+    quiet).
+    """
+
+    def __init__(self, label: str, force: bool | None = None, delay: float = 1.0,
+                 stream: IO[str] | None = None) -> None:
+        self.stream = stream if stream is not None else sys.stderr
+        tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.enabled = tty if force is None else force
+        self.delay = 0.0 if force else delay
+        self.label = label
+        self.start = time.perf_counter()
+        self.drawn = False
+        self.last = -1
+
+    def __call__(self, fraction: float) -> None:
+        if not self.enabled:
+            return
+        if time.perf_counter() - self.start < self.delay and fraction < 1.0:
+            return
+        pct = int(100 * min(max(float(fraction), 0.0), 1.0))
+        if pct == self.last:
+            return
+        self.last = pct
+        bar = "#" * (pct * 30 // 100)
+        self.stream.write(f"\rsimulating {self.label} [{bar:<30}] {pct:3d}%")
+        self.stream.flush()
+        self.drawn = True
+
+    def close(self) -> None:
+        if self.drawn:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+# --------------------------------------------------------------------------- the work
+def _check_extra_args(target: str, args: Sequence[str]) -> None:
+    """Name the simulate options when an argument is neither theirs nor the generator's."""
+    from ..topologies import GENERATORS as gens
+
+    known = ", ".join(flag for flag, *_ in SIMULATE_OPTIONS)
+    known += ", --gravity, --adaptive, --json, -o"
+    params = {p.cli for p in gens[target].params} if target in gens else set()
+    for tok in args:
+        if tok.startswith("-") and not tok.startswith("--") and not _is_number(tok):
+            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}")
+        if tok.startswith("--") and tok[2:].partition("=")[0] not in params:
+            where = (f"; {target}'s parameters: "
+                     f"{', '.join('--' + p for p in sorted(params)) or 'none'}"
+                     if target in gens else "")
+            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}{where}")
+
+
+def _is_number(tok: str) -> bool:
+    try:
+        float(tok)
+    except ValueError:
+        return False
+    return True
+
+
+def _energy_parts(row: np.ndarray) -> dict[str, float]:
+    return {"kinetic": float(row[0]), "strings": float(row[1]), "gravity": float(row[2])}
+
+
+def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
+                 dt: float | str | None = None, gravity: bool = False,
+                 damping: float | str = 0.0, perturb: float | str = 0.0, seed: int | str = 0,
+                 adaptive: bool = False, save_every: int | str | None = None,
+                 as_json: bool = False, output: str | None = None,
+                 progress: bool | None = None,
+                 echo: Callable[..., Any] = click.echo) -> SimulationRun:
+    r"""Simulate TARGET and print the summary: the work of ``tenseg simulate``.
+
+    Parameters
+    ----------
+    target : str
+        A structure file, or the name of a built-in generator
+        (:func:`tenseg.cli.resolve_target`).
+    args : sequence of str
+        The generator's parameters, ``["--n", "10"]``.
+    t : float
+        Simulated time (s), > 0.
+    dt : float, optional
+        RK4 time step (s), > 0 (default 1e-4).  With ``adaptive`` the largest
+        step of the adaptive integrator (default: unlimited).
+    gravity : bool
+        Add gravity :math:`g` = 9.80665 m/s^2 along the last axis, downwards
+        (:data:`STANDARD_GRAVITY`).
+    damping : float
+        Linear string damping c >= 0 (N s/m), active only while a string is taut.
+    perturb : float
+        Relative size eps >= 0 of a reproducible random displacement of every
+        node (rod lengths kept); 0 starts in the structure's configuration.
+    seed : int
+        Seed of that displacement, >= 0.
+    adaptive : bool
+        Integrate with :class:`~tenseg.dynamics.Adaptive` (scipy's DOP853,
+        rtol 1e-9, atol 1e-12) instead of fixed-step RK4.
+    save_every : int, optional
+        Keep every k-th step (default: about 1000 states in all).
+    as_json : bool
+        Print one strict-JSON object instead of the text summary.
+    output : str, optional
+        Write the whole result (``.npz``, :meth:`SimulationResult.save`).
+    progress : bool, optional
+        Progress bar on stderr: None (default) on a terminal for runs longer
+        than about 1 s, True always, False never.
+    echo : callable
+        Prints a line (``click.echo``); ``echo(text, err=True)`` for messages.
+
+    Returns
+    -------
+    SimulationRun
+        What was printed.
+
+    Raises
+    ------
+    StructureError
+        For a bad option value (naming it, its value and the admissible
+        range), a target that is neither a file nor a generator, or a
+        structure the rod model cannot take (no bars, a bar of zero length or
+        mass, class k > 1 ...).
+    SolverError
+        When the integration blows up (e.g. "dt = 0.1 is too large").
+    """
+    from ..cli import resolve_target
+
+    t = check_real("--t", _number("--t", float, t), low=0.0, low_open=True,
+                   hint="simulated time, s")
+    dt = _number("--dt", float, dt)
+    if dt is not None:
+        dt = check_real("--dt", dt, low=0.0, low_open=True, hint="time step, s")
+    damping = check_real("--damping", _number("--damping", float, damping), low=0.0,
+                         hint="linear string damping, N s/m")
+    perturb = check_real("--perturb", _number("--perturb", float, perturb), low=0.0,
+                         hint="relative size of the initial displacement")
+    seed = check_int("--seed", _number("--seed", int, seed), 0, "seed of --perturb")
+    save_every = _number("--save-every", int, save_every)
+    if save_every is not None:
+        save_every = check_int("--save-every", save_every, 1, "keep every K-th step")
+    _check_extra_args(target, args)
+
+    structure, label = resolve_target(target, args)
+    if structure.n_bars == 0:
+        raise StructureError(f"{label} has no bars: tenseg simulate moves rigid rods (the bars) "
+                             "under the string forces; give a structure with at least one bar")
+
+    from .model import rod_model
+    from .simulate import RK4, Adaptive, simulate
+
+    g = np.zeros(structure.dim)
+    if gravity:
+        g[-1] = -STANDARD_GRAVITY
+    model = rod_model(structure, gravity=g if gravity else None, damping=damping)
+    x0 = model.perturbed_state(perturb, seed=seed) if perturb > 0 else model.initial_state()
+
+    integrator: Any
+    if adaptive:
+        integrator = Adaptive() if dt is None else Adaptive(max_step=dt)
+        steps_estimate = None
+    else:
+        dt = 1e-4 if dt is None else dt
+        steps_estimate = math.ceil(t / dt - 1e-9)
+        if steps_estimate > MAX_STEPS:
+            raise StructureError(f"--t {t:g} with --dt {dt:g} is {steps_estimate:,} steps, more "
+                                 f"than {MAX_STEPS:,}: give a larger --dt or a shorter --t")
+        integrator = RK4(dt)
+    if save_every is None:
+        save_every = max(1, (steps_estimate or 1000) // 1000)
+
+    bar = _Progress(label, force=progress)
+    try:
+        result = simulate(model, (0.0, t), x0, integrator=integrator, save_every=save_every,
+                          progress=bar)
+    finally:
+        bar.close()
+
+    energy = np.asarray(result.energy, dtype=float)
+    tensions = np.asarray(result.tensions, dtype=float)
+    slack = np.asarray(result.slack, dtype=bool)
+    e0, e1 = float(energy[0, 3]), float(energy[-1, 3])
+    scale = float(np.max(np.abs(energy))) if energy.size else 0.0
+    drift = e1 - e0
+    wall = float(result.wall_s)
+    steps = int(result.steps)
+    summary: Mapping[str, Any] = result.summary() if hasattr(result, "summary") else {}
+    notes = list(getattr(model, "notes", ()))
+    if output is not None:
+        result.save(output)
+    run = SimulationRun(
+        label=label, dim=int(structure.dim), nodes=int(structure.n_nodes),
+        rods=int(structure.n_bars), strings=int(structure.n_strings),
+        formulation=str(model.formulation), n_state=int(model.n_state),
+        integrator=str(result.integrator), t_end=float(t), dt=dt, steps=steps,
+        saved=int(energy.shape[0]), wall_s=wall,
+        steps_per_s=steps / wall if wall > 0 else math.inf,
+        simulated_per_wall_s=t / wall if wall > 0 else math.inf,
+        perturb=perturb, seed=seed, gravity=tuple(float(v) for v in model.gravity),
+        damping=damping, energy_initial=e0, energy_final=e1,
+        energy_parts_initial=_energy_parts(energy[0]),
+        energy_parts_final=_energy_parts(energy[-1]), energy_drift=drift,
+        energy_scale=scale, relative_energy_drift=abs(drift) / scale if scale > 0 else 0.0,
+        max_unit_error=float(np.max(result.unit_error)),
+        slack_events=int(result.slack_events), slack_final=int(slack[-1].sum()),
+        tension_final_min=float(tensions[-1].min()) if tensions.shape[1] else 0.0,
+        tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
+        notes=tuple(notes), output=output,
+        extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
+    echo(run.to_json() if as_json else run.to_text())
+    if output is not None:
+        echo(f"wrote {label}: {run.saved} states of {run.steps} steps to {output}", err=True)
+    return run
+
+
+# --------------------------------------------------------------------------- the command
+class _OneLineCommand(click.Command):
+    """A click command whose usage errors are one line and exit status 2, like tenseg's."""
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        try:
+            return super().parse_args(ctx, args)
+        except click.UsageError as exc:
+            click.echo(f"error: {exc.format_message()}", err=True)
+            ctx.exit(2)
+            raise  # pragma: no cover  (ctx.exit raises)
+
+
+def _simulate(ctx: click.Context, target: str, gravity: bool, adaptive: bool, as_json: bool,
+              output: str | None, progress: bool | None, **values: Any) -> None:
+    """Simulate the motion of TARGET (a file or a built-in name): Chapter 5 dynamics.
+
+    Each bar is a rigid rod, each string a spring that cannot push (5.18).
+    The summary gives the energies at the start and the end, their drift,
+    the largest | ||b|| - 1 | and the slack events; --json prints it as one
+    object, -o saves the whole run (.npz).
+
+    \b
+    Examples:
+      tenseg simulate prism --t 1 --perturb 1e-3
+      tenseg simulate ball --t 2 --damping 0.5 --perturb 0.01 --json
+      tenseg simulate tower --n 10 --t 0.5 -o tower.npz
+    """
+    given = {k: v for k, v in values.items() if v is not None}
+    try:
+        run_simulate(target, ctx.args, gravity=gravity, adaptive=adaptive, as_json=as_json,
+                     output=output, progress=progress, **given)
+    except TensegError as exc:
+        click.echo(f"error: {exc}", err=True)
+        ctx.exit(2)
+
+
+_callback: Any = click.pass_context(_simulate)
+for _flag, _dest, _kind, _help in reversed(SIMULATE_OPTIONS):
+    # values arrive as text and are converted in run_simulate, so a bad one is one line
+    _callback = click.option(_flag, _dest, type=str, default=None,
+                             metavar="INT" if _kind is int else "FLOAT", help=_help)(_callback)
+_callback = click.option("--gravity", is_flag=True,
+                         help="gravity 9.80665 m/s^2 down the last axis")(_callback)
+_callback = click.option("--adaptive", is_flag=True,
+                         help="adaptive DOP853 (rtol 1e-9) instead of RK4")(_callback)
+_callback = click.option("--json", "as_json", is_flag=True,
+                         help="print one JSON object")(_callback)
+_callback = click.option("-o", "--output", type=click.Path(dir_okay=False), default=None,
+                         help="write the whole run to this .npz file")(_callback)
+_callback = click.option("--progress/--no-progress", default=None,
+                         help="progress bar on stderr [default: on a terminal, runs > 1 s]"
+                         )(_callback)
+_callback = click.argument("target")(_callback)
+
+#: ``tenseg simulate``: register with ``main.add_command(simulate_command, "simulate")``.
+simulate_command: click.Command = click.command(
+    "simulate", cls=_OneLineCommand,
+    context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
+                      "help_option_names": ["-h", "--help"]})(_callback)
