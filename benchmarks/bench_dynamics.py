@@ -1,0 +1,215 @@
+"""Benchmark of the Chapter 5 dynamics: RK4 steps per second, tenseg against MuJoCo.
+
+For the 3-bar prism, the 6-bar ball and towers of stacked prisms of 10 and
+100 stages it builds the rod model (free rods, Theorem 5.1), starts from the
+prestressed configuration perturbed by eps = 1e-3 (at rest, no gravity, no
+damping) and times, on the same structure in the same run:
+
+- tenseg: ``simulate(model, ..., integrator=RK4(dt))`` (numpy, vectorised),
+- MuJoCo: the same structure as an MJCF model (``peer_mujoco.py``: rods as
+  free bodies, strings as spatial tendons with a dead-band spring that
+  cannot push), RK4 at the same dt, ``mj_step`` looped in C and in Python,
+
+and checks that both integrate the same motion: node positions after a short
+verification run agree (their difference is printed).  The whole comparison
+runs twice, in fresh processes, with ``OPENBLAS_NUM_THREADS=1`` and with the
+default threads.  MuJoCo runs in the peers' virtualenv
+(``benchmarks/setup_peers.sh``); without it only tenseg is timed.  Usage::
+
+    .venv/bin/python benchmarks/bench_dynamics.py [--dt 1e-4] [--only prism ball tower10]
+        [--threads one default] [--json out.json]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from typing import Any
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PEER_PY = os.path.join(HERE, "..", ".venv-tnsgrt", "bin", "python")
+sys.path.insert(0, HERE)
+
+# name -> (label, builder, tenseg steps timed, MuJoCo steps timed)
+CASES: dict[str, tuple[str, str, int, int]] = {
+    "prism": ("3-bar prism", "regular_prism(3)", 20000, 50000),
+    "ball": ("6-bar ball", "six_bar_ball()", 20000, 50000),
+    "tower10": ("tower, 10 stages", "tower(10)", 5000, 20000),
+    "tower100": ("tower, 100 stages", "tower(100)", 1000, 5000),
+}
+VERIFY_STEPS = 2000
+EPS = 1e-3
+
+
+def _tower(n: int) -> Any:
+    """A class-1 tower of n stacked prisms.
+
+    ``prism_tower`` joins the stages at shared nodes (two bars at a node:
+    class 2, which the free-rod model of Theorem 5.1 does not take); the
+    Snelson-style tower stacks class-1 prisms with overlapping stages.
+    """
+    from tenseg.dynamics.model import rod_model
+
+    from tenseg.errors import StructureError
+    from tenseg.topologies import prism_tower, snelson_tower
+
+    s = prism_tower(n=n)
+    try:
+        rod_model(s)
+        return s, f"prism_tower(n={n})"
+    except StructureError:
+        return snelson_tower(n=n), f"snelson_tower(n={n}) (class 1)"
+
+
+def build(name: str) -> tuple[Any, str]:
+    from tenseg.topologies import regular_prism, six_bar_ball
+
+    if name == "prism":
+        return regular_prism(3), "regular_prism(3)"
+    if name == "ball":
+        return six_bar_ball(), "six_bar_ball()"
+    return _tower(int(name.removeprefix("tower")))
+
+
+def run_peer(xml: str, steps: int, n_nodes: int) -> dict[str, Any] | None:
+    if not os.path.exists(PEER_PY):
+        return None
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "model.xml")
+        with open(path, "w") as fh:
+            fh.write(xml)
+        proc = subprocess.run([PEER_PY, os.path.join(HERE, "peer_mujoco.py"), path,
+                               "--steps", str(steps), "--verify", str(VERIFY_STEPS),
+                               "--nodes", str(n_nodes)],
+                              capture_output=True, text=True, timeout=1800)
+    if proc.returncode != 0:
+        return {"error": (proc.stderr.strip().splitlines() or ["?"])[-1]}
+    out: dict[str, Any] = json.loads(proc.stdout.strip().splitlines()[-1])
+    return out
+
+
+def bench(name: str, dt: float, peer: bool) -> dict[str, Any]:
+    from peer_mujoco import mjcf_from_structure
+    from tenseg.dynamics.model import rod_model
+
+    from tenseg.dynamics.simulate import RK4, simulate
+
+    label, _, steps, peer_steps = CASES[name]
+    s, built = build(name)
+    t = time.perf_counter()
+    model = rod_model(s)
+    build_s = time.perf_counter() - t
+    x0 = model.perturbed_state(EPS, seed=0)
+    row: dict[str, Any] = {"case": name, "label": label, "structure": built, "dt": dt,
+                           "rods": model.n_rods, "strings": int(s.n_strings),
+                           "n_state": model.n_state, "formulation": model.formulation,
+                           "model_build_s": build_s}
+    # rhs alone
+    model.rhs(0.0, x0)
+    n_rhs = 4 * min(steps, 2000)
+    t = time.perf_counter()
+    for _ in range(n_rhs):
+        model.rhs(0.0, x0)
+    row["rhs_per_s"] = n_rhs / (time.perf_counter() - t)
+    # RK4 steps: save rarely, so the time is the integration's
+    run = simulate(model, (0.0, steps * dt), x0, integrator=RK4(dt), save_every=steps)
+    row.update(steps=int(run.steps), wall_s=float(run.wall_s),
+               steps_per_s=run.steps / run.wall_s, sim_s_per_wall_s=steps * dt / run.wall_s,
+               energy_drift=float(run.energy_drift()),
+               max_unit_error=float(np.max(run.unit_error)))
+    # the verification run, compared with MuJoCo's
+    ver = simulate(model, (0.0, VERIFY_STEPS * dt), x0, integrator=RK4(dt),
+                   save_every=VERIFY_STEPS)
+    if peer:
+        props = model.structure.member_properties
+        kb = model.structure.n_bars
+        nodes0 = model.nodes(x0)
+        xml = mjcf_from_structure(model.structure, nodes=nodes0, masses=model.masses,
+                                  rest_length=props.rest_length[kb:],
+                                  stiffness=props.stiffness[kb:], dt=dt)
+        p = run_peer(xml, peer_steps, s.n_nodes)
+        row["peer"] = p
+        if p and "error" not in p:
+            n_mj0 = np.asarray(p["nodes_initial"])[: s.dim]
+            n_mj = np.asarray(p["nodes_final"])[: s.dim]
+            scale = float(np.max(np.abs(nodes0)))
+            row["start_difference"] = float(np.max(np.abs(n_mj0 - nodes0))) / scale
+            row["node_difference"] = float(np.max(np.abs(n_mj - ver.nodes[-1]))) / scale
+            row["node_motion"] = float(np.max(np.abs(ver.nodes[-1] - nodes0))) / scale
+            row["ratio"] = p["steps_per_s"] / row["steps_per_s"]
+    return row
+
+
+def child(args: argparse.Namespace) -> None:
+    import threadpoolctl
+
+    rows = [bench(name, args.dt, peer=not args.no_peer) for name in args.only]
+    info = threadpoolctl.threadpool_info()
+    out = {"openblas_num_threads": os.environ.get("OPENBLAS_NUM_THREADS", "default"),
+           "blas": [(i.get("internal_api"), i.get("num_threads")) for i in info],
+           "rows": rows}
+    print(json.dumps(out, default=str))
+
+
+def table(runs: list[dict[str, Any]]) -> str:
+    out = ["| structure | rods | strings | BLAS threads | tenseg RK4 steps/s | simulated s / wall s"
+           " | rhs calls/s | MuJoCo RK4 steps/s (C loop) | MuJoCo (Python loop) | MuJoCo / tenseg"
+           " | node difference after 0.2 s |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for run in runs:
+        th = run["openblas_num_threads"]
+        for r in run["rows"]:
+            p = r.get("peer") or {}
+            mj = f"{p['steps_per_s']:,.0f}" if "steps_per_s" in p else "-"
+            mjp = f"{p['python_loop_steps_per_s']:,.0f}" if "steps_per_s" in p else "-"
+            ratio = f"{r['ratio']:.1f}x" if "ratio" in r else "-"
+            diff = (f"{r['node_difference']:.1e} (motion {r['node_motion']:.1e})"
+                    if "node_difference" in r else "-")
+            out.append(f"| {r['label']} | {r['rods']} | {r['strings']} | {th} | "
+                       f"{r['steps_per_s']:,.0f} | {r['sim_s_per_wall_s']:.3g} | "
+                       f"{r['rhs_per_s']:,.0f} | {mj} | {mjp} | {ratio} | {diff} |")
+    return "\n".join(out)
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    ap.add_argument("--dt", type=float, default=1e-4)
+    ap.add_argument("--only", nargs="+", default=list(CASES), choices=list(CASES))
+    ap.add_argument("--threads", nargs="+", default=["one", "default"],
+                    choices=["one", "default"])
+    ap.add_argument("--no-peer", action="store_true", help="skip MuJoCo")
+    ap.add_argument("--json", help="also write the raw figures to this file")
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.child:
+        child(args)
+        return
+    runs = []
+    for threads in args.threads:
+        env = dict(os.environ)
+        env.pop("OPENBLAS_NUM_THREADS", None)
+        if threads == "one":
+            env["OPENBLAS_NUM_THREADS"] = "1"
+        cmd = [sys.executable, os.path.abspath(__file__), "--child", "--dt", str(args.dt),
+               "--only", *args.only] + (["--no-peer"] if args.no_peer else [])
+        proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=3600)
+        if proc.returncode != 0:
+            sys.exit(proc.stderr)
+        run = json.loads(proc.stdout.strip().splitlines()[-1])
+        print(json.dumps(run, default=str), file=sys.stderr)
+        runs.append(run)
+    print(table(runs))
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(runs, fh, indent=1, default=str)
+
+
+if __name__ == "__main__":
+    main()
