@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import StructureError
+from .dynamics import plot_simulation
 from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
@@ -452,6 +453,7 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "MichellForces": plot_michell_forces,
     "MichellSigns": plot_michell_signs,
     "MichellOptimum": plot_michell_optimum,
+    "SimulationResult": plot_simulation,
 }
 
 

@@ -1,0 +1,348 @@
+"""simulate(), RK4, Adaptive and SimulationResult (issue 9, items 5 and 6).
+
+The integrators are tested on models with known answers first (a harmonic
+oscillator, exact solution cos(omega t)), then on rod models: the nodal
+reference of tests/dynamics/reference.py and tenseg's own RodModel.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import NamedTuple
+
+import numpy as np
+import pytest
+
+from dynamics.reference import NodalModel
+from tenseg.dynamics.result import ENERGY_COLUMNS, SimulationResult, load_simulation
+from tenseg.dynamics.simulate import RK4, Adaptive, simulate
+from tenseg.errors import FileFormatError, SolverError, StructureError
+from tenseg.topologies import regular_prism
+
+
+class _Energy(NamedTuple):
+    kinetic: float
+    strings: float
+    gravity: float
+    total: float
+
+
+class Oscillator:
+    """x'' = -omega^2 x as a duck-typed model: one 'string' that is slack while x < 0."""
+
+    def __init__(self, omega: float = 2 * np.pi) -> None:
+        self.omega = omega
+        self.n_state = 2
+        self.notes = ("toy oscillator",)
+        self.calls = 0
+
+    def initial_state(self) -> np.ndarray:
+        return np.array([1.0, 0.0])
+
+    def exact(self, t: float) -> np.ndarray:
+        w = self.omega
+        return np.array([np.cos(w * t), -w * np.sin(w * t)])
+
+    def rhs(self, t: float, x: np.ndarray) -> np.ndarray:
+        self.calls += 1
+        return np.array([x[1], -self.omega ** 2 * x[0]])
+
+    def nodes(self, x: np.ndarray) -> np.ndarray:
+        return x[:1].reshape(1, 1)
+
+    def string_tensions(self, x: np.ndarray) -> np.ndarray:
+        return np.array([max(x[0], 0.0)])
+
+    def slack(self, x: np.ndarray) -> np.ndarray:
+        return np.array([x[0] < 0.0])
+
+    def energy(self, x: np.ndarray) -> _Energy:
+        k, v = 0.5 * x[1] ** 2, 0.5 * self.omega ** 2 * x[0] ** 2
+        return _Energy(k, v, 0.0, k + v)
+
+    def unit_error(self, x: np.ndarray) -> float:
+        return 0.0
+
+    def project(self, x: np.ndarray) -> np.ndarray:
+        return x.copy()
+
+    def rod_coordinates(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return np.zeros((1, 0)), np.zeros((1, 0))
+
+
+def prism_reference(kappa: float = 200.0) -> NodalModel:
+    """The regular 3-bar prism, 1 kg bars, strings of stiffness kappa stretched 3-5 % by a
+    prestress of bar force density 10 N/m (so that small motions never slacken them)."""
+    s = regular_prism(3, lambda_=10.0).with_stiffness(bars=1e6, strings=kappa)
+    s = s.with_mass(np.r_[np.ones(3), np.zeros(s.n_strings)])
+    return NodalModel(s)
+
+
+# ------------------------------------------------------------------ RK4 accuracy
+def test_rk4_fourth_order_on_oscillator():
+    # Global RK4 error ~ C dt^4: halving dt divides it by 16 (15-17: the O(dt^5) rest).
+    model = Oscillator()
+    errs = []
+    for dt in (0.02, 0.01, 0.005):
+        r = simulate(model, 1.0, integrator=RK4(dt))
+        errs.append(np.abs(r.states[-1] - model.exact(1.0)).max())
+    ratios = np.array(errs[:-1]) / np.array(errs[1:])
+    assert np.all((ratios > 15.0) & (ratios < 17.0)), ratios
+
+
+def test_rk4_fourth_order_on_rods():
+    # The nonlinear prism (nodal reference, no slack): errors against DOP853 at rtol 1e-13
+    # shrink about 16-fold per halving of dt.  The observed order log2(ratio) approaches 4
+    # from above (4.19, then 4.09: the dt^5 term still counts at dt = 4 ms), hence the bounds.
+    model = prism_reference()
+    x0 = model.perturbed_state(1e-3, speed=0.02, seed=3)
+    ref = simulate(model, 0.5, x0, integrator=Adaptive(rtol=1e-13, atol=1e-14))
+    assert not ref.slack.any()
+    errs = []
+    for dt in (0.004, 0.002, 0.001):
+        r = simulate(model, 0.5, x0, integrator=RK4(dt))
+        errs.append(np.abs(r.nodes[-1] - ref.nodes[-1]).max())
+    order = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all((order > 3.8) & (order < 4.3)), (errs, order)
+    assert abs(order[-1] - 4.0) < 0.15, (errs, order)
+
+
+def test_adaptive_on_oscillator():
+    # DOP853 at rtol 1e-10 over one period: error at the level of the tolerance.
+    model = Oscillator()
+    r = simulate(model, 1.0, integrator=Adaptive(rtol=1e-10, atol=1e-12))
+    assert r.times[-1] == 1.0
+    assert np.abs(r.states[-1] - model.exact(1.0)).max() < 1e-8
+    assert r.rhs_calls > r.steps > 1
+    assert r.integrator == "DOP853(rtol=1e-10, atol=1e-12)"
+    for method in ("RK45", "RK23", "Radau", "BDF", "LSODA"):
+        r = simulate(model, 0.2, integrator=Adaptive(method, rtol=1e-8, atol=1e-10))
+        assert np.abs(r.states[-1] - model.exact(0.2)).max() < 1e-5, method
+
+
+def test_adaptive_max_step():
+    model = Oscillator()
+    r = simulate(model, 1.0, integrator=Adaptive(max_step=0.01, rtol=1e-6))
+    assert np.diff(r.times).max() <= 0.01 + 1e-15
+    assert "max_step=0.01" in r.integrator
+
+
+# ------------------------------------------------------------------ steps and saving
+def test_steps_saving_and_last_step():
+    model = Oscillator()
+    r = simulate(model, (0.0, 1.0), integrator=RK4(0.01), save_every=7)
+    assert r.steps == 100 and r.rhs_calls == 400
+    np.testing.assert_allclose(r.times[:-1], 0.07 * np.arange(15), rtol=0, atol=1e-14)
+    assert r.times[-1] == 1.0 and r.n_saved == 16
+    # 0.0105 / 0.001 is not an integer: 11 steps, the last one 0.5 ms long, ending at t1
+    r = simulate(model, (0.0, 0.0105), integrator=RK4(1e-3))
+    assert r.steps == 11 and r.times[-1] == 0.0105
+    np.testing.assert_allclose(r.states[-1], model.exact(0.0105), atol=1e-12)
+    # a start time other than 0
+    r = simulate(model, (2.0, 3.0), integrator=RK4(0.01), save_every=50)
+    np.testing.assert_allclose(r.times, [2.0, 2.5, 3.0], atol=1e-14)
+
+
+def test_slack_events_counted_at_every_step():
+    # x = cos(2 pi t) turns negative at t = 0.25, 1.25, 2.25: three taut -> slack switches,
+    # whatever the saving interval.
+    model = Oscillator()
+    for k in (1, 1000):
+        r = simulate(model, 3.2, integrator=RK4(1e-3), save_every=k)
+        assert r.slack_events == 3
+    assert r.n_saved == 5
+
+
+def test_progress_callback():
+    seen: list[float] = []
+    simulate(Oscillator(), 1.0, integrator=RK4(1e-4), progress=seen.append)
+    assert seen[-1] == 1.0
+    assert np.all(np.diff(seen) > 0) and 0 < seen[0] <= 0.02
+    assert 50 <= len(seen) <= 102
+    seen.clear()
+    simulate(Oscillator(), 1.0, integrator=Adaptive(rtol=1e-8), progress=seen.append)
+    assert seen[-1] == 1.0 and np.all(np.diff(seen) > 0)
+
+
+# ------------------------------------------------------------------ projection
+def test_projection_rk4_and_adaptive():
+    model = prism_reference()
+    model.project = _nodal_projection(model)  # the reference has none of its own
+    x0 = model.perturbed_state(1e-3, speed=0.05, seed=1)
+    r = simulate(model, 0.2, x0, integrator=RK4(0.01), project=True)
+    assert r.projected and 0 < r.max_drift_corrected < 1e-6
+    assert r.unit_error.max() < 1e-14
+    r = simulate(model, 0.2, x0, integrator=Adaptive(rtol=1e-6, atol=1e-9), project=True)
+    assert r.unit_error.max() < 1e-14 and r.max_drift_corrected > 0
+    with pytest.raises(StructureError, match="project=True works with RK4"):
+        simulate(model, 0.2, x0, integrator=Adaptive("Radau"), project=True)
+
+
+def _nodal_projection(model: NodalModel):
+    """Free bars only: scale each bar about its midpoint to its length, remove the
+    stretching part of its end velocities."""
+    def project(x: np.ndarray) -> np.ndarray:
+        N, V = model.nodes(x), model.node_velocities(x)
+        a, b = model.bars[:, 0], model.bars[:, 1]
+        mid, D = 0.5 * (N[:, a] + N[:, b]), N[:, b] - N[:, a]
+        u = D / np.linalg.norm(D, axis=0)
+        half = 0.5 * model.lengths * u
+        N[:, a], N[:, b] = mid - half, mid + half
+        rate = ((V[:, b] - V[:, a]) * u).sum(axis=0)
+        V[:, a] += 0.5 * rate * u
+        V[:, b] -= 0.5 * rate * u
+        return model.state_from(N, V)
+    return project
+
+
+# ------------------------------------------------------------------ blow-up and bad input
+def test_blow_up_is_a_clear_error_never_nan():
+    # omega dt = 6.3 > 2.83: RK4 amplifies every step until the state overflows.
+    with pytest.raises(SolverError, match=r"dt = 1 is too large.*rate of about 6\.\d"):
+        simulate(Oscillator(), 2000.0, integrator=RK4(1.0))
+    # rods: dt far too large loses ||b|| = 1 first
+    model = prism_reference()
+    x0 = model.perturbed_state(1e-2, speed=0.5, seed=0)
+    with pytest.raises(SolverError, match=r"dt = 0\.5 is too large") as info:
+        simulate(model, 50.0, x0, integrator=RK4(0.5))
+    assert "t = " in str(info.value) and "step " in str(info.value)
+
+
+def test_bad_input():
+    model = Oscillator()
+    for dt in (0.0, -1e-3, math.nan, math.inf, "0.1"):
+        with pytest.raises(StructureError, match="dt"):
+            RK4(dt)  # type: ignore[arg-type]
+    with pytest.raises(StructureError, match="reversed"):
+        simulate(model, (1.0, 0.5))
+    with pytest.raises(StructureError, match="reversed"):
+        simulate(model, (1.0, 1.0))
+    with pytest.raises(StructureError, match="t_span"):
+        simulate(model, -1.0)
+    with pytest.raises(StructureError, match="t_span"):
+        simulate(model, (0.0, math.inf))
+    with pytest.raises(StructureError, match="save_every"):
+        simulate(model, 1.0, save_every=0)
+    with pytest.raises(StructureError, match="n_state = 2"):
+        simulate(model, 1.0, np.zeros(3))
+    with pytest.raises(StructureError, match=r"x0\[1\]"):
+        simulate(model, 1.0, np.array([0.0, np.nan]))
+    with pytest.raises(StructureError, match="integrator"):
+        simulate(model, 1.0, integrator=1e-3)  # type: ignore[arg-type]
+    with pytest.raises(StructureError, match="progress"):
+        simulate(model, 1.0, progress=3)  # type: ignore[arg-type]
+    with pytest.raises(StructureError, match="max_unit_error"):
+        simulate(model, 1.0, max_unit_error=0.0)
+    with pytest.raises(StructureError, match="method"):
+        Adaptive("Euler")
+    with pytest.raises(StructureError, match="rtol"):
+        Adaptive(rtol=0.0)
+    with pytest.raises(StructureError, match="atol"):
+        Adaptive(atol=-1.0)
+    with pytest.raises(StructureError, match="max_step"):
+        Adaptive(max_step=0.0)
+    # rods not unit in x0
+    rods = prism_reference()
+    x0 = rods.initial_state()
+    x0[0] += 0.1
+    with pytest.raises(StructureError, match="must be unit"):
+        simulate(rods, 1.0, x0)
+
+
+# ------------------------------------------------------------------ the result
+def _small_run() -> SimulationResult:
+    model = prism_reference()
+    x0 = model.perturbed_state(1e-3, speed=0.02, seed=2)
+    return simulate(model, 0.1, x0, integrator=RK4(1e-3), save_every=10)
+
+
+def test_result_fields_and_summary():
+    r = _small_run()
+    T = r.n_saved
+    assert T == 11
+    assert r.states.shape == (T, 36) and r.nodes.shape == (T, 3, 6)
+    assert r.rod_points.shape == r.rod_vectors.shape == (T, 3, 3)
+    assert r.tensions.shape == r.slack.shape == (T, 9) and r.slack.dtype == bool
+    assert r.energy.shape == (T, 4) and ENERGY_COLUMNS[3] == "total"
+    np.testing.assert_allclose(r.energy[:, 3], r.energy[:, :3].sum(axis=1), rtol=1e-14)
+    np.testing.assert_allclose(np.linalg.norm(r.rod_vectors, axis=1), 1.0, atol=1e-12)
+    assert not r.states.flags.writeable
+    s = r.summary()
+    for key in ("steps", "wall_s", "energy_initial", "energy_final", "max_unit_error",
+                "slack_events"):
+        assert key in s
+    assert s["steps"] == 100 and s["saved"] == T and s["integrator"] == "RK4(dt=0.001)"
+    assert s["energy_initial"] == r.energy[0, 3]
+    json.dumps(s, allow_nan=False)
+    d = json.loads(r.to_json())
+    assert d["null_reasons"] == {} and len(d["times"]) == T
+
+
+def test_save_and_load(tmp_path):
+    r = _small_run()
+    path = r.save(tmp_path / "run.npz")
+    back = load_simulation(path)
+    for name in ("times", "states", "nodes", "rod_points", "rod_vectors", "tensions",
+                 "slack", "energy", "unit_error"):
+        np.testing.assert_array_equal(getattr(back, name), getattr(r, name))
+        assert getattr(back, name).dtype == getattr(r, name).dtype
+    for name in ("steps", "rhs_calls", "wall_s", "integrator", "slack_events", "projected",
+                 "max_drift_corrected", "notes"):
+        assert getattr(back, name) == getattr(r, name)
+    assert back.summary() == r.summary()
+    # atomic: no temporary file left next to it
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.npz"]
+
+
+def test_load_bad_files(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        load_simulation(tmp_path / "none.npz")
+    bad = tmp_path / "bad.npz"
+    bad.write_text("not a zip file")
+    with pytest.raises(FileFormatError, match=r"not a \.npz file"):
+        load_simulation(bad)
+    other = tmp_path / "other.npz"
+    np.savez(other, a=np.zeros(3))
+    with pytest.raises(FileFormatError, match="not a tenseg simulation"):
+        load_simulation(other)
+    r = _small_run()
+    path = r.save(tmp_path / "run.npz")
+    with np.load(path) as f:
+        data = {k: f[k] for k in f.files}
+    data.pop("energy")
+    np.savez(tmp_path / "short.npz", **data)
+    with pytest.raises(FileFormatError, match="lacks energy"):
+        load_simulation(tmp_path / "short.npz")
+    data["energy"] = np.zeros((3, 4))
+    np.savez(tmp_path / "shape.npz", **data)
+    with pytest.raises(FileFormatError, match="energy has shape"):
+        load_simulation(tmp_path / "shape.npz")
+
+
+def test_plots(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    r = _small_run()
+    ax = r.plot()
+    assert [ln.get_label() for ln in ax.get_lines()] == ["kinetic T", "strings V_s", "total E"]
+    assert ax.get_xlabel() == "time t (s)"
+    ax = r.plot(kind="tensions")
+    assert len(ax.get_lines()) == 9 + 1  # nine strings and the zero line
+    ax = r.plot(kind="nodes", axes=(0, 2))
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "z (m)"
+    assert len(ax.get_lines()) == 6 + 2  # six paths, start and end markers
+    ax = r.plot("unit_error")
+    assert ax.get_yscale() == "log"
+    ax.figure.savefig(tmp_path / "u.png")
+    assert (tmp_path / "u.png").stat().st_size > 0
+    with pytest.raises(StructureError, match="kind"):
+        r.plot(kind="phase")
+    with pytest.raises(StructureError, match="axes"):
+        r.plot(kind="nodes", axes=(0, 3))
+    with pytest.raises(StructureError, match="strings"):
+        r.plot(kind="tensions", strings=[20])
+    plt.close("all")
