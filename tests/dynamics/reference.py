@@ -210,7 +210,8 @@ class NodalModel:
         stretch = np.maximum(np.sqrt((S * S).sum(axis=0)) - self.l0, 0.0)
         strings = 0.5 * float(np.sum(self.kappa * stretch ** 2))
         mid = 0.5 * (N[:, self.bars[:, 0]] + N[:, self.bars[:, 1]])
-        gravity = -float(np.sum(self.masses * (self.g @ mid)))
+        # the potential of gravity and of the (constant) loads W: -g.(m r_c) - sum W . N
+        gravity = -float(np.sum(self.masses * (self.g @ mid))) - float(np.sum(self.W * N))
         return NodalEnergy(kinetic, strings, gravity, kinetic + strings + gravity)
 
     def unit_error(self, x: np.ndarray) -> float:
