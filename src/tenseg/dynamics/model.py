@@ -193,12 +193,13 @@ class _Core:
     HT: sp.csr_matrix | None
     q0: np.ndarray                 # (2 k d,)
     b_idx: np.ndarray              # (k, d) positions of b_j in q
-    A1: sp.csr_matrix              # C_S Psi, (m_s, 2k)
-    A1T: sp.csr_matrix
-    S0: np.ndarray | None          # C_S Y^T, (m_s, d), None when zero
+    m_s: int
+    K: sp.csr_matrix               # q -> vec of S (d, m_s) row-major: (C_S Psi) on every axis
+    KT: sp.csr_matrix              # vec of Gamma S (d, m_s) -> F_Q^T (2k, d) row-major
+    s0: np.ndarray | None          # the constant part of S (fixed nodes, q0), (d m_s,)
     kappa: np.ndarray              # (m_s,)
     l0: np.ndarray                 # (m_s,)
-    FQ0: np.ndarray                # constant generalized forces (2k, d): loads and gravity
+    FQ0: np.ndarray                # constant generalized forces F_Q^T (2k d,): loads, gravity
     m: np.ndarray
     f: np.ndarray
     J: np.ndarray
@@ -208,6 +209,7 @@ class _Core:
     alpha: np.ndarray              # m - f^2/J, (k,)
     beta: np.ndarray               # f^2/J, (k,)
     Pi: np.ndarray | None          # E E^T per rod, (k, d, d); None when every rod is free
+    Pi_diag: np.ndarray | None     # its diagonal (k, d) when every E E^T is diagonal (axes)
     W: np.ndarray                  # loads (d, n)
     gravity: np.ndarray
 
@@ -351,49 +353,50 @@ class RodModel:
         _, Qd = self._Q(self._check_state(x))
         return np.asarray((self.Psi @ Qd).T)
 
-    def _strings(self, Qt: np.ndarray, Qd: np.ndarray | None
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(S^T (m_s, d), lengths, tensions >= 0)."""
+    def _strings(self, x: np.ndarray, rates: bool
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(S (d, m_s), lengths, stretches, tensions >= 0) of the state x (validated)."""
         c = self._core
-        St = c.A1 @ Qt
-        if c.S0 is not None:
-            St += c.S0
-        length = np.sqrt(np.einsum("ij,ij->i", St, St))
+        nq = c.nq
+        s = c.K @ x[:nq]
+        if c.s0 is not None:
+            s += c.s0
+        S = s.reshape(c.d, c.m_s)
+        length = np.sqrt(np.einsum("ij,ij->j", S, S))
         stretch = length - c.l0
         tension = c.kappa * stretch
-        if self.damping and Qd is not None:
+        if rates and self.damping:
             # c ldot, ldot = s . sdot / ||s||; the damper acts only on a taut string
-            rate = np.einsum("ij,ij->i", St, c.A1 @ Qd) / length
-            tension += self.damping * rate
+            Sd = (c.K @ x[nq:]).reshape(c.d, c.m_s)
+            tension += self.damping * np.einsum("ij,ij->j", S, Sd) / length
             tension *= stretch > 0
         np.maximum(tension, 0.0, out=tension)
-        return St, length, tension
+        return S, length, stretch, tension
 
     def string_tensions(self, x: Any) -> np.ndarray:
         r"""String forces :math:`\gamma_i\|\mathbf s_i\|` (N), >= 0, 0 when slack (5.18)-(5.20)."""
-        Qt, Qd = self._Q(self._check_state(x))
-        return self._strings(Qt, Qd)[2]
+        return self._strings(self._check_state(x), True)[3]
 
     def string_lengths(self, x: Any) -> np.ndarray:
         r""":math:`\|\mathbf s_i\|` (m), shape (m_s,)."""
-        Qt, _ = self._Q(self._check_state(x))
-        return self._strings(Qt, None)[1]
+        return self._strings(self._check_state(x), False)[1]
 
     def slack(self, x: Any) -> np.ndarray:
         r"""True for the strings shorter than their rest length, :math:`\|\mathbf s_i\| < l^0_i`."""
-        return np.asarray(self.string_lengths(x) < self._core.l0)
+        return np.asarray(self._strings(self._check_state(x), False)[2] < 0.0)
 
     def generalized_forces(self, x: Any) -> np.ndarray:
         r""":math:`\mathbf F_{\mathbf Q} = [\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}]` (5.21),
         (5.35) with loads, gravity and damping, shape (d, 2k)."""
-        Qt, Qd = self._Q(self._check_state(x))
-        return self._forces(Qt, Qd).T.copy()
+        FQ = self._forces(self._check_state(x))
+        return FQ.reshape(2 * self.n_rods, self.dim).T.copy()
 
-    def _forces(self, Qt: np.ndarray, Qd: np.ndarray) -> np.ndarray:
+    def _forces(self, x: np.ndarray) -> np.ndarray:
+        """F_Q^T (2k, d) row-major, flat."""
         c = self._core
-        St, length, tension = self._strings(Qt, Qd)
-        St *= (tension / length)[:, None]
-        return c.FQ0 - c.A1T @ St
+        S, length, _, tension = self._strings(x, True)
+        S *= tension / length  # S is a fresh array: Gamma S in place
+        return c.FQ0 - c.KT @ S.ravel()
 
     # ----------------------------------------------------------------- rhs
     def rhs(self, t: float, x: np.ndarray) -> np.ndarray:
@@ -407,11 +410,10 @@ class RodModel:
         if x.shape != (self.n_state,):
             x = self._check_state(x)
         nq = c.nq
-        Qt, Qd = self._Q(x)
-        FQ = self._forces(Qt, Qd)
         k = c.k
-        B, Bd = Qt[k:], Qd[k:]
+        FQ = self._forces(x).reshape(2 * k, c.d)
         FR, FB = FQ[:k], FQ[k:]
+        B, Bd = x[c.b_idx], x[c.b_idx + nq]
         bb = np.einsum("ij,ij->i", B, B)
         w2 = np.einsum("ij,ij->i", Bd, Bd) / bb
         out = np.empty(self.n_state)
@@ -437,6 +439,8 @@ class RodModel:
         rho = FR - c.f_over_J * Pfb + (w2 * c.f)[:, None] * B
         if c.Pi is None:
             Pr, Pu = rho, u
+        elif c.Pi_diag is not None:  # axis supports: E E^T keeps the free axes
+            Pr, Pu = rho * c.Pi_diag, u * c.Pi_diag
         else:
             Pr = np.einsum("kij,kj->ki", c.Pi, rho)
             Pu = np.einsum("kij,kj->ki", c.Pi, u)
@@ -462,8 +466,7 @@ class RodModel:
         kin = 0.5 * float(c.m @ np.einsum("ij,ij->i", Rd, Rd)
                           + 2.0 * c.f @ np.einsum("ij,ij->i", Rd, Bd)
                           + c.J @ np.einsum("ij,ij->i", Bd, Bd))
-        _, length, _ = self._strings(Qt, None)
-        stretch = np.maximum(length - c.l0, 0.0)
+        stretch = np.maximum(self._strings(x, False)[2], 0.0)
         pot = 0.5 * float(c.kappa @ stretch ** 2)
         grav = -float(c.gravity @ (c.m @ Qt[:k] + c.f @ Qt[k:]))
         if c.W.any():
@@ -956,15 +959,28 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
         Pi = np.stack([con.E @ con.E.T for con in cons])
         if np.all(p == d):
             Pi = None
+    Pi_diag = None
+    if Pi is not None:
+        diag = np.einsum("kii->ki", Pi)
+        if np.array_equal(Pi, diag[:, :, None] * np.eye(d)):
+            Pi_diag = diag.copy()
     # string maps and constant forces
     Cs = s.C_s
-    A1 = (Cs @ Psi).tocsr()
-    A1.eliminate_zeros()
-    S0 = np.asarray(Cs @ Y.T)
+    A1 = (Cs @ Psi).tocoo()
+    m_s = Cs.shape[0]
+    # K_full: vec(Q^T) (row-major (2k, d)) -> S (d, m_s) row-major, one copy of C_S Psi per axis
+    ax = np.arange(d)[:, None]
+    K_full = sp.csr_matrix(
+        (np.tile(A1.data, d), ((ax * m_s + A1.row).ravel(), (A1.col * d + ax).ravel())),
+        shape=(d * m_s, 2 * k * d))
+    K_full.eliminate_zeros()
+    s0 = np.asarray(Cs @ Y.T).T.ravel() + K_full @ q0
+    K = K_full if H is None else (K_full @ H).tocsr()
     W = np.zeros((d, n)) if s.loads is None else np.array(s.loads, dtype=float)
-    FQ0 = np.asarray(Psi.T @ W.T)
-    FQ0[:k] += m[:, None] * grav
-    FQ0[k:] += f[:, None] * grav
+    FQ0m = np.asarray(Psi.T @ W.T)
+    FQ0m[:k] += m[:, None] * grav
+    FQ0m[k:] += f[:, None] * grav
+    FQ0 = FQ0m.ravel()
     if (W[:, off] != 0).any():
         notes.append("loads on fixed nodes (on no rod) are carried by their supports")
     if damping:
@@ -973,10 +989,10 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     if grav.any():
         notes.append(f"gravity {grav.tolist()} m/s^2 on the rods (beyond the book)")
     core = _Core(
-        d=d, k=k, nq=nq, H=H, HT=HT, q0=q0, b_idx=b_idx, A1=A1, A1T=A1.T.tocsr(),
-        S0=S0 if S0.any() else None, kappa=kappa, l0=l0, FQ0=FQ0, m=m, f=f, J=J,
+        d=d, k=k, nq=nq, H=H, HT=HT, q0=q0, b_idx=b_idx, m_s=m_s, K=K, KT=K_full.T.tocsr(),
+        s0=s0 if s0.any() else None, kappa=kappa, l0=l0, FQ0=FQ0, m=m, f=f, J=J,
         inv_m=(1.0 / m)[:, None], inv_J=(1.0 / J)[:, None], f_over_J=(f / J)[:, None],
-        alpha=m - f * f / J, beta=f * f / J, Pi=Pi, W=W, gravity=grav)
+        alpha=m - f * f / J, beta=f * f / J, Pi=Pi, Pi_diag=Pi_diag, W=W, gravity=grav)
     if np.any(core.alpha <= 1e-12 * m):  # cannot happen for uniform rods (Example 5.1)
         j = int(np.flatnonzero(core.alpha <= 1e-12 * m)[0])
         raise StructureError(f"the kinetic matrix of {_label(s, j)} is singular (Lemma 5.1)")
