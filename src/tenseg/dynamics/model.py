@@ -391,6 +391,18 @@ class RodModel:
         FQ = self._forces(self._check_state(x))
         return FQ.reshape(2 * self.n_rods, self.dim).T.copy()
 
+    def coordinate_forces(self, x: Any) -> np.ndarray:
+        r"""The generalized forces :math:`\mathbf f_{\mathbf q}` on q, shape (n_q,) (5.43).
+
+        :math:`\mathbf f_{\mathbf q} = \boldsymbol\Phi^T(\mathbf w + \mathbf f)`
+        (book line 3871): :math:`\operatorname{vec}\mathbf F_{\mathbf Q}` for the free
+        formulation, :math:`(\mathbf E_j^T\mathbf f_{\mathbf r_j}, \mathbf f_{\mathbf b_j})`
+        per rod for the constrained one (gravity included).
+        """
+        FQ = self._forces(self._check_state(x))
+        c = self._core
+        return FQ if c.HT is None else np.asarray(c.HT @ FQ)
+
     def _forces(self, x: np.ndarray) -> np.ndarray:
         """F_Q^T (2k, d) row-major, flat."""
         c = self._core
