@@ -346,3 +346,147 @@ def test_plots(tmp_path):
     with pytest.raises(StructureError, match="strings"):
         r.plot(kind="tensions", strings=[20])
     plt.close("all")
+
+
+# ------------------------------------------------------------------ tenseg's rod model
+def _prism_structure():
+    from tenseg.topologies import regular_prism as prism
+
+    s = prism(3, lambda_=10.0).with_stiffness(bars=1e6, strings=200.0)
+    return s.with_mass(np.r_[np.ones(3), np.zeros(s.n_strings)])
+
+
+def _rod_prism(**options):
+    from tenseg.dynamics.model import rod_model
+
+    return rod_model(_prism_structure(), **options)
+
+
+def test_rod_model_energy_conserved():
+    # Undamped, no slack: the energy is a constant of (5.37).  RK4 is not symplectic and
+    # its energy error is O(dt^4): measured 3.6e-8 relative over 10 s at dt = 1 ms (4 cm
+    # motions of the 2 m prism), 1e-6 is the bound; the error shrinks >= 16x per halving.
+    model = _rod_prism()
+    x0 = model.perturbed_state(1e-2, seed=1)
+    drifts = []
+    for dt in (2e-3, 1e-3):
+        r = simulate(model, 10.0, x0, integrator=RK4(dt), save_every=100)
+        assert r.slack_events == 0 and not r.slack.any()
+        drifts.append(r.energy_drift())
+    assert drifts[1] < 1e-6
+    assert drifts[0] / drifts[1] > 12.0, drifts  # measured 31: at least 4th order
+    # DOP853 at rtol 1e-12: the energy holds to 1e-10 (measured 5e-12)
+    r = simulate(model, 2.0, x0, integrator=Adaptive(rtol=1e-12, atol=1e-13))
+    assert r.energy_drift() < 1e-10
+    # constrained formulation, sigma = 0 at every rod (f != 0 in (5.50)): conserved as well
+    model = _rod_prism(formulation="constrained", reference="start")
+    x0 = model.perturbed_state(1e-2, seed=1)
+    r = simulate(model, 2.0, x0, integrator=RK4(1e-3), save_every=100)
+    assert r.energy_drift() < 1e-6
+
+
+def test_unit_length_kept_over_1e5_steps_without_projection():
+    # ||b_j|| = 1 is kept only through (5.25): RK4 lets it drift by its local error, which
+    # goes as dt^6 here (measured: 4.3e-9 at dt = 2 ms, 7.1e-11 at 1 ms over 1e4 steps).
+    # At dt = 0.5 ms, 1e5 steps (50 s of 4 cm motions) stay within 1e-9 without projection.
+    # (About 13 s on two cores: the length of the run is the point of the test.)
+    model = _rod_prism()
+    x0 = model.perturbed_state(1e-2, seed=1)
+    r = simulate(model, 50.0, x0, integrator=RK4(5e-4), save_every=10_000)
+    assert r.steps == 100_000 and not r.projected
+    assert r.unit_error.max() < 1e-9
+    np.testing.assert_allclose(np.linalg.norm(r.rod_vectors, axis=1), 1.0, atol=1e-9)
+    assert np.abs(r.nodes - r.nodes[0]).max() > 1e-2  # it moved
+
+
+def test_rk4_fourth_order_on_rod_model():
+    # the rate test on (5.37) itself: node errors against DOP853 (rtol 1e-13) at t = 1 s
+    # (seed 1: no string slackens, the motion is smooth; with slack the order drops)
+    model = _rod_prism()
+    x0 = model.perturbed_state(1e-2, seed=1)
+    ref = simulate(model, 1.0, x0, integrator=Adaptive(rtol=1e-13, atol=1e-14))
+    assert ref.slack_events == 0
+    errs = [np.abs(simulate(model, 1.0, x0, integrator=RK4(dt), save_every=10 ** 6).nodes[-1]
+                   - ref.nodes[-1]).max() for dt in (4e-3, 2e-3, 1e-3)]
+    order = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all((order > 3.8) & (order < 4.3)), (errs, order)
+
+
+def test_rod_model_blow_up_and_projection():
+    model = _rod_prism()
+    x0 = model.perturbed_state(1e-2, seed=0)
+    with pytest.raises(SolverError, match=r"dt = 0\.2 is too large"):
+        simulate(model, 20.0, x0, integrator=RK4(0.2))
+    # a large but stable dt drifts; projection removes the drift after every step
+    free = simulate(model, 2.0, x0, integrator=RK4(0.01), max_unit_error=1.0)
+    proj = simulate(model, 2.0, x0, integrator=RK4(0.01), project=True)
+    assert free.unit_error.max() > 1e-9
+    assert proj.unit_error.max() < 1e-14 and proj.max_drift_corrected > 0
+    assert proj.summary()["projected"] is True
+
+
+def test_rod_model_histories_save_and_plot(tmp_path):
+    model = _rod_prism(gravity=[0.0, 0.0, -9.81], damping=0.2)
+    x0 = model.perturbed_state(1e-2, seed=4)
+    r = simulate(model, 0.2, x0, integrator=RK4(1e-3), save_every=20)
+    x = r.states[-1]
+    np.testing.assert_array_equal(r.nodes[-1], model.nodes(x))
+    R, B = model.rod_coordinates(x)
+    np.testing.assert_array_equal(r.rod_points[-1], R)
+    np.testing.assert_array_equal(r.rod_vectors[-1], B)
+    np.testing.assert_array_equal(r.tensions[-1], model.string_tensions(x))
+    np.testing.assert_array_equal(r.energy[-1], tuple(model.energy(x)))
+    assert r.energy[-1, 2] != 0.0  # gravity
+    assert any("gravity" in n for n in r.notes)
+    back = load_simulation(r.save(tmp_path / "prism.npz"))
+    np.testing.assert_array_equal(back.states, r.states)
+    assert back.notes == r.notes
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ax = back.plot("energy")
+    assert "gravity V_g" in [ln.get_label() for ln in ax.get_lines()]
+    plt.close("all")
+
+
+def test_damping_dissipates():
+    # a taut string's damper c ldot only takes energy out: E(t) never rises (to rounding)
+    model = _rod_prism(damping=2.0)
+    x0 = model.perturbed_state(1e-2, seed=1)
+    r = simulate(model, 2.0, x0, integrator=RK4(1e-3), save_every=10)
+    E = r.energy[:, 3]
+    assert np.all(np.diff(E) < 1e-9 * E[0])
+    assert E[-1] < 0.9 * E[0] + 0.1 * r.energy[:, 1].min()
+
+
+def test_topologies_simulate_with_defaults():
+    # the generators of Chapter 5 and 6 with the documented defaults (steel rods and wires)
+    from tenseg.dynamics.model import rod_model
+    from tenseg.topologies import class1_prism, pinned_rod, planar_cross, six_bar_ball
+
+    for s in (class1_prism(), six_bar_ball(), pinned_rod(), planar_cross()):
+        model = rod_model(s)
+        r = simulate(model, 0.01, model.perturbed_state(1e-3), integrator=RK4(1e-5),
+                     save_every=100)
+        assert np.all(np.isfinite(r.states)) and r.steps == 1000
+        assert r.unit_error.max() < 1e-9
+
+
+def test_zero_strings_of_example_5_4():
+    # Example 5.4 (book line 3596): at 30 deg the three diagonals of the class-1 prism carry
+    # no force (ERRATA 23), so they sit at their rest length and switch between slack and
+    # taut as the prism moves: counted at every step, never NaN.
+    from tenseg.dynamics.model import rod_model
+    from tenseg.topologies import class1_prism
+
+    s = class1_prism(lambda_=10.0).with_stiffness(bars=1e6, strings=300.0)
+    s = s.with_mass(np.r_[np.ones(3), np.zeros(12)])
+    model = rod_model(s)
+    # small motions (1e-3): the prestressed strings stay taut, only the zero strings switch
+    r = simulate(model, 1.0, model.perturbed_state(1e-3, seed=3), integrator=RK4(1e-3))
+    zero = np.arange(9, 12)
+    assert r.slack[:, zero].any() and not r.slack[:, :9].any()
+    assert r.slack_events > 0
+    assert np.all(np.isfinite(r.energy))
