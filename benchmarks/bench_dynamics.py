@@ -11,7 +11,9 @@ damping) and times, on the same structure in the same run:
   cannot push), RK4 at the same dt, ``mj_step`` looped in C and in Python,
 
 and checks that both integrate the same motion: node positions after a short
-verification run agree (their difference is printed).  The whole comparison
+verification run (2000 RK4 steps of dt / 4 from the same state) agree; their
+difference, relative to the size of the structure, is printed with the
+motion of the nodes over that run.  The whole comparison
 runs twice, in fresh processes, with ``OPENBLAS_NUM_THREADS=1`` and with the
 default threads.  MuJoCo runs in the peers' virtualenv
 (``benchmarks/setup_peers.sh``); without it only tenseg is timed.  Usage::
@@ -44,7 +46,8 @@ CASES: dict[str, tuple[str, str, int, int]] = {
     "tower10": ("tower, 10 stages", "tower(10)", 5000, 20000),
     "tower100": ("tower, 100 stages", "tower(100)", 1000, 5000),
 }
-VERIFY_STEPS = 2000
+VERIFY_STEPS = 2000   # of the verification run, at dt / VERIFY_REFINE
+VERIFY_REFINE = 4
 EPS = 1e-3
 
 
@@ -56,7 +59,6 @@ def _tower(n: int) -> Any:
     Snelson-style tower stacks class-1 prisms with overlapping stages.
     """
     from tenseg.dynamics.model import rod_model
-
     from tenseg.errors import StructureError
     from tenseg.topologies import prism_tower, snelson_tower
 
@@ -78,7 +80,7 @@ def build(name: str) -> tuple[Any, str]:
     return _tower(int(name.removeprefix("tower")))
 
 
-def run_peer(xml: str, steps: int, n_nodes: int) -> dict[str, Any] | None:
+def run_peer(xml: str, steps: int, n_nodes: int, verify_dt: float) -> dict[str, Any] | None:
     if not os.path.exists(PEER_PY):
         return None
     with tempfile.TemporaryDirectory() as tmp:
@@ -87,6 +89,7 @@ def run_peer(xml: str, steps: int, n_nodes: int) -> dict[str, Any] | None:
             fh.write(xml)
         proc = subprocess.run([PEER_PY, os.path.join(HERE, "peer_mujoco.py"), path,
                                "--steps", str(steps), "--verify", str(VERIFY_STEPS),
+                               "--verify-dt", repr(verify_dt),
                                "--nodes", str(n_nodes)],
                               capture_output=True, text=True, timeout=1800)
     if proc.returncode != 0:
@@ -97,8 +100,8 @@ def run_peer(xml: str, steps: int, n_nodes: int) -> dict[str, Any] | None:
 
 def bench(name: str, dt: float, peer: bool) -> dict[str, Any]:
     from peer_mujoco import mjcf_from_structure
-    from tenseg.dynamics.model import rod_model
 
+    from tenseg.dynamics.model import rod_model
     from tenseg.dynamics.simulate import RK4, simulate
 
     label, _, steps, peer_steps = CASES[name]
@@ -125,8 +128,10 @@ def bench(name: str, dt: float, peer: bool) -> dict[str, Any]:
                energy_drift=float(run.energy_drift()),
                max_unit_error=float(np.max(run.unit_error)))
     # the verification run, compared with MuJoCo's
-    ver = simulate(model, (0.0, VERIFY_STEPS * dt), x0, integrator=RK4(dt),
+    dt_v = dt / VERIFY_REFINE
+    ver = simulate(model, (0.0, VERIFY_STEPS * dt_v), x0, integrator=RK4(dt_v),
                    save_every=VERIFY_STEPS)
+    row["verify_t"] = VERIFY_STEPS * dt_v
     if peer:
         props = model.structure.member_properties
         kb = model.structure.n_bars
@@ -134,7 +139,7 @@ def bench(name: str, dt: float, peer: bool) -> dict[str, Any]:
         xml = mjcf_from_structure(model.structure, nodes=nodes0, masses=model.masses,
                                   rest_length=props.rest_length[kb:],
                                   stiffness=props.stiffness[kb:], dt=dt)
-        p = run_peer(xml, peer_steps, s.n_nodes)
+        p = run_peer(xml, peer_steps, s.n_nodes, dt_v)
         row["peer"] = p
         if p and "error" not in p:
             n_mj0 = np.asarray(p["nodes_initial"])[: s.dim]
@@ -161,7 +166,7 @@ def child(args: argparse.Namespace) -> None:
 def table(runs: list[dict[str, Any]]) -> str:
     out = ["| structure | rods | strings | BLAS threads | tenseg RK4 steps/s | simulated s / wall s"
            " | rhs calls/s | MuJoCo RK4 steps/s (C loop) | MuJoCo (Python loop) | MuJoCo / tenseg"
-           " | node difference after 0.2 s |",
+           " | node difference |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for run in runs:
         th = run["openblas_num_threads"]
@@ -170,7 +175,8 @@ def table(runs: list[dict[str, Any]]) -> str:
             mj = f"{p['steps_per_s']:,.0f}" if "steps_per_s" in p else "-"
             mjp = f"{p['python_loop_steps_per_s']:,.0f}" if "steps_per_s" in p else "-"
             ratio = f"{r['ratio']:.1f}x" if "ratio" in r else "-"
-            diff = (f"{r['node_difference']:.1e} (motion {r['node_motion']:.1e})"
+            diff = (f"{r['node_difference']:.1e} after {r['verify_t']:g} s (motion "
+                    f"{r['node_motion']:.1e})"
                     if "node_difference" in r else "-")
             out.append(f"| {r['label']} | {r['rods']} | {r['strings']} | {th} | "
                        f"{r['steps_per_s']:,.0f} | {r['sim_s_per_wall_s']:.3g} | "

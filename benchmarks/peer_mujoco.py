@@ -153,6 +153,8 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--verify", type=int, default=0,
                     help="steps of a verification run from the initial state; its node "
                          "positions and energies are reported")
+    ap.add_argument("--verify-dt", type=float, default=0.0,
+                    help="time step of the verification run (default: the model's)")
     ap.add_argument("--nodes", type=int, default=0, help="number of nodes n0..n{N-1} to report")
     args = ap.parse_args(argv)
     model = mujoco.MjModel.from_xml_path(args.xml)
@@ -181,6 +183,8 @@ def main(argv: list[str] | None = None) -> None:
     out.update(steps=args.steps, wall_s=c, steps_per_s=args.steps / c,
                python_loop_wall_s=p, python_loop_steps_per_s=args.steps / p)
     if args.verify:
+        if args.verify_dt > 0:
+            model.opt.timestep = args.verify_dt
         model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_ENERGY)
         mujoco.mj_resetData(model, data)
         mujoco.mj_forward(model, data)
@@ -190,7 +194,8 @@ def main(argv: list[str] | None = None) -> None:
         x0 = data.site_xpos[ids].T.copy()
         mujoco.mj_step(model, data, args.verify)
         mujoco.mj_forward(model, data)
-        out.update(verify_steps=args.verify, time=float(data.time),
+        out.update(verify_steps=args.verify, verify_dt=float(model.opt.timestep),
+                   time=float(data.time),
                    nodes_initial=x0.tolist(), nodes_final=data.site_xpos[ids].T.tolist(),
                    energy_initial=e0, energy_final=[float(x) for x in data.energy],
                    tendon_length=data.ten_length.tolist())
