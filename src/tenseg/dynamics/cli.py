@@ -119,15 +119,14 @@ class SimulationRun(Result):
         Total energy T + V_strings + V_gravity at the start and the end (J).
     energy_parts_initial, energy_parts_final : dict
         ``{"kinetic": T, "strings": V_s, "gravity": V_g}`` (J).
-    energy_drift : float
+    energy_change : float
         ``energy_final - energy_initial`` (J).  Zero up to the integration
         error when there is no damping (the strings are conservative, slack
         or not); negative with damping (dissipation, not an error).
-    energy_scale : float
-        The largest magnitude of any energy term over the run (J): the scale
-        against which the drift is judged.
-    relative_energy_drift : float
-        ``|energy_drift| / energy_scale`` (0 when nothing has energy).
+    energy_drift : float
+        :meth:`SimulationResult.energy_drift`: the largest
+        :math:`|E(t) - E(0)|` over the run relative to the energy in motion
+        (kinetic + string + gravity exchanged).
     max_unit_error : float
         Largest :math:`\max_j |\|b_j\| - 1|` over the saved states: how far
         the integration left the rod-length constraint (5.6).
@@ -167,9 +166,8 @@ class SimulationRun(Result):
     energy_final: float
     energy_parts_initial: dict[str, float]
     energy_parts_final: dict[str, float]
+    energy_change: float
     energy_drift: float
-    energy_scale: float
-    relative_energy_drift: float
     max_unit_error: float
     slack_events: int
     slack_final: int
@@ -219,12 +217,14 @@ class SimulationRun(Result):
                           ("gravity", "gravity")):
             a = self.energy_parts_initial.get(key, math.nan)
             b = self.energy_parts_final.get(key, math.nan)
-            lines.append(f"  {name:<19} {a:>13.6g} {b:>13.6g}")
-        lines.append(f"  {'total':<19} {self.energy_initial:>13.6g} {self.energy_final:>13.6g}")
+            lines.append(f"  {name:<19} {a + 0.0:>13.6g} {b + 0.0:>13.6g}")  # no "-0"
+        lines.append(f"  {'total':<19} {self.energy_initial + 0.0:>13.6g} "
+                     f"{self.energy_final + 0.0:>13.6g}")
         why = ("damping dissipates energy" if self.damping > 0 else
                "integration error: no damping, so the energy is conserved")
-        lines.append(f"  drift               {self.energy_drift:.3g} J "
-                     f"({self.relative_energy_drift:.2g} of the largest energy term; {why})")
+        lines.append(f"  change              {self.energy_change:.3g} J (final - initial)")
+        lines.append(f"  largest drift       {self.energy_drift:.2g} of the energy in motion "
+                     f"({why})")
         lines.append("")
         lines.append("Checks")
         lines.append(f"  max | ||b|| - 1 |   {self.max_unit_error:.3g}  (rod-length constraint "
@@ -307,7 +307,9 @@ def _is_number(tok: str) -> bool:
 
 
 def _energy_parts(row: np.ndarray) -> dict[str, float]:
-    return {"kinetic": float(row[0]), "strings": float(row[1]), "gravity": float(row[2])}
+    # + 0.0 turns -0.0 (a zero gravity term) into 0.0
+    return {"kinetic": float(row[0]) + 0.0, "strings": float(row[1]) + 0.0,
+            "gravity": float(row[2]) + 0.0}
 
 
 def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
@@ -427,8 +429,6 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
     tensions = np.asarray(result.tensions, dtype=float)
     slack = np.asarray(result.slack, dtype=bool)
     e0, e1 = float(energy[0, 3]), float(energy[-1, 3])
-    scale = float(np.max(np.abs(energy))) if energy.size else 0.0
-    drift = e1 - e0
     wall = float(result.wall_s)
     steps = int(result.steps)
     summary: Mapping[str, Any] = result.summary() if hasattr(result, "summary") else {}
@@ -446,8 +446,8 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
         perturb=perturb, seed=seed, gravity=tuple(float(v) for v in model.gravity),
         damping=damping, energy_initial=e0, energy_final=e1,
         energy_parts_initial=_energy_parts(energy[0]),
-        energy_parts_final=_energy_parts(energy[-1]), energy_drift=drift,
-        energy_scale=scale, relative_energy_drift=abs(drift) / scale if scale > 0 else 0.0,
+        energy_parts_final=_energy_parts(energy[-1]), energy_change=e1 - e0,
+        energy_drift=float(result.energy_drift()),
         max_unit_error=float(np.max(result.unit_error)),
         slack_events=int(result.slack_events), slack_final=int(slack[-1].sum()),
         tension_final_min=float(tensions[-1].min()) if tensions.shape[1] else 0.0,
