@@ -388,7 +388,7 @@ def test_eq_5_10_kinetic_energy_book_line_3316():
     rng = np.random.default_rng(10)
     m, ell = 1.5, 0.8
     for s in (0.0, 0.3, 0.5, 1.0):
-        b, bd = _random_rod_state(rng)
+        _, bd = _random_rod_state(rng)
         rd = rng.standard_normal(3)
         T_num = quad(lambda mu, s=s, rd=rd, bd=bd: 0.5 * m * np.sum(
             (rd + ell * (mu - s) * bd) ** 2), 0, 1)[0]

@@ -224,13 +224,13 @@ def lumped_rod(masses: Any, mu: Any, l: float) -> RodMass:
     bad = np.flatnonzero(~(np.isfinite(mk) & (mk > 0)))
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"masses[{k}] = {mk[k]!r} is outside (0, inf) kg: point masses "
+        raise StructureError(f"masses[{k}] = {float(mk[k])!r} is outside (0, inf) kg: point masses "
                              "must be positive")
     bad = np.flatnonzero(~(np.isfinite(pk) & (pk >= 0) & (pk <= 1)))
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"mu[{k}] = {pk[k]!r} is outside [0, 1]: positions are fractions "
-                             "of the rod from node i (0) to node j (1)")
+        raise StructureError(f"mu[{k}] = {float(pk[k])!r} is outside [0, 1]: positions are "
+                             "fractions of the rod from node i (0) to node j (1)")
     mk.flags.writeable = False
     pk.flags.writeable = False
     return RodMass(float(mk.sum()), ell, "lumped", mk, pk)
