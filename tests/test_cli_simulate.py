@@ -236,7 +236,7 @@ def test_guide_python_blocks_run(tmp_path, monkeypatch):
 
 def test_guide_commands_run(tmp_path, monkeypatch):
     text = GUIDE.read_text()
-    lines = re.findall(r"^\$? ?(tenseg simulate .*)$", text, re.M)
+    lines = re.findall(r"^\$ (tenseg simulate .*)$", text, re.M)   # the "$ " examples
     assert lines
     monkeypatch.chdir(tmp_path)
     for line in lines:

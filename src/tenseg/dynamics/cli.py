@@ -194,8 +194,8 @@ class SimulationRun(Result):
         g = "none" if not any(self.gravity) else "(" + ", ".join(
             f"{v:.6g}" for v in self.gravity) + ") m/s^2"
         lines = [f"tenseg simulate: {self.label}", ""]
-        lines.append(f"  structure           {self.dim}-D, {self.nodes} nodes, {self.rods} rods, "
-                     f"{self.strings} strings")
+        lines.append(f"  structure           {self.dim}-D, {_count(self.nodes, 'node')}, "
+                     f"{_count(self.rods, 'rod')}, {_count(self.strings, 'string')}")
         form = {"free": "free rods, Theorem 5.1 (5.37)",
                 "constrained": "constrained rods, (5.49)-(5.51)"}.get(self.formulation,
                                                                     self.formulation)
@@ -238,6 +238,10 @@ class SimulationRun(Result):
             lines.append("Defaults and notes")
             lines.extend(f"  - {n}" for n in self.notes)
         return "\n".join(lines)
+
+
+def _count(n: int, what: str) -> str:
+    return f"{n} {what}" + ("" if n == 1 else "s")
 
 
 # --------------------------------------------------------------------------- progress
