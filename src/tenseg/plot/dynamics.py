@@ -58,7 +58,8 @@ def _energy(result: SimulationResult, ax: Any) -> None:
     ax.plot(t, E[:, 3], label="total E", color="k", lw=1.6)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("energy (J)")
-    ax.set_title(f"energy, {result.integrator}: relative drift {result.energy_drift():.2g}")
+    ax.set_title(f"energy, {result.integrator}: max |E - E(0)| / energy in motion = "
+                 f"{result.energy_drift():.2g}")
     ax.legend()
 
 
@@ -89,15 +90,22 @@ def _tensions(result: SimulationResult, ax: Any, strings: Any) -> None:
     if S.shape[1] == 0:
         ax.text(0.5, 0.5, "no strings", ha="center", va="center", transform=ax.transAxes)
         return
+    import matplotlib.pyplot as plt
+
     idx = _select(strings, S.shape[1], "strings")
+    # one distinct colour per string (the default cycle repeats after 10)
+    colors = plt.get_cmap("tab20" if idx.size <= 20 else "viridis")(
+        np.arange(idx.size) / (20 if idx.size <= 20 else max(idx.size - 1, 1)))
     for j, i in enumerate(idx):
         label = f"string {i}" if idx.size <= _LEGEND_MAX else ("strings" if j == 0 else None)
-        ax.plot(t, S[:, i], lw=1.0, label=label)
+        ax.plot(t, S[:, i], lw=1.0, label=label, color=colors[j])
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("string tension ||t_i|| (N), 0 when slack")
     ax.set_title(f"string tensions: {result.slack_events} taut-to-slack switches")
-    ax.legend(fontsize="small", ncol=2 if idx.size > 6 else 1)
+    # beside the axes: the curves fill the plot
+    ax.legend(fontsize="small", ncol=2 if idx.size > 6 else 1, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
 def _unit_error(result: SimulationResult, ax: Any) -> None:
