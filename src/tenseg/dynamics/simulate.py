@@ -50,6 +50,10 @@ ADAPTIVE_METHODS = ("DOP853", "RK45", "RK23", "Radau", "BDF", "LSODA")
 _PROJECTABLE = ("DOP853", "RK45", "RK23")
 # Progress is reported about this many times over a run (plus once at the end).
 _PROGRESS_CALLS = 100
+# RK4 checks the drift of ||b|| every this many steps (and at every saved step): it grows
+# smoothly, so a late check costs nothing, and a check every step would cost ~5 % of a
+# step on large structures.  Non-finite states and slack switches are checked every step.
+_CHECK_EVERY = 8
 
 
 class SimulationModel(Protocol):
@@ -280,7 +284,7 @@ class _Recorder:
 
     def step(self, k: int, t: float, x: np.ndarray, last: bool) -> None:
         cur = np.asarray(self.model.slack(x), dtype=bool)
-        self.slack_events += int(np.count_nonzero(cur & ~self.prev_slack))
+        self.slack_events += int(np.count_nonzero(cur > self.prev_slack))  # False -> True
         self.prev_slack = cur
         if last or k % self.save_every == 0:
             self.times.append(t)
@@ -334,9 +338,10 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
         t_new = t1 if k == n else t0 + k * dt
         if not math.isfinite(float(x.sum())):
             raise _blow_up(model, integrator, t, k, start, "the state is no longer finite")
-        drift = _check_drift(model, integrator, x, start, t_new, k, limit)
+        if k % _CHECK_EVERY == 0 or k % rec.save_every == 0 or k == n:
+            drift = _check_drift(model, integrator, x, start, t_new, k, limit)
+            rec.max_drift = max(rec.max_drift, drift) if project else 0.0
         if project:
-            rec.max_drift = max(rec.max_drift, drift)
             np.copyto(x, model.project(x))
         rec.step(k, t_new, x, k == n)
     return n, 4 * n
@@ -422,16 +427,18 @@ def simulate(model: SimulationModel, t_span: Sequence[float] | float, x0: Any = 
         (scipy's DOP853 with ``rtol = 1e-9``, ``atol = 1e-12``).
     save_every : int
         Keep every ``save_every``-th step (and always the first and the last
-        state).  Slack switches and the drift are checked at every step.
+        state).  Slack switches and finiteness are checked at every step, the
+        drift at every saved step and every 8th RK4 step (every step of an
+        adaptive solver).
     project : bool
         After every step, put the state back on the constraint manifold
         (``model.project``: :math:`\mathbf b_j/\|\mathbf b_j\|` and
         :math:`\mathbf P(\mathbf b_j)\dot{\mathbf b}_j`, (5.27)).  Without it the
         drift of :math:`\|\mathbf b_j\|` is only monitored.
     max_unit_error : float
-        Largest admissible :math:`\max_j|\|\mathbf b_j\| - 1|` after a step
+        Largest admissible :math:`\max_j|\|\mathbf b_j\| - 1|` at a check
         (before the projection, when projecting); more means the step is too
-        large and the run stops.
+        large and the run stops.  ``inf`` only monitors.
     progress : callable, optional
         ``progress(fraction)`` is called about 100 times with the fraction of
         ``t_span`` done, and with 1.0 at the end.
