@@ -13,6 +13,8 @@ from typing import NamedTuple
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from dynamics.reference import NodalModel
 from tenseg.dynamics.result import ENERGY_COLUMNS, SimulationResult, load_simulation
@@ -490,3 +492,34 @@ def test_zero_strings_of_example_5_4():
     assert r.slack[:, zero].any() and not r.slack[:, :9].any()
     assert r.slack_events > 0
     assert np.all(np.isfinite(r.energy))
+
+
+# ------------------------------------------------------------------ property tests
+@settings(max_examples=8, deadline=None)
+@given(seed=st.integers(0, 2 ** 31 - 1), eps=st.floats(1e-4, 2e-2),
+       structure=st.sampled_from(["prism", "ball", "example-5.8"]),
+       formulation=st.sampled_from(["auto", "constrained"]))
+def test_property_energy_and_unit_length_kept(seed, eps, structure, formulation):
+    # Undamped motion from any small perturbation conserves the energy and ||b_j|| = 1,
+    # slack or not (the string energy 1/2 kappa (l - l0)_+^2 is C^1, so a switch keeps it).
+    # DOP853 at rtol 1e-11 over 0.3 s, measured: energy to 1e-13 without slack, up to 7e-9
+    # with slack switches (the force has a kink there, which the error control steps
+    # across at reduced order), ||b|| to 2e-14; the bounds 1e-7 and 1e-10 leave room.
+    from tenseg.dynamics.model import rod_model
+    from tenseg.topologies import class1_prism, six_bar_ball
+
+    if structure == "prism":
+        s = _prism_structure()
+    elif structure == "ball":
+        s = six_bar_ball(gamma=10.0).with_stiffness(bars=1e6, strings=300.0)
+        s = s.with_mass(np.r_[np.ones(6), np.zeros(24)])
+    else:
+        s = class1_prism(lambda_=10.0).with_stiffness(bars=1e6, strings=300.0)
+        s = s.with_mass(np.r_[np.ones(3), np.zeros(12)])
+        s = s.with_supports([(0, "xyz"), (2, "z"), (4, "xz")])
+    model = rod_model(s, formulation=formulation)
+    r = simulate(model, 0.3, model.perturbed_state(eps, seed=seed),
+                 integrator=Adaptive(rtol=1e-11, atol=1e-13))
+    assert np.all(np.isfinite(r.states))
+    assert r.energy_drift() < 1e-7
+    assert r.unit_error.max() < 1e-10

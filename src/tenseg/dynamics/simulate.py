@@ -463,11 +463,17 @@ def simulate(model: SimulationModel, t_span: Sequence[float] | float, x0: Any = 
 
     Examples
     --------
-    >>> from tenseg.dynamics import rod_model                  # doctest: +SKIP
-    >>> from tenseg.topologies import class1_prism             # doctest: +SKIP
-    >>> run = simulate(rod_model(class1_prism()), 1.0, integrator=RK4(1e-3))  # doctest: +SKIP
-    >>> run.summary()["steps"]                                 # doctest: +SKIP
-    1000
+    The class-1 prism of Example 5.4 with the default steel members, nodes
+    displaced by 0.1 % of its size, 10 ms of motion:
+
+    >>> from tenseg.dynamics.model import rod_model
+    >>> from tenseg.topologies import class1_prism
+    >>> model = rod_model(class1_prism())
+    >>> run = simulate(model, 0.01, model.perturbed_state(1e-3), integrator=RK4(1e-4))
+    >>> run.steps, run.nodes.shape
+    (100, (101, 3, 6))
+    >>> bool(run.unit_error.max() < 1e-9)
+    True
     """
     if not isinstance(integrator, RK4 | Adaptive):
         raise StructureError(f"integrator must be RK4(dt) or Adaptive(...); got "
