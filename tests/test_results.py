@@ -150,10 +150,28 @@ def _design_results() -> None:
 
 _design_results()
 
+
+def _dynamics_results() -> None:
+    from tenseg.dynamics import RK4, SimulationResult, rod_model, simulate
+    from tenseg.dynamics.cli import SimulationRun, run_simulate
+    from tenseg.topologies import class1_prism
+
+    def run() -> SimulationResult:
+        m = rod_model(class1_prism())
+        return simulate(m, 0.002, m.perturbed_state(1e-3), integrator=RK4(1e-4))
+
+    BUILDERS[SimulationResult] = run
+    BUILDERS[SimulationRun] = lambda: run_simulate("prism", t=0.002, echo=lambda *a, **k: None)
+
+
+_dynamics_results()
+
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
 NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
-               "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup"}
+               "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
+               # dynamics: the model and its parts, and the integrators' settings
+               "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
@@ -462,6 +480,7 @@ def test_render_the_result_plots(tmp_path):
         ax = build().plot()
         path = tmp_path / f"{cls.__name__}.png"
         ax.figure.savefig(path, dpi=60)
+        plt.close(ax.figure)
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

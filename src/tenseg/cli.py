@@ -7,6 +7,7 @@
     tenseg generate --list
     tenseg draw TARGET -o FILE.png [--PARAM VALUE ...]
     tenseg design FAMILY [--n N] [--eps E] [--alpha-deg A] ... [--json] [--verify] [-o FILE]
+    tenseg simulate TARGET [--t T] [--dt DT] [--gravity] [--damping C] [--perturb EPS] [--json]
 
 TARGET is a structure file (JSON, YAML, or the MATLAB tools' .mat / JSON) or
 the name of a built-in generator (``tenseg generate --list``).  Generator
@@ -19,7 +20,7 @@ from __future__ import annotations
 import os
 import sys
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, ClassVar
 
 import click
 
@@ -127,7 +128,26 @@ _EXTRA = {"ignore_unknown_options": True, "allow_extra_args": True,
           "help_option_names": ["-h", "--help"]}
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+class _Commands(click.Group):
+    """The tenseg commands; ``simulate`` is imported only when it is asked for (it loads SciPy)."""
+
+    LAZY: ClassVar[dict[str, tuple[str, str]]] = {
+        "simulate": ("tenseg.dynamics.cli", "simulate_command")}
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(super().list_commands(ctx)) | set(self.LAZY))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name in self.LAZY:
+            import importlib
+
+            module, name = self.LAZY[cmd_name]
+            command: click.Command = getattr(importlib.import_module(module), name)
+            return command
+        return super().get_command(ctx, cmd_name)
+
+
+@click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="tenseg")
 def main() -> None:
     """tenseg: tensegrity structures after Skelton and de Oliveira (2009)."""

@@ -1,7 +1,70 @@
 """Dynamics of class-1 tensegrity systems (Chapter 5).
 
-Rods in non-minimal coordinates q = (r, b), ||b|| = 1: the matrix form of
-Theorem 5.1 for free rods, the constrained form (5.49)-(5.51), strings with
-slack, and the integrators that simulate them.  The public names are
-re-exported here once the modules exist.
+Rods in non-minimal coordinates q = (r, b), ||b|| = 1 (Sec. 5.2): the matrix
+form (Q'' + Q Xi) M = F_Q of Theorem 5.1 for free rods, the constrained form
+M(q) q'' + g = H f_q of (5.49)-(5.51) for rods pinned or sliding on planes and
+lines (read from the structure's supports), strings with slack (5.18)-(5.20),
+loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
+
+- :mod:`~tenseg.dynamics.rod`: rod mass distributions and the single-rod
+  equations (Examples 5.1-5.2, (5.10)-(5.11), (5.26)-(5.32), (5.50), Lemma 5.1);
+- :mod:`~tenseg.dynamics.model`: :func:`rod_model` builds a :class:`RodModel`
+  from a :class:`~tenseg.Structure` (configuration maps (5.17), (5.42),
+  (5.45)-(5.48), generalized forces (5.21), (5.43), the right-hand side);
+- :mod:`~tenseg.dynamics.simulate`: :func:`simulate` with :class:`RK4` or
+  :class:`Adaptive` (SciPy's solve_ivp);
+- :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
+  energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
+  :func:`load_simulation`;
+- :mod:`~tenseg.dynamics.cli`: the ``tenseg simulate`` command.
+
+>>> from tenseg.topologies import class1_prism
+>>> m = rod_model(class1_prism())
+>>> r = simulate(m, 0.001, m.perturbed_state(1e-4), integrator=RK4(1e-4))
+>>> r.steps, bool(r.unit_error.max() < 1e-9)
+(10, True)
 """
+
+from .model import DEFAULT_BAR_RADIUS as DEFAULT_BAR_RADIUS
+from .model import DEFAULT_STRING_RADIUS as DEFAULT_STRING_RADIUS
+from .model import STANDARD_GRAVITY as STANDARD_GRAVITY
+from .model import Energy as Energy
+from .model import RodConstraint as RodConstraint
+from .model import RodModel as RodModel
+from .model import rod_model as rod_model
+from .result import ENERGY_COLUMNS as ENERGY_COLUMNS
+from .result import SimulationResult as SimulationResult
+from .result import load_simulation as load_simulation
+from .rod import RodInertia as RodInertia
+from .rod import RodMass as RodMass
+from .rod import kinetic_matrix as kinetic_matrix
+from .rod import lumped_rod as lumped_rod
+from .rod import projection as projection
+from .rod import skew as skew
+from .rod import uniform_rod as uniform_rod
+from .simulate import RK4 as RK4
+from .simulate import Adaptive as Adaptive
+from .simulate import simulate as simulate
+
+__all__ = [
+    "DEFAULT_BAR_RADIUS",
+    "DEFAULT_STRING_RADIUS",
+    "ENERGY_COLUMNS",
+    "RK4",
+    "STANDARD_GRAVITY",
+    "Adaptive",
+    "Energy",
+    "RodConstraint",
+    "RodInertia",
+    "RodMass",
+    "RodModel",
+    "SimulationResult",
+    "kinetic_matrix",
+    "load_simulation",
+    "lumped_rod",
+    "projection",
+    "rod_model",
+    "simulate",
+    "skew",
+    "uniform_rod",
+]

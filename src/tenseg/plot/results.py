@@ -28,6 +28,7 @@ result                        figure
 ``MichellForces``             :func:`plot_michell_forces`: the truss coloured by force
 ``MichellSigns``              :func:`plot_michell_signs`: sign of every member force
 ``MichellOptimum``            :func:`plot_michell_optimum`: J'_q* over q and its limit
+``SimulationRun``             :func:`plot_simulation_run`: energies at the start and the end
 ============================  ====================================================
 
 The dispatch goes by class name, so this module imports no result module.
@@ -79,6 +80,7 @@ __all__ = [
     "plot_report",
     "plot_result",
     "plot_self_stress",
+    "plot_simulation_run",
     "plot_sizing",
     "plot_stability",
     "plot_vibration",
@@ -431,6 +433,24 @@ def plot_michell_optimum(optimum: MichellOptimum, ax: Any = None) -> Any:
     return ax
 
 
+def plot_simulation_run(run: Any, ax: Any = None) -> Any:
+    """The energy terms at the start and the end of a ``tenseg simulate`` run (J).
+
+    ``run`` is a :class:`tenseg.dynamics.cli.SimulationRun` (not imported here,
+    even for type checking: that module imports the command line).
+    """
+    ax = _axes(ax)
+    keys = list(run.energy_parts_initial)
+    x = np.arange(len(keys))
+    ax.bar(x - 0.2, [run.energy_parts_initial[k] for k in keys], 0.4, label="initial")
+    ax.bar(x + 0.2, [run.energy_parts_final.get(k, 0.0) for k in keys], 0.4, label="final")
+    ax.set_xticks(x, keys)
+    ax.set_ylabel("energy (J)")
+    ax.set_title(f"{run.label}: {run.steps} steps, max | ||b|| - 1 | = {run.max_unit_error:.2g}")
+    ax.legend()
+    return ax
+
+
 # Class name -> figure; names, not classes, so that drawing imports no result module.
 _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SelfStressResult": plot_self_stress,
@@ -453,6 +473,7 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "MichellForces": plot_michell_forces,
     "MichellSigns": plot_michell_signs,
     "MichellOptimum": plot_michell_optimum,
+    "SimulationRun": plot_simulation_run,
     "SimulationResult": plot_simulation,
 }
 
