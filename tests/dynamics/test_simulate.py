@@ -523,3 +523,27 @@ def test_property_energy_and_unit_length_kept(seed, eps, structure, formulation)
     assert np.all(np.isfinite(r.states))
     assert r.energy_drift() < 1e-7
     assert r.unit_error.max() < 1e-10
+
+
+def test_slack_events_from_the_first_stage_equal_a_separate_count():
+    # RK4 reads the slack flags of a step's start state from the model's first stage
+    # (last_slack) instead of evaluating the strings again: the same count, the same motion
+    from tenseg.dynamics import RK4, rod_model, simulate
+    from tenseg.topologies import class1_prism
+
+    m = rod_model(class1_prism())
+    x0 = m.perturbed_state(5e-3, seed=3)
+    fast = simulate(m, 0.05, x0, integrator=RK4(1e-4), save_every=50)
+
+    class WithoutLastSlack:
+        def __init__(self, model):
+            self.model = model
+
+        def __getattr__(self, name):
+            if name == "last_slack":
+                raise AttributeError(name)
+            return getattr(self.model, name)
+
+    slow = simulate(WithoutLastSlack(m), 0.05, x0, integrator=RK4(1e-4), save_every=50)
+    assert fast.slack_events == slow.slack_events > 0
+    np.testing.assert_array_equal(fast.states, slow.states)

@@ -212,6 +212,9 @@ class _Core:
     Pi_diag: np.ndarray | None     # its diagonal (k, d) when every E E^T is diagonal (axes)
     W: np.ndarray                  # loads (d, n)
     gravity: np.ndarray
+    # the stretches of the most recent string evaluation, for last_slack() (integrators
+    # read it after the first stage of a step instead of evaluating the strings again)
+    last: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -364,6 +367,7 @@ class RodModel:
         S = s.reshape(c.d, c.m_s)
         length = np.sqrt(np.einsum("ij,ij->j", S, S))
         stretch = length - c.l0
+        c.last["stretch"] = stretch
         tension = c.kappa * stretch
         if rates and self.damping:
             # c ldot, ldot = s . sdot / ||s||; the damper acts only on a taut string
@@ -384,6 +388,16 @@ class RodModel:
     def slack(self, x: Any) -> np.ndarray:
         r"""True for the strings shorter than their rest length, :math:`\|\mathbf s_i\| < l^0_i`."""
         return np.asarray(self._strings(self._check_state(x), False)[2] < 0.0)
+
+    def last_slack(self) -> np.ndarray | None:
+        """Slack flags of the state of the most recent :meth:`rhs` (or string) evaluation.
+
+        For integrators: after the first stage of a step this is :meth:`slack` of
+        the step's start state, without evaluating the strings again.  None before
+        the first evaluation.
+        """
+        stretch = self._core.last.get("stretch")
+        return None if stretch is None else stretch < 0.0
 
     def generalized_forces(self, x: Any) -> np.ndarray:
         r""":math:`\mathbf F_{\mathbf Q} = [\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}]` (5.21),

@@ -282,10 +282,15 @@ class _Recorder:
         self.progress = progress
         self.next_mark = 1.0 / _PROGRESS_CALLS
 
-    def step(self, k: int, t: float, x: np.ndarray, last: bool) -> None:
-        cur = np.asarray(self.model.slack(x), dtype=bool)
+    def slack_update(self, cur: np.ndarray) -> None:
+        """Count the taut -> slack switches from the previous state's flags to ``cur``."""
+        cur = np.asarray(cur, dtype=bool)
         self.slack_events += int(np.count_nonzero(cur > self.prev_slack))  # False -> True
         self.prev_slack = cur
+
+    def step(self, k: int, t: float, x: np.ndarray, last: bool, slack: bool = True) -> None:
+        if slack:
+            self.slack_update(self.model.slack(x))
         if last or k % self.save_every == 0:
             self.times.append(t)
             self.states.append(x.copy())
@@ -313,11 +318,18 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
     stage = np.empty_like(x)
     acc = np.empty_like(x)
     start = (t0, x.copy())
+    # a model that remembers the slack flags of its last evaluation saves one string
+    # evaluation per step: the first stage of step k sees the state after step k - 1
+    last_slack = getattr(model, "last_slack", None)
     for k in range(1, n + 1):
         t = t0 + (k - 1) * dt
         h = dt if (k < n or exact) else t1 - t
         half = 0.5 * h
         k1 = rhs(t, x)
+        if last_slack is not None and k > 1:
+            flags = last_slack()
+            if flags is not None:
+                rec.slack_update(flags)
         np.copyto(acc, k1)
         np.multiply(k1, half, out=stage)
         stage += x
@@ -343,7 +355,9 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
             rec.max_drift = max(rec.max_drift, drift) if project else 0.0
         if project:
             np.copyto(x, model.project(x))
-        rec.step(k, t_new, x, k == n)
+        # with last_slack the switches are counted at the next step's first stage,
+        # and for the final state here
+        rec.step(k, t_new, x, k == n, slack=last_slack is None or k == n)
     return n, 4 * n
 
 
