@@ -209,7 +209,7 @@ def main(argv: list[str] | None = None) -> None:
         if proc.returncode != 0:
             sys.exit(proc.stderr)
         run = json.loads(proc.stdout.strip().splitlines()[-1])
-        print(json.dumps(run, default=str), file=sys.stderr)
+        print(f"BLAS threads {run['openblas_num_threads']}: done", file=sys.stderr)
         runs.append(run)
     print(table(runs))
     if args.json:
