@@ -13,8 +13,8 @@ from pathlib import Path
 MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
-           "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results", "tenseg.validation", "tenseg.plot",
-           "tenseg.report", "tenseg.errors"]
+           "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
+           "tenseg.validation", "tenseg.plot", "tenseg.report", "tenseg.errors"]
 
 
 def _public(module) -> list[str]:
