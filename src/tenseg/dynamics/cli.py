@@ -490,7 +490,7 @@ def _simulate(ctx: click.Context, target: str, gravity: bool, adaptive: bool, as
     Examples:
       tenseg simulate prism --t 1 --perturb 1e-3
       tenseg simulate ball --t 2 --damping 0.5 --perturb 0.01 --json
-      tenseg simulate tower --n 10 --t 0.5 -o tower.npz
+      tenseg simulate snelson-tower --n 10 --t 0.5 -o tower.npz
     """
     given = {k: v for k, v in values.items() if v is not None}
     try:
