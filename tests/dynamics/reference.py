@@ -16,7 +16,10 @@ kinetic energy is :math:`\tfrac m2\int_0^1\|(1-\mu)\mathbf v_a + \mu\mathbf
 v_b\|^2 d\mu = \tfrac m6(\|\mathbf v_a\|^2 + \mathbf v_a^T\mathbf v_b +
 \|\mathbf v_b\|^2)`: the consistent mass block :math:`\tfrac m6
 \begin{bmatrix}2&1\\1&2\end{bmatrix}\otimes\mathbf I_d`.  Summed over bars and
-projected, :math:`\mathbf M_z = \mathbf T^T\mathbf M\mathbf T` (constant).
+projected, :math:`\mathbf M_z = \mathbf T^T\mathbf M\mathbf T` (constant).  A
+point mass :math:`m_i` at node i (a node on no bar) adds :math:`m_i\mathbf I_d` to
+the node's diagonal block; a bar whose two nodes are fixed has no free coordinate
+and is left out.
 
 Constraints.  :math:`c_k = \|\mathbf n_b - \mathbf n_a\|^2 - \ell_k^2 = 0`;
 twice differentiated, :math:`\mathbf G\ddot{\mathbf z} = -2\|\mathbf v_b -
@@ -27,7 +30,8 @@ Forces.  A taut string from a to b of stiffness :math:`\kappa` and rest length
 :math:`l_0` pulls a towards b with :math:`\kappa(l - l_0) + c\,\dot l` (the
 damping term only while taut, never pushing), gravity puts
 :math:`\tfrac m2\mathbf g` on each end of a uniform bar (its potential
-:math:`-m\mathbf g^T(\mathbf n_a + \mathbf n_b)/2` is linear), and the
+:math:`-m\mathbf g^T(\mathbf n_a + \mathbf n_b)/2` is linear) and
+:math:`m_i\mathbf g` on a point mass, and the
 structure's loads act on their nodes; :math:`\mathbf f_z = \mathbf T^T\mathbf f`.
 
 Equations.
@@ -65,13 +69,16 @@ class NodalModel:
     structure : Structure
         Bars (uniform rigid rods, masses from ``member_properties``) and
         strings (stiffness and rest length from ``member_properties``).
-        Every node not on a bar must be fixed by supports.
+        Every free direction of a node not on a bar needs a point mass.
     gravity : array_like (d,), optional
     damping : float
         Linear string damping c (N s/m), active only while the string is taut.
+    point_masses : array_like (n,), optional
+        Masses (kg) at the nodes, added to the bars' (default none).
     """
 
-    def __init__(self, structure: Structure, *, gravity: Any = None, damping: float = 0.0):
+    def __init__(self, structure: Structure, *, gravity: Any = None, damping: float = 0.0,
+                 point_masses: Any = None):
         s = structure
         self.structure = s
         d, n = s.nodes.shape
@@ -79,13 +86,12 @@ class NodalModel:
         self.dim, self.n = d, n
         props = s.member_properties
         members = np.asarray(s.members)
-        self.bars = members[:nb]
         self.strings = members[nb:]
-        self.lengths = np.asarray(s.bar_lengths, dtype=float)
-        self.masses = np.asarray(props.mass[:nb], dtype=float)
+        self.point_masses = (np.zeros(n) if point_masses is None
+                             else np.asarray(point_masses, dtype=float).reshape(n))
         self.kappa = np.asarray(props.stiffness[nb:], dtype=float)
         self.l0 = np.asarray(props.rest_length[nb:], dtype=float)
-        for name, arr in (("mass", self.masses), ("stiffness", self.kappa),
+        for name, arr in (("mass", props.mass[:nb]), ("stiffness", self.kappa),
                           ("rest length", self.l0)):
             if not np.all(np.isfinite(arr)):
                 raise ValueError(f"the reference needs every {name}")
@@ -102,6 +108,12 @@ class NodalModel:
             e[j] = 1.0
             T[:, j] = np.asarray(s.expand(e)).reshape(-1, order="F")
         self.T = T
+        # a bar with both nodes fixed cannot move: no constraint row (it would be zero)
+        moves = np.abs(T).reshape(n, d, nf).sum(axis=(1, 2)) > 0
+        keep = moves[members[:nb, 0]] | moves[members[:nb, 1]]
+        self.bars = members[:nb][keep]
+        self.lengths = np.asarray(s.bar_lengths, dtype=float)[keep]
+        self.masses = np.asarray(props.mass[:nb], dtype=float)[keep]
         self.nf = nf
         self.n_state = 2 * nf
         M = np.zeros((d * n, d * n))
@@ -110,13 +122,16 @@ class NodalModel:
             for p, i in enumerate((a, b)):
                 for q, j in enumerate((a, b)):
                     M[i * d:(i + 1) * d, j * d:(j + 1) * d] += m / 6 * block[p, q] * np.eye(d)
+        M += np.diag(np.repeat(self.point_masses, d))
         self.Mz = T.T @ M @ T
         if np.linalg.matrix_rank(self.Mz) < nf:
-            raise ValueError("a free node carries no mass: fix every node that is on no bar")
+            raise ValueError("a free node carries no mass: fix every node that is on no bar or "
+                             "give it a point mass")
         # gravity: m/2 g on each bar end
         Fg = np.zeros((d, n))
         np.add.at(Fg.T, self.bars[:, 0], 0.5 * self.masses[:, None] * self.g)
         np.add.at(Fg.T, self.bars[:, 1], 0.5 * self.masses[:, None] * self.g)
+        Fg += self.g[:, None] * self.point_masses
         self.F_ext = Fg + self.W
 
     # ---------------------------------------------------------------- maps
@@ -211,10 +226,13 @@ class NodalModel:
         strings = 0.5 * float(np.sum(self.kappa * stretch ** 2))
         mid = 0.5 * (N[:, self.bars[:, 0]] + N[:, self.bars[:, 1]])
         # the potential of gravity and of the (constant) loads W: -g.(m r_c) - sum W . N
-        gravity = -float(np.sum(self.masses * (self.g @ mid))) - float(np.sum(self.W * N))
+        gravity = (-float(np.sum(self.masses * (self.g @ mid)))
+                   - float(self.point_masses @ (self.g @ N)) - float(np.sum(self.W * N)))
         return NodalEnergy(kinetic, strings, gravity, kinetic + strings + gravity)
 
     def unit_error(self, x: np.ndarray) -> float:
+        if not len(self.bars):
+            return 0.0
         N = self.nodes(x)
         D = N[:, self.bars[:, 1]] - N[:, self.bars[:, 0]]
         return float(np.max(np.abs(np.sqrt((D * D).sum(axis=0)) / self.lengths - 1.0)))

@@ -290,7 +290,9 @@ def test_large_class1_tower_builds_and_is_vectorised():
 def _bad(name):
     s = _soft(class1_prism())
     return {
-        "no bars": lambda: rod_model(Structure(np.eye(3), strings=[[0, 1], [1, 2]])),
+        # (with unsupported nodes these would be point masses: a cable net)
+        "no bars": lambda: rod_model(Structure(np.eye(3), strings=[[0, 1], [1, 2]],
+                                               supports=[(i, "xyz") for i in range(3)])),
         "zero mass": lambda: rod_model(s.with_mass(np.r_[1.0, 0.0, 1.0, np.zeros(12)])),
         "class 2": lambda: rod_model(prism_tower(3)),
         "loose node": lambda: rod_model(Structure(

@@ -17,7 +17,23 @@ Configuration maps (5.17), (5.33): with :math:`\mathbf Q = [\mathbf R\ \mathbf B
 
 where row i of :math:`\boldsymbol\Psi` holds 1 in the column of the rod of node i
 and :math:`\eta_i` in the column of its :math:`\mathbf b`, and the columns of
-:math:`\mathbf Y` are the nodes on no rod (fixed).  A rod with a supported node
+:math:`\mathbf Y` are the fixed nodes on no rod.
+
+Beyond the book, a node on no rod that is not fixed in every direction is a
+*point mass* :math:`\mathbf p` (a column of :math:`\mathbf P`, after the rods:
+:math:`\mathbf Q = [\mathbf R\ \mathbf B\ \mathbf P] \in\mathbb R^{d\times(2k + p)}`,
+and row i of :math:`\boldsymbol\Psi` holds 1 in its column, so (5.17) still
+holds).  Its mass :math:`m_p` is half the mass of every string that meets it
+(the lumped node masses of :func:`tenseg.members.lumped_node_masses`; the
+structure's string masses, else the defaults); :math:`\mathbf M` gains
+:math:`m_p` and :math:`\boldsymbol\Xi` a 0, so :math:`m_p\ddot{\mathbf p} =
+\mathbf f_{\mathbf p}`.  A supported point mass keeps its free directions,
+:math:`\mathbf p = \mathbf D^\dagger\bar{\mathbf r} + \mathbf E\mathbf z` as for a rod,
+:math:`m_p\ddot{\mathbf z} = \mathbf E^T\mathbf f_{\mathbf p}`.  A node on no rod
+without mass is an error if free and held fixed (in :math:`\mathbf Y`) if partly
+supported; a bar whose two nodes are fixed in every direction is held still:
+its nodes join :math:`\mathbf Y` and it is no rod (``model.rod_bars`` lists the
+bars that are rods).  A rod with a supported node
 is *constrained* (Sec. 5.4.1): its reference point is that node
 (:math:`\sigma = 0` or 1), the supported directions give the orthonormal rows
 of :math:`\mathbf D` and :math:`\mathbf D\mathbf r = \bar{\mathbf r}` (5.45),
@@ -25,7 +41,8 @@ of :math:`\mathbf D` and :math:`\mathbf D\mathbf r = \bar{\mathbf r}` (5.45),
 of the free directions (for axis supports the free axes, as in Example 5.8),
 and :math:`\mathbf r = \mathbf D^\dagger\bar{\mathbf r} + \mathbf E\mathbf z`
 (5.46) with :math:`\mathbf q_j = (\mathbf z_j, \mathbf b_j)` (5.47), or
-:math:`\mathbf q_j = \mathbf b_j` for a fixed point (5.48).  Stacking the rods
+:math:`\mathbf q_j = \mathbf b_j` for a fixed point (5.48); a rod with supports at
+both nodes (not both fixed) is an error.  Stacking the rods (then the point masses)
 gives :math:`\mathbf n = \boldsymbol\Phi\mathbf q + \mathbf y` (5.42) with
 (book line 3682)
 
@@ -51,7 +68,8 @@ the generalized forces are (Theorem 5.1, (5.43))
 plus gravity :math:`\mathbf g` on the rods,
 :math:`\mathbf f_{\mathbf r_j} \mathrel{+}= m_j\mathbf g`,
 :math:`\mathbf f_{\mathbf b_j} \mathrel{+}= f_j\mathbf g` (the gradient of
-:math:`-\mathbf g^T(m_j\mathbf r_j + f_j\mathbf b_j)`).
+:math:`-\mathbf g^T(m_j\mathbf r_j + f_j\mathbf b_j)`), and on the point masses,
+:math:`\mathbf f_{\mathbf p} \mathrel{+}= m_p\mathbf g`.
 
 Equations of motion: ``formulation="free"`` is Theorem 5.1 (book line 3560),
 :math:`(\ddot{\mathbf Q} + \mathbf Q\boldsymbol\Xi)\mathbf M = \mathbf F_{\mathbf Q}`
@@ -99,6 +117,7 @@ import scipy.sparse as sp
 
 from ..errors import StructureError
 from ..materials import STEEL
+from ..members import lumped_node_masses
 from ..structure import Structure, as_structure
 from ..validation import check_choice, check_int, check_real
 from .rod import RodInertia
@@ -133,12 +152,14 @@ class Energy(NamedTuple):
     ----------
     kinetic : float
         :math:`\sum_j \tfrac12(m_j\|\dot{\mathbf r}_j\|^2 + 2f_j\dot{\mathbf r}_j^T\dot{\mathbf b}_j
-        + J_j\|\dot{\mathbf b}_j\|^2)` (5.10).
+        + J_j\|\dot{\mathbf b}_j\|^2)` (5.10), plus
+        :math:`\sum_p \tfrac12 m_p\|\dot{\mathbf p}\|^2` of the point masses.
     strings : float
         :math:`\sum_i \tfrac12\kappa_i(\|\mathbf s_i\| - l^0_i)^2` over the taut strings.
     gravity : float
         Potential of the constant external forces: gravity,
-        :math:`-\sum_j\mathbf g^T(m_j\mathbf r_j + f_j\mathbf b_j)`, and the
+        :math:`-\sum_j\mathbf g^T(m_j\mathbf r_j + f_j\mathbf b_j) - \sum_p m_p\mathbf g^T
+        \mathbf p` (bars held still and fixed nodes left out: constants), and the
         structure's loads, :math:`-\operatorname{tr}(\mathbf W^T\mathbf N)`.
     total : float
         The sum, conserved by undamped motion.
@@ -188,14 +209,16 @@ class _Core:
 
     d: int
     k: int
+    p: int                         # point masses
+    nc: int                        # columns of Q = [R B P]: 2 k + p
     nq: int
     H: sp.csr_matrix | None        # vec(Q^T) = H q + q0 (None: the free formulation, H = I)
     HT: sp.csr_matrix | None
-    q0: np.ndarray                 # (2 k d,)
+    q0: np.ndarray                 # ((2 k + p) d,)
     b_idx: np.ndarray              # (k, d) positions of b_j in q
     m_s: int
     K: sp.csr_matrix               # q -> vec of S (d, m_s) row-major: (C_S Psi) on every axis
-    KT: sp.csr_matrix              # vec of Gamma S (d, m_s) -> F_Q^T (2k, d) row-major
+    KT: sp.csr_matrix              # vec of Gamma S (d, m_s) -> F_Q^T (2k + p, d) row-major
     s0: np.ndarray | None          # the constant part of S (fixed nodes, q0), (d m_s,)
     kappa: np.ndarray              # (m_s,)
     l0: np.ndarray                 # (m_s,)
@@ -208,6 +231,9 @@ class _Core:
     f_over_J: np.ndarray           # (k, 1)
     alpha: np.ndarray              # m - f^2/J, (k,)
     beta: np.ndarray               # f^2/J, (k,)
+    mp: np.ndarray                 # point masses (p,)
+    inv_mp: np.ndarray             # (p, 1)
+    p_scale: np.ndarray            # (p,) mean length of the strings at each point mass
     Pi: np.ndarray | None          # E E^T per rod, (k, d, d); None when every rod is free
     Pi_diag: np.ndarray | None     # its diagonal (k, d) when every E E^T is diagonal (axes)
     W: np.ndarray                  # loads (d, n)
@@ -235,7 +261,8 @@ class RodModel:
     formulation : {"free", "constrained"}
         Theorem 5.1, or (5.49)-(5.51).
     dim, n_rods, n_state : int
-        d, k, and the length of the state :math:`\mathbf x = (\mathbf q, \dot{\mathbf q})`.
+        d, k (the moving rods: a bar fixed at both ends is no rod), and the
+        length of the state :math:`\mathbf x = (\mathbf q, \dot{\mathbf q})`.
     masses, lengths, sigma : numpy.ndarray, shape (k,)
         Rod masses (kg), lengths (m) and reference points :math:`\sigma_j`.
     gravity : numpy.ndarray, shape (d,)
@@ -244,6 +271,14 @@ class RodModel:
         Linear string damping c (N s/m per string, taut strings only).
     notes : tuple of str
         The defaults and assumptions applied (printed by the CLI summary).
+    rod_bars : numpy.ndarray of int, shape (k,)
+        The bar of every rod (all bars but those fixed at both ends).
+    point_nodes : numpy.ndarray of int, shape (p,)
+        The nodes that are point masses (on no rod, not fixed), in the order of
+        the columns of :math:`\mathbf P`.
+    point_masses : numpy.ndarray, shape (p,)
+        Their masses :math:`m_p` (kg): half the mass of every string that meets
+        the node.
     """
 
     structure: Structure
@@ -257,6 +292,9 @@ class RodModel:
     gravity: np.ndarray
     damping: float
     notes: tuple[str, ...]
+    rod_bars: np.ndarray = field(repr=False)
+    point_nodes: np.ndarray = field(repr=False)
+    point_masses: np.ndarray = field(repr=False)
     constraints: tuple[RodConstraint, ...] = field(repr=False)
     Psi: sp.csr_matrix = field(repr=False)
     Y: np.ndarray = field(repr=False)
@@ -265,8 +303,14 @@ class RodModel:
     # ------------------------------------------------------------------ data
     @property
     def n_coordinates(self) -> int:
-        """Length of q (the configuration): 2 d k (free) or sum of (d - c_j) + d (constrained)."""
+        """Length of q (the configuration): d (2 k + p) (free), or the sum over the rods of
+        (d - c_j) + d plus the sum over the point masses of d - c_p (constrained)."""
         return self._core.nq
+
+    @property
+    def n_points(self) -> int:
+        """p, the number of point masses."""
+        return self._core.p
 
     @property
     def f(self) -> np.ndarray:
@@ -286,8 +330,10 @@ class RodModel:
 
     @property
     def M(self) -> np.ndarray:
-        r"""The constant mass matrix :math:`\operatorname{diag}(m_1..m_k, J_1..J_k)` (5.38)."""
-        return np.diag(np.concatenate([self._core.m, self._core.J]))
+        r"""The constant mass matrix :math:`\operatorname{diag}(m_1..m_k, J_1..J_k,
+        m_{p_1}..m_{p_p})` (5.38), point masses last (the columns of :math:`\mathbf P`)."""
+        c = self._core
+        return np.diag(np.concatenate([c.m, c.J, c.mp]))
 
     @property
     def C_s(self) -> sp.csr_matrix:
@@ -308,12 +354,12 @@ class RodModel:
         r""":math:`\mathbf y` of (5.42), shape (d n,): :math:`\mathbf n = \boldsymbol\Phi\mathbf q
         + \mathbf y`."""
         c = self._core
-        Q0 = c.q0.reshape(2 * c.k, c.d)
+        Q0 = c.q0.reshape(c.nc, c.d)
         return np.asarray((self.Psi @ Q0).T + self.Y).ravel(order="F")
 
     @property
     def masses_total(self) -> float:
-        """Total rod mass (kg)."""
+        """Total rod mass (kg); the point masses are in :attr:`point_masses`."""
         return float(self.masses.sum())
 
     # ----------------------------------------------------------- state maps
@@ -325,25 +371,32 @@ class RodModel:
         return a
 
     def _Q(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(Q^T, Qdot^T), each (2k, d): rows r_1..r_k, b_1..b_k."""
+        """(Q^T, Qdot^T), each (2k + p, d): rows r_1..r_k, b_1..b_k, p_1..p_p."""
         c = self._core
         nq = c.nq
         if c.H is None:
-            return x[:nq].reshape(2 * c.k, c.d), x[nq:].reshape(2 * c.k, c.d)
-        return ((c.H @ x[:nq] + c.q0).reshape(2 * c.k, c.d),
-                (c.H @ x[nq:]).reshape(2 * c.k, c.d))
+            return x[:nq].reshape(c.nc, c.d), x[nq:].reshape(c.nc, c.d)
+        return ((c.H @ x[:nq] + c.q0).reshape(c.nc, c.d),
+                (c.H @ x[nq:]).reshape(c.nc, c.d))
 
     def rod_coordinates(self, x: Any) -> tuple[np.ndarray, np.ndarray]:
-        r"""The rod coordinates :math:`\mathbf R, \mathbf B`, each (d, k) (5.34)."""
+        r"""The rod coordinates :math:`\mathbf R, \mathbf B`, each (d, k) (5.34) (rods only)."""
         Qt, _ = self._Q(self._check_state(x))
         k = self.n_rods
-        return Qt[:k].T.copy(), Qt[k:].T.copy()
+        return Qt[:k].T.copy(), Qt[k:2 * k].T.copy()
 
     def rod_velocities(self, x: Any) -> tuple[np.ndarray, np.ndarray]:
         r""":math:`\dot{\mathbf R}, \dot{\mathbf B}`, each (d, k)."""
         _, Qd = self._Q(self._check_state(x))
         k = self.n_rods
-        return Qd[:k].T.copy(), Qd[k:].T.copy()
+        return Qd[:k].T.copy(), Qd[k:2 * k].T.copy()
+
+    def point_coordinates(self, x: Any) -> tuple[np.ndarray, np.ndarray]:
+        r"""The point masses :math:`\mathbf P` and their velocities :math:`\dot{\mathbf P}`,
+        each (d, p)."""
+        Qt, Qd = self._Q(self._check_state(x))
+        k2 = 2 * self.n_rods
+        return Qt[k2:].T.copy(), Qd[k2:].T.copy()
 
     def nodes(self, x: Any) -> np.ndarray:
         r"""Node matrix :math:`\mathbf N = \mathbf Q\boldsymbol\Psi^T + \mathbf Y` (5.17), (d, n).
@@ -400,10 +453,11 @@ class RodModel:
         return None if stretch is None else stretch < 0.0
 
     def generalized_forces(self, x: Any) -> np.ndarray:
-        r""":math:`\mathbf F_{\mathbf Q} = [\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}]` (5.21),
-        (5.35) with loads, gravity and damping, shape (d, 2k)."""
+        r""":math:`\mathbf F_{\mathbf Q} = [\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}\
+        \mathbf F_{\mathbf P}]` (5.21), (5.35) with loads, gravity and damping, shape
+        (d, 2k + p); :math:`\mathbf F_{\mathbf P}` are the forces on the point masses."""
         FQ = self._forces(self._check_state(x))
-        return FQ.reshape(2 * self.n_rods, self.dim).T.copy()
+        return FQ.reshape(self._core.nc, self.dim).T.copy()
 
     def coordinate_forces(self, x: Any) -> np.ndarray:
         r"""The generalized forces :math:`\mathbf f_{\mathbf q}` on q, shape (n_q,) (5.43).
@@ -418,7 +472,7 @@ class RodModel:
         return FQ if c.HT is None else np.asarray(c.HT @ FQ)
 
     def _forces(self, x: np.ndarray) -> np.ndarray:
-        """F_Q^T (2k, d) row-major, flat."""
+        """F_Q^T (2k + p, d) row-major, flat."""
         c = self._core
         S, length, _, tension = self._strings(x, True)
         S *= tension / length  # S is a fresh array: Gamma S in place
@@ -430,15 +484,17 @@ class RodModel:
 
         ``t`` is unused (the model is autonomous); it is there for the
         integrators' ``f(t, x)`` signature.  Free: (5.37) with (5.40);
-        constrained: (5.49)-(5.51) solved per rod (module notes).
+        constrained: (5.49)-(5.51) solved per rod (module notes); a point mass
+        has :math:`\ddot{\mathbf p} = \mathbf f_{\mathbf p}/m_p` (restricted to its free
+        directions).
         """
         c = self._core
         if x.shape != (self.n_state,):
             x = self._check_state(x)
         nq = c.nq
         k = c.k
-        FQ = self._forces(x).reshape(2 * k, c.d)
-        FR, FB = FQ[:k], FQ[k:]
+        FQ = self._forces(x).reshape(c.nc, c.d)
+        FR, FB = FQ[:k], FQ[k:2 * k]
         B, Bd = x[c.b_idx], x[c.b_idx + nq]
         bb = np.einsum("ij,ij->i", B, B)
         w2 = np.einsum("ij,ij->i", Bd, Bd) / bb
@@ -447,12 +503,16 @@ class RodModel:
         if c.H is None:
             # Theorem 5.1: R'' = F_R / m, B'' = F_B / J - B Xi
             xi = w2 + np.einsum("ij,ij->i", B, FB) * c.inv_J[:, 0] / bb
-            acc = out[nq:].reshape(2 * k, c.d)
+            acc = out[nq:].reshape(c.nc, c.d)
             np.multiply(FR, c.inv_m, out=acc[:k])
-            np.multiply(FB, c.inv_J, out=acc[k:])
-            acc[k:] -= xi[:, None] * B
+            np.multiply(FB, c.inv_J, out=acc[k:2 * k])
+            acc[k:2 * k] -= xi[:, None] * B
+            if c.p:  # point masses: the columns of P with Xi = 0
+                np.multiply(FQ[2 * k:], c.inv_mp, out=acc[2 * k:])
             return out
         acc = self._constrained_acc(B, bb, w2, FR, FB)
+        if c.p:  # H^T keeps the free directions: z'' = E^T f_p / m_p
+            np.multiply(FQ[2 * k:], c.inv_mp, out=acc[2 * k:])
         out[nq:] = c.HT @ acc.ravel()  # type: ignore[operator]  # HT is set with H
         return out
 
@@ -472,13 +532,13 @@ class RodModel:
             Pu = np.einsum("kij,kj->ki", c.Pi, u)
         coef = c.beta * np.einsum("ij,ij->i", Pu, rho) / (
             c.alpha + c.beta * np.einsum("ij,ij->i", Pu, Pu))
-        acc = np.empty((2 * k, c.d))
+        acc = np.empty((c.nc, c.d))
         r2 = acc[:k]
         np.subtract(Pr, coef[:, None] * Pu, out=r2)
         r2 /= c.alpha[:, None]
         g = FB - c.f[:, None] * r2
         g -= u * np.einsum("ij,ij->i", u, g)[:, None]
-        acc[k:] = g * c.inv_J - w2[:, None] * B
+        acc[k:2 * k] = g * c.inv_J - w2[:, None] * B
         return acc
 
     # -------------------------------------------------------------- energy
@@ -488,13 +548,14 @@ class RodModel:
         c = self._core
         Qt, Qd = self._Q(x)
         k = c.k
-        Rd, Bd = Qd[:k], Qd[k:]
+        Rd, Bd, Pd = Qd[:k], Qd[k:2 * k], Qd[2 * k:]
         kin = 0.5 * float(c.m @ np.einsum("ij,ij->i", Rd, Rd)
                           + 2.0 * c.f @ np.einsum("ij,ij->i", Rd, Bd)
-                          + c.J @ np.einsum("ij,ij->i", Bd, Bd))
+                          + c.J @ np.einsum("ij,ij->i", Bd, Bd)
+                          + c.mp @ np.einsum("ij,ij->i", Pd, Pd))
         stretch = np.maximum(self._strings(x, False)[2], 0.0)
         pot = 0.5 * float(c.kappa @ stretch ** 2)
-        grav = -float(c.gravity @ (c.m @ Qt[:k] + c.f @ Qt[k:]))
+        grav = -float(c.gravity @ (c.m @ Qt[:k] + c.f @ Qt[k:2 * k] + c.mp @ Qt[2 * k:]))
         if c.W.any():
             N = (self.Psi @ Qt).T + self.Y
             grav -= float(np.sum(c.W * N))
@@ -504,13 +565,15 @@ class RodModel:
     def unit_error(self, x: Any) -> float:
         r""":math:`\max_j |\,\|\mathbf b_j\| - 1|`: the drift of the rod-length constraint."""
         x = self._check_state(x)
+        if not self.n_rods:  # point masses only: nothing to drift
+            return 0.0
         b = x[self._core.b_idx]
         return float(np.max(np.abs(np.sqrt(np.einsum("ij,ij->i", b, b)) - 1.0)))
 
     def project(self, x: Any) -> np.ndarray:
         r"""A copy of x with :math:`\mathbf b_j \leftarrow \mathbf b_j/\|\mathbf b_j\|` and
         :math:`\dot{\mathbf b}_j \leftarrow \mathbf P(\mathbf b_j)\dot{\mathbf b}_j`
-        (5.25, 5.27)."""
+        (5.25, 5.27); point masses untouched."""
         out = self._check_state(x).copy()
         c = self._core
         bi, bdi = c.b_idx, c.b_idx + c.nq
@@ -535,10 +598,14 @@ class RodModel:
             Node velocities consistent with rigid rods
             (:math:`(\dot{\mathbf n}_e - \dot{\mathbf n}_s)^T(\mathbf n_e - \mathbf n_s) = 0`)
             and the supports; default zero.
+
+        The point masses take their nodes' positions and velocities; the fixed
+        nodes (the columns of :math:`\mathbf Y`) stay where the structure has them.
         """
         s = self.structure
         N = s.nodes if nodes is None else self._node_array("nodes", nodes)
-        bars = s.bars
+        bars = s.bars[self.rod_bars]
+        pts = self.point_nodes
         ns, ne = N[:, bars[:, 0]], N[:, bars[:, 1]]
         diff = ne - ns
         length = np.sqrt(np.einsum("ij,ij->j", diff, diff))
@@ -546,12 +613,13 @@ class RodModel:
         if bad.size:
             j = int(bad[0])
             raise StructureError(
-                f"{s.member_label(j)} is {length[j]:.9g} m long in the given nodes but the rod "
+                f"{s.member_label(int(self.rod_bars[j]))} is {length[j]:.9g} m long in the "
+                "given nodes but the rod "
                 f"is {self.lengths[j]:.9g} m: rods are rigid; give nodes that keep every bar "
                 "length")
         B = diff / length
         R = ns + self.sigma * self.lengths * B
-        Qt = np.vstack([R.T, B.T])
+        Qt = np.vstack([R.T, B.T, N[:, pts].T])
         if velocities is None:
             Qd = np.zeros_like(Qt)
         else:
@@ -564,9 +632,10 @@ class RodModel:
             if bad.size:
                 j = int(bad[0])
                 raise StructureError(
-                    f"velocities stretch {s.member_label(j)} (b . bdot = {stretch[j]:.3g} "
-                    "1/s): node velocities must keep every rod length (rigid rods)")
-            Qd = np.vstack([(vs + self.sigma * (ve - vs)).T, Bd.T])
+                    f"velocities stretch {s.member_label(int(self.rod_bars[j]))} (b . bdot = "
+                    f"{stretch[j]:.3g} 1/s): node velocities must keep every rod length "
+                    "(rigid rods)")
+            Qd = np.vstack([(vs + self.sigma * (ve - vs)).T, Bd.T, V[:, pts].T])
         return self._pack(Qt, Qd, check=True)
 
     def _node_array(self, name: str, value: Any) -> np.ndarray:
@@ -593,23 +662,30 @@ class RodModel:
         x[:nq] = c.HT @ full
         x[nq:] = c.HT @ Qd.ravel()
         if check:
-            # the configuration must lie on every constraint: H H^T full = full
+            # the configuration must lie on every constraint: H H^T full = full (the rows of
+            # the b_j are the identity; those of r_j and of the point masses are checked)
             back = c.H @ x[:nq] - full
             vback = c.H @ x[nq:] - Qd.ravel()
-            k, d = c.k, c.d
-            err = np.abs(back[: k * d]).reshape(k, d).max(axis=1)
-            verr = np.abs(vback[: k * d]).reshape(k, d).max(axis=1)
-            tol = 1e-9 * max(float(self.lengths.max()), 1.0)
-            bad = np.flatnonzero(err > tol)
+            err = np.abs(back).reshape(c.nc, c.d).max(axis=1)
+            verr = np.abs(vback).reshape(c.nc, c.d).max(axis=1)
+            size = max(float(self.lengths.max()) if c.k else 0.0,
+                       float(c.p_scale.max()) if c.p else 0.0, 1.0)
+            bad = np.flatnonzero(err > 1e-9 * size)
             vbad = np.flatnonzero(verr > 1e-9 * (np.abs(Qd).max() + 1.0))
             if bad.size or vbad.size:
                 j = int(bad[0] if bad.size else vbad[0])
-                con = self.constraints[j]
                 what = "position" if bad.size else "velocity"
+                if j < c.k:
+                    con = self.constraints[j]
+                    where = (f"node {con.node} (on "
+                             f"{self.structure.member_label(int(self.rod_bars[j]))})")
+                else:
+                    node = int(self.point_nodes[j - 2 * c.k])
+                    where = f"point mass {self.structure.topology.node_label(node)}"
                 raise StructureError(
-                    f"the {what} of node {con.node} (on {self.structure.member_label(j)}) "
-                    f"violates its support D r = r_bar by {max(err[j], verr[j]):.3g}: give "
-                    "nodes and velocities that keep the supports")
+                    f"the {what} of {where} violates its support D r = r_bar by "
+                    f"{max(err[j], verr[j]):.3g}: give nodes and velocities that keep the "
+                    "supports")
         return x
 
     def perturbed_state(self, eps: float, *, seed: int = 0) -> np.ndarray:
@@ -621,7 +697,10 @@ class RodModel:
         :math:`\mathbf b_j \leftarrow (\mathbf b_j + \epsilon\boldsymbol\zeta'_j)/\|\cdot\|`, with
         :math:`\boldsymbol\zeta, \boldsymbol\zeta'` standard normal from
         ``numpy.random.default_rng(seed)``; so every node moves by about
-        :math:`\epsilon\ell_j` and every rod keeps its length.  Velocities zero.
+        :math:`\epsilon\ell_j` and every rod keeps its length.  A point mass moves by
+        :math:`\epsilon\bar\ell_p\boldsymbol\zeta''_p` along its free directions, with
+        :math:`\bar\ell_p` the mean length of its strings (drawn after the rods' numbers, so
+        the rods move as without point masses).  Velocities zero.
         """
         eps = check_real("eps", eps, low=0.0, hint="relative size of the perturbation")
         seed = check_int("seed", seed, 0, "random seed")
@@ -636,13 +715,17 @@ class RodModel:
         if c.Pi is not None:
             zr = np.einsum("kij,kj->ki", c.Pi, zr)
         Qt[:k] += eps * self.lengths[:, None] * zr
-        B = Qt[k:] + eps * zb
-        Qt[k:] = B / np.linalg.norm(B, axis=1)[:, None]
+        B = Qt[k:2 * k] + eps * zb
+        Qt[k:2 * k] = B / np.linalg.norm(B, axis=1)[:, None]
+        if c.p:
+            # (the constrained formulation's H^T in _pack keeps only the free directions)
+            Qt[2 * k:] += eps * c.p_scale[:, None] * rng.standard_normal((c.p, d))
         return self._pack(Qt, np.zeros_like(Qt), check=False)
 
     def __repr__(self) -> str:
         s = self.structure
-        return (f"RodModel({self.formulation}, dim={self.dim}, rods={self.n_rods}, "
+        points = f", point masses={self.n_points}" if self.n_points else ""
+        return (f"RodModel({self.formulation}, dim={self.dim}, rods={self.n_rods}{points}, "
                 f"strings={s.n_strings}, n_state={self.n_state})")
 
 
@@ -673,9 +756,15 @@ def _gravity_vector(gravity: Any, d: int) -> np.ndarray:
     return v
 
 
-def _member_data(s: Structure, defaults: str, notes: list[str]
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, Structure]:
-    """(bar masses (k,), string stiffness, string rest lengths, structure with the data)."""
+def _member_data(s: Structure, defaults: str, notes: list[str], still: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Structure]:
+    """(bar masses (k,), string stiffness, string rest lengths, string masses, structure).
+
+    ``still`` marks the bars fixed at both ends (no rods: their mass is never used).  The
+    string masses are the given ones (or rho A l), else the defaults (steel wires of
+    DEFAULT_STRING_RADIUS, or 1 kg), NaN under ``defaults="none"``: only point masses use
+    them.
+    """
     k, m = s.n_bars, s.n_members
     props = s.member_properties
     length = s.lengths
@@ -706,7 +795,7 @@ def _member_data(s: Structure, defaults: str, notes: list[str]
         else:
             mass[miss] = 1.0
             notes.append(f"{int(miss.sum())} of {k} bars had no mass: 1 kg each")
-    zero = np.flatnonzero(bar & ~(mass > 0))
+    zero = np.flatnonzero(bar & ~(mass > 0) & ~np.r_[still, np.zeros(m - k, dtype=bool)])
     if zero.size:
         j = int(zero[0])
         raise StructureError(f"mass of {_label(s, j)} is {mass[j]:g} kg: a rod needs a mass > 0 "
@@ -755,8 +844,14 @@ def _member_data(s: Structure, defaults: str, notes: list[str]
                              "a positive stiffness")
     strings_mass = np.where(np.isfinite(mass[k:]), mass[k:], 0.0)
     if np.any(strings_mass > 0):
-        notes.append(f"string masses ({float(strings_mass.sum()):.6g} kg) ignored: strings are "
-                     "massless (assumption b of Chapter 5)")
+        notes.append(f"string masses ({float(strings_mass.sum()):.6g} kg) ignored except at "
+                     "point masses: strings are massless (assumption b of Chapter 5)")
+    # what a point mass would get from each string (used only at nodes on no rod)
+    point_share = mass[k:].copy()
+    if defaults == "steel":
+        point_share = np.where(np.isfinite(point_share), point_share, (rho * area * length)[k:])
+    elif defaults == "unit":
+        point_share = np.where(np.isfinite(point_share), point_share, 1.0)
     # bars are rigid: keep what the structure says where known, else unstressed at l
     with np.errstate(invalid="ignore", divide="ignore"):
         kb = np.where(np.isfinite(kappa[:k]) & (kappa[:k] > 0), kappa[:k],
@@ -768,7 +863,7 @@ def _member_data(s: Structure, defaults: str, notes: list[str]
     used = s.replace(stiffness=np.concatenate([kb, kappa[k:]]),
                      rest_length=np.concatenate([lb, l0[k:]]),
                      mass=np.concatenate([mass[:k], strings_mass]), force_density=None)
-    return mass[:k].copy(), kappa[k:].copy(), l0[k:].copy(), used
+    return mass[:k].copy(), kappa[k:].copy(), l0[k:].copy(), point_share, used
 
 
 def _fixed_directions(s: Structure) -> dict[int, np.ndarray]:
@@ -839,28 +934,33 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
         rest length (from its elastic law: given values, E A / l0,
         l0 = l (1 - gamma/kappa) from its force densities (2.7)), slack when short.
         A supported node on a rod constrains the rod (axis supports and
-        rollers); a supported node on no rod is fixed (a partly supported one
-        too: it has no mass); an unsupported node on no rod is an error.
+        rollers); a bar with both nodes fixed (every direction) is held still;
+        a node on no rod is fixed if fixed in every direction, otherwise a
+        point mass of half the mass of each string that meets it (the
+        structure's string masses, else the defaults), moving in its free
+        directions; without mass it is an error if unsupported and held fixed
+        (with a note) if partly supported.
     formulation : {"auto", "free", "constrained"}
-        ``"free"``: Theorem 5.1 (every rod free, r at the centre of mass);
-        ``"constrained"``: (5.49)-(5.51) for every rod; ``"auto"``: ``"free"``
-        when no rod is constrained and ``reference`` is the centre, otherwise
-        ``"constrained"``.
+        ``"free"``: Theorem 5.1 (every rod and point mass free, r at the centre
+        of mass); ``"constrained"``: (5.49)-(5.51) for every rod; ``"auto"``:
+        ``"free"`` when no rod or point mass is supported and ``reference`` is
+        the centre, otherwise ``"constrained"``.
     gravity : None, bool, float or array_like (d,)
         Gravitational acceleration: a vector (m/s^2), a magnitude along -z
         (-y in the plane), or True for 9.80665 m/s^2 down.
     damping : float
         Linear string damping c >= 0 (N s/m): a taut string's tension gains
         :math:`c\,\dot\ell` (never below zero).
-    reference : "center", "start", "end", float or array_like (k,)
-        :math:`\sigma` of the reference point of the free rods (constrained
-        rods use their supported node).
+    reference : "center", "start", "end", float or array_like (bars,)
+        :math:`\sigma` of the reference point of the free rods, one per bar
+        (constrained rods use their supported node; bars held still ignore it).
     defaults : {"steel", "unit", "none"}
         Data for members that have none: ``"steel"``: bars are solid steel rods
         of radius :data:`DEFAULT_BAR_RADIUS` (mass :math:`\rho A\ell`) and strings
         steel wires of radius :data:`DEFAULT_STRING_RADIUS`
-        (:math:`\kappa = EA/l^0`); ``"unit"``: 1 kg and 1 N/m; ``"none"``: an
-        error.  Strings without a rest length are unstressed unless the
+        (:math:`\kappa = EA/l^0`, and mass :math:`\rho A\ell` at point masses);
+        ``"unit"``: 1 kg and 1 N/m (and 1 kg per string at point masses);
+        ``"none"``: an error.  Strings without a rest length are unstressed unless the
         structure has force densities.  What was applied is in ``notes``.
 
     Returns
@@ -870,17 +970,16 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     Raises
     ------
     StructureError
-        No bars; a class-2 structure; a node on no rod without a support; a rod
-        with two supported nodes; a zero-mass bar; bad options.
+        Nothing that moves (no rod, no point mass); a class-2 structure; an
+        unsupported node on no rod without mass; a rod with supports at both
+        nodes (unless both are fixed); a zero-mass bar; a partly supported point
+        mass with ``formulation="free"``; bad options.
     """
     s = as_structure(structure)
     formulation = check_choice("formulation", formulation, _FORMULATIONS)
     defaults = check_choice("defaults", defaults, _DEFAULTS)
     damping = check_real("damping", damping, low=0.0, hint="string damping, N s/m")
-    d, n, k = s.dim, s.n_nodes, s.n_bars
-    if k == 0:
-        raise StructureError("the structure has no bars: the rod model needs at least one bar "
-                             "(each bar is a rigid rod, Chapter 5)")
+    d, n, nb = s.dim, s.n_nodes, s.n_bars
     per_node = s.bars_per_node
     if s.class_k > 1:
         i = int(np.flatnonzero(per_node > 1)[0])
@@ -889,46 +988,108 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
             f"{s.class_k}, but the rod model of Chapter 5 is for class 1 (no two bars at a node)")
     grav = _gravity_vector(gravity, d)
     notes: list[str] = []
-    masses, kappa, l0, used = _member_data(s, defaults, notes)
-    lengths = s.bar_lengths.copy()
-    bars = s.bars
+    fixed = _fixed_directions(s)
+    all_bars = s.bars
+    full = np.array([i in fixed and fixed[i].shape[0] == d for i in range(n)], dtype=bool)
+    # a bar fixed at both ends cannot move: its nodes join Y and it is no rod
+    still = full[all_bars[:, 0]] & full[all_bars[:, 1]]
+    masses_all, kappa, l0, share, used = _member_data(s, defaults, notes, still)
+    rod_bars = np.flatnonzero(~still)
+    k = int(rod_bars.size)
+    if still.any():
+        notes.append(f"{int(still.sum())} bars fixed at both ends (e.g. "
+                     f"{_label(s, int(np.flatnonzero(still)[0]))}) are held still: their nodes "
+                     "are fixed (in Y) and they are no rods")
+    bars = all_bars[rod_bars]
+    masses = masses_all[rod_bars]
+    lengths = s.bar_lengths[rod_bars].copy()
     rod_of = np.full(n, -1, dtype=np.intp)
     rod_of[bars[:, 0]] = np.arange(k)
     rod_of[bars[:, 1]] = np.arange(k)
-    fixed = _fixed_directions(s)
-    # nodes on no rod
-    off = np.flatnonzero(rod_of < 0)
-    loose = [int(i) for i in off if int(i) not in fixed]
-    if loose:
-        i = loose[0]
+    # nodes on no rod: fixed (Y), or point masses of half the mass of their strings
+    str_ = s.strings
+    known = np.isfinite(share)
+    node_mass = lumped_node_masses(s, np.r_[np.zeros(nb), np.where(known, share, 0.0)])
+    unknown = np.zeros(n, dtype=bool)
+    unknown[str_[~known].ravel()] = True
+    supported = np.zeros(n, dtype=bool)
+    supported[list(fixed)] = True
+    off = (rod_of < 0) & ~full                     # on no rod, not fixed in every direction
+    massive = (node_mass > 0) & ~unknown
+    loose = np.flatnonzero(off & ~supported & ~massive)
+    if loose.size:
+        i = int(loose[0])
+        if unknown[i]:
+            j = nb + int(np.flatnonzero(~known & (str_ == i).any(axis=1))[0])
+            raise StructureError(
+                f"mass of {_label(s, j)} is unknown, and {s.topology.node_label(i)} is on no "
+                "rod and has no support, so it is a point mass of half the mass of its strings: "
+                "give masses (with_mass), or build the model with defaults='steel' or 'unit'")
         raise StructureError(
-            f"{s.topology.node_label(i)} is on no rod and has no support: give it a support "
-            f"(it is then fixed), or put it on a bar ({len(loose)} such nodes; point masses are "
-            "not modelled)")
-    partial = [int(i) for i in off if fixed[int(i)].shape[0] < d]
-    if partial:
-        notes.append(f"{len(partial)} nodes on no rod are only partly supported (e.g. "
-                     f"{s.topology.node_label(partial[0])}): massless, they are held fixed")
+            f"{s.topology.node_label(i)} is on no rod and has no support, and it carries no "
+            f"mass (point mass m_p = {node_mass[i]:g} kg: half the mass of each string that "
+            "meets it, and these are massless): give it a support (it is then fixed), give its "
+            f"strings a mass (with_mass), or put it on a bar ({loose.size} such nodes)")
+    held = np.flatnonzero(off & ~massive)
+    if held.size:
+        notes.append(f"{held.size} nodes on no rod are only partly supported and carry no mass "
+                     f"(e.g. {s.topology.node_label(int(held[0]))}): they are held fixed")
+    pts = np.flatnonzero(off & massive)
+    p = int(pts.size)
+    mp = node_mass[pts].copy()
+    if p:
+        at = np.isin(str_, pts).any(axis=1)
+        own = at & np.isfinite(s.member_properties.mass[nb:])
+        what = ("" if own.all() or not at.any() else
+                f"; {int((at & ~own).sum())} of their strings had no mass: " +
+                ("steel wires of radius "
+                 f"{DEFAULT_STRING_RADIUS * 1e3:g} mm, rho A l" if defaults == "steel"
+                 else "1 kg each"))
+        notes.append(f"{p} nodes on no rod are point masses (e.g. "
+                     f"{s.topology.node_label(int(pts[0]))}, {mp[0]:.6g} kg): half the mass "
+                     f"of each string that meets them, {float(mp.sum()):.6g} kg in all{what}")
+        if (at & ~own).any():
+            sm = used.member_properties.mass.copy()
+            sm[nb:][at & ~own] = share[at & ~own]
+            used = used.replace(mass=sm)
+    if k == 0 and p == 0:
+        raise StructureError(
+            "the structure has no bars (or only bars fixed at both ends) and no point masses: "
+            "nothing moves; the rod model needs a bar that is free to move (each bar is a rigid "
+            "rod, Chapter 5) or an unsupported node with a mass")
+    p_fixed = [fixed.get(int(i), np.zeros((0, d))) for i in pts]
+    p_E = [_complement(D, d) for D in p_fixed]
+    p_free = np.array([E.shape[1] for E in p_E], dtype=np.intp)
+    ynodes = np.flatnonzero((rod_of < 0) & ~np.isin(np.arange(n), pts))
     # constrained rods
     sup_s = np.array([int(i) in fixed for i in bars[:, 0]], dtype=bool)
     sup_e = np.array([int(i) in fixed for i in bars[:, 1]], dtype=bool)
     both = np.flatnonzero(sup_s & sup_e)
     if both.size:
-        j = int(both[0])
+        j = int(rod_bars[both[0]])
         raise StructureError(
-            f"{_label(s, j)} has supports at both nodes {bars[j].tolist()}: a rod may be "
-            "constrained at one node only (Sec. 5.4.1); support one end and hold the other with "
-            "strings")
-    sigma_free = _reference(reference, k)
+            f"{_label(s, j)} has supports at both nodes {all_bars[j].tolist()}: a rod may be "
+            "constrained at one node only (Sec. 5.4.1); fix both nodes in every direction (the "
+            "bar is then held still), or support one end and hold the other with strings")
+    sigma_free = _reference(reference, nb)
+    if sigma_free is not None:
+        sigma_free = sigma_free[rod_bars]
     constrained = sup_s | sup_e
     if formulation == "auto":
-        formulation = "free" if not constrained.any() and sigma_free is None else "constrained"
+        formulation = ("free" if not constrained.any() and np.all(p_free == d)
+                       and sigma_free is None else "constrained")
     if formulation == "free":
         if constrained.any():
-            j = int(np.flatnonzero(constrained)[0])
+            j = int(rod_bars[np.flatnonzero(constrained)[0]])
             raise StructureError(
                 f"formulation='free' (Theorem 5.1) needs free rods, but {_label(s, j)} has a "
                 "supported node; use formulation='constrained' or 'auto'")
+        if np.any(p_free < d):
+            i = int(pts[np.flatnonzero(p_free < d)[0]])
+            raise StructureError(
+                f"formulation='free' (Theorem 5.1) needs free point masses, but "
+                f"{s.topology.node_label(i)} (a point mass) is partly supported; use "
+                "formulation='constrained' or 'auto'")
         if sigma_free is not None and not np.all(sigma_free == 0.5):
             raise StructureError("formulation='free' (Theorem 5.1) puts r at the centre of mass: "
                                  "reference must be 'center'")
@@ -939,51 +1100,62 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     m = masses
     f = 0.5 * m * lengths * (1.0 - 2.0 * sigma)
     J = m * lengths ** 2 * (1.0 - 3.0 * sigma + 3.0 * sigma ** 2) / 3.0
-    # configuration map (5.17): eta of the start and end nodes
+    # configuration map (5.17), Q = [R B P]: eta of the start and end nodes, 1 at a point mass
+    nc = 2 * k + p
     eta_s = -sigma * lengths
     eta_e = (1.0 - sigma) * lengths
-    rows = np.concatenate([bars[:, 0], bars[:, 1], bars[:, 0], bars[:, 1]])
-    cols = np.concatenate([np.arange(k), np.arange(k), k + np.arange(k), k + np.arange(k)])
-    vals = np.concatenate([np.ones(2 * k), eta_s, eta_e])
-    Psi = sp.csr_matrix((vals, (rows, cols)), shape=(n, 2 * k))
+    rows = np.concatenate([bars[:, 0], bars[:, 1], bars[:, 0], bars[:, 1], pts])
+    cols = np.concatenate([np.arange(k), np.arange(k), k + np.arange(k), k + np.arange(k),
+                           2 * k + np.arange(p)])
+    vals = np.concatenate([np.ones(2 * k), eta_s, eta_e, np.ones(p)])
+    Psi = sp.csr_matrix((vals, (rows, cols)), shape=(n, nc))
     Y = np.zeros((d, n))
-    Y[:, off] = s.nodes[:, off]
+    Y[:, ynodes] = s.nodes[:, ynodes]
     # constraints (5.45)-(5.48)
     cons: list[RodConstraint] = []
     for j in range(k):
         node = int(bars[j, 0]) if sup_s[j] else int(bars[j, 1]) if sup_e[j] else None
         D = fixed[node] if node is not None else np.zeros((0, d))
         rbar = D @ s.nodes[:, node] if node is not None else np.zeros(0)
-        cons.append(RodConstraint(j, node, D, rbar, D.T.copy(), _complement(D, d)))
+        cons.append(RodConstraint(int(rod_bars[j]), node, D, rbar, D.T.copy(),
+                                  _complement(D, d)))
     if formulation == "free":
         H = HT = None
-        q0 = np.zeros(2 * k * d)
-        nq = 2 * k * d
+        q0 = np.zeros(nc * d)
+        nq = nc * d
         b_idx = (k * d + np.arange(k * d)).reshape(k, d)
         Pi = None
     else:
-        p = np.array([c.E.shape[1] for c in cons])
-        start = np.concatenate([[0], np.cumsum(p + d)[:-1]])
-        nq = int((p + d).sum())
-        # H: vec(Q^T) rows (r_j: j d + c, b_j: k d + j d + c) from q (z_j then b_j)
+        pr = np.array([c.E.shape[1] for c in cons], dtype=np.intp)
+        start = np.concatenate([[0], np.cumsum(pr + d)])[:k].astype(np.intp)
+        nq_rods = int((pr + d).sum())
+        p_start = nq_rods + np.concatenate([[0], np.cumsum(p_free)])[:p].astype(np.intp)
+        nq = nq_rods + int(p_free.sum())
+        # H: vec(Q^T) rows (r_j: j d + c, b_j: k d + j d + c, p_i: 2 k d + i d + c) from q
+        # (z_j then b_j per rod, then z_i per point mass)
         hr, hc, hv = [], [], []
-        for j, con in enumerate(cons):  # once per model build, not in the rhs
-            if p[j]:
-                rr, cc = np.meshgrid(np.arange(d), np.arange(p[j]), indexing="ij")
-                hr.append((j * d + rr).ravel())
-                hc.append((start[j] + cc).ravel())
-                hv.append(con.E.ravel())
-        b_idx = (start[:, None] + p[:, None] + np.arange(d)).astype(np.intp)
+        blocks = [(j * d, int(start[j]), con.E) for j, con in enumerate(cons)]
+        blocks += [((2 * k + i) * d, int(p_start[i]), p_E[i]) for i in range(p)]
+        for row0, col0, E in blocks:  # once per model build, not in the rhs
+            if E.shape[1]:
+                rr, cc = np.meshgrid(np.arange(d), np.arange(E.shape[1]), indexing="ij")
+                hr.append((row0 + rr).ravel())
+                hc.append((col0 + cc).ravel())
+                hv.append(E.ravel())
+        b_idx = (start[:, None] + pr[:, None] + np.arange(d)).astype(np.intp).reshape(k, d)
         hr.append(k * d + np.arange(k * d))
         hc.append(b_idx.ravel())
         hv.append(np.ones(k * d))
         H = sp.csr_matrix((np.concatenate(hv), (np.concatenate(hr), np.concatenate(hc))),
-                          shape=(2 * k * d, nq))
+                          shape=(nc * d, nq))
         HT = H.T.tocsr()
-        q0 = np.zeros(2 * k * d)
-        q0[: k * d] = np.concatenate([con.D_pinv @ con.r_bar for con in cons])
-        Pi = np.stack([con.E @ con.E.T for con in cons])
-        if np.all(p == d):
+        q0 = np.zeros(nc * d)
+        if k:
+            q0[: k * d] = np.concatenate([con.D_pinv @ con.r_bar for con in cons])
+        for i, D in enumerate(p_fixed):  # D^+ r_bar of a partly supported point mass
+            q0[(2 * k + i) * d:(2 * k + i + 1) * d] = D.T @ (D @ s.nodes[:, pts[i]])
+        Pi = np.stack([con.E @ con.E.T for con in cons]) if k else None
+        if np.all(pr == d):
             Pi = None
     Pi_diag = None
     if Pi is not None:
@@ -994,38 +1166,46 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     Cs = s.C_s
     A1 = (Cs @ Psi).tocoo()
     m_s = Cs.shape[0]
-    # K_full: vec(Q^T) (row-major (2k, d)) -> S (d, m_s) row-major, one copy of C_S Psi per axis
+    # K_full: vec(Q^T) (row-major (2k + p, d)) -> S (d, m_s) row-major, C_S Psi on every axis
     ax = np.arange(d)[:, None]
     K_full = sp.csr_matrix(
         (np.tile(A1.data, d), ((ax * m_s + A1.row).ravel(), (A1.col * d + ax).ravel())),
-        shape=(d * m_s, 2 * k * d))
+        shape=(d * m_s, nc * d))
     K_full.eliminate_zeros()
     s0 = np.asarray(Cs @ Y.T).T.ravel() + K_full @ q0
     K = K_full if H is None else (K_full @ H).tocsr()
     W = np.zeros((d, n)) if s.loads is None else np.array(s.loads, dtype=float)
     FQ0m = np.asarray(Psi.T @ W.T)
     FQ0m[:k] += m[:, None] * grav
-    FQ0m[k:] += f[:, None] * grav
+    FQ0m[k:2 * k] += f[:, None] * grav
+    FQ0m[2 * k:] += mp[:, None] * grav
     FQ0 = FQ0m.ravel()
-    if (W[:, off] != 0).any():
+    if (W[:, ynodes] != 0).any():
         notes.append("loads on fixed nodes (on no rod) are carried by their supports")
     if damping:
         notes.append(f"linear string damping c = {damping:g} N s/m on taut strings (beyond the "
                      "book)")
     if grav.any():
-        notes.append(f"gravity {grav.tolist()} m/s^2 on the rods (beyond the book)")
+        notes.append(f"gravity {grav.tolist()} m/s^2 on the rods"
+                     + (" and point masses" if p else "") + " (beyond the book)")
+    # the size of a point mass's neighbourhood: the mean length of its strings
+    at_node = np.bincount(str_.ravel(), weights=np.repeat(s.lengths[nb:], 2), minlength=n)
+    count = np.bincount(str_.ravel(), minlength=n)
+    p_scale = at_node[pts] / np.maximum(count[pts], 1)
     core = _Core(
-        d=d, k=k, nq=nq, H=H, HT=HT, q0=q0, b_idx=b_idx, m_s=m_s, K=K, KT=K_full.T.tocsr(),
-        s0=s0 if s0.any() else None, kappa=kappa, l0=l0, FQ0=FQ0, m=m, f=f, J=J,
-        inv_m=(1.0 / m)[:, None], inv_J=(1.0 / J)[:, None], f_over_J=(f / J)[:, None],
-        alpha=m - f * f / J, beta=f * f / J, Pi=Pi, Pi_diag=Pi_diag, W=W, gravity=grav)
+        d=d, k=k, p=p, nc=nc, nq=nq, H=H, HT=HT, q0=q0, b_idx=b_idx, m_s=m_s, K=K,
+        KT=K_full.T.tocsr(), s0=s0 if s0.any() else None, kappa=kappa, l0=l0, FQ0=FQ0, m=m,
+        f=f, J=J, inv_m=(1.0 / m)[:, None], inv_J=(1.0 / J)[:, None],
+        f_over_J=(f / J)[:, None], alpha=m - f * f / J, beta=f * f / J, mp=mp,
+        inv_mp=(1.0 / mp)[:, None], p_scale=p_scale, Pi=Pi, Pi_diag=Pi_diag, W=W,
+        gravity=grav)
     if np.any(core.alpha <= 1e-12 * m):  # cannot happen for uniform rods (Example 5.1)
-        j = int(np.flatnonzero(core.alpha <= 1e-12 * m)[0])
+        j = int(rod_bars[np.flatnonzero(core.alpha <= 1e-12 * m)[0]])
         raise StructureError(f"the kinetic matrix of {_label(s, j)} is singular (Lemma 5.1)")
-    for arr in (masses, lengths, sigma, grav):
+    for arr in (masses, lengths, sigma, grav, rod_bars, pts, mp):
         arr.flags.writeable = False
     return RodModel(
         structure=used, formulation=formulation, dim=d, n_rods=k, n_state=2 * nq,
         masses=masses, lengths=lengths, sigma=sigma, gravity=grav, damping=damping,
-        notes=tuple(notes), constraints=tuple(cons), Psi=Psi, Y=Y, _core=core)
-
+        notes=tuple(notes), rod_bars=rod_bars, point_nodes=pts, point_masses=mp,
+        constraints=tuple(cons), Psi=Psi, Y=Y, _core=core)
