@@ -339,3 +339,21 @@ def _bad(name):
 def test_bad_input_gives_a_clear_error(name, match):
     with pytest.raises(StructureError, match=match):
         _bad(name)()
+
+
+def test_prestress_from_the_statics_when_none_is_given():
+    # issue 9 item 3: without force densities or rest lengths the rod model takes the
+    # prestress the statics finds (the LP), and the structure starts at rest in equilibrium
+    from tenseg.dynamics import rod_model
+    from tenseg.topologies import regular_prism
+
+    bare = regular_prism(3).replace(force_density=None)
+    m = rod_model(bare)
+    assert "tenseg.prestress" in m.notes[0]
+    x0 = m.initial_state()
+    assert np.all(m.string_tensions(x0) > 0)
+    acc = m.rhs(0.0, x0)[m.n_state // 2:]
+    assert np.abs(acc).max() < 1e-8 * np.abs(m.string_tensions(x0)).max() / m.masses.min()
+    unstressed = rod_model(bare, prestress="none")
+    assert np.all(unstressed.string_tensions(unstressed.initial_state()) == 0)
+    assert "unstressed" in unstressed.notes[-1]

@@ -142,6 +142,7 @@ STANDARD_GRAVITY = 9.80665
 
 _FORMULATIONS = ("auto", "free", "constrained")
 _DEFAULTS = ("steel", "unit", "none")
+_PRESTRESS = ("auto", "none")
 _AXES = "xyz"
 
 
@@ -920,9 +921,24 @@ def _reference(reference: Any, k: int) -> np.ndarray | None:
     return a
 
 
+def _with_statics_prestress(s: Structure, notes: list[str]) -> Structure:
+    """The structure with the LP prestress of the statics, or unchanged with a note why not."""
+    from ..statics.prestress import prestress as lp
+
+    result = lp(s)
+    if not result.feasible:
+        notes.append("no force densities or rest lengths given, and the statics finds no "
+                     f"admissible prestress ({result.status}): strings unstressed, l0 = l")
+        return s
+    notes.append("no force densities or rest lengths given: the prestress of tenseg.prestress "
+                 "(LP, largest |force density| 1 N/m, with the structure's loads and "
+                 "supports) sets the rest lengths, (2.7)")
+    return s.with_force_density(result.force_density)
+
+
 def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any = None,
               damping: float = 0.0, reference: Any = "center",
-              defaults: str = "steel") -> RodModel:
+              defaults: str = "steel", prestress: str = "auto") -> RodModel:
     r"""Build the rod model of a class-1 structure (Theorem 5.1 and (5.49)-(5.51)).
 
     Parameters
@@ -960,8 +976,15 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
         steel wires of radius :data:`DEFAULT_STRING_RADIUS`
         (:math:`\kappa = EA/l^0`, and mass :math:`\rho A\ell` at point masses);
         ``"unit"``: 1 kg and 1 N/m (and 1 kg per string at point masses);
-        ``"none"``: an error.  Strings without a rest length are unstressed unless the
-        structure has force densities.  What was applied is in ``notes``.
+        ``"none"``: an error.  What was applied is in ``notes``.
+    prestress : {"auto", "none"}
+        Where the structure has neither force densities nor rest lengths:
+        ``"auto"`` takes the prestress the statics finds
+        (:func:`tenseg.prestress`, the LP of Sec. 2.6 with the structure's
+        loads and supports, largest :math:`|\sigma|` = 1 N/m) and the rest
+        lengths that give it, (2.7); ``"none"`` leaves the strings unstressed
+        (:math:`l^0 = \ell`).  Without an admissible prestress the strings stay
+        unstressed and ``notes`` says why.
 
     Returns
     -------
@@ -978,6 +1001,11 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     s = as_structure(structure)
     formulation = check_choice("formulation", formulation, _FORMULATIONS)
     defaults = check_choice("defaults", defaults, _DEFAULTS)
+    prestress = check_choice("prestress", prestress, _PRESTRESS)
+    early_notes: list[str] = []
+    if (prestress == "auto" and s.n_strings and s.force_density is None
+            and s.rest_length is None and s.class_k == 1):
+        s = _with_statics_prestress(s, early_notes)
     damping = check_real("damping", damping, low=0.0, hint="string damping, N s/m")
     d, n, nb = s.dim, s.n_nodes, s.n_bars
     per_node = s.bars_per_node
@@ -987,7 +1015,7 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
             f"{s.topology.node_label(i)} joins {int(per_node[i])} bars: the structure is class "
             f"{s.class_k}, but the rod model of Chapter 5 is for class 1 (no two bars at a node)")
     grav = _gravity_vector(gravity, d)
-    notes: list[str] = []
+    notes: list[str] = early_notes
     fixed = _fixed_directions(s)
     all_bars = s.bars
     full = np.array([i in fixed and fixed[i].shape[0] == d for i in range(n)], dtype=bool)
