@@ -1013,7 +1013,8 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
         i = int(np.flatnonzero(per_node > 1)[0])
         raise StructureError(
             f"{s.topology.node_label(i)} joins {int(per_node[i])} bars: the structure is class "
-            f"{s.class_k}, but the rod model of Chapter 5 is for class 1 (no two bars at a node)")
+            f"{s.class_k}, but the rod model of Chapter 5 is for class 1 (no two bars at a node; "
+            "for stacked prisms use the class-1 snelson-tower)")
     grav = _gravity_vector(gravity, d)
     notes: list[str] = early_notes
     fixed = _fixed_directions(s)
