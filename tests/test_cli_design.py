@@ -82,6 +82,9 @@ def test_dbar_writes_the_designed_structure(tmp_path):
     (["prism-column", "--aspect", "-3"], "aspect"),
     (["plate", "--area-ratio", "0"], "area"),
     (["michell", "--rho", "1.5"], "rho"),
+    (["tbar", "--n", "100000"], "n must be an integer from 1 to 200"),
+    (["dbar", "--n-max", "1000000"], "n_max must be an integer from 1 to 200"),
+    (["tbar", "--eps", "1e300"], "gives a load f(l0) beyond any design"),
     (["michell", "--rho", "0.2", "--q", "0"], "q"),
     (["michell", "--q", "3"], "rho"),
 ])

@@ -178,7 +178,11 @@ def load_for_epsilon(eps: float, length: float, *, bars: Material = STEEL,
     length = _positive("length", length, "the length l0, m")
     b = _check_material("bars", bars)
     s = b if strings is None else _check_material("strings", strings)
-    return (eps * b.c_bar * length / s.c_string) ** 2
+    root = eps * b.c_bar * length / s.c_string
+    if not root < 1e150:  # the load would leave the float range
+        raise StructureError(f"eps = {eps:g} on l0 = {length:g} m gives a load f(l0) beyond any "
+                             "design (above 1e300 N); the book's designs have eps < 1")
+    return root * root
 
 
 def mass_reduction_threshold(*, bars: Material = STEEL, strings: Material | None = None) -> float:

@@ -253,7 +253,7 @@ def test_design_bad_input():
         dbar_design(alpha_deg=95.0)
     with pytest.raises(StructureError, match="eps must be positive"):
         dbar_design(eps=0.0)
-    with pytest.raises(StructureError, match="n must be an integer >= 1"):
+    with pytest.raises(StructureError, match="n must be an integer from 1 to 200"):
         dbar_design(n=-1)
     with pytest.raises(StructureError, match="N must be an integer >= 2"):
         dbar_design(N=1)

@@ -249,7 +249,7 @@ def test_design_to_dict():
     (dict(alpha_deg=43.0, N=3), r"alpha_deg = 43 deg is outside \(0, 42.6794\) deg"),
     (dict(alpha_deg=0.0), r"alpha_deg = 0 deg is outside"),
     (dict(alpha_deg="x"), "alpha_deg must be a finite number"),
-    (dict(n=0), "n must be an integer >= 1"),
+    (dict(n=0), "n must be an integer from 1 to 200"),
     (dict(eps=0.0), "eps must be positive"),
     (dict(eps=-1.0), "eps must be positive"),
     (dict(aspect=0.5), r"aspect must be a finite number with 1 <= aspect"),
@@ -258,7 +258,7 @@ def test_design_to_dict():
     (dict(N=1), "N must be an integer >= 2"),
     (dict(length=-1.0), "length must be positive"),
     (dict(material="steel"), "material must be a tenseg.Material"),
-    (dict(n_max=1), "n_max must be an integer >= 2"),
+    (dict(n_max=1), "n_max must be an integer from 2 to 200"),
 ])
 def test_design_bad_input(kwargs, match):
     from tenseg.design.tbar import tbar_design

@@ -121,7 +121,8 @@ def optimal_complexity(mass_ratio: Callable[[np.ndarray], Any], *, n_max: int, n
     n_max = check_int("n_max", n_max, n_min,
                       f"the largest complexity searched (>= n_min = {n_min})")
     n = np.arange(n_min, n_max + 1, dtype=np.int64)
-    mu = np.asarray(mass_ratio(n), dtype=float)
+    with np.errstate(all="ignore"):  # overflow and the like are reported just below
+        mu = np.asarray(mass_ratio(n), dtype=float)
     if mu.shape != n.shape:
         raise StructureError(f"mass_ratio returned shape {mu.shape} for {n.size} values of n; it "
                              "must be vectorised over n")

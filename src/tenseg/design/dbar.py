@@ -58,6 +58,7 @@ __all__ = [
     "DEFAULT_ALPHA_DEG",
     "DEFAULT_EPS",
     "MAX_BUILD_BARS",
+    "MAX_DESIGN_ORDER",
     "DBarComplexity",
     "DBarMassRatio",
     "DBarUnitForces",
@@ -78,6 +79,11 @@ __all__ = [
     "dbar_yield_limit",
     "dbar_yield_volume",
 ]
+
+#: Largest order a design accepts: the members of level n are about 2^-n l0 long, below
+#: 1e-60 l0 beyond it (no structure; the closed forms would underflow).
+MAX_DESIGN_ORDER = 200
+_TOO_FINE = f"; at most {MAX_DESIGN_ORDER}: deeper levels have members below 1e-60 l0"
 
 
 class DBarUnitForces(NamedTuple):
@@ -819,9 +825,11 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
     mat, smat = check_materials(material, strings)
     eps, length, f = design_load(eps, length, mat, smat)
     if n is not None:
-        n = check_int("n", n, 1, "order of the D-Bar: levels of D-Bar units")
+        n = check_int("n", n, 1, "order of the D-Bar: levels of D-Bar units" + _TOO_FINE,
+                      maximum=MAX_DESIGN_ORDER)
     if n_max is not None:
-        n_max = check_int("n_max", n_max, 1, "the largest D-Bar order of the curve")
+        n_max = check_int("n_max", n_max, 1, "the largest D-Bar order of the curve" + _TOO_FINE,
+                          maximum=MAX_DESIGN_ORDER)
     n_y = dbar_yield_limit(a, f, length, N=N, material=mat)
     curve, n_used = design_curve(
         lambda top: dbar_complexity(a, eps, N=N, n_max=top, yield_limit=n_y), n, n_max)

@@ -67,6 +67,7 @@ __all__ = [
     "DEFAULT_ALPHA_DEG",
     "DEFAULT_EPS",
     "MAX_BUILD_MEMBERS",
+    "MAX_DESIGN_ORDER",
     "PLANAR_ANGLE_LIMIT",
     "TBarComplexity",
     "TBarMassRatio",
@@ -96,6 +97,11 @@ __all__ = [
     "tbar_yield_limit",
     "tbar_yield_volume",
 ]
+
+#: Largest order a design accepts: the members of level n are about 2^-n l0 long, below
+#: 1e-60 l0 beyond it (no structure; the closed forms would underflow).
+MAX_DESIGN_ORDER = 200
+_TOO_FINE = f"; at most {MAX_DESIGN_ORDER}: deeper levels have members below 1e-60 l0"
 
 
 class TBarUnitForces(NamedTuple):
@@ -1186,9 +1192,10 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
     mat, smat = check_materials(material, strings)
     eps, length, f = design_load(eps, length, mat, smat)
     if n is not None:
-        n = check_int("n", n, 1, _ORDER)
+        n = check_int("n", n, 1, _ORDER + _TOO_FINE, maximum=MAX_DESIGN_ORDER)
     if n_max is not None:
-        n_max = check_int("n_max", n_max, 2, "the largest T-Bar order of the curve")
+        n_max = check_int("n_max", n_max, 2, "the largest T-Bar order of the curve" + _TOO_FINE,
+                          maximum=MAX_DESIGN_ORDER)
     n_y = tbar_yield_limit(f, length, material=mat)
     notes = [f"f(l0) = {f:.6g} N from eps = {eps:g} (3.11) on l0 = {length:g} m",
              "axial bars sized by Euler buckling (3.7) under f(l0) (loaded case); radial bars "
