@@ -414,10 +414,11 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
         steps_estimate = None
     else:
         dt = 1e-4 if dt is None else dt
-        steps_estimate = math.ceil(t / dt - 1e-9)
-        if steps_estimate > MAX_STEPS:
-            raise StructureError(f"--t {t:g} with --dt {dt:g} is {steps_estimate:,} steps, more "
-                                 f"than {MAX_STEPS:,}: give a larger --dt or a shorter --t")
+        ratio = t / dt
+        if not ratio <= MAX_STEPS:
+            raise StructureError(f"--t {t:g} with --dt {dt:g} is {ratio:.3g} steps, more than "
+                                 f"{MAX_STEPS:,}: give a larger --dt or a shorter --t")
+        steps_estimate = math.ceil(ratio - 1e-9)
         integrator = RK4(dt)
     if save_every is None:
         save_every = max(1, (steps_estimate or 1000) // 1000)
