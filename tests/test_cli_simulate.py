@@ -162,6 +162,7 @@ def test_run_simulate_returns_what_it_printed():
     (["prism", "--frobnicate", "3"], ["unknown option", "--frobnicate", "--dt", "--p"]),
     (["prism", "--dt"], ["--dt", "argument"]),
     (["prism", "--t", "10", "--dt", "1e-9"], ["steps", "--dt"]),
+    (["prism", "--t", "1e300"], ["1e+304 steps", "--dt"]),
     (["nowhere"], ["neither a file nor a built-in"]),
     (["tower", "--n", "2"], ["class 2", "class 1"]),
     (["prism", "--t", "1", "--dt", "0.1", "--perturb", "0.01"], ["dt = 0.1 is too large"]),
