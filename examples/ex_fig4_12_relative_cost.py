@@ -56,7 +56,7 @@ def draw(out: dict[str, Any]) -> Any:
         vlines=(RHO_PI,), xlim=(1e-3, 1), ylim=(0.98, 1.5), xlabel=r"$\rho = r_q / r_0$",
         ylabel=r"relative cost $J'^*_q / J'^*_\infty$",
         title=r"Relative optimal discrete cost $J'^*_q/J'^*_\infty$ (book Fig. 4.12)",
-        legend={"fontsize": 8.5, "loc": "upper right", "ncol": 2}).figure
+        legend={"fontsize": 8.5, "loc": "upper left", "bbox_to_anchor": (1.01, 1.0)}).figure
 
 
 def test_fig4_12_numbers():
