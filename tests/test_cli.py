@@ -185,3 +185,97 @@ def test_michell_angle_message_speaks_degrees_on_the_command_line(runner):
     assert res.exit_code == 2
     assert "beta" in res.output and "deg" in res.output
     assert "(0, 180) deg" in res.output
+
+
+# ------------------------------------------------------------ outputs that cannot be written
+def _one_line_error(res, path):
+    assert res.exit_code == 2, res.output
+    lines = [line for line in res.output.splitlines() if line]
+    assert len(lines) == 1 and lines[0].startswith("error: "), res.output
+    assert str(path) in lines[0] and ".tmp" not in lines[0]
+    assert "Traceback" not in res.output
+
+
+def _unwritable(tmp_path):
+    """(name, path, check that it is untouched) for each target the writer refuses."""
+    import os
+    import stat
+
+    d = tmp_path / "d.json"
+    d.mkdir()
+    fifo = tmp_path / "p.json"
+    os.mkfifo(fifo)
+    ro = tmp_path / "ro.json"
+    ro.write_bytes(b"old")
+    ro.chmod(0o444)
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    a.symlink_to(b)
+    b.symlink_to(a)
+    return [("directory", d, lambda: d.is_dir() and not any(d.iterdir())),
+            ("fifo", fifo, lambda: stat.S_ISFIFO(os.lstat(fifo).st_mode)),
+            ("read-only", ro, lambda: ro.read_bytes() == b"old"),
+            ("missing folder", tmp_path / "no" / "s.json", lambda: not (tmp_path / "no").exists()),
+            ("symlink loop", a, lambda: a.is_symlink()),
+            ("name too long", tmp_path / ("s" * 300 + ".json"), lambda: True)]
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "mkfifo"), reason="POSIX FIFOs")
+@pytest.mark.parametrize("command", [["generate", "prism"], ["design", "tbar", "--n", "1"]])
+def test_structure_outputs_refused_with_one_line(runner, tmp_path, command):
+    for _, path, untouched in _unwritable(tmp_path):
+        res = runner.invoke(main, [*command, "-o", str(path)])
+        _one_line_error(res, path)
+        assert untouched()
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "mkfifo"), reason="POSIX FIFOs")
+def test_draw_and_simulate_outputs_refused_with_one_line(runner, tmp_path):
+    import os
+
+    fig, npz = tmp_path / "f.png", tmp_path / "r.npz"
+    os.mkfifo(fig)
+    os.mkfifo(npz)
+    _one_line_error(runner.invoke(main, ["draw", "cross", "-o", str(fig)]), fig)
+    _one_line_error(runner.invoke(main, ["draw", "cross", "-o", str(tmp_path)]), tmp_path)
+    _one_line_error(runner.invoke(main, ["simulate", "prism", "--t", "0.001", "-o", str(npz)]),
+                    npz)
+    missing = tmp_path / "no" / "r.npz"
+    _one_line_error(runner.invoke(main, ["simulate", "prism", "--t", "0.001", "-o",
+                                         str(missing)]), missing)
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]
+
+
+def test_draw_unknown_extension_names_the_supported_ones(runner, tmp_path):
+    out = tmp_path / "x.foo"
+    res = runner.invoke(main, ["draw", "cross", "-o", str(out)])
+    _one_line_error(res, out)
+    assert "cannot write .foo figures" in res.output and ".png" in res.output
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_full_disk_while_saving_is_one_line(runner, tmp_path, monkeypatch):
+    import errno
+    import os
+
+    def full(fd):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(os, "fsync", full)
+    out = tmp_path / "s.json"
+    res = runner.invoke(main, ["generate", "prism", "-o", str(out)])
+    _one_line_error(res, out)
+    assert "no space left" in res.output and not out.exists()
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/dev/full"), reason="needs /dev/full")
+def test_stdout_on_a_full_device_is_one_line():
+    import subprocess
+    import sys
+
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([sys.executable, "-m", "tenseg.cli", "generate", "prism"],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip().splitlines() == [
+        "error: cannot write the standard output: No space left on device"]

@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     from .errors import ConvergenceError as ConvergenceError
     from .errors import FileFormatError as FileFormatError
     from .errors import InfeasibleError as InfeasibleError
+    from .errors import OutputError as OutputError
     from .errors import SolverError as SolverError
     from .errors import StaticsError as StaticsError
     from .errors import StructureError as StructureError
@@ -65,6 +66,7 @@ _EXPORTS: dict[str, str] = {
     "InfeasibleError": "errors",
     "Material": "materials",
     "MemberProperties": "elastic",
+    "OutputError": "errors",
     "Roller": "supports",
     "STEEL": "materials",
     "Sections": "sections",

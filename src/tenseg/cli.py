@@ -146,6 +146,36 @@ class _Commands(click.Group):
             return command
         return super().get_command(ctx, cmd_name)
 
+    def main(self, *args: Any, **kwargs: Any) -> Any:
+        """Run the command; a failing standard output (a full device) is one line, exit 2.
+
+        click itself handles a closed pipe (EPIPE: a quiet exit 1, as ``head``
+        expects); any other ``OSError`` writing the output, such as ENOSPC from
+        ``tenseg generate prism > /dev/full``, would otherwise be a traceback.
+        """
+        try:
+            return super().main(*args, **kwargs)
+        except OSError as exc:
+            if not kwargs.get("standalone_mode", True):
+                raise
+            where = exc.filename if exc.filename is not None else "the standard output"
+            _silence_stdout()
+            click.echo(f"error: cannot write {where}: {exc.strerror or exc}", err=True)
+            sys.exit(2)
+
+
+def _silence_stdout() -> None:
+    """Point standard output at the null device, so that the exit's flush cannot fail again."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # not a real file (a test runner's buffer)
+        return
+    null = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, fd)
+    finally:
+        os.close(null)
+
 
 @click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="tenseg")
@@ -194,7 +224,7 @@ def _list_generators() -> str:
 
 @main.command(context_settings=_EXTRA)
 @click.argument("name", required=False)
-@click.option("-o", "--output", type=click.Path(dir_okay=False), help="File to write.")
+@click.option("-o", "--output", type=click.Path(), help="File to write.")
 @click.option("--list", "list_", is_flag=True, help="List the generators and their parameters.")
 @click.pass_context
 def generate(ctx: click.Context, name: str | None, output: str | None, list_: bool) -> None:
@@ -230,7 +260,7 @@ def generate(ctx: click.Context, name: str | None, output: str | None, list_: bo
 
 @main.command(context_settings=_EXTRA)
 @click.argument("target")
-@click.option("-o", "--output", type=click.Path(dir_okay=False), required=True,
+@click.option("-o", "--output", type=click.Path(), required=True,
               help="Image file to write (.png, .svg, .pdf).")
 @click.option("--labels", is_flag=True, help="Write node indices.")
 @click.pass_context
@@ -251,9 +281,14 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
 
     fig = plt.figure(figsize=(6, 6))
     ax = fig.add_subplot(111, projection="3d" if structure.dim == 3 else None)
-    draw_structure(structure, ax, title=label, labels=labels)
-    save_figure(fig, output)
-    plt.close(fig)
+    try:
+        draw_structure(structure, ax, title=label, labels=labels)
+        save_figure(fig, output)
+    except TensegError as exc:  # an unknown extension, an unwritable target: one line
+        _fail(exc)
+        return
+    finally:
+        plt.close(fig)
     click.echo(f"wrote {output}", err=True)
 
 
@@ -284,7 +319,7 @@ _DESIGN_OPTIONS = (
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
 @click.option("--verify", is_flag=True,
               help="Also build, solve and size the structure and compare with the closed form.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False),
+@click.option("-o", "--output", type=click.Path(),
               help="Write the designed structure (materials, sections) to this file.")
 def design(family: str, material: str | None, as_json: bool, verify: bool,
            output: str | None, **values: Any) -> None:

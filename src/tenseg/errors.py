@@ -13,6 +13,7 @@ __all__ = [
     "ConvergenceError",
     "FileFormatError",
     "InfeasibleError",
+    "OutputError",
     "SolverError",
     "StaticsError",
     "StructureError",
@@ -79,3 +80,27 @@ class StaticsError(TensegError, ValueError):
     member forces that equilibrium does not determine (the unknown members
     hold a self-stress or form a mechanism).  The message names the members.
     """
+
+
+class OutputError(TensegError, OSError):
+    """A file could not be written, or was not replaced because replacing it is unsafe.
+
+    Examples: a missing or read-only folder, a full disk, a file-size limit,
+    a name too long for the file system, a symbolic-link loop, a target that
+    is a directory, FIFO or device node, or a read-only target file.  The
+    message names the path the user gave (never a temporary file) and says
+    what to do; ``errno`` holds the operating system's error number when
+    there is one.
+
+    Attributes
+    ----------
+    path : str
+        The path the user asked to write.
+    """
+
+    def __init__(self, message: str = "", *, path: str = "", errno: int | None = None) -> None:
+        super().__init__(message)
+        self.path = path
+        if errno is not None:
+            # set after construction: OSError(errno, text) would prefix "[Errno n]"
+            self.errno = errno

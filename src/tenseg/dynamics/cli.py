@@ -513,7 +513,8 @@ _callback = click.option("--adaptive", is_flag=True,
                          help="adaptive DOP853 (rtol 1e-9) instead of RK4")(_callback)
 _callback = click.option("--json", "as_json", is_flag=True,
                          help="print one JSON object")(_callback)
-_callback = click.option("-o", "--output", type=click.Path(dir_okay=False), default=None,
+# a plain path: the atomic writer refuses a directory with one line naming it
+_callback = click.option("-o", "--output", type=click.Path(), default=None,
                          help="write the whole run to this .npz file")(_callback)
 _callback = click.option("--progress/--no-progress", default=None,
                          help="progress bar on stderr [default: on a terminal, runs > 1 s]"

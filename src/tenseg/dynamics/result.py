@@ -13,7 +13,6 @@ and the drift :math:`\max_j|\|\mathbf b_j\| - 1|` of the constraint (5.6).
 
 from __future__ import annotations
 
-import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -167,6 +166,9 @@ class SimulationResult(Result):
         The file holds every field (arrays as arrays, the scalars as 0-d
         arrays, ``notes`` as a string array) and a format tag;
         :func:`load_simulation` restores the result.  Returns the path.
+        Written by :func:`tenseg.io.atomic.atomic_write`: a new file gets the
+        umask's mode, and a target that cannot be written raises
+        :class:`~tenseg.errors.OutputError` naming ``path``.
         """
         target = Path(path)
         data: dict[str, np.ndarray] = {"format": np.array(_FORMAT),
@@ -176,9 +178,8 @@ class SimulationResult(Result):
         for name, kind in _SCALARS.items():
             data[name] = np.array(kind(getattr(self, name)))
         data["notes"] = np.array(self.notes, dtype=str).reshape(-1)
-        buf = io.BytesIO()
-        np.savez(buf, **data)  # type: ignore[arg-type]
-        atomic_write(target, buf.getvalue())
+        # np.savez writes straight into the atomic writer's temporary file
+        atomic_write(target, lambda f: np.savez(f, **data))  # type: ignore[arg-type]
         return target
 
 

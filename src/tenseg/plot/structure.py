@@ -8,6 +8,7 @@ prisms.
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import numpy as np
@@ -152,19 +153,31 @@ def draw_displacement(structure: Structure, displacement: np.ndarray, ax: Any = 
     return ax
 
 
-def save_figure(fig: Any, path: str, *, dpi: int = 120) -> None:
-    """Save a figure atomically (temporary file in the same folder, then rename)."""
-    import os
-    import tempfile
+def save_figure(fig: Any, path: str | os.PathLike[str], *, dpi: int = 120,
+                replace_special: bool = False) -> None:
+    """Save a figure atomically with :func:`tenseg.io.atomic.atomic_write`.
 
-    folder = os.path.dirname(os.path.abspath(path))
-    suffix = os.path.splitext(path)[1] or ".png"
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=suffix, dir=folder)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=dpi, bbox_inches="tight")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    The image format comes from the extension (``.png`` when there is none);
+    matplotlib draws straight into the writer's temporary file, which is then
+    renamed over ``path``.  A new file gets the umask's mode, an existing one
+    keeps its mode.
+
+    Raises
+    ------
+    tenseg.errors.FileFormatError
+        For an extension matplotlib cannot write, naming the supported ones,
+        before anything is written.
+    tenseg.errors.OutputError
+        When the file cannot be written (see :func:`~tenseg.io.atomic.atomic_write`).
+    """
+    from ..errors import FileFormatError
+    from ..io.atomic import atomic_write
+
+    user = os.fspath(path)
+    ext = os.path.splitext(user)[1].lower().lstrip(".") or "png"
+    supported = fig.canvas.get_supported_filetypes()
+    if ext not in supported:
+        raise FileFormatError(f"{user}: matplotlib cannot write .{ext} figures; use one of "
+                              f"{', '.join('.' + e for e in sorted(supported))}")
+    atomic_write(user, lambda f: fig.savefig(f, format=ext, dpi=dpi, bbox_inches="tight"),
+                 replace_special=replace_special)
