@@ -29,6 +29,7 @@ __all__ = [
     "MATERIALS",
     "STEEL",
     "Material",
+    "check_material",
     "epsilon",
     "load_for_epsilon",
     "mass_reduction_threshold",
@@ -125,10 +126,18 @@ def material_named(name: str) -> Material:
             "'name:density,youngs_modulus,yield_strength' in SI units") from None
 
 
-def _check_material(name: str, value: object) -> Material:
+def check_material(name: str, value: object) -> Material:
+    """``value`` if it is a :class:`Material`, else a StructureError naming the argument."""
     if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material; got {type(value).__name__}")
+        raise StructureError(f"{name} must be a tenseg.Material (e.g. tenseg.STEEL); got "
+                             f"{type(value).__name__}")
     return value
+
+
+def _pair(bars: object, strings: object) -> tuple[Material, Material]:
+    """(bar material, string material): the strings default to the bars'."""
+    b = check_material("bars", bars)
+    return b, (b if strings is None else check_material("strings", strings))
 
 
 def _positive(name: str, value: object, what: str) -> float:
@@ -163,8 +172,7 @@ def epsilon(f: float, length: float, *, bars: Material = STEEL,
     """
     f = _positive("f", f, "the compressive load f(l0), N")
     length = _positive("length", length, "the length l0, m")
-    b = _check_material("bars", bars)
-    s = b if strings is None else _check_material("strings", strings)
+    b, s = _pair(bars, strings)
     return s.c_string * math.sqrt(f) / (b.c_bar * length)
 
 
@@ -176,8 +184,7 @@ def load_for_epsilon(eps: float, length: float, *, bars: Material = STEEL,
     """
     eps = _positive("eps", eps, "the load parameter epsilon of (3.11)")
     length = _positive("length", length, "the length l0, m")
-    b = _check_material("bars", bars)
-    s = b if strings is None else _check_material("strings", strings)
+    b, s = _pair(bars, strings)
     root = eps * b.c_bar * length / s.c_string
     if not root < 1e150:  # the load would leave the float range
         raise StructureError(f"eps = {eps:g} on l0 = {length:g} m gives a load f(l0) beyond any "
@@ -202,6 +209,5 @@ def mass_reduction_threshold(*, bars: Material = STEEL, strings: Material | None
     >>> round(mass_reduction_threshold() / 1e5, 2)
     7.36
     """
-    b = _check_material("bars", bars)
-    s = b if strings is None else _check_material("strings", strings)
+    b, s = _pair(bars, strings)
     return b.density ** 2 / (math.pi * b.youngs_modulus) * (s.yield_strength / s.density) ** 2

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import Material
+from ..materials import Material, check_material
 from ..validation import check_choice, check_int, check_positive, check_real
 
 __all__ = ["CASES", "DEG", "check_angle", "check_angles", "check_case", "check_counts",
@@ -170,14 +170,6 @@ def check_positive_values(name: str, value: Any, what: str = "lengths, m") -> An
         raise StructureError(f"{name}[{k}] is {arr.ravel()[k]!r}; {name} must be positive "
                              f"and finite ({what})")
     return arr
-
-
-def check_material(name: str, value: Any) -> Material:
-    """A :class:`~tenseg.materials.Material`, else a StructureError naming the argument."""
-    if not isinstance(value, Material):
-        raise StructureError(f"{name} must be a tenseg.Material (e.g. tenseg.STEEL); got "
-                             f"{type(value).__name__}")
-    return value
 
 
 def check_materials(material: Any, strings: Any = None) -> tuple[Material, Material]:

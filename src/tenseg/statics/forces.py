@@ -150,8 +150,9 @@ def _solve(A: Any, b: np.ndarray, structure: Structure, unknown: np.ndarray
         x = Vt.T @ ((U.T @ b) / s)
         return x, float(s[0] / s[-1])
     # Normal equations with a sparse LU: its pivots reveal a lost rank (squared condition)
-    At = sp.csr_matrix(A).T.tocsr()
-    N = (At @ sp.csc_matrix(A)).tocsc()
+    A = sp.csc_matrix(A)               # a column slice of the csc equilibrium matrix already
+    At = A.T.tocsr()
+    N = (At @ A).tocsc()
     try:
         lu = spla.splu(N, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                        options={"SymmetricMode": True})
