@@ -132,7 +132,9 @@ class _Commands(click.Group):
     """The tenseg commands; ``simulate`` is imported only when it is asked for (it loads SciPy)."""
 
     LAZY: ClassVar[dict[str, tuple[str, str]]] = {
-        "simulate": ("tenseg.dynamics.cli", "simulate_command")}
+        "simulate": ("tenseg.dynamics.cli", "simulate_command"),
+        "view": ("tenseg.view.cli", "view_command"),
+        "export": ("tenseg.export.cli", "export_command")}
 
     def list_commands(self, ctx: click.Context) -> list[str]:
         return sorted(set(super().list_commands(ctx)) | set(self.LAZY))

@@ -220,3 +220,9 @@ class Result:
         from .plot import plot_result
 
         return plot_result(self, *args, **kwargs)
+
+    def _repr_html_(self) -> str:
+        """The notebook view: the summary and the plot (:mod:`tenseg.plot.notebook`)."""
+        from .plot.notebook import result_html
+
+        return result_html(self)

@@ -805,6 +805,18 @@ class Structure:
         return (f"Structure(dim={self.dim}, nodes={self.n_nodes}, bars={self.n_bars}, "
                 f"strings={self.n_strings}, class_k={self.class_k}{tail})")
 
+    def _repr_html_(self) -> str:
+        """The notebook view: a summary table and a picture (:mod:`tenseg.plot.notebook`)."""
+        from .plot.notebook import structure_html
+
+        return structure_html(self)
+
+    def _repr_png_(self) -> bytes | None:
+        """The notebook picture as PNG bytes (:mod:`tenseg.plot.notebook`)."""
+        from .plot.notebook import structure_png
+
+        return structure_png(self)
+
     @classmethod
     def from_points(cls, points: Iterable[Sequence[float]], **kwargs: Any) -> Structure:
         """Build from a list of points (one node per row) instead of the node matrix."""

@@ -1,0 +1,8 @@
+"""Placeholder: being written."""
+
+import click
+
+
+@click.command("export")
+def export_command() -> None:
+    """(being written)"""

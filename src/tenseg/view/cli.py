@@ -1,0 +1,8 @@
+"""Placeholder: being written."""
+
+import click
+
+
+@click.command("view")
+def view_command() -> None:
+    """(being written)"""
