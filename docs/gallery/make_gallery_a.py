@@ -19,9 +19,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from tenseg.plot.structure import draw, save_figure
-from tenseg.topologies.column import column
+from tenseg.topologies.columns import column
 from tenseg.topologies.planar import planar_cross, simple_planar
-from tenseg.topologies.plate import plate
+from tenseg.topologies.plates import plate
 from tenseg.topologies.prism import regular_prism
 from tenseg.topologies.small import (
     class1_prism,

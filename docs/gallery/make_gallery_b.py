@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from tenseg.plot.structure import draw, save_figure
-from tenseg.topologies.dbar import dbar
+from tenseg.topologies.dbars import dbar
 from tenseg.topologies.michell import michell_topology
 from tenseg.topologies.selfsimilar import (
     box,
@@ -30,7 +30,7 @@ from tenseg.topologies.selfsimilar import (
     uss_dbar,
     uss_tbar,
 )
-from tenseg.topologies.tbar import tbar, tbar_constant_width
+from tenseg.topologies.tbars import tbar, tbar_constant_width
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

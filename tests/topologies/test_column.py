@@ -5,7 +5,7 @@ import pytest
 
 from tenseg import StructureError, nodal_forces
 from tenseg.statics.selfstress import self_stress
-from tenseg.topologies.column import column, column_optimal_units
+from tenseg.topologies.columns import column, column_optimal_units
 from tenseg.topologies.prism import prism_twist
 from tenseg.topologies.registry import build
 from tenseg.topologies.tower import prism_tower

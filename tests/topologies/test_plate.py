@@ -7,7 +7,7 @@ from support import qr_counts
 from tenseg import StructureError, nodal_forces
 from tenseg.statics.selfstress import self_stress
 from tenseg.topologies.geometry import find_nodes_on_strings
-from tenseg.topologies.plate import hexagonal_lattice, plate, plate_offset, plate_units
+from tenseg.topologies.plates import hexagonal_lattice, plate, plate_offset, plate_units
 from tenseg.topologies.prism import regular_prism
 from tenseg.topologies.registry import build
 

@@ -11,7 +11,7 @@ import tenseg
 from support import check_counts, residual
 from tenseg.errors import StructureError
 from tenseg.topologies.registry import build
-from tenseg.topologies.tbar import (
+from tenseg.topologies.tbars import (
     constant_width_angles,
     tbar,
     tbar_constant_width,

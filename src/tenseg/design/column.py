@@ -250,7 +250,7 @@ def column_mass_ratios(aspect: float, eps: float, *, p: int = 3, n_max: int | No
 def _column_cases(n: int, p: int, l0: float, w: float, f: float) -> tuple[Any, list[Any]]:
     """The generated column and its prestress case: one vertical string given per unit."""
     from ..statics.forces import solve_member_forces
-    from ..topologies.column import column
+    from ..topologies import column
 
     s = column(n, p, length=l0, width=w)
     fd = prism_design_force_densities(p, f, l0 / n)

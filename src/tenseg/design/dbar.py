@@ -861,7 +861,7 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
                          "bar mass")
     structure = None
     if build and n_used >= 1 and (2 * N) ** n_used <= MAX_BUILD_BARS:
-        from ..topologies.dbar import dbar
+        from ..topologies import dbar
 
         s = dbar(n_used, a, N=N, length=length, f=f)
         cases = _dbar_cases(s, n_used, np.full(n_used, a), N, f)
@@ -910,7 +910,7 @@ def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N
     -------
     DesignCheck
     """
-    from ..topologies.dbar import dbar
+    from ..topologies import dbar
 
     n = check_int("n", n, 1, "order of the D-Bar")
     deg = _check_alpha_deg(alpha_deg)

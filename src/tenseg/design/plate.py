@@ -312,7 +312,7 @@ def _plate_cases(rings: int, topology: str, r: float, l0: float, f: float
                  ) -> tuple[Any, list[Any]]:
     """The generated plate and its prestress case: one vertical string given per prism."""
     from ..statics.forces import solve_member_forces
-    from ..topologies.plate import plate
+    from ..topologies import plate
 
     s = plate(rings, topology=topology, r=r, h=l0)
     n = hexagonal_plate_units(rings)

@@ -1015,7 +1015,7 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
     DesignCheck
     """
     from ..statics.forces import solve_member_forces
-    from ..topologies.tbar import tbar
+    from ..topologies import tbar
     from .sizing import size_members
 
     N = check_radial_count(N)
@@ -1253,7 +1253,7 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
     structure = None
     members = tbar_member_counts(n_used, N)["members"]
     if build and members <= MAX_BUILD_MEMBERS:
-        from ..topologies.tbar import tbar
+        from ..topologies import tbar
         from .sizing import size_members
 
         s = tbar(n_used, alphas, N=N, length=length, f=f)

@@ -3,11 +3,17 @@
 Every generator is registered (see :mod:`tenseg.topologies.registry`) under the
 name the command line uses: ``tenseg generate --list`` shows them all.  Importing
 this package imports every generator module, which is what registers them.
+
+No module here has the name of a function this package exports: the T-Bar,
+D-Bar, column and plate generators live in :mod:`tenseg.topologies.tbars`,
+:mod:`~tenseg.topologies.dbars`, :mod:`~tenseg.topologies.columns` and
+:mod:`~tenseg.topologies.plates`, so that ``tenseg.topologies.tbar`` is the
+function and ``import tenseg.topologies.tbars`` gives the module and its notes.
 """
 
-from .column import column as column
-from .column import column_optimal_units as column_optimal_units
-from .dbar import dbar as dbar
+from .columns import column as column
+from .columns import column_optimal_units as column_optimal_units
+from .dbars import dbar as dbar
 from .geometry import find_nodes_on_strings as find_nodes_on_strings
 from .geometry import merge as merge
 from .geometry import merge_coincident_nodes as merge_coincident_nodes
@@ -23,11 +29,11 @@ from .michell import michell_parameters as michell_parameters
 from .michell import michell_topology as michell_topology
 from .planar import planar_cross as planar_cross
 from .planar import simple_planar as simple_planar
-from .plate import PlateOffset as PlateOffset
-from .plate import hexagonal_lattice as hexagonal_lattice
-from .plate import plate as plate
-from .plate import plate_offset as plate_offset
-from .plate import plate_units as plate_units
+from .plates import PlateOffset as PlateOffset
+from .plates import hexagonal_lattice as hexagonal_lattice
+from .plates import plate as plate
+from .plates import plate_offset as plate_offset
+from .plates import plate_units as plate_units
 from .prism import PrismForceDensities as PrismForceDensities
 from .prism import loaded_prism as loaded_prism
 from .prism import prism_force_densities as prism_force_densities
@@ -53,10 +59,10 @@ from .small import six_bar_ball as six_bar_ball
 from .small import two_bar_unit as two_bar_unit
 from .snelson import snelson_tower as snelson_tower
 from .snelson import snelson_tower_geometry as snelson_tower_geometry
-from .tbar import DEFAULT_ALPHA as DEFAULT_ALPHA
-from .tbar import TBarUnitForces as TBarUnitForces
-from .tbar import constant_width_angles as constant_width_angles
-from .tbar import tbar as tbar
-from .tbar import tbar_constant_width as tbar_constant_width
-from .tbar import tbar_unit_forces as tbar_unit_forces
+from .tbars import DEFAULT_ALPHA as DEFAULT_ALPHA
+from .tbars import TBarUnitForces as TBarUnitForces
+from .tbars import constant_width_angles as constant_width_angles
+from .tbars import tbar as tbar
+from .tbars import tbar_constant_width as tbar_constant_width
+from .tbars import tbar_unit_forces as tbar_unit_forces
 from .tower import prism_tower as prism_tower

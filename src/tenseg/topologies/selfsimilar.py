@@ -34,9 +34,9 @@ from ._compressive import (
     check_positive,
     end_loads,
 )
-from .dbar import dbar_level
+from .dbars import dbar_level
 from .registry import Param, register
-from .tbar import build_tbar, constant_width_angles, tbar_level
+from .tbars import build_tbar, constant_width_angles, tbar_level
 
 __all__ = ["box", "box_optimal_units", "c4t16", "deployable_column", "uss_box", "uss_dbar",
            "uss_tbar"]
@@ -177,7 +177,7 @@ def uss_dbar(n: int = 4, *, length: float = 1.0, width: float = 0.25, f: float =
 
     Each unit spans :math:`L = \ell_0/n` with side nodes on the boundary,
     :math:`\tan\alpha = n w/\ell_0`, and carries the D-Bar forces
-    (:func:`~tenseg.topologies.dbar.dbar`, n = 1):
+    (:func:`~tenseg.topologies.dbar`, n = 1):
     :math:`f(\ell_1) = f(\ell_0)/(2\cos\alpha)`, :math:`t(s_v) = f(\ell_0)\tan\alpha`.
     The stabilising strings (dotted in Fig. 3.25) join the side nodes of
     neighbouring units; without them the units would hinge at the shared
@@ -237,7 +237,7 @@ def deployable_column(n: int = 5, *, length: float = 1.0, width: float = 0.1,
     r"""Deployable column: T-Bar iterations, the last one with D-Bar units (Fig. 3.21).
 
     Example 3.13 (line 2014): levels 1..n-1 follow the constant-width T-Bar
-    rule (3.22) (:func:`~tenseg.topologies.tbar.tbar_constant_width`); level
+    rule (3.22) (:func:`~tenseg.topologies.tbar_constant_width`); level
     n replaces each axial bar of length :math:`\ell_{n-1}` by a D-Bar unit
     with the angle :math:`\alpha_n` of the same rule, so its side nodes lie
     where the T-Bar tips of level n would be.  The default

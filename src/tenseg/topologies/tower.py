@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from ..structure import Structure
 from ..validation import check_int, check_positive
-from .column import column
+from .columns import column
 from .registry import Param, register
 
 __all__ = ["prism_tower"]

@@ -60,7 +60,7 @@ from ._compressive import (
     perpendicular_frames,
 )
 from .registry import Param, register
-from .tbar import DEFAULT_ALPHA, axis_ends
+from .tbars import DEFAULT_ALPHA, axis_ends
 
 __all__ = ["dbar"]
 
