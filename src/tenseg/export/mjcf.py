@@ -1,0 +1,522 @@
+r"""The structure as a MuJoCo model (MJCF XML): rigid rods, one-sided string tendons.
+
+:func:`to_mjcf` writes the rod model of Chapter 5 in MuJoCo's terms, so that a
+tenseg structure can be simulated, controlled or put into a scene with other
+MuJoCo models:
+
+* **bars** are rigid bodies (``b0``, ``b1``, ... in bar order) of uniform mass,
+  the thin rod of (5.11): mass :math:`m`, inertia :math:`J = m\ell^2/12` about
+  the transverse axes and :math:`m(r^2 + r_i^2)/2` about the rod's axis (a
+  body needs a positive definite inertia; the strings act on the axis, so
+  the spin stays zero and the axial value does not change the motion of the
+  nodes).  A free rod has a ``freejoint`` (in the plane: two slide joints and
+  a hinge about z).  A rod with a supported end has slide joints along the
+  directions the node may move and a ball joint (a hinge in the plane) at
+  the node: a pinned end (every coordinate fixed) is a ball joint to the
+  world, an end on a plane (``z`` fixed) two slides and a ball.  A rod fixed
+  at both ends is a body without joints.  A rod with two supported ends
+  otherwise is refused (MuJoCo's joint tree holds one supported end).
+* **nodes** are sites ``n0``, ``n1``, ... at the bar ends, in the world (a
+  node on no bar fixed in every direction), or on a point-mass body ``p<i>``
+  with slide joints along its free directions (a node on no bar that may
+  move).  In a class-k structure (k bars at a node, Sec. 1.4.1) the node's
+  site ``n<i>`` is on the lowest-numbered of its bars; each other bar has a
+  site ``n<i>@b<r>`` joined to it by an equality constraint ``connect`` (a
+  ball joint, soft as MuJoCo's constraints are).
+* **strings** are spatial tendons ``s0``, ``s1``, ... (string order) between
+  the sites of their nodes.  By default each is a linear spring of stiffness
+  :math:`\kappa` with the dead band ``springlength="0 l0"``: MuJoCo's spring
+  force is zero while the length lies in :math:`[0, l^0]`, so the string
+  pulls with :math:`\kappa(\ell - l^0)` when longer than its rest length and
+  never pushes, (5.18).  With ``actuated=True`` the tendons carry no spring
+  and each string's force comes from a general actuator ``a<k>`` whose
+  control is the rest length: force :math:`\kappa(u - \ell) - c\dot\ell`,
+  limited to :math:`(-\infty, 0]` (it pulls only), so that
+  ``data.ctrl[k] = l0`` gives the same string and changing ``data.ctrl`` is
+  a cable motor.
+
+Member data come from the structure's elastic law
+(:attr:`~tenseg.Structure.member_properties`): string stiffnesses (or the
+``stiffness`` option), rest lengths from the force densities through (2.7),
+:math:`l^0 = \ell(1 - \gamma/\kappa)` (:func:`tenseg.rest_length_from_force_density`),
+or the given rest lengths, rod masses (or ``rod_mass``).  A structure with its
+self-stress is then in equilibrium in MuJoCo at its own geometry.  Strings
+are massless (assumption b of Chapter 5).
+
+The model has no gravity unless asked (``gravity=True`` is 9.80665 m/s^2 along
+-z, -y in the plane) and a keyframe ``equilibrium`` (the structure's
+configuration; with ``actuated=True`` also the controls ``l0``).  Rods do not
+collide with each other; they collide with geoms of MuJoCo's default contact
+type that a user adds (a floor).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Callable
+from typing import Any
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from ..errors import StructureError
+from ..structure import Structure, as_structure
+from ..validation import check_choice, check_real
+
+__all__ = ["INTEGRATORS", "STANDARD_GRAVITY", "to_mjcf", "write_mjcf"]
+
+#: Gravitational acceleration of ``gravity=True`` (m/s^2).
+STANDARD_GRAVITY = 9.80665
+
+#: MuJoCo integrators accepted by ``integrator=``.
+INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
+
+#: Steps per period of the fastest string-rod oscillation in the automatic time step.
+_STEPS_PER_PERIOD = 40.0
+_MAX_TIMESTEP = 1e-3
+
+
+def _f(x: Any) -> str:
+    """Numbers as MJCF text, each with repr precision (an exact round trip)."""
+    return " ".join(repr(float(v)) for v in np.ravel(x))
+
+
+# ------------------------------------------------------------------ member data
+def _per_item(value: Any, count: int, name: str, what: str, label: Callable[[int], str],
+              *, allow_zero: bool = False) -> np.ndarray:
+    """One finite positive (or non-negative) value per item, a scalar repeated."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be a number or one number per {what}; "
+                             f"got {value!r}") from None
+    if arr.ndim == 0:
+        arr = np.full(count, float(arr))
+    if arr.shape != (count,):
+        raise StructureError(f"{name} has {arr.size} values; expected one number or {count}, "
+                             f"one per {what}")
+    bad = np.flatnonzero(~np.isfinite(arr) | ((arr < 0) if allow_zero else (arr <= 0)))
+    if bad.size:
+        k = int(bad[0])
+        sign = "non-negative" if allow_zero else "positive"
+        raise StructureError(f"{name} of {label(k)} is {float(arr[k])!r}; it must be finite "
+                             f"and {sign}")
+    return arr
+
+
+def _string_law(s: Structure, stiffness: Any) -> tuple[np.ndarray, np.ndarray]:
+    """(kappa, l0) of every string: the structure's, or ``stiffness`` with l0 from (2.7)."""
+    from ..members import rest_length_from_force_density
+
+    kb, ns = s.n_bars, s.n_strings
+    props = s.member_properties
+
+    def label(j: int) -> str:
+        return s.member_label(kb + j)
+
+    if stiffness is None:
+        kappa = props.stiffness[kb:].copy()
+        miss = np.flatnonzero(~np.isfinite(kappa))
+        if miss.size:
+            raise StructureError(
+                f"stiffness of {label(int(miss[0]))} is unknown ({miss.size} of {ns} strings "
+                "have none); give stiffness=... (N/m; tenseg export --stiffness K), store it "
+                "with with_stiffness(bars=..., strings=...), or give materials and sections")
+    else:
+        kappa = _per_item(stiffness, ns, "stiffness", "string", label)
+    l0 = np.full(ns, np.nan)
+    given = s.rest_length
+    if given is not None:
+        # given rest lengths are the strings' own (a slack string keeps its l0 > l)
+        l0[:] = given[kb:]
+    sigma = np.where(np.isfinite(l0), np.nan, props.force_density[kb:])
+    known = np.isfinite(sigma)
+    if known.any():
+        # Bars are rigid rods here: their entries only fill the arrays of the law's check
+        # (a stiffness above any force density keeps (2.7) quiet for them).
+        sig_b = np.nan_to_num(props.force_density[:kb])
+        full = rest_length_from_force_density(
+            s, force_density=np.r_[sig_b, np.where(known, sigma, 0.0)],
+            stiffness=np.r_[np.abs(sig_b) + 1.0, kappa])
+        l0[known] = full[kb:][known]
+    miss = np.flatnonzero(~np.isfinite(l0))
+    if miss.size:
+        raise StructureError(
+            f"rest length of {label(int(miss[0]))} is unknown ({miss.size} of {ns} strings); "
+            "give the structure its prestress (force densities: tenseg.prestress, then "
+            "with_force_density) or rest lengths (with_rest_length)")
+    return kappa, l0
+
+
+def _rod_masses(s: Structure, rod_mass: Any, moving: np.ndarray) -> np.ndarray:
+    kb = s.n_bars
+    if rod_mass is not None:
+        return _per_item(rod_mass, kb, "rod_mass", "bar", s.member_label)
+    mass = s.member_properties.mass[:kb].copy()
+    bad = np.flatnonzero(moving & ~(mass > 0))
+    if bad.size:
+        k = int(bad[0])
+        state = "unknown" if not np.isfinite(mass[k]) else f"{float(mass[k]):g} kg"
+        raise StructureError(
+            f"mass of {s.member_label(k)} is {state}: a rod needs a mass > 0; give "
+            "rod_mass=... (kg; tenseg export --rod-mass M), store masses with with_mass, or "
+            "give materials and sections (rho A l)")
+    return np.where(mass > 0, mass, 0.0)
+
+
+def _point_masses(s: Structure, point_mass: Any, nodes: np.ndarray) -> np.ndarray:
+    """Masses of the moving nodes on no bar: given, else half the mass of their strings."""
+    if nodes.size == 0:
+        return np.zeros(0)
+    label = s.topology.node_label
+    if point_mass is not None:
+        return _per_item(point_mass, nodes.size, "point_mass", "node on no bar",
+                         lambda k: label(int(nodes[k])))
+    kb = s.n_bars
+    ms = s.member_properties.mass[kb:]
+    strings = s.strings
+    half = 0.5 * (np.bincount(strings[:, 0], weights=np.nan_to_num(ms), minlength=s.n_nodes)
+                  + np.bincount(strings[:, 1], weights=np.nan_to_num(ms), minlength=s.n_nodes))
+    unknown = np.zeros(s.n_nodes, dtype=bool)
+    unknown[strings[~np.isfinite(ms)].ravel()] = True
+    bad = np.flatnonzero(unknown[nodes] | ~(half[nodes] > 0))
+    if bad.size:
+        i = int(nodes[bad[0]])
+        raise StructureError(
+            f"{label(i)} is on no bar and may move, but has no mass (half the mass of its "
+            "strings, which are massless or of unknown mass): give point_mass=... (kg; "
+            "tenseg export --point-mass M), string masses (with_mass), or fix the node")
+    return half[nodes]
+
+
+# ------------------------------------------------------------------ supports
+def _fixed_directions(s: Structure) -> dict[int, np.ndarray]:
+    """Orthonormal fixed directions (rows, d columns) of every supported node."""
+    d = s.dim
+    parts: dict[int, list[np.ndarray]] = {}
+    mask = s.supports
+    for i in np.flatnonzero(mask.any(axis=0)).tolist():
+        parts.setdefault(i, []).append(np.eye(d)[mask[:, i]])
+    for roller in s.rollers:
+        parts.setdefault(roller.node, []).append(roller.fixed)
+    out: dict[int, np.ndarray] = {}
+    for i, rows in parts.items():
+        _, sv, Vt = np.linalg.svd(np.vstack(rows))
+        out[i] = Vt[: int(np.count_nonzero(sv > 1e-12 * sv[0]))]
+    return out
+
+
+def _free_directions(D: np.ndarray | None, d: int) -> np.ndarray:
+    """Orthonormal directions (rows, padded to 3-D) along which a node may move."""
+    if D is None or D.shape[0] == 0:
+        E = np.eye(d)
+    elif D.shape[0] == d:
+        E = np.zeros((0, d))
+    else:
+        _, _, Vt = np.linalg.svd(D)
+        E = Vt[D.shape[0]:]
+        # axis-aligned supports give axis-aligned slides (clean numbers in the file)
+        E[np.abs(E) < 1e-15] = 0.0
+    out = np.zeros((E.shape[0], 3))
+    out[:, :d] = E
+    return out
+
+
+def _gravity(gravity: Any, d: int) -> np.ndarray:
+    if gravity is None or gravity is False:
+        return np.zeros(3)
+    down = np.zeros(3)
+    down[d - 1] = -1.0
+    if gravity is True:
+        return STANDARD_GRAVITY * down
+    if np.ndim(gravity) == 0:
+        return check_real("gravity", gravity, low=0.0,
+                          hint="magnitude in m/s^2, pointing along -z (-y in the plane)") * down
+    try:
+        v = np.array(gravity, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        v = np.zeros(0)
+    if v.shape != (d,) or not np.isfinite(v).all():
+        raise StructureError(f"gravity must be False, True, a magnitude or a finite vector of "
+                             f"{d} numbers (m/s^2); got {gravity!r}")
+    out = np.zeros(3)
+    out[:d] = v
+    return out
+
+
+# ------------------------------------------------------------------ the model
+def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None,
+            point_mass: Any = None, damping: Any = 0.0, gravity: Any = False,
+            timestep: float | None = None, integrator: str = "RK4", actuated: bool = False,
+            radius: float | None = None, model_name: str = "tenseg") -> str:
+    r"""The structure as MJCF text for MuJoCo (see the module notes for the model).
+
+    Parameters
+    ----------
+    structure : Structure
+        Class 1 or class k (shared nodes become ``connect`` constraints), 2-D
+        (in the plane z = 0, with planar joints) or 3-D.
+    stiffness : float or array_like (strings,), optional
+        String stiffness :math:`\kappa` (N/m); default the structure's.  The
+        rest lengths then follow from the force densities, (2.7).
+    rod_mass : float or array_like (bars,), optional
+        Rod masses (kg); default the structure's (given, or :math:`\rho A\ell`).
+    point_mass : float or array_like, optional
+        Mass (kg) of every node on no bar that may move, one value or one per
+        such node (in node order); default half the mass of its strings.
+    damping : float or array_like (strings,)
+        String damping c (N s/m).  MuJoCo's tendon damping acts whether the
+        string is taut or slack; with ``actuated=True`` it is part of the
+        actuator force and pulls only.
+    gravity : bool, float or array_like (d,)
+        False (default): none; True: 9.80665 m/s^2 along -z (-y in the plane);
+        a magnitude along that direction; or a vector.
+    timestep : float, optional
+        MuJoCo's time step (s).  Default: 1/40 of the period of the fastest
+        string-rod oscillation (:math:`2\pi\sqrt{m_e/k_n}` with the
+        effective mass :math:`m/4` of a rod end, the point masses, and the
+        summed string stiffness :math:`k_n` at each node), at most 1e-3 s.
+    integrator : {"RK4", "Euler", "implicit", "implicitfast"}
+    actuated : bool
+        Strings as actuators whose controls are the rest lengths (see the
+        module notes); default passive dead-band springs.
+    radius : float, optional
+        Capsule radius of the rods (m), for pictures and contacts with added
+        geoms; default the bars' section radius, else 1/50 of the longest bar.
+    model_name : str
+
+    Returns
+    -------
+    str
+        The MJCF document.  Load it with ``mujoco.MjModel.from_xml_string``.
+
+    Raises
+    ------
+    StructureError
+        Missing data (a string without stiffness or rest length, a rod
+        without mass, a movable node on no bar without mass), a rod with two
+        supported ends that are not both fixed, bad options.
+
+    Examples
+    --------
+    >>> from tenseg.topologies import regular_prism
+    >>> xml = to_mjcf(regular_prism(3), stiffness=100.0, rod_mass=1.0)
+    >>> xml.count("<freejoint/>"), xml.count("<spatial ")
+    (3, 9)
+    """
+    s = as_structure(structure)
+    integrator = check_choice("integrator", integrator, INTEGRATORS)
+    if not isinstance(actuated, bool | np.bool_):
+        raise StructureError(f"actuated must be True or False; got {actuated!r}")
+    if not isinstance(model_name, str):
+        raise StructureError(f"model_name must be text; got {model_name!r}")
+    d, n, kb, ns = s.dim, s.n_nodes, s.n_bars, s.n_strings
+    grav = _gravity(gravity, d)
+    kappa, l0 = _string_law(s, stiffness) if ns else (np.zeros(0), np.zeros(0))
+    c = (_per_item(damping, ns, "damping", "string",
+                   lambda j: s.member_label(kb + j), allow_zero=True)
+         if ns else np.zeros(0))
+    fixed = _fixed_directions(s)
+    full = np.array([i in fixed and fixed[i].shape[0] == d for i in range(n)], dtype=bool)
+    bars = s.bars
+    still = full[bars[:, 0]] & full[bars[:, 1]] if kb else np.zeros(0, dtype=bool)
+    mass = _rod_masses(s, rod_mass, ~still)
+    # the node's site is on its lowest-numbered bar; other bars connect to it
+    owner = np.full(n, kb, dtype=np.intp)
+    np.minimum.at(owner, bars.ravel(), np.repeat(np.arange(kb), 2))
+    on_bar = owner < kb
+    loose = np.flatnonzero(~on_bar & ~full)
+    pm = _point_masses(s, point_mass, loose)
+
+    P = np.zeros((3, n))
+    P[:d] = s.nodes
+    vec = P[:, bars[:, 1]] - P[:, bars[:, 0]] if kb else np.zeros((3, 0))
+    length = np.linalg.norm(vec, axis=0)
+    centre = 0.5 * (P[:, bars[:, 0]] + P[:, bars[:, 1]]) if kb else np.zeros((3, 0))
+    sections = s.sections
+    if radius is None:
+        r_show = (sections.radius[:kb].copy() if sections is not None
+                  else np.full(kb, 0.02 * float(length.max(initial=1.0))))
+    else:
+        r_show = np.full(kb, check_real("radius", radius, low=0.0, low_open=True,
+                                        hint="capsule radius of the rods, m"))
+    r_in = sections.inner_radius[:kb] if sections is not None else np.zeros(kb)
+    r_axial = sections.radius[:kb] if sections is not None else r_show
+    J = mass * length**2 / 12.0
+    # a thin rod's axial inertia, kept below J: MuJoCo checks the triangle inequality
+    # J + J >= J_a of the principal moments, which a short thick section would break
+    Ja = np.minimum(0.5 * mass * (r_axial**2 + r_in**2), J)
+    u = vec / np.where(length > 0, length, 1.0)
+    site_size = float(np.median(r_show)) if kb else 0.02 * float(np.ptp(P, axis=1).max() or 1.0)
+
+    if timestep is None:
+        dt = _auto_timestep(s, kappa, mass, still, loose, pm)
+    else:
+        dt = check_real("timestep", timestep, low=0.0, low_open=True,
+                        hint="MuJoCo's time step, s")
+
+    out = [f"<mujoco model={quoteattr(model_name)}>",
+           '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
+           f'  <option timestep="{_f(dt)}" integrator="{integrator}" gravity="{_f(grav)}"/>',
+           "  <visual>",
+           f'    <scale forcewidth="{_f(site_size)}" contactwidth="{_f(site_size)}"/>',
+           "  </visual>",
+           "  <default>",
+           f'    <site size="{_f(site_size)}" rgba="0.2 0.2 0.2 1"/>',
+           "  </default>",
+           "  <worldbody>",
+           '    <site name="world" pos="0 0 0" size="1e-9" rgba="0 0 0 0"/>']
+    for i in np.flatnonzero(~on_bar & full).tolist():
+        out.append(f'    <site name="n{i}" pos="{_f(P[:, i])}"/>')
+    equality: list[str] = []
+    for r in range(kb):
+        out += _rod_body(r, bars[r], owner, fixed, full, d, P, centre[:, r], u[:, r],
+                         length[r], mass[r], J[r], Ja[r], r_show[r], bool(still[r]), s,
+                         equality)
+    for i, m_i in zip(loose.tolist(), pm.tolist(), strict=True):
+        E = _free_directions(fixed.get(i), d)
+        inertia = 0.4 * m_i * site_size**2
+        out += [f'    <body name="p{i}" pos="{_f(P[:, i])}">',
+                *(f'      <joint name="p{i}.slide{a}" type="slide" axis="{_f(e)}"/>'
+                  for a, e in enumerate(E)),
+                f'      <inertial pos="0 0 0" mass="{_f(m_i)}" '
+                f'diaginertia="{_f(inertia)} {_f(inertia)} {_f(inertia)}"/>',
+                f'      <geom type="sphere" size="{_f(site_size)}" contype="2" conaffinity="1" '
+                'rgba="0.2 0.2 0.2 1"/>',
+                f'      <site name="n{i}"/>',
+                "    </body>"]
+    out.append("  </worldbody>")
+    if equality:
+        # the stiffest time constant MuJoCo's solver takes at this step (2 dt): joints that
+        # give a hundred times less than with the default 0.02 s
+        out += ["  <equality>",
+                *(e.replace("<connect ", f'<connect solref="{_f(2 * dt)} 1" ') for e in equality),
+                "  </equality>"]
+    if ns:
+        width = (float(np.median(sections.radius[kb:])) if sections is not None
+                 else 0.3 * site_size)
+        out.append("  <tendon>")
+        for j, (a, b) in enumerate(s.strings.tolist()):
+            law = ("" if actuated else
+                   f' stiffness="{_f(kappa[j])}" damping="{_f(c[j])}" springlength="0 {_f(l0[j])}"')
+            out += [f'    <spatial name="s{j}"{law} width="{_f(width)}" rgba="0.8 0.2 0.2 1">',
+                    f'      <site site="n{a}"/>', f'      <site site="n{b}"/>', "    </spatial>"]
+        out.append("  </tendon>")
+    loaded = _loaded_nodes(s, ~full)
+    if (actuated and ns) or loaded.size:
+        out.append("  <actuator>")
+        if actuated:
+            for j in range(ns):
+                # force = kappa (u - l) - c ldot: the string of (5.18) with rest length
+                # u = ctrl; the force range keeps it pulling only
+                out.append(f'    <general name="a{j}" tendon="s{j}" gainprm="{_f(kappa[j])}" '
+                           f'biastype="affine" biasprm="0 {_f(-kappa[j])} {_f(-c[j])}" '
+                           'forcelimited="true" forcerange="-inf 0"/>')
+        W = np.zeros((3, n))
+        W[:d] = s.loads if s.loads is not None else 0.0
+        for i in loaded.tolist():
+            # a constant force: no gain, a bias of 1 times the gear, the load in the frame of
+            # the world site (refsite), whatever the control
+            out.append(f'    <general name="load{i}" site="n{i}" refsite="world" '
+                       f'gear="{_f(W[:, i])} 0 0 0" gainprm="0" biastype="affine" '
+                       'biasprm="1 0 0"/>')
+        out.append("  </actuator>")
+    ctrl = np.r_[l0, np.zeros(loaded.size)] if actuated else np.zeros(0)
+    key = f' ctrl="{_f(ctrl)}"' if ctrl.size else ""
+    out += ["  <keyframe>", f'    <key name="equilibrium"{key}/>', "  </keyframe>",
+            "</mujoco>"]
+    return "\n".join(out) + "\n"
+
+
+def _rod_body(r: int, ends: np.ndarray, owner: np.ndarray, fixed: dict[int, np.ndarray],
+              full: np.ndarray, d: int, P: np.ndarray, centre: np.ndarray, u: np.ndarray,
+              length: float, mass: float, J: float, Ja: float, radius: float, still: bool,
+              s: Structure, equality: list[str]) -> list[str]:
+    """The body of rod r: joints for its supports, inertia, capsule and end sites."""
+    i, j = (int(e) for e in ends)
+    own = [e for e in (i, j) if owner[e] == r]
+    held = [e for e in own if e in fixed]
+    joints: list[str] = []
+    if still:
+        pass  # both ends fixed in every direction: a body without joints
+    elif len(held) == 2:
+        raise StructureError(
+            f"{s.member_label(r)} has supports at both nodes {[i, j]} and they are not both "
+            "fixed in every direction: MuJoCo's joints hold one supported end per rod; fix "
+            "both ends (xyz) or free one")
+    elif held:
+        e = held[0]
+        for a, axis in enumerate(_free_directions(fixed[e], d)):
+            joints.append(f'      <joint name="b{r}.slide{a}" type="slide" axis="{_f(axis)}"/>')
+        at = _f(P[:, e] - centre)
+        joints.append(f'      <joint name="b{r}.ball" type="ball" pos="{at}"/>' if d == 3 else
+                      f'      <joint name="b{r}.hinge" type="hinge" axis="0 0 1" pos="{at}"/>')
+    elif d == 3:
+        joints.append("      <freejoint/>")
+    else:
+        joints += [f'      <joint name="b{r}.x" type="slide" axis="1 0 0"/>',
+                   f'      <joint name="b{r}.y" type="slide" axis="0 1 0"/>',
+                   f'      <joint name="b{r}.hinge" type="hinge" axis="0 0 1"/>']
+    # thin-rod inertia in the world-aligned body frame: J (I - u u^T) + J_a u u^T
+    inertia = J * (np.eye(3) - np.outer(u, u)) + Ja * np.outer(u, u)
+    fi = inertia[[0, 1, 2, 0, 0, 1], [0, 1, 2, 1, 2, 2]]
+    lines = [f'    <body name="b{r}" pos="{_f(centre)}">', *joints,
+             f'      <inertial pos="0 0 0" mass="{_f(mass)}" fullinertia="{_f(fi)}"/>',
+             f'      <geom type="capsule" size="{_f(radius)}" fromto="{_f(-0.5 * length * u)} '
+             f'{_f(0.5 * length * u)}" contype="2" conaffinity="1" rgba="0.3 0.4 0.8 1"/>']
+    for e in (i, j):
+        pos = _f(P[:, e] - centre)
+        if owner[e] == r:
+            lines.append(f'      <site name="n{e}" pos="{pos}"/>')
+        else:
+            lines.append(f'      <site name="n{e}@b{r}" pos="{pos}"/>')
+            equality.append(f'    <connect name="n{e}@b{r}" site1="n{e}@b{r}" site2="n{e}"/>')
+    lines.append("    </body>")
+    return lines
+
+
+def _loaded_nodes(s: Structure, movable: np.ndarray) -> np.ndarray:
+    """Nodes with a nonzero load that can move (a fixed node's load goes to its support)."""
+    if s.loads is None:
+        return np.zeros(0, dtype=np.intp)
+    return np.flatnonzero(np.any(s.loads != 0, axis=0) & movable)
+
+
+def _auto_timestep(s: Structure, kappa: np.ndarray, mass: np.ndarray, still: np.ndarray,
+                   loose: np.ndarray, pm: np.ndarray) -> float:
+    """1/40 of the shortest period sqrt(m_e / k_n), at most 1e-3 s (see :func:`to_mjcf`)."""
+    n = s.n_nodes
+    if kappa.size == 0:
+        return _MAX_TIMESTEP
+    strings = s.strings
+    k_node = (np.bincount(strings[:, 0], weights=kappa, minlength=n)
+              + np.bincount(strings[:, 1], weights=kappa, minlength=n))
+    m_eff = np.full(n, np.inf)
+    bars = s.bars
+    moving = np.flatnonzero(~still)
+    # a free rod's end moves as a mass m/4 (translation m and rotation J = m l^2/12)
+    np.minimum.at(m_eff, bars[moving].ravel(), np.repeat(0.25 * mass[moving], 2))
+    m_eff[loose] = pm
+    with np.errstate(divide="ignore"):
+        omega2 = np.where(np.isfinite(m_eff) & (m_eff > 0), k_node / m_eff, 0.0)
+    top = float(omega2.max(initial=0.0))
+    if top <= 0:
+        return _MAX_TIMESTEP
+    period = 2.0 * math.pi / math.sqrt(top)
+    return min(_MAX_TIMESTEP, float(f"{period / _STEPS_PER_PERIOD:.2g}"))
+
+
+def write_mjcf(structure: Structure, path: str | os.PathLike[str], **options: Any) -> None:
+    """Write :func:`to_mjcf` of the structure (with ``options``) to ``path``, atomically.
+
+    Raises
+    ------
+    StructureError
+        As :func:`to_mjcf`.
+    tenseg.errors.OutputError
+        When the file cannot be written.
+    """
+    from ..io.atomic import atomic_write
+
+    atomic_write(path, to_mjcf(structure, **options).encode())
