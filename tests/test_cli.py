@@ -10,9 +10,12 @@ from tenseg.cli import main, parse_generator_args
 from tenseg.errors import StructureError
 from tenseg.io import load
 
-REQUIRED = {"dim", "nodes", "bars", "strings", "class_k", "rank", "self_stress", "mechanisms",
-            "rigid_modes", "prestress_feasible", "force_density",
-            "lowest_elastic_eigenvalues", "stable"}
+REQUIRED = {"dim", "nodes", "bars", "strings", "class_k", "rank", "self_stress_count",
+            "mechanism_count", "rigid_mode_count", "internal_mechanism_count",
+            "isolated_node_count", "prestress_feasible", "prestress_used", "force_density",
+            "sign_status", "stiffness", "lowest_elastic_eigenvalues", "stiffness_verdict",
+            "stable", "verdict", "load_case", "member_forces", "displacements", "reactions",
+            "warnings"}
 
 
 @pytest.fixture
@@ -27,12 +30,16 @@ def test_analyze_builtin_json(runner):
     assert REQUIRED <= set(out)
     assert (out["dim"], out["nodes"], out["bars"], out["strings"]) == (2, 4, 2, 4)
     # Example 2.1: one self-stress state, three rigid mechanisms (Maxwell-Calladine 8 - 5)
-    assert (out["rank"], out["self_stress"], out["mechanisms"], out["rigid_modes"]) == (5, 1, 3, 3)
+    assert (out["rank"], out["self_stress_count"], out["mechanism_count"],
+            out["rigid_mode_count"]) == (5, 1, 3, 3)
     assert out["prestress_feasible"] is True
-    # the generator's self-stress, scaled to 0.1 N/m against the unit stiffness
-    np.testing.assert_allclose(out["force_density"], [-0.1, -0.1, 0.1, 0.1, 0.1, 0.1])
-    assert "as given in the structure, scaled by 0.1" in out["force_density_source"]
-    assert out["stable"] is True
+    # the generator's own self-stress, exactly as given (gamma = 1, lambda = 1): no rescaling
+    np.testing.assert_array_equal(out["force_density"], [-1, -1, 1, 1, 1, 1])
+    assert out["force_density_source"] == "as given in the structure"
+    assert (out["prestress_used"], out["sign_status"]) == ("given", "strict")
+    # no stiffness given: kappa = 10 max|sigma| for every member, said so
+    assert out["stiffness"] == [10.0] * 6 and out["stiffness_used"] == "default"
+    assert out["stable"] is True and out["warnings"] == [] and out["load_case"] == "none"
 
 
 def test_analyze_computes_prestress_when_none_given(runner, tmp_path):
@@ -46,10 +53,16 @@ def test_analyze_computes_prestress_when_none_given(runner, tmp_path):
     assert out["prestress_feasible"] and out["stable"]
     fd = np.array(out["force_density"])
     np.testing.assert_allclose(fd / fd[2], [-1, -1, 1, 1, 1, 1], rtol=1e-9)
-    assert "scaled" in out["force_density_source"]
-    assert "unit axial stiffness" in out["stiffness_source"]
-    # with kappa = 1 and gamma = 0.1, Example 2.11 gives min 2 (kappa_S - gamma) = 1.8
-    assert out["lowest_elastic_eigenvalues"][0] == pytest.approx(1.8, rel=1e-9)
+    assert out["prestress_used"] == "lp" and "prestress LP" in out["force_density_source"]
+    gamma = fd[2]
+    # kappa = 10 max|sigma| = 10 gamma; Example 2.11: min 2 (kappa_S - gamma) = 18 gamma
+    assert out["stiffness_used"] == "default"
+    assert out["lowest_elastic_eigenvalues"][0] == pytest.approx(18 * gamma, rel=1e-9)
+    # with --stiffness 5: 2 (5 - gamma)
+    out = json.loads(runner.invoke(main, ["analyze", str(path), "--json", "--stiffness",
+                                          "5"]).output)
+    assert out["stiffness"] == [5.0] * 6 and out["stiffness_used"] == "option"
+    assert out["lowest_elastic_eigenvalues"][0] == pytest.approx(2 * (5 - gamma), rel=1e-9)
     text = runner.invoke(main, ["analyze", str(path)]).output
     assert "self-stress states  1" in text and "stable" in text
 
@@ -59,7 +72,7 @@ def test_analyze_with_parameters(runner):
     assert res.exit_code == 0, res.output
     out = json.loads(res.output)
     assert (out["nodes"], out["bars"], out["class_k"]) == (16, 12, 2)
-    assert out["self_stress"] == 3
+    assert out["self_stress_count"] == 3
 
 
 def test_analyze_errors(runner, tmp_path):

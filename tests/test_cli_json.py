@@ -81,7 +81,8 @@ def test_analyze_json_of_a_structure_with_an_internal_mechanism(tmp_path: Path):
     path = tmp_path / "square.json"
     tenseg.save(_square_mechanism(), path)
     out = analyze_json(str(path))
-    assert (out["self_stress"], out["mechanisms"], out["internal_mechanisms"]) == (0, 4, 1)
+    assert (out["self_stress_count"], out["mechanism_count"],
+            out["internal_mechanism_count"]) == (0, 4, 1)
     assert out["prestress_feasible"] is False and out["force_density"] is None
     assert out["verdict"] == "infinitesimal mechanism" and out["stable"] is False
     assert "s = 0 self-stress states" in out["prestress_message"]

@@ -2,7 +2,9 @@
 
 ::
 
-    tenseg analyze TARGET [--json] [--modes K] [--PARAM VALUE ...]
+    tenseg [--debug] COMMAND ...
+    tenseg analyze TARGET [--json] [--modes K] [--prestress given|lp] [--stiffness KAPPA]
+                          [--report FILE.html] [--PARAM VALUE ...]
     tenseg generate NAME [--PARAM VALUE ...] -o FILE
     tenseg generate --list
     tenseg draw TARGET -o FILE.png [--PARAM VALUE ...]
@@ -10,27 +12,42 @@
     tenseg simulate TARGET [--t T] [--dt DT] [--gravity] [--damping C] [--perturb EPS] [--json]
 
 TARGET is a structure file (JSON, YAML, or the MATLAB tools' .mat / JSON) or
-the name of a built-in generator (``tenseg generate --list``).  Generator
-parameters use the book's symbols: ``--p 5``, ``--n 3``, ``--alpha-deg 30``;
-a flag such as ``--diagonal`` takes no value.
+the name of a built-in generator (``tenseg generate --list``).  A built-in's
+name is its Python function's (``regular-prism`` is
+:func:`tenseg.topologies.regular_prism`); the short names (``prism``,
+``tower``, ``cross``, ``ball``, ...) are aliases.  Generator parameters use the
+book's symbols: ``--p 5``, ``--n 3``, ``--alpha-deg 30``; a flag such as
+``--diagonal`` takes no value.
+
+Errors are one line on stderr, ``error: ...``, exit status 2; ``tenseg --debug
+COMMAND`` shows the traceback instead.  Progress bars go to stderr, only on a
+terminal and never with ``--json``.
 """
 
 from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Sequence
-from typing import Any, ClassVar
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any, ClassVar, NoReturn
 
 import click
 
 from .errors import TensegError
 from .structure import Structure
 
-__all__ = ["main", "parse_generator_args", "resolve_target"]
+if TYPE_CHECKING:
+    from .topologies.registry import Registry
+
+__all__ = ["fail", "generator_help_epilog", "main", "parse_generator_args", "progress_stages",
+           "resolve_target"]
+
+#: File extensions the structure files can have (the format follows from them).
+STRUCTURE_SUFFIXES = (".json", ".yaml", ".yml", ".mat")
 
 
-def _generators() -> dict[str, Any]:
+def _generators() -> Registry:
     from . import topologies
 
     return topologies.GENERATORS
@@ -43,9 +60,11 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
     missing value or a value of the wrong type, naming the option.
     """
     from .errors import StructureError
+    from .topologies.registry import PARAM_ALIASES
 
     gen = _generators()[name]
     params = {p.cli: p for p in gen.params}
+    aliases = PARAM_ALIASES.get(gen.name, {})
     values: dict[str, Any] = {}
     args = list(args)
     i = 0
@@ -54,6 +73,7 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
         if not tok.startswith("--"):
             raise StructureError(f"unexpected argument {tok!r}; parameters look like --p 5")
         key, _, inline = tok[2:].partition("=")
+        key = aliases.get(key, key)
         if key not in params:
             allowed = ", ".join("--" + p for p in params) or "none"
             raise StructureError(f"{name} has no parameter --{key}; its parameters: {allowed}")
@@ -100,7 +120,9 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
         return load(target), os.path.basename(target)
     if target in gens:
         values = parse_generator_args(target, args)
-        shown = " ".join(f"--{k.replace('_', '-')} {v}" for k, v in values.items())
+        # the command line as typed: a flag has no value ("prism --diagonal")
+        shown = " ".join(f"--{k.replace('_', '-')}" + ("" if v is True else f" {v}")
+                         for k, v in values.items())
         label = target + (" " + shown if shown else "")
         try:
             return gens[target](**values), label
@@ -124,8 +146,81 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
     )
 
 
+def check_structure_suffix(path: str, option: str = "-o") -> None:
+    """A one-line error for a structure file name whose extension gives no format."""
+    from .errors import FileFormatError
+
+    suffix = os.path.splitext(path)[1].lower()
+    if suffix not in STRUCTURE_SUFFIXES:
+        raise FileFormatError(
+            f"{option} {path}: cannot tell the file format from the extension "
+            f"{suffix or '(none)'!r}; give the file a .json, .yaml, .yml or .mat extension")
+
+
+def generator_help_epilog() -> str:
+    """The built-in structures and their parameters, for the end of a command's ``--help``.
+
+    Each line is kept as it is by click (``\\b`` paragraphs): the name, its
+    aliases, and its ``--PARAM`` options with their units.
+    """
+    gens = _generators()
+    lines = ["\b", "Built-in structures (TARGET; parameters as --PARAM VALUE, "
+             "see tenseg generate --list):"]
+    for name in sorted(gens):
+        gen = gens[name]
+        also = gens.aliases_of(name)
+        params = " ".join(f"--{p.cli}" for p in gen.params) or "(no parameters)"
+        alias = f" (also {', '.join(also)})" if also else ""
+        lines.append(f"  {name}{alias}: {params}")
+    return "\n".join(lines)
+
+
+@contextmanager
+def progress_stages(label: str, stages: Sequence[str], *, enabled: bool | None = None
+                    ) -> Iterator[Callable[[str], None]]:
+    """A rich progress bar over named stages on stderr; yields the ``stage(name)`` callback.
+
+    ``enabled``: None (default) draws it only when stderr is a terminal;
+    the bar disappears when the work is done, so a terminal keeps only the result.
+    """
+    if enabled is None:
+        enabled = bool(getattr(sys.stderr, "isatty", lambda: False)())
+    if not enabled:
+        yield lambda name: None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    done = {"n": 0}
+    with Progress(TextColumn(f"{label}: [progress.description]{{task.description}}"),
+                  BarColumn(), TextColumn("{task.completed}/{task.total}"),
+                  TimeElapsedColumn(), console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task(stages[0] if stages else "", total=len(stages))
+
+        def stage(name: str) -> None:
+            if name in stages:
+                done["n"] = stages.index(name)
+            bar.update(task, description=name, completed=done["n"])
+
+        yield stage
+        bar.update(task, completed=len(stages))
+
+
 _EXTRA = {"ignore_unknown_options": True, "allow_extra_args": True,
           "help_option_names": ["-h", "--help"]}
+
+
+class BuiltinsHelpCommand(click.Command):
+    """A command whose ``--help`` ends with the built-in structures and their parameters.
+
+    The list (:func:`generator_help_epilog`) is built only when the help is
+    shown, so that starting the command line does not import the generators.
+    """
+
+    def format_epilog(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        super().format_epilog(ctx, formatter)
+        formatter.write_paragraph()
+        formatter.write_text(generator_help_epilog())
 
 
 class _Commands(click.Group):
@@ -181,69 +276,187 @@ def _silence_stdout() -> None:
 
 @click.group(cls=_Commands, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="tenseg")
-def main() -> None:
-    """tenseg: tensegrity structures after Skelton and de Oliveira (2009)."""
+@click.option("--debug", is_flag=True,
+              help="Show the full traceback of an error instead of the one-line message.")
+@click.pass_context
+def main(ctx: click.Context, debug: bool) -> None:
+    """tenseg: tensegrity structures after Skelton and de Oliveira (2009).
+
+    SI units throughout: lengths in m, forces in N, force densities and
+    stiffnesses in N/m, angles in degrees on the command line.  Every command
+    takes -h/--help.
+
+    \b
+    Examples:
+      tenseg analyze prism --p 5
+      tenseg analyze tbar --stiffness 1e4 --json
+      tenseg generate --list
+      tenseg --debug analyze my_structure.json
+    """
+    ctx.ensure_object(dict)
+    ctx.obj["debug"] = debug
 
 
-def _fail(exc: Exception) -> None:
+def _debugging() -> bool:
+    ctx = click.get_current_context(silent=True)
+    if ctx is None:
+        return False
+    root = ctx.find_root()
+    return bool(isinstance(root.obj, dict) and root.obj.get("debug"))
+
+
+def fail(exc: Exception) -> NoReturn:
+    """End a command on an error: ``error: ...`` on stderr and exit status 2.
+
+    Under ``tenseg --debug`` the exception is raised again instead, so that
+    its traceback shows.  Call it inside the ``except`` block that caught it.
+    """
+    if _debugging():
+        raise exc
     click.echo(f"error: {exc}", err=True)
     sys.exit(2)
 
 
-@main.command(context_settings=_EXTRA)
+
+_ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stability", "loads")
+
+
+def _positive_stiffness(ctx: click.Context, param: click.Parameter, value: str | None
+                        ) -> float | None:
+    if value is None:
+        return None
+    try:
+        kappa = float(value)
+    except ValueError:
+        kappa = float("nan")
+    if not (kappa > 0 and kappa < float("inf")):
+        fail_usage(f"--stiffness must be a positive number of N/m (the member stiffness kappa "
+                   f"of (2.6)); got {value!r}")
+    return kappa
+
+
+def fail_usage(message: str) -> NoReturn:
+    """A usage error: one line ``error: ...``, exit status 2 (a traceback under --debug)."""
+    fail(click.UsageError(message))
+
+
+@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
 @click.argument("target")
-@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object (no progress bar).")
 @click.option("--modes", default=6, show_default=True, type=click.IntRange(1, 200),
-              help="How many of the lowest elastic eigenvalues to report.")
+              help="How many of the lowest elastic eigenvalues (N/m) to report.")
+@click.option("--prestress", type=click.Choice(["given", "lp"]), default=None,
+              help="Force densities to analyse: the structure's own (given; the default when "
+                   "it has some) or the prestress LP's (lp; the default otherwise).")
+@click.option("--stiffness", metavar="KAPPA", callback=_positive_stiffness, default=None,
+              help="Member stiffness kappa (N/m, sigma = kappa (1 - l0/l), eq. 2.6) for every "
+                   "member without one [default: the structure's, else 10 x the largest "
+                   "|sigma|].")
+@click.option("--report", "report_path", type=click.Path(), default=None, metavar="FILE.html",
+              help="Also write the analysis as an HTML page with the interactive structure.")
 @click.pass_context
-def analyze(ctx: click.Context, target: str, as_json: bool, modes: int) -> None:
-    """Analyse TARGET (a file or a built-in name) with the statics of Chapter 2."""
+def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestress: str | None,
+            stiffness: float | None, report_path: str | None) -> None:
+    """Analyse TARGET (a file or a built-in name) with the statics of Chapter 2.
+
+    Prints the counts (rank, self-stress states, mechanisms), the prestress
+    and the sign check of the force densities used, the stability verdict
+    with the lowest elastic eigenvalues, and for a loaded structure the
+    displacements (m), support reactions (N) and member forces (N).  Geometry
+    that looks wrong (coincident or isolated nodes, separate parts, bars
+    passing through each other) is listed under Warnings.
+
+    \b
+    Examples:
+      tenseg analyze prism --p 5
+      tenseg analyze tbar --stiffness 1e4
+      tenseg analyze structure.json --prestress lp --json
+      tenseg analyze prism --report prism.html
+    """
     from .report import analyze as run
 
     try:
         structure, label = resolve_target(target, ctx.args)
-        report = run(structure, name=label, n_modes=modes)
+        with progress_stages(f"analyze {label}", _ANALYZE_STAGES,
+                             enabled=False if as_json else None) as stage:
+            report = run(structure, name=label, n_modes=modes, prestress=prestress,
+                         stiffness=stiffness, progress=stage)
     except TensegError as exc:
-        _fail(exc)
-        return
+        fail(exc)
     if as_json:
         click.echo(report.to_json())  # strict JSON: NaN and infinity become null
+    elif _stdout_is_terminal():
+        from rich.console import Console
+
+        console = Console(highlight=False)
+        for part in report.renderables(fancy=True):
+            console.print(part)
     else:
         click.echo(report.to_text())
+    if report_path is not None:
+        try:
+            from .view.page import write_report
+
+            write_report(structure, report, report_path, title=label)
+        except TensegError as exc:
+            fail(exc)
+        click.echo(f"wrote {report_path}", err=True)
+
+
+def _stdout_is_terminal() -> bool:
+    return bool(getattr(sys.stdout, "isatty", lambda: False)())
 
 
 def _list_generators() -> str:
+    from .topologies.registry import PARAM_ALIASES
+
     lines = []
-    for name, gen in sorted(_generators().items()):
-        lines.append(f"{name}: {gen.summary}")
+    gens = _generators()
+    for name, gen in sorted(gens.items()):
+        also = gens.aliases_of(name)
+        alias = f" (also: {', '.join(also)})" if also else ""
+        lines.append(f"{name}{alias}: {gen.summary}")
         for p in gen.params:
             kind = "flag" if p.kind is bool else p.kind.__name__
             default = "" if p.default is None or p.kind is bool else f" (default {p.default})"
             choices = f" [{'|'.join(p.choices)}]" if p.choices else ""
             lines.append(f"    --{p.cli} {kind}{choices}: {p.help}{default}")
+        for alias, target in PARAM_ALIASES.get(name, {}).items():
+            lines.append(f"    --{alias}: the same as --{target}")
     return "\n".join(lines)
 
 
-@main.command(context_settings=_EXTRA)
+@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
 @click.argument("name", required=False)
-@click.option("-o", "--output", type=click.Path(), help="File to write.")
-@click.option("--list", "list_", is_flag=True, help="List the generators and their parameters.")
+@click.option("-o", "--output", type=click.Path(),
+              help="File to write (.json, .yaml, .yml or .mat); default: JSON on stdout.")
+@click.option("--list", "list_", is_flag=True,
+              help="List the generators, their aliases and their parameters with units.")
 @click.pass_context
 def generate(ctx: click.Context, name: str | None, output: str | None, list_: bool) -> None:
-    """Write the built-in structure NAME to a file in the tenseg format."""
+    """Write the built-in structure NAME to a file in the tenseg format.
+
+    \b
+    Examples:
+      tenseg generate regular-prism --p 5 -o prism5.json
+      tenseg generate tower --n 10 -o tower.yaml
+      tenseg generate --list
+    """
     if list_:
         click.echo(_list_generators())
         return
     if name is None:
-        _fail(click.UsageError("give a generator name or --list"))
-        return
+        fail(click.UsageError("give a generator name or --list"))
     try:
         if name not in _generators():
             from .errors import StructureError
 
             raise StructureError(
-                f"no built-in structure {name!r}; known: {', '.join(sorted(_generators()))}"
+                f"no built-in structure {name!r}; known: {', '.join(sorted(_generators()))} "
+                "(see tenseg generate --list)"
             )
+        if output is not None:
+            check_structure_suffix(output)
         structure, label = resolve_target(name, ctx.args)
         if output is None:
             from .io import dumps
@@ -254,25 +467,31 @@ def generate(ctx: click.Context, name: str | None, output: str | None, list_: bo
 
         save(structure, output)
     except TensegError as exc:
-        _fail(exc)
-        return
+        fail(exc)
     click.echo(f"wrote {label} ({structure.n_nodes} nodes, {structure.n_bars} bars, "
                f"{structure.n_strings} strings) to {output}", err=True)
 
 
-@main.command(context_settings=_EXTRA)
+@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
 @click.argument("target")
 @click.option("-o", "--output", type=click.Path(), required=True,
               help="Image file to write (.png, .svg, .pdf).")
 @click.option("--labels", is_flag=True, help="Write node indices.")
 @click.pass_context
 def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
-    """Draw TARGET (a file or a built-in name) to an image file."""
+    """Draw TARGET (a file or a built-in name) to an image file.
+
+    Bars are drawn thick, strings thin; coordinates in m.
+
+    \b
+    Examples:
+      tenseg draw prism --p 5 -o prism.png
+      tenseg draw structure.json -o structure.svg --labels
+    """
     try:
         structure, label = resolve_target(target, ctx.args)
     except TensegError as exc:
-        _fail(exc)
-        return
+        fail(exc)
     import matplotlib
 
     matplotlib.use("Agg")
@@ -287,8 +506,7 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
         draw_structure(structure, ax, title=label, labels=labels)
         save_figure(fig, output)
     except TensegError as exc:  # an unknown extension, an unwritable target: one line
-        _fail(exc)
-        return
+        fail(exc)
     finally:
         plt.close(fig)
     click.echo(f"wrote {output}", err=True)
@@ -361,6 +579,8 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
                 raise StructureError(f"design {family} has no option "
                                      f"--{key.replace('_', '-')}; its options: "
                                      f"{', '.join(opts)}")
+        if output is not None:
+            check_structure_suffix(output)
         if output is not None and "build" in allowed:
             given["build"] = True
         result = run(family, **given)
@@ -383,12 +603,10 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
 
             save(result.structure, output)
     except TensegError as exc:
-        _fail(exc)
-        return
+        fail(exc)
     except (ArithmeticError, ValueError) as exc:
-        _fail(StructureError(f"design {family}: cannot evaluate these parameters "
-                             f"({type(exc).__name__}: {exc})"))
-        return
+        fail(StructureError(f"design {family}: cannot evaluate these parameters "
+                            f"({type(exc).__name__}: {exc})"))
     if as_json:
         import json
 

@@ -58,9 +58,12 @@ def test_supports_remove_rows_and_give_reactions():
     sigma = np.array([-0.75, -1.0, 0.5, 0.5, 1.0, 1.0])
     np.testing.assert_allclose(free_dof_residual(s, sigma, loads=W), 0, atol=ROUND)
     R = support_reactions(s, sigma, loads=W)
-    full = equilibrium_residual(s, sigma, loads=W)
-    np.testing.assert_allclose(R[s.supports], full[s.supports])
+    # rho = -(F + W) at the fixed coordinates, F = -N C^T Sigma C (Sec. 2.6.1)
+    F = -(s.nodes @ s.C.T.toarray() @ np.diag(sigma) @ s.C.toarray())
+    np.testing.assert_allclose(R[s.supports], -(F + W)[s.supports], atol=ROUND)
     assert np.all(R[~s.supports] == 0)
+    # the residual leaves the supports' share out: zero at fixed coordinates
+    np.testing.assert_array_equal(equilibrium_residual(s, sigma, loads=W)[s.supports], 0)
     # global balance: loads plus reactions sum to zero
     np.testing.assert_allclose((W + R).sum(axis=1), 0, atol=ROUND)
 

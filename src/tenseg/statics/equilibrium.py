@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
+from ..errors import StaticsError
 from ..kernels import equilibrium_columns, scatter_member_vectors
 from ..members import member_force_densities
 from ..structure import Structure, as_structure, derived
@@ -145,10 +146,23 @@ def shared_equilibrium_matrix(structure: Structure, *, normalized: bool = False
     return derived(structure, key, build)
 
 
+def _balance(structure: Structure, force_density: Any, loads: Any) -> np.ndarray:
+    r""":math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W` at every coordinate."""
+    sigma = member_force_densities(structure, force_density)
+    W = resolve_loads(structure, loads)
+    return scatter_member_vectors(structure.M * sigma, structure.members, structure.n_nodes) - W
+
+
 def equilibrium_residual(
     structure: Structure, force_density: Any = None, *, loads: Any = None
 ) -> np.ndarray:
-    r"""Equilibrium residual :math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W`.
+    r"""Equilibrium residual :math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W`
+    at the free coordinates (Sec. 2.6.1).
+
+    At a fixed coordinate the support supplies the reaction
+    :math:`\boldsymbol\rho` (:func:`support_reactions`), which balances any
+    remainder there, so the residual is zero at fixed coordinates: only
+    :math:`\mathbf F + \mathbf W` at free coordinates is out of balance.
 
     Parameters
     ----------
@@ -162,9 +176,8 @@ def equilibrium_residual(
     Returns
     -------
     numpy.ndarray, shape (d, n)
-        The full residual.  Entries at fixed coordinates are *not* zeroed:
-        there they are the support reactions (:func:`support_reactions`).
-        Use :func:`free_dof_residual` for the part that must vanish.
+        Zero exactly at equilibrium; zero at every fixed coordinate.  Use
+        :func:`free_dof_residual` for the free coordinates as one vector.
 
     Raises
     ------
@@ -172,9 +185,8 @@ def equilibrium_residual(
         For missing or wrong-length force densities, or bad loads.
     """
     as_structure(structure)
-    sigma = member_force_densities(structure, force_density)
-    W = resolve_loads(structure, loads)
-    return scatter_member_vectors(structure.M * sigma, structure.members, structure.n_nodes) - W
+    R = _balance(structure, force_density, loads)
+    return R - structure.topology.fixed_part(R)
 
 
 def free_dof_residual(
@@ -187,24 +199,82 @@ def free_dof_residual(
     numpy.ndarray, shape (number of free coordinates,)
         Ordered like :attr:`Structure.free_dofs`; zero exactly at equilibrium.
     """
-    R = equilibrium_residual(structure, force_density, loads=loads)
-    return structure.restrict(R)
+    as_structure(structure)
+    return structure.restrict(_balance(structure, force_density, loads))
 
 
 def support_reactions(
-    structure: Structure, force_density: Any = None, *, loads: Any = None
+    structure: Structure, force_density: Any = None, *, loads: Any = None,
+    rtol: float | None = 1e-8,
 ) -> np.ndarray:
-    r"""Forces the supports apply to the nodes, :math:`\boldsymbol\rho`.
+    r"""Forces the supports apply to the nodes, :math:`\boldsymbol\rho` (Sec. 2.6.1).
 
-    .. math:: \boldsymbol\rho = \mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W
-              \ \text{at fixed coordinates}, \qquad \boldsymbol\rho = \mathbf 0 \ \text{elsewhere},
+    At a fixed coordinate the internal force :math:`\mathbf F =
+    -\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C`, the external load
+    :math:`\mathbf W` (which goes straight into the support) and the reaction
+    add up to zero, :math:`\mathbf F + \mathbf W + \boldsymbol\rho = \mathbf 0`:
 
-    so that :math:`\mathbf F + \mathbf W + \boldsymbol\rho = \mathbf 0` at every
-    fixed coordinate.
+    .. math:: \boldsymbol\rho = -(\mathbf F + \mathbf W)
+              = \mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W
+              \ \text{at fixed coordinates}, \qquad
+              \boldsymbol\rho = \mathbf 0 \ \text{elsewhere}.
+
+    These are the reactions of the state with force densities sigma, so sigma
+    must carry the loads at the free coordinates: a prestress (self-stress)
+    with loads added on top is not such a state.  Its reactions follow from the
+    displacements the loads cause,
+    :func:`tenseg.statics.static_displacements` (``.reactions``).
+
+    Parameters
+    ----------
+    structure : Structure
+    force_density : array_like, shape (m,), optional
+        Force densities (N/m, tension positive, bars first); default the structure's.
+    loads : array_like, shape (d, n), optional
+        External loads W (N); default ``structure.loads``, else zero.
+    rtol : float or None
+        Largest free-coordinate residual accepted, relative to the largest
+        member force or load; ``None`` skips the check.
 
     Returns
     -------
     numpy.ndarray, shape (d, n)
+
+    Raises
+    ------
+    StaticsError
+        When sigma does not balance the loads at the free coordinates (naming
+        the node and coordinate worst balanced).
+
+    Examples
+    --------
+    A bar on two pinned ends, pulled apart by 1 N at one of them (on the
+    support): the pin takes the load, the other support nothing.
+
+    >>> import numpy as np
+    >>> from tenseg import Structure
+    >>> s = Structure(np.array([[0.0, 1.0], [0.0, 0.0]]), bars=[[0, 1]],
+    ...               supports={0: "xy", 1: "xy"})
+    >>> W = np.array([[0.0, 1.0], [0.0, 0.0]])
+    >>> support_reactions(s, [0.0], loads=W)[0].tolist()
+    [0.0, -1.0]
     """
-    R = equilibrium_residual(structure, force_density, loads=loads)
-    return structure.topology.fixed_part(R)
+    as_structure(structure)
+    R = _balance(structure, force_density, loads)
+    rho = structure.topology.fixed_part(R)
+    if rtol is not None:
+        free = R - rho
+        sigma = member_force_densities(structure, force_density)
+        W = resolve_loads(structure, loads)
+        scale = max(float(np.abs(sigma * structure.lengths).max(initial=0.0)),
+                    float(np.abs(W).max(initial=0.0)))
+        worst = float(np.abs(free).max(initial=0.0))
+        if worst > rtol * scale:
+            c, i = np.unravel_index(int(np.argmax(np.abs(free))), free.shape)
+            raise StaticsError(
+                f"the force densities do not carry the loads: "
+                f"{structure.topology.node_label(int(i))} is out of balance by "
+                f"{worst:.3g} N along {_AXES[int(c)]} (more than rtol = {rtol:g} of the largest "
+                "force); the reactions of a prestressed structure under loads come from its "
+                "displacements: tenseg.static_displacements(structure).reactions")
+    return rho

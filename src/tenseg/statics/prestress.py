@@ -92,7 +92,7 @@ class PrestressResult(Result):
     message : str
         What happened, naming the constraints that block feasibility.
     peak : float
-        Least peak |sigma| p* of phase 1 (loaded case), else 1.
+        Least peak ``|sigma|`` p* of phase 1 (loaded case), else 1.
     loaded : bool
         Whether loads at free coordinates were present.
     is_bar : numpy.ndarray of bool, shape (m,)
@@ -321,7 +321,7 @@ def _finish(structure: Structure, x: np.ndarray, margin: float, W: np.ndarray, s
     if require and status != "feasible":
         raise InfeasibleError(f"no strictly feasible prestress ({status}): {message}")
     if np.all(np.isfinite(x)):
-        reactions = support_reactions(structure, x, loads=W)
+        reactions = support_reactions(structure, x, loads=W, rtol=None)
         r = free_dof_residual(structure, x, loads=W)
         residual = float(np.abs(r).max()) if r.size else 0.0
     else:

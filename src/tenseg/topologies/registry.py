@@ -5,6 +5,13 @@ A generator is a plain function returning a :class:`~tenseg.Structure`.  The
 its parameters, so the CLI can list them (``tenseg generate --list``) and
 call them by name (``tenseg analyze prism --p 5``).
 
+One name for each structure: the command-line name is the Python function's
+name with ``-`` for ``_`` (``regular-prism`` is :func:`~tenseg.topologies.regular_prism`,
+``prism-tower`` is :func:`~tenseg.topologies.prism_tower`).  The shorter names a
+generator is registered under (``prism``, ``tower``, ``cross``, ``ball``, ...)
+stay accepted as aliases: :data:`GENERATORS` answers to both, but lists (iterates
+over) each generator once, under its one name.
+
 Command-line parameters follow the book's symbols (``--p``, ``--n``, ``--N``,
 ``--alpha-deg``, ...).  A parameter whose name ends in ``-deg`` is given in
 degrees on the command line and passed to the function in radians under the
@@ -21,7 +28,8 @@ from typing import Any
 from ..errors import StructureError
 from ..structure import Structure
 
-__all__ = ["GENERATORS", "Generator", "Param", "build", "register"]
+__all__ = ["GENERATORS", "PARAM_ALIASES", "Generator", "Param", "Registry", "build",
+           "canonical_name", "register"]
 
 
 @dataclass(frozen=True)
@@ -81,6 +89,10 @@ class Generator:
     def __call__(self, **cli_values: Any) -> Structure:
         """Build the structure from command-line values (missing ones take defaults)."""
         known = {p.cli.replace("-", "_"): p for p in self.params}
+        for alias, target in PARAM_ALIASES.get(self.name, {}).items():
+            key, to = alias.replace("-", "_"), target.replace("-", "_")
+            if key in cli_values and to not in cli_values:
+                cli_values = {(to if k == key else k): v for k, v in cli_values.items()}
         unknown = set(cli_values) - set(known)
         if unknown:
             names = ", ".join("--" + u.replace("_", "-") for u in sorted(unknown))
@@ -96,7 +108,46 @@ class Generator:
         return self.func(**kwargs)
 
 
-GENERATORS: dict[str, Generator] = {}
+class Registry(dict[str, Generator]):
+    """The generators by name; an alias finds the same generator as its name.
+
+    Iteration, ``len``, ``keys()`` and ``items()`` see each generator once,
+    under its name; ``registry[alias]``, ``alias in registry`` and
+    ``registry.get(alias)`` accept the aliases too (:attr:`aliases`).
+    """
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.aliases: dict[str, str] = {}
+
+    def canonical(self, name: str) -> str:
+        """The generator's name for ``name`` (itself when it is no alias)."""
+        return self.aliases.get(name, name)
+
+    def __getitem__(self, name: str) -> Generator:
+        return super().__getitem__(self.canonical(name))
+
+    def __contains__(self, name: object) -> bool:
+        return isinstance(name, str) and super().__contains__(self.canonical(name))
+
+    def get(self, name: str, default: Any = None) -> Any:
+        return super().get(self.canonical(name), default)
+
+    def aliases_of(self, name: str) -> list[str]:
+        """The aliases of generator ``name``, sorted."""
+        return sorted(a for a, c in self.aliases.items() if c == name)
+
+
+GENERATORS: Registry = Registry()
+
+#: Parameter aliases, ``{generator: {alias: parameter}}``: the prism takes ``--r`` as the
+#: towers and plates do (both radii: r_t defaults to r_b).
+PARAM_ALIASES: dict[str, dict[str, str]] = {"regular-prism": {"r": "rb"}}
+
+
+def canonical_name(name: str) -> str:
+    """The one name of a generator given by its name or alias: ``"tower"`` -> ``"prism-tower"``."""
+    return GENERATORS.canonical(name)
 
 
 def register(name: str, *params: Param, summary: str | None = None
@@ -104,10 +155,15 @@ def register(name: str, *params: Param, summary: str | None = None
     """Decorator recording a generator under ``name`` with its command-line parameters."""
 
     def deco(func: Callable[..., Structure]) -> Callable[..., Structure]:
-        if name in GENERATORS:
+        # one name between Python and the command line: the function's
+        canonical = func.__name__.replace("_", "-")
+        if name in GENERATORS or canonical in GENERATORS:
             raise RuntimeError(f"generator {name!r} registered twice")
         doc = (func.__doc__ or "").strip().splitlines()
-        GENERATORS[name] = Generator(name, func, summary or (doc[0] if doc else name), params)
+        dict.__setitem__(GENERATORS, canonical,
+                         Generator(canonical, func, summary or (doc[0] if doc else name), params))
+        if name != canonical:
+            GENERATORS.aliases[name] = canonical
         return func
 
     return deco
@@ -119,6 +175,7 @@ def build(name: str, **cli_values: Any) -> Structure:
         gen = GENERATORS[name]
     except KeyError:
         raise StructureError(
-            f"no built-in structure {name!r}; known: {', '.join(sorted(GENERATORS))}"
+            f"no built-in structure {name!r}; known: {', '.join(sorted(GENERATORS))} "
+            f"(also: {', '.join(sorted(GENERATORS.aliases))})"
         ) from None
     return gen(**cli_values)

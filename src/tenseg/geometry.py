@@ -1,0 +1,273 @@
+r"""Warnings about geometry a user most likely got wrong.
+
+:func:`geometry_warnings` looks for four mistakes that the statics would
+otherwise report only as puzzling counts:
+
+- *coincident nodes*: two or more nodes closer than :data:`COINCIDENT_RTOL`
+  times the size of the structure (the diagonal of its bounding box), which
+  were meant to be one node (merge them with
+  :func:`tenseg.topologies.merge_coincident_nodes`);
+- *isolated nodes*: nodes that no member touches.  Each free coordinate of
+  one is a mechanism of the equilibrium matrix (Sec. 2.4: m - r counts them),
+  but not an internal mechanism of the structure; the analysis counts them
+  apart;
+- *disconnected parts*: groups of nodes joined by members to each other but
+  not to the rest, neither by members nor through supports (the ground joins
+  every supported node).  Every part but one adds its own rigid motions to
+  the internal mechanisms;
+- *bars that intersect*: in three dimensions, two bars that share no node
+  yet pass within :data:`BAR_CLEARANCE_RTOL` times the size of the structure
+  of each other (``tenseg analyze prism --p 2``: the two bars of the planar
+  unit cross).  In the plane, bars drawn across each other are the book's
+  convention (the cross of Fig. 2.1 lies in parallel planes) and are not
+  flagged.
+
+Every test is vectorised: coincident nodes and candidate bar pairs come from a
+k-d tree (:class:`scipy.spatial.cKDTree`), the parts from
+:func:`scipy.sparse.csgraph.connected_components`, and the distances of all
+candidate bar pairs from one vectorised closest-point computation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+from .results import Result
+from .structure import Structure, as_structure
+
+__all__ = ["BAR_CLEARANCE_RTOL", "COINCIDENT_RTOL", "GeometryWarning", "geometry_warnings",
+           "isolated_nodes", "segment_distances"]
+
+#: Nodes closer than this times the structure size count as coincident.  Far above the
+#: rounding of coordinates (1e-16 relative), far below any member of a real design.
+COINCIDENT_RTOL = 1e-9
+
+#: Bars (sharing no node) closer than this times the structure size count as intersecting.
+BAR_CLEARANCE_RTOL = 1e-6
+
+#: At most this many nodes or members are named in one message.
+_SHOWN = 6
+
+
+@dataclass(frozen=True, eq=False)
+class GeometryWarning(Result):
+    """One geometry problem, from :func:`geometry_warnings`.
+
+    Attributes
+    ----------
+    kind : str
+        ``"coincident nodes"``, ``"isolated nodes"``, ``"disconnected parts"`` or
+        ``"intersecting bars"``.
+    message : str
+        One sentence naming the nodes or members and the fix.
+    nodes : tuple of int
+        The nodes concerned (0-based).
+    members : tuple of int
+        The members concerned (0-based, bars first).
+    """
+
+    kind: str
+    message: str
+    nodes: tuple[int, ...] = ()
+    members: tuple[int, ...] = ()
+
+    def __str__(self) -> str:
+        return self.message
+
+
+def _size(structure: Structure) -> float:
+    N = structure.nodes
+    if N.shape[1] == 0:
+        return 0.0
+    return float(np.linalg.norm(N.max(axis=1) - N.min(axis=1)))
+
+
+def _names(labels: list[str]) -> str:
+    shown = ", ".join(labels[:_SHOWN])
+    return shown + (f" and {len(labels) - _SHOWN} more" if len(labels) > _SHOWN else "")
+
+
+def _node_names(structure: Structure, nodes: Any) -> str:
+    label = structure.topology.node_label
+    return _names([label(int(i)) for i in nodes])
+
+
+def isolated_nodes(structure: Structure) -> np.ndarray:
+    """Indices of the nodes that no member touches."""
+    as_structure(structure)
+    touched = np.zeros(structure.n_nodes, dtype=bool)
+    touched[structure.members.ravel()] = True
+    return np.flatnonzero(~touched)
+
+
+def segment_distances(P0: np.ndarray, P1: np.ndarray, Q0: np.ndarray, Q1: np.ndarray
+                      ) -> np.ndarray:
+    r"""Shortest distances between segments :math:`[P_0, P_1]` and :math:`[Q_0, Q_1]`.
+
+    Vectorised over the columns (one segment pair per column, shape (d, k)):
+    the closest points :math:`P_0 + s\,\mathbf u` and :math:`Q_0 + t\,\mathbf v`
+    minimise :math:`\|\mathbf w_0 + s\mathbf u - t\mathbf v\|` over
+    :math:`s, t \in [0, 1]`; the unconstrained minimiser is clamped to the
+    square and re-projected (the standard two-step clamp, exact for segments
+    of positive length).
+
+    Returns
+    -------
+    numpy.ndarray, shape (k,)
+    """
+    u, v, w0 = P1 - P0, Q1 - Q0, P0 - Q0
+    a = np.einsum("ij,ij->j", u, u)
+    b = np.einsum("ij,ij->j", u, v)
+    c = np.einsum("ij,ij->j", v, v)
+    d = np.einsum("ij,ij->j", u, w0)
+    e = np.einsum("ij,ij->j", v, w0)
+    den = a * c - b * b
+    tiny = 1e-14 * np.maximum(a * c, np.finfo(float).tiny)
+    parallel = den <= tiny
+    safe = np.where(parallel, 1.0, den)
+    s = np.where(parallel, 0.0, np.clip((b * e - c * d) / safe, 0.0, 1.0))
+    t = np.clip((b * s + e) / np.where(c > 0, c, 1.0), 0.0, 1.0)
+    s = np.clip((b * t - d) / np.where(a > 0, a, 1.0), 0.0, 1.0)
+    diff = w0 + s * u - t * v
+    return np.sqrt(np.einsum("ij,ij->j", diff, diff))
+
+
+def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
+    n = structure.n_nodes
+    if n < 2:
+        return []
+    tree = cKDTree(structure.nodes.T)
+    pairs = tree.query_pairs(COINCIDENT_RTOL * max(size, np.finfo(float).tiny),
+                             output_type="ndarray")
+    if pairs.size == 0:
+        return []
+    graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    involved = np.unique(pairs.ravel())
+    groups = [involved[labels[involved] == g] for g in np.unique(labels[involved])]
+    out = []
+    for group in groups:
+        out.append(GeometryWarning(
+            "coincident nodes",
+            f"nodes {_node_names(structure, group)} are at the same place (closer than "
+            f"{COINCIDENT_RTOL:g} of the structure size): merge them into one node "
+            "(tenseg.topologies.merge_coincident_nodes) or move them apart",
+            nodes=tuple(int(i) for i in group)))
+    return out
+
+
+def _isolated(structure: Structure) -> list[GeometryWarning]:
+    lonely = isolated_nodes(structure)
+    if lonely.size == 0:
+        return []
+    dofs = int(np.count_nonzero(~structure.supports[:, lonely])) if not structure.rollers \
+        else structure.dim * lonely.size
+    return [GeometryWarning(
+        "isolated nodes",
+        f"{lonely.size} node(s) belong to no member: {_node_names(structure, lonely)}; their "
+        f"{dofs} free coordinate(s) are mechanisms of no member, counted apart from the "
+        "internal mechanisms; connect them or remove them",
+        nodes=tuple(int(i) for i in lonely))]
+
+
+def _parts(structure: Structure) -> list[GeometryWarning]:
+    n = structure.n_nodes
+    mem = structure.members
+    lonely = isolated_nodes(structure)
+    # the ground is node n: every node with a fixed coordinate hangs on it
+    grounded = np.flatnonzero(structure.supports.any(axis=0))
+    rows = np.concatenate([mem[:, 0], grounded])
+    cols = np.concatenate([mem[:, 1], np.full(grounded.size, n)])
+    graph = sp.coo_matrix((np.ones(rows.size), (rows, cols)), shape=(n + 1, n + 1))
+    _, labels = connected_components(graph, directed=False)
+    keep = np.ones(n, dtype=bool)
+    keep[lonely] = False
+    node_labels = labels[:n][keep]
+    parts = np.unique(node_labels)
+    if parts.size <= 1:
+        return []
+    nodes = np.flatnonzero(keep)
+    sizes = np.array([np.count_nonzero(node_labels == p) for p in parts])
+    order = np.argsort(-sizes, kind="stable")
+    listing = "; ".join(
+        f"part {k + 1}: {sizes[i]} node(s) "
+        f"({_node_names(structure, nodes[node_labels == parts[i]])})"
+        for k, i in enumerate(order[:3]))
+    more = f"; and {parts.size - 3} more parts" if parts.size > 3 else ""
+    return [GeometryWarning(
+        "disconnected parts",
+        f"the structure falls into {parts.size} parts joined neither by members nor through "
+        f"supports ({listing}{more}); each extra part moves rigidly on its own (those motions "
+        "count as internal mechanisms): join the parts with members or analyse them apart",
+        nodes=tuple(int(i) for i in nodes[node_labels != parts[order[0]]]))]
+
+
+def _intersecting_bars(structure: Structure, size: float) -> list[GeometryWarning]:
+    nb = structure.n_bars
+    if structure.dim != 3 or nb < 2:
+        return []
+    N = structure.nodes
+    bars = structure.members[:nb]
+    P0, P1 = N[:, bars[:, 0]], N[:, bars[:, 1]]
+    mid = 0.5 * (P0 + P1)
+    half = 0.5 * np.linalg.norm(P1 - P0, axis=0)
+    clearance = BAR_CLEARANCE_RTOL * size
+    # two bars can come within the clearance only if their midpoints are within the sum
+    # of their half lengths plus it: the tree finds those candidates without forming all pairs
+    pairs = cKDTree(mid.T).query_pairs(2 * float(half.max()) + clearance, output_type="ndarray")
+    if pairs.size == 0:
+        return []
+    i, j = pairs[:, 0], pairs[:, 1]
+    shared = ((bars[i, 0] == bars[j, 0]) | (bars[i, 0] == bars[j, 1])
+              | (bars[i, 1] == bars[j, 0]) | (bars[i, 1] == bars[j, 1]))
+    i, j = i[~shared], j[~shared]
+    if i.size == 0:
+        return []
+    dist = segment_distances(P0[:, i], P1[:, i], P0[:, j], P1[:, j])
+    close = np.flatnonzero(dist <= clearance)
+    if close.size == 0:
+        return []
+    label = structure.member_label
+    shown = [f"{label(int(i[k]))} and {label(int(j[k]))} ({dist[k]:.3g} m apart)"
+             for k in close[:_SHOWN]]
+    more = f" and {close.size - _SHOWN} more pairs" if close.size > _SHOWN else ""
+    members = np.unique(np.concatenate([i[close], j[close]]))
+    return [GeometryWarning(
+        "intersecting bars",
+        f"{close.size} pair(s) of bars pass through each other (closer than "
+        f"{BAR_CLEARANCE_RTOL:g} of the structure size): {', '.join(shown)}{more}; bars cannot "
+        "cross: change the geometry (e.g. the twist or the radii)",
+        members=tuple(int(k) for k in members))]
+
+
+def geometry_warnings(structure: Structure) -> tuple[GeometryWarning, ...]:
+    """Geometry a user most likely got wrong (see the module notes).
+
+    Parameters
+    ----------
+    structure : Structure
+
+    Returns
+    -------
+    tuple of GeometryWarning
+        Empty when nothing looks wrong; otherwise coincident nodes, isolated
+        nodes, disconnected parts and intersecting bars, in that order.
+
+    Examples
+    --------
+    >>> from tenseg.topologies import regular_prism
+    >>> [w.kind for w in geometry_warnings(regular_prism(2))]
+    ['intersecting bars']
+    >>> geometry_warnings(regular_prism(3))
+    ()
+    """
+    as_structure(structure)
+    size = _size(structure)
+    return tuple(_coincident(structure, size) + _isolated(structure) + _parts(structure)
+                 + _intersecting_bars(structure, size))
