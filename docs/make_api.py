@@ -1,14 +1,28 @@
-"""Write docs/api.md: every public name of tenseg with its signature and summary.
+"""Write the API reference: docs/api.md and the autodoc pages docs/reference/*.md.
 
 Run from the repository root: ``.venv/bin/python docs/make_api.py``.
-``tests/test_docs.py`` checks that the page is up to date.
+``tests/test_docs.py`` checks that the pages are up to date and that they cover
+every public name of the modules below.
+
+``docs/api.md`` is the one-page summary (a signature and a line per name, readable
+without Sphinx).  ``docs/reference/<module>.md`` holds the full docstrings: autodoc
+fills them when ``make docs`` builds the site.  Every object is documented once,
+under ``tenseg`` when the package exports it (``tenseg.self_stress``, not
+``tenseg.statics.self_stress``), otherwise under its own package of ``MODULES``
+(``tenseg.design.tbar_unit_forces``, which ``tenseg.topologies`` re-exports too),
+grouped by the module that defines it, whose docstring (the "module notes" that
+the function docstrings point to) comes first.
 """
 
 from __future__ import annotations
 
 import importlib
 import inspect
+import sys
+from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
+from typing import Any
 
 MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.materials",
@@ -16,47 +30,186 @@ MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.plot", "tenseg.report", "tenseg.errors"]
 
+DOCS = Path(__file__).resolve().parent
+REFERENCE = DOCS / "reference"
 
-def _public(module) -> list[str]:
+
+@dataclass(frozen=True)
+class Entry:
+    """One public name: where it is documented and where it is defined."""
+
+    module: str        # the public module it is documented under
+    name: str
+    obj: Any
+    home: str          # the module that defines it (whose docstring are the notes)
+
+    @property
+    def qualname(self) -> str:
+        return f"{self.module}.{self.name}"
+
+    @property
+    def kind(self) -> str:
+        if inspect.isclass(self.obj):
+            return "exception" if issubclass(self.obj, BaseException) else "class"
+        return "function" if callable(self.obj) else "data"
+
+
+def _public(module: ModuleType) -> list[str]:
     names = getattr(module, "__all__", None)
     if names is None:
         names = [n for n in vars(module) if not n.startswith("_")]
     return sorted(n for n in names if not inspect.ismodule(getattr(module, n)))
 
 
-def _summary(obj) -> str:
+def _summary(obj: Any) -> str:
     doc = inspect.getdoc(obj) or ""
     return doc.strip().split("\n\n")[0].replace("\n", " ")
 
 
+def _data_home(module: ModuleType, name: str, obj: Any) -> tuple[str, str]:
+    """The module whose ``#:`` comment documents a constant, and that comment."""
+    from sphinx.pycode import ModuleAnalyzer
+
+    defining = sorted(m for m, mod in sys.modules.items()
+                      if m.startswith("tenseg.") and mod is not None
+                      and vars(mod).get(name) is obj)
+    candidates = [module.__name__, *defining]
+    for modname in candidates:
+        try:
+            docs = ModuleAnalyzer.for_module(modname).find_attr_docs()
+        except Exception:  # a module without source (never in a checkout)
+            continue
+        if ("", name) in docs:
+            return modname, " ".join(docs[("", name)]).strip()
+    return module.__name__, ""
+
+
+def _owner(exporters: list[str], home: str) -> str:
+    """The page of an object: ``tenseg`` for the main names, else its own package."""
+    if "tenseg" in exporters:
+        return "tenseg"
+    own = [m for m in exporters if home == m or home.startswith(m + ".")]
+    return max(own, key=len) if own else exporters[0]
+
+
+def entries() -> list[Entry]:
+    """Every public name of ``MODULES``, each once, in the order of the pages."""
+    exporters: dict[object, list[str]] = {}
+    found: dict[object, tuple[str, Any, str]] = {}
+    for modname in MODULES:
+        module = importlib.import_module(modname)
+        for name in _public(module):
+            obj = getattr(module, name)
+            # a constant is keyed by its name too: two names may share one small value
+            key = id(obj) if callable(obj) else (name, id(obj))
+            exporters.setdefault(key, []).append(modname)
+            if key not in found:
+                home = (getattr(obj, "__module__", None) or modname if callable(obj)
+                        else _data_home(module, name, obj)[0])
+                found[key] = (name, obj, home)
+    out = [Entry(_owner(exporters[key], home), name, obj, home)
+           for key, (name, obj, home) in found.items()]
+    order = {m: i for i, m in enumerate(MODULES)}
+    return sorted(out, key=lambda e: (order[e.module], e.name))
+
+
+def _signature(obj: Any) -> str:
+    if inspect.isclass(obj):
+        return ""  # classes are listed by name: their fields are in their docstrings
+    try:
+        return str(inspect.signature(obj))
+    except (TypeError, ValueError):
+        return ""
+
+
+def _value(obj: Any) -> str | None:
+    """A short repr of a constant, or None where it would not fit a line."""
+    text = repr(obj)
+    return text if len(text) <= 60 else None
+
+
 def render() -> str:
+    """The text of docs/api.md."""
     out = ["# API reference", "",
            "Generated by `docs/make_api.py` from the docstrings.  Read a docstring",
            "(`help(tenseg.self_stress)`) for the maths, the book's equations and every",
-           "parameter.", ""]
-    seen: set[int] = set()
-    for modname in MODULES:
+           "parameter; the module pages linked below hold every docstring in full.", ""]
+    by_module: dict[str, list[Entry]] = {}
+    for e in entries():
+        by_module.setdefault(e.module, []).append(e)
+    for modname, group in by_module.items():
         module = importlib.import_module(modname)
-        rows = []
-        for name in _public(module):
-            obj = getattr(module, name)
-            if not callable(obj) or (id(obj) in seen and modname != "tenseg"):
-                continue
-            seen.add(id(obj))
-            try:
-                # classes are listed by name: their fields are in their docstrings
-                sig = "" if inspect.isclass(obj) else str(inspect.signature(obj))
-            except (TypeError, ValueError):
-                sig = ""
-            kind = "class " if inspect.isclass(obj) else ""
-            rows.append(f"- **{kind}`{name}{sig}`**: {_summary(obj)}")
-        if rows:
-            out += [f"## `{modname}`", "", _summary(module), "", *rows, ""]
+        out += [f"## `{modname}`", "", _summary(module), "",
+                f"Full docstrings: [{modname}](reference/{modname}.md).", ""]
+        for e in group:
+            if e.kind == "data":
+                doc = _data_home(module, e.name, e.obj)[1]
+                value = _value(e.obj)
+                head = f"= `{value}`" if value else f"(`{type(e.obj).__name__}`)"
+                out.append(f"- **`{e.name}`** {head}" + (f": {doc}" if doc else ""))
+            else:
+                kind = "class " if inspect.isclass(e.obj) else ""
+                out.append(f"- **{kind}`{e.name}{_signature(e.obj)}`**: {_summary(e.obj)}")
+        out.append("")
     return "\n".join(out)
 
 
+def _directive(e: Entry) -> list[str]:
+    if e.kind == "data":
+        doc = _data_home(importlib.import_module(e.module), e.name, e.obj)[1]
+        value = _value(e.obj)
+        lines = [f".. py:data:: {e.qualname}",
+                 f"   :value: {value}" if value else f"   :type: {type(e.obj).__name__}"]
+        return lines + (["", f"   {doc}"] if doc else [])
+    if e.kind in ("class", "exception"):
+        return [f".. auto{e.kind}:: {e.qualname}", "   :members:", "   :show-inheritance:"]
+    return [f".. autofunction:: {e.qualname}"]
+
+
+def render_reference() -> dict[str, str]:
+    """The autodoc pages: file name -> text."""
+    documented = {e.qualname for e in entries()}
+    pages: dict[str, str] = {}
+    # the modules of MODULES show their notes on their own page
+    notes_shown: set[str] = set(MODULES)
+    by_module: dict[str, list[Entry]] = {}
+    for e in entries():
+        by_module.setdefault(e.module, []).append(e)
+    for modname, group in by_module.items():
+        out = [f"# `{modname}`", "", "```{eval-rst}", f".. automodule:: {modname}",
+               "   :no-members:", "```", ""]
+        homes: dict[str, list[Entry]] = {}
+        for e in group:
+            homes.setdefault(e.home, []).append(e)
+        for home in sorted(homes):
+            rst: list[str] = []
+            if home != modname:
+                out += [f"## `{home}`", ""]
+                if home not in notes_shown:
+                    rst += [f".. automodule:: {home}", "   :no-members:"]
+                    # a function of the same name would be a second object of that name
+                    if home in documented:
+                        rst.append("   :no-index:")
+                    rst.append("")
+                    notes_shown.add(home)
+                else:
+                    rst += [f"Module notes: :py:mod:`{home}`.", ""]
+            for e in homes[home]:
+                rst += [*_directive(e), ""]
+            out += ["```{eval-rst}", *rst[:-1], "```", ""]
+        pages[f"{modname}.md"] = "\n".join(out)
+    return pages
+
+
 def main() -> None:
-    Path(__file__).with_name("api.md").write_text(render())
+    (DOCS / "api.md").write_text(render())
+    REFERENCE.mkdir(exist_ok=True)
+    pages = render_reference()
+    for old in REFERENCE.glob("*.md"):
+        if old.name not in pages:
+            old.unlink()
+    for name, text in pages.items():
+        (REFERENCE / name).write_text(text)
 
 
 if __name__ == "__main__":

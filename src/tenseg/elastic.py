@@ -43,7 +43,7 @@ from .kernels import force_density_law
 __all__ = ["LAW_RTOL", "MemberProperties", "resolve_members"]
 
 #: Relative tolerance of the check that given sigma, kappa and l0 satisfy (2.6):
-#: |sigma - kappa (1 - l0/l)| <= LAW_RTOL (|kappa| + |sigma|).  Values written by
+#: ``|sigma - kappa (1 - l0/l)| <= LAW_RTOL (|kappa| + |sigma|)``.  Values written by
 #: tenseg round-trip exactly; 1e-9 leaves room for values computed elsewhere.
 LAW_RTOL = 1e-9
 
