@@ -1,8 +1,186 @@
-"""Placeholder: being written."""
+r"""``tenseg view``: the interactive HTML view from the command line.
+
+::
+
+    tenseg view TARGET [--PARAM VALUE ...] [-o FILE.html] [--modes K]
+                       [--simulate T [--dt DT] [--perturb EPS] [--seed S] [--gravity]
+                        [--damping C]] [--simulation RUN.npz]
+                       [--color-by force|force-density|none] [--title TEXT]
+
+TARGET is a structure file or a built-in generator (its parameters follow as
+``--PARAM VALUE``, as for ``tenseg analyze``).  The page shows the structure
+in 3-D with member forces on hover (:func:`tenseg.view.write_view`);
+``--modes K`` animates its K lowest elastic modes, ``--simulate T`` a
+Chapter 5 simulation over T seconds (:func:`tenseg.dynamics.simulate`, RK4,
+from the structure displaced by ``--perturb``, 1 % of its size by default,
+since a prestressed equilibrium at rest does not move), ``--simulation`` a run
+saved by ``tenseg simulate -o run.npz``.  The default output is
+``<name>.html`` in the current folder.  Errors are one line ``error: ...`` on
+stderr with exit status 2.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from typing import Any
 
 import click
 
+from ..errors import StructureError, TensegError
+from ..validation import check_int, check_real
 
-@click.command("view")
-def view_command() -> None:
-    """(being written)"""
+__all__ = ["COLOR_CHOICES", "run_view", "view_command"]
+
+#: ``--color-by`` values and the ``color_by`` of :func:`tenseg.view.structure_figure`.
+COLOR_CHOICES: dict[str, str | None] = {"force": "force", "force-density": "force_density",
+                                        "none": None}
+
+#: Most RK4 steps ``--simulate`` runs (the view keeps at most 200 frames of them).
+MAX_VIEW_STEPS = 2_000_000
+
+
+def _number(flag: str, kind: type, value: str | None) -> Any:
+    if value is None:
+        return None
+    try:
+        return kind(value)
+    except ValueError:
+        what = "an integer" if kind is int else "a number"
+        raise StructureError(f"{flag} expects {what}; got {value!r}") from None
+
+
+def default_output(label: str) -> str:
+    """``<name>.html`` from a target label: ``"prism --p 5"`` gives ``prism_p5.html``."""
+    base = os.path.splitext(label)[0] if os.path.splitext(label)[1] in (
+        ".json", ".yaml", ".yml", ".mat") else label
+    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", base.replace("--", "")).strip("_.") or "structure"
+    return stem + ".html"
+
+
+def run_view(target: str, args: list[str], *, output: str | None = None,
+             modes: str | None = None, simulate: str | None = None, dt: str | None = None,
+             perturb: str | None = None, seed: str | None = None, gravity: bool = False,
+             damping: str | None = None, simulation: str | None = None,
+             color_by: str = "force", title: str | None = None) -> str:
+    """Build TARGET, write its view and return the path written (the work of ``tenseg view``).
+
+    Options arrive as text (as typed) and are checked here, so that a bad
+    one is a :class:`~tenseg.errors.StructureError` naming it.
+
+    Raises
+    ------
+    StructureError
+        A bad option or target; a simulation of a structure the rod model cannot take.
+    OutputError
+        The output cannot be written.
+    """
+    from ..cli import resolve_target
+    from .interactive import write_view
+
+    if color_by not in COLOR_CHOICES:
+        raise StructureError(f"--color-by must be one of {', '.join(COLOR_CHOICES)}; "
+                             f"got {color_by!r}")
+    k = _number("--modes", int, modes)
+    if k is not None:
+        k = check_int("--modes", k, 1, "number of lowest elastic modes to animate",
+                      maximum=50)
+    t = _number("--simulate", float, simulate)
+    if t is not None:
+        t = check_real("--simulate", t, low=0.0, low_open=True, hint="simulated time, s")
+    step = check_real("--dt", _number("--dt", float, dt) if dt is not None else 1e-4,
+                      low=0.0, low_open=True, hint="RK4 time step, s")
+    eps = check_real("--perturb", _number("--perturb", float, perturb)
+                     if perturb is not None else 0.01, low=0.0,
+                     hint="relative size of the initial displacement")
+    s = check_int("--seed", _number("--seed", int, seed) if seed is not None else 0, 0,
+                  "seed of --perturb")
+    c = check_real("--damping", _number("--damping", float, damping)
+                   if damping is not None else 0.0, low=0.0, hint="string damping, N s/m")
+    simulated = (dt, perturb, seed, damping) != (None,) * 4 or gravity
+    if t is None and simulated:
+        raise StructureError("--dt, --perturb, --seed, --damping and --gravity set up a "
+                             "simulation: give --simulate T as well")
+    if t is not None and simulation is not None:
+        raise StructureError("give either --simulate T (run a simulation) or --simulation "
+                             "FILE (show a saved one), not both")
+    if t is not None and not t / step <= MAX_VIEW_STEPS:
+        raise StructureError(f"--simulate {t:g} with --dt {step:g} is {t / step:.3g} steps, "
+                             f"more than {MAX_VIEW_STEPS:,}: give a larger --dt or a shorter "
+                             "--simulate")
+    structure, label = resolve_target(target, args)
+    run = None
+    if simulation is not None:
+        from ..dynamics.result import load_simulation
+
+        run = load_simulation(simulation)
+    elif t is not None:
+        from ..dynamics import RK4, rod_model
+        from ..dynamics import simulate as integrate
+
+        model = rod_model(structure, gravity=True if gravity else None, damping=c)
+        x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
+        steps = math.ceil(t / step - 1e-9)
+        run = integrate(model, (0.0, t), x0, integrator=RK4(step),
+                        save_every=max(1, steps // 200))
+    path = output if output is not None else default_output(label)
+    write_view(structure, path, modes=k, simulation=run, title=title or label,
+               color_by=COLOR_CHOICES[color_by])
+    return path
+
+
+class _OneLineCommand(click.Command):
+    """Usage errors as one line ``error: ...`` with exit status 2, like the other commands."""
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        try:
+            return super().parse_args(ctx, args)
+        except click.UsageError as exc:
+            click.echo(f"error: {exc.format_message()}", err=True)
+            ctx.exit(2)
+            raise  # pragma: no cover  (ctx.exit raises)
+
+
+@click.command("view", cls=_OneLineCommand,
+               context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
+                                 "help_option_names": ["-h", "--help"]})
+@click.argument("target")
+@click.option("-o", "--output", type=click.Path(), default=None,
+              help="HTML file to write [default: <name>.html].")
+@click.option("--modes", default=None, metavar="K",
+              help="Animate the K lowest elastic modes (1 to 50).")
+@click.option("--simulate", default=None, metavar="T",
+              help="Animate a simulation of T seconds (Chapter 5, RK4).")
+@click.option("--dt", default=None, metavar="FLOAT", help="RK4 step of --simulate (s) "
+              "[default 1e-4].")
+@click.option("--perturb", default=None, metavar="FLOAT",
+              help="Initial displacement of --simulate, relative to the size [default 0.01].")
+@click.option("--seed", default=None, metavar="INT", help="Seed of --perturb [default 0].")
+@click.option("--gravity", is_flag=True, help="Gravity 9.80665 m/s^2 down in --simulate.")
+@click.option("--damping", default=None, metavar="FLOAT",
+              help="Linear string damping of --simulate (N s/m) [default 0].")
+@click.option("--simulation", default=None, metavar="RUN.npz",
+              help="Animate a run saved by tenseg simulate -o RUN.npz.")
+@click.option("--color-by", default="force", show_default=True,
+              metavar="[force|force-density|none]", help="Colour of the members.")
+@click.option("--title", default=None, help="Title of the page [default: the target].")
+@click.pass_context
+def view_command(ctx: click.Context, /, target: str, **options: Any) -> None:
+    """Write an interactive 3-D view of TARGET (a file or a built-in name) as one HTML file.
+
+    Member forces show on hover; --modes animates the lowest elastic modes,
+    --simulate a simulation.  The file opens in a browser without a network.
+
+    \b
+    Examples:
+      tenseg view prism
+      tenseg view prism --p 5 --modes 4 -o prism5.html
+      tenseg view class1-prism --simulate 1 --perturb 0.05
+    """
+    try:
+        path = run_view(target, list(ctx.args), **options)
+    except TensegError as exc:
+        click.echo(f"error: {exc}", err=True)
+        ctx.exit(2)
+    click.echo(f"wrote {path}", err=True)

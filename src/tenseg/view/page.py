@@ -1,0 +1,570 @@
+r"""The HTML analysis report: one self-contained page a newcomer can read.
+
+:func:`report_html` turns an :class:`~tenseg.report.AnalysisReport` (from
+:func:`tenseg.report.analyze`) and its structure into one HTML page with
+inline CSS and inline PNG pictures (no network, no scripts):
+
+- the verdict in words, first;
+- a picture of the structure (:func:`tenseg.plot.draw`);
+- the counts (nodes, bars, strings, class, rank of the equilibrium matrix,
+  self-stress states, mechanisms) each with a plain explanation;
+- the prestress: which force densities were used, whether strings pull and
+  bars push (the sign conditions), the margin of the prestress LP and the
+  equilibrium residual;
+- a table of the members: kind, nodes, length, force density, force, stiffness;
+- the lowest elastic eigenvalues of the stiffness matrix (Sec. 2.5) with a
+  picture of the lowest mode;
+- the notes, every further field of the report (so that fields added to
+  :class:`~tenseg.report.AnalysisReport` appear), and a glossary.
+
+:func:`write_report` writes the page atomically (the ``--report`` option of
+``tenseg analyze``).
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import math
+import os
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from ..errors import StructureError, TensegError
+from ..structure import Structure
+
+__all__ = ["MAX_MEMBER_ROWS", "report_html", "write_report"]
+
+#: Most rows of the members table (the rest are counted, not listed).
+MAX_MEMBER_ROWS = 400
+
+#: The fields of AnalysisReport this page presents in its own sections; any other field
+#: is listed under "More results".
+_PRESENTED = frozenset({
+    "name", "dim", "nodes", "bars", "strings", "class_k", "fixed_coordinates", "rank",
+    "self_stress_count", "mechanism_count", "rigid_mode_count", "internal_mechanism_count",
+    "isolated_node_count", "prestress_feasible", "prestress_margin", "prestress_message",
+    "prestress_status", "prestress_used", "force_density", "force_density_source",
+    "sign_status", "sign_message", "compressed_strings", "tensioned_bars", "slack_strings",
+    "unloaded_bars", "stiffness", "stiffness_used", "stiffness_source",
+    "equilibrium_residual", "lowest_elastic_eigenvalues", "stiffness_verdict", "stable",
+    "verdict", "load_case", "loads", "member_forces", "displacements", "max_displacement",
+    "max_displacement_node", "displacement_message", "reactions", "warnings", "notes",
+    "member_labels", "node_labels", "member_lengths", "null_reasons"})
+
+_CSS = """
+body { font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
+       color: #1d2330; margin: 0; background: #f5f6f8; }
+main { max-width: 1000px; margin: 0 auto; padding: 24px 32px 48px; background: white; }
+h1 { font-size: 26px; margin: 8px 0 4px; }
+h2 { font-size: 19px; margin: 32px 0 8px; border-bottom: 2px solid #e3e6ec;
+     padding-bottom: 4px; }
+p.lead { color: #4a5366; margin-top: 0; }
+.verdict { border-radius: 8px; padding: 12px 16px; margin: 16px 0; font-size: 16px; }
+.verdict.good { background: #e7f5ea; border-left: 6px solid #1a8f3a; }
+.verdict.bad { background: #fdecea; border-left: 6px solid #c0392b; }
+.verdict.warn { background: #fff6e0; border-left: 6px solid #d68910; }
+table { border-collapse: collapse; margin: 8px 0; font-size: 14px; }
+th, td { padding: 4px 10px; border-bottom: 1px solid #e3e6ec; text-align: left;
+         vertical-align: top; }
+th { background: #f0f2f6; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+td.explain { color: #4a5366; }
+.figures { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
+figure { margin: 0; }
+figure img { max-width: 460px; border: 1px solid #e3e6ec; border-radius: 4px; }
+figcaption { font-size: 13px; color: #4a5366; max-width: 460px; }
+.bar { color: #8b1a1a; font-weight: 600; }
+.string { color: #1f5fbf; font-weight: 600; }
+.bad { color: #c0392b; }
+ul.notes li { margin-bottom: 4px; }
+dl.glossary dt { font-weight: 600; margin-top: 8px; }
+dl.glossary dd { margin-left: 16px; color: #33394a; }
+pre { background: #f5f6f8; padding: 8px; overflow-x: auto; font-size: 13px; }
+.scroll { max-height: 520px; overflow-y: auto; border: 1px solid #e3e6ec; }
+"""
+
+_VERDICTS = {
+    "stable": ("good", "Stable.", "Every small displacement that is not a rigid motion of the "
+               "whole structure stores energy: all elastic eigenvalues of the stiffness matrix "
+               "are positive, so after a small push the structure springs back."),
+    "infinitesimal mechanism": ("warn", "Not stiff in every direction (an infinitesimal "
+                                "mechanism).", "At least one elastic eigenvalue of the stiffness "
+                                "matrix is zero: the structure can move a little without "
+                                "stretching or compressing any member, so it gives way under "
+                                "some loads. More prestress, more strings or supports stiffen "
+                                "it."),
+    "unstable": ("bad", "Unstable.", "At least one elastic eigenvalue of the stiffness matrix "
+                 "is negative: some small displacement releases energy, so the structure "
+                 "would not stay in this shape. Compression in the bars is too high for "
+                 "the string stiffness, or the members are arranged so that they cannot "
+                 "hold the shape."),
+}
+
+_GLOSSARY = (
+    ("Node", "A joint where members meet. Its position is a point in space."),
+    ("Bar", "A stiff member that pushes (carries compression). Drawn thick and dark red."),
+    ("String", "A cable that can only pull (carries tension); a string asked to push goes "
+               "slack. Drawn thin and blue."),
+    ("Class k", "The largest number of bars meeting at one node. Class 1: no two bars "
+                "touch (bars 'float' in a net of strings)."),
+    ("Force density σ", "Member force divided by member length (N/m); positive in tension. "
+                        "A string needs σ ≥ 0, a bar normally σ ≤ 0."),
+    ("Equilibrium matrix", "The matrix that turns member force densities into the forces "
+                           "they exert on the nodes. Its rank counts the independent ways "
+                           "members can push and pull the nodes."),
+    ("Self-stress state", "A way the members can hold forces with no load applied: the "
+                          "forces cancel at every node. A tensegrity needs at least one, "
+                          "because this is its prestress."),
+    ("Mechanism", "A motion of the nodes that, to first order, changes no member length. "
+                  "Rigid motions (moving or turning the whole structure) are mechanisms; "
+                  "the others are internal mechanisms, which prestress can stiffen."),
+    ("Prestress", "Tension in the strings and compression in the bars that exists before "
+                  "any load, locked in by the self-stress."),
+    ("Margin", "How far the prestress is from violating a sign condition: the smallest "
+               "string tension or bar compression when the largest is 1 (larger is safer)."),
+    ("Stiffness matrix K", "The matrix relating small node displacements to the restoring "
+                           "forces; it combines the members' axial stiffness with the "
+                           "prestress."),
+    ("Elastic eigenvalue", "An eigenvalue of K on the displacements that are not rigid "
+                           "motions (N/m). Each is the stiffness of the structure along one "
+                           "displacement pattern (a mode); the lowest is the weakest way to "
+                           "deform it."),
+    ("Residual", "What is left unbalanced at the nodes by the member forces (N); zero up to "
+                 "rounding at an equilibrium."),
+)
+
+
+def _esc(value: Any) -> str:
+    return html.escape(str(value), quote=True)
+
+
+def _num(value: Any, digits: int = 4) -> str:
+    if value is None:
+        return "—"
+    v = float(value)
+    if not math.isfinite(v):
+        return "—"
+    return f"{v:.{digits}g}"
+
+
+def _png(fig: Any) -> str:
+    """A matplotlib figure as an inline ``data:`` URI (then closed)."""
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    try:
+        fig.savefig(buf, format="png", dpi=100, bbox_inches="tight")
+    finally:
+        plt.close(fig)
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+
+
+def _figure(draw: Any, dim: int) -> str:
+    from ..plot.figures import use_headless_backend
+
+    use_headless_backend()
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(5.2, 5.2))
+    ax = fig.add_subplot(111, projection="3d" if dim == 3 else None)
+    draw(ax)
+    return _png(fig)
+
+
+def _sigma(report: Any, m: int) -> np.ndarray | None:
+    return None if report.force_density is None else np.asarray(report.force_density, float)
+
+
+def _lowest_mode(structure: Structure, report: Any) -> tuple[np.ndarray | None, str]:
+    """The displacement of the lowest elastic mode, or why there is none."""
+    if not report.lowest_elastic_eigenvalues:
+        return None, "no elastic eigenvalues were computed"
+    from ..statics.stability import stability
+
+    sigma = _sigma(report, structure.n_members)
+    try:
+        st = stability(structure, k=1,
+                       force_density=np.zeros(structure.n_members) if sigma is None else sigma,
+                       stiffness=np.asarray(report.stiffness, dtype=float),
+                       loads=np.zeros_like(structure.nodes))
+    except TensegError as exc:
+        return None, f"the mode could not be computed: {exc}"
+    return st.mode_shape(0), ""
+
+
+def _draw_mode(structure: Structure, H: np.ndarray, ax: Any, title: str) -> None:
+    from .. import plot
+
+    draw_mode = getattr(plot, "draw_mode", None)
+    if draw_mode is not None:
+        try:
+            draw_mode(structure, H, ax=ax, title=title)
+            return
+        except TypeError:  # another signature: the displacement drawing shows the same
+            pass
+    plot.draw_displacement(structure, H, ax, title=title)
+
+
+def _row(cells: Sequence[str], *, header: bool = False) -> str:
+    tag = "th" if header else "td"
+    return "<tr>" + "".join(c if c.startswith("<td") else f"<{tag}>{c}</{tag}>"
+                            for c in cells) + "</tr>"
+
+
+def _numcell(text: str, cls: str = "num") -> str:
+    return f'<td class="{cls}">{text}</td>'
+
+
+def _counts(report: Any) -> str:
+    rows = [
+        ("Dimension", report.dim, "2: a planar structure, 3: a spatial one."),
+        ("Nodes", report.nodes, "Joints where members meet."),
+        ("Bars", report.bars, "Members that push (compression)."),
+        ("Strings", report.strings, "Cables that can only pull (tension)."),
+        ("Class k", report.class_k, "The most bars meeting at one node; class 1 means no two "
+                                    "bars touch."),
+    ]
+    if report.fixed_coordinates:
+        rows.append(("Fixed coordinates", report.fixed_coordinates,
+                     "Node coordinates held by supports."))
+    rows += [
+        ("Rank of the equilibrium matrix", report.rank,
+         "Independent ways the members can push and pull the nodes."),
+        ("Self-stress states", report.self_stress_count,
+         "Ways the structure can hold tension without loads (its possible prestresses)."),
+        ("Mechanisms", report.mechanism_count,
+         "Ways the nodes can move, to first order, without changing any member length."),
+        ("of which rigid motions", report.rigid_mode_count,
+         "Moving or turning the whole structure as one body."),
+        ("of which internal", report.internal_mechanism_count,
+         "Changes of shape; only the prestress can stiffen them."),
+    ]
+    if report.isolated_node_count:
+        rows.append(("Isolated nodes", report.isolated_node_count,
+                     "Nodes no member reaches; their coordinates are counted apart."))
+    body = "".join(_row([_esc(a), _numcell(_esc(b)), f'<td class="explain">{_esc(c)}</td>'])
+                   for a, b, c in rows)
+    return (f"<table>{_row(['', 'count', 'what it means'], header=True)}{body}</table>"
+            f"<p>Maxwell's rule ties these together: members − rank = self-stress states "
+            f"({report.bars + report.strings} − {report.rank} = {report.self_stress_count}), "
+            "and free coordinates − rank = mechanisms.</p>")
+
+
+_SIGN_CLASS = {"strict": "good", "slack": "warn", "violated": "bad", "none": "warn"}
+
+
+def _signs(report: Any) -> str:
+    kind = _SIGN_CLASS.get(str(report.sign_status), "warn")
+    lists = [("Strings that push (strings cannot)", report.compressed_strings),
+             ("Bars in tension", report.tensioned_bars),
+             ("Slack strings (no force)", report.slack_strings),
+             ("Unloaded bars", report.unloaded_bars)]
+    items = "".join(f"<li>{_esc(what)}: {_esc(', '.join(names[:12]))}"
+                    f"{_esc(f' and {len(names) - 12} more') if len(names) > 12 else ''}</li>"
+                    for what, names in lists if names)
+    return (f'<div class="verdict {kind}"><b>Sign check:</b> {_esc(report.sign_message)}.'
+            f"{f'<ul>{items}</ul>' if items else ''}</div>")
+
+
+_USED = {"given": "the structure's own force densities",
+         "lp": "force densities computed by the prestress linear program",
+         "none": "no prestress (the structure is analysed unstressed)"}
+
+
+def _prestress(report: Any) -> str:
+    if report.prestress_feasible:
+        lp = ("A prestress exists in which every string pulls and every bar pushes: the "
+              f"linear program found one with margin {_num(report.prestress_margin)} (the "
+              "smallest string tension or bar compression when the largest force density "
+              "is 1; larger is safer).")
+    else:
+        lp = (f'<span class="bad">No prestress exists in which every string pulls and every '
+              f"bar pushes</span> ({_esc(report.prestress_status)}: "
+              f"{_esc(report.prestress_message)}).")
+    used = _USED.get(str(report.prestress_used), str(report.prestress_used))
+    rows = [("Force densities used", f"{_esc(used)}: {_esc(report.force_density_source)}"),
+            ("Stiffness used", _esc(report.stiffness_source)),
+            ("Equilibrium residual", f"{_num(report.equilibrium_residual, 3)} N (the largest "
+             "unbalanced force at a node; zero up to rounding at an equilibrium)")]
+    table = "<table>" + "".join(_row([a, b]) for a, b in rows) + "</table>"
+    return f"<p>{lp}</p>{table}{_signs(report)}"
+
+
+_STATE_NOTE = {"unloaded": "unloaded", "slack": "slack"}
+
+
+def _state(is_bar: bool, force: float, tol: float) -> str:
+    if abs(force) <= tol:
+        return "unloaded" if is_bar else "slack"
+    if is_bar:
+        return "compression" if force < 0 else '<span class="bad">tension (bar pulls)</span>'
+    return "tension" if force > 0 else '<span class="bad">pushes (a string cannot)</span>'
+
+
+def _members(structure: Structure, report: Any) -> str:
+    m = structure.n_members
+    sigma = _sigma(report, m)
+    lengths = np.asarray(report.member_lengths or structure.lengths, dtype=float)
+    kappa = np.asarray(report.stiffness, dtype=float)
+    labels = list(report.member_labels) or [structure.member_label(k) for k in range(m)]
+    pairs = structure.members
+    names = structure.node_names
+    prestress_force = None if sigma is None else sigma * lengths
+    loaded = report.load_case == "increment" and report.member_forces is not None
+    tol = 1e-9 * float(np.abs(prestress_force).max(initial=0.0)) \
+        if prestress_force is not None else 0.0
+    rows = []
+    shown = min(m, MAX_MEMBER_ROWS)
+    for k in range(shown):  # one table row per member: text, not arithmetic
+        is_bar = bool(structure.is_bar[k])
+        a, b = int(pairs[k, 0]), int(pairs[k, 1])
+        ends = f"{a} – {b}" if names is None else \
+            f"{a} – {b} ({_esc(names[a])} – {_esc(names[b])})"
+        cells = [_numcell(str(k)),
+                 f'<td class="{"bar" if is_bar else "string"}">{_esc(labels[k])}</td>',
+                 f"<td>{ends}</td>", _numcell(_num(lengths[k])),
+                 _numcell("—" if sigma is None else _num(sigma[k])),
+                 _numcell("—" if prestress_force is None else _num(prestress_force[k]))]
+        if loaded:
+            cells.append(_numcell(_num(report.member_forces[k])))
+        state = "" if prestress_force is None else _state(is_bar, prestress_force[k], tol)
+        cells += [_numcell(_num(kappa[k])), f"<td>{state}</td>"]
+        rows.append(_row(cells))
+    columns = ["#", "member", "nodes", "length (m)", "force density σ (N/m)", "force (N)"]
+    if loaded:
+        columns[-1] = "prestress force (N)"
+        columns.append("force under the loads (N)")
+    columns += ["stiffness κ (N/m)", "state"]
+    more = (f"<p>… and {m - shown} more members (the report's JSON, tenseg analyze --json, "
+            "lists every one).</p>" if m > shown else "")
+    return (f'<div class="scroll"><table>{_row(columns, header=True)}{"".join(rows)}'
+            f"</table></div>{more}<p>Forces are positive in tension (pulling) and negative "
+            "in compression (pushing).</p>")
+
+
+_LOAD_CASES = {
+    "carried": "The force densities already balance the loads: the drawing shows the loaded "
+               "equilibrium. The displacements are the response to the same load applied "
+               "once more (linearised).",
+    "increment": "The loads come on top of the prestress: the displacements and member forces "
+                 "are the linearised response to them.",
+    "unbalanced": "The force densities balance neither the loads nor zero: this state is not "
+                  "an equilibrium under these loads.",
+}
+
+
+def _node_table(structure: Structure, report: Any, V: np.ndarray, nodes: np.ndarray,
+                unit: str) -> str:
+    labels = list(report.node_labels) or [f"node {i}" for i in range(structure.n_nodes)]
+    axes = "xyz"[:structure.dim]
+    # entries at rounding level of the largest (a sparse solve's 1e-17) are shown as 0
+    V = np.where(np.abs(V) <= 1e-12 * float(np.abs(V).max(initial=0.0)), 0.0, V)
+    head = _row(["node", *(f"{a} ({unit})" for a in axes), f"size ({unit})"], header=True)
+    body = "".join(_row([_esc(labels[i]), *(_numcell(_num(V[c, i])) for c in range(len(axes))),
+                         _numcell(_num(np.linalg.norm(V[:, i])))]) for i in nodes[:60])
+    more = f"<p>… and {nodes.size - 60} more nodes.</p>" if nodes.size > 60 else ""
+    return f"<table>{head}{body}</table>{more}"
+
+
+def _loads(structure: Structure, report: Any, picture: str | None) -> str:
+    if report.load_case == "none" or report.loads is None:
+        return ""
+    W = np.asarray(report.loads, dtype=float)
+    loaded = np.flatnonzero(np.linalg.norm(W, axis=0) > 0)
+    parts = ["<h2>Loads</h2>",
+             f"<p>{_esc(_LOAD_CASES.get(str(report.load_case), str(report.load_case)))}</p>",
+             "<h3>Applied loads</h3>", _node_table(structure, report, W, loaded, "N")]
+    if report.displacements is not None:
+        H = np.asarray(report.displacements, dtype=float)
+        moved = np.argsort(-np.linalg.norm(H, axis=0))[:12]
+        how = str(report.displacement_message)
+        parts += [f"<h3>Displacements</h3><p>Largest: {_num(report.max_displacement)} m at "
+                  f"{_esc(report.max_displacement_node)}. {_esc(how[:1].upper() + how[1:])}."
+                  "</p>", _node_table(structure, report, H, moved, "m")]
+        if picture is not None:
+            parts.append(f'<figure><img alt="displaced shape" src="{picture}"><figcaption>The '
+                         "structure (faint) and its displaced shape (exaggerated)."
+                         "</figcaption></figure>")
+    else:
+        parts.append(f"<p>No displacements: {_esc(report.displacement_message)}</p>")
+    if report.reactions is not None:
+        R = np.asarray(report.reactions, dtype=float)
+        held = np.flatnonzero(structure.topology.supported_nodes)
+        parts += ["<h3>Support reactions</h3><p>The forces the supports exert on the "
+                  "structure.</p>", _node_table(structure, report, R, held, "N")]
+    return "".join(parts)
+
+
+def _modes(structure: Structure, report: Any, mode_img: str | None, why: str) -> str:
+    values = list(report.lowest_elastic_eigenvalues)
+    if not values:
+        return "<p>No elastic eigenvalues were computed.</p>"
+    body = "".join(_row([_numcell(str(i + 1)), _numcell(_num(v, 6)),
+                         f'<td class="explain">{"weakest" if i == 0 else ""}</td>'])
+                   for i, v in enumerate(values))
+    table = (f"<table>{_row(['mode', 'eigenvalue (N/m)', ''], header=True)}{body}</table>")
+    text = ("<p>Each eigenvalue is the stiffness of the structure along one pattern of "
+            "node displacements (a mode), rigid motions left out. Positive: the structure "
+            "resists that pattern; zero: it gives way; negative: it runs away from it.</p>")
+    if mode_img is None:
+        pic = f"<p>{_esc(why)}</p>" if why else ""
+    else:
+        pic = (f'<figure><img alt="lowest mode" src="{mode_img}"><figcaption>The lowest '
+               f"mode (eigenvalue {_num(values[0], 6)} N/m): the structure (faint) and the "
+               "shape it takes when displaced along this mode (exaggerated).</figcaption>"
+               "</figure>")
+    return text + f'<div class="figures">{table}{pic}</div>'
+
+
+def _value_html(value: Any, depth: int = 0) -> str:
+    """A JSON value as HTML: scalars inline, short lists inline, mappings as tables."""
+    if isinstance(value, dict):
+        if not value:
+            return "—"
+        rows = "".join(_row([_esc(k), f"<td>{_value_html(v, depth + 1)}</td>"])
+                       for k, v in value.items())
+        return f"<table>{rows}</table>"
+    if isinstance(value, list):
+        if all(isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+            shown = ", ".join(_num(v) for v in value[:24])
+            return _esc(f"[{shown}{', …' if len(value) > 24 else ''}]"
+                        + (f" ({len(value)} values)" if len(value) > 24 else ""))
+        if all(isinstance(v, str) for v in value):
+            return "<ul>" + "".join(f"<li>{_esc(v)}</li>" for v in value[:50]) + "</ul>"
+        text = json.dumps(value, indent=1)
+        return f"<pre>{_esc(text[:4000])}{'…' if len(text) > 4000 else ''}</pre>"
+    if isinstance(value, float):
+        return _num(value, 6)
+    if value is None:
+        return "—"
+    return _esc(value)
+
+
+def _extra(report: Any) -> str:
+    data = report.to_dict()
+    extra = {k: v for k, v in data.items() if k not in _PRESENTED}
+    if not extra:
+        return ""
+    rows = "".join(_row([_esc(k.replace("_", " ")), f"<td>{_value_html(v)}</td>"])
+                   for k, v in extra.items())
+    return (f"<h2>More results</h2><p>Further results of the analysis, as the report gives "
+            f"them.</p><table>{rows}</table>")
+
+
+def report_html(structure: Structure, report: Any, *, title: str | None = None) -> str:
+    """The analysis report of ``structure`` as one self-contained HTML page.
+
+    Parameters
+    ----------
+    structure : Structure
+        The structure analysed.
+    report : AnalysisReport
+        From :func:`tenseg.report.analyze` of this structure.
+    title : str, optional
+        Heading of the page (default: "Analysis of <report.name>").
+
+    Returns
+    -------
+    str
+        The page (inline CSS and PNG pictures; no scripts, no external references).
+
+    Raises
+    ------
+    StructureError
+        ``report`` is not an analysis report of this structure.
+    """
+    from ..report import AnalysisReport
+
+    if not isinstance(structure, Structure):
+        raise StructureError(f"report_html needs a Structure; got {type(structure).__name__}")
+    if not isinstance(report, AnalysisReport):
+        raise StructureError(f"report_html needs an AnalysisReport (tenseg.report.analyze); got "
+                             f"{type(report).__name__}")
+    if (report.nodes, report.bars, report.strings) != (structure.n_nodes, structure.n_bars,
+                                                       structure.n_strings):
+        raise StructureError(f"the report is of a structure with {report.nodes} nodes, "
+                             f"{report.bars} bars and {report.strings} strings; this one has "
+                             f"{structure.n_nodes}, {structure.n_bars} and {structure.n_strings}"
+                             ": analyse this structure")
+    from .. import plot
+
+    heading = title or f"Analysis of {report.name}"
+    explain = _VERDICTS.get(str(report.stiffness_verdict), ("warn", "", ""))
+    if report.stable:
+        kind, short, long = explain
+    else:
+        kind = "bad" if report.stiffness_verdict == "unstable" \
+            or report.sign_status == "violated" else "warn"
+        short = str(report.verdict)[:1].upper() + str(report.verdict)[1:] + "."
+        long = "" if report.verdict == report.stiffness_verdict else \
+            f"The stiffness test alone says: {report.stiffness_verdict}. "
+        long += explain[2]
+    picture = _figure(lambda ax: plot.draw(structure, ax, title=str(report.name)),
+                      structure.dim)
+    H, why = _lowest_mode(structure, report)
+    mode_img = None
+    if H is not None:
+        mode_img = _figure(lambda ax: _draw_mode(structure, H, ax, "lowest mode"),
+                           structure.dim)
+    moved = None
+    if report.displacements is not None and np.any(report.displacements):
+        D = np.asarray(report.displacements, dtype=float)
+        moved = _figure(lambda ax: plot.draw_displacement(structure, D, ax,
+                                                          title="under the loads"),
+                        structure.dim)
+    warnings = "".join(f"<li><b>{_esc(w.kind)}</b>: {_esc(w.message)}</li>"
+                       for w in report.warnings)
+    notes = "".join(f"<li>{_esc(n)}</li>" for n in report.notes)
+    gloss = "".join(f"<dt>{_esc(a)}</dt><dd>{_esc(b)}</dd>" for a, b in _GLOSSARY)
+    parts = [
+        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        f"<title>{_esc(heading)}</title><style>{_CSS}</style></head><body><main>",
+        f"<h1>{_esc(heading)}</h1>",
+        f'<p class="lead">A tensegrity structure of {report.nodes} nodes, {report.bars} bars '
+        f"(push) and {report.strings} strings (pull), in {report.dim} dimensions, "
+        "analysed with tenseg. Terms are explained in the glossary at the end.</p>",
+        f'<div class="verdict {kind}"><b>{_esc(short)}</b> {_esc(long)}</div>',
+    ]
+    if warnings:
+        parts.append(f'<div class="verdict warn"><b>Geometry warnings</b><ul>{warnings}</ul>'
+                     "</div>")
+    parts += [
+        '<h2>The structure</h2><div class="figures"><figure>'
+        f'<img alt="the structure" src="{picture}"><figcaption>Bars thick dark red, strings '
+        "thin blue (grey when slack), supports as green triangles, loads as orange arrows. "
+        "For a view you can turn, with the forces on hover: <code>tenseg view TARGET</code>."
+        "</figcaption></figure></div>",
+        "<h2>Counts</h2>", _counts(report),
+        "<h2>Prestress</h2>", _prestress(report),
+        "<h2>Members</h2>", _members(structure, report),
+        _loads(structure, report, moved),
+        "<h2>Stiffness and the lowest modes</h2>", _modes(structure, report, mode_img, why),
+        f'<div class="verdict {kind}"><b>Verdict: {_esc(report.verdict)}.</b> '
+        f"{_esc(long)}</div>",
+    ]
+    if notes:
+        parts.append(f'<h2>Notes</h2><ul class="notes">{notes}</ul>')
+    parts += [_extra(report), f'<h2>Glossary</h2><dl class="glossary">{gloss}</dl>',
+              "<p class=\"lead\">Method: R. E. Skelton and M. C. de Oliveira, <i>Tensegrity "
+              "Systems</i> (Springer 2009), Chapter 2.</p>", "</main></body></html>"]
+    return "\n".join(parts)
+
+
+def write_report(structure: Structure, report: Any, path: str | os.PathLike[str], *,
+                 title: str | None = None) -> None:
+    """Write :func:`report_html` to ``path`` atomically.
+
+    Raises
+    ------
+    OutputError
+        The file cannot be written (:func:`tenseg.io.atomic.atomic_write`).
+    """
+    from ..io.atomic import atomic_write
+
+    atomic_write(path, report_html(structure, report, title=title).encode("utf-8"))

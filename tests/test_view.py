@@ -1,0 +1,249 @@
+"""The interactive HTML view: hover texts, colours, animated modes and simulations, offline."""
+
+import re
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+pytest.importorskip("plotly", reason="the view needs plotly (pip install tenseg[view])")
+
+from tenseg.cli import main
+from tenseg.errors import OutputError, StructureError
+from tenseg.report import analyze
+from tenseg.statics.stability import stability
+from tenseg.topologies import GENERATORS
+from tenseg.view import modal_inputs, structure_figure, view_html, write_view
+from tenseg.view.interactive import MODE_AMPLITUDE, MODE_FRAMES
+from tenseg.view.screenshot import find_chromium, screenshot
+
+# a <script>, <link>, <img> or <iframe> that loads something from the network
+REMOTE = re.compile(r"<(?:script|link|img|iframe)\b[^>]*\b(?:src|href)\s*=\s*[\"']?(?:https?:)?//",
+                    re.I)
+
+
+@pytest.fixture(scope="module")
+def prism():
+    return GENERATORS["prism"]()
+
+
+def _xyz(trace):
+    return np.array([trace.x, trace.y, trace.z], dtype=float)
+
+
+def test_members_carry_their_forces_on_hover_and_in_colour(prism):
+    fig = structure_figure(prism, title="prism")
+    bars, strings, mid, nodes, supports = fig.data
+    force = prism.force_density * prism.lengths
+    # bar 0 joins n0 and n3 at sigma = -1 over 2.175 m: 2.175 N of compression
+    assert mid.hovertext[0].startswith("<b>bar 0 ('b0')</b> (n0–n3): force -2.175 N compression")
+    assert "force density σ -1 N/m" in mid.hovertext[0]
+    assert "length 2.175 m" in mid.hovertext[0]
+    assert "tension" in mid.hovertext[3] and "string 0 ('sb0')" in mid.hovertext[3]
+    # the colour is the force, member by member, on a scale symmetric about zero
+    np.testing.assert_allclose(mid.marker.color, force, rtol=1e-12)
+    np.testing.assert_allclose(np.asarray(bars.line.color)[::3], force[:3], rtol=1e-12)
+    np.testing.assert_allclose(np.asarray(strings.line.color)[::3], force[3:], rtol=1e-12)
+    assert mid.marker.cmin == -mid.marker.cmax == -np.abs(force).max()
+    assert bars.line.width > strings.line.width
+    # each member is a segment from its first node to its second, then a gap
+    P = _xyz(bars)
+    np.testing.assert_array_equal(P[:, 0], prism.nodes[:, prism.bars[0, 0]])
+    np.testing.assert_array_equal(P[:, 1], prism.nodes[:, prism.bars[0, 1]])
+    assert np.isnan(P[:, 2]).all()
+    np.testing.assert_allclose(_xyz(mid)[:, 0], prism.nodes[:, prism.bars[0]].mean(axis=1))
+    assert nodes.hovertext[4].startswith("<b>node 4</b> 'n4'") and "supports: free" in \
+        nodes.hovertext[4]
+    assert len(supports.x) == 0
+
+
+def test_force_density_colouring_and_plain_colours(prism):
+    fig = structure_figure(prism, color_by="force_density")
+    np.testing.assert_allclose(fig.data[2].marker.color, prism.force_density)
+    plain = structure_figure(prism, color_by=None)
+    assert plain.data[0].line.color == "#8b1a1a" and plain.data[1].line.color == "#1f5fbf"
+    # without force densities the members are coloured by kind, and the page says why
+    bare = prism.replace(force_density=None)
+    fig = structure_figure(bare)
+    assert fig.data[0].line.color == "#8b1a1a"
+    assert "no force densities known" in fig.layout.title.subtitle.text
+    assert "force not known" in fig.data[2].hovertext[0]
+
+
+def test_axes_have_one_scale(prism):
+    scene = structure_figure(prism).layout.scene
+    spans = np.array([np.ptp(scene.xaxis.range), np.ptp(scene.yaxis.range),
+                      np.ptp(scene.zaxis.range)])
+    ratio = np.array([scene.aspectratio.x, scene.aspectratio.y, scene.aspectratio.z])
+    np.testing.assert_allclose(ratio, spans / spans.max(), rtol=1e-12)
+    lo = np.array([scene.xaxis.range[0], scene.yaxis.range[0], scene.zaxis.range[0]])
+    assert (lo <= prism.nodes.min(axis=1)).all()
+
+
+def test_planar_structures_lie_in_the_plane_seen_from_above():
+    michell = GENERATORS["michell"]()
+    fig = structure_figure(michell)
+    assert np.all(np.asarray(fig.data[3].z) == 0)
+    cam = fig.layout.scene.camera
+    assert cam.projection.type == "orthographic" and (cam.eye.x, cam.eye.y) == (0, 0)
+    # the supported nodes are marked, and say how they are held
+    held = np.flatnonzero(michell.topology.supported_nodes)
+    assert len(fig.data[4].x) == held.size
+    assert "supports: fixed in x, y" in fig.data[4].hovertext[0]
+
+
+def test_animated_modes_are_the_lowest_elastic_modes(prism):
+    fig = structure_figure(prism, modes=3)
+    assert len(fig.frames) == 3 * MODE_FRAMES
+    sigma, kappa, loads, _ = modal_inputs(prism)
+    report = analyze(prism)
+    np.testing.assert_array_equal(sigma, report.force_density)
+    np.testing.assert_array_equal(kappa, report.stiffness)
+    st = stability(prism, k=3, force_density=sigma, stiffness=kappa, loads=loads)
+    span = np.ptp(prism.nodes, axis=1).max()
+    for i in range(3):
+        # a quarter period: sin = 1, the largest displacement
+        frame = fig.frames[i * MODE_FRAMES + MODE_FRAMES // 4]
+        assert frame.name == f"mode{i + 1}-{MODE_FRAMES // 4:02d}"
+        H = _xyz(frame.data[3]) - prism.nodes
+        assert np.abs(H).max() == pytest.approx(MODE_AMPLITUDE * span, rel=1e-12)
+        # parallel to the mode of K_E (a mode's sign is arbitrary); modes 2 and 3 are a
+        # double eigenvalue, so only their common plane is fixed: test the first alone
+        if i == 0:
+            h = st.mode_shape(0).ravel()
+            cos = abs(H.ravel() @ h) / np.linalg.norm(H) / np.linalg.norm(h)
+            assert cos == pytest.approx(1.0, abs=1e-10)
+        assert f"mode {i + 1}: ξ = {st.lowest_elastic_eigenvalues[i]:.4g} N/m" in \
+            frame.layout.title.text
+    # the rest frame of every mode is the structure itself
+    np.testing.assert_allclose(_xyz(fig.frames[0].data[3]), prism.nodes, atol=1e-15)
+    menu, buttons = fig.layout.updatemenus
+    assert len(menu.buttons) == 3 and menu.buttons[1].method == "animate"
+    played = list(menu.buttons[1].args[0])
+    assert played == [f"mode2-{j:02d}" for j in range(MODE_FRAMES)] * (len(played) // MODE_FRAMES)
+    assert buttons.buttons[0].label.endswith("play all modes")
+
+
+def test_modes_from_a_result(prism):
+    sigma, kappa, loads, _ = modal_inputs(prism)
+    st = stability(prism, k=2, force_density=sigma, stiffness=kappa, loads=loads)
+    fig = structure_figure(prism, modes=st)
+    assert len(fig.frames) == 2 * MODE_FRAMES
+    with pytest.raises(StructureError, match="modes of this structure"):
+        structure_figure(GENERATORS["prism"](p=4), modes=st)
+
+
+@pytest.fixture(scope="module")
+def run():
+    from tenseg.dynamics import RK4, rod_model, simulate
+
+    s = GENERATORS["class1-prism"]()
+    model = rod_model(s)
+    return s, simulate(model, 0.05, model.perturbed_state(0.02), integrator=RK4(1e-4))
+
+
+def test_animated_simulation_follows_the_node_history(run):
+    s, result = run
+    fig = structure_figure(s, simulation=result, max_frames=40)
+    assert len(fig.frames) == 40 < result.n_saved
+    last = fig.frames[-1]
+    np.testing.assert_array_equal(_xyz(last.data[3]), result.nodes[-1])
+    # the strings are coloured by their tension at that time, and hover shows it
+    np.testing.assert_allclose(np.asarray(last.data[1].line.color)[::3], result.tensions[-1])
+    k = s.n_bars
+    assert f"at t = {result.times[-1]:.4g} s" in last.data[2].hovertext[k]
+    assert f"tension {result.tensions[-1, 0]:.4g} N" in last.data[2].hovertext[k]
+    slider = fig.layout.sliders[0]
+    assert len(slider.steps) == 40 and list(slider.steps[-1].args[0]) == [last.name]
+    # the scene holds every frame
+    lo = np.array([fig.layout.scene.xaxis.range[0], fig.layout.scene.yaxis.range[0],
+                   fig.layout.scene.zaxis.range[0]])
+    assert (lo <= result.nodes.min(axis=(0, 2))).all()
+
+
+def test_simulation_of_another_structure_is_refused(run, prism):
+    _, result = run
+    with pytest.raises(StructureError, match="simulate this structure"):
+        structure_figure(prism, simulation=result)
+    with pytest.raises(StructureError, match="SimulationResult"):
+        structure_figure(prism, simulation=np.zeros((3, 3, 6)))
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    ({"color_by": "colour"}, "color_by must be"),
+    ({"modes": 0}, "at least 1"),
+    ({"modes": "3"}, "number of modes"),
+    ({"modes": True}, "number of modes"),
+    ({"max_frames": 1}, "max_frames"),
+    ({"force_density": [1.0, 2.0]}, r"expected \(12,\)"),
+    ({"force_density": [np.nan] * 12}, "bar 0"),
+])
+def test_bad_options_name_themselves(prism, kwargs, match):
+    with pytest.raises(StructureError, match=match):
+        structure_figure(prism, **kwargs)
+
+
+def test_the_page_opens_offline(prism, tmp_path):
+    html = view_html(prism, modes=1, title="prism <p=3>")
+    assert html.lower().startswith("<!doctype html>")
+    assert "prism &lt;p=3&gt;" in html or "prism \\u003cp=3\\u003e" in html
+    assert not REMOTE.search(html), REMOTE.search(html).group(0)
+    assert "plotly" in html.lower() and len(html) > 1_000_000  # plotly.js is inside
+    # hover texts and frames are in the page
+    assert "(n0\\u2013n3): force -2.175 N compression" in html  # JSON escapes the dash
+    assert '"name":"mode1-00"' in html.replace(" ", "")
+    path = write_view(prism, tmp_path / "p.html")
+    assert path.read_text(encoding="utf-8").count("Plotly.newPlot") == 1
+    with pytest.raises(OutputError, match="does not exist"):
+        write_view(prism, tmp_path / "missing" / "p.html")
+
+
+def test_cli_writes_the_view(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    runner = CliRunner()
+    res = runner.invoke(main, ["view", "prism", "--p", "4", "--modes", "2"])
+    assert res.exit_code == 0, res.output
+    assert "wrote prism_p_4.html" in res.output
+    text = (tmp_path / "prism_p_4.html").read_text(encoding="utf-8")
+    assert "mode2-00" in text and "bar 3" in text
+    res = runner.invoke(main, ["view", "class1-prism", "--simulate", "0.002", "--dt", "1e-4",
+                               "-o", "sim.html", "--color-by", "none"])
+    assert res.exit_code == 0, res.output
+    assert "t000" in (tmp_path / "sim.html").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize(("args", "match"), [
+    (["prism", "--modes", "x"], "--modes expects an integer"),
+    (["prism", "--modes", "0"], "--modes must be"),
+    (["prism", "--color-by", "red"], "--color-by must be one of"),
+    (["prism", "--perturb", "0.1"], "give --simulate"),
+    (["prism", "--simulate", "-1"], "--simulate"),
+    (["prism", "--simulate", "1", "--dt", "1e-9"], "more than"),
+    (["tower", "--simulate", "0.01"], "class 2"),
+    (["prism", "--q", "3"], "prism has no parameter --q"),
+    (["nowhere"], "neither a file nor a built-in"),
+    (["prism", "-o", "no/such/folder/v.html"], "does not exist"),
+    (["prism", "-o"], "requires an argument"),
+])
+def test_cli_errors_are_one_line(tmp_path, monkeypatch, args, match):
+    monkeypatch.chdir(tmp_path)
+    res = CliRunner().invoke(main, ["view", *args])
+    assert res.exit_code == 2, res.output
+    lines = res.output.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and re.search(match, lines[0])
+    assert "Traceback" not in res.output
+
+
+@pytest.mark.skipif(find_chromium() is None, reason="no Chromium to open the page in")
+def test_chromium_draws_the_view(prism, tmp_path):
+    from PIL import Image
+
+    page = write_view(prism, tmp_path / "prism.html", modes=2, title="prism")
+    png = screenshot(page, tmp_path / "prism.png", size=(900, 700), wait_ms=1500)
+    im = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    assert im.shape == (700, 900, 3)
+    # the bars are drawn: many pixels of the compression red (the bars' colour), and the
+    # picture is not one colour
+    red = (im[..., 0] > 90) & (im[..., 1] < 60) & (im[..., 2] < 70)
+    assert red.sum() > 500, "no bar drawn in the screenshot"
+    assert (im.std(axis=(0, 1)) > 10).all()
