@@ -112,7 +112,18 @@ def _sections_as_numpydoc(app: Any, what: str, name: str, obj: Any, options: Any
     lines[:] = out
 
 
+def _signature_as_python(app: Any, what: str, name: str, obj: Any, options: Any,
+                         signature: str | None, return_annotation: str | None
+                         ) -> tuple[str | None, str | None]:
+    # a dataclass field with a default_factory shows "= <factory>", which is not Python:
+    # Sphinx would then print the whole signature as plain text
+    if signature and "<factory>" in signature:
+        signature = signature.replace("<factory>", "...")
+    return signature, return_annotation
+
+
 def setup(app: Any) -> dict[str, Any]:
     # before napoleon (priority 500), which turns the sections into fields
     app.connect("autodoc-process-docstring", _sections_as_numpydoc, priority=400)
+    app.connect("autodoc-process-signature", _signature_as_python)
     return {"parallel_read_safe": True}

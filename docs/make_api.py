@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -61,9 +62,16 @@ def _public(module: ModuleType) -> list[str]:
     return sorted(n for n in names if not inspect.ismodule(getattr(module, n)))
 
 
+_ROLE = re.compile(r":(?:py:)?(?:func|class|mod|meth|attr|data|exc|obj):`~?([^`]+)`")
+
+
 def _summary(obj: Any) -> str:
+    """The first paragraph of a docstring, its reST written as Markdown for api.md."""
     doc = inspect.getdoc(obj) or ""
-    return doc.strip().split("\n\n")[0].replace("\n", " ")
+    text = doc.strip().split("\n\n")[0].replace("\n", " ")
+    text = re.sub(r":math:`([^`]+)`", r"$\1$", text)
+    text = _ROLE.sub(r"`\1`", text)
+    return re.sub(r"``([^`]+)``", r"`\1`", text)
 
 
 def _data_home(module: ModuleType, name: str, obj: Any) -> tuple[str, str]:
@@ -170,11 +178,11 @@ def render_reference() -> dict[str, str]:
     """The autodoc pages: file name -> text."""
     documented = {e.qualname for e in entries()}
     pages: dict[str, str] = {}
-    # the modules of MODULES show their notes on their own page
-    notes_shown: set[str] = set(MODULES)
     by_module: dict[str, list[Entry]] = {}
     for e in entries():
         by_module.setdefault(e.module, []).append(e)
+    # a module with a page of its own shows its notes there
+    notes_shown = set(by_module)
     for modname, group in by_module.items():
         out = [f"# `{modname}`", "", "```{eval-rst}", f".. automodule:: {modname}",
                "   :no-members:", "```", ""]
