@@ -14,7 +14,8 @@ __all__ = ["check_displacement_plot"]
 def check_displacement_plot(ax: Any, s: tenseg.Structure, H: np.ndarray,
                             title: str | None = None) -> np.ndarray:
     """Assert that ``ax`` shows ``s`` faintly and displaced by ``H`` (d, n) on top, at the
-    documented default scale (largest nodal displacement 15 % of the structure's size).
+    documented default scale (largest nodal displacement 15 % of the structure's size),
+    the scale stated in the legend.
 
     Returns the displaced nodes.
     """
@@ -39,4 +40,7 @@ def check_displacement_plot(ax: Any, s: tenseg.Structure, H: np.ndarray,
         assert lo < x.min() and x.max() < hi, "the frame cuts the drawing"
     if title is not None:
         assert ax.get_title() == title
+    scale = 0.15 * np.ptp(N, axis=1).max() / np.abs(H).max()
+    shown_texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert shown_texts[-1].endswith(f"displacement x {scale:.3g}"), "the scale is not stated"
     return moved

@@ -8,7 +8,7 @@ return the axes they drew on.
 ============================  ====================================================
 result                        figure
 ============================  ====================================================
-``SelfStressResult``          :func:`plot_self_stress`: singular values, tolerance
+``SelfStressResult``          :func:`plot_self_stress`: singular values, or a mechanism
 ``PrestressResult``           :func:`plot_prestress`: force density of each member
 ``StabilityResult``           :func:`plot_stability`: an elastic mode on the structure
 ``ModesResult``               :func:`plot_modes`: spectrum, or a mode on the structure
@@ -29,9 +29,13 @@ result                        figure
 ``MichellSigns``              :func:`plot_michell_signs`: sign of every member force
 ``MichellOptimum``            :func:`plot_michell_optimum`: J'_q* over q and its limit
 ``SimulationRun``             :func:`plot_simulation_run`: energies at the start and the end
+``SimulationResult``          :func:`tenseg.plot.dynamics.plot_simulation`: energy, nodes, ...
 ============================  ====================================================
 
-The dispatch goes by class name, so this module imports no result module.
+Mode and displacement figures (:func:`tenseg.plot.modes.draw_mode`) draw the
+undeformed structure faintly, the displaced one on top, and state the
+magnification in the legend.  The dispatch goes by class name, so this module
+imports no result module.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ import numpy as np
 
 from ..errors import StructureError
 from .dynamics import plot_simulation
+from .modes import draw_mode
 from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
@@ -61,8 +66,10 @@ if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..statics.selfstress import SelfStressResult
     from ..statics.stability import StabilityResult
     from ..statics.volume import VolumeResult
+    from ..structure import Structure
 
 __all__ = [
+    "has_plot",
     "plot_class1_partition",
     "plot_class1_residuals",
     "plot_complexity",
@@ -85,6 +92,7 @@ __all__ = [
     "plot_stability",
     "plot_vibration",
     "plot_volume",
+    "result_projection",
 ]
 
 
@@ -120,12 +128,43 @@ def _member_bars(ax: Any, values: np.ndarray, is_bar: np.ndarray, ylabel: str) -
     ax.legend()
 
 
-def plot_self_stress(result: SelfStressResult, ax: Any = None) -> Any:
-    """Singular values of the normalised equilibrium matrix (log scale) and the rank tolerance.
+def plot_self_stress(result: SelfStressResult, ax: Any = None, *, mechanism: int | None = None,
+                     structure: Structure | None = None, scale: float | None = None) -> Any:
+    r"""Singular values against the rank tolerance, or a mechanism drawn on the structure.
 
-    Values at or below the tolerance (the null space) are crosses, the
-    others dots; the dashed line is the tolerance.
+    Without ``mechanism``: the singular values of the normalised equilibrium
+    matrix (log scale), those at or below the tolerance (the null space)
+    as crosses, the others as dots, the tolerance dashed.
+
+    With ``mechanism=j`` and the ``structure`` the result came from: the
+    structure displaced along the j-th basis vector of the mechanisms
+    (:math:`\mathbf A^T\mathbf u = \mathbf 0`, Sec. 2.4), scale stated.
+
+    Raises
+    ------
+    StructureError
+        For ``mechanism`` without ``structure``, a structure of another size,
+        a result computed with ``bases=False``, or an index out of range.
     """
+    if mechanism is not None:
+        if structure is None:
+            raise StructureError("a mechanism is drawn on its structure: pass "
+                                 "plot(mechanism=j, structure=s) with the structure given to "
+                                 "self_stress")
+        if result.mechanisms is None:
+            raise StructureError("this result has no mechanism basis (computed with "
+                                 "bases=False); call self_stress(s) to draw a mechanism")
+        if structure.n_free != result.mechanisms.shape[0]:
+            raise StructureError(f"the structure has {structure.n_free} free coordinates, the "
+                                 f"mechanisms {result.mechanisms.shape[0]}: pass the structure "
+                                 "given to self_stress")
+        k = result.mechanisms.shape[1]
+        if not isinstance(mechanism, int | np.integer) or not -k <= int(mechanism) < k:
+            raise StructureError(f"mechanism index {mechanism!r} out of range; the result has "
+                                 f"{k} mechanisms")
+        j = int(mechanism)
+        return draw_mode(structure, result.mechanisms[:, j], ax, scale=scale,
+                         title=f"mechanism {j} of {k} ({result.n_rigid_modes} rigid)")
     ax = _axes(ax)
     s = np.asarray(result.singular_values, dtype=float)
     sv = np.maximum(s, np.finfo(float).tiny)  # exact zeros must show on a log axis
@@ -163,11 +202,11 @@ def plot_prestress(result: PrestressResult, ax: Any = None) -> Any:
 
 def plot_stability(result: StabilityResult, i: int = 0, *, ax: Any = None,
                    scale: float | None = None) -> Any:
-    """The structure displaced along its ``i``-th lowest elastic mode (``draw_displacement``)."""
+    """The structure displaced along its ``i``-th lowest elastic mode (``draw_mode``)."""
     H = result.mode_shape(i)
     xi = float(result.lowest_elastic_eigenvalues[i])
-    return draw_displacement(result.structure, H, ax, scale=scale,
-                             title=f"{result.verdict}: elastic mode {i}, xi = {xi:.4g}")
+    return draw_mode(result.structure, H, ax, scale=scale,
+                     title=f"{result.verdict}: elastic mode {i}, xi = {xi:.4g}")
 
 
 def plot_modes(result: ModesResult, i: int | None = None, *, ax: Any = None,
@@ -191,8 +230,8 @@ def plot_modes(result: ModesResult, i: int | None = None, *, ax: Any = None,
     if result.structure is None:
         raise StructureError("these modes came from a matrix, not a structure: there is no "
                              "shape to draw; plot() without a mode index shows the spectrum")
-    return draw_displacement(result.structure, result.shape(i), ax, scale=scale,
-                             title=f"mode {i}: xi = {float(result.eigenvalues[i]):.4g}")
+    return draw_mode(result.structure, result.shape(i), ax, scale=scale,
+                     title=f"mode {i}: xi = {float(result.eigenvalues[i]):.4g}")
 
 
 def plot_displacements(result: DisplacementResult, *, ax: Any = None,
@@ -273,8 +312,8 @@ def plot_vibration(result: Any, i: int | None = None, *, ax: Any = None,
         ax.set_ylabel("natural frequency f (Hz)")
         ax.set_title(f"{len(result.frequencies)} natural frequencies ({result.mass} mass)")
         return ax
-    return draw_displacement(result.structure, result.shape(i), ax, scale=scale,
-                             title=f"mode {i}: f = {float(result.frequencies[i]):.4g} Hz")
+    return draw_mode(result.structure, result.shape(i), ax, scale=scale,
+                     title=f"mode {i}: f = {float(result.frequencies[i]):.4g} Hz")
 
 
 def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
@@ -478,6 +517,35 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
 }
 
 
+def _plotter(result: Any) -> Callable[..., Any] | None:
+    for cls in type(result).__mro__:
+        if cls.__module__.startswith("tenseg.") and cls.__name__ in _PLOTTERS:
+            return _PLOTTERS[cls.__name__]
+    return None
+
+
+def has_plot(result: Any) -> bool:
+    """Whether :func:`plot_result` has a figure for ``result``."""
+    return _plotter(result) is not None
+
+
+# Results whose default figure (no arguments) draws their structure.
+_DRAWS_STRUCTURE = frozenset({"StabilityResult", "DisplacementResult"})
+
+
+def result_projection(result: Any) -> str | None:
+    """The axes projection :func:`plot_result` needs for ``result``'s default figure.
+
+    ``"3d"`` when that figure draws a spatial structure, otherwise ``None``
+    (plain 2-D axes), so a caller can make the axes itself (as the notebook
+    view does, without pyplot).
+    """
+    names = {cls.__name__ for cls in type(result).__mro__}
+    if names & _DRAWS_STRUCTURE and getattr(result, "structure", None) is not None:
+        return "3d" if result.structure.dim == 3 else None
+    return None
+
+
 def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
     """Draw any tenseg result with the function for its class; returns the axes.
 
@@ -486,8 +554,8 @@ def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
     TypeError
         For an object that is not a tenseg result with a figure.
     """
-    for cls in type(result).__mro__:
-        if cls.__module__.startswith("tenseg.") and cls.__name__ in _PLOTTERS:
-            return _PLOTTERS[cls.__name__](result, *args, **kwargs)
+    plotter = _plotter(result)
+    if plotter is not None:
+        return plotter(result, *args, **kwargs)
     raise TypeError(f"no figure for {type(result).__name__}; tenseg draws "
                     f"{', '.join(sorted(_PLOTTERS))}")

@@ -1,9 +1,13 @@
 """Drawing structures with matplotlib (imported lazily).
 
-Bars are drawn as thick dark-red lines, strings as thin blue lines (grey when
-slack), supports as triangles on the fixed nodes, loads as arrows.  Works for
-2-D and 3-D structures; 3-D axes get equal aspect so prisms look like
-prisms.
+Bars are thick dark-red lines, strings thin blue ones (grey when slack), or
+both coloured by member force or force density on a diverging colour map
+centred on zero, with a colour bar.  Supports are triangles on the supported
+nodes (filled where the node is held in every direction, open where it may
+still slide: a partial support or a roller); loads are orange arrows, heads at their
+nodes, scaled to the structure's size.  In 3-D the box aspect follows the data ranges, so
+towers stand tall and plates lie flat while filling the frame, and the axes
+carry only a few ticks.
 """
 
 from __future__ import annotations
@@ -13,13 +17,30 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import StructureError
 from ..structure import Structure
 
-__all__ = ["draw", "draw_displacement", "save_figure"]
+__all__ = ["color_values", "default_scale", "draw", "draw_displacement", "figure_size", "frame",
+           "member_cmap", "save_figure", "scale_text"]
 
 BAR_COLOR = "#8b1a1a"
 STRING_COLOR = "#1f5fbf"
 SLACK_COLOR = "#9a9a9a"
+SUPPORT_COLOR = "#2e7d32"
+LOAD_COLOR = "darkorange"
+#: Diverging map for member values: compression (negative) red, tension blue.
+FORCE_CMAP = "RdBu"
+
+_COLOR_BY = {
+    "force": "member force (N, tension > 0)",
+    "force_density": "force density sigma (N/m, tension > 0)",
+}
+_LABELS = (False, True, "nodes", "members", "all")
+#: Shortest side of the 3-D box as a fraction of the longest, so a flat plate
+#: still shows its supports and loads instead of collapsing to a line.
+_MIN_BOX_FRACTION = 0.2
+#: Longest load arrow as a fraction of the structure's size.
+_LOAD_FRACTION = 0.2
 
 
 def _pyplot() -> Any:
@@ -33,33 +54,143 @@ def _segments(nodes: np.ndarray, pairs: np.ndarray) -> np.ndarray:
     return np.stack([nodes[:, pairs[:, 0]].T, nodes[:, pairs[:, 1]].T], axis=1)
 
 
-def _set_limits(ax: Any, N: np.ndarray) -> None:
-    """Frame the points N (d, m) with a margin; equal aspect (a cube in 3-D)."""
-    d = N.shape[0]
-    span = float(np.ptp(N, axis=1).max()) or 1.0
-    lo, hi = N.min(axis=1), N.max(axis=1)
-    centre, half = (lo + hi) / 2, 0.55 * span
+def _span(N: np.ndarray) -> float:
+    return float(np.ptp(N, axis=1).max()) if N.size else 1.0
+
+
+def frame(ax: Any, points: np.ndarray) -> None:
+    """Fit the axes to the points ``(d, m)`` with equal scales on every axis.
+
+    2-D: equal aspect with a small margin.  3-D: each axis spans its own data
+    range (plus a margin) and :meth:`set_box_aspect` is set from those ranges,
+    so one metre is as long along x, y and z and the structure fills the box;
+    a flat direction is widened to a minimum fraction of the largest range
+    and a flat box is zoomed in on.  Few ticks, no grid: the structure, not
+    the axes, is the picture; a top view (``elev`` above 75 deg when the
+    frame is set) drops the z ticks.
+    """
+    from matplotlib.ticker import MaxNLocator
+
+    P = np.asarray(points, dtype=float)
+    d = P.shape[0]
+    span = _span(P) or 1.0
+    lo, hi = P.min(axis=1), P.max(axis=1)
+    centre = (lo + hi) / 2
+    half = np.maximum((hi - lo) / 2 + 0.04 * span, 0.5 * _MIN_BOX_FRACTION * span)
     if d == 3:
-        ax.set_xlim(centre[0] - half, centre[0] + half)
-        ax.set_ylim(centre[1] - half, centre[1] + half)
-        ax.set_zlim(centre[2] - half, centre[2] + half)
-        ax.set_box_aspect((1, 1, 1))
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
-        ax.set_zlabel("z")
+        ax.set_xlim(centre[0] - half[0], centre[0] + half[0])
+        ax.set_ylim(centre[1] - half[1], centre[1] + half[1])
+        ax.set_zlim(centre[2] - half[2], centre[2] + half[2])
+        box = half / half.max()
+        # A flat box (a plate) leaves the 3-D viewport mostly empty: zoom in on it.
+        ax.set_box_aspect(tuple(box), zoom=1.0 + 0.35 * (1.0 - float(box[2])))
+        ax.grid(False)
+        top_view = abs(float(getattr(ax, "elev", 30.0))) > 75.0
+        for axis, name, fraction in zip((ax.xaxis, ax.yaxis, ax.zaxis), "xyz", box,
+                                        strict=True):
+            axis.set_pane_color((0.97, 0.97, 0.97, 1.0))
+            # a short side has room for one tick label
+            axis.set_major_locator(MaxNLocator(3) if fraction > 0.5 else
+                                   MaxNLocator(1, min_n_ticks=1))
+            axis.set_tick_params(labelsize=7, pad=0)
+            axis.set_label_text(f"{name} (m)", fontsize=8)
+            axis.labelpad = 2 if name == "z" else -4
+        if top_view:  # z points at the viewer: its ticks would only pile up in a corner
+            ax.set_zticks([])
+            ax.set_zlabel("")
     else:
-        pad = 0.08 * span
-        ax.set_xlim(lo[0] - pad, hi[0] + pad)
-        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+        pad = np.maximum(0.06 * span, half - (hi - lo) / 2)
+        ax.set_xlim(lo[0] - pad[0], hi[0] + pad[0])
+        ax.set_ylim(lo[1] - pad[1], hi[1] + pad[1])
         ax.set_aspect("equal")
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.tick_params(labelsize=8)
+        ax.set_xlabel("x (m)", fontsize=9)
+        ax.set_ylabel("y (m)", fontsize=9)
+
+
+def color_values(structure: Structure, color_by: str) -> tuple[np.ndarray, str]:
+    """The member values to colour by (bars first) and their colour-bar label.
+
+    ``"force"`` is :math:`\\sigma_k \\|\\mathbf m_k\\|` (N), ``"force_density"``
+    is :math:`\\sigma_k` (N/m); both positive in tension.
+
+    Raises
+    ------
+    StructureError
+        For another ``color_by``, or a structure without force densities.
+    """
+    if color_by not in _COLOR_BY:
+        raise StructureError(f"color_by={color_by!r} is not known; use None, "
+                             f"{', '.join(repr(k) for k in _COLOR_BY)}")
+    if structure.force_density is None:
+        raise StructureError(f"color_by={color_by!r} needs force densities and this structure "
+                             "has none; set them with structure.with_force_density(...) (or "
+                             "from tenseg.statics.prestress) or draw with color_by=None")
+    values = structure.force_density if color_by == "force_density" else structure.member_forces
+    assert values is not None  # force densities exist, so forces do
+    return np.asarray(values, dtype=float), _COLOR_BY[color_by]
+
+
+def _check_labels(labels: Any) -> tuple[bool, bool]:
+    if not any(labels is v or (isinstance(v, str) and labels == v) for v in _LABELS):
+        raise StructureError(f"labels={labels!r} is not known; use False, True (node indices), "
+                             "'nodes', 'members' or 'all'")
+    return labels in (True, "nodes", "all"), labels in ("members", "all")
+
+
+def _support_markers(structure: Structure) -> tuple[np.ndarray, np.ndarray]:
+    """Supported node indices and whether each is held in every direction."""
+    topo = structure.topology
+    nodes = np.flatnonzero(topo.supported_nodes)
+    held = np.asarray(structure.supports, dtype=bool).sum(axis=0)
+    for r in topo.rollers:  # few: one per roller node
+        held[r.node] += np.asarray(r.fixed).shape[0]
+    return nodes, held[nodes] >= structure.dim
+
+
+def _draw_loads(ax: Any, N: np.ndarray, W: np.ndarray, span: float) -> np.ndarray:
+    """Arrows whose heads touch the loaded nodes; returns their tails (for the frame).
+
+    Heads at the nodes keep the arrows off the members a compressive load
+    runs along (the ends of a T-Bar, the corners of a Box).
+    """
+    loaded = np.flatnonzero(np.linalg.norm(W, axis=0) > 0)
+    scale = _LOAD_FRACTION * span / float(np.linalg.norm(W[:, loaded], axis=0).max())
+    V = W[:, loaded] * scale
+    tails = N[:, loaded] - V
+    if N.shape[0] == 3:
+        ax.quiver(*tails, *V, color=LOAD_COLOR, linewidth=1.5, arrow_length_ratio=0.25)
+    else:
+        ax.quiver(*tails, *V, color=LOAD_COLOR, angles="xy", scale_units="xy", scale=1,
+                  width=0.006, zorder=5)
+    return np.asarray(tails)
+
+
+def member_cmap(name: str = FORCE_CMAP) -> Any:
+    """The diverging map ``name`` without its pale centre.
+
+    Zero sits between the two halves, so a member of small force still shows
+    its sign (light red in compression, light blue in tension) instead of
+    vanishing into the white of the centre.
+    """
+    from matplotlib import colormaps
+    from matplotlib.colors import ListedColormap
+
+    if name not in colormaps:
+        raise StructureError(f"cmap={name!r} is not a matplotlib colour map; use a diverging "
+                             "one such as 'RdBu', 'coolwarm' or 'PuOr'")
+    base = colormaps[name]
+    half = np.linspace(0.0, 0.34, 128)
+    return ListedColormap(base(np.concatenate([half, 1.0 - half[::-1]])), name=f"{name}_signed")
 
 
 def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = None,
-         title: str | None = None, show_nodes: bool = True, labels: bool = False,
-         show_loads: bool = True, bar_width: float = 3.0, string_width: float = 1.0,
-         alpha: float = 1.0) -> Any:
+         title: str | None = None, color_by: str | None = None, labels: bool | str = False,
+         show_nodes: bool = True, show_supports: bool = True, show_loads: bool = True,
+         colorbar: bool = True, cmap: str = FORCE_CMAP, bar_width: float = 3.0,
+         string_width: float = 1.0, alpha: float = 1.0) -> Any:
     """Draw a structure and return the matplotlib axes.
 
     Parameters
@@ -67,90 +198,205 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
     structure : Structure
     ax : matplotlib axes, optional
         A 2-D axes for planar structures, a 3-D axes for spatial ones; a new
-        figure is made when omitted.
+        figure shaped like the structure is made when omitted.
     nodes : array_like (d, n), optional
         Draw at these node positions instead (e.g. a displaced shape).
     title : str, optional
-    show_nodes, labels, show_loads : bool
-        Mark nodes, write node indices, draw the stored loads as arrows.
+    color_by : {None, "force", "force_density"}
+        Colour every member by its force :math:`\\sigma_k\\|\\mathbf m_k\\|` or
+        force density :math:`\\sigma_k` (tension positive; Eq. (2.3) and
+        Sec. 2.2) on a diverging map centred on zero.  ``None`` (default): bars
+        dark red, strings blue, slack strings grey.
+    labels : bool or {"nodes", "members", "all"}
+        ``True`` or ``"nodes"`` writes node indices, ``"members"`` the member
+        labels (``b0``, ``s3`` or the names given) at the member midpoints.
+    show_nodes, show_supports, show_loads : bool
+        Mark nodes; mark supported nodes (a filled triangle when held in every
+        direction, an open one when it may still slide); draw the stored loads
+        as arrows ending at their nodes, the largest 20 % of the structure's size.
+    colorbar : bool
+        Add a colour bar when colouring (default True).
+    cmap : str
+        Diverging matplotlib colour map for ``color_by`` (default ``"RdBu"``:
+        compression red, tension blue), used without its pale centre
+        (:func:`member_cmap`).
     bar_width, string_width, alpha : float
         Line widths and opacity.
+
+    Raises
+    ------
+    StructureError
+        For an unknown ``color_by`` or ``labels``, ``color_by`` without force
+        densities, ``nodes`` of the wrong shape, or a 2-D axes for a 3-D
+        structure.
     """
-    plt = _pyplot()
+    show_node_labels, show_member_labels = _check_labels(labels)
     N = structure.nodes if nodes is None else np.asarray(nodes, dtype=float)
+    if N.shape != structure.nodes.shape:
+        raise StructureError(f"nodes has shape {N.shape}; expected {structure.nodes.shape} "
+                             "(one column per node)")
     d = structure.dim
+    values = label = None
+    if color_by is not None:
+        values, label = color_values(structure, color_by)
     if ax is None:
-        fig = plt.figure(figsize=(6, 6))
-        ax = fig.add_subplot(111, projection="3d" if d == 3 else None)
-    slack = np.zeros(structure.n_strings, dtype=bool)
-    if structure.force_density is not None:
-        slack = structure.force_density[structure.n_bars:] <= 0
-    bars = _segments(N, structure.bars)
-    strings = _segments(N, structure.strings)
+        ax = _new_axes(structure)
+    elif (getattr(ax, "name", "") == "3d") != (d == 3):
+        want = "'3d'" if d == 3 else "None"
+        raise StructureError(f"a {d}-D structure needs a {'3-D' if d == 3 else '2-D'} axes; "
+                             f"make it with fig.add_subplot(projection={want})")
     if d == 3:
         from mpl_toolkits.mplot3d.art3d import Line3DCollection as LC
     else:
         from matplotlib.collections import LineCollection as LC
-    if len(strings):
-        colors = np.where(slack, SLACK_COLOR, STRING_COLOR)
-        ax.add_collection(LC(strings, colors=list(colors), linewidths=string_width, alpha=alpha,
-                             zorder=1))
-    if len(bars):
-        ax.add_collection(LC(bars, colors=BAR_COLOR, linewidths=bar_width, alpha=alpha,
-                             capstyle="round", zorder=2))
-    if show_nodes:
-        ax.scatter(*N, s=8, color="black", zorder=3, depthshade=False) if d == 3 else \
-            ax.scatter(*N, s=12, color="black", zorder=3)
-    fixed = structure.topology.supported_nodes  # axis supports and rollers
-    if fixed.any():
-        kw = {"marker": "^", "s": 80, "facecolors": "none", "edgecolors": "green",
-              "linewidths": 1.5, "zorder": 4}
-        if d == 3:
-            kw["depthshade"] = False
-        ax.scatter(*N[:, fixed], **kw)
-    span = float(np.ptp(N, axis=1).max()) or 1.0
-    if show_loads and structure.loads is not None and np.any(structure.loads):
-        W = structure.loads
-        loaded = np.flatnonzero(np.linalg.norm(W, axis=0) > 0)
-        scale = 0.25 * span / np.abs(W[:, loaded]).max()
-        if d == 3:
-            ax.quiver(*N[:, loaded], *(W[:, loaded] * scale), color="darkorange",
-                      linewidth=1.5)
+    nb = structure.n_bars
+    norm = colors = None
+    if values is not None:
+        from matplotlib.colors import Normalize
+
+        colors = member_cmap(cmap)
+        peak = float(np.abs(values).max(initial=0.0)) or 1.0
+        norm = Normalize(-peak, peak)
+    if structure.n_strings:
+        kw: dict[str, Any] = {"linewidths": string_width, "alpha": alpha, "zorder": 1}
+        if values is not None:
+            kw.update(array=values[nb:], cmap=colors, norm=norm)
         else:
-            ax.quiver(*N[:, loaded], *(W[:, loaded] * scale), color="darkorange",
-                      angles="xy", scale_units="xy", scale=1, width=0.006, zorder=5)
-    if labels:
-        for i in range(structure.n_nodes):
+            slack = np.zeros(structure.n_strings, dtype=bool)
+            if structure.force_density is not None:
+                slack = structure.force_density[nb:] <= 0
+            kw["colors"] = list(np.where(slack, SLACK_COLOR, STRING_COLOR))
+        ax.add_collection(LC(_segments(N, structure.strings), **kw))
+    if nb:
+        kw = {"linewidths": bar_width, "alpha": alpha, "capstyle": "round", "zorder": 2}
+        if values is not None:
+            kw.update(array=values[:nb], cmap=colors, norm=norm)
+        else:
+            kw["colors"] = BAR_COLOR
+        ax.add_collection(LC(_segments(N, structure.bars), **kw))
+    if show_nodes:
+        if d == 3:
+            ax.scatter(*N, s=6, color="black", alpha=alpha, zorder=3, depthshade=False)
+        else:
+            ax.scatter(*N, s=10, color="black", alpha=alpha, zorder=3)
+    if show_supports:
+        at, full = _support_markers(structure)
+        if at.size:
+            from matplotlib.colors import to_rgba
+
+            # alpha goes into the colours: scatter(alpha=...) would make "none" faces opaque
+            edge = to_rgba(SUPPORT_COLOR, alpha)
+            faces = np.where(full[:, None], edge, (1.0, 1.0, 1.0, 0.0))
+            kw = {"marker": "^", "s": 70, "facecolors": faces, "edgecolors": [edge],
+                  "linewidths": 1.5, "zorder": 4}
+            if d == 3:
+                kw["depthshade"] = False
+            ax.scatter(*N[:, at], **kw)
+    span = _span(N) or 1.0
+    framed = [N]
+    if show_loads and structure.loads is not None and np.any(structure.loads):
+        framed.append(_draw_loads(ax, N, np.asarray(structure.loads, dtype=float), span))
+    if show_node_labels:
+        for i in range(structure.n_nodes):  # text, one per node: only asked for small figures
             ax.text(*N[:, i], f" {i}", fontsize=8)
-    _set_limits(ax, N)
+    if show_member_labels:
+        mid = (N[:, structure.members[:, 0]] + N[:, structure.members[:, 1]]) / 2
+        for k in range(structure.n_members):
+            ax.text(*mid[:, k], structure.member_label(k), fontsize=7, color="dimgray",
+                    ha="center", va="center")
+    frame(ax, np.hstack(framed))
+    if values is not None and colorbar:
+        from matplotlib.cm import ScalarMappable
+
+        # An inset in axes coordinates follows the axes as equal aspect shrinks them,
+        # so the colour bar is as tall as the drawing, not as the figure.
+        where = [1.02, 0.0, 0.03, 1.0] if d == 2 else [1.0, 0.15, 0.03, 0.7]
+        cax = ax.inset_axes(where)
+        bar = ax.figure.colorbar(ScalarMappable(norm=norm, cmap=colors), cax=cax)
+        bar.set_label(label, fontsize=8)
+        bar.ax.tick_params(labelsize=7)
     if title:
         ax.set_title(title)
     return ax
 
 
+def figure_size(structure: Structure, *, base: float = 6.0, panels: int = 1,
+                view: tuple[float, float] | None = None) -> tuple[float, float]:
+    """A figure size (inches) shaped like the structure: tall for a tower, wide for a plate.
+
+    ``view`` is the 3-D ``(elev, azim)`` the figure will use (default
+    matplotlib's 30, -60); a top view (elev 90) of a plate is square-ish.
+    ``panels`` figures of that shape are put side by side.  The aspect is
+    kept between 0.55 (0.85 in 3-D) and 1.8 so that labels and titles still fit.
+    """
+    N = structure.nodes
+    r = np.ptp(N, axis=1)
+    if N.shape[0] == 3:
+        elev = np.radians(30.0 if view is None else view[0])
+        horizontal = float(np.hypot(r[0], r[1]))
+        wide = horizontal
+        tall = float(r[2] * np.cos(elev) + horizontal * np.sin(elev) * 0.5)
+    else:
+        wide, tall = float(r[0]), float(r[1])
+    # matplotlib fits a 3-D box into a square viewport: a wide 3-D panel is empty at the sides
+    low = 0.85 if N.shape[0] == 3 else 0.55
+    ratio = float(np.clip((tall + 1e-12) / (wide + 1e-12), low, 1.8))
+    w, h = (base / ratio ** 0.5, base * ratio ** 0.5)
+    return (round(w * panels, 2), round(h, 2))
+
+
+def _new_axes(structure: Structure) -> Any:
+    """A figure whose shape follows the structure's (a tall one for a tower)."""
+    fig = _pyplot().figure(figsize=figure_size(structure))
+    return fig.add_subplot(111, projection="3d" if structure.dim == 3 else None)
+
+
+def default_scale(structure: Structure, H: np.ndarray) -> float:
+    """Scale making the largest nodal displacement entry 15 % of the structure's size."""
+    span = _span(structure.nodes) or 1.0
+    peak = float(np.abs(H).max(initial=0.0))
+    return 0.15 * span / peak if peak > 0 else 1.0
+
+
+def scale_text(scale: float) -> str:
+    """How a drawn displacement states its magnification: ``"displacement x 25.3"``."""
+    return f"displacement x {scale:.3g}"
+
+
 def draw_displacement(structure: Structure, displacement: np.ndarray, ax: Any = None, *,
-                      scale: float | None = None, title: str | None = None) -> Any:
+                      scale: float | None = None, title: str | None = None,
+                      label: str | None = None) -> Any:
     """Draw the structure faintly and its displaced shape ``N + scale * H`` on top.
 
     ``displacement`` has shape (d, n).  The default scale makes the largest
-    nodal displacement 15 % of the structure's size.
+    nodal displacement 15 % of the structure's size.  The legend states the
+    scale (``"displacement x 25.3"``, or ``label`` followed by it).
     """
     H = np.asarray(displacement, dtype=float)
     if H.shape != structure.nodes.shape:
-        from ..errors import StructureError
-
         raise StructureError(
             f"displacement has shape {H.shape}; expected {structure.nodes.shape}"
         )
-    span = float(np.ptp(structure.nodes, axis=1).max()) or 1.0
-    peak = float(np.abs(H).max())
+    if not np.all(np.isfinite(H)):
+        raise StructureError("displacement has entries that are not finite (nan or inf)")
     if scale is None:
-        scale = 0.15 * span / peak if peak > 0 else 1.0
+        scale = default_scale(structure, H)
+    elif not np.isfinite(scale):
+        raise StructureError(f"scale={scale!r} must be a finite number")
     moved = structure.nodes + scale * H
     ax = draw(structure, ax, alpha=0.25, show_loads=False)
     draw(structure, ax, nodes=moved, title=title, show_loads=False)
-    _set_limits(ax, np.hstack([structure.nodes, moved]))
+    frame(ax, np.hstack([structure.nodes, moved]))
+    _scale_legend(ax, scale_text(scale) if label is None else f"{label}, {scale_text(scale)}")
     return ax
+
+
+def _scale_legend(ax: Any, text: str) -> None:
+    from matplotlib.lines import Line2D
+
+    handles = [Line2D([], [], color=BAR_COLOR, lw=2.5, alpha=0.25, label="undeformed"),
+               Line2D([], [], color=BAR_COLOR, lw=2.5, label=text)]
+    ax.legend(handles=handles, loc="upper right", fontsize=8, framealpha=0.8)
 
 
 def save_figure(fig: Any, path: str | os.PathLike[str], *, dpi: int = 120,
