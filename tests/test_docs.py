@@ -129,7 +129,12 @@ def test_every_module_is_reachable_as_a_module(modname):
     import importlib
     import inspect
 
-    importlib.import_module(modname)
+    try:
+        importlib.import_module(modname)
+    except ModuleNotFoundError as exc:
+        if exc.name not in ("matplotlib", "plotly", "mujoco"):
+            raise
+        pytest.skip(f"{modname} needs the optional {exc.name}")
     assert inspect.ismodule(_resolve(modname)), (
         f"{modname} is a {type(_resolve(modname)).__name__}, not the module: rename the module")
 
