@@ -4,9 +4,10 @@ Run from the repository root::
 
     .venv/bin/python docs/gallery/make_gallery_b.py
 
-Writes ``docs/gallery/<name>.png`` with :func:`tenseg.plot.structure.draw`:
-bars thick, strings thin (slack strings, i.e. zero force in the drawn design
-case, in the slack colour), supports marked, loads as arrows, equal aspect.
+Writes ``docs/gallery/<name>.png`` with :func:`tenseg.plot.draw`, every member
+coloured by its force in the drawn design case (compression red, tension
+blue, a colour bar in newtons), bars thick, strings thin, supports marked,
+loads as arrows, equal scales on every axis.
 """
 
 from __future__ import annotations
@@ -19,18 +20,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from tenseg.plot.structure import draw, save_figure
-from tenseg.topologies.dbars import dbar
-from tenseg.topologies.michell import michell_topology
-from tenseg.topologies.selfsimilar import (
+from tenseg.plot import draw, figure_size, save_figure
+from tenseg.topologies import (
     box,
     c4t16,
+    dbar,
     deployable_column,
+    michell_topology,
+    tbar,
+    tbar_constant_width,
     uss_box,
     uss_dbar,
     uss_tbar,
 )
-from tenseg.topologies.tbars import tbar, tbar_constant_width
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -59,19 +61,19 @@ PICTURES = {
                    lambda: michell_topology(8, math.pi / 32, math.pi / 5)),
 }
 
-WIDE = {"tbar_constant_width", "deployable_column", "uss_box", "uss_dbar", "uss_tbar"}
+SIDE = (12, -25)  # 3-D side view: the axis (z) upright, the tips apart
 
 
 def main() -> None:
     for name, (title, make) in PICTURES.items():
         s = make()
-        # long slender columns get a wide canvas
-        fig = plt.figure(figsize=(9, 3.5) if name in WIDE else (6, 6))
+        width, height = figure_size(s, base=6.0, view=SIDE)
+        fig = plt.figure(figsize=(width + 1.2, height))  # + the colour bar
         ax = fig.add_subplot(111, projection="3d" if s.dim == 3 else None)
-        draw(s, ax, title=title)
         if s.dim == 3:
-            ax.view_init(elev=12, azim=-25)   # side view: the axis (z) upright, tips apart
-        save_figure(fig, os.path.join(HERE, f"{name}.png"))
+            ax.view_init(elev=SIDE[0], azim=SIDE[1])
+        draw(s, ax, title=title, color_by="force" if s.force_density is not None else None)
+        save_figure(fig, os.path.join(HERE, f"{name}.png"), dpi=100)
         plt.close(fig)
         print("wrote", name)
 
