@@ -320,6 +320,10 @@ def fail(exc: Exception) -> NoReturn:
 
 _ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stability", "loads")
 
+#: ``tenseg analyze`` shows its progress bar from this many members on (below, it takes
+#: well under a second).
+PROGRESS_MEMBERS = 1000
+
 
 def _positive_stiffness(ctx: click.Context, param: click.Parameter, value: str | None
                         ) -> float | None:
@@ -377,8 +381,10 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestres
 
     try:
         structure, label = resolve_target(target, ctx.args)
+        # a bar only where the analysis can take a while, and never in --json output
+        quick = structure.n_members < PROGRESS_MEMBERS
         with progress_stages(f"analyze {label}", _ANALYZE_STAGES,
-                             enabled=False if as_json else None) as stage:
+                             enabled=False if (as_json or quick) else None) as stage:
             report = run(structure, name=label, n_modes=modes, prestress=prestress,
                          stiffness=stiffness, progress=stage)
     except TensegError as exc:

@@ -656,9 +656,13 @@ def _member_rows(report: AnalysisReport, fancy: bool, limit: int) -> list[Any]:
     return out
 
 
-def _clean(values: np.ndarray) -> np.ndarray:
-    """Entries below 1e-12 of the largest (rounding of a sparse solve) set to zero, for printing."""
-    peak = float(np.abs(values).max(initial=0.0))
+def _clean(values: np.ndarray, scale: np.ndarray | None = None) -> np.ndarray:
+    """Entries below 1e-12 of the largest (of ``scale``) set to zero, for printing.
+
+    What a sparse solve leaves at the rounding level (1e-19 next to 0.3) is not a number
+    worth printing.
+    """
+    peak = float(np.abs(values if scale is None else scale).max(initial=0.0))
     return np.where(np.abs(values) <= 1e-12 * peak, 0.0, values)
 
 
@@ -757,7 +761,7 @@ def _renderables(report: AnalysisReport, *, fancy: bool, max_members: int, max_n
             rows.append(("largest displacement",
                          f"{_fmt(r.max_displacement)} m at {r.max_displacement_node}"))
         if r.reactions is not None:
-            net = np.asarray(r.reactions).sum(axis=1)
+            net = _clean(np.asarray(r.reactions).sum(axis=1), np.asarray(r.reactions))
             rows.append(("total reaction", "(" + ", ".join(_fmt(v) for v in net) + ") N"))
         out.append(_pairs(rows, fancy))
         out.extend(_node_rows(r, fancy, max_nodes))

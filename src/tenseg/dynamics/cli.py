@@ -38,6 +38,7 @@ from typing import IO, Any
 import click
 import numpy as np
 
+from ..cli import BuiltinsHelpCommand, fail
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
@@ -246,23 +247,46 @@ def _count(n: int, what: str) -> str:
 
 # --------------------------------------------------------------------------- progress
 class _Progress:
-    """A one-line progress bar on stderr, drawn only on a terminal and after ~1 s.
+    """The progress bar of a run on stderr: drawn only on a terminal and after ~1 s.
 
     ``force``: True draws it whatever stderr is; False never; None (default)
     on a terminal, once the run has lasted ``delay`` seconds (short runs stay
-    quiet).
+    quiet).  On a terminal it is a :mod:`rich` bar (fraction, elapsed and
+    remaining time) that disappears when the run ends, as the other tenseg
+    commands draw theirs; forced onto a file or pipe (a log) it is one plain
+    line rewritten with carriage returns and ended with a newline.
     """
 
     def __init__(self, label: str, force: bool | None = None, delay: float = 1.0,
                  stream: IO[str] | None = None) -> None:
         self.stream = stream if stream is not None else sys.stderr
-        tty = bool(getattr(self.stream, "isatty", lambda: False)())
-        self.enabled = tty if force is None else force
+        self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
+        self.enabled = self.tty if force is None else force
         self.delay = 0.0 if force else delay
         self.label = label
         self.start = time.perf_counter()
         self.drawn = False
         self.last = -1
+        self.bar: Any = None
+        self.task: Any = None
+
+    def _rich(self) -> None:
+        from rich.console import Console
+        from rich.progress import (
+            BarColumn,
+            Progress,
+            TaskProgressColumn,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.bar = Progress(TextColumn(f"simulating {self.label}"), BarColumn(),
+                            TaskProgressColumn(), TimeElapsedColumn(), TimeRemainingColumn(),
+                            console=Console(file=self.stream, force_terminal=True),
+                            transient=True)
+        self.task = self.bar.add_task("run", total=100)
+        self.bar.start()
 
     def __call__(self, fraction: float) -> None:
         if not self.enabled:
@@ -273,13 +297,20 @@ class _Progress:
         if pct == self.last:
             return
         self.last = pct
+        self.drawn = True
+        if self.tty:
+            if self.bar is None:
+                self._rich()
+            self.bar.update(self.task, completed=pct, refresh=pct == 100)
+            return
         bar = "#" * (pct * 30 // 100)
         self.stream.write(f"\rsimulating {self.label} [{bar:<30}] {pct:3d}%")
         self.stream.flush()
-        self.drawn = True
 
     def close(self) -> None:
-        if self.drawn:
+        if self.bar is not None:
+            self.bar.stop()
+        elif self.drawn:
             self.stream.write("\n")
             self.stream.flush()
 
@@ -466,8 +497,11 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
 
 
 # --------------------------------------------------------------------------- the command
-class _OneLineCommand(click.Command):
-    """A click command whose usage errors are one line and exit status 2, like tenseg's."""
+class _OneLineCommand(BuiltinsHelpCommand):
+    """A click command whose usage errors are one line and exit status 2, like tenseg's.
+
+    Its ``--help`` ends with the built-in structures and their parameters.
+    """
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         try:
@@ -498,8 +532,7 @@ def _simulate(ctx: click.Context, target: str, gravity: bool, adaptive: bool, as
         run_simulate(target, ctx.args, gravity=gravity, adaptive=adaptive, as_json=as_json,
                      output=output, progress=progress, **given)
     except TensegError as exc:
-        click.echo(f"error: {exc}", err=True)
-        ctx.exit(2)
+        fail(exc)
 
 
 _callback: Any = click.pass_context(_simulate)
