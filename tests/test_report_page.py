@@ -46,10 +46,13 @@ def test_the_page_has_every_section_with_the_numbers(prism_page):
     s, report, page = prism_page
     for heading in ("The structure", "Counts", "Prestress", "Members",
                     "Stiffness and the lowest modes", "Glossary"):
-        assert f"<h2>{heading}</h2>" in page
+        assert re.search(rf'<h2 id="\w+">{heading}</h2>', page)
     # the verdict in words, first and last
     assert page.count("Stable.") == 1 and "Verdict: stable." in page
-    assert page.index("Stable.") < page.index("<h2>The structure</h2>")
+    assert page.index("Stable.") < page.index('<h2 id="structure">')
+    # the contents link to the sections
+    for anchor in re.findall(r'<a href="#(\w+)">', page):
+        assert f'<h2 id="{anchor}">' in page
     # counts with their plain meaning: one self-stress state, 6 rigid + 1 internal mechanism
     assert re.search(r"<td>Self-stress states</td><td class=\"num\">1</td><td class=\"explain\">"
                      r"Ways the structure can hold tension without loads", page)
@@ -59,7 +62,7 @@ def test_the_page_has_every_section_with_the_numbers(prism_page):
     assert f"margin {report.prestress_margin:.4g}" in page
     assert "every string in tension, every bar in compression" in page
     # one row per member with its force: bar 0 at sigma = -1 over 2.175 m
-    members = page[page.index("<h2>Members</h2>"):page.index("<h2>Stiffness")]
+    members = page[page.index('<h2 id="members">'):page.index('<h2 id="modes">')]
     rows = re.findall(r"<tr><td class=\"num\">(\d+)</td>", members)
     assert rows == [str(k) for k in range(s.n_members)]
     assert re.search(r"bar 0 \(&#x27;b0&#x27;\)</td><td>0 – 3 \(n0 – n3\)</td>"
@@ -77,7 +80,7 @@ def test_loads_displacements_and_reactions():
     report = analyze(s, name="tbar")
     assert report.load_case != "none"
     page = report_html(s, report)
-    assert "<h2>Loads</h2>" in page and "<h3>Applied loads</h3>" in page
+    assert '<h2 id="loads">Loads</h2>' in page and "<h3>Applied loads</h3>" in page
     assert f"Largest: {report.max_displacement:.4g} m at {report.max_displacement_node}" in page
     # the displaced shape is a third picture
     assert len(_images(page)) == 3
@@ -110,10 +113,10 @@ def test_fields_the_page_does_not_know_are_listed():
     base = analyze(s, name="cross")
     report = Extended(**{f.name: getattr(base, f.name) for f in dataclasses.fields(base)})
     page = report_html(s, report)
-    assert "<h2>More results</h2>" in page
+    assert '<h2 id="more">More results</h2>' in page
     assert re.search(r"<td>buckling factor</td><td>3.25</td>", page)
     assert "[0.5, 0.25]" in page
-    assert "<h2>More results</h2>" not in report_html(s, base)
+    assert "More results" not in report_html(s, base)
 
 
 def test_bad_arguments_and_paths(prism_page, tmp_path):

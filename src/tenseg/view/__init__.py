@@ -8,6 +8,7 @@
 - :data:`~tenseg.view.cli.view_command`: ``tenseg view``.
 """
 
+from .interactive import figure_html as figure_html
 from .interactive import modal_inputs as modal_inputs
 from .interactive import structure_figure as structure_figure
 from .interactive import view_html as view_html
@@ -15,5 +16,5 @@ from .interactive import write_view as write_view
 from .page import report_html as report_html
 from .page import write_report as write_report
 
-__all__ = ["modal_inputs", "report_html", "structure_figure", "view_html", "write_report",
-           "write_view"]
+__all__ = ["figure_html", "modal_inputs", "report_html", "structure_figure", "view_html",
+           "write_report", "write_view"]

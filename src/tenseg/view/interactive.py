@@ -40,8 +40,8 @@ import numpy as np
 from ..errors import StructureError, TensegError
 from ..structure import Structure
 
-__all__ = ["COLOR_BY", "MAX_FRAMES", "modal_inputs", "structure_figure", "view_html",
-           "write_view"]
+__all__ = ["COLOR_BY", "MAX_FRAMES", "figure_html", "modal_inputs", "structure_figure",
+           "view_html", "write_view"]
 
 #: Accepted values of ``color_by``.
 COLOR_BY = ("force", "force_density", None)
@@ -451,6 +451,9 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         traces = _traces(go, structure, geo, values, None, _sim_texts(structure, sim_frames[0]),
                          node_text, cbar_title, scale, crange)
         traces[0].line = {"color": BAR_COLOR, "width": BAR_WIDTH}
+        # the time-varying hover texts ride on the midpoints only: a third of the page size
+        for line in traces[:2]:
+            line.hoverinfo, line.hovertext = "skip", None
     else:
         traces = _traces(go, structure, geo, values, bar_values, member_text, node_text,
                          cbar_title, scale, crange)
@@ -498,7 +501,6 @@ def _frame_data(go: Any, structure: Structure, N: np.ndarray,
     mid: dict[str, Any] = {"x": geo["mid"][0], "y": geo["mid"][1], "z": geo["mid"][2]}
     if string_values is not None:
         strings["line"] = {"color": _per_vertex(string_values)}
-        strings["hovertext"] = [t for t in (texts or [])[structure.n_bars:] for _ in range(3)]
         mid["marker"] = {"color": np.concatenate([np.zeros(structure.n_bars), string_values])}
         mid["hovertext"] = texts
     pts = [geo["bars"], None, None, geo["nodes"], geo["supports"]]
@@ -644,11 +646,19 @@ def view_html(structure: Structure, *, modes: Any = None, simulation: Any = None
     fig = structure_figure(structure, color_by=color_by, force_density=force_density,
                            modes=modes, simulation=simulation, title=title,
                            max_frames=max_frames)
-    html: str = fig.to_html(full_html=True, include_plotlyjs=True, auto_play=False,
+    return figure_html(fig)
+
+
+def figure_html(fig: Any) -> str:
+    """A plotly figure as one self-contained page: plotly.js inside, filling the window.
+
+    The animation waits for the page's controls (no auto-play).
+    """
+    page: str = fig.to_html(full_html=True, include_plotlyjs=True, auto_play=False,
                             default_width="100%", default_height="100vh",
                             config={"responsive": True, "displaylogo": False})
     # no page margin, so that the figure fills the window without a scroll bar
-    return html.replace("</head>", "<style>html, body {margin: 0; height: 100%; "
+    return page.replace("</head>", "<style>html, body {margin: 0; height: 100%; "
                         "overflow: hidden}</style></head>", 1)
 
 

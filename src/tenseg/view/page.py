@@ -64,6 +64,7 @@ h1 { font-size: 26px; margin: 8px 0 4px; }
 h2 { font-size: 19px; margin: 32px 0 8px; border-bottom: 2px solid #e3e6ec;
      padding-bottom: 4px; }
 p.lead { color: #4a5366; margin-top: 0; }
+p.contents a { color: #1f5fbf; text-decoration: none; }
 .verdict { border-radius: 8px; padding: 12px 16px; margin: 16px 0; font-size: 16px; }
 .verdict.good { background: #e7f5ea; border-left: 6px solid #1a8f3a; }
 .verdict.bad { background: #fdecea; border-left: 6px solid #c0392b; }
@@ -126,7 +127,8 @@ _GLOSSARY = (
     ("Prestress", "Tension in the strings and compression in the bars that exists before "
                   "any load, locked in by the self-stress."),
     ("Margin", "How far the prestress is from violating a sign condition: the smallest "
-               "string tension or bar compression when the largest is 1 (larger is safer)."),
+               "force density of any member (strings pulling, bars pushing) when the largest "
+               "is 1 N/m (larger is safer; 0 means some member carries nothing)."),
     ("Stiffness matrix K", "The matrix relating small node displacements to the restoring "
                            "forces; it combines the members' axial stiffness with the "
                            "prestress."),
@@ -280,8 +282,8 @@ def _prestress(report: Any) -> str:
     if report.prestress_feasible:
         lp = ("A prestress exists in which every string pulls and every bar pushes: the "
               f"linear program found one with margin {_num(report.prestress_margin)} (the "
-              "smallest string tension or bar compression when the largest force density "
-              "is 1; larger is safer).")
+              "smallest |σ| of any member when the largest is 1 N/m, strings pulling and "
+              "bars pushing; larger is safer).")
     else:
         lp = (f'<span class="bad">No prestress exists in which every string pulls and every '
               f"bar pushes</span> ({_esc(report.prestress_status)}: "
@@ -376,7 +378,7 @@ def _loads(structure: Structure, report: Any, picture: str | None) -> str:
         return ""
     W = np.asarray(report.loads, dtype=float)
     loaded = np.flatnonzero(np.linalg.norm(W, axis=0) > 0)
-    parts = ["<h2>Loads</h2>",
+    parts = ['<h2 id="loads">Loads</h2>',
              f"<p>{_esc(_LOAD_CASES.get(str(report.load_case), str(report.load_case)))}</p>",
              "<h3>Applied loads</h3>", _node_table(structure, report, W, loaded, "N")]
     if report.displacements is not None:
@@ -452,8 +454,24 @@ def _extra(report: Any) -> str:
         return ""
     rows = "".join(_row([_esc(k.replace("_", " ")), f"<td>{_value_html(v)}</td>"])
                    for k, v in extra.items())
-    return (f"<h2>More results</h2><p>Further results of the analysis, as the report gives "
+    return (f'<h2 id="more">More results</h2>'
+            f"<p>Further results of the analysis, as the report gives "
             f"them.</p><table>{rows}</table>")
+
+
+def _contents(report: Any) -> str:
+    sections = [("structure", "The structure"), ("counts", "Counts"),
+                ("prestress", "Prestress"), ("members", "Members")]
+    if report.load_case != "none" and report.loads is not None:
+        sections.append(("loads", "Loads"))
+    sections.append(("modes", "Stiffness and modes"))
+    if report.notes:
+        sections.append(("notes", "Notes"))
+    if any(k not in _PRESENTED for k in report.to_dict()):
+        sections.append(("more", "More results"))
+    sections.append(("glossary", "Glossary"))
+    links = " · ".join(f'<a href="#{a}">{_esc(b)}</a>' for a, b in sections)
+    return f'<p class="contents">Contents: {links}</p>'
 
 
 def report_html(structure: Structure, report: Any, *, title: str | None = None) -> str:
@@ -530,27 +548,29 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
         f"(push) and {report.strings} strings (pull), in {report.dim} dimensions, "
         "analysed with tenseg. Terms are explained in the glossary at the end.</p>",
         f'<div class="verdict {kind}"><b>{_esc(short)}</b> {_esc(long)}</div>',
+        _contents(report),
     ]
     if warnings:
         parts.append(f'<div class="verdict warn"><b>Geometry warnings</b><ul>{warnings}</ul>'
                      "</div>")
     parts += [
-        '<h2>The structure</h2><div class="figures"><figure>'
+        '<h2 id="structure">The structure</h2><div class="figures"><figure>'
         f'<img alt="the structure" src="{picture}"><figcaption>Bars thick dark red, strings '
         "thin blue (grey when slack), supports as green triangles, loads as orange arrows. "
         "For a view you can turn, with the forces on hover: <code>tenseg view TARGET</code>."
         "</figcaption></figure></div>",
-        "<h2>Counts</h2>", _counts(report),
-        "<h2>Prestress</h2>", _prestress(report),
-        "<h2>Members</h2>", _members(structure, report),
+        '<h2 id="counts">Counts</h2>', _counts(report),
+        '<h2 id="prestress">Prestress</h2>', _prestress(report),
+        '<h2 id="members">Members</h2>', _members(structure, report),
         _loads(structure, report, moved),
-        "<h2>Stiffness and the lowest modes</h2>", _modes(structure, report, mode_img, why),
+        '<h2 id="modes">Stiffness and the lowest modes</h2>',
+        _modes(structure, report, mode_img, why),
         f'<div class="verdict {kind}"><b>Verdict: {_esc(report.verdict)}.</b> '
         f"{_esc(long)}</div>",
     ]
     if notes:
-        parts.append(f'<h2>Notes</h2><ul class="notes">{notes}</ul>')
-    parts += [_extra(report), f'<h2>Glossary</h2><dl class="glossary">{gloss}</dl>',
+        parts.append(f'<h2 id="notes">Notes</h2><ul class="notes">{notes}</ul>')
+    parts += [_extra(report), f'<h2 id="glossary">Glossary</h2><dl class="glossary">{gloss}</dl>',
               "<p class=\"lead\">Method: R. E. Skelton and M. C. de Oliveira, <i>Tensegrity "
               "Systems</i> (Springer 2009), Chapter 2.</p>", "</main></body></html>"]
     return "\n".join(parts)
