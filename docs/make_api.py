@@ -29,7 +29,11 @@ MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
            "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
-           "tenseg.validation", "tenseg.plot", "tenseg.report", "tenseg.errors"]
+           "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",
+           "tenseg.export", "tenseg.report", "tenseg.errors"]
+
+#: Modules of the package left out of the reference, and where they are described.
+NOT_IN_REFERENCE = {"tenseg.cli": "the command line, docs/cli.md"}
 
 DOCS = Path(__file__).resolve().parent
 REFERENCE = DOCS / "reference"

@@ -103,6 +103,19 @@ def test_reference_documents_every_public_name_of_every_listed_module():
     assert not missing, f"not in docs/reference/: {missing}; run docs/make_api.py"
 
 
+def test_every_public_module_is_in_the_reference():
+    import pkgutil
+
+    import tenseg
+
+    make_api = _make_api()
+    listed = set(make_api.MODULES) | set(make_api.NOT_IN_REFERENCE)
+    public = {f"tenseg.{m.name}" for m in pkgutil.iter_modules(tenseg.__path__)
+              if not m.name.startswith("_")}
+    assert public <= listed, (
+        f"add {sorted(public - listed)} to MODULES in docs/make_api.py (or NOT_IN_REFERENCE)")
+
+
 def _all_modules() -> list[str]:
     import pkgutil
 
