@@ -106,17 +106,18 @@ def test_animated_modes_are_the_lowest_elastic_modes(prism):
         frame = fig.frames[i * MODE_FRAMES + MODE_FRAMES // 4]
         assert frame.name == f"mode{i + 1}-{MODE_FRAMES // 4:02d}"
         H = _xyz(frame.data[3]) - prism.nodes
-        assert np.abs(H).max() == pytest.approx(MODE_AMPLITUDE * span, rel=1e-12)
+        # frames are stored in single precision
+        assert np.abs(H).max() == pytest.approx(MODE_AMPLITUDE * span, rel=1e-6)
         # parallel to the mode of K_E (a mode's sign is arbitrary); modes 2 and 3 are a
         # double eigenvalue, so only their common plane is fixed: test the first alone
         if i == 0:
             h = st.mode_shape(0).ravel()
             cos = abs(H.ravel() @ h) / np.linalg.norm(H) / np.linalg.norm(h)
-            assert cos == pytest.approx(1.0, abs=1e-10)
+            assert cos == pytest.approx(1.0, abs=1e-6)
         assert f"mode {i + 1}: ξ = {st.lowest_elastic_eigenvalues[i]:.4g} N/m" in \
             frame.layout.title.text
     # the rest frame of every mode is the structure itself
-    np.testing.assert_allclose(_xyz(fig.frames[0].data[3]), prism.nodes, atol=1e-15)
+    np.testing.assert_allclose(_xyz(fig.frames[0].data[3]), prism.nodes, atol=1e-6)
     menu, buttons = fig.layout.updatemenus
     assert len(menu.buttons) == 3 and menu.buttons[1].method == "animate"
     played = list(menu.buttons[1].args[0])
@@ -147,7 +148,7 @@ def test_animated_simulation_follows_the_node_history(run):
     fig = structure_figure(s, simulation=result, max_frames=40)
     assert len(fig.frames) == 40 < result.n_saved
     last = fig.frames[-1]
-    np.testing.assert_array_equal(_xyz(last.data[3]), result.nodes[-1])
+    np.testing.assert_allclose(_xyz(last.data[3]), result.nodes[-1], rtol=1e-6, atol=1e-7)
     # the strings are coloured by their tension at that time, and hover shows it
     np.testing.assert_allclose(np.asarray(last.data[1].line.color)[::3], result.tensions[-1])
     k = s.n_bars
@@ -247,3 +248,17 @@ def test_chromium_draws_the_view(prism, tmp_path):
     red = (im[..., 0] > 90) & (im[..., 1] < 60) & (im[..., 2] < 70)
     assert red.sum() > 500, "no bar drawn in the screenshot"
     assert (im.std(axis=(0, 1)) > 10).all()
+
+
+def test_large_structures_get_fewer_frames():
+    from tenseg.view.interactive import MAX_FRAME_POINTS
+
+    tower = GENERATORS["tower"](n=300)
+    fig = structure_figure(tower, modes=2)
+    per_mode = len(fig.frames) // 2
+    points = 3 * tower.n_members + 2 * tower.n_nodes
+    assert 8 <= per_mode < MODE_FRAMES and per_mode % 4 == 0
+    assert 2 * per_mode * points <= MAX_FRAME_POINTS
+    # a period lasts as long as with the full count of frames
+    duration = fig.layout.updatemenus[0].buttons[0].args[1]["frame"]["duration"]
+    assert duration * per_mode == pytest.approx(40 * MODE_FRAMES)

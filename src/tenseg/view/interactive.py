@@ -495,7 +495,8 @@ _TRACES = [0, 1, 2, 3, 4]
 def _frame_data(go: Any, structure: Structure, N: np.ndarray,
                 string_values: np.ndarray | None = None,
                 texts: list[str] | None = None) -> list[Any]:
-    geo = _geometry(structure, N)
+    # single precision (7 digits) is plenty on screen and halves the size of every frame
+    geo = {k: v.astype(np.float32) for k, v in _geometry(structure, N).items()}
     strings: dict[str, Any] = {"x": geo["strings"][0], "y": geo["strings"][1],
                                "z": geo["strings"][2]}
     mid: dict[str, Any] = {"x": geo["mid"][0], "y": geo["mid"][1], "z": geo["mid"][2]}
@@ -524,10 +525,16 @@ def _play(names: list[str], duration: float) -> dict[str, Any]:
 def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head: str
                     ) -> tuple[list[Any], list[dict[str, Any]]]:
     """Frames N + sin(phase) H for each mode; a menu that plays one mode, play-all and stop."""
-    phases = np.sin(2 * np.pi * np.arange(MODE_FRAMES) / MODE_FRAMES)
+    # large structures get fewer frames per period (a multiple of 4, at least 8), so that
+    # the page stays a few megabytes; each frame then shows for longer, the period is kept
+    points = 3 * structure.n_members + 2 * structure.n_nodes
+    budget = MAX_FRAME_POINTS // max(points * len(mode_list), 1)
+    count = int(max(8, min(MODE_FRAMES, 4 * (budget // 4))))
+    ms = 40.0 * MODE_FRAMES / count
+    phases = np.sin(2 * np.pi * np.arange(count) / count)
     frames, buttons, every = [], [], []
     for i, mode in enumerate(mode_list):
-        names = [f"mode{i + 1}-{j:02d}" for j in range(MODE_FRAMES)]
+        names = [f"mode{i + 1}-{j:02d}" for j in range(count)]
         for name, a in zip(names, phases, strict=True):
             moved = structure.nodes + a * mode.shape
             frames.append(go.Frame(name=name, traces=_TRACES,
@@ -535,7 +542,7 @@ def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head:
                                    layout={"title": {"text": f"{head} — {mode.label}"}}))
         every += names
         buttons.append({"label": mode.label, "method": "animate",
-                        "args": [names * MODE_PERIODS, _play(names, 40)]})
+                        "args": [names * MODE_PERIODS, _play(names, ms)]})
     menus = [
         {"type": "dropdown", "buttons": buttons, "x": 0.01, "y": 0.06, "xanchor": "left",
          "yanchor": "bottom", "showactive": True, "active": 0, "direction": "up",
@@ -544,7 +551,7 @@ def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head:
          "yanchor": "bottom", "pad": {"r": 4, "t": 4}, "showactive": False,
          "buttons": [
              {"label": "▶ play all modes", "method": "animate",
-              "args": [every, _play(every, 40)]},
+              "args": [every, _play(every, ms)]},
              {"label": "■ stop", "method": "animate",
               "args": [[None], {"frame": {"duration": 0, "redraw": False},
                                 "mode": "immediate"}]},
