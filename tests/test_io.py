@@ -139,7 +139,7 @@ def test_floats_keep_every_bit_in_yaml() -> None:
     values = [1e-5, 1e7, 5e-324, 2.5e-300, -0.0, 0.1 + 0.2, 1 / 3]
     nodes = np.array([np.arange(len(values), dtype=float), values])
     s = Structure(nodes, strings=[[k, k + 1] for k in range(len(values) - 1)],
-                  force_density=[1e17, 1.7976931348623157e308, -1e-5, 1e22, -0.0, 2e-308])
+                  force_density=[1e17, 9.999999999999999e49, -1e-5, 1e22, -0.0, 2e-308])
     back = tio.loads(tio.dumps(s, "yaml"), "yaml")
     assert np.array_equal(back.nodes, s.nodes)
     assert np.array_equal(back.force_density, s.force_density)
@@ -564,7 +564,8 @@ def structures(draw) -> Structure:
         return draw(st.one_of(st.none(), strategy))
 
     per_member = st.lists(floats, min_size=m, max_size=m)
-    positive = st.lists(st.floats(1e-300, 1e300), min_size=m, max_size=m)
+    # the range tenseg analyses (tenseg.validation.check_magnitudes)
+    positive = st.lists(st.floats(1e-50, 1e50), min_size=m, max_size=m)
     supports = maybe(st.lists(st.booleans(), min_size=dim * n, max_size=dim * n))
     loads = maybe(st.lists(floats, min_size=dim * n, max_size=dim * n))
     mats = maybe(st.lists(st.sampled_from([STEEL, ALUMINIUM, None]), min_size=m, max_size=m))
@@ -576,8 +577,8 @@ def structures(draw) -> Structure:
         supports=None if supports is None else np.array(supports).reshape(dim, n),
         loads=None if loads is None else np.array(loads).reshape(dim, n),
         force_density=force_density, stiffness=stiffness,
-        rest_length=rest_length, mass=maybe(st.lists(st.floats(0, 1e6), min_size=m,
-                                                        max_size=m)),
+        rest_length=rest_length, mass=maybe(st.lists(st.just(0.0) | st.floats(1e-50, 1e6),
+                                                        min_size=m, max_size=m)),
         materials=None if mats is None else tuple(mats),
         node_names=maybe(st.lists(_names, min_size=n, max_size=n)),
         bar_names=maybe(st.lists(_names, min_size=mb, max_size=mb)),

@@ -52,7 +52,7 @@ from .materials import Material
 from .sections import Sections
 from .supports import Roller, parse_supports
 from .topology import Topology
-from .validation import check_loads, check_member_values
+from .validation import check_extent, check_loads, check_magnitudes, check_member_values
 
 __all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
@@ -115,6 +115,7 @@ def _check_nodes(value: Any, node_label: Any = None) -> np.ndarray:
     if nodes.shape[1] < 1:
         raise StructureError("a structure needs at least one node", path=("nodes",))
     if np.isfinite(nodes).all():
+        check_extent(nodes, node_label)
         return _frozen(nodes)
     bad = np.flatnonzero(~np.isfinite(nodes).all(axis=0))
     if bad.size:
@@ -297,21 +298,35 @@ class Structure:
                 raise StructureError(
                     f"mass of {self.member_label(k)} is {arr[k]}; it cannot be negative",
                     path=(name, k))
+        # force densities may be as small as they come: nothing divides by them
+        check_magnitudes(arr, what, self.member_label, tiny=name != "force_density", path=name)
         return _frozen(arr)
 
     def _check_materials(self, value: Any) -> tuple[Material | None, ...] | None:
         if value is None:
             return None
-        if isinstance(value, Material):
-            return (value,) * self.n_members
-        mats = tuple(value)
+        mats = (value,) * self.n_members if isinstance(value, Material) else tuple(value)
         if len(mats) != self.n_members:
             raise StructureError(f"materials has {len(mats)} entries; expected {self.n_members}",
                                  path=("materials",))
-        for k, mat in enumerate(mats):
-            if mat is not None and not isinstance(mat, Material):
-                raise StructureError(f"material of {self.member_label(k)} is not a Material",
-                                     path=("materials", k))
+        if not set(map(type, mats)) <= {Material, type(None)}:
+            for k, mat in enumerate(mats):
+                if mat is not None and not isinstance(mat, Material):
+                    raise StructureError(f"material of {self.member_label(k)} is not a Material",
+                                         path=("materials", k))
+        first: dict[int, int] = {}
+        for k, mat in enumerate(mats):  # one check per distinct material
+            if mat is not None and first.setdefault(id(mat), k) == k:
+                for what, value in (("density", mat.density),
+                                    ("Young's modulus", mat.youngs_modulus),
+                                    ("yield strength", mat.yield_strength)):
+                    try:
+                        check_magnitudes(np.full(1, value), what,
+                                         lambda _, name=mat.name: f"material {name!r}",
+                                         tiny=True)
+                    except StructureError as exc:
+                        raise StructureError(f"{exc} (the material of {self.member_label(k)})",
+                                             path=("materials", k)) from None
         return mats
 
     def _check_sections(self, value: Any) -> Sections | None:
@@ -320,10 +335,26 @@ class Structure:
         return Sections.of(value, self.n_members, self.member_label)
 
     def _check_law(self) -> None:
-        """Over-determined member data must satisfy (2.6); computing the law checks it."""
-        if self.force_density is not None and self.rest_length is not None:
+        """Over-determined member data must satisfy (2.6); computing the law checks it.
+
+        What the law derives (E A / l0, rho A l, sigma from kappa and l0) must
+        stay in the range of :func:`tenseg.validation.check_magnitudes` too.
+        """
+        derives = self.materials is not None and self.sections is not None
+        if (self.force_density is not None and self.rest_length is not None) or derives:
             self.__dict__.pop("member_properties", None)
-            _ = self.member_properties
+            self._check_derived(self.member_properties)
+
+    def _check_derived(self, props: MemberProperties) -> None:
+        for name in ("force_density", "stiffness", "rest_length", "mass"):
+            source = props.sources.get(name, "given")
+            if source in ("given", "unknown"):
+                continue  # given values were checked as given
+            # unknown entries are nan (0 here); an overflow to inf is refused as too large
+            values = np.nan_to_num(getattr(props, name), nan=0.0)
+            check_magnitudes(values, f"{name.replace('_', ' ')} ({source})", self.member_label,
+                             tiny=name in ("stiffness", "mass"),
+                             path="sections" if " A " in f" {source} " else "rest_length")
 
     # ------------------------------------------------------------- fast copies
     def _copy(self, **changes: Any) -> Structure:
@@ -399,6 +430,8 @@ class Structure:
             # The law ties sigma to the geometry: moved nodes give new force densities (2.6).
             l0 = cast(np.ndarray, new.rest_length)  # given: _overdetermined
             sigma = force_density_law(new._law_stiffness(), l0, new.lengths, new.is_bar)
+            check_magnitudes(sigma, "force density (from the elastic law (2.6))",
+                             new.member_label)
             object.__setattr__(new, "force_density", _frozen(sigma))
         elif member_change or "nodes" in out:
             new._check_law()

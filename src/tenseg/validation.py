@@ -17,8 +17,20 @@ import numpy as np
 
 from .errors import StructureError
 
-__all__ = ["check_choice", "check_int", "check_loads", "check_member_values", "check_positive",
+__all__ = ["MAX_MAGNITUDE", "MIN_MAGNITUDE", "check_choice", "check_extent", "check_int",
+           "check_loads", "check_magnitudes", "check_member_values", "check_positive",
            "check_real", "check_rtol"]
+
+#: The largest magnitude of a coordinate, load, force density, stiffness, rest length,
+#: mass or material constant of a Structure (:func:`check_magnitudes`).
+MAX_MAGNITUDE = 1e50
+#: The smallest extent of a structure's nodes, and the smallest nonzero stiffness, rest
+#: length, mass or material constant (:func:`check_magnitudes`).
+MIN_MAGNITUDE = 1e-50
+_RANGE = ("beyond 1e50, the largest magnitude tenseg analyses (so that every product an "
+          "analysis forms stays a finite float); express the structure in other units")
+_TINY = ("below 1e-50, the smallest nonzero magnitude tenseg analyses (so that no product an "
+         "analysis forms underflows to 0); express the structure in other units")
 
 
 def check_int(name: str, value: Any, minimum: int | None = None, hint: str = "", *,
@@ -151,4 +163,84 @@ def check_loads(value: Any, dim: int, n: int, node_label: Any = None) -> np.ndar
         raise StructureError(
             f"load on {who} is not finite: non-finite {_AXES[c]} component ({W[c, i]}); loads must "
             "be finite", path=("loads", i))
+    big = np.abs(W) > MAX_MAGNITUDE
+    if big.any():
+        c, i = (int(v) for v in np.argwhere(big.T)[0][::-1])
+        who = node_label(i) if node_label is not None else f"node {i}"
+        raise StructureError(f"the {_AXES[c]} component of the load on {who} is {W[c, i]:.6g}: "
+                             f"{_RANGE}", path=("loads", i))
     return W
+
+
+def check_magnitudes(values: np.ndarray, what: str, label: Any, *, tiny: bool = False,
+                     path: str | None = None) -> None:
+    r"""Refuse magnitudes an analysis cannot carry in floating point, naming the item.
+
+    Every value must satisfy :math:`|v| \le 10^{50}` (:data:`MAX_MAGNITUDE`);
+    with ``tiny``, a nonzero value must also satisfy :math:`|v| \ge 10^{-50}`
+    (:data:`MIN_MAGNITUDE`).  ``values`` are finite (checked before);
+    ``label(k)`` names item k; ``path`` is the field of the
+    :class:`~tenseg.StructureError`'s ``path``.
+
+    Notes
+    -----
+    Why these limits keep every analysis finite.  The largest float is
+    :math:`1.8\cdot10^{308}` and the smallest normal one
+    :math:`2.2\cdot10^{-308}`; the analyses form products of up to four
+    coordinates, or of two member quantities and two coordinates, so each
+    factor must stay within about :math:`10^{\pm 75}`.  With
+    :math:`10^{\pm 50}` every such product stays within
+    :math:`10^{\pm 200}`, a margin of :math:`10^{100}` for sums over members
+    and the constants of the algorithms:
+
+    * lengths :math:`l_k^2 = \sum_c (n_{cj}-n_{ci})^2` (2.3): coordinates of
+      at most :math:`10^{50}` give at most :math:`1.2\cdot10^{101}`; an extent
+      of at least :math:`10^{-50}` (:func:`check_extent`) with members longer
+      than :math:`10^{-12}` of it gives at least :math:`10^{-124}` (a
+      coordinate of :math:`10^{154}` overflowed :math:`l^2`, and one of
+      :math:`10^{-300}` underflowed it to 0);
+    * the distance of two bars (the geometry checks) divides products of
+      four coordinate differences, at most :math:`10^{202}`;
+    * the equilibrium matrix :math:`\mathbf A` (2.10) holds coordinate
+      differences and the stiffness blocks
+      :math:`\sigma_k\mathbf I + (\kappa_k-\sigma_k)\mathbf u_k\mathbf u_k^T`
+      (Sec. 2.5) force densities and stiffnesses; the rank decisions,
+      eigensolvers and the prestress LP form their squares and Gram products
+      (:math:`\mathbf A^T\mathbf A`, norms), at most :math:`m\cdot10^{101}`
+      (a stiffness of :math:`10^{308}` overflowed);
+    * stiffness over mass (the squared frequencies of the modes) stays
+      within :math:`10^{\pm 100}`, and the prestress level of a report (the
+      force densities scaled to a largest 0.1, loads with them) grows a load
+      of at most :math:`10^{50}` by at most :math:`10^{49}`.
+
+    Force densities may be as small as they come: nothing divides by them.
+    Physical structures sit far inside these limits: steel's Young's modulus
+    is :math:`2\cdot10^{11}` Pa, a nanometre model's coordinates
+    :math:`10^{-9}` m.
+    """
+    a = np.abs(values)
+    bad = a > MAX_MAGNITUDE
+    if tiny:
+        bad |= (a < MIN_MAGNITUDE) & (a != 0)
+    if not bad.any():
+        return
+    k = int(np.flatnonzero(bad)[0])
+    why = _RANGE if a[k] > MAX_MAGNITUDE else _TINY
+    raise StructureError(f"{what} of {label(k)} is {float(values[k]):.6g}: {why}",
+                         path=(path, k) if path else ())
+
+
+def check_extent(nodes: np.ndarray, node_label: Any = None) -> None:
+    """Refuse a coordinate beyond 1e50 in magnitude, or nodes whose largest extent along an
+    axis is positive but below 1e-50 (see :func:`check_magnitudes` for why)."""
+    a = np.abs(nodes)
+    if a.max() > MAX_MAGNITUDE:
+        c, i = np.unravel_index(int(np.argmax(a > MAX_MAGNITUDE)), nodes.shape)
+        who = node_label(int(i)) if node_label is not None else f"node {int(i)}"
+        raise StructureError(f"coordinate {_AXES[c]} of {who} is {nodes[c, i]:.6g}: {_RANGE}",
+                             path=("nodes", int(i)))
+    extent = float(np.ptp(nodes, axis=1).max())
+    if 0 < extent < MIN_MAGNITUDE:
+        raise StructureError(
+            f"the nodes span only {extent:.3g} along any axis: {_TINY} (squared member lengths "
+            "would underflow)", path=("nodes",))

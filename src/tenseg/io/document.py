@@ -251,8 +251,15 @@ def _supports(doc: Mapping[str, Any], dim: int, n: int, problems: Problems
     """Axis pairs and rollers, one per entry and in the document's order (a
     StructureError's ``("supports", k)`` is then the entry's path)."""
     allowed = AXES[:dim]
+    entries = doc.get("supports", [])
+    if entries and set(map(type, entries)) == {list}:
+        # the common case at once: axis pairs of existing nodes, with the structure's letters
+        nodes = [e[0] for e in entries]
+        letters = [e[1] for e in entries]
+        if max(nodes) < n and set("".join(letters)) <= set(allowed):
+            return list(zip(map(int, nodes), letters, strict=True))
     spec: list[tuple[int, str] | Roller] = []
-    for k, entry in enumerate(doc.get("supports", [])):
+    for k, entry in enumerate(entries):
         if isinstance(entry, Mapping):
             roller = _roller(entry, k, dim, n, problems)
             if roller is not None:
@@ -274,8 +281,16 @@ def _loads(doc: Mapping[str, Any], dim: int, n: int, problems: Problems) -> np.n
     if "loads" not in doc:
         return None
     W = np.zeros((dim, n))
+    entries = doc["loads"]
+    if entries:
+        # the common case at once: every node exists, once, with dim components
+        nodes = np.array([e[0] for e in entries], dtype=float)
+        if (nodes.max() < n and set(map(len, [e[1] for e in entries])) == {dim}
+                and np.unique(nodes).size == nodes.size):
+            W[:, nodes.astype(np.intp)] = np.array([e[1] for e in entries], dtype=float).T
+            return W
     seen: dict[int, int] = {}
-    for k, (node, force) in enumerate(doc["loads"]):
+    for k, (node, force) in enumerate(entries):
         if node >= n:
             problems.add(f"loads/{k}", f"node {node} does not exist (nodes 0..{n - 1})")
         elif len(force) != dim:
@@ -299,18 +314,19 @@ def _materials(doc: Mapping[str, Any], m: int, problems: Problems
                                       "name of every member (bars first), or null")
         return None
     table = table or {}
-    objs = {}
+    objs: dict[str | None, Material | None] = {None: None}
     for name, props in table.items():
         try:
             objs[name] = Material(name, **props)
         except StructureError as exc:
             problems.add(f"materials/{name}", str(exc))
-    for k, name in enumerate(names):
-        if name is not None and name not in table:
-            known = f" (it has {', '.join(map(repr, table))})" if table else ""
-            problems.add(f"member_materials/{k}",
-                         f"material {name!r} is not in the materials table{known}")
-    return tuple(None if nm is None else objs.get(nm) for nm in names)
+    if not set(names) <= {*table, None}:
+        for k, name in enumerate(names):
+            if name is not None and name not in table:
+                known = f" (it has {', '.join(map(repr, table))})" if table else ""
+                problems.add(f"member_materials/{k}",
+                             f"material {name!r} is not in the materials table{known}")
+    return tuple(map(objs.get, names))
 
 
 def structure_from_doc(doc: Mapping[str, Any], source: str | None) -> Structure:

@@ -20,6 +20,7 @@ from ..errors import FileFormatError
 from ..structure import Structure
 from .atomic import atomic_write
 from .document import from_dict, to_dict
+from .limits import check_file_size, read_limited
 from .matlab import from_matlab_dict, load_matlab, save_matlab, to_matlab_dict
 from .text import decode, json_text, parse_text, yaml_text
 
@@ -164,8 +165,15 @@ def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None =
     if fmt == "matlab":
         s = load_matlab(path_or_file)
         return (s, {}) if with_metadata else s
-    data = (Path(path_or_file).read_bytes() if isinstance(path_or_file, str | os.PathLike)
-            else path_or_file.read())
+    try:
+        if isinstance(path_or_file, str | os.PathLike):
+            check_file_size(path_or_file, source)
+            data = Path(path_or_file).read_bytes()
+        else:
+            data = read_limited(path_or_file, source)
+    except OSError as exc:  # permissions, a device error, a file removed meanwhile
+        raise FileFormatError(f"{source or 'the file'}: cannot read it: "
+                              f"{exc.strerror or exc}") from None
     text = decode(data, source) if isinstance(data, bytes) else data
     result: Structure | tuple[Structure, dict[str, Any]] = _from_text(text, fmt, source,
                                                                       with_metadata)

@@ -54,6 +54,7 @@ The JSON form holds the same variables, matrices as lists of rows
 
 from __future__ import annotations
 
+import io
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -65,6 +66,7 @@ import scipy.sparse as sp
 from ..errors import FileFormatError, StructureError
 from ..structure import Structure
 from .atomic import atomic_write
+from .limits import check_file_size, read_limited
 from .problems import Problems, error, suggest
 from .text import decode, parse_text
 
@@ -74,6 +76,10 @@ __all__ = ["MATLAB_NAMES", "from_matlab_dict", "load_matlab", "save_matlab", "to
 MATLAB_NAMES = ("N", "C_b", "C_s", "C_b_in", "Cb_in", "C_s_in", "Cs_in", "W", "Pinned_nodes",
                 "gamma", "lambda", "q", "Force_den")
 _MAX_ROWS = 25  # row-level problems reported per variable
+_OVERFLOW = ("holds a number beyond the float range (at most 1.798e+308 in magnitude); every "
+             "entry must be finite")
+# The most entries of a matrix made dense (a sparse matrix's declared shape can be anything).
+_MAX_DENSE = 1 << 27
 
 
 def _array(d: Mapping[str, Any], name: str, problems: Problems) -> np.ndarray | None:
@@ -82,9 +88,16 @@ def _array(d: Mapping[str, Any], name: str, problems: Problems) -> np.ndarray | 
     if value is None:
         return None
     if sp.issparse(value):
+        if value.shape[0] * value.shape[1] > _MAX_DENSE:
+            problems.add(name, f"is a sparse matrix of shape {value.shape}; tenseg reads "
+                               f"{name} as a dense matrix of at most {_MAX_DENSE} entries")
+            return None
         value = value.toarray()
     try:
         arr = np.asarray(value, dtype=float)
+    except OverflowError:
+        problems.add(name, _OVERFLOW)
+        return None
     except (TypeError, ValueError):
         problems.add(name, "must be a numeric matrix (rows of equal length)")
         return None
@@ -129,6 +142,9 @@ def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndar
     """Index pairs (0-based) from a connectivity matrix, checking every row."""
     try:
         M = sp.csr_matrix(C if sp.issparse(C) else np.asarray(C, dtype=float), dtype=float)
+    except OverflowError:
+        problems.add(name, _OVERFLOW)
+        return None
     except (TypeError, ValueError):
         problems.add(name, "must be a numeric matrix (rows of equal length)")
         return None
@@ -415,21 +431,36 @@ def load_matlab(path_or_file: str | os.PathLike[str] | IO[Any]) -> Structure:
             else getattr(path_or_file, "name", None))
     source = str(name) if isinstance(name, str | os.PathLike) else None
     suffix = Path(source).suffix.lower() if source else ""
+    if isinstance(path_or_file, str | os.PathLike):
+        if not os.path.isfile(path_or_file):
+            why = "is a directory" if os.path.isdir(path_or_file) else "does not exist"
+            raise error([("", f"the file {why}")], source)
+        check_file_size(path_or_file, source)
     if suffix in (".json", ".yaml", ".yml"):
-        data = (path_or_file.read() if not isinstance(path_or_file, str | os.PathLike)
+        data = (read_limited(path_or_file, source)
+                if not isinstance(path_or_file, str | os.PathLike)
                 else Path(path_or_file).read_bytes())
         text = decode(data, source) if isinstance(data, bytes) else data
         doc = parse_text(text, "matlab-json" if suffix == ".json" else "yaml", source)
         return from_matlab_dict(doc, source=source, strict=True)
     import scipy.io  # only for .mat files: importing it takes a while
 
+    if not isinstance(path_or_file, str | os.PathLike):
+        path_or_file = io.BytesIO(read_limited(path_or_file, source))
     try:
         d = scipy.io.loadmat(path_or_file, squeeze_me=False)
-    except (ValueError, TypeError, NotImplementedError) as exc:
-        # NotImplementedError: a v7.3 (HDF5) file, which scipy cannot read.
-        hint = (" (a MATLAB v7.3 file: save it with save(..., '-v7') in MATLAB)"
-                if isinstance(exc, NotImplementedError) else "")
-        raise error([("", f"not a readable MATLAB .mat file: {exc}{hint}")], source) from None
+    except NotImplementedError:  # a v7.3 (HDF5) file, which scipy cannot read
+        raise error([("", "not a readable MATLAB .mat file: a MATLAB v7.3 (HDF5) file; save "
+                          "it with save(..., '-v7') in MATLAB")], source) from None
+    except MemoryError:
+        raise error([("", "not a readable MATLAB .mat file: its variables do not fit in "
+                          "memory")], source) from None
+    except Exception as exc:
+        # scipy's reader of damaged bytes fails with whatever its parsing meets first
+        # (MatReadError, ValueError, IndexError, zlib.error, struct.error, EOFError, ...).
+        what = str(exc).strip() or type(exc).__name__
+        raise error([("", f"not a readable MATLAB .mat file (damaged, truncated, or another "
+                          f"kind of file): {what}")], source) from None
     return from_matlab_dict({k: v for k, v in d.items() if not k.startswith("__")},
                             source=source)
 

@@ -6,6 +6,14 @@ with PyYAML's safe loader (the C version when available), extended only to
 reject duplicate keys, and written with every float in ``repr`` precision so
 that the numbers read back bit for bit.  Parse errors are
 :class:`~tenseg.FileFormatError` with the line and column.
+
+Parsing is bounded (:mod:`.limits`): JSON text nested deeper than
+:data:`~.limits.MAX_DEPTH` is refused by a linear scan before it is parsed;
+a YAML document is composed first, and its graph is checked for depth,
+recursive aliases and alias expansion before any Python object is built;
+integer literals of more than :data:`~.limits.MAX_INT_DIGITS` digits become
+:class:`~.limits.HugeInteger` markers that validation reports at their path;
+a mapping key that is a list or a mapping (YAML's ``? [a, b]``) is refused.
 """
 
 from __future__ import annotations
@@ -16,6 +24,16 @@ from typing import Any
 
 import yaml
 
+from .limits import (
+    MAX_DEPTH,
+    MAX_INT_DIGITS,
+    MAX_YAML_NODES,
+    YAML_ALIAS_FACTOR,
+    HugeInteger,
+    json_depth,
+    longest_digit_run,
+    yaml_expanded_size,
+)
 from .problems import fail
 
 __all__ = ["decode", "json_text", "parse_text", "yaml_text"]
@@ -49,6 +67,10 @@ class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc]
     def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
         seen = set()
         for key_node, _ in node.value:
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise yaml.constructor.ConstructorError(
+                    None, None, "a key is a list or a mapping; keys must be text",
+                    key_node.start_mark)
             key = self.construct_object(key_node, deep=True)
             if isinstance(key, str) and key in seen:
                 raise yaml.constructor.ConstructorError(
@@ -56,6 +78,17 @@ class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc]
             seen.add(key)
         mapping: dict[Any, Any] = super().construct_mapping(node, deep=deep)
         return mapping
+
+    def construct_yaml_int(self, node: Any) -> Any:
+        # Python refuses to convert more than 4,300 digits, and far fewer are beyond the
+        # float range: keep the literal for validation to report at its path.
+        if len(node.value) > MAX_INT_DIGITS and \
+                sum(map(str.isdigit, node.value)) > MAX_INT_DIGITS:
+            return HugeInteger(node.value)
+        return super().construct_yaml_int(node)
+
+
+_YamlLoader.add_constructor("tag:yaml.org,2002:int", _YamlLoader.construct_yaml_int)
 
 
 class _FlowList(list[Any]):
@@ -87,28 +120,70 @@ def yaml_text(doc: Mapping[str, Any]) -> str:
     return text
 
 
-def parse_text(text: str, fmt: str, source: str | None) -> Any:
-    """Parse JSON (``fmt`` "json" or "matlab-json") or YAML (anything else)."""
-    if fmt in ("json", "matlab-json"):
-        def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
-            out: dict[str, Any] = {}
-            for k, v in items:
-                if k in out:
-                    raise fail("", f"not valid: duplicate key {k!r}", source)
-                out[k] = v
-            return out
-        try:
-            return json.loads(text, object_pairs_hook=pairs)
-        except json.JSONDecodeError as exc:
-            raise fail("", f"not valid JSON: {exc.msg} at line {exc.lineno}, "
-                           f"column {exc.colno}", source) from None
+def _json_int(text: str) -> int | HugeInteger:
+    return HugeInteger(text) if len(text) > MAX_INT_DIGITS + 1 else int(text)
+
+
+def _too_deep(source: str | None) -> Exception:
+    return fail("", f"nested deeper than {MAX_DEPTH} levels of lists and mappings, the most "
+                    "tenseg reads", source)
+
+
+def _parse_json(text: str, source: str | None) -> Any:
+    if json_depth(text) > MAX_DEPTH:
+        raise _too_deep(source)
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for k, v in items:
+            if k in out:
+                raise fail("", f"not valid: duplicate key {k!r}", source)
+            out[k] = v
+        return out
+    # The per-integer hook costs time: only a text with a long run of digits needs it.
+    parse_int = _json_int if longest_digit_run(text) > MAX_INT_DIGITS else None
     try:
-        return yaml.load(text, Loader=_YamlLoader)  # a SafeLoader subclass: safe
+        return json.loads(text, object_pairs_hook=pairs, parse_int=parse_int)
+    except json.JSONDecodeError as exc:
+        raise fail("", f"not valid JSON: {exc.msg} at line {exc.lineno}, "
+                       f"column {exc.colno}", source) from None
+
+
+def _parse_yaml(text: str, source: str | None) -> Any:
+    loader = _YamlLoader(text)  # a SafeLoader subclass: safe
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            return None
+        nodes, expanded, depth, cyclic = yaml_expanded_size(root)
+        if cyclic:
+            raise fail("", "not valid YAML: an alias refers to a list or mapping that contains "
+                           "it (a recursive alias)", source)
+        if depth > MAX_DEPTH:
+            raise _too_deep(source)
+        allowed = max(YAML_ALIAS_FACTOR * nodes, MAX_YAML_NODES)
+        if expanded > allowed:
+            raise fail("", f"not valid YAML: its aliases expand {nodes} values to "
+                           f"{expanded:.3g}; tenseg expands at most {allowed} (10 times the "
+                           f"values written, or {MAX_YAML_NODES})", source)
+        return loader.construct_document(root)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(exc, "problem", None) or str(exc)
         raise fail("", f"not valid YAML: {problem}{where}", source) from None
+    except RecursionError:  # PyYAML's pure-Python composer, on text nested very deeply
+        raise _too_deep(source) from None
+    finally:
+        loader.dispose()
+
+
+def parse_text(text: str, fmt: str, source: str | None) -> Any:
+    """Parse JSON (``fmt`` "json" or "matlab-json") or YAML (anything else), within the
+    limits of :mod:`.limits`."""
+    if fmt in ("json", "matlab-json"):
+        return _parse_json(text, source)
+    return _parse_yaml(text, source)
 
 
 def decode(data: bytes, source: str | None) -> str:

@@ -29,12 +29,14 @@ from __future__ import annotations
 import math
 import numbers
 import re
+import sys
 from collections.abc import Iterable, Mapping
 from itertools import chain
 from typing import Any
 
 import numpy as np
 
+from .limits import MAX_DEPTH, HugeInteger
 from .problems import Problems, fail, join_path, short, suggest
 
 __all__ = [
@@ -135,67 +137,144 @@ def check_version(doc: Mapping[str, Any], source: str | None) -> None:
                source)
 
 
-# ------------------------------------------------- non-finite numbers, keys
+# ------------------------------------ values: numbers, text, keys, depth
 def _nonfinite_message(value: float) -> str:
-    return f"{value} is not a finite number (NaN and infinity are not allowed)"
+    return (f"{value} is not a finite number (NaN and infinity are not allowed; a number "
+            "beyond +-1.8e308 reads as infinity)")
 
 
-def _finite_numbers(values: list[Any], parts: Parts, problems: Problems, paths: set[str],
-                    where: Any = None) -> None:
-    """Report the non-finite floats of a flat list of ints and floats."""
-    try:
-        bad = np.flatnonzero(~np.isfinite(np.array(values, dtype=float)))
-    except OverflowError:  # an int beyond float range: finite, but numpy cannot convert it
-        bad = np.array([k for k, x in enumerate(values)
-                        if isinstance(x, float) and not math.isfinite(x)], dtype=np.intp)
-    for k in bad.tolist():
-        path = join_path(parts + (where(k) if where else (k,)))
-        problems.add(path, _nonfinite_message(values[k]))
-        paths.add(path)
+def _huge_message(value: int | HugeInteger) -> str:
+    digits = value.digits if isinstance(value, HugeInteger) else \
+        int(abs(value).bit_length() * 0.30103) + 1
+    return (f"an integer of {'about ' if isinstance(value, int) else ''}{digits} digits is "
+            f"beyond the range of numbers (at most {_FLOAT_MAX:.4g} in magnitude)")
+
+
+def _text_message(value: str) -> str:
+    return (f"{short(value)} holds a lone surrogate (an unpaired \\ud800-\\udfff escape); text "
+            "must be valid Unicode")
+
+
+_FLOAT_MAX = sys.float_info.max
+_SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+def _value_message(x: Any) -> str | None:
+    """The problem of one value that is not a list or a mapping, or None."""
+    kind = type(x)
+    if kind is float:
+        return None if math.isfinite(x) else _nonfinite_message(x)
+    if kind is int:
+        return _huge_message(x) if abs(x) > _FLOAT_MAX else None
+    if kind is str:
+        return _text_message(x) if _SURROGATE.search(x) else None
+    if kind is HugeInteger:
+        return _huge_message(x)
+    return None
+
+
+def _level_ok(level: list[Any]) -> list[Any] | None:
+    """The values one level down if no value of ``level`` has a problem, else None.
+
+    A few passes over the whole level instead of one Python call per value:
+    the numbers are checked with one numpy conversion, the texts with one
+    search of their concatenation.
+    """
+    types = set(map(type, level))
+    if types <= {int, float}:
+        try:
+            ok = bool(np.isfinite(np.array(level, dtype=float)).all())
+        except OverflowError:  # an integer beyond the float range
+            ok = False
+        return [] if ok else None
+    if not types <= {int, float, str, list, dict, bool, type(None)}:
+        return None  # a HugeInteger, or a value of a type this pass does not decide
+    # one pass per type present; the levels of one top-level key usually have one type
+    groups: dict[type, list[Any]] = ({next(iter(types)): level} if len(types) == 1 else
+                                     {t: [x for x in level if type(x) is t] for t in types})
+    numbers = groups.get(int, []) + groups.get(float, [])
+    if numbers and _level_ok(numbers) is None:
+        return None
+    texts = groups.get(str, [])
+    dicts = groups.get(dict, [])
+    keys = list(chain.from_iterable(dicts))
+    if keys and set(map(type, keys)) != {str}:
+        return None
+    if _SURROGATE.search("".join(texts)) or _SURROGATE.search("".join(keys)):
+        return None
+    below = list(chain.from_iterable(groups.get(list, [])))
+    below.extend(chain.from_iterable(d.values() for d in dicts))
+    return below
+
+
+def _document_ok(doc: Any) -> bool:
+    """True when :func:`finite_problems` would find nothing; linear, and fast on large files."""
+    if isinstance(doc, dict) and set(map(type, doc)) == {str}:
+        # key by key: the levels of one key mostly hold one type each
+        return (_SURROGATE.search("".join(doc)) is None
+                and all(_value_ok(v) for v in doc.values()))
+    return _value_ok(doc, 0)
+
+
+def _value_ok(value: Any, depth: int = 1) -> bool:
+    """:func:`_document_ok` for the value at depth ``depth`` (1: a top-level key's)."""
+    level: list[Any] | None = [value]
+    while level:
+        depth += 1  # the lists and mappings of this level are nested this deep
+        if depth > MAX_DEPTH and any(type(x) in (list, dict) for x in level):
+            return False
+        level = _level_ok(level)
+        if level is None:
+            return False
+    return True
 
 
 def finite_problems(obj: Any, parts: Parts, problems: Problems, paths: set[str]) -> bool:
-    """Report NaN/inf numbers and non-text keys anywhere; True if a key is not text.
+    """Report every value that no analysis could use, and what stops the schema's check.
 
-    ``paths`` receives the path of every non-finite number.
+    Reported, each at its path: non-finite numbers (NaN, infinity: Python's
+    ``json`` and YAML accept them), integers beyond the float range (and the
+    :class:`~.limits.HugeInteger` literals of the readers), text holding a
+    lone surrogate (it cannot be written back as UTF-8), keys that are not
+    text, and nesting deeper than :data:`~.limits.MAX_DEPTH`.  ``paths``
+    receives the path of every value reported (not of keys).  Returns True
+    when a key is not valid text or the nesting is too deep: the schema's
+    rules cannot then be applied.  The walk is iterative and linear in the size of the document.
     """
-    bad_key = False
-    if isinstance(obj, float):
-        if not math.isfinite(obj):
-            path = join_path(parts)
-            problems.add(path, _nonfinite_message(obj))
-            paths.add(path)
-    elif isinstance(obj, list):
-        types = set(map(type, obj))
-        if types <= {int, float}:  # a list of numbers, such as force_density
-            if float in types:
-                _finite_numbers(obj, parts, problems, paths)
-            return False
-        if types == {list}:  # rows of numbers, such as nodes
-            flat = list(chain.from_iterable(obj))
-            flat_types = set(map(type, flat))
-            if flat_types <= {int, float}:
-                if float in flat_types:
-                    ends = np.cumsum(np.fromiter(map(len, obj), dtype=np.intp, count=len(obj)))
-
-                    def where(k: int) -> Parts:
-                        row = int(np.searchsorted(ends, k, side="right"))
-                        return (row, k - (int(ends[row - 1]) if row else 0))
-
-                    _finite_numbers(flat, parts, problems, paths, where)
-                return False
-        for k, item in enumerate(obj):
-            if isinstance(item, float | list | dict):
-                bad_key |= finite_problems(item, (*parts, k), problems, paths)
-    elif isinstance(obj, dict):
-        for key, item in obj.items():
-            if not isinstance(key, str):
-                problems.add(join_path((*parts, str(key))),
-                             f"key {key!r} is not text; keys must be strings")
-                bad_key = True
-            else:
-                bad_key |= finite_problems(item, (*parts, key), problems, paths)
-    return bad_key
+    if _document_ok(obj):
+        return False
+    stop = False
+    stack: list[tuple[Any, Parts]] = [(obj, parts)]
+    while stack:
+        value, here = stack.pop()
+        if isinstance(value, list | dict) and len(here) - len(parts) >= MAX_DEPTH:
+            path = join_path(here)
+            problems.add(path, f"nested deeper than {MAX_DEPTH} levels of lists and mappings, "
+                               "the most tenseg reads")
+            return True
+        if isinstance(value, list):
+            items: Iterable[tuple[Any, Any]] = enumerate(value)
+        elif isinstance(value, dict):
+            items = value.items()
+            for key in value:
+                if not isinstance(key, str):
+                    problems.add(join_path((*here, str(key))),
+                                 f"key {key!r} is not text; keys must be strings")
+                    stop = True
+                elif _SURROGATE.search(key):
+                    problems.add(join_path((*here, key)), "the key " + _text_message(key))
+                    stop = True
+        else:
+            message = _value_message(value)
+            if message is not None:
+                path = join_path(here)
+                problems.add(path, message)
+                paths.add(path)
+            continue
+        children = [(item, (*here, k)) for k, item in items
+                    if isinstance(k, str) or not isinstance(value, dict)]
+        stack.extend(reversed(children))  # reversed: problems come in document order
+    return stop
 
 
 # ------------------------------------------------------ the schema's rules
@@ -330,6 +409,8 @@ def _pair_rows(value: Any, key: str, rep: _Report, second: Any, mapping: Any = N
     if not isinstance(value, list):
         rep.add(parts, _type_message(value, "'array'"))
         return
+    if _pairs_pass(value, second):
+        return
     for i, row in enumerate(value):
         here = (*parts, i)
         if mapping is not None and isinstance(row, dict):
@@ -345,6 +426,26 @@ def _pair_rows(value: Any, key: str, rep: _Report, second: Any, mapping: Any = N
                 rep.add((*here, 0), message)
         if len(row) > 1:
             second(row[1], (*here, 1), rep)
+
+
+def _pairs_pass(rows: list[Any], second: Any) -> bool:
+    """True when every row is a valid pair ``[node, letters]`` or ``[node, force]``, decided
+    a column at a time; False means "look at each row"."""
+    if not set(map(type, rows)) <= {list} or not set(map(len, rows)) <= {2}:
+        return False
+    if not rows or not _all_pass([r[0] for r in rows], _INDEX):
+        return not rows
+    seconds = [r[1] for r in rows]
+    if second is _letters:
+        return set(map(type, seconds)) <= {str} and all(map(_LETTERS.fullmatch, seconds))
+    if not set(map(type, seconds)) <= {list}:
+        return False
+    lens = np.fromiter(map(len, seconds), dtype=np.intp, count=len(seconds))
+    return bool(lens.min() >= 2 and lens.max() <= 3
+                and _all_pass(list(chain.from_iterable(seconds)), _NUMBER))
+
+
+_LETTERS = re.compile("[xyz]+")
 
 
 def _letters(value: Any, parts: Parts, rep: _Report) -> None:
