@@ -383,11 +383,15 @@ def _loads(structure: Structure, report: Any, picture: str | None) -> str:
              "<h3>Applied loads</h3>", _node_table(structure, report, W, loaded, "N")]
     if report.displacements is not None:
         H = np.asarray(report.displacements, dtype=float)
-        moved = np.argsort(-np.linalg.norm(H, axis=0))[:12]
+        size = np.linalg.norm(H, axis=0)
+        moved = [int(i) for i in np.argsort(-size)[:12] if size[i] > 0]
         how = str(report.displacement_message)
+        # the load case above already says how the displacements were obtained
+        how = "" if report.load_case in _LOAD_CASES else f" {how[:1].upper() + how[1:]}."
         parts += [f"<h3>Displacements</h3><p>Largest: {_num(report.max_displacement)} m at "
-                  f"{_esc(report.max_displacement_node)}. {_esc(how[:1].upper() + how[1:])}."
-                  "</p>", _node_table(structure, report, H, moved, "m")]
+                  f"{_esc(report.max_displacement_node)}.{_esc(how)} The nodes that move "
+                  "most:</p>", _node_table(structure, report, H, np.array(moved, dtype=int),
+                                           "m")]
         if picture is not None:
             parts.append(f'<figure><img alt="displaced shape" src="{picture}"><figcaption>The '
                          "structure (faint) and its displaced shape (exaggerated)."
@@ -519,8 +523,8 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
         kind = "bad" if report.stiffness_verdict == "unstable" \
             or report.sign_status == "violated" else "warn"
         short = str(report.verdict)[:1].upper() + str(report.verdict)[1:] + "."
-        long = "" if report.verdict == report.stiffness_verdict else \
-            f"The stiffness test alone says: {report.stiffness_verdict}. "
+        said = str(report.stiffness_verdict) in str(report.verdict)
+        long = "" if said else f"The stiffness test alone says: {report.stiffness_verdict}. "
         long += explain[2]
     picture = _figure(lambda ax: plot.draw(structure, ax, title=str(report.name)),
                       structure.dim)
