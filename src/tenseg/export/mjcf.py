@@ -6,8 +6,9 @@ MuJoCo models:
 
 * **bars** are rigid bodies (``b0``, ``b1``, ... in bar order) of uniform mass,
   the thin rod of (5.11): mass :math:`m`, inertia :math:`J = m\ell^2/12` about
-  the transverse axes and :math:`m(r^2 + r_i^2)/2` about the rod's axis (a
-  body needs a positive definite inertia; the strings act on the axis, so
+  the transverse axes and :math:`m(r^2 + r_i^2)/2` about the rod's axis, at
+  most :math:`J` (a body needs a positive definite inertia that meets the
+  triangle inequality; the strings act on the axis, so
   the spin stays zero and the axial value does not change the motion of the
   nodes).  A free rod has a ``freejoint`` (in the plane: two slide joints and
   a hinge about z).  A rod with a supported end has slide joints along the
@@ -22,7 +23,8 @@ MuJoCo models:
   move).  In a class-k structure (k bars at a node, Sec. 1.4.1) the node's
   site ``n<i>`` is on the lowest-numbered of its bars; each other bar has a
   site ``n<i>@b<r>`` joined to it by an equality constraint ``connect`` (a
-  ball joint, soft as MuJoCo's constraints are).
+  ball joint, soft as MuJoCo's constraints are: its time constant is two
+  time steps, the stiffest the solver takes).
 * **strings** are spatial tendons ``s0``, ``s1``, ... (string order) between
   the sites of their nodes.  By default each is a linear spring of stiffness
   :math:`\kappa` with the dead band ``springlength="0 l0"``: MuJoCo's spring
@@ -34,20 +36,26 @@ MuJoCo models:
   limited to :math:`(-\infty, 0]` (it pulls only), so that
   ``data.ctrl[k] = l0`` gives the same string and changing ``data.ctrl`` is
   a cable motor.
+* **loads** of the structure are constant forces on their nodes: actuators
+  ``load<i>`` (after the string actuators) with no gain and a constant bias,
+  acting whatever the control, so that a loaded structure is in equilibrium
+  too (a load on a node fixed in every direction goes to its support).
 
 Member data come from the structure's elastic law
 (:attr:`~tenseg.Structure.member_properties`): string stiffnesses (or the
-``stiffness`` option), rest lengths from the force densities through (2.7),
-:math:`l^0 = \ell(1 - \gamma/\kappa)` (:func:`tenseg.rest_length_from_force_density`),
-or the given rest lengths, rod masses (or ``rod_mass``).  A structure with its
-self-stress is then in equilibrium in MuJoCo at its own geometry.  Strings
-are massless (assumption b of Chapter 5).
+``stiffness`` option); rest lengths as given, else from the force densities
+through (2.7), :math:`l^0 = \ell(1 - \gamma/\kappa)`
+(:func:`tenseg.rest_length_from_force_density`); rod masses (or
+``rod_mass``).  A structure with its self-stress is then in equilibrium in
+MuJoCo at its own geometry.  Strings are massless (assumption b of Chapter 5).
 
 The model has no gravity unless asked (``gravity=True`` is 9.80665 m/s^2 along
--z, -y in the plane) and a keyframe ``equilibrium`` (the structure's
-configuration; with ``actuated=True`` also the controls ``l0``).  Rods do not
-collide with each other; they collide with geoms of MuJoCo's default contact
-type that a user adds (a floor).
+-z, -y in the plane), a directional light for MuJoCo's viewer, and a keyframe
+``equilibrium`` (the structure's configuration; with ``actuated=True`` also the
+controls ``l0``: MuJoCo resets controls to zero, so start from
+``mujoco.mj_resetDataKeyframe(model, data, model.key("equilibrium").id)``).
+Rods do not collide with each other; they collide with geoms of MuJoCo's
+default contact type that a user adds (a floor).
 """
 
 from __future__ import annotations
@@ -258,8 +266,9 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         Class 1 or class k (shared nodes become ``connect`` constraints), 2-D
         (in the plane z = 0, with planar joints) or 3-D.
     stiffness : float or array_like (strings,), optional
-        String stiffness :math:`\kappa` (N/m); default the structure's.  The
-        rest lengths then follow from the force densities, (2.7).
+        String stiffness :math:`\kappa` (N/m); default the structure's.  Given
+        rest lengths stay; otherwise they follow from the force densities
+        and this stiffness, (2.7), so that the prestress is kept.
     rod_mass : float or array_like (bars,), optional
         Rod masses (kg); default the structure's (given, or :math:`\rho A\ell`).
     point_mass : float or array_like, optional
@@ -356,6 +365,8 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         dt = check_real("timestep", timestep, low=0.0, low_open=True,
                         hint="MuJoCo's time step, s")
 
+    top = 0.5 * (P.min(axis=1) + P.max(axis=1))
+    top[2] = P[2].max() + float(np.ptp(P, axis=1).max() or 1.0)
     out = [f"<mujoco model={quoteattr(model_name)}>",
            '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
            f'  <option timestep="{_f(dt)}" integrator="{integrator}" gravity="{_f(grav)}"/>',
@@ -366,6 +377,9 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
            f'    <site size="{_f(site_size)}" rgba="0.2 0.2 0.2 1"/>',
            "  </default>",
            "  <worldbody>",
+           # a sun above the structure, for MuJoCo's viewer and renderer (no effect on motion)
+           f'    <light name="sun" directional="true" castshadow="false" pos="{_f(top)}" '
+           'dir="0 0 -1"/>',
            '    <site name="world" pos="0 0 0" size="1e-9" rgba="0 0 0 0"/>']
     for i in np.flatnonzero(~on_bar & full).tolist():
         out.append(f'    <site name="n{i}" pos="{_f(P[:, i])}"/>')

@@ -1,0 +1,137 @@
+"""``tenseg export``: formats from the file ending, the CSV naming, MuJoCo options, errors."""
+
+from __future__ import annotations
+
+import csv
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import tenseg
+from tenseg.cli import main
+from tenseg.export import to_csv, to_mjcf, to_vtk
+from tenseg.topologies import regular_prism
+
+
+def invoke(*args: str):
+    return CliRunner().invoke(main, ["export", *args])
+
+
+def one_line_error(res) -> str:
+    assert res.exit_code == 2, res.output
+    lines = [ln for ln in res.output.strip().splitlines() if ln.strip()]
+    assert len(lines) == 1, res.output
+    assert lines[0].startswith("error: ") and "Traceback" not in res.output
+    return lines[0]
+
+
+@pytest.fixture
+def prism_file(tmp_path):
+    path = tmp_path / "prism.json"
+    tenseg.save(regular_prism(4), path)
+    return path
+
+
+def test_csv_writes_both_tables(tmp_path, prism_file):
+    res = invoke(str(prism_file), "-o", str(tmp_path / "out.csv"))
+    assert res.exit_code == 0, res.output
+    members, nodes = tmp_path / "out.members.csv", tmp_path / "out.nodes.csv"
+    assert f"wrote {members} and {nodes}" in res.stderr
+    s = tenseg.load(prism_file)
+    assert members.read_text() == to_csv(s, "members")
+    assert len(list(csv.DictReader(nodes.open()))) == 8
+
+
+def test_generator_parameters_and_one_table(tmp_path):
+    out = tmp_path / "nodes.csv"
+    res = invoke("prism", "--p", "5", "--table", "nodes", "-o", str(out))
+    assert res.exit_code == 0, res.output
+    assert out.read_text() == to_csv(regular_prism(5), "nodes")
+
+
+def test_vtk_and_an_explicit_format(tmp_path, prism_file):
+    out = tmp_path / "prism.vtp"
+    assert invoke(str(prism_file), "-o", str(out)).exit_code == 0
+    assert out.read_text() == to_vtk(tenseg.load(prism_file))
+    other = tmp_path / "prism.data"
+    assert invoke(str(prism_file), "--format", "vtk", "-o", str(other)).exit_code == 0
+    assert ET.parse(other).getroot().get("type") == "PolyData"
+
+
+def test_mjcf_options_reach_the_model(tmp_path, prism_file):
+    out = tmp_path / "prism.mjcf"
+    res = invoke(str(prism_file), "--stiffness", "80", "--rod-mass", "1.5", "--damping", "0.1",
+                 "--gravity", "--actuated", "--timestep", "2e-4", "--integrator",
+                 "implicitfast", "-o", str(out))
+    assert res.exit_code == 0, res.output
+    expected = to_mjcf(tenseg.load(prism_file), stiffness=80.0, rod_mass=1.5, damping=0.1,
+                       gravity=True, actuated=True, timestep=2e-4, integrator="implicitfast")
+    assert out.read_text() == expected
+    mujoco = pytest.importorskip("mujoco", reason="MuJoCo is not installed; the file is "
+                                 "checked as text above")
+    model = mujoco.MjModel.from_xml_path(str(out))
+    assert (model.nu, model.opt.timestep) == (12, 2e-4)
+    np.testing.assert_allclose(model.actuator_gainprm[:, 0], 80.0)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["-o", "x.txt"], "cannot tell the format of x.txt from its ending"),
+    (["-o", "x.vtk"], r"name ends in \.vtp"),
+    (["--format", "stl", "-o", "x.csv"], "--format must be one of csv, vtk, mjcf"),
+    (["--stiffness", "3", "-o", "x.csv"], "--stiffness applies to MuJoCo files"),
+    (["--gravity", "-o", "x.vtp"], "--gravity applies to MuJoCo files"),
+    (["--table", "nodes", "-o", "x.xml"], "--table applies to CSV files"),
+    (["--table", "bars", "-o", "x.csv"], "--table must be one of 'members', 'nodes'"),
+    (["--stiffness", "abc", "-o", "x.xml"], "--stiffness expects a number; got 'abc'"),
+    (["-o", "x.xml", "--stiffness"], "requires an argument"),
+    (["-o", "x.xml"], r"stiffness of string 0 .*is unknown.*--stiffness"),
+    (["--stiffness", "100", "-o", "x.xml"], r"mass of bar 0 .*--rod-mass"),
+    (["--stiffness", "100", "--rod-mass", "1", "--integrator", "leapfrog", "-o", "x.xml"],
+     "integrator must be one of"),
+    (["--p", "1", "-o", "x.csv"], "p must be an integer >= 2"),
+    (["--q", "1", "-o", "x.csv"], "has no parameter --q"),
+])
+def test_errors_are_one_line(tmp_path, monkeypatch, args, message):
+    import re
+
+    monkeypatch.chdir(tmp_path)
+    line = one_line_error(invoke("prism", *args))
+    assert re.search(message, line), line
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_output_errors_are_one_line(tmp_path):
+    line = one_line_error(invoke("prism", "-o", str(tmp_path / "missing" / "x.vtp")))
+    assert "the folder" in line and "does not exist" in line
+    line = one_line_error(invoke("prism", "--format", "csv", "-o", str(tmp_path)))
+    assert "is a directory" in line
+    assert "Missing option '-o'" in one_line_error(invoke("prism"))
+
+
+def test_guide_commands_and_code_run(tmp_path, monkeypatch):
+    """docs/export.md: its command lines and its Python blocks run as written."""
+    import re
+    import shlex
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "export.md").read_text()
+    monkeypatch.chdir(tmp_path)
+    commands = [c for c in re.findall(r"^(tenseg export .*?)(?:\s+#.*)?$", text, re.M)
+                if "TARGET" not in c]
+    assert len(commands) >= 4
+    for line in commands:
+        res = CliRunner().invoke(main, shlex.split(line)[1:])
+        assert res.exit_code == 0, (line, res.output)
+    assert (tmp_path / "prism.members.csv").is_file() and (tmp_path / "prism5.vtp").is_file()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert len(blocks) == 3
+    namespace: dict = {}
+    for block in blocks:
+        if "import mujoco" in block:
+            pytest.importorskip("mujoco", reason="MuJoCo is not installed: the guide's "
+                                "MuJoCo code is not run")
+        exec(compile(block, "docs/export.md", "exec"), namespace)
+    assert namespace["data"].time == pytest.approx(2.0)
+    assert (namespace["data"].ctrl[6:9] < namespace["l0"][6:9]).all()

@@ -1,0 +1,271 @@
+"""MuJoCo MJCF export (tenseg.export.to_mjcf): the file, its data, and MuJoCo's motion of it.
+
+The acceptance test: the 3-bar prism with its self-stress, exported and loaded
+by MuJoCo's own loader, stays at its equilibrium when released (the minimal
+prism is prestress-stable), its strings carry the structure's forces, and a
+perturbed release moves.  Beyond that, MuJoCo's motion of exported structures
+(free, supported, planar, loaded, under gravity) is compared with tenseg's own
+rod model (Chapter 5) from the same perturbed state: the two integrations of
+the same equations agree to 1e-6 m while the nodes move by centimetres.
+
+Tests that run MuJoCo are skipped with a reason where it is not installed
+(``pip install tenseg[mujoco]``); the file's text is tested without it.
+"""
+
+from __future__ import annotations
+
+import re
+import xml.etree.ElementTree as ET
+from typing import Any
+
+import numpy as np
+import pytest
+
+from tenseg import Structure
+from tenseg.errors import StructureError
+from tenseg.export import to_mjcf, write_mjcf
+from tenseg.export.mjcf import STANDARD_GRAVITY
+from tenseg.topologies import clothesline, planar_cross, prism_tower, regular_prism
+
+
+@pytest.fixture(scope="module")
+def mujoco() -> Any:
+    return pytest.importorskip("mujoco", reason="MuJoCo is not installed (pip install "
+                               "tenseg[mujoco]); the MJCF export is tested without it only "
+                               "as text")
+
+
+def _soft(s: Structure, kappa: float = 100.0) -> Structure:
+    """1 kg rods and soft strings: motions of centimetres in a fraction of a second."""
+    return s.with_stiffness(bars=1e6, strings=kappa).with_mass(
+        np.r_[np.ones(s.n_bars), np.zeros(s.n_strings)])
+
+
+def _load(mujoco: Any, xml: str) -> tuple[Any, Any, list[int]]:
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    mujoco.mj_forward(model, data)
+    n = sum(1 for i in range(model.nsite)
+            if re.fullmatch(r"n\d+", mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_SITE, i)))
+    ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"n{i}") for i in range(n)]
+    return model, data, ids
+
+
+def _nodes(data: Any, ids: list[int], d: int) -> np.ndarray:
+    return data.site_xpos[ids].T[:d].copy()
+
+
+# ------------------------------------------------------------------ the acceptance test
+@pytest.mark.parametrize("actuated", [False, True])
+def test_prestressed_prism_stays_at_its_equilibrium(mujoco, actuated):
+    s = regular_prism(3)  # the self-stress (3.49), lambda = 1 N/m
+    model, data, ids = _load(mujoco, to_mjcf(s, stiffness=100.0, rod_mass=1.0,
+                                             actuated=actuated))
+    assert (model.nbody - 1, model.njnt, model.ntendon, model.nu) == (3, 3, 9, 9 * actuated)
+    np.testing.assert_allclose(_nodes(data, ids, 3), s.nodes, rtol=0, atol=1e-15)
+    # the strings carry the structure's forces sigma l: prestress, not slack strings
+    if actuated:
+        tension = -data.actuator_force
+        np.testing.assert_array_equal(data.ctrl, model.key_ctrl[0])
+    else:
+        l0 = model.tendon_lengthspring[:, 1]
+        tension = model.tendon_stiffness * np.maximum(data.ten_length - l0, 0.0)
+    np.testing.assert_allclose(tension, s.member_forces[3:], rtol=1e-10)
+    assert tension.min() > 0.5
+    # released at rest it stays: 3 s, 3000 RK4 steps (measured drift 1e-15 m)
+    mujoco.mj_step(model, data, round(3.0 / model.opt.timestep))
+    assert data.time == pytest.approx(3.0)
+    np.testing.assert_allclose(_nodes(data, ids, 3), s.nodes, rtol=0, atol=1e-9)
+    # released with a small velocity it moves (and the test above could fail)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    data.qvel[:] = 0.05 * np.random.default_rng(0).standard_normal(model.nv)
+    mujoco.mj_step(model, data, 1000)
+    assert np.abs(_nodes(data, ids, 3) - s.nodes).max() > 1e-2
+
+
+def test_wrong_rest_lengths_would_move(mujoco):
+    # the equilibrium needs the rest lengths of (2.7): strings 10 % shorter pull it apart
+    s = regular_prism(3)
+    xml = to_mjcf(s, stiffness=100.0, rod_mass=1.0)
+    model, data, ids = _load(mujoco, xml)
+    model.tendon_lengthspring[:, 1] *= 0.9
+    mujoco.mj_step(model, data, 500)
+    assert np.abs(_nodes(data, ids, 3) - s.nodes).max() > 1e-2
+
+
+# ------------------------------------------------------------------ against tenseg's rods
+def _loaded_box():
+    from tenseg.topologies import GENERATORS
+
+    return _soft(GENERATORS["box"]())
+
+
+CASES = {
+    "free prism": (lambda: _soft(regular_prism(3)), {}),
+    "prism on Example 5.8's supports, gravity": (
+        lambda: _soft(regular_prism(3)).with_supports([(0, "xyz"), (2, "z"), (4, "xz")]),
+        {"gravity": True}),
+    "planar cross pinned at a node": (lambda: _soft(planar_cross()).with_supports([(0, "xy")]),
+                                      {}),
+    "loaded box (planar, external loads)": (_loaded_box, {}),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_mujoco_moves_like_the_rod_model(mujoco, case):
+    from tenseg.dynamics.model import rod_model
+    from tenseg.dynamics.simulate import RK4, simulate
+
+    build, options = CASES[case]
+    s = build()
+    rods = rod_model(s, **options)
+    x0 = rods.perturbed_state(1e-2, seed=0)
+    N0 = rods.nodes(x0)
+    # the structure the rod model uses (stiffness, rest lengths, masses) at the perturbed
+    # nodes: the export keeps the rest lengths, so the strings are those of the rod model
+    moved = rods.structure.replace(force_density=None).with_nodes(N0)
+    model, data, ids = _load(mujoco, to_mjcf(moved, timestep=1e-3, **options))
+    np.testing.assert_allclose(_nodes(data, ids, s.dim), N0, rtol=0, atol=1e-14)
+    steps = 500
+    run = simulate(rods, (0.0, steps * 1e-3), x0, integrator=RK4(1e-3), save_every=steps)
+    mujoco.mj_step(model, data, steps)
+    motion = np.abs(run.nodes[-1] - N0).max()
+    assert motion > 5e-3
+    # the same equations integrated by two RK4 codes (measured 4e-9 to 5e-8 m)
+    np.testing.assert_allclose(_nodes(data, ids, s.dim), run.nodes[-1], rtol=0, atol=1e-6)
+
+
+def test_class_2_tower_holds_its_joints(mujoco):
+    s = prism_tower(2).with_stiffness(bars=1e6, strings=1000.0)
+    model, data, ids = _load(mujoco, to_mjcf(s, rod_mass=1.0))
+    assert model.neq == 3  # one connect per node shared by two bars
+    mujoco.mj_step(model, data, 1000)
+    # soft constraints (time constant 2 dt): micrometres of drift in 1 s (measured 1.5e-6)
+    np.testing.assert_allclose(_nodes(data, ids, 3), s.nodes, rtol=0, atol=2e-5)
+    data.qvel[:] = 0.05 * np.random.default_rng(1).standard_normal(model.nv)
+    mujoco.mj_step(model, data, 1000)
+    assert np.abs(_nodes(data, ids, 3) - s.nodes).max() > 1e-2
+    for k in range(model.neq):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_EQUALITY, k)
+        a, b = (mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, x)
+                for x in (name, name.split("@")[0]))
+        assert np.linalg.norm(data.site_xpos[a] - data.site_xpos[b]) < 1e-4
+
+
+def test_written_file_loads_from_its_path(mujoco, tmp_path):
+    path = tmp_path / "prism.xml"
+    write_mjcf(regular_prism(3), path, stiffness=50.0, rod_mass=2.0, gravity=True)
+    model = mujoco.MjModel.from_xml_path(str(path))
+    np.testing.assert_array_equal(model.opt.gravity, [0.0, 0.0, -STANDARD_GRAVITY])
+    np.testing.assert_allclose(model.body_mass[1:], 2.0)
+    np.testing.assert_allclose(model.tendon_stiffness, 50.0)
+
+
+# ------------------------------------------------------------------ the text
+def test_joints_follow_the_supports():
+    s = _soft(regular_prism(3)).with_supports([(0, "xyz"), (2, "z"), (4, "xz")])
+    root = ET.fromstring(to_mjcf(s))
+    bodies = {b.get("name"): b for b in root.iter("body")}
+    kinds = {name: [j.get("type", "hinge") for j in b.findall("joint")]
+             for name, b in bodies.items()}
+    # bar 0 pinned at node 0: a ball; bar 2 with node 2 on the plane z = 0: two slides and a
+    # ball; bar 1 with node 4 on a line along y (x and z fixed): one slide and a ball
+    assert kinds == {"b0": ["ball"], "b1": ["slide", "ball"], "b2": ["slide", "slide", "ball"]}
+    slide = bodies["b1"].find("joint")
+    assert slide is not None
+    np.testing.assert_array_equal(np.array(str(slide.get("axis")).split(), dtype=float)[[0, 2]],
+                                  [0.0, 0.0])
+    ball = bodies["b0"].findall("joint")[0]
+    centre = np.array(str(bodies["b0"].get("pos")).split(), dtype=float)
+    np.testing.assert_allclose(np.array(str(ball.get("pos")).split(), dtype=float) + centre,
+                               s.nodes[:, 0], atol=1e-15)
+
+
+def test_thin_rod_inertia_and_string_data():
+    s = _soft(regular_prism(3))
+    root = ET.fromstring(to_mjcf(s))
+    inertial = root.find(".//body[@name='b0']/inertial")
+    assert inertial is not None
+    I6 = np.array(str(inertial.get("fullinertia")).split(), dtype=float)
+    I = np.array([[I6[0], I6[3], I6[4]], [I6[3], I6[1], I6[5]], [I6[4], I6[5], I6[2]]])
+    u = s.B[:, 0] / s.bar_lengths[0]
+    J = s.bar_lengths[0] ** 2 / 12  # m l^2 / 12 with m = 1 kg (5.11)
+    np.testing.assert_allclose(I @ u, min(J, 0.5 * (0.02 * s.bar_lengths[0]) ** 2) * u,
+                               rtol=1e-12)
+    w = np.cross(u, [0.0, 0.0, 1.0])
+    np.testing.assert_allclose(I @ w, J * w, rtol=1e-12, atol=1e-15)
+    tendons = root.findall("tendon/spatial")
+    l0 = np.array([float(str(t.get("springlength")).split()[1]) for t in tendons])
+    np.testing.assert_allclose(l0, s.string_lengths * (1 - s.gamma / 100.0), rtol=1e-14)
+    assert {str(t.get("springlength")).split()[0] for t in tendons} == {"0"}  # the dead band
+
+
+def test_given_rest_lengths_are_kept():
+    # a slack string keeps its rest length (no force density tells it)
+    s = _soft(regular_prism(3))
+    l0 = s.member_properties.rest_length.copy()
+    l0[3] = 1.2 * s.lengths[3]
+    loose = s.replace(force_density=None, rest_length=l0)
+    root = ET.fromstring(to_mjcf(loose))
+    first = root.find("tendon/spatial")
+    assert first is not None
+    assert float(str(first.get("springlength")).split()[1]) == l0[3]
+
+
+def test_automatic_timestep():
+    # stiff strings: the fastest period 2 pi sqrt(m_e / k_n), m_e = m/4 at a rod end and
+    # k_n = 3 kappa at a prism node (three strings), in 40 steps
+    s = regular_prism(3)
+    xml = to_mjcf(s, stiffness=1e6, rod_mass=1.0)
+    dt = float(re.search(r'timestep="([^"]+)"', xml).group(1))  # type: ignore[union-attr]
+    assert dt == pytest.approx(2 * np.pi * np.sqrt(0.25 / 3e6) / 40, rel=1e-2)
+    soft = to_mjcf(s, stiffness=5.0, rod_mass=1.0)
+    assert 'timestep="0.001"' in soft  # at most 1e-3 s
+
+
+def test_point_masses_and_world_sites():
+    # the clothesline: a pole on supports, string-only nodes fixed (world sites)
+    s = clothesline()
+    xml = to_mjcf(s, stiffness=1000.0, rod_mass=1.0)
+    root = ET.fromstring(xml)
+    world = root.find("worldbody")
+    assert world is not None
+    fixed = [x.get("name") for x in world.findall("site")]
+    assert len(fixed) == 1 + int((s.bars_per_node == 0).sum())  # the origin and the anchors
+    free = s.replace(supports=[(int(i), "xy") for i in np.flatnonzero(s.bars_per_node > 0)])
+    with pytest.raises(StructureError, match=r"node \d.* is on no bar and may move.*point_mass"):
+        to_mjcf(free, stiffness=1000.0, rod_mass=1.0)
+    root = ET.fromstring(to_mjcf(free, stiffness=1000.0, rod_mass=1.0, point_mass=0.5))
+    points = [b for b in root.iter("body") if str(b.get("name")).startswith("p")]
+    assert len(points) == 2
+    assert all(len(b.findall("joint")) == 2 for b in points)  # slides x and y in the plane
+
+
+@pytest.mark.parametrize("options, message", [
+    ({"rod_mass": 1.0}, r"stiffness of string 0 \('sb0'\) is unknown.*--stiffness"),
+    ({"stiffness": 100.0}, r"mass of bar 0 \('b0'\) is unknown.*--rod-mass"),
+    ({"stiffness": 0.5, "rod_mass": 1.0}, r"rest length would be non-positive.*\(2.7\)"),
+    ({"stiffness": -1.0, "rod_mass": 1.0}, "stiffness of string 0.* must be finite and positive"),
+    ({"stiffness": [1.0, 2.0], "rod_mass": 1.0}, "stiffness has 2 values; expected one number"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "integrator": "rk4"}, "integrator must be one of"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "gravity": [0, 1]}, "gravity must be"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "damping": -1}, "damping of string 0"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "timestep": 0}, "timestep must be positive"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "actuated": "yes"}, "actuated must be True or False"),
+])
+def test_bad_input_names_the_member_and_the_fix(options, message):
+    with pytest.raises(StructureError, match=message):
+        to_mjcf(regular_prism(3), **options)
+
+
+def test_no_prestress_and_two_supported_ends_are_refused():
+    bare = regular_prism(3).replace(force_density=None)
+    with pytest.raises(StructureError, match=r"rest length of string 0.*prestress"):
+        to_mjcf(bare, stiffness=1.0, rod_mass=1.0)
+    both = regular_prism(3).with_supports([(0, "z"), (3, "z")])
+    with pytest.raises(StructureError, match=r"bar 0 .*supports at both nodes \[0, 3\]"):
+        to_mjcf(both, stiffness=100.0, rod_mass=1.0)
+    still = regular_prism(3).with_supports([(0, "xyz"), (3, "xyz")])
+    root = ET.fromstring(to_mjcf(still, stiffness=100.0, rod_mass=1.0))
+    assert root.find(".//body[@name='b0']/joint") is None  # held still: no joints
