@@ -25,6 +25,7 @@ from tenseg import Structure
 from tenseg.errors import StructureError
 from tenseg.export import to_mjcf, write_mjcf
 from tenseg.export.mjcf import STANDARD_GRAVITY
+from tenseg.supports import Roller
 from tenseg.topologies import clothesline, planar_cross, prism_tower, regular_prism
 
 
@@ -106,6 +107,9 @@ CASES = {
     "prism on Example 5.8's supports, gravity": (
         lambda: _soft(regular_prism(3)).with_supports([(0, "xyz"), (2, "z"), (4, "xz")]),
         {"gravity": True}),
+    "prism pinned and on an oblique plane": (
+        lambda: _soft(regular_prism(3)).with_supports([(0, "xyz"),
+                                                       Roller.plane(2, [1.0, 1.0, 1.0])]), {}),
     "planar cross pinned at a node": (lambda: _soft(planar_cross()).with_supports([(0, "xy")]),
                                       {}),
     "loaded box (planar, external loads)": (_loaded_box, {}),

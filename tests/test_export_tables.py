@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from tenseg.errors import StructureError
+from tenseg.errors import OutputError, StructureError
 from tenseg.export import member_table, table_paths, to_csv, to_vtk, write_csv, write_vtk
 from tenseg.materials import STEEL
 from tenseg.sections import CrossSection
@@ -119,6 +119,12 @@ def test_csv_bad_input():
         to_csv(regular_prism(3), "bars")
     with pytest.raises(StructureError, match="expected a tenseg Structure"):
         to_csv("prism.json")
+
+
+def test_write_csv_needs_a_file_name(tmp_path):
+    with pytest.raises(OutputError, match="has no file name"):
+        write_csv(regular_prism(3), str(tmp_path) + "/.csv")
+    assert not list(tmp_path.iterdir())
 
 
 # ------------------------------------------------------------------ VTK

@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import StructureError
+from ..errors import OutputError
 from ..structure import Structure, as_structure
 from ..validation import check_choice
 
@@ -204,9 +204,9 @@ def write_csv(structure: Structure, path: str | os.PathLike[str], *,
         atomic_write(path, text.encode())
         return [os.fspath(path)]
     members, nodes = table_paths(path)
-    if os.path.basename(os.fspath(path)) in ("", ".csv"):
-        raise StructureError(f"CSV output {os.fspath(path)!r} has no file name; give one such "
-                             "as prism.csv")
+    if os.path.basename(os.fspath(path)).lower() in ("", ".csv"):
+        raise OutputError(f"cannot write {os.fspath(path)}: it has no file name; give one such "
+                          "as prism.csv", path=os.fspath(path))
     texts = [to_csv(s, "members"), to_csv(s, "nodes")]
     for target, text in zip((members, nodes), texts, strict=True):
         atomic_write(target, text.encode())
