@@ -55,7 +55,7 @@ def test_every_generator_analyses(name):
     s = GENERATORS[name]()
     d = analyze(s, name=name).to_dict()
     # the counts against a pivoted QR of the dense equilibrium matrix (not the SVD's rank)
-    assert (d["self_stress"], d["mechanisms"] - d["rigid_modes"]) == qr_counts(s)
+    assert (d["self_stress_count"], d["mechanism_count"] - d["rigid_mode_count"]) == qr_counts(s)
     assert (d["bars"], d["strings"], d["nodes"]) == (s.n_bars, s.n_strings, s.n_nodes)
     lowest = np.asarray(d["lowest_elastic_eigenvalues"])
     assert lowest.size and np.all(np.isfinite(lowest))

@@ -85,7 +85,8 @@ def test_displacements_and_reactions_rotate():
 def test_support_reactions_of_prestress_are_along_fixed_directions():
     o, _ = pair()
     rng = np.random.default_rng(0)
-    rho = support_reactions(o, rng.standard_normal(o.n_members))
+    # a random sigma is not in equilibrium: only the directions are checked
+    rho = support_reactions(o, rng.standard_normal(o.n_members), rtol=None)
     n1 = R.T @ [0, 0, 1.0]
     np.testing.assert_allclose(rho[:, 1], (rho[:, 1] @ n1) * n1, atol=1e-12)
     assert np.all(rho[:, 3:] == 0.0)

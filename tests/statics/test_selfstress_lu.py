@@ -106,7 +106,7 @@ def test_analyze_builds_each_derived_quantity_once(monkeypatch):
     sparse = _count_calls(monkeypatch, ss_mod, "_sparse")
     t = prism_tower(n=50)
     report = analyze(t)
-    assert (report.self_stress, report.mechanisms, report.rigid_modes) == (50, 56, 6)
+    assert (report.self_stress_count, report.mechanism_count, report.rigid_mode_count) == (50, 56, 6)
     assert report.verdict == "stable"
     assert matrix["n"] == 1
     assert rigid["n"] == 1

@@ -50,7 +50,8 @@ def test_tower_bad_input():
 
 
 def test_registry_builds_by_name():
-    assert {"cross", "simple", "tower"} <= set(GENERATORS)
+    assert {"planar-cross", "simple-planar", "prism-tower"} <= set(GENERATORS)
+    assert all(alias in GENERATORS for alias in ("cross", "simple", "tower"))
     s = build("tower", n=3, p=4, alpha_deg=45.0)
     assert s.n_bars == 12
     with pytest.raises(StructureError, match="no built-in structure 'nope'"):

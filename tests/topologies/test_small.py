@@ -135,6 +135,6 @@ def test_six_bar_ball_against_the_literature():
     np.testing.assert_allclose(f[: s.n_bars] / f[s.n_bars:].mean(), math.sqrt(6), rtol=1e-13)
     res = CliRunner().invoke(main, ["analyze", "ball", "--length", "3", "--json"])
     out = json.loads(res.output)
-    assert (out["self_stress"], out["stable"], out["prestress_feasible"]) == (1, True, True)
+    assert (out["self_stress_count"], out["stable"], out["prestress_feasible"]) == (1, True, True)
     sigma = np.array(out["force_density"])
     np.testing.assert_allclose(sigma[:6] / sigma[6:].mean(), -1.5, rtol=1e-12)
