@@ -33,7 +33,10 @@ def _xyz(trace):
 
 def test_members_carry_their_forces_on_hover_and_in_colour(prism):
     fig = structure_figure(prism, title="prism")
-    bars, strings, mid, nodes, supports = fig.data
+    bars, strings, mid, nodes, supports, bar_key, string_key = fig.data
+    # the legend shows the kinds in their plain colours, grouped with the coloured lines
+    assert (bar_key.line.color, bar_key.legendgroup, bars.showlegend) == ("#8b1a1a", "bars", False)
+    assert string_key.legendgroup == strings.legendgroup == "strings"
     force = prism.force_density * prism.lengths
     # bar 0 joins n0 and n3 at sigma = -1 over 2.175 m: 2.175 N of compression
     assert mid.hovertext[0].startswith("<b>bar 0 ('b0')</b> (n0–n3): force -2.175 N compression")
@@ -62,6 +65,7 @@ def test_force_density_colouring_and_plain_colours(prism):
     np.testing.assert_allclose(fig.data[2].marker.color, prism.force_density)
     plain = structure_figure(prism, color_by=None)
     assert plain.data[0].line.color == "#8b1a1a" and plain.data[1].line.color == "#1f5fbf"
+    assert len(plain.data) == 5  # the lines are their own legend
     # without force densities the members are coloured by kind, and the page says why
     bare = prism.replace(force_density=None)
     fig = structure_figure(bare)

@@ -348,6 +348,22 @@ def _traces(go: Any, structure: Structure, geo: dict[str, np.ndarray],
     ]
 
 
+def _legend(go: Any, traces: list[Any]) -> list[Any]:
+    """Legend entries in plain colours for lines coloured by value (whose own entry is black).
+
+    Each entry shares a legend group with its line, so clicking it still hides the line.
+    """
+    out = []
+    for trace, colour in zip(traces[:2], (BAR_COLOR, STRING_COLOR), strict=True):
+        if isinstance(trace.line.color, str):
+            continue
+        trace.legendgroup, trace.showlegend = trace.name, False
+        out.append(go.Scatter3d(x=[None], y=[None], z=[None], mode="lines", name=trace.name,
+                                legendgroup=trace.name, hoverinfo="skip",
+                                line={"color": colour, "width": trace.line.width}))
+    return out
+
+
 def _scene(structure: Structure, clouds: list[np.ndarray]) -> dict[str, Any]:
     """Fixed axis ranges over every frame, one scale on all axes."""
     P = np.hstack([_xyz(c) for c in clouds])
@@ -457,7 +473,7 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
     else:
         traces = _traces(go, structure, geo, values, bar_values, member_text, node_text,
                          cbar_title, scale, crange)
-    fig = go.Figure(data=traces)
+    fig = go.Figure(data=traces + _legend(go, traces))
     head = html.escape(title, quote=False) if title else "tenseg structure"
     counts = (f"{structure.n_nodes} nodes, {structure.n_bars} bars, {structure.n_strings} "
               f"strings; hover a member or node for its numbers")
