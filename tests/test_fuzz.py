@@ -13,6 +13,8 @@ import io
 import json
 import os
 import random
+import subprocess
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -250,7 +252,30 @@ KNOWN_CLASSES: dict[str, tuple[str | bytes, str]] = {
     "mat complex N": (_mat(N=tio.to_matlab_dict(GENERATORS["prism"]())["N"] + 1j), "mat"),
     "mat index list 1e300": (_mat(C_s_in=np.array(tio.to_matlab_dict(
         GENERATORS["prism"](), connectivity="index")["C_s_in"]) * 1e300), "mat"),
+    "yaml !!int of a float": (_yaml_with("dim", "!!int 1e400"), "yaml"),
+    "yaml !!int of nothing": (_yaml_with("dim", "!!int ''"), "yaml"),
+    "yaml !!float of a hex": (_yaml_with("dim", "!!float 0x1f"), "yaml"),
+    "yaml !!binary in an x- key": (_B_YAML + "x-t: !!binary aGk=\n", "yaml"),
+    "matlab N null": ("N: null\nC_b_in: [[1, 2]]\nC_s_in: []\n", "yaml"),
+    "newline in a key": (MINIMAL[:-1] + ', "x-a\\nb": NaN}', "json"),
+    "section radius 1e153": (json.dumps(_doc(
+        materials={"steel": {"density": 7862.0, "youngs_modulus": 2.06e11,
+                             "yield_strength": 6.9e8}},
+        member_materials=["steel"] * 12,
+        sections={"bars": {"radius": 1.2e153}, "strings": {"radius": 2e152}})), "json"),
+    "section radius 1e198": (json.dumps(_doc(
+        materials={"steel": {"density": 7862.0, "youngs_modulus": 2.06e11,
+                             "yield_strength": 6.9e8}},
+        member_materials=["steel"] * 12,
+        sections={"bars": {"radius": 1.2e198}, "strings": {"radius": 2e197}})), "json"),
+    "force densities 1e-300 with loads": (json.dumps(
+        {**json.loads(tio.dumps(GENERATORS["c4t16"]())), "force_density": [1e-300] * 20}),
+        "json"),
 }
+
+#: .mat files (byte mutations of savemat outputs) on which scipy.io.loadmat crashes the
+#: process (SIGSEGV): only a separate process can run them
+CRASHING_MAT = sorted((Path(__file__).parent / "fuzzing" / "corpus").glob("segfault-*.mat"))
 
 
 @pytest.mark.parametrize("via", ["api", "cli"])
@@ -270,6 +295,18 @@ def test_real_processes(tmp_path: Path, name: str) -> None:
     outcome = run_case(_case(data, fmt, "subprocess"), tmp_path)
     assert not outcome.failed, f"{name}: {outcome.key}\n{outcome.detail}"
     assert outcome.kind == ("ok" if name == "minimal" else "error")
+
+
+@pytest.mark.parametrize("path", CRASHING_MAT, ids=lambda p: p.name)
+def test_corrupt_mat_files_do_not_crash(tmp_path: Path, path: Path) -> None:
+    code = ("import sys, tenseg.io\n"
+            "try:\n    tenseg.io.load_matlab(sys.argv[1])\n"
+            "except tenseg.TensegError as exc:\n    print(type(exc).__name__)\n")
+    proc = subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True,
+                          text=True, timeout=120, check=False)
+    assert proc.returncode == 0, f"load_matlab({path.name}): exit {proc.returncode}"
+    outcome = run_case(_case(path.read_bytes(), "mat", "subprocess"), tmp_path)
+    assert not outcome.failed, f"{path.name}: {outcome.key}\n{outcome.detail}"
 
 
 def test_make_case_draws_every_way_of_reading() -> None:

@@ -205,6 +205,12 @@ def mutate_tree(doc: Any, rng: random.Random) -> tuple[Any, str]:
     return doc, "; ".join(notes)
 
 
+def _count(doc: Any, key: str) -> int:
+    """The length of a list in the document; 0 when it is missing or not a list (mutated)."""
+    value = doc.get(key) if isinstance(doc, dict) else None
+    return len(value) if isinstance(value, list) else 0
+
+
 def _members_of(doc: dict[str, Any]) -> list[str]:
     return [k for k in ("bars", "strings", "C_b_in", "C_s_in", "Cb_in", "Cs_in")
             if isinstance(doc.get(k), list)]
@@ -263,7 +269,7 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
             row = rng.choice(doc[key])
             if isinstance(row, list) and row:
                 row[rng.randrange(len(row)) if key in _members_of(doc) else 0] = rng.choice(
-                    [*BAD_INDICES, len(doc.get("nodes", [])), len(doc.get("nodes", [])) + 1])
+                    [*BAD_INDICES, _count(doc, "nodes"), _count(doc, "nodes") + 1])
             elif isinstance(row, dict):
                 row["node"] = rng.choice(BAD_INDICES)
             return f"index in {key}"
@@ -295,9 +301,9 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
         if key in ("name", "description"):
             doc[key] = name
         else:
-            count = {"node_names": len(doc.get("nodes", [])), "bar_names": len(doc.get("bars",
-                     [])), "string_names": len(doc.get("strings", []))}.get(
-                key, len(doc.get("bars", [])) + len(doc.get("strings", [])))
+            count = {"node_names": _count(doc, "nodes"), "bar_names": _count(doc, "bars"),
+                     "string_names": _count(doc, "strings")}.get(
+                key, _count(doc, "bars") + _count(doc, "strings"))
             names = [f"n{k}" for k in range(count)]
             if names:
                 names[rng.randrange(len(names))] = name
@@ -319,7 +325,7 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
     if op == "letters":
         sup = doc.get("supports")
         if isinstance(sup, list):
-            sup.append([rng.randrange(max(1, len(doc.get("nodes", [])))),
+            sup.append([rng.randrange(max(1, _count(doc, "nodes"))),
                         rng.choice(BAD_LETTERS)])
             return "support letters"
         doc["supports"] = [[0, rng.choice(BAD_LETTERS)]]
@@ -327,12 +333,12 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
     if op == "field":
         return _extreme_field(doc, rng)
     if op == "roller":
-        dim = doc.get("dim") if isinstance(doc.get("dim"), int) else 3
+        dim = doc["dim"] if doc.get("dim") in (1, 2, 3) and type(doc["dim"]) is int else 3
         direction = rng.choice([[0] * dim, [1e-320] * dim, [1e308] * dim, [1] * (dim + 1),
                                 [Raw("NaN", ".nan")] * dim, [[1] * dim, [2] * dim],
                                 [[1] * dim] * (dim + 1), [], "x"])
         sup = doc.setdefault("supports", []) if isinstance(doc.get("supports"), list) else []
-        sup.append({"node": rng.randrange(max(1, len(doc.get("nodes", [])))),
+        sup.append({"node": rng.randrange(max(1, _count(doc, "nodes"))),
                     rng.choice(["normal", "line", "fixed", "both", "node"]): direction})
         doc["supports"] = sup
         return "roller"
@@ -619,7 +625,7 @@ def gen_unicode(rng: random.Random) -> Payload:
         data = _encode(text[:k]) + b"\x00" + _encode(text[k:])
     elif kind == "surrogate-esc":
         doc = copy.deepcopy(seed.doc)
-        n = len(doc.get("nodes", [])) or 1
+        n = _count(doc, "nodes") or 1
         doc["node_names"] = [rng.choice(["\ud800", "a\udc00", "\udfff\ud800"])] + \
             [f"n{k}" for k in range(1, n)]
         data, fmt = to_text(doc, "json").encode(), "json"

@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
                         help="time bound of one case, seconds")
     parser.add_argument("--subprocesses", type=int, default=None,
                         help="cases run as real `tenseg analyze` processes "
-                             "(default: one in a thousand, at least 2)")
+                             "(default: one in two thousand, at least 2)")
     parser.add_argument("--replay", type=Path, help="run one saved case again")
     args = parser.parse_args(argv)
     if args.replay is not None:

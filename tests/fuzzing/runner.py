@@ -31,10 +31,15 @@ from typing import Any
 from .oracle import Case, CaseTimeout, Outcome
 
 CHUNK = 50
+TOP_UP_BASE = 2 * 10**9  # indices of the cases run again after a chunk ran short
 #: memory per worker: a memory bomb becomes a MemoryError (a failure), not a swapping machine
 MEMORY_LIMIT = 4 * 2**30
 GRACE = 15.0
 SAVED_PER_SIGNATURE = 5  # failing inputs kept per failure class (outcome and place)
+
+
+class HarnessError(Exception):
+    """A generator failed to make a case (a bug of the harness, not of tenseg)."""
 
 
 def generator_weights() -> dict[str, float]:
@@ -145,7 +150,11 @@ def _run_chunk(gen: str, start: int, count: int, via: str | None, run_seed: int,
 
     if gen in MUTATORS:
         for i in range(start, start + count):
-            one(make_case(gen, i, make_payload(gen, i, run_seed), run_seed, via))
+            try:
+                payload = make_payload(gen, i, run_seed)
+            except Exception as exc:  # a bug of the generator: reported, the run goes on
+                raise HarnessError(f"{gen}#{i}: {type(exc).__name__}: {exc}") from exc
+            one(make_case(gen, i, payload, run_seed, via))
         return
     from hypothesis import HealthCheck, Phase, Verbosity, given, settings
     from hypothesis import seed as hseed
@@ -303,13 +312,14 @@ def run(cases: int, *, seed: int = 1, jobs: int = 2, case_timeout: float = 20.0,
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")  # inherited by the workers: one core each
     if subprocesses is None:
-        subprocesses = max(2, cases // 1000)
+        subprocesses = max(2, cases // 2000)
     subprocesses = min(subprocesses, cases)
     queue = plan(cases, subprocesses)
     queue.reverse()  # pop() from the end
     summary = Summary(config={"cases": cases, "seed": seed, "jobs": jobs,
                               "case_timeout": case_timeout, "subprocesses": subprocesses})
     saved_per_signature: Counter[str] = Counter()
+    topped_up = [0]
     ctx = mp.get_context("spawn")
     t0 = time.perf_counter()
 
@@ -329,6 +339,17 @@ def run(cases: int, *, seed: int = 1, jobs: int = 2, case_timeout: float = 20.0,
             summary.saved.append(str(save_failure(slot.case, outcome, failures_dir, seed)))
         slot.case = None
         slot.done_in_chunk += 1
+
+    def _top_up(slot: _Slot) -> None:
+        """A chunk that ran short (a generator error, hypothesis stopping early): the
+        missing cases again, under indices no other chunk uses."""
+        if slot.chunk is None:
+            return
+        gen, _start, count, via = slot.chunk
+        left = count - slot.done_in_chunk
+        if left > 0 and topped_up[0] < cases:
+            topped_up[0] += left
+            queue.append((gen, TOP_UP_BASE + topped_up[0], left, via))
 
     def requeue_rest(slot: _Slot) -> None:
         """After a killed or dead worker: the chunk's cases not yet run, from the next one."""
@@ -373,6 +394,7 @@ def run(cases: int, *, seed: int = 1, jobs: int = 2, case_timeout: float = 20.0,
                     summary.harness.append(value)
                 elif kind == "chunk":
                     slot.since = now
+                    _top_up(slot)
                     assign(slot)
                 else:  # the worker died
                     slot.proc.join(5)
