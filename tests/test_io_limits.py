@@ -425,3 +425,56 @@ def test_loading_does_no_python_work_per_member() -> None:
     n_small, n_large = _io_calls(small), _io_calls(large)
     assert n_large - n_small < 50, (n_small, n_large)
     assert tio.loads(large).n_members == 6000
+
+
+# ------------------------------------------- YAML tags, MATLAB values (fuzzing)
+YAML_BASE = ("format: tenseg/1\ndim: 2\nnodes: [[1, 0], [0, 1], [-1, 0], [0, -1]]\n"
+             "bars: [[0, 2], [1, 3]]\nstrings: [[0, 1], [1, 2], [2, 3], [3, 0]]\n")
+
+
+@pytest.mark.parametrize(("line", "message"), [
+    ("nodes: !!timestamp x", "cannot be read as the type its tag"),
+    ("format: !!bool 2001-12-14", "cannot be read as the type its tag"),
+    ("dim: !!int x", "cannot be read as the type its tag"),
+    ("format: !!set [[0, 1]]", "expected a mapping; got a sequence at line 1"),
+    ("bars: !!map aGVsbG8=", "expected a mapping; got a scalar at line 4"),
+    ("nodes: !!omap [1]", "expected a mapping of length 1"),
+])
+def test_yaml_tags_on_values_of_the_wrong_kind(line: str, message: str) -> None:
+    """Fuzzing: explicit tags on values of the wrong kind raised AttributeError, KeyError,
+    TypeError or ValueError inside PyYAML's constructors."""
+    key = line.split(":")[0]
+    source = "\n".join(line if row.startswith(f"{key}:") else row
+                       for row in YAML_BASE.splitlines())
+    with pytest.raises(FileFormatError, match=f"not valid YAML: .*{message}"):
+        tio.loads(source, "yaml")
+
+
+def test_yaml_reader_errors_give_line_and_column_not_pyyaml_marks() -> None:
+    with pytest.raises(FileFormatError) as info:
+        tio.loads(YAML_BASE + "x-b: a\x00\n", "yaml")
+    assert str(info.value) == ("not valid YAML: unacceptable character #x0000: control "
+                               "characters are not allowed at line 6, column 7")
+
+
+def test_matlab_complex_values_and_huge_index_lists() -> None:
+    """Fuzzing: a complex N gave numpy's ComplexWarning (the imaginary part dropped); an
+    index list of 1e300 gave "invalid value encountered in cast" while writing the message."""
+    s = regular_prism(3)
+    d = tio.to_matlab_dict(s)
+    for name, value in (("N", d["N"] + 1j), ("C_s", d["C_s"] * 1j)):
+        buf = stdio.BytesIO()
+        scipy.io.savemat(buf, {**d, name: value})
+        buf.seek(0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            with pytest.raises(FileFormatError, match=f"{name}: has complex values"):
+                tio.load_matlab(buf)
+    d = tio.to_matlab_dict(s, connectivity="index")
+    buf = stdio.BytesIO()
+    scipy.io.savemat(buf, {**d, "C_s_in": np.array(d["C_s_in"]) * 1e300})
+    buf.seek(0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(FileFormatError, match=r"C_s_in row 0 \(1-based 1\) is \[1e\+300, "):
+            tio.load_matlab(buf)

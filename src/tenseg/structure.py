@@ -352,8 +352,9 @@ class Structure:
                 continue  # given values were checked as given
             # unknown entries are nan (0 here); an overflow to inf is refused as too large
             values = np.nan_to_num(getattr(props, name), nan=0.0)
+            # only too large: what the law derives is small only where the given values
+            # are (a tiny area, or a rest length close to the length)
             check_magnitudes(values, f"{name.replace('_', ' ')} ({source})", self.member_label,
-                             tiny=name in ("stiffness", "mass"),
                              path="sections" if " A " in f" {source} " else "rest_length")
 
     # ------------------------------------------------------------- fast copies

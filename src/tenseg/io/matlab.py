@@ -87,6 +87,9 @@ def _array(d: Mapping[str, Any], name: str, problems: Problems) -> np.ndarray | 
     value = d.get(name)
     if value is None:
         return None
+    if _complex(value):
+        problems.add(name, "has complex values; every entry must be a real number")
+        return None
     if sp.issparse(value):
         if value.shape[0] * value.shape[1] > _MAX_DENSE:
             problems.add(name, f"is a sparse matrix of shape {value.shape}; tenseg reads "
@@ -140,6 +143,9 @@ def _nodes(d: Mapping[str, Any], problems: Problems) -> np.ndarray | None:
 
 def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndarray | None:
     """Index pairs (0-based) from a connectivity matrix, checking every row."""
+    if _complex(C):
+        problems.add(name, "has complex values; a connectivity matrix holds -1, 0 and 1")
+        return None
     try:
         M = sp.csr_matrix(C if sp.issparse(C) else np.asarray(C, dtype=float), dtype=float)
     except OverflowError:
@@ -182,6 +188,17 @@ def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndar
     return pairs
 
 
+def _complex(value: Any) -> bool:
+    """A complex array or sparse matrix (as scipy reads MATLAB's complex variables)."""
+    data = value.data if sp.issparse(value) else value
+    return isinstance(data, np.ndarray) and np.iscomplexobj(data)
+
+
+def _whole(row: np.ndarray) -> list[Any]:
+    """A row of node numbers for a message: whole numbers as ints, anything else as it is."""
+    return [int(v) if abs(v) < 2**53 and v == int(v) else v for v in row.tolist()]
+
+
 def _pairs_from_index(d: Mapping[str, Any], name: str, n: int,
                       problems: Problems) -> np.ndarray | None:
     """Index pairs (0-based) from a 1-based MATLAB index list."""
@@ -201,10 +218,10 @@ def _pairs_from_index(d: Mapping[str, Any], name: str, n: int,
         problems.add("", f"{name} row {r} (1-based {r + 1}) is {a[r].tolist()}; node numbers "
                          "must be whole numbers")
     for r in zero[:_MAX_ROWS]:
-        problems.add("", f"{name} row {r} (1-based {r + 1}) is {a[r].astype(int).tolist()}: "
+        problems.add("", f"{name} row {r} (1-based {r + 1}) is {_whole(a[r])}: "
                          f"node 0 does not exist, {name} is 1-based (MATLAB): nodes are 1..{n}")
     for r in out[:_MAX_ROWS]:
-        problems.add("", f"{name} row {r} (1-based {r + 1}) is {a[r].astype(int).tolist()}: "
+        problems.add("", f"{name} row {r} (1-based {r + 1}) is {_whole(a[r])}: "
                          f"nodes are 1..{n} (1-based)")
     loop = np.flatnonzero(a[:, 0] == a[:, 1])
     for r in loop[:_MAX_ROWS]:

@@ -65,6 +65,9 @@ class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc]
     """PyYAML's safe loader (C version when available) that rejects duplicate keys."""
 
     def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
+        if not isinstance(node, yaml.MappingNode):  # !!set [..] or !!map on a scalar
+            raise yaml.constructor.ConstructorError(
+                None, None, f"expected a mapping; got a {node.id}", node.start_mark)
         seen = set()
         for key_node, _ in node.value:
             if not isinstance(key_node, yaml.ScalarNode):
@@ -166,11 +169,24 @@ def _parse_yaml(text: str, source: str | None) -> Any:
             raise fail("", f"not valid YAML: its aliases expand {nodes} values to "
                            f"{expanded:.3g}; tenseg expands at most {allowed} (10 times the "
                            f"values written, or {MAX_YAML_NODES})", source)
-        return loader.construct_document(root)
+        try:
+            return loader.construct_document(root)
+        except (AttributeError, KeyError, TypeError, ValueError, OverflowError):
+            # PyYAML's constructors of explicit tags (!!timestamp, !!bool, !!binary, ...)
+            # fail with whatever their parsing of a value of the wrong kind meets first.
+            raise fail("", "not valid YAML: a value cannot be read as the type its tag "
+                           "(!!...) names; drop the tag or correct the value", source) from None
+    except yaml.reader.ReaderError as exc:  # no mark: a position in the text
+        line = text.count("\n", 0, exc.position) + 1
+        column = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        what = (f"unacceptable character #x{exc.character:04x}" if isinstance(exc.character, int)
+                else "unacceptable character")
+        raise fail("", f"not valid YAML: {what}: {exc.reason} at line {line}, column {column}",
+                   source) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or str(exc)
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise fail("", f"not valid YAML: {problem}{where}", source) from None
     except RecursionError:  # PyYAML's pure-Python composer, on text nested very deeply
         raise _too_deep(source) from None
