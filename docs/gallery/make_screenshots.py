@@ -102,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
         # what tenseg view prism --simulate 1 --perturb 0.05 runs
         model = rod_model(prism)
         run = simulate(model, 1.0, model.perturbed_state(0.05), integrator=RK4(1e-4),
-                       save_every=50)
+                       save_every=50, project=True)
         fig = structure_figure(prism, simulation=run,
                                title="prism (tenseg view prism --simulate 1 --perturb 0.05)")
         _write_figure(_at_frame(fig, len(fig.frames) // 2), pages / "view_simulation.html")

@@ -11,9 +11,10 @@ TARGET is a structure file or a built-in generator (its parameters follow as
 ``--PARAM VALUE``, as for ``tenseg analyze``).  The page shows the structure
 in 3-D with member forces on hover (:func:`tenseg.view.write_view`);
 ``--modes K`` animates its K lowest elastic modes, ``--simulate T`` a
-Chapter 5 simulation over T seconds (:func:`tenseg.dynamics.simulate`, RK4,
-from the structure displaced by ``--perturb``, 1 % of its size by default,
-since a prestressed equilibrium at rest does not move), ``--simulation`` a run
+Chapter 5 simulation over T seconds (:func:`tenseg.dynamics.simulate`, RK4
+with the rods kept at unit length by projection after each step, from the
+structure displaced by ``--perturb``, 1 % of its size by default, since a
+prestressed equilibrium at rest does not move), ``--simulation`` a run
 saved by ``tenseg simulate -o run.npz``.  The default output is
 ``<name>.html`` in the current folder.  Errors are one line ``error: ...`` on
 stderr with exit status 2.
@@ -122,8 +123,10 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
         model = rod_model(structure, gravity=True if gravity else None, damping=c)
         x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
         steps = math.ceil(t / step - 1e-9)
+        # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not stop
+        # on the slow drift of the rod lengths, which tenseg simulate reports instead
         run = integrate(model, (0.0, t), x0, integrator=RK4(step),
-                        save_every=max(1, steps // 200))
+                        save_every=max(1, steps // 200), project=True)
     path = output if output is not None else default_output(label)
     write_view(structure, path, modes=k, simulation=run, title=title or label,
                color_by=COLOR_CHOICES[color_by])
