@@ -38,10 +38,16 @@ they come back from ``load(..., with_metadata=True)`` and are written by
 ``save(..., metadata=...)``.  Any other key is an error (a misspelt key is
 never ignored).
 
+Every reader bounds its work (:mod:`tenseg.io.limits`): files of at most
+1 GiB, nesting of at most 64 levels, integer literals of at most 400 digits,
+YAML aliases expanding to at most 10 times the values written; each is checked
+before the work it bounds, and work is linear in the size of the file.
+
 Validation runs in three steps and reports every problem of a step at once,
 each with its path in the document (``bars/3/1: -1 is less than the minimum
 of 0``) and the file name: non-finite numbers (Python's ``json`` and YAML
-accept ``NaN``; tenseg does not) and the rules of the JSON Schema shipped as
+accept ``NaN``; tenseg does not), integers beyond the float range, text with
+lone surrogates, and the rules of the JSON Schema shipped as
 ``tenseg/schemas/tenseg-1.schema.json`` (draft 2020-12), checked with numpy
 (:mod:`tenseg.io.validate`); then the checks between keys (per-member list
 lengths, ``dim``, support letters and nodes, roller directions, section
@@ -65,7 +71,8 @@ format.
 
 The package's modules, each importing only those before it:
 :mod:`~tenseg.io.problems` (the problem collector and the error),
-:mod:`~tenseg.io.atomic` (atomic writes), :mod:`~tenseg.io.text` (JSON and
+:mod:`~tenseg.io.limits` (the bounds of a file: size, nesting, integers, YAML
+aliases), :mod:`~tenseg.io.atomic` (atomic writes), :mod:`~tenseg.io.text` (JSON and
 YAML text), :mod:`~tenseg.io.validate` (the schema's rules, vectorised),
 :mod:`~tenseg.io.schema` (the schema document, ``jsonschema``),
 :mod:`~tenseg.io.document` (document <-> Structure), :mod:`~tenseg.io.matlab`

@@ -11,8 +11,10 @@ file size                1 GiB           from the file system before reading; a 
                                          object is read up to the limit and no further
 nesting depth            64 levels       a linear scan of JSON text before parsing
                                          (:func:`json_depth`); the composed YAML graph
-                                         before it is built into Python objects; any
-                                         document given to :func:`tenseg.io.from_dict`
+                                         of a text with anchors before it is built into
+                                         Python objects (without, libyaml's parser stops
+                                         at 1000 levels); any document given to
+                                         :func:`tenseg.io.from_dict` (iteratively)
 integer literals         400 digits      a JSON or YAML integer longer than this is
                                          beyond the float range (1.8e308 has 309
                                          digits): refused at its path, never converted

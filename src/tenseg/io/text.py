@@ -9,8 +9,10 @@ that the numbers read back bit for bit.  Parse errors are
 
 Parsing is bounded (:mod:`.limits`): JSON text nested deeper than
 :data:`~.limits.MAX_DEPTH` is refused by a linear scan before it is parsed;
-a YAML document is composed first, and its graph is checked for depth,
-recursive aliases and alias expansion before any Python object is built;
+a YAML document is composed first and, when it has anchors, its graph is
+checked for depth, recursive aliases and alias expansion before any Python
+object is built (without anchors the graph is a tree, bounded by libyaml's
+1000 levels, and validation bounds its depth);
 integer literals of more than :data:`~.limits.MAX_INT_DIGITS` digits become
 :class:`~.limits.HugeInteger` markers that validation reports at their path;
 a mapping key that is a list or a mapping (YAML's ``? [a, b]``) is refused.
@@ -158,7 +160,11 @@ def _parse_yaml(text: str, source: str | None) -> Any:
         root = loader.get_single_node()
         if root is None:
             return None
-        nodes, expanded, depth, cyclic = yaml_expanded_size(root)
+        # Without an anchor there is no alias: the graph is a tree as deep as libyaml's
+        # parser allows (1000 levels; PyYAML builds it without recursion), and validation
+        # then bounds the depth.  Only a text with anchors needs the walk.
+        nodes, expanded, depth, cyclic = (yaml_expanded_size(root) if "&" in text
+                                          else (0, 0, 0, False))
         if cyclic:
             raise fail("", "not valid YAML: an alias refers to a list or mapping that contains "
                            "it (a recursive alias)", source)
