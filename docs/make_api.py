@@ -170,7 +170,8 @@ def _directive(e: Entry) -> list[str]:
     if e.kind == "data":
         doc = _data_home(importlib.import_module(e.module), e.name, e.obj)[1]
         value = _value(e.obj)
-        lines = [f".. py:data:: {e.qualname}",
+        # py:data takes no module from a dotted name: it would nest it in the current one
+        lines = [f".. py:data:: {e.name}", f"   :module: {e.module}",
                  f"   :value: {value}" if value else f"   :type: {type(e.obj).__name__}"]
         return lines + (["", f"   {doc}"] if doc else [])
     if e.kind in ("class", "exception"):

@@ -58,14 +58,17 @@ def test_api_reference_is_up_to_date():
             f"docs/reference/{name} {stale}")
 
 
-_DIRECTIVE = re.compile(r"^\.\. (?:autofunction|autoclass|autoexception|py:data):: (\S+)$", re.M)
+_DIRECTIVE = re.compile(r"^\.\. (?:autofunction|autoclass|autoexception):: (\S+)$", re.M)
+_DATA = re.compile(r"^\.\. py:data:: (\w+)\n   :module: (\S+)$", re.M)
 
 
 def _documented() -> list[str]:
     """Every object the reference pages document, by the name they give it."""
     names = []
     for page in (ROOT / "docs" / "reference").glob("*.md"):
-        names += _DIRECTIVE.findall(page.read_text())
+        text = page.read_text()
+        names += _DIRECTIVE.findall(text)
+        names += [f"{module}.{name}" for name, module in _DATA.findall(text)]
     return names
 
 
