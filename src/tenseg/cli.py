@@ -403,7 +403,7 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestres
         try:
             from .view.page import write_report
 
-            write_report(structure, report, report_path, title=label)
+            write_report(structure, report, report_path)
         except TensegError as exc:
             fail(exc)
         click.echo(f"wrote {report_path}", err=True)

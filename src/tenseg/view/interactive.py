@@ -75,7 +75,7 @@ TENSION_SCALE = [[0.0, "#b8c9e6"], [1.0, "#08306b"]]
 
 def _plotly() -> Any:
     try:
-        import plotly.graph_objects as go  # type: ignore[import-untyped]
+        import plotly.graph_objects as go
     except ImportError:
         raise TensegError("the interactive view needs plotly, which is not installed: "
                           "pip install tenseg[view]") from None
