@@ -311,6 +311,12 @@ RANGE_CASES = {
                             r"force density of bar 0 .* is 1e\+300", ("force_density", 0)),
     "mass 1e300": (lambda s: s.replace(mass=np.full(s.n_members, 1e300)), r"mass of bar 0",
                    ("mass", 0)),
+    "force density 1e-300": (lambda s: s.with_force_density(s.force_density * 1e-300),
+                             r"the largest force density, of bar 0 \('b0'\), is -1e-300: "
+                             r"below 1e-50", ("force_density", 0)),
+    "section radius 1e153": (lambda s: s.replace(
+        sections=Sections(np.full(s.n_members, 1.2e153), np.zeros(s.n_members))),
+        r"section radius of bar 0 .* is 1\.2e\+153: beyond 1e50", ("sections", 0)),
     "mass 1e-300": (lambda s: s.replace(mass=np.full(s.n_members, 1e-300)),
                     r"mass of bar 0 .* is 1e-300: below 1e-50", ("mass", 0)),
     "rest length 1e300": (lambda s: s.replace(force_density=None,
@@ -362,9 +368,11 @@ AT_THE_LIMITS = {
     "small structure, stiff, light": lambda s: s.with_nodes(
         s.nodes / np.ptp(s.nodes, axis=1).max() * MIN_MAGNITUDE * 1.0001).replace(
         stiffness=np.full(s.n_members, MAX_MAGNITUDE), mass=np.full(s.n_members, MIN_MAGNITUDE)),
-    "loads 1e50, force densities 1e-300": lambda s: s.replace(
+    "loads 1e50, force densities 1e-50": lambda s: s.replace(
         supports=[(0, "xyz"), (1, "xyz"), (2, "xyz")], loads=np.full(s.nodes.shape, 1e50),
-        force_density=s.force_density * 1e-300),
+        force_density=s.force_density / np.abs(s.force_density).min() * MIN_MAGNITUDE),
+    "tiny loads": lambda s: s.replace(supports=[(0, "xyz"), (1, "xyz"), (2, "xyz")],
+                                      loads=np.full(s.nodes.shape, 1e-300)),
 }
 
 
@@ -478,3 +486,35 @@ def test_matlab_complex_values_and_huge_index_lists() -> None:
         warnings.simplefilter("error")
         with pytest.raises(FileFormatError, match=r"C_s_in row 0 \(1-based 1\) is \[1e\+300, "):
             tio.load_matlab(buf)
+
+
+def test_a_mat_file_that_crashes_scipy_is_a_file_format_error(tmp_path: Path) -> None:
+    """Fuzzing: a byte-flipped savemat output makes scipy's compiled reader crash the
+    process (SIGSEGV) where no except can catch it; the file is read in a forked child."""
+    path = Path(__file__).parent / "data" / "damaged_crashes_scipy.mat"
+    with pytest.raises(FileFormatError, match=r"damaged_crashes_scipy\.mat: not a readable "
+                                              r"MATLAB \.mat file .*the reader crashed"):
+        tio.load(path)
+    assert "the reader crashed" in cli_error(tmp_path, "crash.mat", path.read_bytes())
+    good = tmp_path / "good.mat"
+    good.write_bytes(_mat_bytes())
+    assert tio.load(good).n_strings == 1  # read in the child, sent back whole
+
+
+@pytest.mark.parametrize(("line", "what"), [
+    ("x-t: !!binary aGk=", "binary"), ("x-d: 2001-12-14", "date"),
+    ("description: 2001-12-14 21:59:43.10", "timestamp"), ("x-s: !!set {a: null}", "set"),
+])
+def test_yaml_values_that_cannot_be_written_back_are_refused(line: str, what: str) -> None:
+    """Fuzzing: !!binary, timestamps and sets loaded into the metadata, and saving failed."""
+    with pytest.raises(FileFormatError, match=f"a {what}.* value .* cannot be written back"):
+        tio.loads(YAML_BASE + line + "\n", "yaml", with_metadata=True)
+
+
+def test_matlab_null_node_matrix_and_paths_with_newlines() -> None:
+    """Fuzzing: ``N: null`` hit an assertion; a key holding a newline split the message."""
+    with pytest.raises(FileFormatError, match="N: missing: the node matrix N"):
+        tio.loads("N: null\nC_b_in: [[1, 2]]\nC_s_in: []\n", "yaml")
+    with pytest.raises(FileFormatError) as info:
+        tio.loads(json.dumps(doc(**{"x-a\nb": float("nan")})))
+    assert "\n" not in str(info.value) and str(info.value).startswith("x-a\\nb: nan is not")

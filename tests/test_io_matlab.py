@@ -291,6 +291,8 @@ def matlab_structures(draw) -> Structure:
     dim = draw(st.sampled_from([2, 3]))
     n = draw(st.integers(2, 6))
     floats = st.floats(-1e6, 1e6, allow_nan=False)
+    # values below 1e-50 as 0: force densities that are all tiny are refused (tenseg's range)
+    floats = floats.map(lambda x: x if abs(x) >= 1e-50 else 0.0)
     x = np.arange(n, dtype=float)  # distinct x: no zero-length member
     rest = draw(st.lists(floats, min_size=(dim - 1) * n, max_size=(dim - 1) * n))
     nodes = np.vstack([x, np.reshape(rest, (dim - 1, n))])

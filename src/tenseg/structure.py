@@ -52,7 +52,13 @@ from .materials import Material
 from .sections import Sections
 from .supports import Roller, parse_supports
 from .topology import Topology
-from .validation import check_extent, check_loads, check_magnitudes, check_member_values
+from .validation import (
+    check_extent,
+    check_loads,
+    check_magnitudes,
+    check_member_values,
+    check_prestress_level,
+)
 
 __all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
@@ -298,8 +304,9 @@ class Structure:
                 raise StructureError(
                     f"mass of {self.member_label(k)} is {arr[k]}; it cannot be negative",
                     path=(name, k))
-        # force densities may be as small as they come: nothing divides by them
         check_magnitudes(arr, what, self.member_label, tiny=name != "force_density", path=name)
+        if name == "force_density":
+            check_prestress_level(arr, self.member_label)
         return _frozen(arr)
 
     def _check_materials(self, value: Any) -> tuple[Material | None, ...] | None:
@@ -332,7 +339,13 @@ class Structure:
     def _check_sections(self, value: Any) -> Sections | None:
         if value is None:
             return None
-        return Sections.of(value, self.n_members, self.member_label)
+        sections = Sections.of(value, self.n_members, self.member_label)
+        # before any area (pi r^2) or E A is formed
+        check_magnitudes(sections.radius, "section radius", self.member_label, tiny=True,
+                         path="sections")
+        check_magnitudes(sections.inner_radius, "inner section radius", self.member_label,
+                         tiny=True, path="sections")
+        return sections
 
     def _check_law(self) -> None:
         """Over-determined member data must satisfy (2.6); computing the law checks it.

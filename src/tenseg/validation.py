@@ -19,7 +19,7 @@ from .errors import StructureError
 
 __all__ = ["MAX_MAGNITUDE", "MIN_MAGNITUDE", "check_choice", "check_extent", "check_int",
            "check_loads", "check_magnitudes", "check_member_values", "check_positive",
-           "check_real", "check_rtol"]
+           "check_prestress_level", "check_real", "check_rtol"]
 
 #: The largest magnitude of a coordinate, load, force density, stiffness, rest length,
 #: mass or material constant of a Structure (:func:`check_magnitudes`).
@@ -211,9 +211,17 @@ def check_magnitudes(values: np.ndarray, what: str, label: Any, *, tiny: bool = 
     * stiffness over mass (the squared frequencies of the modes) stays
       within :math:`10^{\pm 100}`, and the prestress level of a report (the
       force densities scaled to a largest 0.1, loads with them) grows a load
-      of at most :math:`10^{50}` by at most :math:`10^{49}`.
+      of at most :math:`10^{50}` by at most :math:`10^{49}`;
+    * section radii are bounded like lengths, so that areas
+      :math:`\pi r^2` and the products :math:`E A / l_0`, :math:`\rho A l`
+      of the elastic law stay finite (those beyond :math:`10^{50}` are
+      refused as derived values).
 
-    Force densities may be as small as they come: nothing divides by them.
+    Force densities may be as small as they come, but not all of them
+    (:func:`check_prestress_level`): a report scales them to a largest
+    magnitude of 0.1 and the loads with them, and force densities of
+    :math:`10^{-300}` scaled loads beyond the float range.  Loads may be as
+    small as they come (nothing divides by them).
     Physical structures sit far inside these limits: steel's Young's modulus
     is :math:`2\cdot10^{11}` Pa, a nanometre model's coordinates
     :math:`10^{-9}` m.
@@ -244,3 +252,14 @@ def check_extent(nodes: np.ndarray, node_label: Any = None) -> None:
         raise StructureError(
             f"the nodes span only {extent:.3g} along any axis: {_TINY} (squared member lengths "
             "would underflow)", path=("nodes",))
+
+
+def check_prestress_level(sigma: np.ndarray, label: Any) -> None:
+    """Refuse force densities that are all nonzero-tiny: the largest magnitude of nonzero
+    force densities must be at least 1e-50 (see :func:`check_magnitudes` for why)."""
+    a = np.abs(sigma)
+    if a.size and 0 < a.max() < MIN_MAGNITUDE:
+        k = int(np.argmax(a))
+        raise StructureError(
+            f"the largest force density, of {label(k)}, is {float(sigma[k]):.6g}: {_TINY} (a "
+            "prestress is scaled by its largest force density)", path=("force_density", k))

@@ -128,7 +128,7 @@ def _vector(d: Mapping[str, Any], name: str, count: int, what: str,
 
 
 def _nodes(d: Mapping[str, Any], problems: Problems) -> np.ndarray | None:
-    if "N" not in d:
+    if d.get("N") is None:
         problems.add("N", "missing: the node matrix N (d x n, one node per column) is required")
         return None
     N = _array(d, "N", problems)
@@ -460,26 +460,79 @@ def load_matlab(path_or_file: str | os.PathLike[str] | IO[Any]) -> Structure:
         text = decode(data, source) if isinstance(data, bytes) else data
         doc = parse_text(text, "matlab-json" if suffix == ".json" else "yaml", source)
         return from_matlab_dict(doc, source=source, strict=True)
-    import scipy.io  # only for .mat files: importing it takes a while
-
     if not isinstance(path_or_file, str | os.PathLike):
         path_or_file = io.BytesIO(read_limited(path_or_file, source))
-    try:
-        d = scipy.io.loadmat(path_or_file, squeeze_me=False)
-    except NotImplementedError:  # a v7.3 (HDF5) file, which scipy cannot read
+    kind, value = _loadmat_isolated(path_or_file)
+    if kind == "v7.3":
         raise error([("", "not a readable MATLAB .mat file: a MATLAB v7.3 (HDF5) file; save "
-                          "it with save(..., '-v7') in MATLAB")], source) from None
-    except MemoryError:
+                          "it with save(..., '-v7') in MATLAB")], source)
+    if kind == "memory":
         raise error([("", "not a readable MATLAB .mat file: its variables do not fit in "
-                          "memory")], source) from None
+                          "memory")], source)
+    if kind != "ok":
+        raise error([("", f"not a readable MATLAB .mat file (damaged, truncated, or another "
+                          f"kind of file): {value}")], source)
+    d = value
+    return from_matlab_dict({k: v for k, v in d.items() if not k.startswith("__")},
+                            source=source)
+
+
+def _loadmat(file: Any) -> tuple[str, Any]:
+    """``scipy.io.loadmat`` as ``(outcome, value)``: ("ok", variables) or a failure."""
+    import scipy.io  # only for .mat files: importing it takes a while
+
+    try:
+        return "ok", scipy.io.loadmat(file, squeeze_me=False)
+    except NotImplementedError:  # a v7.3 (HDF5) file, which scipy cannot read
+        return "v7.3", None
+    except MemoryError:
+        return "memory", None
     except Exception as exc:
         # scipy's reader of damaged bytes fails with whatever its parsing meets first
         # (MatReadError, ValueError, IndexError, zlib.error, struct.error, EOFError, ...).
-        what = str(exc).strip() or type(exc).__name__
-        raise error([("", f"not a readable MATLAB .mat file (damaged, truncated, or another "
-                          f"kind of file): {what}")], source) from None
-    return from_matlab_dict({k: v for k, v in d.items() if not k.startswith("__")},
-                            source=source)
+        return "error", str(exc).strip() or type(exc).__name__
+
+
+def _loadmat_isolated(file: Any) -> tuple[str, Any]:
+    """:func:`_loadmat` in a forked child process where the system has ``fork``.
+
+    scipy's compiled reader crashes the process (a segmentation fault) on some
+    damaged files, which no ``except`` can catch: the child reads the file and
+    sends the variables back pickled; a child that dies is a damaged file.
+    Forking copies the parent's memory lazily, so it costs milliseconds.
+    """
+    if not hasattr(os, "fork"):
+        return _loadmat(file)
+    import pickle
+
+    import scipy.io  # noqa: F401  (imported once here, not in every child)
+
+    read_end, write_end = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: never returns
+        code = 0
+        try:
+            os.close(read_end)
+            try:
+                data = pickle.dumps(_loadmat(file), protocol=pickle.HIGHEST_PROTOCOL)
+            except Exception as exc:  # variables that do not pickle (MATLAB objects)
+                data = pickle.dumps(("error", f"cannot read its variables ({exc})"))
+            with os.fdopen(write_end, "wb") as out:
+                out.write(data)
+        except BaseException:
+            code = 1
+        finally:
+            os._exit(code)
+    os.close(write_end)
+    with os.fdopen(read_end, "rb") as pipe:
+        data = pipe.read()
+    _, status = os.waitpid(pid, 0)
+    if os.WIFSIGNALED(status) or not data:
+        why = (f"the reader crashed (signal {os.WTERMSIG(status)})" if os.WIFSIGNALED(status)
+               else "the reader failed")
+        return "error", why
+    outcome: tuple[str, Any] = pickle.loads(data)  # from our own child only
+    return outcome
 
 
 def save_matlab(structure: Structure, path: str | os.PathLike[str], *,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import difflib
 import json
+import re
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -47,7 +48,8 @@ class Problems:
 
 def error(items: Sequence[tuple[str, str]], source: str | None) -> FileFormatError:
     """A FileFormatError listing every problem, prefixed by the file name."""
-    lines = [f"{p}: {m}" if p else m for p, m in items]
+    # a key may hold a newline: the message stays one line per problem
+    lines = [f"{_printable(p)}: {m}" if p else m for p, m in items]
     prefix = f"{source}: " if source else ""
     if len(lines) == 1:
         text = prefix + lines[0]
@@ -58,6 +60,14 @@ def error(items: Sequence[tuple[str, str]], source: str | None) -> FileFormatErr
     err = FileFormatError(text)
     err.problems = tuple(items)
     return err
+
+
+def _printable(path: str) -> str:
+    """A path with its control characters escaped (``"a\nb"`` -> ``"a\\nb"``)."""
+    return _CONTROL.sub(lambda m: repr(m.group())[1:-1], path)
+
+
+_CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
 
 
 def fail(path: str, message: str, source: str | None = None) -> FileFormatError:

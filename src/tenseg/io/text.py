@@ -177,7 +177,7 @@ def _parse_yaml(text: str, source: str | None) -> Any:
                            f"values written, or {MAX_YAML_NODES})", source)
         try:
             return loader.construct_document(root)
-        except (AttributeError, KeyError, TypeError, ValueError, OverflowError):
+        except (AttributeError, LookupError, TypeError, ValueError, OverflowError):
             # PyYAML's constructors of explicit tags (!!timestamp, !!bool, !!binary, ...)
             # fail with whatever their parsing of a value of the wrong kind meets first.
             raise fail("", "not valid YAML: a value cannot be read as the type its tag "

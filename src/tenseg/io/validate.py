@@ -26,6 +26,7 @@ lengths against the number of members, ...) are in :mod:`.document`.
 
 from __future__ import annotations
 
+import datetime
 import math
 import numbers
 import re
@@ -170,7 +171,17 @@ def _value_message(x: Any) -> str | None:
         return _text_message(x) if _SURROGATE.search(x) else None
     if kind is HugeInteger:
         return _huge_message(x)
+    if isinstance(x, _NOT_JSON):
+        return (f"a {_NOT_JSON_NAMES.get(kind, kind.__name__)} value ({short(x)}) cannot be "
+                "written back to a file: use text, numbers, true/false, null, lists and "
+                "mappings")
     return None
+
+
+# What YAML's tags (!!binary, !!timestamp, !!set) build and JSON cannot hold.
+_NOT_JSON = (bytes, bytearray, set, frozenset, datetime.date)
+_NOT_JSON_NAMES = {bytes: "binary (!!binary)", datetime.date: "date",
+                   datetime.datetime: "timestamp", set: "set (!!set)"}
 
 
 def _level_ok(level: list[Any]) -> list[Any] | None:
