@@ -322,3 +322,21 @@ def test_report_page_and_its_errors(runner, tmp_path):
     res = runner.invoke(main, ["analyze", "prism", "--report",
                                str(tmp_path / "missing" / "x.html")])
     assert res.exit_code == 2 and res.output.strip().splitlines()[-1].startswith("error: ")
+
+
+def test_geometry_warning_plot_marks_its_members_and_nodes():
+    """A warning carries its structure: .plot() marks the bars that cross, in red."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from tenseg import geometry_warnings
+    from tenseg.topologies import regular_prism
+
+    (w,) = geometry_warnings(regular_prism(2))
+    assert "structure" not in w.to_dict()
+    ax = w.plot()
+    marked = [ln for ln in ax.get_lines() if ln.get_color() == "#d62728"]
+    assert len(marked) == 2  # bars 0 and 1
+    plt.close(ax.figure)

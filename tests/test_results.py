@@ -166,12 +166,25 @@ def _dynamics_results() -> None:
 
 _dynamics_results()
 
+
+def _geometry_results() -> None:
+    from tenseg import GeometryWarning, geometry_warnings
+    from tenseg.topologies import regular_prism
+
+    # a 2-bar prism: its bars cross at the axis
+    BUILDERS[GeometryWarning] = lambda: geometry_warnings(regular_prism(2))[0]
+
+
+_geometry_results()
+
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
 NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
-               "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive"}
+               "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive",
+               # the interactive view's internal frame data
+               "_Members", "_Mode"}
 
 
 def _all_subclasses(cls: type) -> set[type]:

@@ -24,6 +24,8 @@ if TYPE_CHECKING:
     from .errors import StaticsError as StaticsError
     from .errors import StructureError as StructureError
     from .errors import TensegError as TensegError
+    from .geometry import GeometryWarning as GeometryWarning
+    from .geometry import geometry_warnings as geometry_warnings
     from .io import load as load
     from .io import save as save
     from .materials import STEEL as STEEL
@@ -63,6 +65,7 @@ _EXPORTS: dict[str, str] = {
     "ConvergenceError": "errors",
     "CrossSection": "sections",
     "FileFormatError": "errors",
+    "GeometryWarning": "geometry",
     "InfeasibleError": "errors",
     "Material": "materials",
     "MemberProperties": "elastic",
@@ -82,6 +85,7 @@ _EXPORTS: dict[str, str] = {
     "equilibrium_matrix": "statics",
     "equilibrium_residual": "statics",
     "force_density_from_rest_length": "members",
+    "geometry_warnings": "geometry",
     "load": "io",
     "lumped_node_masses": "members",
     "mass_matrix": "members",

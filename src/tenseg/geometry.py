@@ -30,7 +30,7 @@ candidate bar pairs from one vectorised closest-point computation.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -70,12 +70,20 @@ class GeometryWarning(Result):
         The nodes concerned (0-based).
     members : tuple of int
         The members concerned (0-based, bars first).
+    structure : Structure or None
+        The structure the warning is about (not exported): ``.plot()`` draws it
+        faintly with these nodes and members marked.
     """
 
     kind: str
     message: str
     nodes: tuple[int, ...] = ()
     members: tuple[int, ...] = ()
+    structure: Structure | None = field(default=None, repr=False)
+
+    def _export(self) -> dict[str, Any]:
+        return {"kind": self.kind, "message": self.message, "nodes": self.nodes,
+                "members": self.members}
 
     def __str__(self) -> str:
         return self.message
@@ -155,7 +163,7 @@ def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
     for group in groups:
         out.append(GeometryWarning(
             "coincident nodes",
-            f"nodes {_node_names(structure, group)} are at the same place (closer than "
+            f"{_node_names(structure, group)} are at the same place (closer than "
             f"{COINCIDENT_RTOL:g} of the structure size): merge them into one node "
             "(tenseg.topologies.merge_coincident_nodes) or move them apart",
             nodes=tuple(int(i) for i in group)))
@@ -269,5 +277,6 @@ def geometry_warnings(structure: Structure) -> tuple[GeometryWarning, ...]:
     """
     as_structure(structure)
     size = _size(structure)
-    return tuple(_coincident(structure, size) + _isolated(structure) + _parts(structure)
-                 + _intersecting_bars(structure, size))
+    found = (_coincident(structure, size) + _isolated(structure) + _parts(structure)
+             + _intersecting_bars(structure, size))
+    return tuple(replace(w, structure=structure) for w in found)

@@ -48,7 +48,7 @@ import numpy as np
 from ..errors import StructureError
 from .dynamics import plot_simulation
 from .modes import draw_mode
-from .structure import BAR_COLOR, STRING_COLOR, draw_displacement
+from .structure import BAR_COLOR, STRING_COLOR, draw, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..design.complexity import ComplexityCurve
@@ -240,6 +240,29 @@ def plot_displacements(result: DisplacementResult, *, ax: Any = None,
     peak = float(np.abs(result.displacements).max(initial=0.0))
     return draw_displacement(result.structure, result.displacements, ax, scale=scale,
                              title=f"static displacements (largest {peak:.3g} m)")
+
+
+def plot_geometry_warning(warning: Any, ax: Any = None) -> Any:
+    """The structure faintly, with the nodes and members a geometry warning names marked.
+
+    ``warning`` is a :class:`tenseg.geometry.GeometryWarning` from
+    :func:`tenseg.geometry_warnings` (it carries its structure).
+    """
+    structure = warning.structure
+    if structure is None:
+        raise TypeError("this GeometryWarning carries no structure; take it from "
+                        "tenseg.geometry_warnings(structure) to draw it")
+    ax = draw(structure, ax, title=f"{warning.kind}", alpha=0.25, show_loads=False)
+    N = structure.nodes
+    if warning.members:
+        pairs = structure.members[list(warning.members)]
+        for i, j in pairs:
+            ax.plot(*N[:, [i, j]], color="#d62728", linewidth=3.5, zorder=5)
+    if warning.nodes:
+        idx = list(warning.nodes)
+        ax.plot(*N[:, idx], linestyle="none", marker="o", markersize=9, markerfacecolor="none",
+                markeredgecolor="#d62728", markeredgewidth=2, zorder=6)
+    return ax
 
 
 def plot_condensation(result: CondensationResult, ax: Any = None) -> Any:
@@ -514,6 +537,7 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "MichellOptimum": plot_michell_optimum,
     "SimulationRun": plot_simulation_run,
     "SimulationResult": plot_simulation,
+    "GeometryWarning": plot_geometry_warning,
 }
 
 
@@ -530,7 +554,7 @@ def has_plot(result: Any) -> bool:
 
 
 # Results whose default figure (no arguments) draws their structure.
-_DRAWS_STRUCTURE = frozenset({"StabilityResult", "DisplacementResult"})
+_DRAWS_STRUCTURE = frozenset({"StabilityResult", "DisplacementResult", "GeometryWarning"})
 
 
 def result_projection(result: Any) -> str | None:
