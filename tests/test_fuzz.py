@@ -268,6 +268,16 @@ KNOWN_CLASSES: dict[str, tuple[str | bytes, str]] = {
                              "yield_strength": 6.9e8}},
         member_materials=["steel"] * 12,
         sections={"bars": {"radius": 1.2e198}, "strings": {"radius": 2e197}})), "json"),
+    "yaml !!float of nothing": (_yaml_with("nodes", "!!float"), "yaml"),
+    "yaml !!set in an x- key": (_B_YAML + "x-t: !!set {a, b}\n", "yaml"),
+    "newline in a key of a wrong value": (MINIMAL[:-1] + ', "bar_names": {"\\nT": "a"}}',
+                                          "json"),
+    "materials 2**64 + 1": (json.dumps(_doc(
+        materials={"steel": {"density": 2**64 + 1, "youngs_modulus": 2**64 + 1,
+                             "yield_strength": 2**64 + 1}},
+        member_materials=["steel"] * 12,
+        sections={"bars": {"radius": 0.012, "inner_radius": 0.01},
+                  "strings": {"radius": 0.002}})), "json"),
     "force densities 1e-300 with loads": (json.dumps(
         {**json.loads(tio.dumps(GENERATORS["c4t16"]())), "force_density": [1e-300] * 20}),
         "json"),

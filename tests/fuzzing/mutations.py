@@ -281,6 +281,8 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
             rows = doc[key]
             if rows and isinstance(rows[0], list) and len(rows[0]) == 2:
                 r = rng.choice(rows)
+                if not isinstance(r, list) or not r:
+                    return f"member in {key}: not a pair"
                 kind = rng.choice(["same", "reversed", "self", "other-group"])
                 if kind == "same":
                     rows.append(list(r))
