@@ -101,8 +101,8 @@ def run_peer(xml: str, steps: int, n_nodes: int, verify_dt: float) -> dict[str, 
 def bench(name: str, dt: float, peer: bool) -> dict[str, Any]:
     from peer_mujoco import mjcf_from_structure
 
+    from tenseg.dynamics.integrate import RK4, simulate
     from tenseg.dynamics.model import rod_model
-    from tenseg.dynamics.simulate import RK4, simulate
 
     label, _, steps, peer_steps = CASES[name]
     s, built = build(name)

@@ -31,14 +31,14 @@ sys.path.insert(0, str(Path(__file__).parent))
 from _timing import timed
 
 from tenseg.statics.equilibrium import equilibrium_matrix
-from tenseg.statics.prestress import prestress
+from tenseg.statics.feasibility import prestress
 from tenseg.statics.rigid import rigid_body_motions
 from tenseg.statics.selfstress import self_stress
-from tenseg.statics.stability import stability
+from tenseg.statics.stability_check import stability
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.topologies import prism_tower
 
-modes_mod = importlib.import_module("tenseg.statics.modes")  # the module, not the function
+modes_mod = importlib.import_module("tenseg.statics.modal")  # the module, not the function
 
 
 def _old_stability(t, sigma, k=6):

@@ -20,8 +20,8 @@ from collections.abc import Callable
 import numpy as np
 
 from tenseg import Structure
-from tenseg.statics.modes import modes
-from tenseg.statics.stability import stability
+from tenseg.statics.modal import modes
+from tenseg.statics.stability_check import stability
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.topologies import prism_tower
 

@@ -30,9 +30,9 @@ import numpy as np
 from _timing import timed
 
 from tenseg import Structure
-from tenseg.statics.prestress import prestress
+from tenseg.statics.feasibility import prestress
 from tenseg.statics.selfstress import self_stress
-from tenseg.statics.stability import stability
+from tenseg.statics.stability_check import stability
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.topologies import prism_tower
 

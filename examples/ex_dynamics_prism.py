@@ -32,8 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from tenseg.dynamics.integrate import RK4, simulate
 from tenseg.dynamics.model import rod_model
-from tenseg.dynamics.simulate import RK4, simulate
 from tenseg.plot import render_figure
 from tenseg.topologies import class1_prism
 

@@ -128,8 +128,7 @@ def _all_modules() -> list[str]:
 
 
 # Modules that a function of the same name exported by their package still hides.
-_HIDDEN = {"tenseg.statics.modes", "tenseg.statics.prestress", "tenseg.statics.stability",
-           "tenseg.dynamics.simulate", "tenseg.io.schema"}
+_HIDDEN = {"tenseg.io.schema"}
 
 
 @pytest.mark.parametrize("modname", [

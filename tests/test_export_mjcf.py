@@ -118,8 +118,8 @@ CASES = {
 
 @pytest.mark.parametrize("case", list(CASES))
 def test_mujoco_moves_like_the_rod_model(mujoco, case):
+    from tenseg.dynamics.integrate import RK4, simulate
     from tenseg.dynamics.model import rod_model
-    from tenseg.dynamics.simulate import RK4, simulate
 
     build, options = CASES[case]
     s = build()

@@ -16,8 +16,8 @@ import pytest
 
 import tenseg
 from tenseg.dynamics import rod_model
+from tenseg.dynamics.integrate import RK4, simulate
 from tenseg.dynamics.result import SimulationResult
-from tenseg.dynamics.simulate import RK4, simulate
 from tenseg.errors import FileFormatError, OutputError, TensegError
 from tenseg.io import save
 from tenseg.io.atomic import atomic_write

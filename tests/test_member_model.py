@@ -9,7 +9,7 @@ import scipy.linalg as sla
 from tenseg import STEEL, Structure, StructureError
 from tenseg.members import lumped_node_masses, mass_matrix
 from tenseg.sections import CrossSection, Sections
-from tenseg.statics.modes import modes
+from tenseg.statics.modal import modes
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.statics.vibration import natural_frequencies
 from tenseg.topologies import planar_cross, prism_tower, regular_prism

@@ -11,7 +11,7 @@ pytest.importorskip("plotly", reason="the view needs plotly (pip install tenseg[
 from tenseg.cli import main
 from tenseg.errors import OutputError, StructureError
 from tenseg.report import analyze
-from tenseg.statics.stability import stability
+from tenseg.statics.stability_check import stability
 from tenseg.topologies import GENERATORS
 from tenseg.view import modal_inputs, structure_figure, view_html, write_view
 from tenseg.view.interactive import MODE_AMPLITUDE, MODE_FRAMES

@@ -51,9 +51,9 @@ from .errors import StructureError, TensegError
 from .geometry import GeometryWarning, geometry_warnings, isolated_nodes
 from .results import Null, Result
 from .statics.equilibrium import free_dof_residual, support_reactions
-from .statics.prestress import prestress as run_prestress
+from .statics.feasibility import prestress as run_prestress
 from .statics.selfstress import self_stress
-from .statics.stability import stability
+from .statics.stability_check import stability
 from .structure import Structure, as_structure
 
 __all__ = ["DEFAULT_STIFFNESS_RATIO", "SIGN_RTOL", "AnalysisReport", "analyze"]

@@ -12,7 +12,7 @@ import pytest
 from tenseg import Structure
 from tenseg.statics.class1 import class1_partition, class1_residuals
 from tenseg.statics.equilibrium import equilibrium_matrix, equilibrium_residual
-from tenseg.statics.prestress import prestress
+from tenseg.statics.feasibility import prestress
 from tenseg.statics.selfstress import self_stress
 from tenseg.topologies import planar_cross, simple_planar
 

@@ -16,7 +16,7 @@ import scipy.linalg as sla
 
 from tenseg.statics.condensation import condense
 from tenseg.statics.rigid import rigid_body_motions
-from tenseg.statics.stability import elastic_basis, elastic_stiffness, stability
+from tenseg.statics.stability_check import elastic_basis, elastic_stiffness, stability
 from tenseg.statics.stiffness import stiffness_blocks, stiffness_matrix
 from tenseg.topologies import planar_cross, simple_planar
 

@@ -30,8 +30,8 @@ import pytest
 
 from dynamics.reference import NodalModel
 from tenseg import Structure, lumped_node_masses, solve_member_forces
+from tenseg.dynamics.integrate import RK4, Adaptive, simulate
 from tenseg.dynamics.model import DEFAULT_STRING_RADIUS, rod_model
-from tenseg.dynamics.simulate import RK4, Adaptive, simulate
 from tenseg.errors import StructureError
 from tenseg.materials import STEEL
 from tenseg.supports import Roller

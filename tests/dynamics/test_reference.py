@@ -18,8 +18,8 @@ import pytest
 
 from dynamics.reference import NodalModel
 from tenseg import Structure
+from tenseg.dynamics.integrate import Adaptive, simulate
 from tenseg.dynamics.model import rod_model
-from tenseg.dynamics.simulate import Adaptive, simulate
 from tenseg.topologies import class1_prism, pinned_rod, planar_cross, regular_prism, six_bar_ball
 
 TIGHT = Adaptive(rtol=1e-12, atol=1e-13)

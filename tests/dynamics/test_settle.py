@@ -26,8 +26,8 @@ from __future__ import annotations
 import numpy as np
 
 from tenseg import Structure
+from tenseg.dynamics.integrate import RK4, simulate
 from tenseg.dynamics.model import rod_model
-from tenseg.dynamics.simulate import RK4, simulate
 from tenseg.statics.forces import solve_member_forces
 from tenseg.topologies import class1_prism
 

@@ -17,8 +17,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from dynamics.reference import NodalModel
+from tenseg.dynamics.integrate import RK4, Adaptive, simulate
 from tenseg.dynamics.result import ENERGY_COLUMNS, SimulationResult, load_simulation
-from tenseg.dynamics.simulate import RK4, Adaptive, simulate
 from tenseg.errors import FileFormatError, SolverError, StructureError
 from tenseg.topologies import regular_prism
 

@@ -5,7 +5,7 @@ import scipy.sparse.linalg as spla
 
 from tenseg.errors import SolverError
 from tenseg.statics.selfstress import self_stress
-from tenseg.statics.stability import stability
+from tenseg.statics.stability_check import stability
 from tenseg.topologies import prism_tower
 
 

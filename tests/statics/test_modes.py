@@ -1,4 +1,4 @@
-"""Tests of tenseg.statics.modes: dense and sparse modes, shapes, results, bad input."""
+"""Tests of tenseg.statics.modal: dense and sparse modes, shapes, results, bad input."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import scipy.sparse as sp
 
 from plot_checks import check_displacement_plot
 from tenseg import ConvergenceError, StructureError
-from tenseg.statics.modes import ModesResult, lowest_eigenpairs, modes
+from tenseg.statics.modal import ModesResult, lowest_eigenpairs, modes
 from tenseg.statics.stiffness import stiffness_matrix
 from tenseg.topologies import planar_cross, prism_tower
 

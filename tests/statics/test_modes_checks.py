@@ -1,4 +1,4 @@
-"""Modes (tenseg.statics.modes): what the drawn spectrum and mode shapes contain."""
+"""Modes (tenseg.statics.modal): what the drawn spectrum and mode shapes contain."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import matplotlib
 import numpy as np
 
 from plot_checks import check_displacement_plot
-from tenseg.statics.modes import modes
+from tenseg.statics.modal import modes
 from tenseg.topologies import planar_cross, prism_tower
 
 matplotlib.use("Agg")

@@ -9,7 +9,7 @@ import pytest
 
 from tenseg import InfeasibleError, Structure, StructureError
 from tenseg.statics.equilibrium import free_dof_residual
-from tenseg.statics.prestress import MARGIN_TOL, prestress
+from tenseg.statics.feasibility import MARGIN_TOL, prestress
 from tenseg.topologies import planar_cross, prism_tower, simple_planar
 
 LP = 1e-9  # HiGHS solves the O(1)-scaled LP to about 1e-9 and better

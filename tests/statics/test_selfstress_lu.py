@@ -22,7 +22,7 @@ from tenseg.statics.selfstress import LU_MIN_GAP, rank_tolerance, self_stress
 from tenseg.topologies import GENERATORS, build, prism_tower
 
 # the modules (the package re-exports functions of the same names)
-prestress_mod = importlib.import_module("tenseg.statics.prestress")
+prestress_mod = importlib.import_module("tenseg.statics.feasibility")
 rigid_mod = importlib.import_module("tenseg.statics.rigid")
 ss_mod = importlib.import_module("tenseg.statics.selfstress")
 eq_mod = importlib.import_module("tenseg.statics.equilibrium")
@@ -106,7 +106,8 @@ def test_analyze_builds_each_derived_quantity_once(monkeypatch):
     sparse = _count_calls(monkeypatch, ss_mod, "_sparse")
     t = prism_tower(n=50)
     report = analyze(t)
-    assert (report.self_stress_count, report.mechanism_count, report.rigid_mode_count) == (50, 56, 6)
+    counts = (report.self_stress_count, report.mechanism_count, report.rigid_mode_count)
+    assert counts == (50, 56, 6)
     assert report.verdict == "stable"
     assert matrix["n"] == 1
     assert rigid["n"] == 1

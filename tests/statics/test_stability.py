@@ -1,4 +1,4 @@
-"""Tests of tenseg.statics.stability: elastic basis, K_E, verdicts, sparse path, bad input."""
+"""Tests of tenseg.statics.stability_check: elastic basis, K_E, verdicts, sparse path, bad input."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import pytest
 from plot_checks import check_displacement_plot
 from tenseg import Structure, StructureError
 from tenseg.statics.rigid import rigid_body_motions
-from tenseg.statics.stability import (
+from tenseg.statics.stability_check import (
     DEFAULT_RTOL,
     StabilityResult,
     elastic_basis,
@@ -172,7 +172,7 @@ def _steel_tower(n: int):
     pretension against stiff members, so the prestress-stabilised mechanisms
     are soft and the lowest elastic eigenvalue is about 6e-12 ||K||_inf.
     """
-    from tenseg.statics.prestress import prestress
+    from tenseg.statics.feasibility import prestress
 
     t = prism_tower(n=n)
     radius = np.where(t.is_bar, 0.01, 0.002)
@@ -205,7 +205,7 @@ def test_steel_tower_is_stable_against_the_rounding_level():
 
 def test_tall_tower_stable_with_unit_stiffness():
     """2000 stages: the deflated shift-invert solve gives "stable" (lowest ~ 1e-12 ||K||)."""
-    from tenseg.statics.prestress import prestress
+    from tenseg.statics.feasibility import prestress
 
     t = prism_tower(n=2000)
     sigma = prestress(t).force_density * 0.1

@@ -1,4 +1,4 @@
-"""Stability (tenseg.statics.stability): units, equilibrium notes and the drawn modes."""
+"""Stability (tenseg.statics.stability_check): units, equilibrium notes and the drawn modes."""
 
 from __future__ import annotations
 

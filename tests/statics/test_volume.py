@@ -7,7 +7,7 @@ import pytest
 
 from tenseg import STEEL, Structure, StructureError
 from tenseg.statics.equilibrium import equilibrium_residual
-from tenseg.statics.prestress import prestress
+from tenseg.statics.feasibility import prestress
 from tenseg.statics.volume import member_volumes, structure_volume
 from tenseg.topologies import planar_cross, prism_tower
 

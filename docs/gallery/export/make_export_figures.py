@@ -27,8 +27,8 @@ import matplotlib.pyplot as plt
 import mujoco
 import numpy as np
 
+from tenseg.dynamics.integrate import RK4, simulate
 from tenseg.dynamics.model import rod_model
-from tenseg.dynamics.simulate import RK4, simulate
 from tenseg.export import to_mjcf
 from tenseg.plot import save_figure
 from tenseg.topologies import regular_prism

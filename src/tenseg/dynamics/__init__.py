@@ -11,7 +11,7 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 - :mod:`~tenseg.dynamics.model`: :func:`rod_model` builds a :class:`RodModel`
   from a :class:`~tenseg.Structure` (configuration maps (5.17), (5.42),
   (5.45)-(5.48), generalized forces (5.21), (5.43), the right-hand side);
-- :mod:`~tenseg.dynamics.simulate`: :func:`simulate` with :class:`RK4` or
+- :mod:`~tenseg.dynamics.integrate`: :func:`simulate` with :class:`RK4` or
   :class:`Adaptive` (SciPy's solve_ivp);
 - :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
   energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
@@ -25,6 +25,9 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 (10, True)
 """
 
+from .integrate import RK4 as RK4
+from .integrate import Adaptive as Adaptive
+from .integrate import simulate as simulate
 from .model import DEFAULT_BAR_RADIUS as DEFAULT_BAR_RADIUS
 from .model import DEFAULT_STRING_RADIUS as DEFAULT_STRING_RADIUS
 from .model import STANDARD_GRAVITY as STANDARD_GRAVITY
@@ -42,9 +45,6 @@ from .rod import lumped_rod as lumped_rod
 from .rod import projection as projection
 from .rod import skew as skew
 from .rod import uniform_rod as uniform_rod
-from .simulate import RK4 as RK4
-from .simulate import Adaptive as Adaptive
-from .simulate import simulate as simulate
 
 __all__ = [
     "DEFAULT_BAR_RADIUS",

@@ -430,8 +430,8 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
         raise StructureError(f"{label} has no bars: tenseg simulate moves rigid rods (the bars) "
                              "under the string forces; give a structure with at least one bar")
 
+    from .integrate import RK4, Adaptive, simulate
     from .model import rod_model
-    from .simulate import RK4, Adaptive, simulate
 
     g = np.zeros(structure.dim)
     if gravity:

@@ -251,7 +251,7 @@ class RodModel:
     Build it with :func:`rod_model`; see the module notes for the coordinates,
     the maps and the two formulations.  Not a result but a model (like
     :class:`~tenseg.Structure`): the integrators of
-    :mod:`tenseg.dynamics.simulate` call :meth:`rhs`, :meth:`nodes`, ... on it.
+    :mod:`tenseg.dynamics.integrate` call :meth:`rhs`, :meth:`nodes`, ... on it.
 
     Attributes
     ----------
@@ -923,7 +923,7 @@ def _reference(reference: Any, k: int) -> np.ndarray | None:
 
 def _with_statics_prestress(s: Structure, notes: list[str]) -> Structure:
     """The structure with the LP prestress of the statics, or unchanged with a note why not."""
-    from ..statics.prestress import prestress as lp
+    from ..statics.feasibility import prestress as lp
 
     result = lp(s)
     if not result.feasible:

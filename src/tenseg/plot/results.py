@@ -60,11 +60,11 @@ if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..statics.class1 import Class1Partition, Class1Residuals
     from ..statics.condensation import CondensationResult
     from ..statics.displacement import DisplacementResult
+    from ..statics.feasibility import PrestressResult
     from ..statics.forces import MemberForces
-    from ..statics.modes import ModesResult
-    from ..statics.prestress import PrestressResult
+    from ..statics.modal import ModesResult
     from ..statics.selfstress import SelfStressResult
-    from ..statics.stability import StabilityResult
+    from ..statics.stability_check import StabilityResult
     from ..statics.volume import VolumeResult
     from ..structure import Structure
 

@@ -46,7 +46,7 @@ from ..errors import StructureError
 from ..results import Result
 from ..structure import Structure
 from ..validation import check_rtol
-from .modes import norm_inf
+from .modal import norm_inf
 from .stiffness import stiffness_matrix
 
 __all__ = ["CondensationResult", "condense"]

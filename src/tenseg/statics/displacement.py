@@ -41,7 +41,7 @@ import scipy.sparse.linalg as spla
 from ..errors import SolverError, StructureError
 from ..results import Result
 from ..structure import Structure, as_structure
-from .modes import norm_inf
+from .modal import norm_inf
 from .rigid import rigid_body_motions
 from .stiffness import _resolve, stiffness_matrix
 
@@ -140,7 +140,7 @@ def _resultant_message(structure: Structure, W_free: np.ndarray, r: int) -> str:
 
 
 def _mechanism_message(structure: Structure, force_density: Any, stiffness: Any) -> str:
-    from .stability import stability
+    from .stability_check import stability
 
     try:
         res = stability(structure, k=1, force_density=force_density, stiffness=stiffness)

@@ -5,7 +5,7 @@ right-handed prisms while allowing the units to overlap.  This produces a
 class 1 tensegrity column of the type that Kenneth Snelson uses in his
 artwork" (book line 339, Fig. 1.14).  The book gives no equilibrium for it;
 here the geometry is chosen so that a strictly feasible self-stress exists
-and the general solver (:func:`tenseg.statics.prestress.prestress`, a linear
+and the general solver (:func:`tenseg.statics.feasibility.prestress`, a linear
 program) finds it.
 
 Geometry (stage k = 0..n-1, :math:`s_k = (-1)^k`, :math:`\phi = 2\pi/p`):
@@ -141,7 +141,7 @@ def snelson_tower(n: int = 3, p: int = 3, *, r: float = 1.0, h: float = 1.0,
     -------
     Structure
         :func:`snelson_tower_geometry` with the force densities of
-        :func:`tenseg.statics.prestress.prestress`: every string strictly in
+        :func:`tenseg.statics.feasibility.prestress`: every string strictly in
         tension, every bar in compression, in self-equilibrium.
 
     Raises
@@ -150,7 +150,7 @@ def snelson_tower(n: int = 3, p: int = 3, *, r: float = 1.0, h: float = 1.0,
         When this geometry admits no strictly feasible prestress (choose a
         twist nearer the default, or another overlap).
     """
-    from ..statics.prestress import prestress
+    from ..statics.feasibility import prestress
 
     lambda_ = check_positive("lambda_", lambda_, "the bar force density, N/m")
     s = snelson_tower_geometry(n, p, r=r, h=h, overlap=overlap, alpha=alpha)

@@ -13,7 +13,7 @@ Animations are plotly frames:
 
 - *modes*: :math:`\mathbf N + a\sin(\omega t)\,\mathbf H_i` for the lowest
   elastic modes :math:`\mathbf H_i` of :math:`\mathbf K_E` (Sec. 2.5.2,
-  :func:`tenseg.stability`), or of a given :class:`~tenseg.statics.modes.ModesResult`,
+  :func:`tenseg.stability`), or of a given :class:`~tenseg.statics.modal.ModesResult`,
   with the amplitude :math:`a` chosen so that the largest nodal displacement is
   15 % of the structure's size; a menu picks the mode and plays it;
 - *simulations*: the node histories :math:`\mathbf N(t)` (5.17) of a
@@ -207,8 +207,8 @@ class _Mode:
 
 def _modes(structure: Structure, modes: Any) -> tuple[list[_Mode], str]:
     """The modes to animate: (label, scaled displacement) and a line saying where they came from."""
-    from ..statics.modes import ModesResult
-    from ..statics.stability import StabilityResult, stability
+    from ..statics.modal import ModesResult
+    from ..statics.stability_check import StabilityResult, stability
 
     if isinstance(modes, bool) or not isinstance(modes, int | np.integer | ModesResult
                                                  | StabilityResult):
@@ -692,8 +692,8 @@ def write_view(structure: Structure, path: str | os.PathLike[str], *, modes: Any
     """Write the interactive view to ``path`` (HTML) atomically and return the path.
 
     Parameters as for :func:`structure_figure`; ``modes`` is a count, a
-    :class:`~tenseg.statics.modes.ModesResult` or a
-    :class:`~tenseg.statics.stability.StabilityResult`, ``simulation`` a
+    :class:`~tenseg.statics.modal.ModesResult` or a
+    :class:`~tenseg.statics.stability_check.StabilityResult`, ``simulation`` a
     :class:`~tenseg.dynamics.SimulationResult`.
 
     Raises

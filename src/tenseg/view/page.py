@@ -186,7 +186,7 @@ def _lowest_mode(structure: Structure, report: Any) -> tuple[np.ndarray | None, 
     """The displacement of the lowest elastic mode, or why there is none."""
     if not report.lowest_elastic_eigenvalues:
         return None, "no elastic eigenvalues were computed"
-    from ..statics.stability import stability
+    from ..statics.stability_check import stability
 
     sigma = _sigma(report, structure.n_members)
     try:

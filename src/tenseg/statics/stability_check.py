@@ -48,7 +48,7 @@ rounding level).  A fixed ``rtol`` (the earlier ``1e-11``) instead calls a stabl
 Large structures never form :math:`\mathbf B_E`: the lowest
 :math:`k + 5` eigenpairs of :math:`\mathbf K` on the complement of the rigid
 motions come from shift-invert ARPACK with the rigid motions projected out of
-every iteration (see :func:`tenseg.statics.modes.lowest_eigenpairs`; the
+every iteration (see :func:`tenseg.statics.modal.lowest_eigenpairs`; the
 inertia of the shifted matrix is checked, so no negative mode hides), their
 span is projected onto the complement of :math:`\mathbf B_R` again and a
 Rayleigh–Ritz step for
@@ -80,7 +80,7 @@ from ..results import Result
 from ..structure import Structure, as_structure
 from ..validation import check_rtol
 from .equilibrium import free_dof_residual, resolve_loads
-from .modes import DENSE_MAX_DOFS, SHIFT_RTOL, lowest_eigenpairs, norm_inf
+from .modal import DENSE_MAX_DOFS, SHIFT_RTOL, lowest_eigenpairs, norm_inf
 from .rigid import rigid_motions
 from .stiffness import stiffness_matrix
 
@@ -315,7 +315,7 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
         As for :func:`~tenseg.statics.stiffness.stiffness_matrix`.
     method : {"auto", "dense", "sparse"}
         ``"dense"`` forms :math:`\mathbf K_E` (small structures; ``"auto"``
-        chooses it up to :data:`~tenseg.statics.modes.DENSE_MAX_DOFS`
+        chooses it up to :data:`~tenseg.statics.modal.DENSE_MAX_DOFS`
         coordinates); ``"sparse"`` uses shift-invert ARPACK and a
         Rayleigh–Ritz step on the complement of the rigid motions.
     rtol : float, optional

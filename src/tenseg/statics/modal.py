@@ -203,7 +203,7 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
         ``1e-9`` by default: a multiple zero eigenvalue (rigid motions not
         deflated) maps to one huge cluster of the inverse, which Lanczos resolves
         only when the shift is not too close.  With the rigid motions deflated,
-        :func:`~tenseg.statics.stability.stability` uses :data:`SHIFT_RTOL`.
+        :func:`~tenseg.statics.stability_check.stability` uses :data:`SHIFT_RTOL`.
     deflate : numpy.ndarray, shape (n, r), optional
         Orthonormal columns spanning an invariant subspace of K (the rigid
         motions at an equilibrium, Sec. 2.8.4) to leave out: the iteration runs
