@@ -492,10 +492,11 @@ def test_a_mat_file_that_crashes_scipy_is_a_file_format_error(tmp_path: Path) ->
     """Fuzzing: a byte-flipped savemat output makes scipy's compiled reader crash the
     process (SIGSEGV) where no except can catch it; the file is read in a forked child."""
     path = Path(__file__).parent / "data" / "damaged_crashes_scipy.mat"
+    # whether the reader crashes or raises depends on what lies in memory after the file
     with pytest.raises(FileFormatError, match=r"damaged_crashes_scipy\.mat: not a readable "
-                                              r"MATLAB \.mat file .*the reader crashed"):
+                                              r"MATLAB \.mat file \(damaged"):
         tio.load(path)
-    assert "the reader crashed" in cli_error(tmp_path, "crash.mat", path.read_bytes())
+    assert "not a readable MATLAB" in cli_error(tmp_path, "crash.mat", path.read_bytes())
     good = tmp_path / "good.mat"
     good.write_bytes(_mat_bytes())
     assert tio.load(good).n_strings == 1  # read in the child, sent back whole
@@ -518,3 +519,18 @@ def test_matlab_null_node_matrix_and_paths_with_newlines() -> None:
     with pytest.raises(FileFormatError) as info:
         tio.loads(json.dumps(doc(**{"x-a\nb": float("nan")})))
     assert "\n" not in str(info.value) and str(info.value).startswith("x-a\\nb: nan is not")
+
+
+def test_material_constants_written_as_huge_integers_are_floats() -> None:
+    """Fuzzing: 2**64 + 1 (inside the float range, beyond int64) stayed a Python int and
+    made an object array (TypeError in np.isfinite)."""
+    big = 2**64 + 1
+    changes = {"materials": {"s": {"density": big, "youngs_modulus": big, "yield_strength": big}},
+               "member_materials": ["s"] * 6,
+               "sections": {"bars": {"radius": 0.01}, "strings": {"radius": 0.001}}}
+    s = tio.loads(text(**changes))
+    assert s.materials is not None and type(s.materials[0].density) is float
+    assert np.isfinite(s.member_properties.stiffness).all()
+    for line in ("dim: !!int ''", "dim: !!float ''"):
+        with pytest.raises(FileFormatError, match="cannot be read as the type its tag"):
+            tio.loads(YAML_BASE.replace("dim: 2", line), "yaml")

@@ -317,7 +317,8 @@ def _materials(doc: Mapping[str, Any], m: int, problems: Problems
     objs: dict[str | None, Material | None] = {None: None}
     for name, props in table.items():
         try:
-            objs[name] = Material(name, **props)
+            # floats, as the arrays are: an integer beyond int64 would stay a Python int
+            objs[name] = Material(name, **{k: float(v) for k, v in props.items()})
         except StructureError as exc:
             problems.add(f"materials/{name}", str(exc))
     if not set(names) <= {*table, None}:
