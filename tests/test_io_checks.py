@@ -36,7 +36,7 @@ def test_analyze_file_gives_the_same_report_as_the_builtin(tmp_path, ext):
     read.pop("name")
     assert read == built
     # not two empty reports: the 3-stage, 4-bar tower has one self-stress per stage
-    assert (read["nodes"], read["bars"], read["self_stress"]) == (16, 12, 3)
+    assert (read["nodes"], read["bars"], read["self_stress_count"]) == (16, 12, 3)
 
 
 def test_loaded_nodes_are_in_c_order():
