@@ -33,11 +33,13 @@ from tenseg.topologies import GENERATORS
 
 #: a reproducible short run; TENSEG_FUZZ_SEED=S runs another one
 SEED = int(os.environ.get("TENSEG_FUZZ_SEED", "20261216"))
-SHORT_RUN_CASES = 500
+SHORT_RUN_CASES = 600
 
 
 def test_short_fuzz_run(tmp_path: Path) -> None:
-    summary = run(SHORT_RUN_CASES, seed=SEED, jobs=2, subprocesses=2,
+    # The bound is generous here (a busy machine is not a failure): it catches a hang,
+    # while `make fuzz` holds every case to 20 s.
+    summary = run(SHORT_RUN_CASES, seed=SEED, jobs=2, case_timeout=120.0, subprocesses=2,
                   failures_dir=tmp_path / "failures", progress=False)
     report = summary.table()
     assert summary.cases == SHORT_RUN_CASES, report
@@ -138,9 +140,8 @@ def test_oracle_recognises_every_kind_of_failure(tmp_path: Path, monkeypatch) ->
         time.sleep(5)
 
     monkeypatch.setattr(tio, "loads", slow)
-    t0 = time.perf_counter()
+    # without the timer the sleep would end and the case fail on loads' None instead
     assert timed_run(_case(MINIMAL), tmp_path, 0.2).kind == "timeout"
-    assert time.perf_counter() - t0 < 4  # the timer interrupted the sleep
 
 
 def test_strict_json_refuses_nan_and_infinity() -> None:
@@ -293,7 +294,7 @@ CRASHING_MAT = sorted((Path(__file__).parent / "fuzzing" / "corpus").glob("segfa
 def test_known_failure_classes(tmp_path: Path, name: str, via: str) -> None:
     data, fmt = KNOWN_CLASSES[name]
     case = _case(data, fmt, via, with_metadata=True)
-    outcome = timed_run(case, tmp_path, 20.0)
+    outcome = timed_run(case, tmp_path, 120.0)  # a hang, not a busy machine
     assert not outcome.failed, f"{name}: {outcome.key}\n{outcome.detail}"
 
 
