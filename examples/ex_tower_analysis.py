@@ -36,7 +36,8 @@ def main(stages: int = 20, path: str | None = None) -> dict:
 
 def test_tower_report():
     out = main(12)
-    assert (out["self_stress"], out["mechanisms"], out["rigid_modes"]) == (12, 18, 6)
+    assert (out["self_stress_count"], out["mechanism_count"], out["rigid_mode_count"]) \
+        == (12, 18, 6)
     assert out["prestress_feasible"] and out["stable"]
 
 

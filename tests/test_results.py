@@ -191,7 +191,10 @@ def _all_subclasses(cls: type) -> set[type]:
     out: set[type] = set()
     subs: list[type] = cls.__subclasses__()
     for sub in subs:
-        out |= {sub} | _all_subclasses(sub)
+        # the package's own classes (a test may define a Result subclass of its own)
+        if sub.__module__.startswith("tenseg."):
+            out.add(sub)
+        out |= _all_subclasses(sub)
     return out
 
 

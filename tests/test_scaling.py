@@ -25,7 +25,8 @@ def test_scaled_structure_analyses_as_unit(tmp_path, scale, make):
     back = load(path)
     np.testing.assert_array_equal(back.nodes, small.nodes)
     a, b = analyze(unit), analyze(back)
-    for key in ("rank", "self_stress", "mechanisms", "rigid_modes", "internal_mechanisms",
+    for key in ("rank", "self_stress_count", "mechanism_count", "rigid_mode_count",
+                "internal_mechanism_count",
                 "prestress_feasible", "verdict"):
         assert getattr(a, key) == getattr(b, key), key
     np.testing.assert_allclose(b.lowest_elastic_eigenvalues, a.lowest_elastic_eigenvalues,
