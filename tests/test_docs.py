@@ -127,8 +127,9 @@ def _all_modules() -> list[str]:
     return ["tenseg", *sorted(m.name for m in pkgutil.walk_packages(tenseg.__path__, "tenseg."))]
 
 
-# Modules that a function of the same name exported by their package still hides.
-_HIDDEN = {"tenseg.io.schema"}
+# Modules that a function of the same name exported by their package still hides (none now:
+# keep the mechanism, so that a new one is declared here with its reason).
+_HIDDEN: set[str] = set()
 
 
 @pytest.mark.parametrize("modname", [

@@ -48,7 +48,7 @@ def test_import_graph_is_acyclic() -> None:
     graph = {m: _imports(PACKAGE / f"{m}.py", modules) for m in modules}
     # No module of the package imports the package itself (its __init__).
     assert not [m for m, deps in graph.items() if m != "__init__" and "__init__" in deps]
-    assert graph["__init__"] >= {"document", "files", "matlab", "schema", "validate"}
+    assert graph["__init__"] >= {"document", "files", "matlab", "json_schema", "validate"}
     done: set[str] = set()
 
     def visit(m: str, stack: tuple[str, ...]) -> None:
@@ -62,7 +62,7 @@ def test_import_graph_is_acyclic() -> None:
         visit(m, ())
     # the graph checker sees lazy imports too: matlab -> text, schema -> validate
     assert {"text", "atomic", "problems"} <= graph["matlab"]
-    assert "validate" in graph["schema"]
+    assert "validate" in graph["json_schema"]
 
 
 def test_no_private_names_imported_across_modules() -> None:

@@ -74,7 +74,7 @@ The package's modules, each importing only those before it:
 :mod:`~tenseg.io.limits` (the bounds of a file: size, nesting, integers, YAML
 aliases), :mod:`~tenseg.io.atomic` (atomic writes), :mod:`~tenseg.io.text` (JSON and
 YAML text), :mod:`~tenseg.io.validate` (the schema's rules, vectorised),
-:mod:`~tenseg.io.schema` (the schema document, ``jsonschema``),
+:mod:`~tenseg.io.json_schema` (the schema document, ``jsonschema``),
 :mod:`~tenseg.io.document` (document <-> Structure), :mod:`~tenseg.io.matlab`
 (the MATLAB convention), :mod:`~tenseg.io.files` (load, save, loads, dumps).
 """
@@ -85,13 +85,13 @@ from .files import dumps as dumps
 from .files import load as load
 from .files import loads as loads
 from .files import save as save
+from .json_schema import schema as schema
+from .json_schema import validate_with_schema as validate_with_schema
 from .matlab import MATLAB_NAMES as MATLAB_NAMES
 from .matlab import from_matlab_dict as from_matlab_dict
 from .matlab import load_matlab as load_matlab
 from .matlab import save_matlab as save_matlab
 from .matlab import to_matlab_dict as to_matlab_dict
-from .schema import schema as schema
-from .schema import validate_with_schema as validate_with_schema
 from .validate import FORMAT as FORMAT
 
 __all__ = [
