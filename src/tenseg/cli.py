@@ -223,6 +223,23 @@ class BuiltinsHelpCommand(click.Command):
         formatter.write_text(generator_help_epilog())
 
 
+class OneLineCommand(BuiltinsHelpCommand):
+    """A command whose usage errors are one line ``error: ...`` with exit status 2.
+
+    click's own usage errors (an unknown option, a missing value) otherwise
+    print the usage and a boxed message; every tenseg command says one line,
+    like its other errors.  Its ``--help`` ends with the built-in structures.
+    """
+
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        try:
+            return super().parse_args(ctx, args)
+        except click.UsageError as exc:
+            click.echo(f"error: {exc.format_message()}", err=True)
+            ctx.exit(2)
+            raise  # pragma: no cover  (ctx.exit raises)
+
+
 class _Commands(click.Group):
     """The tenseg commands; ``simulate`` is imported only when it is asked for (it loads SciPy)."""
 

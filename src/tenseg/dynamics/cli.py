@@ -38,7 +38,7 @@ from typing import IO, Any
 import click
 import numpy as np
 
-from ..cli import BuiltinsHelpCommand, fail
+from ..cli import OneLineCommand, fail
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
@@ -497,21 +497,6 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
 
 
 # --------------------------------------------------------------------------- the command
-class _OneLineCommand(BuiltinsHelpCommand):
-    """A click command whose usage errors are one line and exit status 2, like tenseg's.
-
-    Its ``--help`` ends with the built-in structures and their parameters.
-    """
-
-    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
-        try:
-            return super().parse_args(ctx, args)
-        except click.UsageError as exc:
-            click.echo(f"error: {exc.format_message()}", err=True)
-            ctx.exit(2)
-            raise  # pragma: no cover  (ctx.exit raises)
-
-
 def _simulate(ctx: click.Context, target: str, gravity: bool, adaptive: bool, as_json: bool,
               output: str | None, progress: bool | None, **values: Any) -> None:
     """Simulate the motion of TARGET (a file or a built-in name): Chapter 5 dynamics.
@@ -556,6 +541,6 @@ _callback = click.argument("target")(_callback)
 
 #: ``tenseg simulate``: register with ``main.add_command(simulate_command, "simulate")``.
 simulate_command: click.Command = click.command(
-    "simulate", cls=_OneLineCommand,
+    "simulate", cls=OneLineCommand,
     context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
                       "help_option_names": ["-h", "--help"]})(_callback)

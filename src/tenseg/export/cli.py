@@ -23,7 +23,7 @@ from typing import Any
 
 import click
 
-from ..cli import _EXTRA
+from ..cli import _EXTRA, OneLineCommand
 from ..errors import OutputError, StructureError, TensegError
 from ..validation import check_choice
 
@@ -123,18 +123,6 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     return [output]
 
 
-class _OneLineCommand(click.Command):
-    """A click command whose usage errors are one line and exit status 2, like tenseg's."""
-
-    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
-        try:
-            return super().parse_args(ctx, args)
-        except click.UsageError as exc:
-            click.echo(f"error: {exc.format_message()}", err=True)
-            ctx.exit(2)
-            raise  # pragma: no cover  (ctx.exit raises)
-
-
 def _export(ctx: click.Context, target: str, output: str, fmt: str | None, table: str | None,
             gravity: bool, actuated: bool, integrator: str | None, **values: str | None) -> None:
     """Export TARGET (a file or a built-in name) as CSV tables, VTK PolyData or MuJoCo MJCF.
@@ -183,4 +171,4 @@ _callback = click.argument("target")(_callback)
 
 #: ``tenseg export`` (registered lazily by :mod:`tenseg.cli`).
 export_command: click.Command = click.command(
-    "export", cls=_OneLineCommand, context_settings=_EXTRA)(_callback)
+    "export", cls=OneLineCommand, context_settings=_EXTRA)(_callback)

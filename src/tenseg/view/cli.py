@@ -29,6 +29,7 @@ from typing import Any
 
 import click
 
+from ..cli import OneLineCommand
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
 
@@ -133,19 +134,7 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     return path
 
 
-class _OneLineCommand(click.Command):
-    """Usage errors as one line ``error: ...`` with exit status 2, like the other commands."""
-
-    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
-        try:
-            return super().parse_args(ctx, args)
-        except click.UsageError as exc:
-            click.echo(f"error: {exc.format_message()}", err=True)
-            ctx.exit(2)
-            raise  # pragma: no cover  (ctx.exit raises)
-
-
-@click.command("view", cls=_OneLineCommand,
+@click.command("view", cls=OneLineCommand,
                context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
                                  "help_option_names": ["-h", "--help"]})
 @click.argument("target")
