@@ -213,7 +213,7 @@ BAD: dict[str, tuple[Callable[[], dict[str, Any]], list[str], str]] = {
                      ["sections/strings/radius"], "3 values for 4 strings"),
     "inner count": (_with(_cross_doc, sections=_sec({"radius": 1.0, "inner_radius": [0.0]},
                                                     {"radius": 1.0})),
-                    ["sections/bars/inner_radius"], "1 values for 2 bars"),
+                    ["sections/bars/inner_radius"], "1 value for 2 bars"),
     "group missing": (_with(_cross_doc, sections={"bars": {"radius": 1.0}}),
                       ["sections/strings"], "the 4 strings have none"),
     "radius missing": (_with(_cross_doc, sections=_sec({"inner_radius": 0.1}, {"radius": 1.0})),

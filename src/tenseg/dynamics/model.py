@@ -116,6 +116,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import StructureError
+from ..io.problems import counted
 from ..materials import STEEL
 from ..members import lumped_node_masses
 from ..structure import Structure, as_structure
@@ -916,8 +917,8 @@ def _reference(reference: Any, k: int) -> np.ndarray | None:
         raise StructureError(f"reference must be 'center', 'start', 'end', a sigma in [0, 1] or "
                              f"one sigma per rod; got {reference!r}") from None
     if a.shape != (k,) or not np.all((a >= 0) & (a <= 1)):
-        raise StructureError(f"reference has {a.size} values; expected {k} (one sigma in [0, 1] "
-                             "per rod)")
+        raise StructureError(f"reference has {counted(a.size, 'values')}; expected {k} (one "
+                             "sigma in [0, 1] per rod)")
     return a
 
 

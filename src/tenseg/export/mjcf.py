@@ -69,6 +69,7 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from ..errors import StructureError
+from ..io.problems import counted
 from ..structure import Structure, as_structure
 from ..validation import check_choice, check_real
 
@@ -102,8 +103,8 @@ def _per_item(value: Any, count: int, name: str, what: str, label: Callable[[int
     if arr.ndim == 0:
         arr = np.full(count, float(arr))
     if arr.shape != (count,):
-        raise StructureError(f"{name} has {arr.size} values; expected one number or {count}, "
-                             f"one per {what}")
+        raise StructureError(f"{name} has {counted(arr.size, 'values')}; expected one number "
+                             f"or {count}, one per {what}")
     bad = np.flatnonzero(~np.isfinite(arr) | ((arr < 0) if allow_zero else (arr <= 0)))
     if bad.size:
         k = int(bad[0])

@@ -31,7 +31,7 @@ from ..materials import Material
 from ..sections import Sections
 from ..structure import Structure
 from ..supports import Roller
-from .problems import Problems, fail, join_path
+from .problems import Problems, counted, fail, join_path
 from .validate import AXES, FORMAT, validate_document
 
 __all__ = ["META_KEYS", "document_path", "from_dict", "metadata_of", "structure_from_doc",
@@ -107,7 +107,7 @@ def _counted(doc: Mapping[str, Any], key: str, count: int, what: str,
              problems: Problems) -> Any:
     value = doc.get(key)
     if isinstance(value, list) and len(value) != count:
-        problems.add(key, f"{len(value)} values for {count} {what}")
+        problems.add(key, f"{counted(len(value), 'values')} for {counted(count, what)}")
     return value
 
 
@@ -146,7 +146,7 @@ def _stiffness(doc: Mapping[str, Any], mb: int, ms: int, problems: Problems
             parts.append(np.zeros(0))
         elif isinstance(value, list):
             if len(value) != count:
-                problems.add(key, f"{len(value)} values for {count} {what}")
+                problems.add(key, f"{counted(len(value), 'values')} for {counted(count, what)}")
             parts.append(np.asarray(value, dtype=float).reshape(-1))
         else:
             parts.append(np.full(count, float(value)))
@@ -159,7 +159,7 @@ def _group_array(value: Any, count: int, path: str, noun: str, problems: Problem
     try:
         if isinstance(value, list):
             if len(value) != count:
-                problems.add(path, f"{len(value)} values for {count} {noun}")
+                problems.add(path, f"{counted(len(value), 'values')} for {counted(count, noun)}")
                 return None
             return np.asarray(value, dtype=float).reshape(-1)
         return np.full(count, float(value))

@@ -67,7 +67,7 @@ from ..errors import FileFormatError, StructureError
 from ..structure import Structure
 from .atomic import atomic_write
 from .limits import check_file_size, read_limited
-from .problems import Problems, error, suggest
+from .problems import Problems, counted, error, suggest
 from .text import decode, parse_text
 
 __all__ = ["MATLAB_NAMES", "from_matlab_dict", "load_matlab", "save_matlab", "to_matlab_dict"]
@@ -122,7 +122,7 @@ def _vector(d: Mapping[str, Any], name: str, count: int, what: str,
         return None
     arr = arr.reshape(-1)
     if arr.size != count:
-        problems.add(name, f"{arr.size} values for {count} {what}")
+        problems.add(name, f"{counted(arr.size, 'values')} for {counted(count, what)}")
         return None
     return arr
 

@@ -81,6 +81,19 @@ def suggest(key: str, allowed: Sequence[str]) -> str:
     return f" (did you mean {match[0]!r}?)" if match else ""
 
 
+def counted(n: int, noun: str) -> str:
+    """``n`` and a plural noun, singular for one: ``counted(1, "values")`` is "1 value".
+
+    Only the first word is changed: ``counted(1, "members (bars first)")`` is
+    "1 member (bars first)".
+    """
+    if n == 1:
+        first, sep, rest = noun.partition(" ")
+        if first.endswith("s"):
+            noun = first[:-1] + sep + rest
+    return f"{n} {noun}"
+
+
 def short(value: Any, limit: int = 60) -> str:
     """A value as JSON, cut to ``limit`` characters for a message."""
     text = json.dumps(value, default=repr)
