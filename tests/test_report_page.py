@@ -84,6 +84,8 @@ def test_loads_displacements_and_reactions():
     assert f"Largest: {report.max_displacement:.4g} m at {report.max_displacement_node}" in page
     # the displaced shape is a third picture
     assert len(_images(page)) == 3
+    # the unloaded bars have sigma = -0.0: the page prints 0, never -0
+    assert not re.search(r">-0<", page)
     michell = GENERATORS["michell"]()
     rm = analyze(michell, name="michell")
     pm = report_html(michell, rm)

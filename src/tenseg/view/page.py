@@ -151,7 +151,8 @@ def _num(value: Any, digits: int = 4) -> str:
     v = float(value)
     if not math.isfinite(v):
         return "—"
-    return f"{v:.{digits}g}"
+    text = f"{v:.{digits}g}"
+    return "0" if float(text) == 0.0 else text  # never "-0"
 
 
 def _png(fig: Any) -> str:
