@@ -266,3 +266,12 @@ def test_large_structures_get_fewer_frames():
     # a period lasts as long as with the full count of frames
     duration = fig.layout.updatemenus[0].buttons[0].args[1]["frame"]["duration"]
     assert duration * per_mode == pytest.approx(40 * MODE_FRAMES)
+
+
+def test_hover_texts_never_print_minus_zero():
+    """The loaded T-Bar's unloaded bars have sigma = -0.0: the hover says 0."""
+    from tenseg.view import view_html
+
+    page = view_html(GENERATORS["tbar"]())
+    assert "force -0 N" not in page and "\u03c3 -0 " not in page
+    assert "force 0 N" in page

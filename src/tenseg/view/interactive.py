@@ -124,7 +124,10 @@ def _node_names(structure: Structure) -> list[str]:
 
 
 def _fmt(value: float, unit: str) -> str:
-    return "not known" if not math.isfinite(value) else f"{value:.4g} {unit}"
+    if not math.isfinite(value):
+        return "not known"
+    text = f"{value:.4g}"
+    return f"{'0' if float(text) == 0.0 else text} {unit}"  # never "-0"
 
 
 def _member_texts(structure: Structure, data: _Members) -> list[str]:
