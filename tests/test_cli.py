@@ -292,3 +292,29 @@ def test_stdout_on_a_full_device_is_one_line():
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.strip().splitlines() == [
         "error: cannot write the standard output: No space left on device"]
+
+
+def test_draw_colours_by_force_with_a_colour_bar(runner, tmp_path):
+    out = tmp_path / "t.png"
+    res = runner.invoke(main, ["draw", "tbar", "--n", "2", "--color-by", "force", "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # a structure without force densities cannot be coloured by them: one line, exit 2
+    doc = tmp_path / "s.json"
+    doc.write_text('{"format": "tenseg/1", "dim": 2, "nodes": [[0, 0], [1, 0]], '
+                   '"bars": [], "strings": [[0, 1]]}')
+    res = runner.invoke(main, ["draw", str(doc), "--color-by", "force", "-o", str(out)])
+    assert res.exit_code == 2 and res.output.count("\n") == 1 and "force densit" in res.output
+
+
+@pytest.mark.parametrize("args", [
+    ["draw", "prism", "--color-by", "bogus", "-o", "x.png"],
+    ["analyze", "prism", "--modes", "0"],
+    ["analyze", "prism", "--prestress", "maybe"],
+    ["design", "tbar", "--material"],
+    ["generate", "prism", "-o"],
+])
+def test_usage_errors_are_one_line(runner, args):
+    res = runner.invoke(main, args)
+    assert res.exit_code == 2
+    assert res.output.startswith("error: ") and res.output.count("\n") == 1, res.output

@@ -223,12 +223,12 @@ class BuiltinsHelpCommand(click.Command):
         formatter.write_text(generator_help_epilog())
 
 
-class OneLineCommand(BuiltinsHelpCommand):
+class OneLineUsage(click.Command):
     """A command whose usage errors are one line ``error: ...`` with exit status 2.
 
-    click's own usage errors (an unknown option, a missing value) otherwise
-    print the usage and a boxed message; every tenseg command says one line,
-    like its other errors.  Its ``--help`` ends with the built-in structures.
+    click's own usage errors (an unknown option, a value not among the
+    choices) otherwise print the usage and a boxed message; every tenseg
+    command says one line, like its other errors.
     """
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
@@ -238,6 +238,10 @@ class OneLineCommand(BuiltinsHelpCommand):
             click.echo(f"error: {exc.format_message()}", err=True)
             ctx.exit(2)
             raise  # pragma: no cover  (ctx.exit raises)
+
+
+class OneLineCommand(OneLineUsage, BuiltinsHelpCommand):
+    """:class:`OneLineUsage` whose ``--help`` ends with the built-in structures."""
 
 
 class _Commands(click.Group):
@@ -361,7 +365,7 @@ def fail_usage(message: str) -> NoReturn:
     fail(click.UsageError(message))
 
 
-@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
+@main.command(cls=OneLineCommand, context_settings=_EXTRA)
 @click.argument("target")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (no progress bar).")
 @click.option("--modes", default=6, show_default=True, type=click.IntRange(1, 200),
@@ -449,7 +453,7 @@ def _list_generators() -> str:
     return "\n".join(lines)
 
 
-@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
+@main.command(cls=OneLineCommand, context_settings=_EXTRA)
 @click.argument("name", required=False)
 @click.option("-o", "--output", type=click.Path(),
               help="File to write (.json, .yaml, .yml or .mat); default: JSON on stdout.")
@@ -495,21 +499,27 @@ def generate(ctx: click.Context, name: str | None, output: str | None, list_: bo
                f"{structure.n_strings} strings) to {output}", err=True)
 
 
-@main.command(cls=BuiltinsHelpCommand, context_settings=_EXTRA)
+@main.command(cls=OneLineCommand, context_settings=_EXTRA)
 @click.argument("target")
 @click.option("-o", "--output", type=click.Path(), required=True,
               help="Image file to write (.png, .svg, .pdf).")
 @click.option("--labels", is_flag=True, help="Write node indices.")
+@click.option("--color-by", "color_by", type=click.Choice(["kind", "force", "force-density"]),
+              default="kind", show_default=True,
+              help="Colour members by kind (bars dark red, strings blue), by force sigma l (N) "
+                   "or by force density sigma (N/m), with a colour bar.")
 @click.pass_context
-def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
+def draw(ctx: click.Context, target: str, output: str, labels: bool, color_by: str) -> None:
     """Draw TARGET (a file or a built-in name) to an image file.
 
-    Bars are drawn thick, strings thin; coordinates in m.
+    Bars are drawn thick, strings thin, supports as triangles and loads as
+    arrows; coordinates in m, one scale on every axis.
 
     \b
     Examples:
       tenseg draw prism --p 5 -o prism.png
       tenseg draw structure.json -o structure.svg --labels
+      tenseg draw tbar --n 2 --color-by force -o tbar.png
     """
     try:
         structure, label = resolve_target(target, ctx.args)
@@ -523,15 +533,18 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool) -> None:
     from .plot import draw as draw_structure
     from .plot import save_figure
 
-    fig = plt.figure(figsize=(6, 6))
-    ax = fig.add_subplot(111, projection="3d" if structure.dim == 3 else None)
+    colour = {"kind": None, "force": "force", "force-density": "force_density"}[color_by]
+    fig = None
     try:
-        draw_structure(structure, ax, title=label, labels=labels)
+        # without axes, draw makes a figure shaped like the structure (towers tall)
+        ax = draw_structure(structure, None, title=label, labels=labels, color_by=colour)
+        fig = ax.figure
         save_figure(fig, output)
-    except TensegError as exc:  # an unknown extension, an unwritable target: one line
+    except TensegError as exc:  # no force densities, an unknown extension: one line
         fail(exc)
     finally:
-        plt.close(fig)
+        if fig is not None:
+            plt.close(fig)
     click.echo(f"wrote {output}", err=True)
 
 
@@ -555,7 +568,7 @@ _DESIGN_OPTIONS = (
 )
 
 
-@main.command(context_settings=_EXTRA)
+@main.command(cls=OneLineUsage, context_settings=_EXTRA)
 @click.argument("family")
 @click.option("--material", default=None,
               help="steel (default), or name:density,youngs_modulus,yield_strength in SI units.")
