@@ -120,14 +120,14 @@ def atomic_write(path: str | os.PathLike[str],
         if not stat.S_ISREG(st.st_mode) and not replace_special:
             raise OutputError(f"refusing to replace {user}: it is {_kind(st.st_mode)}, not a "
                               "regular file; choose another path or remove it first "
-                              "(replace_special=True replaces it)", path=user)
+                              "(from Python, replace_special=True replaces it)", path=user)
         if stat.S_ISREG(st.st_mode):
             mode = stat.S_IMODE(st.st_mode)
             # the mode bits, not os.access: as root access() says yes to every file
             if not mode & 0o222 and not replace_special:
                 raise OutputError(f"refusing to replace {user}: the file is read-only; make "
                                   f"it writable (chmod u+w) or choose another path "
-                                  "(replace_special=True replaces it)", path=user)
+                                  "(from Python, replace_special=True replaces it)", path=user)
     if not os.path.isdir(folder):
         exists = os.path.lexists(folder)
         reason = "is not a folder" if exists else "does not exist"
