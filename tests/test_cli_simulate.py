@@ -165,7 +165,11 @@ def test_run_simulate_returns_what_it_printed():
     (["prism", "--t", "1e300"], ["1e+304 steps", "--dt"]),
     (["nowhere"], ["neither a file nor a built-in"]),
     (["tower", "--n", "2"], ["class 2", "class 1"]),
-    (["prism", "--t", "1", "--dt", "0.1", "--perturb", "0.01"], ["dt = 0.1 is too large"]),
+    (["prism", "--t", "1", "--dt", "0.1", "--perturb", "0.01"],
+     ["dt = 0.1 is too large", "--adaptive"]),
+    # a stable step that is still too coarse for a 5 % shake: not called "too large"
+    (["class1-prism", "--t", "1", "--dt", "1e-4", "--perturb", "0.05"],
+     ["within RK4's stability bound", "--adaptive"]),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, words):
     line = one_line_error(invoke(*args))

@@ -230,6 +230,10 @@ def _fastest_rate(model: SimulationModel, t: float, x: np.ndarray) -> float | No
         return None
 
 
+#: How to ask for the adaptive integrator, from Python and from the command line.
+_ADAPTIVE_HINT = "Adaptive() (tenseg simulate --adaptive)"
+
+
 def _blow_up(model: SimulationModel, integrator: Integrator, t: float, step: int,
              x_start: tuple[float, np.ndarray], what: str) -> SolverError:
     """The SolverError of a run that went wrong at (t, step), with its likely cause.
@@ -241,14 +245,20 @@ def _blow_up(model: SimulationModel, integrator: Integrator, t: float, step: int
         dt = integrator.dt
         with np.errstate(all="ignore"):
             rate = _fastest_rate(model, *x_start)
-        if rate is not None:
+        if rate is not None and dt >= 2.8 / rate:
             cause = (f"dt = {dt:g} is too large: the fastest motion of the initial state has a "
                      f"rate of about {rate:.3g} 1/s and RK4 needs dt < 2.8/rate = "
                      f"{2.8 / rate:.3g} s; use a smaller dt (several steps per period of the "
-                     "stiffest string) or Adaptive()")
+                     f"stiffest string) or {_ADAPTIVE_HINT}")
+        elif rate is not None:
+            # within RK4's linear stability bound: the motion itself (a large perturbation,
+            # fast spinning rods) outruns the step's accuracy
+            cause = (f"dt = {dt:g} is within RK4's stability bound at the initial state "
+                     f"({2.8 / rate:.3g} s), but too coarse for this motion; use a smaller dt, "
+                     f"a smaller perturbation, or {_ADAPTIVE_HINT}")
         else:
             cause = (f"dt = {dt:g} is probably too large for the stiffest string and lightest "
-                     f"rod; try dt = {dt / 10:g} or Adaptive()")
+                     f"rod; try dt = {dt / 10:g} or {_ADAPTIVE_HINT}")
     else:
         cause = (f"{integrator} could not keep the error within its tolerances; the motion may "
                  "be unbounded (a string that cannot hold the rods, a load without support)")
