@@ -40,8 +40,8 @@ from .structure import Structure
 if TYPE_CHECKING:
     from .topologies.registry import Registry
 
-__all__ = ["fail", "generator_help_epilog", "main", "parse_generator_args", "progress_stages",
-           "resolve_target"]
+__all__ = ["fail", "generator_help_epilog", "main", "parse_generator_args", "parse_number",
+           "progress_stages", "resolve_target"]
 
 #: File extensions the structure files can have (the format follows from them).
 STRUCTURE_SUFFIXES = (".json", ".yaml", ".yml", ".mat")
@@ -662,15 +662,28 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
                    f"{s.n_strings} strings) to {output}", err=True)
 
 
+def parse_number(flag: str, kind: type, value: Any) -> Any:
+    """An option's value given as text, converted to ``kind``; a one-line error naming it.
+
+    ``None`` and values that are not text (defaults, numbers from Python)
+    come back unchanged; range checks are the caller's.
+    """
+    from .errors import StructureError
+
+    if not isinstance(value, str):
+        return value
+    try:
+        return kind(value)
+    except ValueError:
+        raise StructureError(f"{flag} expects {'an integer' if kind is int else 'a number'}; "
+                             f"got {value!r}") from None
+
+
 def _convert(flag: str, kind: type, raw: str) -> Any:
     """A design option's value, or a one-line error naming the option."""
     from .errors import StructureError
 
-    try:
-        value = kind(raw)
-    except ValueError:
-        raise StructureError(f"{flag} expects {'an integer' if kind is int else 'a number'}; "
-                             f"got {raw!r}") from None
+    value = parse_number(flag, kind, raw)
     if kind is float and value != value:
         raise StructureError(f"{flag} is nan; give a number")
     return value

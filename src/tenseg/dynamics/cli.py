@@ -38,7 +38,7 @@ from typing import IO, Any
 import click
 import numpy as np
 
-from ..cli import OneLineCommand, fail
+from ..cli import OneLineCommand, fail, parse_number
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
@@ -66,17 +66,6 @@ SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
 
 #: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days).
 MAX_STEPS = 100_000_000
-
-
-def _number(flag: str, kind: type, value: Any) -> Any:
-    """A number given as text or number, or a one-line StructureError naming the option."""
-    if value is None or (not isinstance(value, str)):
-        return value
-    try:
-        return kind(value)
-    except ValueError:
-        what = "an integer" if kind is int else "a number"
-        raise StructureError(f"{flag} expects {what}; got {value!r}") from None
 
 
 # --------------------------------------------------------------------------- the summary
@@ -324,7 +313,7 @@ def _check_extra_args(target: str, args: Sequence[str]) -> None:
     known += ", --gravity, --adaptive, --json, -o"
     params = {p.cli for p in gens[target].params} if target in gens else set()
     for tok in args:
-        if tok.startswith("-") and not tok.startswith("--") and not _is_number(tok):
+        if tok.startswith("-") and not tok.startswith("--") and not _isparse_number(tok):
             raise StructureError(f"simulate: unknown option {tok!r}; options: {known}")
         if tok.startswith("--") and tok[2:].partition("=")[0] not in params:
             where = (f"; {target}'s parameters: "
@@ -333,7 +322,7 @@ def _check_extra_args(target: str, args: Sequence[str]) -> None:
             raise StructureError(f"simulate: unknown option {tok!r}; options: {known}{where}")
 
 
-def _is_number(tok: str) -> bool:
+def _isparse_number(tok: str) -> bool:
     try:
         float(tok)
     except ValueError:
@@ -410,17 +399,17 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
     """
     from ..cli import resolve_target
 
-    t = check_real("--t", _number("--t", float, t), low=0.0, low_open=True,
+    t = check_real("--t", parse_number("--t", float, t), low=0.0, low_open=True,
                    hint="simulated time, s")
-    dt = _number("--dt", float, dt)
+    dt = parse_number("--dt", float, dt)
     if dt is not None:
         dt = check_real("--dt", dt, low=0.0, low_open=True, hint="time step, s")
-    damping = check_real("--damping", _number("--damping", float, damping), low=0.0,
+    damping = check_real("--damping", parse_number("--damping", float, damping), low=0.0,
                          hint="linear string damping, N s/m")
-    perturb = check_real("--perturb", _number("--perturb", float, perturb), low=0.0,
+    perturb = check_real("--perturb", parse_number("--perturb", float, perturb), low=0.0,
                          hint="relative size of the initial displacement")
-    seed = check_int("--seed", _number("--seed", int, seed), 0, "seed of --perturb")
-    save_every = _number("--save-every", int, save_every)
+    seed = check_int("--seed", parse_number("--seed", int, seed), 0, "seed of --perturb")
+    save_every = parse_number("--save-every", int, save_every)
     if save_every is not None:
         save_every = check_int("--save-every", save_every, 1, "keep every K-th step")
     _check_extra_args(target, args)

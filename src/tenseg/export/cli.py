@@ -23,7 +23,7 @@ from typing import Any
 
 import click
 
-from ..cli import _EXTRA, OneLineCommand
+from ..cli import _EXTRA, OneLineCommand, parse_number
 from ..errors import OutputError, StructureError, TensegError
 from ..validation import check_choice
 
@@ -69,13 +69,6 @@ def format_for(path: str, fmt: str | None = None) -> str:
                          f"ending in {known}, or give --format {'|'.join(FORMATS)}")
 
 
-def _number(flag: str, kind: type, raw: str) -> Any:
-    try:
-        return kind(raw)
-    except ValueError:
-        raise StructureError(f"{flag} expects a number; got {raw!r}") from None
-
-
 def run_export(target: str, args: list[str], output: str, *, fmt: str | None = None,
                table: str | None = None, gravity: bool = False, actuated: bool = False,
                integrator: str | None = None, **values: str | None) -> list[str]:
@@ -116,7 +109,7 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     from .mjcf import write_mjcf
 
     kinds = {dest: (flag, kind) for flag, dest, kind, _ in _MJCF_OPTIONS}
-    options: dict[str, Any] = {k: _number(*kinds[k], v) for k, v in given.items()}
+    options: dict[str, Any] = {k: parse_number(*kinds[k], v) for k, v in given.items()}
     if integrator is not None:
         options["integrator"] = integrator
     write_mjcf(structure, output, gravity=gravity, actuated=actuated, **options)

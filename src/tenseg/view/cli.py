@@ -29,7 +29,7 @@ from typing import Any
 
 import click
 
-from ..cli import OneLineCommand
+from ..cli import OneLineCommand, parse_number
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
 
@@ -41,16 +41,6 @@ COLOR_CHOICES: dict[str, str | None] = {"force": "force", "force-density": "forc
 
 #: Most RK4 steps ``--simulate`` runs (the view keeps at most 200 frames of them).
 MAX_VIEW_STEPS = 2_000_000
-
-
-def _number(flag: str, kind: type, value: str | None) -> Any:
-    if value is None:
-        return None
-    try:
-        return kind(value)
-    except ValueError:
-        what = "an integer" if kind is int else "a number"
-        raise StructureError(f"{flag} expects {what}; got {value!r}") from None
 
 
 def default_output(label: str) -> str:
@@ -84,21 +74,21 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     if color_by not in COLOR_CHOICES:
         raise StructureError(f"--color-by must be one of {', '.join(COLOR_CHOICES)}; "
                              f"got {color_by!r}")
-    k = _number("--modes", int, modes)
+    k = parse_number("--modes", int, modes)
     if k is not None:
         k = check_int("--modes", k, 1, "number of lowest elastic modes to animate",
                       maximum=50)
-    t = _number("--simulate", float, simulate)
+    t = parse_number("--simulate", float, simulate)
     if t is not None:
         t = check_real("--simulate", t, low=0.0, low_open=True, hint="simulated time, s")
-    step = check_real("--dt", _number("--dt", float, dt) if dt is not None else 1e-4,
+    step = check_real("--dt", parse_number("--dt", float, dt) if dt is not None else 1e-4,
                       low=0.0, low_open=True, hint="RK4 time step, s")
-    eps = check_real("--perturb", _number("--perturb", float, perturb)
+    eps = check_real("--perturb", parse_number("--perturb", float, perturb)
                      if perturb is not None else 0.01, low=0.0,
                      hint="relative size of the initial displacement")
-    s = check_int("--seed", _number("--seed", int, seed) if seed is not None else 0, 0,
+    s = check_int("--seed", parse_number("--seed", int, seed) if seed is not None else 0, 0,
                   "seed of --perturb")
-    c = check_real("--damping", _number("--damping", float, damping)
+    c = check_real("--damping", parse_number("--damping", float, damping)
                    if damping is not None else 0.0, low=0.0, hint="string damping, N s/m")
     simulated = (dt, perturb, seed, damping) != (None,) * 4 or gravity
     if t is None and simulated:
