@@ -39,6 +39,7 @@ import numpy as np
 
 from ..errors import StructureError, TensegError
 from ..structure import Structure
+from ..validation import check_member_values
 
 __all__ = ["COLOR_BY", "MAX_FRAMES", "figure_html", "modal_inputs", "structure_figure",
            "view_html", "write_view"]
@@ -98,14 +99,7 @@ def _members(structure: Structure, force_density: Any) -> _Members:
     props = structure.member_properties
     m = structure.n_members
     if force_density is not None:
-        sigma = np.asarray(force_density, dtype=float)
-        if sigma.shape != (m,):
-            raise StructureError(f"force_density has shape {sigma.shape}; expected ({m},), one "
-                                 "value per member (bars first)")
-        bad = np.flatnonzero(~np.isfinite(sigma))
-        if bad.size:
-            raise StructureError(f"force density of {structure.member_label(int(bad[0]))} is "
-                                 f"{sigma[bad[0]]}; give finite numbers")
+        sigma = check_member_values(force_density, m, "force_density", structure.member_label)
         source = "as given to the view"
     else:
         sigma = np.array(props.force_density, dtype=float)
