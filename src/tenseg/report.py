@@ -50,6 +50,7 @@ import numpy as np
 from .errors import StructureError, TensegError
 from .geometry import GeometryWarning, geometry_warnings, isolated_nodes
 from .results import Null, Result
+from .results import format_number as _fmt
 from .statics.equilibrium import free_dof_residual, support_reactions
 from .statics.feasibility import prestress as run_prestress
 from .statics.selfstress import self_stress
@@ -243,13 +244,6 @@ class AnalysisReport(Result):
         tables are plain aligned columns (:meth:`to_text`).
         """
         return _renderables(self, fancy=fancy, max_members=max_members, max_nodes=max_nodes)
-
-
-def _fmt(value: float, digits: int = 4) -> str:
-    """A number for the text report: ``-0.0`` and ``0.0`` both print as 0."""
-    if value == 0:
-        return "0"
-    return f"{value:.{digits}g}"
 
 
 def _names(labels: list[str], limit: int = 6) -> str:

@@ -43,7 +43,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["NULL_REASONS_KEY", "Null", "Result", "finite_or_null", "strict_data"]
+__all__ = ["NULL_REASONS_KEY", "Null", "Result", "finite_or_null", "format_number", "strict_data"]
 
 #: Top-level key of :meth:`Result.to_dict` that maps key paths to why their value is null.
 NULL_REASONS_KEY = "null_reasons"
@@ -68,6 +68,16 @@ def finite_or_null(value: Any, reason: str) -> Any:
     if arr.dtype.kind in "fc" and not np.all(np.isfinite(arr)):
         return Null(reason)
     return value
+
+
+def format_number(value: float, digits: int = 4) -> str:
+    """A number as text to ``digits`` significant digits; never ``-0``.
+
+    ``-0.0``, and anything that rounds to zero, prints as ``0``: the text
+    report, the HTML page and the view's hover texts all print numbers so.
+    """
+    text = f"{value:.{digits}g}"
+    return "0" if float(text) == 0.0 else text
 
 
 def _generic_reason(x: float) -> str:

@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError, TensegError
+from ..results import format_number
 from ..structure import Structure
 from ..validation import check_member_values
 
@@ -120,8 +121,7 @@ def _node_names(structure: Structure) -> list[str]:
 def _fmt(value: float, unit: str) -> str:
     if not math.isfinite(value):
         return "not known"
-    text = f"{value:.4g}"
-    return f"{'0' if float(text) == 0.0 else text} {unit}"  # never "-0"
+    return f"{format_number(value)} {unit}"
 
 
 def _member_texts(structure: Structure, data: _Members) -> list[str]:

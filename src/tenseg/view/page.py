@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError, TensegError
+from ..results import format_number
 from ..structure import Structure
 
 __all__ = ["MAX_MEMBER_ROWS", "report_html", "write_report"]
@@ -151,8 +152,7 @@ def _num(value: Any, digits: int = 4) -> str:
     v = float(value)
     if not math.isfinite(v):
         return "—"
-    text = f"{v:.{digits}g}"
-    return "0" if float(text) == 0.0 else text  # never "-0"
+    return format_number(v, digits)
 
 
 def _png(fig: Any) -> str:
