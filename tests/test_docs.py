@@ -170,6 +170,7 @@ def test_modules_named_in_docstrings_and_pages_import():
             pytest.fail(f"{modname}, named with :mod:, does not import: {exc}")
 
 
+@pytest.mark.slow
 def test_the_site_builds_without_warnings(tmp_path):
     """``make docs``: Sphinx with MyST and autodoc, warnings as errors."""
     import subprocess

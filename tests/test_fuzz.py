@@ -36,6 +36,7 @@ SEED = int(os.environ.get("TENSEG_FUZZ_SEED", "20261216"))
 SHORT_RUN_CASES = 600
 
 
+@pytest.mark.slow
 def test_short_fuzz_run(tmp_path: Path) -> None:
     # The bound is generous here (a busy machine is not a failure): it catches a hang,
     # while `make fuzz` holds every case to 20 s.

@@ -277,6 +277,7 @@ def test_design_bad_input():
         check_dbar(n=3, alpha_deg=[10.0, 12.0])
 
 
+@pytest.mark.slow
 def test_spatial_dbar_of_order_6_cross_validates():
     # the acceptance's largest 3-D case: N = 3, n = 6 (83,980 members, 7 load cases) in seconds
     c = check_dbar(n=6, alpha_deg=12.0, eps=0.01, N=3)

@@ -24,6 +24,7 @@ is conserved and :math:`\\|\\mathbf b\\|` keeps growing linearly at rest (measur
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from tenseg import Structure
 from tenseg.dynamics.integrate import RK4, simulate
@@ -103,6 +104,7 @@ def test_supported_prism_settles_without_a_rigid_motion():
     np.testing.assert_allclose(run.tensions[-1], forces[3:], rtol=1e-7)
 
 
+@pytest.mark.slow
 def test_supported_prism_under_gravity_settles_to_the_loaded_equilibrium():
     # With gravity the prism sags onto its supports: the final state is not the structure's
     # geometry, but it is a static equilibrium of the weights m g / 2 at every bar end with

@@ -387,6 +387,7 @@ def test_rod_model_energy_conserved():
     assert r.energy_drift() < 1e-6
 
 
+@pytest.mark.slow
 def test_unit_length_kept_over_1e5_steps_without_projection():
     # ||b_j|| = 1 is kept only through (5.25): RK4 lets it drift by its local error, which
     # goes as dt^6 here (measured: 4.3e-9 at dt = 2 ms, 7.1e-11 at 1 ms over 1e4 steps).

@@ -203,6 +203,7 @@ def test_steel_tower_is_stable_against_the_rounding_level():
                      rtol=1e-11).verdict == "infinitesimal mechanism"
 
 
+@pytest.mark.slow
 def test_tall_tower_stable_with_unit_stiffness():
     """2000 stages: the deflated shift-invert solve gives "stable" (lowest ~ 1e-12 ||K||)."""
     from tenseg.statics.feasibility import prestress

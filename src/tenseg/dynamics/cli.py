@@ -486,7 +486,7 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
 
 
 # --------------------------------------------------------------------------- the command
-def _simulate(ctx: click.Context, target: str, gravity: bool, adaptive: bool, as_json: bool,
+def _simulate(ctx: click.Context, /, target: str, gravity: bool, adaptive: bool, as_json: bool,
               output: str | None, progress: bool | None, **values: Any) -> None:
     """Simulate the motion of TARGET (a file or a built-in name): Chapter 5 dynamics.
 

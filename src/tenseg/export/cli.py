@@ -116,7 +116,7 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     return [output]
 
 
-def _export(ctx: click.Context, target: str, output: str, fmt: str | None, table: str | None,
+def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, table: str | None,
             gravity: bool, actuated: bool, integrator: str | None, **values: str | None) -> None:
     """Export TARGET (a file or a built-in name) as CSV tables, VTK PolyData or MuJoCo MJCF.
 
