@@ -19,8 +19,11 @@ name is its Python function's (``regular-prism`` is
 book's symbols: ``--p 5``, ``--n 3``, ``--alpha-deg 30``; a flag such as
 ``--diagonal`` takes no value.
 
-Errors are one line on stderr, ``error: ...``, exit status 2; ``tenseg --debug
-COMMAND`` shows the traceback instead.  Progress bars go to stderr, only on a
+Errors are one line on stderr, ``error: ...``, exit status 2 (an unknown
+command included, with the commands listed); ``tenseg --debug COMMAND`` shows
+the traceback instead.  Ctrl-C ends a command with ``error: interrupted`` and
+exit status 130 (128 + SIGINT, as the shells report it); no partial output
+file is left (files are written atomically).  Progress bars go to stderr, only on a
 terminal and never with ``--json``.
 """
 
@@ -245,7 +248,15 @@ class OneLineCommand(OneLineUsage, BuiltinsHelpCommand):
 
 
 class _Commands(click.Group):
-    """The tenseg commands; ``simulate`` is imported only when it is asked for (it loads SciPy)."""
+    """The tenseg commands; ``simulate`` is imported only when it is asked for (it loads SciPy).
+
+    Every way the group itself can end is one line on stderr: an unknown
+    command (``error: no command 'frobnicate'; commands: ...``, with a close
+    match where there is one), a usage error before the command, an error of
+    tenseg that a command did not catch itself (a missing optional
+    dependency), all with exit status 2, and Ctrl-C (``error: interrupted``,
+    exit status 130, the shells' 128 + SIGINT).
+    """
 
     LAZY: ClassVar[dict[str, tuple[str, str]]] = {
         "simulate": ("tenseg.dynamics.cli", "simulate_command"),
@@ -264,21 +275,70 @@ class _Commands(click.Group):
             return command
         return super().get_command(ctx, cmd_name)
 
+    def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
+        try:
+            return super().parse_args(ctx, args)
+        except click.UsageError as exc:
+            if type(exc).__name__ == "NoArgsIsHelpError":  # plain `tenseg`: click shows the help
+                raise
+            click.echo(f"error: {exc.format_message()}", err=True)
+            ctx.exit(2)
+            raise  # pragma: no cover  (ctx.exit raises)
+
+    def resolve_command(self, ctx: click.Context, args: list[str]
+                        ) -> tuple[str | None, click.Command | None, list[str]]:
+        name = args[0] if args else ""
+        if name and not name.startswith("-") and self.get_command(ctx, name) is None:
+            import difflib
+
+            known = self.list_commands(ctx)
+            close = difflib.get_close_matches(name, known, n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]}?)" if close else ""
+            click.echo(f"error: no command {name!r}{hint}; commands: {', '.join(known)} "
+                       "(see tenseg --help)", err=True)
+            ctx.exit(2)
+        return super().resolve_command(ctx, args)
+
+    def invoke(self, ctx: click.Context) -> Any:
+        debug = bool(ctx.params.get("debug"))
+        try:
+            return super().invoke(ctx)
+        except TensegError as exc:  # one a command did not catch (MissingDependencyError)
+            if debug:
+                raise
+            click.echo(f"error: {exc}", err=True)
+            ctx.exit(2)
+        except KeyboardInterrupt:
+            if debug:
+                import traceback
+
+                traceback.print_exc()
+            # after the terminal's "^C", on a line of its own
+            lead = "\n" if getattr(sys.stderr, "isatty", lambda: False)() else ""
+            click.echo(f"{lead}error: interrupted", err=True)
+            ctx.exit(130)
+
     def main(self, *args: Any, **kwargs: Any) -> Any:
         """Run the command; a failing standard output (a full device) is one line, exit 2.
 
         click itself handles a closed pipe (EPIPE: a quiet exit 1, as ``head``
         expects); any other ``OSError`` writing the output, such as ENOSPC from
         ``tenseg generate prism > /dev/full``, would otherwise be a traceback.
+        An ``OSError`` raised with a message only (no ``errno``: not a failed
+        write) is that message.
         """
         try:
             return super().main(*args, **kwargs)
         except OSError as exc:
             if not kwargs.get("standalone_mode", True):
                 raise
-            where = exc.filename if exc.filename is not None else "the standard output"
-            _silence_stdout()
-            click.echo(f"error: cannot write {where}: {exc.strerror or exc}", err=True)
+            if exc.errno is None:
+                message = str(exc) or type(exc).__name__
+            else:
+                where = exc.filename if exc.filename is not None else "the standard output"
+                message = f"cannot write {where}: {exc.strerror or exc}"
+                _silence_stdout()
+            click.echo(f"error: {message}", err=True)
             sys.exit(2)
 
 

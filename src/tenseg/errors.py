@@ -9,10 +9,13 @@ bar, string, file path) and say how to fix it.
 
 from __future__ import annotations
 
+import errno
+
 __all__ = [
     "ConvergenceError",
     "FileFormatError",
     "InfeasibleError",
+    "MissingFileError",
     "OutputError",
     "SolverError",
     "StaticsError",
@@ -59,6 +62,27 @@ class FileFormatError(TensegError, ValueError):
     """
 
     problems: tuple[tuple[str, str], ...] = ()
+
+
+class MissingFileError(FileFormatError, FileNotFoundError):
+    """A file to read does not exist.
+
+    A :class:`FileFormatError` (the file cannot be read as asked) that is
+    also the built-in ``FileNotFoundError`` (``errno`` ENOENT), so that
+    ``except FileNotFoundError`` keeps catching it.
+
+    Attributes
+    ----------
+    path : str
+        The path that was asked for.
+    """
+
+    def __init__(self, message: str = "", *, path: str = "") -> None:
+        super().__init__(message)
+        # set after construction: OSError(errno, text) or a filename would make the message
+        # "[Errno 2] ..."
+        self.errno = errno.ENOENT
+        self.path = path
 
 
 class SolverError(TensegError, RuntimeError):

@@ -319,7 +319,7 @@ def _bad(name):
 @pytest.mark.parametrize(("name", "match"), [
     ("no bars", "no bars"),
     ("zero mass", r"mass of bar 1 .* is 0 kg"),
-    ("class 2", r"node 3 joins 2 bars: the structure is class 2"),
+    ("class 2", r"the structure is class 2: 2 bars meet at node 3"),
     ("loose node", r"node 2 is on no rod and has no support"),
     ("two supports", r"bar 0 .* has supports at both nodes \[0, 1\]"),
     ("free with supports", "formulation='free'"),

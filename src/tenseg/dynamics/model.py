@@ -937,6 +937,34 @@ def _with_statics_prestress(s: Structure, notes: list[str]) -> Structure:
     return s.with_force_density(result.force_density)
 
 
+def _class_k_message(s: Structure, per_node: np.ndarray) -> str:
+    """Why the rod model refuses a class-k structure (k > 1), naming where the bars meet.
+
+    The class-1 snelson-tower is suggested only for what it replaces: a 3-D
+    class-2 tower of stacked prisms, whose bars join end to end in chains of
+    equal length (no bar loops).
+    """
+    i = int(np.argmax(per_node))
+    k = int(per_node[i])
+    text = (f"the structure is class {k}: {k} bars meet at {s.topology.node_label(i)}, but the "
+            "rod model of Chapter 5 takes class-1 structures only (no two bars at a node)")
+    if s.dim == 3 and k == 2:
+        from scipy.sparse.csgraph import connected_components
+
+        used = np.unique(s.bars)
+        index = np.full(s.n_nodes, -1, dtype=np.intp)
+        index[used] = np.arange(used.size)
+        pairs = index[s.bars]
+        graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
+                              shape=(used.size, used.size))
+        count, labels = connected_components(graph, directed=False)
+        sizes = np.bincount(labels)
+        if s.n_bars == used.size - count and np.all(sizes == sizes[0]):  # equal chains
+            text += ("; for a tower of stacked prisms, simulate the class-1 snelson-tower "
+                     "instead (tenseg simulate snelson-tower)")
+    return text
+
+
 def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any = None,
               damping: float = 0.0, reference: Any = "center",
               defaults: str = "steel", prestress: str = "auto") -> RodModel:
@@ -1011,11 +1039,7 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     d, n, nb = s.dim, s.n_nodes, s.n_bars
     per_node = s.bars_per_node
     if s.class_k > 1:
-        i = int(np.flatnonzero(per_node > 1)[0])
-        raise StructureError(
-            f"{s.topology.node_label(i)} joins {int(per_node[i])} bars: the structure is class "
-            f"{s.class_k}, but the rod model of Chapter 5 is for class 1 (no two bars at a node; "
-            "for stacked prisms use the class-1 snelson-tower)")
+        raise StructureError(_class_k_message(s, per_node))
     grav = _gravity_vector(gravity, d)
     notes: list[str] = early_notes
     fixed = _fixed_directions(s)

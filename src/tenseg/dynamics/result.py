@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import FileFormatError, StructureError
+from ..errors import FileFormatError, MissingFileError, StructureError
 from ..io.atomic import atomic_write
 from ..results import Result
 
@@ -204,15 +204,16 @@ def load_simulation(path: str | Path) -> SimulationResult:
 
     Raises
     ------
-    FileNotFoundError
-        When ``path`` does not exist.
+    MissingFileError
+        When ``path`` does not exist (a ``FileFormatError`` that is also a
+        ``FileNotFoundError``).
     FileFormatError
         When the file is not a tenseg simulation (``.npz`` with the format
         tag), lacks a field, or holds arrays of inconsistent shapes.
     """
     target = Path(path)
     if not target.exists():
-        raise FileNotFoundError(f"no simulation file {target}")
+        raise MissingFileError(f"no simulation file {target}", path=str(target))
     try:
         with np.load(target, allow_pickle=False) as f:
             files = {k: f[k] for k in f.files}

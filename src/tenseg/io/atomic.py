@@ -44,6 +44,14 @@ def _error(user: str, exc: OSError, folder: str | None = None) -> OutputError:
     """An OutputError naming the user's path (never the temporary one) for ``exc``."""
     code = exc.errno
     if code == errno.ENOENT and folder is not None:
+        if os.path.isdir(folder):
+            # the folder is there but creating a file in it fails as if it were not: a
+            # virtual file system (/proc) answers so
+            why = exc.strerror or "No such file or directory"
+            return OutputError(f"cannot write {user}: the folder {folder} does not take new "
+                               f"files (creating one fails with {why!r}, as in a virtual file "
+                               "system such as /proc); choose another folder",
+                               path=user, errno=code)
         return OutputError(f"cannot write {user}: the folder {folder} does not exist; create it "
                            "first or choose another path", path=user, errno=code)
     if code in (errno.EACCES, errno.EPERM) and folder is not None:

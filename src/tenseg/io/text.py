@@ -150,7 +150,10 @@ def _parse_json(text: str, source: str | None) -> Any:
     try:
         return json.loads(text, object_pairs_hook=pairs, parse_int=parse_int)
     except json.JSONDecodeError as exc:
-        raise fail("", f"not valid JSON: {exc.msg} at line {exc.lineno}, "
+        # some of the json module's messages end in "at" ("Unterminated string starting at",
+        # "Invalid control character at"): one "at" before the position
+        what = exc.msg.removesuffix(" at")
+        raise fail("", f"not valid JSON: {what} at line {exc.lineno}, "
                        f"column {exc.colno}", source) from None
 
 
