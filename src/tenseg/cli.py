@@ -461,6 +461,10 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestres
     from .report import analyze as run
 
     try:
+        if report_path is not None:  # before the analysis, which can take a while
+            from ._optional import require
+
+            require("matplotlib", "plot", "tenseg analyze --report")
         structure, label = resolve_target(target, ctx.args)
         # a bar only where the analysis can take a while, and never in --json output
         quick = structure.n_members < PROGRESS_MEMBERS
@@ -585,9 +589,9 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool, color_by: s
         structure, label = resolve_target(target, ctx.args)
     except TensegError as exc:
         fail(exc)
-    import matplotlib
+    from ._optional import require
 
-    matplotlib.use("Agg")
+    require("matplotlib", "plot", "tenseg draw").use("Agg")
     import matplotlib.pyplot as plt
 
     from .plot import draw as draw_structure

@@ -15,6 +15,7 @@ __all__ = [
     "ConvergenceError",
     "FileFormatError",
     "InfeasibleError",
+    "MissingDependencyError",
     "MissingFileError",
     "OutputError",
     "SolverError",
@@ -62,6 +63,29 @@ class FileFormatError(TensegError, ValueError):
     """
 
     problems: tuple[tuple[str, str], ...] = ()
+
+
+class MissingDependencyError(TensegError, ImportError):
+    """An optional dependency (an extra of the package) is needed but cannot be imported.
+
+    Raised by :func:`tenseg._optional.require` when, for example, a figure is
+    asked for without matplotlib.  The message is one line naming what needs
+    the module and the command that installs it
+    (``tenseg draw needs matplotlib: pip install "tenseg[plot]"``).  Being an
+    ``ImportError`` too, ``except ImportError`` keeps catching it.
+
+    Attributes
+    ----------
+    name : str
+        The module to import (``ImportError.name``), e.g. ``"matplotlib"``.
+    extra : str
+        The extra that installs it, e.g. ``"plot"``.
+    """
+
+    def __init__(self, message: str = "", *, name: str = "", extra: str = "") -> None:
+        super().__init__(message)
+        self.name = name
+        self.extra = extra
 
 
 class MissingFileError(FileFormatError, FileNotFoundError):

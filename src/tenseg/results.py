@@ -226,8 +226,16 @@ class Result:
 
         Arguments are those of the plotting function for this class (see
         :mod:`tenseg.plot`); matplotlib is imported only now.
+
+        Raises
+        ------
+        MissingDependencyError
+            matplotlib is not installed (the ``plot`` extra).
         """
+        from ._optional import require
         from .plot import plot_result
+
+        require("matplotlib", "plot", f"{type(self).__name__}.plot()")
 
         return plot_result(self, *args, **kwargs)
 

@@ -33,7 +33,10 @@ _LEGEND_MAX = 12
 def _axes(ax: Any) -> Any:
     if ax is not None:
         return ax
-    import matplotlib.pyplot as plt
+    from .._optional import require
+
+    # lazily: tenseg itself never needs matplotlib
+    plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
     _, ax = plt.subplots(figsize=(6.4, 4.2))
     return ax

@@ -71,8 +71,15 @@ def use_headless_backend() -> str:
     -------
     str
         The name of the backend in use afterwards.
+
+    Raises
+    ------
+    MissingDependencyError
+        matplotlib is not installed (the ``plot`` extra).
     """
-    import matplotlib
+    from .._optional import require
+
+    matplotlib = require("matplotlib", "plot", "tenseg.plot")
 
     try:
         # matplotlib >= 3.10: None while the backend is still to be auto-selected
@@ -375,6 +382,9 @@ def plot_mass_ratio_curves(
         If a curve is not one of the forms above, or a per-curve option does not
         have one entry per curve.
     """
+    from .._optional import require
+
+    require("matplotlib", "plot", "tenseg.plot")
     from matplotlib.lines import Line2D
     from matplotlib.ticker import MaxNLocator
 
@@ -409,7 +419,9 @@ def plot_mass_ratio_curves(
 
     fresh = ax is None
     if fresh:
-        import matplotlib.pyplot as plt
+        from .._optional import require
+
+        plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
         _, ax = plt.subplots(figsize=figsize)
     for j, (n, mu, opt_n, opt_mu) in enumerate(data):
@@ -649,7 +661,9 @@ def plot_curves_over(
 
     fresh = ax is None
     if fresh:
-        import matplotlib.pyplot as plt
+        from .._optional import require
+
+        plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
         _, ax = plt.subplots(figsize=figsize)
     if shade is not None:

@@ -109,7 +109,9 @@ def draw_modes(structure: Structure, vectors: Sequence[Any], titles: Sequence[st
     -------
     matplotlib Figure
     """
-    import matplotlib.pyplot as plt
+    from .._optional import require
+
+    plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
     k = len(vectors)
     if k == 0:

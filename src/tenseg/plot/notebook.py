@@ -5,7 +5,8 @@ the result's text summary or its scalar fields for a result) followed by the
 picture as an inline base64 PNG.  Pictures are drawn on a bare
 :class:`matplotlib.figure.Figure` with the Agg canvas: pyplot never sees the
 figure, so no figure is left open and no inline backend shows it twice.
-Without matplotlib the views are the table alone; every text is escaped.
+Without matplotlib the views are the table alone, with a line naming the
+extra to install in place of the picture; every text is escaped.
 """
 
 from __future__ import annotations
@@ -19,18 +20,24 @@ from typing import Any
 
 import numpy as np
 
+from .._optional import available, install_hint
+
 __all__ = ["result_html", "result_png", "structure_html", "structure_png"]
 
 _DPI = 72
 _SIZE = (4.8, 4.0)
 
 
+#: What the views show in place of the picture without matplotlib.
+NO_PICTURE = f"The picture needs matplotlib: {install_hint('plot')}"
+
+
 def _matplotlib() -> bool:
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:  # the table alone
-        return False
-    return True
+    return available("matplotlib")  # without it: the table alone
+
+
+def _no_picture() -> str:
+    return "" if _matplotlib() else f"<p><i>{html.escape(NO_PICTURE)}</i></p>"
 
 
 def _figure() -> Any:
@@ -105,7 +112,8 @@ def structure_png(structure: Any) -> bytes | None:
 def structure_html(structure: Any) -> str:
     """A summary table of the structure and its picture (inline PNG)."""
     table = _table("Structure", _structure_rows(structure))
-    return _view(table, _img(structure_png(structure), repr(structure)))
+    png = structure_png(structure)
+    return _view(table, _img(png, repr(structure)) if png is not None else _no_picture())
 
 
 # ------------------------------------------------------------------ results
@@ -171,4 +179,11 @@ def result_html(result: Any) -> str:
         extra = f"<pre>{html.escape(text)}</pre>"
     else:
         table, extra = _table(name, _result_rows(result)), ""
-    return _view(table, _img(result_png(result), f"{name} figure"), extra)
+    png = result_png(result)
+    if png is not None:
+        picture = _img(png, f"{name} figure")
+    else:
+        from .results import has_plot
+
+        picture = _no_picture() if has_plot(result) else ""
+    return _view(table, picture, extra)

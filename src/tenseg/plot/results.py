@@ -99,7 +99,10 @@ __all__ = [
 def _axes(ax: Any) -> Any:
     if ax is not None:
         return ax
-    import matplotlib.pyplot as plt  # lazily: tenseg itself never needs matplotlib
+    from .._optional import require
+
+    # lazily: tenseg itself never needs matplotlib
+    plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
     _, ax = plt.subplots(figsize=(6.4, 4.2))
     return ax

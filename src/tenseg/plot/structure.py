@@ -45,9 +45,9 @@ _LOAD_FRACTION = 0.2
 
 def _pyplot() -> Any:
     # Imported here so that tenseg itself never needs matplotlib.
-    import matplotlib.pyplot as plt
+    from .._optional import require
 
-    return plt
+    return require("matplotlib.pyplot", "plot", "tenseg.plot")
 
 
 def _segments(nodes: np.ndarray, pairs: np.ndarray) -> np.ndarray:

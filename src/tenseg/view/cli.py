@@ -63,14 +63,21 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
 
     Raises
     ------
+    MissingDependencyError
+        plotly is not installed (the ``view`` extra).
     StructureError
         A bad option or target; a simulation of a structure the rod model cannot take.
+    FileFormatError
+        ``--simulation`` names a missing file or one that is not a saved run.
     OutputError
         The output cannot be written.
     """
+    from .._optional import require
     from ..cli import resolve_target
     from .interactive import write_view
 
+    # before a simulation that can take a while
+    require("plotly.graph_objects", "view", "tenseg view")
     if color_by not in COLOR_CHOICES:
         raise StructureError(f"--color-by must be one of {', '.join(COLOR_CHOICES)}; "
                              f"got {color_by!r}")

@@ -37,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import StructureError, TensegError
+from ..errors import StructureError
 from ..results import format_number
 from ..structure import Structure
 from ..validation import check_member_values
@@ -76,12 +76,9 @@ TENSION_SCALE = [[0.0, "#b8c9e6"], [1.0, "#08306b"]]
 
 
 def _plotly() -> Any:
-    try:
-        import plotly.graph_objects as go
-    except ImportError:
-        raise TensegError("the interactive view needs plotly, which is not installed: "
-                          "pip install tenseg[view]") from None
-    return go
+    from .._optional import require
+
+    return require("plotly.graph_objects", "view", "the interactive view")
 
 
 # --------------------------------------------------------------------------- data
@@ -421,8 +418,8 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
     ------
     StructureError
         A bad option, or modes or a simulation of another structure.
-    TensegError
-        plotly is not installed.
+    MissingDependencyError
+        plotly is not installed (a :class:`~tenseg.errors.TensegError`).
     """
     go = _plotly()
     if not isinstance(structure, Structure):

@@ -168,8 +168,10 @@ def _png(fig: Any) -> str:
 
 
 def _figure(draw: Any, dim: int) -> str:
+    from .._optional import require
     from ..plot.figures import use_headless_backend
 
+    require("matplotlib", "plot", "the report page")  # its pictures, the printed one included
     use_headless_backend()
     import matplotlib.pyplot as plt
 
