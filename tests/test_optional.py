@@ -113,6 +113,27 @@ METHODS = [
     ("import tenseg.plot\n"
      "tenseg.plot.render_figure(lambda: None, 'f.png')",
      f"tenseg.plot needs matplotlib: {PLOT}"),
+    # the functions of tenseg.plot called directly, each of the modules that makes a figure
+    ("from tenseg.topologies import planar_cross\n"
+     "from tenseg.statics import modes\n"
+     "from tenseg.plot import plot_modes\n"
+     "plot_modes(modes(planar_cross().with_stiffness(bars=5.0, strings=2.0)))",
+     f"tenseg.plot needs matplotlib: {PLOT}"),
+    ("from tenseg.topologies import class1_prism\n"
+     "from tenseg.dynamics import RK4, rod_model, simulate\n"
+     "from tenseg.plot.dynamics import plot_simulation\n"
+     "m = rod_model(class1_prism())\n"
+     "plot_simulation(simulate(m, (0.0, 1e-3), m.initial_state(), integrator=RK4(1e-3)))",
+     f"tenseg.plot needs matplotlib: {PLOT}"),
+    ("import numpy as np\n"
+     "from tenseg.topologies import planar_cross\n"
+     "from tenseg.plot import draw_modes\n"
+     "s = planar_cross()\n"
+     "draw_modes(s, [np.ones_like(s.nodes)])",
+     f"tenseg.plot needs matplotlib: {PLOT}"),
+    ("from tenseg.plot import plot_curves_over\n"
+     "plot_curves_over(None, [1.0, 2.0], [[1.0, 2.0]], labels=['a'])",
+     f"tenseg.plot needs matplotlib: {PLOT}"),
     ("from tenseg.report import analyze\n"
      "from tenseg.topologies import regular_prism\n"
      "from tenseg.view.page import write_report\n"
