@@ -38,9 +38,9 @@ from typing import TYPE_CHECKING, Any, ClassVar, NoReturn
 import click
 
 from .errors import TensegError
-from .structure import Structure
 
 if TYPE_CHECKING:
+    from .structure import Structure
     from .topologies.registry import Registry
 
 __all__ = ["fail", "generator_help_epilog", "main", "parse_generator_args", "parse_number",
@@ -274,6 +274,32 @@ class _Commands(click.Group):
             command: click.Command = getattr(importlib.import_module(module), name)
             return command
         return super().get_command(ctx, cmd_name)
+
+    #: The first paragraph of each lazy command's help, for the list of ``tenseg --help``,
+    #: which so imports none of them (their modules load NumPy).  tests/test_startup.py
+    #: checks that it is the commands' own.
+    LAZY_HELP: ClassVar[dict[str, str]] = {
+        "simulate": "Simulate the motion of TARGET (a file or a built-in name): Chapter 5 "
+                    "dynamics.",
+        "view": "Write an interactive 3-D view of TARGET (a file or a built-in name) as one "
+                "HTML file.",
+        "export": "Export TARGET (a file or a built-in name) as CSV tables, VTK PolyData or "
+                  "MuJoCo MJCF."}
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        """click's list of the commands, with the lazy ones' help from :attr:`LAZY_HELP`."""
+        commands = []
+        for name in self.list_commands(ctx):
+            help_text = self.LAZY_HELP.get(name)
+            command = (click.Command(name, help=help_text) if help_text is not None
+                       else self.get_command(ctx, name))
+            if command is not None and not command.hidden:
+                commands.append((name, command))
+        if commands:
+            limit = formatter.width - 6 - max(len(name) for name, _ in commands)
+            with formatter.section("Commands"):
+                formatter.write_dl([(name, command.get_short_help_str(limit))
+                                    for name, command in commands])
 
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         try:

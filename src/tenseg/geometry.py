@@ -34,9 +34,6 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from .results import Result
 from .structure import Structure, as_structure
@@ -147,6 +144,10 @@ def segment_distances(P0: np.ndarray, P1: np.ndarray, Q0: np.ndarray, Q1: np.nda
 
 
 def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
+    import scipy.sparse as sp  # here: importing the module needs no SciPy
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
+
     n = structure.n_nodes
     if n < 2:
         return []
@@ -185,6 +186,9 @@ def _isolated(structure: Structure) -> list[GeometryWarning]:
 
 
 def _parts(structure: Structure) -> list[GeometryWarning]:
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
     n = structure.n_nodes
     mem = structure.members
     lonely = isolated_nodes(structure)
@@ -217,6 +221,8 @@ def _parts(structure: Structure) -> list[GeometryWarning]:
 
 
 def _intersecting_bars(structure: Structure, size: float) -> list[GeometryWarning]:
+    from scipy.spatial import cKDTree
+
     nb = structure.n_bars
     if structure.dim != 3 or nb < 2:
         return []

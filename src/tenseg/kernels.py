@@ -19,9 +19,12 @@ loads :math:`\mathbf W` is :math:`\mathbf F + \mathbf W = \mathbf 0`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp  # imported by the functions that build sparse matrices
 
 __all__ = [
     "StiffnessPattern",
@@ -98,6 +101,8 @@ def equilibrium_columns(vectors: np.ndarray, members: np.ndarray, n: int) -> sp.
     (Sec. 2.6.1); with unit vectors it is the normalised matrix, which is
     also the transposed Jacobian of the member lengths (:func:`length_gradient`).
     """
+    import scipy.sparse as sp
+
     d, m = vectors.shape
     if m == 0:
         return sp.csr_matrix((d * n, 0))
@@ -229,6 +234,8 @@ def stiffness_pattern(members: np.ndarray, n: int, d: int,
 
 def assemble_blocks(pattern: StiffnessPattern, L: np.ndarray) -> sp.csr_matrix:
     """Assemble member blocks ``L`` (m, d, d) on a :func:`stiffness_pattern`."""
+    import scipy.sparse as sp
+
     # Member blocks in the order (i, i), (j, j), (i, j), (j, i) with signs +, +, -, -.
     vals = np.concatenate([L[:, None], L[:, None], -L[:, None], -L[:, None]], axis=1).ravel()
     if pattern.keep is not None:

@@ -37,11 +37,11 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import sys
 from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
-import scipy.sparse as sp
 
 __all__ = ["NULL_REASONS_KEY", "Null", "Result", "finite_or_null", "format_number", "strict_data"]
 
@@ -117,7 +117,15 @@ def _array(a: np.ndarray, path: str, reasons: dict[str, str]) -> Any:
     return out.tolist()
 
 
+def _is_sparse(value: Any) -> bool:
+    """A SciPy sparse matrix or array (there is none before scipy.sparse is imported)."""
+    sparse = sys.modules.get("scipy.sparse")
+    return sparse is not None and bool(sparse.issparse(value))
+
+
 def _sparse(a: Any, path: str, reasons: dict[str, str]) -> dict[str, Any]:
+    import scipy.sparse as sp
+
     coo = sp.coo_matrix(a)
     return {"shape": [int(s) for s in coo.shape], "row": coo.row.tolist(),
             "col": coo.col.tolist(), "data": _array(coo.data, _join(path, "data"), reasons)}
@@ -137,7 +145,7 @@ def _convert(value: Any, path: str, reasons: dict[str, str]) -> Any:
         return _float(float(value), path, reasons)
     if isinstance(value, np.ndarray):
         return _array(value, path, reasons)
-    if sp.issparse(value):
+    if _is_sparse(value):
         return _sparse(value, path, reasons)
     if isinstance(value, Result):
         return _convert(value._export(), path, reasons)

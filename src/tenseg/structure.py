@@ -42,7 +42,6 @@ from functools import cached_property
 from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
-import scipy.sparse as sp
 from numpy.typing import ArrayLike
 
 from .elastic import MemberProperties, resolve_members
@@ -59,6 +58,9 @@ from .validation import (
     check_member_values,
     check_prestress_level,
 )
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp  # the connectivity matrices; imported where they are built
 
 __all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 

@@ -22,13 +22,15 @@ Sign convention::
 from __future__ import annotations
 
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import scipy.sparse as sp
 
 from .errors import StructureError
 from .supports import Roller, split_supports
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 __all__ = ["Topology", "index_pairs"]
 
@@ -268,6 +270,8 @@ class Topology:
         return _frozen(mask)
 
     def _connectivity(self, pairs: np.ndarray) -> sp.csr_matrix:
+        import scipy.sparse as sp  # here: building a structure needs no SciPy
+
         m = len(pairs)
         rows = np.repeat(np.arange(m), 2)
         data = np.tile([-1.0, 1.0], m)
@@ -367,6 +371,8 @@ class Topology:
         Column order: node-major; for a node with axis supports its free axes
         in order x, y, z; for a roller node the directions of its plane or line.
         """
+        import scipy.sparse as sp
+
         d, n = self.dim, self.n_nodes
         axis = self._axis_free
         rows = [axis]
@@ -415,6 +421,8 @@ class Topology:
 
     def restrict_rows(self, A: sp.spmatrix) -> sp.csr_matrix:
         """Rows of a full ``(d n, .)`` sparse matrix on the free coordinates, T^T A."""
+        import scipy.sparse as sp
+
         if not self.rollers:
             if self.supports.any():
                 return sp.csr_matrix(A)[self._axis_free]
@@ -423,6 +431,8 @@ class Topology:
 
     def restrict_matrix(self, K: sp.spmatrix) -> sp.csr_matrix:
         """A full ``(d n, d n)`` matrix on the free coordinates, T^T K T."""
+        import scipy.sparse as sp
+
         if not self.rollers:
             if self.supports.any():
                 f = self._axis_free

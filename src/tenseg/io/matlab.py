@@ -61,7 +61,6 @@ from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
-import scipy.sparse as sp
 
 from ..errors import FileFormatError, StructureError
 from ..structure import Structure
@@ -84,6 +83,8 @@ _MAX_DENSE = 1 << 27
 
 def _array(d: Mapping[str, Any], name: str, problems: Problems) -> np.ndarray | None:
     """A variable as a finite float array (None when absent or unusable)."""
+    import scipy.sparse as sp  # here: writing a structure file needs no SciPy
+
     value = d.get(name)
     if value is None:
         return None
@@ -143,6 +144,8 @@ def _nodes(d: Mapping[str, Any], problems: Problems) -> np.ndarray | None:
 
 def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndarray | None:
     """Index pairs (0-based) from a connectivity matrix, checking every row."""
+    import scipy.sparse as sp
+
     if _complex(C):
         problems.add(name, "has complex values; a connectivity matrix holds -1, 0 and 1")
         return None
@@ -190,6 +193,8 @@ def _pairs_from_matrix(C: Any, name: str, n: int, problems: Problems) -> np.ndar
 
 def _complex(value: Any) -> bool:
     """A complex array or sparse matrix (as scipy reads MATLAB's complex variables)."""
+    import scipy.sparse as sp
+
     data = value.data if sp.issparse(value) else value
     return isinstance(data, np.ndarray) and np.iscomplexobj(data)
 
@@ -404,6 +409,8 @@ def to_matlab_dict(structure: Structure, *, connectivity: str = "matrix",
     def out(a: Any, integral: bool = False) -> Any:
         if not dense:
             return a
+        import scipy.sparse as sp
+
         a = a.toarray() if sp.issparse(a) else np.asarray(a)
         # Integral entries (connectivity, indices, flags) are written as integers.
         return a.astype(int).tolist() if integral else a.tolist()

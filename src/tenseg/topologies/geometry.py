@@ -16,8 +16,6 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 
 from ..errors import StructureError
 from ..structure import Structure
@@ -92,7 +90,9 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     if not (np.isfinite(tol) and tol >= 0):
         raise StructureError(f"tol must be a non-negative distance; got {tol}")
     n = s.n_nodes
-    from scipy.spatial import cKDTree  # lazily: `import tenseg` stays fast
+    import scipy.sparse as sp  # lazily: `import tenseg.topologies` stays fast
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
 
     pairs = cKDTree(s.nodes.T).query_pairs(tol, output_type="ndarray")
     graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
