@@ -709,18 +709,25 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
             check_structure_suffix(output)
         if output is not None and "build" in allowed:
             given["build"] = True
-        result = run(family, **given)
-        check = None
-        if verify:
-            from .design.verification import check_options, verify_design
+        # a bar over the stages (building and solving a large design takes seconds)
+        stages = ["build", "solve", "size"]
+        stages += [f"verify: {name}" for name in ("build", "solve", "size", "compare")
+                   ] if verify else []
+        with progress_stages(f"design {family}", stages,
+                             enabled=False if as_json else None) as stage:
+            result = run(family, progress=stage, **given)
+            check = None
+            if verify:
+                from .design.verification import check_options, verify_design
 
-            accepted = check_options(family)
-            chosen = {k: v for k, v in given.items() if k in accepted}
-            # check the design that was printed: its complexity when the user gave none
-            key = "rings" if family == "plate" else "n"
-            if key in accepted and key not in chosen and result.n is not None:
-                chosen[key] = result.n
-            check = verify_design(family, **chosen)
+                accepted = check_options(family)
+                chosen = {k: v for k, v in given.items() if k in accepted}
+                # check the design that was printed: its complexity when the user gave none
+                key = "rings" if family == "plate" else "n"
+                if key in accepted and key not in chosen and result.n is not None:
+                    chosen[key] = result.n
+                check = verify_design(family, progress=lambda name: stage(f"verify: {name}"),
+                                      **chosen)
         if output is not None:
             if result.structure is None:
                 raise StructureError(f"design {family}: the structure at n = {result.n} was not "

@@ -12,6 +12,7 @@ import inspect
 from collections.abc import Callable
 from typing import Any
 
+from .._progress import reporting, stage
 from ..errors import StructureError
 from .result import DesignResult
 
@@ -52,8 +53,14 @@ def family_options(family: str) -> list[str]:
             if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
 
 
-def design(family: str, **options: Any) -> DesignResult:
+def design(family: str, *, progress: Callable[[str], None] | None = None,
+           **options: Any) -> DesignResult:
     """Run the design of ``family`` with keyword options; unknown options are named.
+
+    ``progress``, when given, is called with the name of each stage as it
+    starts: ``"build"`` (the closed forms and, where it is built, the
+    structure), then for a built structure ``"solve"`` (each load case) and
+    ``"size"`` (the command line shows them as a progress bar).
 
     Examples
     --------
@@ -68,7 +75,9 @@ def design(family: str, **options: Any) -> DesignResult:
         raise StructureError(
             f"design {family} has no option {', '.join('--' + _cli(k) for k in unknown)}; its "
             f"options: {', '.join('--' + _cli(k) for k in allowed)}")
-    return func(**options)
+    with reporting(progress):
+        stage("build")
+        return func(**options)
 
 
 def _cli(name: str) -> str:

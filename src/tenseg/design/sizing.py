@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from .._progress import stage
 from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..results import Result
@@ -314,6 +315,7 @@ def size_members(structure: Structure, material: Material = STEEL, *,
     >>> round(r.bar_mass / STEEL.c_bar, 6)              # (1/2)(tan^(5/2) a + 1)
     0.515625
     """
+    stage("size")  # for the progress bar of tenseg design
     as_structure(structure)
     bar_mat = _material("material", material)
     str_mat = bar_mat if strings is None else _material("strings", strings)

@@ -16,6 +16,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from .._progress import reporting, stage
 from ..errors import StructureError
 from ..results import Result
 
@@ -73,6 +74,7 @@ class DesignCheck(Result):
                 rtol: float = 1e-9, note: str = "", quantity: str = "mass (kg)"
                 ) -> DesignCheck:
         """Build the check from the two numbers."""
+        stage("compare")
         cf, nu = float(closed_form), float(numerical)
         if not (math.isfinite(cf) and math.isfinite(nu)) or cf == 0:
             raise StructureError(f"{family}: cannot compare closed form {cf!r} with numerical "
@@ -126,8 +128,13 @@ def _load_family(name: str) -> None:
         importlib.import_module(f"{__package__}.{module}")
 
 
-def verify_design(name: str, **parameters: Any) -> DesignCheck:
+def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
+                  **parameters: Any) -> DesignCheck:
     """Run the cross-validation of family ``name`` with the given design parameters.
+
+    ``progress``, when given, is called with the name of each stage as it
+    starts: ``"build"``, ``"solve"`` (each load case), ``"size"`` and
+    ``"compare"`` (the command line shows them as a progress bar).
 
     Raises
     ------
@@ -140,7 +147,9 @@ def verify_design(name: str, **parameters: Any) -> DesignCheck:
     except KeyError:
         raise StructureError(f"no design check {name!r}; known: "
                              f"{', '.join(sorted(CHECKS))}") from None
-    return check(**parameters)
+    with reporting(progress):
+        stage("build")
+        return check(**parameters)
 
 
 def check_options(name: str) -> list[str]:

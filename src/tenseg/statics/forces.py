@@ -29,6 +29,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from .._progress import stage
 from ..errors import StaticsError, StructureError
 from ..results import Result
 from ..structure import Structure, as_structure
@@ -216,6 +217,7 @@ def solve_member_forces(structure: Structure, *, loads: Any = None, given: Any =
     >>> [round(float(x), 12) for x in r.force[2:4]]
     [-2.0, -2.0]
     """
+    stage("solve")  # for the progress bar of tenseg design
     as_structure(structure)
     rtol = check_rtol(rtol)
     if isinstance(loads, int | float) and not isinstance(loads, bool) and loads == 0:
