@@ -205,6 +205,26 @@ def test_thin_rod_inertia_and_string_data():
     assert {str(t.get("springlength")).split()[0] for t in tendons} == {"0"}  # the dead band
 
 
+def _hex_rgb(color: str) -> np.ndarray:
+    return np.array([int(color[k:k + 2], 16) / 255 for k in (1, 3, 5)])
+
+
+def test_members_have_the_colours_of_draw_and_view():
+    from tenseg.plot import structure as drawing
+    from tenseg.view import interactive as view
+
+    root = ET.fromstring(to_mjcf(_soft(regular_prism(3))))
+    rods = {str(g.get("rgba")) for g in root.iter("geom") if g.get("type") == "capsule"}
+    tendons = {str(s.get("rgba")) for s in root.iter("spatial")}
+    assert len(rods) == len(tendons) == 1
+    rod, tendon = (np.array(x.pop().split(), dtype=float) for x in (rods, tendons))
+    # bars dark red, strings blue, as draw and view show them (3 digits in the file)
+    for module in (drawing, view):
+        np.testing.assert_allclose(rod[:3], _hex_rgb(module.BAR_COLOR), atol=5e-4)
+        np.testing.assert_allclose(tendon[:3], _hex_rgb(module.STRING_COLOR), atol=5e-4)
+    assert rod[0] > rod[2] and tendon[2] > tendon[0] and rod[3] == tendon[3] == 1.0
+
+
 def test_given_rest_lengths_are_kept():
     # a slack string keeps its rest length (no force density tells it)
     s = _soft(regular_prism(3))

@@ -55,7 +55,8 @@ The model has no gravity unless asked (``gravity=True`` is 9.80665 m/s^2 along
 controls ``l0``: MuJoCo resets controls to zero, so start from
 ``mujoco.mj_resetDataKeyframe(model, data, model.key("equilibrium").id)``).
 Rods do not collide with each other; they collide with geoms of MuJoCo's
-default contact type that a user adds (a floor).
+default contact type that a user adds (a floor).  Rods are dark red and
+tendons blue, the colours of :func:`tenseg.plot.draw` and ``tenseg view``.
 """
 
 from __future__ import annotations
@@ -68,6 +69,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from .._colors import BAR_COLOR, STRING_COLOR, rgba_text
 from ..errors import StructureError
 from ..io.problems import counted
 from ..structure import Structure, as_structure
@@ -84,6 +86,9 @@ INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
 #: Steps per period of the fastest string-rod oscillation in the automatic time step.
 _STEPS_PER_PERIOD = 40.0
 _MAX_TIMESTEP = 1e-3
+# the member colours of draw and view
+_BAR_RGBA = rgba_text(BAR_COLOR)
+_STRING_RGBA = rgba_text(STRING_COLOR)
 
 
 def _f(x: Any) -> str:
@@ -415,7 +420,7 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         for j, (a, b) in enumerate(s.strings.tolist()):
             law = ("" if actuated else
                    f' stiffness="{_f(kappa[j])}" damping="{_f(c[j])}" springlength="0 {_f(l0[j])}"')
-            out += [f'    <spatial name="s{j}"{law} width="{_f(width)}" rgba="0.8 0.2 0.2 1">',
+            out += [f'    <spatial name="s{j}"{law} width="{_f(width)}" rgba="{_STRING_RGBA}">',
                     f'      <site site="n{a}"/>', f'      <site site="n{b}"/>', "    </spatial>"]
         out.append("  </tendon>")
     loaded = _loaded_nodes(s, ~full)
@@ -479,7 +484,7 @@ def _rod_body(r: int, ends: np.ndarray, owner: np.ndarray, fixed: dict[int, np.n
     lines = [f'    <body name="b{r}" pos="{_f(centre)}">', *joints,
              f'      <inertial pos="0 0 0" mass="{_f(mass)}" fullinertia="{_f(fi)}"/>',
              f'      <geom type="capsule" size="{_f(radius)}" fromto="{_f(-0.5 * length * u)} '
-             f'{_f(0.5 * length * u)}" contype="2" conaffinity="1" rgba="0.3 0.4 0.8 1"/>']
+             f'{_f(0.5 * length * u)}" contype="2" conaffinity="1" rgba="{_BAR_RGBA}"/>']
     for e in (i, j):
         pos = _f(P[:, e] - centre)
         if owner[e] == r:

@@ -37,6 +37,7 @@ from typing import Any
 
 import numpy as np
 
+from .._colors import BAR_COLOR, STRING_COLOR, SUPPORT_COLOR
 from ..errors import StructureError
 from ..results import format_number
 from ..structure import Structure
@@ -64,9 +65,6 @@ MODE_PERIODS = 3
 #: (the same as :func:`tenseg.plot.draw_displacement`).
 MODE_AMPLITUDE = 0.15
 
-BAR_COLOR = "#8b1a1a"
-STRING_COLOR = "#1f5fbf"
-SUPPORT_COLOR = "#1a8f3a"
 BAR_WIDTH = 10
 STRING_WIDTH = 3
 # Compression (negative) red, tension (positive) blue: the colours of bars and strings
