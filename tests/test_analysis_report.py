@@ -119,7 +119,9 @@ def test_stiffness_option_fills_the_members_without_one(runner):
         with pytest.raises(StructureError, match="stiffness must be a positive number"):
             analyze(regular_prism(), stiffness=bad)
     res = runner.invoke(main, ["analyze", "prism", "--stiffness", "abc"])
-    assert res.exit_code == 2 and "--stiffness must be a positive number of N/m" in res.output
+    assert res.exit_code == 2 and "--stiffness expects a number; got 'abc'" in res.output
+    res = runner.invoke(main, ["analyze", "prism", "--stiffness", "-1"])
+    assert res.exit_code == 2 and "--stiffness must be a positive finite number" in res.output
     # the Example 2.11 identity: the cross's lowest elastic eigenvalue is 2 (kappa_S - gamma)
     out = json.loads(runner.invoke(main, ["analyze", "cross", "--stiffness", "7",
                                           "--json"]).output)

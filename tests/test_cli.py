@@ -9,6 +9,7 @@ from click.testing import CliRunner
 from tenseg.cli import main, parse_generator_args
 from tenseg.errors import StructureError
 from tenseg.io import load
+from tenseg.materials import STEEL
 
 REQUIRED = {"dim", "nodes", "bars", "strings", "class_k", "rank", "self_stress_count",
             "mechanism_count", "rigid_mode_count", "internal_mechanism_count",
@@ -33,13 +34,27 @@ def test_analyze_builtin_json(runner):
     assert (out["rank"], out["self_stress_count"], out["mechanism_count"],
             out["rigid_mode_count"]) == (5, 1, 3, 3)
     assert out["prestress_feasible"] is True
-    # the generator's own self-stress, exactly as given (gamma = 1, lambda = 1): no rescaling
+    assert (out["prestress_used"], out["sign_status"]) == ("given", "strict")
+    # the member model of every command (issue 16): steel, bars of 10 mm, strings of 1 mm,
+    # the generator's self-stress (gamma = 1, lambda = 1) scaled so that the most stressed
+    # string is at 30 % of yield; kappa = E A / l0 from the material, said so
+    fd = np.array(out["force_density"])
+    np.testing.assert_allclose(fd / fd[2], [-1, -1, 1, 1, 1, 1], rtol=1e-12)
+    lengths = np.array(out["member_lengths"])
+    area = np.pi * np.array([0.01, 0.01, 0.001, 0.001, 0.001, 0.001]) ** 2
+    stress = fd * lengths / area
+    assert stress[2:].max() == pytest.approx(0.3 * STEEL.yield_strength, rel=1e-12)
+    assert "scaled by" in out["force_density_source"]
+    E = STEEL.youngs_modulus
+    np.testing.assert_allclose(out["stiffness"], E * area / lengths + fd, rtol=1e-12)
+    assert out["stiffness_used"] == "materials"
+    assert any(n.startswith("6 members without a material: steel") for n in out["assumed"])
+    assert out["stable"] is True and out["warnings"] == [] and out["load_case"] == "none"
+    # --prestress-level given: the generator's own numbers, exactly as given
+    out = json.loads(runner.invoke(main, ["analyze", "cross", "--json", "--prestress-level",
+                                          "given"]).output)
     np.testing.assert_array_equal(out["force_density"], [-1, -1, 1, 1, 1, 1])
     assert out["force_density_source"] == "as given in the structure"
-    assert (out["prestress_used"], out["sign_status"]) == ("given", "strict")
-    # no stiffness given: kappa = 10 max|sigma| for every member, said so
-    assert out["stiffness"] == [10.0] * 6 and out["stiffness_used"] == "default"
-    assert out["stable"] is True and out["warnings"] == [] and out["load_case"] == "none"
 
 
 def test_analyze_computes_prestress_when_none_given(runner, tmp_path):
@@ -55,12 +70,15 @@ def test_analyze_computes_prestress_when_none_given(runner, tmp_path):
     np.testing.assert_allclose(fd / fd[2], [-1, -1, 1, 1, 1, 1], rtol=1e-9)
     assert out["prestress_used"] == "lp" and "prestress LP" in out["force_density_source"]
     gamma = fd[2]
-    # kappa = 10 max|sigma| = 10 gamma; Example 2.11: min 2 (kappa_S - gamma) = 18 gamma
-    assert out["stiffness_used"] == "default"
-    assert out["lowest_elastic_eigenvalues"][0] == pytest.approx(18 * gamma, rel=1e-9)
-    # with --stiffness 5: 2 (5 - gamma)
+    # the member model scales the LP's pattern: the strings (all alike) at 30 % of yield
+    area = np.pi * 0.001 ** 2
+    assert gamma * np.sqrt(2) / area == pytest.approx(0.3 * STEEL.yield_strength, rel=1e-9)
+    assert out["stiffness_used"] == "materials"
+    # with --stiffness 5 the level is not scaled (the stiffness fixes it): the LP's pattern,
+    # and Example 2.11's lowest elastic eigenvalue 2 (kappa_S - gamma)
     out = json.loads(runner.invoke(main, ["analyze", str(path), "--json", "--stiffness",
                                           "5"]).output)
+    gamma = np.array(out["force_density"])[2]
     assert out["stiffness"] == [5.0] * 6 and out["stiffness_used"] == "option"
     assert out["lowest_elastic_eigenvalues"][0] == pytest.approx(2 * (5 - gamma), rel=1e-9)
     text = runner.invoke(main, ["analyze", str(path)]).output
@@ -318,3 +336,36 @@ def test_usage_errors_are_one_line(runner, args):
     res = runner.invoke(main, args)
     assert res.exit_code == 2
     assert res.output.startswith("error: ") and res.output.count("\n") == 1, res.output
+
+
+def test_design_help_names_every_family(runner):
+    """Issue 16: `tenseg design --help` omitted michell; it names every family there is."""
+    from tenseg.design.families import FAMILIES
+
+    text = " ".join(runner.invoke(main, ["design", "--help"]).output.split())
+    for family in FAMILIES:
+        assert family in text, family
+
+
+def test_the_package_description_claims_only_what_is_there():
+    """Issue 16: the description said "control", which Chapter 6 brings later."""
+    from importlib.metadata import metadata
+
+    assert "control" not in metadata("tenseg")["Summary"].lower()
+
+
+def test_a_file_named_like_a_builtin_is_not_silently_preferred(runner, tmp_path, monkeypatch):
+    """Issue 16: after `tenseg draw prism -o prism`, `tenseg analyze prism` read the PNG."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "prism").write_bytes(b"\x89PNG not a structure")
+    res = runner.invoke(main, ["analyze", "prism"])
+    assert res.exit_code == 2
+    assert res.output.strip() == ("error: 'prism' is both a file here and a built-in "
+                                  "structure: write ./prism for the file or builtin:prism for "
+                                  "the built-in")
+    res = runner.invoke(main, ["analyze", "builtin:prism", "--json"])
+    assert res.exit_code == 0 and json.loads(res.output)["nodes"] == 6
+    res = runner.invoke(main, ["analyze", "./prism"])
+    assert res.exit_code == 2 and "./prism" in res.output and "built-in" not in res.output
+    res = runner.invoke(main, ["analyze", "builtin:nothing"])
+    assert res.exit_code == 2 and "no built-in structure 'nothing'" in res.output

@@ -12,7 +12,14 @@ from click.testing import CliRunner
 import tenseg
 from tenseg.cli import main
 from tenseg.export import to_csv, to_mjcf, to_vtk
+from tenseg.member_model import DEFAULT_MEMBERS, MemberModel
 from tenseg.topologies import regular_prism
+
+
+def members_of(s, **options):
+    """The structure as every command completes it: the member model (issue 16)."""
+    model = MemberModel(**options) if options else DEFAULT_MEMBERS
+    return model.apply(s).structure
 
 
 def invoke(*args: str):
@@ -40,7 +47,8 @@ def test_csv_writes_both_tables(tmp_path, prism_file):
     members, nodes = tmp_path / "out.members.csv", tmp_path / "out.nodes.csv"
     assert f"wrote {members} and {nodes}" in res.stderr
     s = tenseg.load(prism_file)
-    assert members.read_text() == to_csv(s, "members")
+    assert members.read_text() == to_csv(members_of(s), "members")
+    assert "assumed: no sections given: solid bars of radius 10 mm" in res.stderr
     assert len(list(csv.DictReader(nodes.open()))) == 8
 
 
@@ -48,13 +56,13 @@ def test_generator_parameters_and_one_table(tmp_path):
     out = tmp_path / "nodes.csv"
     res = invoke("prism", "--p", "5", "--table", "nodes", "-o", str(out))
     assert res.exit_code == 0, res.output
-    assert out.read_text() == to_csv(regular_prism(5), "nodes")
+    assert out.read_text() == to_csv(members_of(regular_prism(5)), "nodes")
 
 
 def test_vtk_and_an_explicit_format(tmp_path, prism_file):
     out = tmp_path / "prism.vtp"
     assert invoke(str(prism_file), "-o", str(out)).exit_code == 0
-    assert out.read_text() == to_vtk(tenseg.load(prism_file))
+    assert out.read_text() == to_vtk(members_of(tenseg.load(prism_file)))
     other = tmp_path / "prism.data"
     assert invoke(str(prism_file), "--format", "vtk", "-o", str(other)).exit_code == 0
     assert ET.parse(other).getroot().get("type") == "PolyData"
@@ -66,7 +74,8 @@ def test_mjcf_options_reach_the_model(tmp_path, prism_file):
                  "--gravity", "--actuated", "--timestep", "2e-4", "--integrator",
                  "implicitfast", "-o", str(out))
     assert res.exit_code == 0, res.output
-    expected = to_mjcf(tenseg.load(prism_file), stiffness=80.0, rod_mass=1.5, damping=0.1,
+    expected = to_mjcf(members_of(tenseg.load(prism_file), stiffness=80.0), rod_mass=1.5,
+                       damping=0.1,
                        gravity=True, actuated=True, timestep=2e-4, integrator="implicitfast")
     assert out.read_text() == expected
     mujoco = pytest.importorskip("mujoco", reason="MuJoCo is not installed; the file is "
@@ -80,14 +89,15 @@ def test_mjcf_options_reach_the_model(tmp_path, prism_file):
     (["-o", "x.txt"], "cannot tell the format of x.txt from its ending"),
     (["-o", "x.vtk"], r"name ends in \.vtp"),
     (["--format", "stl", "-o", "x.csv"], "--format must be one of csv, vtk, mjcf"),
-    (["--stiffness", "3", "-o", "x.csv"], "--stiffness applies to MuJoCo files"),
+    (["--rod-mass", "3", "-o", "x.csv"], "--rod-mass applies to MuJoCo files"),
     (["--gravity", "-o", "x.vtp"], "--gravity applies to MuJoCo files"),
     (["--table", "nodes", "-o", "x.xml"], "--table applies to CSV files"),
     (["--table", "bars", "-o", "x.csv"], "--table must be one of 'members', 'nodes'"),
     (["--stiffness", "abc", "-o", "x.xml"], "--stiffness expects a number; got 'abc'"),
     (["-o", "x.xml", "--stiffness"], "requires an argument"),
-    (["-o", "x.xml"], r"stiffness of string 0 .*is unknown.*--stiffness"),
-    (["--stiffness", "100", "-o", "x.xml"], r"mass of bar 0 .*--rod-mass"),
+    (["--prestress-level", "2", "-o", "x.xml"], "--prestress-level must be at most 1"),
+    (["--string-radius", "0", "-o", "x.csv"], "--string-radius must be a positive"),
+    (["--material", "wood", "-o", "x.csv"], "unknown material 'wood'"),
     (["--stiffness", "100", "--rod-mass", "1", "--integrator", "leapfrog", "-o", "x.xml"],
      "integrator must be one of"),
     (["--p", "1", "-o", "x.csv"], "p must be an integer >= 2"),

@@ -15,7 +15,6 @@ from tenseg.statics.stability_check import stability
 from tenseg.topologies import GENERATORS
 from tenseg.view import modal_inputs, structure_figure, view_html, write_view
 from tenseg.view.interactive import MODE_AMPLITUDE, MODE_FRAMES
-from tenseg.view.screenshot import find_chromium, screenshot
 
 # a <script>, <link>, <img> or <iframe> that loads something from the network
 REMOTE = re.compile(r"<(?:script|link|img|iframe)\b[^>]*\b(?:src|href)\s*=\s*[\"']?(?:https?:)?//",
@@ -211,10 +210,17 @@ def test_cli_writes_the_view(tmp_path, monkeypatch):
     assert "wrote prism_p_4.html" in res.output
     text = (tmp_path / "prism_p_4.html").read_text(encoding="utf-8")
     assert "mode2-00" in text and "bar 3" in text
-    res = runner.invoke(main, ["view", "class1-prism", "--simulate", "0.002", "--dt", "1e-4",
-                               "-o", "sim.html", "--color-by", "none"])
+    res = runner.invoke(main, ["view", "class1-prism", "--simulate", "--t", "0.002", "--dt",
+                               "1e-4", "-o", "sim.html", "--color-by", "kind"])
     assert res.exit_code == 0, res.output
-    assert "t000" in (tmp_path / "sim.html").read_text(encoding="utf-8")
+    page = (tmp_path / "sim.html").read_text(encoding="utf-8")
+    assert "t000" in page
+    # the motion of 1e-4 of the size is drawn larger, and the page says by how much
+    assert "times larger" in page and "(motion \\u00d7" in page
+    res = runner.invoke(main, ["view", "class1-prism", "--simulate", "--t", "0.002", "--dt",
+                               "1e-4", "-o", "sim1.html", "--magnify", "1"])
+    assert res.exit_code == 0, res.output
+    assert "times larger" not in (tmp_path / "sim1.html").read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize(("args", "match"), [
@@ -222,9 +228,14 @@ def test_cli_writes_the_view(tmp_path, monkeypatch):
     (["prism", "--modes", "0"], "--modes must be"),
     (["prism", "--color-by", "red"], "--color-by must be one of"),
     (["prism", "--perturb", "0.1"], "give --simulate"),
-    (["prism", "--simulate", "-1"], "--simulate"),
-    (["prism", "--simulate", "1", "--dt", "1e-9"], "more than"),
-    (["tower", "--simulate", "0.01"], "class 2"),
+    (["prism", "--simulate", "--t", "-1"], "--t must be"),
+    (["prism", "--simulate", "2"], "--simulate takes no value; give the simulated time as --t 2"),
+    (["prism", "--t", "2"], "give --simulate as well"),
+    (["prism", "--simulate", "--magnify", "0"], "--magnify must be"),
+    (["prism", "--simulate", "--t", "1", "--dt", "1e-9"], "more than"),
+    (["tower", "--simulate", "--t", "0.01"], "class 2"),
+    (["prism", "--color-by", "none"], "--color-by must be one of kind, force, force-density"),
+    (["prism", "--prestress-level", "0"], "--prestress-level must be a positive"),
     (["prism", "--q", "3"], "prism has no parameter --q"),
     (["nowhere"], "neither a file nor a built-in"),
     (["prism", "-o", "no/such/folder/v.html"], "does not exist"),
@@ -239,19 +250,7 @@ def test_cli_errors_are_one_line(tmp_path, monkeypatch, args, match):
     assert "Traceback" not in res.output
 
 
-@pytest.mark.skipif(find_chromium() is None, reason="no Chromium to open the page in")
-def test_chromium_draws_the_view(prism, tmp_path):
-    from PIL import Image
-
-    page = write_view(prism, tmp_path / "prism.html", modes=2, title="prism")
-    png = screenshot(page, tmp_path / "prism.png", size=(900, 700), wait_ms=1500)
-    im = np.asarray(Image.open(png).convert("RGB")).astype(int)
-    assert im.shape == (700, 900, 3)
-    # the bars are drawn: many pixels of the compression red (the bars' colour), and the
-    # picture is not one colour
-    red = (im[..., 0] > 90) & (im[..., 1] < 60) & (im[..., 2] < 70)
-    assert red.sum() > 500, "no bar drawn in the screenshot"
-    assert (im.std(axis=(0, 1)) > 10).all()
+# the page in a real browser (hover, buttons, animations): tests/browser/
 
 
 def test_large_structures_get_fewer_frames():

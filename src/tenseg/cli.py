@@ -23,8 +23,8 @@ Errors are one line on stderr, ``error: ...``, exit status 2 (an unknown
 command included, with the commands listed); ``tenseg --debug COMMAND`` shows
 the traceback instead.  Ctrl-C ends a command with ``error: interrupted`` and
 exit status 130 (128 + SIGINT, as the shells report it); no partial output
-file is left (files are written atomically).  Progress bars go to stderr, only on a
-terminal and never with ``--json``.
+file is left (files are written atomically).  Progress bars go to stderr, only
+on a terminal and never with ``--json``.
 """
 
 from __future__ import annotations
@@ -40,6 +40,7 @@ import click
 from .errors import TensegError
 
 if TYPE_CHECKING:
+    from .member_model import MemberModel
     from .structure import Structure
     from .topologies.registry import Registry
 
@@ -107,12 +108,33 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
     return values
 
 
+#: ``builtin:NAME`` names the built-in structure NAME even where a file NAME exists.
+BUILTIN_PREFIX = "builtin:"
+
+
 def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, str]:
-    """Load a structure file or build a registered generator; return it with a label."""
+    """Load a structure file or build a registered generator; return it with a label.
+
+    ``target`` is a file's path or a built-in's name; ``builtin:NAME`` is always
+    the built-in, ``./NAME`` always the file.  A bare name that is both (a file
+    ``prism`` in the current folder) is an error that says how to choose.
+    """
     from .errors import StructureError
 
     gens = _generators()
-    if os.path.exists(target):
+    builtin = target.startswith(BUILTIN_PREFIX)
+    if builtin:
+        target = target[len(BUILTIN_PREFIX):]
+        if target not in gens:
+            raise StructureError(
+                f"no built-in structure {target!r}; built-ins: {', '.join(sorted(gens))} "
+                "(see tenseg generate --list)")
+    elif target in gens and os.path.exists(target):
+        # a file named like a built-in must not silently win (or lose): ask which is meant
+        raise StructureError(
+            f"{target!r} is both a file here and a built-in structure: write ./{target} for "
+            f"the file or {BUILTIN_PREFIX}{target} for the built-in")
+    if not builtin and os.path.exists(target):
         if args:
             raise StructureError(
                 f"parameters {' '.join(args)} apply to built-in structures, not to the file "
@@ -432,18 +454,63 @@ _ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stability", "loads")
 PROGRESS_MEMBERS = 1000
 
 
-def _positive_stiffness(ctx: click.Context, param: click.Parameter, value: str | None
-                        ) -> float | None:
-    if value is None:
-        return None
+#: The member-model options that analyze, simulate, export and view share, with one
+#: meaning in each (:mod:`tenseg.member_model`): (flag, keyword of
+#: :meth:`~tenseg.member_model.MemberModel.from_options`, kind, metavar, help).
+MEMBER_OPTIONS: tuple[tuple[str, str, type, str, str], ...] = (
+    ("--material", "material", str, "NAME",
+     "material of members without one: steel (the default; rho 7862 kg/m^3, E 2.06e11 Pa, "
+     "yield 6.9e8 Pa) or name:density,youngs_modulus,yield_strength in SI units"),
+    ("--bar-radius", "bar_radius", float, "M",
+     "radius (m) of the solid bars of a structure without sections [default 0.01]"),
+    ("--string-radius", "string_radius", float, "M",
+     "radius (m) of the strings of a structure without sections [default 0.001]"),
+    ("--prestress-level", "prestress_level", str, "F|given",
+     "stress of the most stressed string over its yield strength, in (0, 1], for force "
+     "densities that no member data fix; 'given' keeps them as they are [default 0.3]"),
+    ("--stiffness", "stiffness", float, "KAPPA",
+     "axial stiffness kappa (N/m, sigma = kappa (1 - l0/l), eq. 2.6) of every member "
+     "without one, in place of E A / l0 of the material"),
+)
+
+
+def member_options(command: Callable[..., Any]) -> Callable[..., Any]:
+    """Add the :data:`MEMBER_OPTIONS` to a click command (values arrive as text)."""
+    for flag, dest, _kind, metavar, help_ in reversed(MEMBER_OPTIONS):
+        command = click.option(flag, dest, type=str, default=None, metavar=metavar,
+                               help=help_)(command)
+    return command
+
+
+def member_model(values: dict[str, Any]) -> MemberModel:
+    """The member model of the :data:`MEMBER_OPTIONS` in ``values`` (removed from it).
+
+    Raises :class:`~tenseg.errors.StructureError` naming the option for a
+    value that is not a number, not positive, or a level outside (0, 1].
+    """
+    from .errors import StructureError
+    from .member_model import MemberModel
+
+    given: dict[str, Any] = {}
+    for flag, dest, kind, _metavar, _help in MEMBER_OPTIONS:
+        raw = values.pop(dest, None)
+        if raw is None:
+            continue
+        if dest == "prestress_level" and isinstance(raw, str) and raw.strip() == "given":
+            given[dest] = "given"
+            continue
+        value = parse_number(flag, float if dest == "prestress_level" else kind, raw)
+        given[dest] = value
     try:
-        kappa = float(value)
-    except ValueError:
-        kappa = float("nan")
-    if not (kappa > 0 and kappa < float("inf")):
-        fail_usage(f"--stiffness must be a positive number of N/m (the member stiffness kappa "
-                   f"of (2.6)); got {value!r}")
-    return kappa
+        return MemberModel.from_options(**given)
+    except StructureError as exc:
+        # the model's messages start with the quantity ("bar radius must be ..."): name the
+        # option instead ("--bar-radius must be ...")
+        text = str(exc)
+        for flag, dest, *_ in MEMBER_OPTIONS:
+            if dest in given and text.startswith(dest.replace("_", " ")):
+                raise StructureError(flag + text[len(dest):]) from None
+        raise
 
 
 def fail_usage(message: str) -> NoReturn:
@@ -459,15 +526,12 @@ def fail_usage(message: str) -> NoReturn:
 @click.option("--prestress", type=click.Choice(["given", "lp"]), default=None,
               help="Force densities to analyse: the structure's own (given; the default when "
                    "it has some) or the prestress LP's (lp; the default otherwise).")
-@click.option("--stiffness", metavar="KAPPA", callback=_positive_stiffness, default=None,
-              help="Member stiffness kappa (N/m, sigma = kappa (1 - l0/l), eq. 2.6) for every "
-                   "member without one [default: the structure's, else 10 x the largest "
-                   "|sigma|].")
 @click.option("--report", "report_path", type=click.Path(), default=None, metavar="FILE.html",
               help="Also write the analysis as an HTML page with the interactive structure.")
+@member_options
 @click.pass_context
-def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestress: str | None,
-            stiffness: float | None, report_path: str | None) -> None:
+def analyze(ctx: click.Context, /, target: str, as_json: bool, modes: int,
+            prestress: str | None, report_path: str | None, **values: Any) -> None:
     """Analyse TARGET (a file or a built-in name) with the statics of Chapter 2.
 
     Prints the counts (rank, self-stress states, mechanisms), the prestress
@@ -476,6 +540,12 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestres
     displacements (m), support reactions (N) and member forces (N).  Geometry
     that looks wrong (coincident or isolated nodes, separate parts, bars
     passing through each other) is listed under Warnings.
+
+    Member data the structure does not give come from one member model, the
+    same in analyze, simulate, export and view: steel, solid bars of 10 mm,
+    strings of 1 mm, the force densities scaled so that the most stressed
+    string is at 30 % of its yield strength.  The report lists what it assumed
+    (Assumed); the options below change it.
 
     \b
     Examples:
@@ -491,13 +561,14 @@ def analyze(ctx: click.Context, target: str, as_json: bool, modes: int, prestres
             from ._optional import require
 
             require("matplotlib", "plot", "tenseg analyze --report")
+        members = member_model(values)
         structure, label = resolve_target(target, ctx.args)
         # a bar only where the analysis can take a while, and never in --json output
         quick = structure.n_members < PROGRESS_MEMBERS
         with progress_stages(f"analyze {label}", _ANALYZE_STAGES,
                              enabled=False if (as_json or quick) else None) as stage:
             report = run(structure, name=label, n_modes=modes, prestress=prestress,
-                         stiffness=stiffness, progress=stage)
+                         members=members, progress=stage)
     except TensegError as exc:
         fail(exc)
     if as_json:
@@ -669,17 +740,19 @@ _DESIGN_OPTIONS = (
               help="Write the designed structure (materials, sections) to this file.")
 def design(family: str, material: str | None, as_json: bool, verify: bool,
            output: str | None, **values: Any) -> None:
-    """Minimal-mass design of FAMILY (Chapter 3): mass ratio over n, optimum, members.
+    """Minimal-mass design of FAMILY (Chapters 3 and 4): mass ratio over n, optimum, members.
 
-    FAMILY is one of tbar, dbar, box, prism, prism-column, plate, clothesline.
-    Each takes the options that apply to it (an option it does not take is
-    an error listing the ones it does).  Angles are in degrees.
+    FAMILY is one of tbar, dbar, box, prism, prism-column, plate,
+    clothesline (Chapter 3) and michell (Chapter 4).  Each takes the options
+    that apply to it (an option it does not take is an error listing the ones
+    it does).  Angles are in degrees.
 
     \b
     Examples:
       tenseg design tbar --eps 0.05 --alpha-deg 15
       tenseg design tbar --aspect 10 --eps 0.02 --json
       tenseg design dbar --N 3 --n 3 --verify -o dbar.json
+      tenseg design michell --rho 0.25 --q 4
     """
     from .design.families import design as run
     from .design.families import family_options

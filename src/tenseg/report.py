@@ -43,7 +43,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -56,6 +56,9 @@ from .statics.feasibility import prestress as run_prestress
 from .statics.selfstress import self_stress
 from .statics.stability_check import stability
 from .structure import Structure, as_structure
+
+if TYPE_CHECKING:
+    from .member_model import MemberModel
 
 __all__ = ["DEFAULT_STIFFNESS_RATIO", "SIGN_RTOL", "AnalysisReport", "analyze"]
 
@@ -161,6 +164,10 @@ class AnalysisReport(Result):
         Geometry that looks wrong (:func:`tenseg.geometry_warnings`).
     notes : tuple of str
         Everything else worth knowing.
+    assumed : tuple of str
+        What the member model (:class:`tenseg.member_model.MemberModel`, the
+        ``members`` argument of :func:`analyze`) assumed for member data the
+        structure does not give; empty without one.
     member_labels, node_labels : tuple of str
         ``"bar 0 ('b0')"``, ``"node 3"``: how the report names members and nodes.
     member_lengths : tuple of float
@@ -211,6 +218,7 @@ class AnalysisReport(Result):
     reactions: np.ndarray | None
     warnings: tuple[GeometryWarning, ...] = field(default_factory=tuple)
     notes: tuple[str, ...] = field(default_factory=tuple)
+    assumed: tuple[str, ...] = field(default_factory=tuple)
     member_labels: tuple[str, ...] = field(default_factory=tuple, repr=False)
     node_labels: tuple[str, ...] = field(default_factory=tuple, repr=False)
     member_lengths: tuple[float, ...] = field(default_factory=tuple, repr=False)
@@ -368,6 +376,7 @@ def _relative_residual(structure: Structure, sigma: np.ndarray, W: np.ndarray
 
 def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
             prestress: str | None = None, stiffness: float | None = None,
+            members: MemberModel | None = None,
             progress: Callable[[str], None] | None = None) -> AnalysisReport:
     r"""Run the Chapter 2 analysis of a structure (see the module notes).
 
@@ -385,6 +394,14 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
     stiffness : float, optional
         Axial stiffness :math:`\kappa` (N/m, (2.6)) for every member without
         one.
+    members : MemberModel, optional
+        The member model for the data the structure does not give (materials,
+        sections, the prestress level; :mod:`tenseg.member_model`), as every
+        command uses it (:data:`~tenseg.member_model.DEFAULT_MEMBERS`).  It is
+        applied to the force densities chosen by ``prestress``; the report's
+        ``assumed`` says what it filled in.  Without it (the default) the
+        structure is analysed with its own data only, and the stiffness rule
+        above.
     progress : callable, optional
         Called with the name of each stage as it starts (the command line
         shows them as a progress bar).
@@ -421,9 +438,27 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
     ps = run_prestress(structure, loads=W)
     sigma, used, fd_source, more = _choose_force_density(structure, prestress, ps, loaded)
     notes += more
+    assumed: tuple[str, ...] = ()
+    if members is not None:
+        own_stiffness = (np.zeros(structure.n_members, dtype=bool)
+                         if structure.stiffness is None
+                         else np.isfinite(np.asarray(structure.stiffness, dtype=float)))
+        done = members.apply(structure, lp_when_missing=False, force_density=sigma)
+        structure = done.structure
+        assumed = done.notes
+        if sigma is not None and done.force_density is not None:
+            sigma = np.asarray(done.force_density, dtype=float).copy()
+            if done.scale != 1.0:
+                fd_source += f"; scaled by {_fmt(done.scale, 6)} to the prestress level"
     sign_status, sign_message, pushed, pulled, slack, idle = _sign_check(structure, sigma)
     kappa, k_used, k_source, more = _choose_stiffness(structure, stiffness, sigma)
     notes += more
+    if members is not None and members.stiffness is not None and not own_stiffness.all():
+        # the model wrote the option into the structure: name it as the source
+        what = f"{_fmt(members.stiffness)} N/m (stiffness option)"
+        k_used, k_source = (("option", f"{what} for every member") if not own_stiffness.any()
+                            else ("given and option", f"as given in the structure; {what} for "
+                                  f"the {int((~own_stiffness).sum())} member(s) without one"))
     sigma_eval = np.zeros(structure.n_members) if sigma is None else sigma
 
     # which state is analysed: the loads carried by sigma, or added to a self-stress
@@ -568,6 +603,7 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
         reactions=reactions,
         warnings=warnings,
         notes=tuple(notes),
+        assumed=assumed,
         member_labels=tuple(structure.member_label(k) for k in range(structure.n_members)),
         node_labels=tuple(label(i) for i in range(structure.n_nodes)),
         member_lengths=tuple(float(v) for v in structure.lengths),
@@ -709,6 +745,9 @@ def _renderables(report: AnalysisReport, *, fancy: bool, max_members: int, max_n
     if r.fixed_coordinates:
         rows.append(("fixed coordinates", str(r.fixed_coordinates)))
     out.append(_pairs(rows, fancy))
+    if r.assumed:
+        out.append(_heading("Assumed (member data the structure does not give)", fancy))
+        out.extend(Text(f"  - {n}") for n in r.assumed)
     if r.warnings:
         out.append(_heading("Warnings", fancy))
         out.append(_pairs([("!", w.message) for w in r.warnings], fancy, style="yellow"))

@@ -2,9 +2,10 @@ r"""The logic of ``tenseg simulate`` (Chapter 5 dynamics from the command line).
 
 ::
 
-    tenseg simulate TARGET [--t 5] [--dt 1e-4] [--gravity] [--damping C] [--perturb EPS]
+    tenseg simulate TARGET [--t 1] [--dt 1e-4] [--gravity] [--damping C] [--perturb 1e-4]
                            [--seed S] [--adaptive] [--save-every K] [--json] [-o run.npz]
-                           [--PARAM VALUE ...]
+                           [--material M] [--bar-radius R] [--string-radius R]
+                           [--prestress-level F] [--stiffness KAPPA] [--PARAM VALUE ...]
 
 TARGET is a structure file or a built-in generator (its parameters follow as
 ``--PARAM VALUE``, as for ``tenseg analyze``).  The structure becomes a rod
@@ -12,11 +13,15 @@ model (:func:`tenseg.dynamics.rod_model`: each bar a rigid rod in the
 coordinates :math:`q = (r, b)`, :math:`\|b\| = 1`, strings that pull only when
 longer than their rest length (5.18)); its motion over ``[0, t]`` is
 integrated by fixed-step RK4 (or DOP853 with ``--adaptive``) from the
-structure's own configuration, or from one displaced by a reproducible
-random amount of relative size ``--perturb``.  The summary gives the energies
-(kinetic, string potential, gravity) at the start and the end and their
-drift, the largest :math:`|\|b_j\| - 1|`, and the number of times a string
-went slack.
+structure's configuration displaced by a reproducible random amount of
+relative size ``--perturb`` (default 1e-4; 0 starts at rest in it).  Member
+data the structure does not give come from the member model that every
+command shares (:mod:`tenseg.member_model`: steel, bars of 10 mm, strings of
+1 mm, the prestress at 30 % of yield in the most stressed string), so that
+the strings stay taut under the default perturbation.  The summary gives what
+was assumed, the largest motion of a node, the energies (kinetic, string
+potential, gravity) at the start and the end and their drift, the largest
+:math:`|\|b_j\| - 1|`, and the number of times a string went slack.
 
 :func:`run_simulate` does the work and prints the summary through ``echo``;
 :data:`simulate_command` is the click command that calls it (registered as
@@ -33,17 +38,21 @@ import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import IO, Any
+from typing import IO, TYPE_CHECKING, Any
 
 import click
 import numpy as np
 
-from ..cli import OneLineCommand, fail, parse_number
+from ..cli import OneLineCommand, fail, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
 
-__all__ = ["SIMULATE_OPTIONS", "STANDARD_GRAVITY", "SimulationRun", "run_simulate",
+if TYPE_CHECKING:
+    from ..member_model import MemberModel
+
+__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "SIMULATE_OPTIONS", "STANDARD_GRAVITY", "SimulationRun",
+           "run_simulate",
            "simulate_command"]
 
 #: Gravitational acceleration of ``--gravity`` (m/s^2), along the last axis, downwards.
@@ -51,18 +60,25 @@ STANDARD_GRAVITY = 9.80665
 
 #: The options of ``tenseg simulate``: (flag, keyword of run_simulate, kind, help).
 SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
-    ("--t", "t", float, "simulated time (s), > 0 [default 5]"),
+    ("--t", "t", float, "simulated time (s), > 0 [default 1]"),
     ("--dt", "dt", float, "time step of RK4 (s), > 0 [default 1e-4]; with --adaptive the "
                           "largest step (default: none)"),
     ("--damping", "damping", float, "linear string damping c (N s/m), active while a string "
                                     "is taut, >= 0 [default 0]"),
     ("--perturb", "perturb", float, "displace every node by a random amount of relative size "
-                                    "EPS, >= 0 [default 0: start at rest in the given "
+                                    "EPS, >= 0 [default 1e-4; 0: start at rest in the given "
                                     "configuration]"),
     ("--seed", "seed", int, "seed of the --perturb displacement, >= 0 [default 0]"),
     ("--save-every", "save_every", int, "keep every K-th step, >= 1 [default: about 1000 "
                                         "states in all]"),
 )
+
+#: Simulated time (s) of ``tenseg simulate`` without ``--t``.
+DEFAULT_T = 1.0
+
+#: Relative size of the initial displacement without ``--perturb``: small enough that the
+#: strings of the default member model (prestrain about 1e-3) stay taut, large enough to see.
+DEFAULT_PERTURB = 1e-4
 
 #: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days).
 MAX_STEPS = 100_000_000
@@ -126,6 +142,17 @@ class SimulationRun(Result):
         Strings slack at the end.
     tension_final_min, tension_final_max : float
         Smallest and largest string tension at the end (N).
+    max_motion : float
+        Largest displacement of a node from its starting position over the
+        saved states (m): how much the structure moved.
+    max_motion_node : str
+        The node that moved most.
+    size : float
+        The structure's size (the diagonal of its bounding box, m), the scale
+        of ``--perturb`` and of ``max_motion``.
+    assumed : tuple of str
+        What the member model (:mod:`tenseg.member_model`) assumed for member
+        data the structure does not give.
     notes : tuple of str
         The defaults the model applied (member data the structure lacks) and
         remarks on the run.
@@ -163,6 +190,10 @@ class SimulationRun(Result):
     slack_final: int
     tension_final_min: float
     tension_final_max: float
+    max_motion: float = 0.0
+    max_motion_node: str = ""
+    size: float = 0.0
+    assumed: tuple[str, ...] = ()
     notes: tuple[str, ...] = ()
     output: str | None = None
     extra: dict[str, Any] = field(default_factory=dict)
@@ -195,12 +226,19 @@ class SimulationRun(Result):
                  f"perturbed, eps = {self.perturb:g} (seed {self.seed}), at rest")
         lines.append(f"  initial state       {start}")
         lines.append(f"  gravity, damping    {g}; {self.damping:g} N s/m")
+        if self.assumed:
+            lines.append("")
+            lines.append("Assumed (member data the structure does not give)")
+            lines.extend(f"  - {n}" for n in self.assumed)
         lines.append("")
         lines.append("Run")
         lines.append(f"  time span           0 .. {self.t_end:g} s")
         lines.append(f"  steps               {self.steps} ({self.saved} states saved)")
         lines.append(f"  wall time           {self.wall_s:.3g} s: {self.steps_per_s:,.0f} steps/s, "
                      f"{self.simulated_per_wall_s:.3g} simulated s per wall s")
+        rel = self.max_motion / self.size if self.size > 0 else 0.0
+        lines.append(f"  largest motion      {self.max_motion:.3g} m ({self.max_motion_node}), "
+                     f"{rel:.3g} of the structure's size {self.size:.3g} m")
         lines.append("")
         lines.append(f"Energy (J)            {'initial':>13} {'final':>13}")
         for key, name in (("kinetic", "kinetic"), ("strings", "string potential"),
@@ -336,9 +374,10 @@ def _energy_parts(row: np.ndarray) -> dict[str, float]:
             "gravity": float(row[2]) + 0.0}
 
 
-def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
+def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFAULT_T,
                  dt: float | str | None = None, gravity: bool = False,
-                 damping: float | str = 0.0, perturb: float | str = 0.0, seed: int | str = 0,
+                 damping: float | str = 0.0, perturb: float | str = DEFAULT_PERTURB,
+                 seed: int | str = 0, members: MemberModel | None = None,
                  adaptive: bool = False, save_every: int | str | None = None,
                  as_json: bool = False, output: str | None = None,
                  progress: bool | None = None,
@@ -353,7 +392,7 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
     args : sequence of str
         The generator's parameters, ``["--n", "10"]``.
     t : float
-        Simulated time (s), > 0.
+        Simulated time (s), > 0 (default :data:`DEFAULT_T`, 1 s).
     dt : float, optional
         RK4 time step (s), > 0 (default 1e-4).  With ``adaptive`` the largest
         step of the adaptive integrator (default: unlimited).
@@ -364,9 +403,13 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
         Linear string damping c >= 0 (N s/m), active only while a string is taut.
     perturb : float
         Relative size eps >= 0 of a reproducible random displacement of every
-        node (rod lengths kept); 0 starts in the structure's configuration.
+        node (rod lengths kept; default :data:`DEFAULT_PERTURB`); 0 starts in
+        the structure's configuration.
     seed : int
         Seed of that displacement, >= 0.
+    members : MemberModel, optional
+        The member model for the member data the structure does not give
+        (default :data:`tenseg.member_model.DEFAULT_MEMBERS`, as every command).
     adaptive : bool
         Integrate with :class:`~tenseg.dynamics.Adaptive` (scipy's DOP853,
         rtol 1e-9, atol 1e-12) instead of fixed-step RK4.
@@ -418,6 +461,12 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
     if structure.n_bars == 0:
         raise StructureError(f"{label} has no bars: tenseg simulate moves rigid rods (the bars) "
                              "under the string forces; give a structure with at least one bar")
+    from ..member_model import DEFAULT_MEMBERS
+
+    model_of_members = DEFAULT_MEMBERS if members is None else members
+    assumed = model_of_members.apply(structure) if structure.class_k == 1 else None
+    if assumed is not None:
+        structure = assumed.structure
 
     from .integrate import RK4, Adaptive, simulate
     from .model import rod_model
@@ -458,6 +507,10 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
     steps = int(result.steps)
     summary: Mapping[str, Any] = result.summary() if hasattr(result, "summary") else {}
     notes = list(getattr(model, "notes", ()))
+    nodes = np.asarray(result.nodes, dtype=float)
+    motion = np.linalg.norm(nodes - nodes[:1], axis=1) if nodes.size else np.zeros((1, 1))
+    where = np.unravel_index(int(np.argmax(motion)), motion.shape) if motion.size else (0, 0)
+    span = np.ptp(np.asarray(structure.nodes, dtype=float), axis=1)
     if output is not None:
         result.save(output)
     run = SimulationRun(
@@ -477,6 +530,10 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = 5.0,
         slack_events=int(result.slack_events), slack_final=int(slack[-1].sum()),
         tension_final_min=float(tensions[-1].min()) if tensions.shape[1] else 0.0,
         tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
+        max_motion=float(motion[where]) if motion.size else 0.0,
+        max_motion_node=structure.topology.node_label(int(where[1])) if motion.size else "",
+        size=float(np.linalg.norm(span)),
+        assumed=() if assumed is None else assumed.notes,
         notes=tuple(notes), output=output,
         extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
     echo(run.to_json() if as_json else run.to_text())
@@ -503,13 +560,14 @@ def _simulate(ctx: click.Context, /, target: str, gravity: bool, adaptive: bool,
     """
     given = {k: v for k, v in values.items() if v is not None}
     try:
+        given["members"] = member_model(given)
         run_simulate(target, ctx.args, gravity=gravity, adaptive=adaptive, as_json=as_json,
                      output=output, progress=progress, **given)
     except TensegError as exc:
         fail(exc)
 
 
-_callback: Any = click.pass_context(_simulate)
+_callback: Any = member_options(click.pass_context(_simulate))
 for _flag, _dest, _kind, _help in reversed(SIMULATE_OPTIONS):
     # values arrive as text and are converted in run_simulate, so a bad one is one line
     _callback = click.option(_flag, _dest, type=str, default=None,

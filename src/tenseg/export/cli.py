@@ -3,29 +3,38 @@
 ::
 
     tenseg export TARGET -o FILE [--format csv|vtk|mjcf] [--table members|nodes]
-                  [--stiffness K] [--rod-mass M] [--point-mass M] [--damping C]
+                  [--rod-mass M] [--point-mass M] [--damping C]
                   [--gravity] [--timestep DT] [--integrator RK4] [--actuated]
-                  [--PARAM VALUE ...]
+                  [--material M] [--bar-radius R] [--string-radius R]
+                  [--prestress-level F] [--stiffness KAPPA] [--PARAM VALUE ...]
 
 TARGET is a structure file or a built-in generator (its parameters follow as
 ``--PARAM VALUE``).  The format is ``--format``, else the extension of FILE:
 ``.csv`` (both tables: ``NAME.csv`` writes ``NAME.members.csv`` and
 ``NAME.nodes.csv``; ``--table`` writes one table to FILE itself), ``.vtp``
-(VTK XML PolyData) and ``.xml`` or ``.mjcf`` (MuJoCo).  The MuJoCo options
-fill in what the structure does not have (see :func:`tenseg.export.to_mjcf`).
+(VTK XML PolyData) and ``.xml`` or ``.mjcf`` (MuJoCo).  Member data the
+structure does not give come from the member model every command shares
+(:mod:`tenseg.member_model`: steel, bars of 10 mm, strings of 1 mm, the
+prestress at 30 % of yield in the most stressed string; ``--stiffness`` for
+every member without one), so that the exported members are the ones
+``tenseg analyze`` and ``tenseg simulate`` use; what was assumed is printed on
+stderr.  The MuJoCo options fill in the rest (see :func:`tenseg.export.to_mjcf`).
 Every bad input is one line ``error: ...`` on stderr and exit status 2.
 """
 
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
-from ..cli import _EXTRA, OneLineCommand, parse_number
+from ..cli import _EXTRA, OneLineCommand, member_model, member_options, parse_number
 from ..errors import OutputError, StructureError, TensegError
 from ..validation import check_choice
+
+if TYPE_CHECKING:
+    from ..member_model import MemberModel
 
 __all__ = ["FORMATS", "export_command", "format_for", "run_export"]
 
@@ -34,8 +43,6 @@ FORMATS = {"csv": (".csv",), "vtk": (".vtp",), "mjcf": (".xml", ".mjcf")}
 
 #: Options of ``tenseg export`` for MuJoCo: (flag, keyword of to_mjcf, kind, help).
 _MJCF_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
-    ("--stiffness", "stiffness", float, "string stiffness kappa (N/m) for every string "
-                                        "[default: the structure's]"),
     ("--rod-mass", "rod_mass", float, "mass of every rod (kg) [default: the structure's]"),
     ("--point-mass", "point_mass", float, "mass (kg) of every movable node on no bar "
                                           "[default: half the mass of its strings]"),
@@ -71,13 +78,18 @@ def format_for(path: str, fmt: str | None = None) -> str:
 
 def run_export(target: str, args: list[str], output: str, *, fmt: str | None = None,
                table: str | None = None, gravity: bool = False, actuated: bool = False,
-               integrator: str | None = None, **values: str | None) -> list[str]:
+               integrator: str | None = None, members: MemberModel | None = None,
+               assumed: list[str] | None = None, **values: str | None) -> list[str]:
     """Export TARGET (a file or a built-in generator with ``args``) to ``output``.
 
-    ``values`` are the MuJoCo options as text (``stiffness="100"``), converted
-    here so that a bad one is a one-line error.  Returns the paths written.
+    ``values`` are the MuJoCo options as text (``rod_mass="0.1"``), converted
+    here so that a bad one is a one-line error.  ``members`` is the member
+    model for the data the structure does not give (default
+    :data:`~tenseg.member_model.DEFAULT_MEMBERS`); what it assumed is appended
+    to ``assumed`` when given.  Returns the paths written.
     """
     from ..cli import resolve_target
+    from ..member_model import DEFAULT_MEMBERS
 
     fmt = format_for(output, fmt)
     if table is not None:
@@ -97,6 +109,10 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
         raise OutputError(f"cannot write {output}: it is a directory; give a file name",
                           path=output)
     structure, _ = resolve_target(target, args)
+    done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
+    structure = done.structure
+    if assumed is not None:
+        assumed.extend(done.notes)
     if fmt == "csv":
         from .csv import write_csv
 
@@ -123,8 +139,12 @@ def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, ta
     The format follows the ending of FILE (.csv, .vtp, .xml or .mjcf) unless
     --format names it.  CSV writes two tables, NAME.members.csv and
     NAME.nodes.csv, or with --table one table to FILE.  The MuJoCo model has
-    rods as rigid bodies and strings as tendons that pull only; --stiffness,
-    --rod-mass and --point-mass supply data the structure does not have.
+    rods as rigid bodies and strings as tendons that pull only; --rod-mass
+    and --point-mass supply data the structure does not have.
+
+    Member data the structure does not give come from the member model that
+    analyze, simulate and view use too (steel, bars of 10 mm, strings of 1 mm,
+    prestress at 30 % of yield); what was assumed is printed on stderr.
 
     \b
     Examples:
@@ -132,16 +152,21 @@ def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, ta
       tenseg export prism --p 4 -o prism.vtp
       tenseg export prism --stiffness 100 --rod-mass 1 -o prism.xml
     """
+    assumed: list[str] = []
     try:
+        members = member_model(values)
         written = run_export(target, list(ctx.args), output, fmt=fmt, table=table,
-                             gravity=gravity, actuated=actuated, integrator=integrator, **values)
+                             gravity=gravity, actuated=actuated, integrator=integrator,
+                             members=members, assumed=assumed, **values)
     except TensegError as exc:
         click.echo(f"error: {exc}", err=True)
         ctx.exit(2)
+    for note in assumed:
+        click.echo(f"assumed: {note}", err=True)
     click.echo(f"wrote {' and '.join(written)}", err=True)
 
 
-_callback: Any = click.pass_context(_export)
+_callback: Any = member_options(click.pass_context(_export))
 for _flag, _dest, _kind, _help in reversed(_MJCF_OPTIONS):
     # values arrive as text and are converted in run_export, so that a bad one is one line
     _callback = click.option(_flag, _dest, type=str, default=None, metavar="FLOAT",

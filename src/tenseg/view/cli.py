@@ -3,19 +3,23 @@ r"""``tenseg view``: the interactive HTML view from the command line.
 ::
 
     tenseg view TARGET [--PARAM VALUE ...] [-o FILE.html] [--modes K]
-                       [--simulate T [--dt DT] [--perturb EPS] [--seed S] [--gravity]
-                        [--damping C]] [--simulation RUN.npz]
-                       [--color-by force|force-density|none] [--title TEXT]
+                       [--simulate [--t T] [--dt DT] [--perturb EPS] [--seed S] [--gravity]
+                        [--damping C] [--magnify M]] [--simulation RUN.npz]
+                       [--color-by kind|force|force-density] [--title TEXT]
+                       [--material M] [--bar-radius R] [--string-radius R]
+                       [--prestress-level F] [--stiffness KAPPA]
 
 TARGET is a structure file or a built-in generator (its parameters follow as
 ``--PARAM VALUE``, as for ``tenseg analyze``).  The page shows the structure
 in 3-D with member forces on hover (:func:`tenseg.view.write_view`);
-``--modes K`` animates its K lowest elastic modes, ``--simulate T`` a
-Chapter 5 simulation over T seconds (:func:`tenseg.dynamics.simulate`, RK4
-with the rods kept at unit length by projection after each step, from the
-structure displaced by ``--perturb``, 1 % of its size by default, since a
-prestressed equilibrium at rest does not move), ``--simulation`` a run
-saved by ``tenseg simulate -o run.npz``.  The default output is
+``--modes K`` animates its K lowest elastic modes, ``--simulate`` a Chapter 5
+simulation (:func:`tenseg.dynamics.simulate`, RK4 with the rods kept at unit
+length by projection after each step) with the options and defaults of
+``tenseg simulate`` (``--t 1``, ``--perturb 1e-4``, ...), its motion drawn
+larger (``--magnify``, by default so that it shows as 5 % of the size),
+``--simulation`` a run saved by ``tenseg simulate -o run.npz``.  Member data
+the structure does not give come from the member model every command shares
+(:mod:`tenseg.member_model`).  The default output is
 ``<name>.html`` in the current folder.  Errors are one line ``error: ...`` on
 stderr with exit status 2.
 """
@@ -25,19 +29,23 @@ from __future__ import annotations
 import math
 import os
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import click
 
-from ..cli import OneLineCommand, parse_number
+from ..cli import OneLineCommand, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
 
+if TYPE_CHECKING:
+    from ..member_model import MemberModel
+
 __all__ = ["COLOR_CHOICES", "run_view", "view_command"]
 
-#: ``--color-by`` values and the ``color_by`` of :func:`tenseg.view.structure_figure`.
-COLOR_CHOICES: dict[str, str | None] = {"force": "force", "force-density": "force_density",
-                                        "none": None}
+#: ``--color-by`` values (those of ``tenseg draw``) and the ``color_by`` of
+#: :func:`tenseg.view.structure_figure`.
+COLOR_CHOICES: dict[str, str | None] = {"kind": None, "force": "force",
+                                        "force-density": "force_density"}
 
 #: Most RK4 steps ``--simulate`` runs (the view keeps at most 200 frames of them).
 MAX_VIEW_STEPS = 2_000_000
@@ -52,14 +60,19 @@ def default_output(label: str) -> str:
 
 
 def run_view(target: str, args: list[str], *, output: str | None = None,
-             modes: str | None = None, simulate: str | None = None, dt: str | None = None,
-             perturb: str | None = None, seed: str | None = None, gravity: bool = False,
-             damping: str | None = None, simulation: str | None = None,
-             color_by: str = "force", title: str | None = None) -> str:
+             modes: str | None = None, simulate: bool = False, t: str | None = None,
+             dt: str | None = None, perturb: str | None = None, seed: str | None = None,
+             gravity: bool = False, damping: str | None = None, magnify: str | None = None,
+             simulation: str | None = None, color_by: str = "force",
+             title: str | None = None, members: MemberModel | None = None,
+             assumed: list[str] | None = None) -> str:
     """Build TARGET, write its view and return the path written (the work of ``tenseg view``).
 
     Options arrive as text (as typed) and are checked here, so that a bad
-    one is a :class:`~tenseg.errors.StructureError` naming it.
+    one is a :class:`~tenseg.errors.StructureError` naming it.  ``members``
+    is the member model (default
+    :data:`~tenseg.member_model.DEFAULT_MEMBERS`, as every command); what it
+    assumed is appended to ``assumed`` when given.
 
     Raises
     ------
@@ -74,6 +87,8 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     """
     from .._optional import require
     from ..cli import resolve_target
+    from ..dynamics.cli import DEFAULT_PERTURB, DEFAULT_T
+    from ..member_model import DEFAULT_MEMBERS
     from .interactive import write_view
 
     # before a simulation that can take a while
@@ -81,54 +96,72 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     if color_by not in COLOR_CHOICES:
         raise StructureError(f"--color-by must be one of {', '.join(COLOR_CHOICES)}; "
                              f"got {color_by!r}")
+    if simulate and args and _is_number(args[0]):
+        raise StructureError(f"--simulate takes no value; give the simulated time as --t "
+                             f"{args[0]} (as tenseg simulate does)")
     k = parse_number("--modes", int, modes)
     if k is not None:
         k = check_int("--modes", k, 1, "number of lowest elastic modes to animate",
                       maximum=50)
-    t = parse_number("--simulate", float, simulate)
-    if t is not None:
-        t = check_real("--simulate", t, low=0.0, low_open=True, hint="simulated time, s")
+    span = check_real("--t", parse_number("--t", float, t) if t is not None else DEFAULT_T,
+                      low=0.0, low_open=True, hint="simulated time, s")
     step = check_real("--dt", parse_number("--dt", float, dt) if dt is not None else 1e-4,
                       low=0.0, low_open=True, hint="RK4 time step, s")
     eps = check_real("--perturb", parse_number("--perturb", float, perturb)
-                     if perturb is not None else 0.01, low=0.0,
+                     if perturb is not None else DEFAULT_PERTURB, low=0.0,
                      hint="relative size of the initial displacement")
     s = check_int("--seed", parse_number("--seed", int, seed) if seed is not None else 0, 0,
                   "seed of --perturb")
     c = check_real("--damping", parse_number("--damping", float, damping)
                    if damping is not None else 0.0, low=0.0, hint="string damping, N s/m")
-    simulated = (dt, perturb, seed, damping) != (None,) * 4 or gravity
-    if t is None and simulated:
-        raise StructureError("--dt, --perturb, --seed, --damping and --gravity set up a "
-                             "simulation: give --simulate T as well")
-    if t is not None and simulation is not None:
-        raise StructureError("give either --simulate T (run a simulation) or --simulation "
+    mag = None if magnify is None else check_real(
+        "--magnify", parse_number("--magnify", float, magnify), low=0.0, low_open=True,
+        hint="factor of the drawn motion")
+    simulated = (t, dt, perturb, seed, damping, magnify) != (None,) * 6 or gravity
+    if not simulate and simulated:
+        raise StructureError("--t, --dt, --perturb, --seed, --damping, --magnify and --gravity "
+                             "set up a simulation: give --simulate as well")
+    if simulate and simulation is not None:
+        raise StructureError("give either --simulate (run a simulation) or --simulation "
                              "FILE (show a saved one), not both")
-    if t is not None and not t / step <= MAX_VIEW_STEPS:
-        raise StructureError(f"--simulate {t:g} with --dt {step:g} is {t / step:.3g} steps, "
+    if simulate and not span / step <= MAX_VIEW_STEPS:
+        raise StructureError(f"--t {span:g} with --dt {step:g} is {span / step:.3g} steps, "
                              f"more than {MAX_VIEW_STEPS:,}: give a larger --dt or a shorter "
-                             "--simulate")
+                             "--t")
     structure, label = resolve_target(target, args)
+    # the members every command assumes: the hover forces are those of tenseg analyze
+    done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
+    structure = done.structure
+    if assumed is not None:
+        assumed.extend(done.notes)
     run = None
     if simulation is not None:
         from ..dynamics.result import load_simulation
 
         run = load_simulation(simulation)
-    elif t is not None:
+    elif simulate:
         from ..dynamics import RK4, rod_model
         from ..dynamics import simulate as integrate
 
         model = rod_model(structure, gravity=True if gravity else None, damping=c)
         x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
-        steps = math.ceil(t / step - 1e-9)
+        steps = math.ceil(span / step - 1e-9)
         # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not stop
         # on the slow drift of the rod lengths, which tenseg simulate reports instead
-        run = integrate(model, (0.0, t), x0, integrator=RK4(step),
+        run = integrate(model, (0.0, span), x0, integrator=RK4(step),
                         save_every=max(1, steps // 200), project=True)
     path = output if output is not None else default_output(label)
     write_view(structure, path, modes=k, simulation=run, title=title or label,
-               color_by=COLOR_CHOICES[color_by])
+               color_by=COLOR_CHOICES[color_by], magnify=mag)
     return path
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 @click.command("view", cls=OneLineCommand,
@@ -139,12 +172,17 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
               help="HTML file to write [default: <name>.html].")
 @click.option("--modes", default=None, metavar="K",
               help="Animate the K lowest elastic modes (1 to 50).")
-@click.option("--simulate", default=None, metavar="T",
-              help="Animate a simulation of T seconds (Chapter 5, RK4).")
+@click.option("--simulate", is_flag=True,
+              help="Animate a simulation (Chapter 5, RK4), as tenseg simulate runs it.")
+@click.option("--t", default=None, metavar="FLOAT",
+              help="Simulated time of --simulate (s) [default 1].")
 @click.option("--dt", default=None, metavar="FLOAT", help="RK4 step of --simulate (s) "
               "[default 1e-4].")
 @click.option("--perturb", default=None, metavar="FLOAT",
-              help="Initial displacement of --simulate, relative to the size [default 0.01].")
+              help="Initial displacement of --simulate, relative to the size [default 1e-4].")
+@click.option("--magnify", default=None, metavar="FLOAT",
+              help="Draw the simulated motion this many times larger [default: so that it "
+                   "shows as 5 % of the size].")
 @click.option("--seed", default=None, metavar="INT", help="Seed of --perturb [default 0].")
 @click.option("--gravity", is_flag=True, help="Gravity 9.80665 m/s^2 down in --simulate.")
 @click.option("--damping", default=None, metavar="FLOAT",
@@ -152,8 +190,11 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
 @click.option("--simulation", default=None, metavar="RUN.npz",
               help="Animate a run saved by tenseg simulate -o RUN.npz.")
 @click.option("--color-by", default="force", show_default=True,
-              metavar="[force|force-density|none]", help="Colour of the members.")
+              metavar="[kind|force|force-density]",
+              help="Colour members by kind (bars dark red, strings blue), by force sigma l (N) "
+                   "or by force density sigma (N/m), with a colour bar (as tenseg draw).")
 @click.option("--title", default=None, help="Title of the page [default: the target].")
+@member_options
 @click.pass_context
 def view_command(ctx: click.Context, /, target: str, **options: Any) -> None:
     """Write an interactive 3-D view of TARGET (a file or a built-in name) as one HTML file.
@@ -165,11 +206,15 @@ def view_command(ctx: click.Context, /, target: str, **options: Any) -> None:
     Examples:
       tenseg view prism
       tenseg view prism --p 5 --modes 4 -o prism5.html
-      tenseg view class1-prism --simulate 1 --perturb 0.05
+      tenseg view class1-prism --simulate --t 2
     """
+    assumed: list[str] = []
     try:
-        path = run_view(target, list(ctx.args), **options)
+        options["members"] = member_model(options)
+        path = run_view(target, list(ctx.args), assumed=assumed, **options)
     except TensegError as exc:
         click.echo(f"error: {exc}", err=True)
         ctx.exit(2)
+    for note in assumed:
+        click.echo(f"assumed: {note}", err=True)
     click.echo(f"wrote {path}", err=True)

@@ -41,10 +41,10 @@ from .._colors import BAR_COLOR, STRING_COLOR, SUPPORT_COLOR
 from ..errors import StructureError
 from ..results import format_number
 from ..structure import Structure
-from ..validation import check_member_values
+from ..validation import check_member_values, check_real
 
-__all__ = ["COLOR_BY", "MAX_FRAMES", "figure_html", "modal_inputs", "structure_figure",
-           "view_html", "write_view"]
+__all__ = ["COLOR_BY", "MAX_FRAMES", "SHOWN_MOTION", "figure_html", "modal_inputs",
+           "structure_figure", "view_html", "write_view"]
 
 #: Accepted values of ``color_by``.
 COLOR_BY = ("force", "force_density", None)
@@ -64,6 +64,10 @@ MODE_PERIODS = 3
 #: Largest nodal displacement of an animated mode, as a fraction of the structure's size
 #: (the same as :func:`tenseg.plot.draw_displacement`).
 MODE_AMPLITUDE = 0.15
+
+#: A simulation's largest motion is drawn as this fraction of the structure's size, unless
+#: it is larger already (a prestressed steel structure moves by 1e-4 of its size).
+SHOWN_MOTION = 0.05
 
 BAR_WIDTH = 10
 STRING_WIDTH = 3
@@ -383,7 +387,8 @@ def _scene(structure: Structure, clouds: list[np.ndarray]) -> dict[str, Any]:
 
 def structure_figure(structure: Structure, *, color_by: str | None = "force",
                      force_density: Any = None, modes: Any = None, simulation: Any = None,
-                     title: str | None = None, max_frames: int = MAX_FRAMES) -> Any:
+                     title: str | None = None, max_frames: int = MAX_FRAMES,
+                     magnify: float | None = None) -> Any:
     r"""A plotly figure of a structure, optionally with animated modes and a simulation.
 
     Parameters
@@ -407,6 +412,11 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
     title : str, optional
     max_frames : int
         Most frames of the simulation.
+    magnify : float, optional
+        The simulation's motion is drawn this many times larger, about its
+        first frame (hover texts give the true lengths).  Default: so that the
+        largest motion shows as :data:`SHOWN_MOTION` of the structure's size
+        (never smaller than it is); the title says the factor.
 
     Returns
     -------
@@ -436,7 +446,8 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
     crange = (0.0, 1.0)
     sim_frames: list[tuple[str, float, np.ndarray, np.ndarray]] = []
     if simulation is not None:
-        sim_frames, tension_peak = _simulation_frames(structure, simulation, max_frames)
+        sim_frames, tension_peak, mag = _simulation_frames(structure, simulation, max_frames,
+                                                           magnify)
         clouds.append(np.hstack([f[2] for f in sim_frames]))
         # the dynamics records string tensions only; the rods keep the bar colour
         scale, cbar_title = TENSION_SCALE, "string tension (N)"
@@ -444,7 +455,8 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         bar_values = None
         crange = (0.0, tension_peak)
         notes.append(f"simulation: {simulation.integrator}, {simulation.n_saved} saved states, "
-                     f"{len(sim_frames)} frames")
+                     f"{len(sim_frames)} frames"
+                     + ("" if mag == 1.0 else f"; motion drawn {mag:.3g} times larger"))
     elif values is not None:
         peak = float(np.abs(values).max()) or 1.0
         crange = (-peak, peak)
@@ -456,7 +468,8 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
     first = sim_frames[0][2] if sim_frames else structure.nodes
     geo = _geometry(structure, first)
     if simulation is not None:
-        traces = _traces(go, structure, geo, values, None, _sim_texts(structure, sim_frames[0]),
+        traces = _traces(go, structure, geo, values, None,
+                         _sim_texts(structure, sim_frames[0], sim_frames[0][2], mag),
                          node_text, cbar_title, scale, crange)
         traces[0].line = {"color": BAR_COLOR, "width": BAR_WIDTH}
         # the time-varying hover texts ride on the midpoints only: a third of the page size
@@ -483,7 +496,7 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         frames += f
         menus += menu
     if sim_frames:
-        f, menu, slider = _simulation_animation(go, structure, sim_frames, head,
+        f, menu, slider = _simulation_animation(go, structure, sim_frames, mag, head,
                                                 float(simulation.times[-1]
                                                       - simulation.times[0]))
         frames += f
@@ -570,9 +583,11 @@ def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head:
     return frames, menus
 
 
-def _simulation_frames(structure: Structure, simulation: Any, max_frames: int
-                       ) -> tuple[list[tuple[str, float, np.ndarray, np.ndarray]], float]:
-    """(name, t, nodes (d, n), string tensions) at evenly spaced saved states, and the peak."""
+def _simulation_frames(structure: Structure, simulation: Any, max_frames: int,
+                       magnify: float | None = None
+                       ) -> tuple[list[tuple[str, float, np.ndarray, np.ndarray]], float, float]:
+    """(name, t, nodes as drawn (d, n), string tensions) at evenly spaced saved states, the
+    peak tension and the magnification of the motion (see :func:`structure_figure`)."""
     from ..dynamics.result import SimulationResult
 
     if not isinstance(simulation, SimulationResult):
@@ -595,13 +610,23 @@ def _simulation_frames(structure: Structure, simulation: Any, max_frames: int
                              "be drawn")
     peak = float(tensions[picks].max(initial=0.0)) or 1.0
     times = np.asarray(simulation.times)
-    return [(f"t{j:03d}", float(times[i]), nodes[i], tensions[i])
-            for j, i in enumerate(picks)], peak
+    base = nodes[picks[0]]
+    motion = float(np.linalg.norm(nodes[picks] - base, axis=1).max(initial=0.0))
+    size = float(np.linalg.norm(np.ptp(base, axis=1))) or 1.0
+    if magnify is None:
+        mag = max(1.0, SHOWN_MOTION * size / motion) if motion > 0 else 1.0
+        mag = float(f"{mag:.2g}")  # a round factor for the title
+    else:
+        mag = check_real("magnify", magnify, low=0.0, low_open=True,
+                         hint="factor of the drawn motion")
+    return [(f"t{j:03d}", float(times[i]), base + mag * (nodes[i] - base), tensions[i])
+            for j, i in enumerate(picks)], peak, mag
 
 
-def _sim_texts(structure: Structure, frame: tuple[str, float, np.ndarray, np.ndarray]
-               ) -> list[str]:
-    _, t, N, tension = frame
+def _sim_texts(structure: Structure, frame: tuple[str, float, np.ndarray, np.ndarray],
+               base: np.ndarray, magnify: float) -> list[str]:
+    _, t, shown, tension = frame
+    N = base + (shown - base) / magnify  # the true nodes: lengths as simulated
     names = _node_names(structure)
     pairs = structure.members
     lengths = np.linalg.norm(N[:, pairs[:, 1]] - N[:, pairs[:, 0]], axis=0)
@@ -621,13 +646,17 @@ def _sim_texts(structure: Structure, frame: tuple[str, float, np.ndarray, np.nda
 
 
 def _simulation_animation(go: Any, structure: Structure,
-                          sim: list[tuple[str, float, np.ndarray, np.ndarray]], head: str,
+                          sim: list[tuple[str, float, np.ndarray, np.ndarray]], magnify: float,
+                          head: str,
                           duration_s: float) -> tuple[list[Any], list[dict[str, Any]],
                                                       dict[str, Any]]:
     frames = [go.Frame(name=name, traces=_TRACES,
                        data=_frame_data(go, structure, N, tension,
-                                        _sim_texts(structure, (name, t, N, tension))),
-                       layout={"title": {"text": f"{head} — t = {t:.4g} s"}})
+                                        _sim_texts(structure, (name, t, N, tension),
+                                                   sim[0][2], magnify)),
+                       layout={"title": {"text": f"{head} — t = {t:.4g} s"
+                                         + ("" if magnify == 1.0 else
+                                            f" (motion × {magnify:.3g})")}})
               for name, t, N, tension in sim]
     names = [f[0] for f in sim]
     # about real time, within what a browser redraws smoothly
@@ -653,34 +682,44 @@ def _simulation_animation(go: Any, structure: Structure,
 # --------------------------------------------------------------------------- output
 def view_html(structure: Structure, *, modes: Any = None, simulation: Any = None,
               title: str | None = None, color_by: str | None = "force",
-              force_density: Any = None, max_frames: int = MAX_FRAMES) -> str:
+              force_density: Any = None, max_frames: int = MAX_FRAMES,
+              magnify: float | None = None) -> str:
     """The view as one self-contained HTML page (plotly.js embedded; no network needed).
 
     Parameters as for :func:`structure_figure`.
     """
     fig = structure_figure(structure, color_by=color_by, force_density=force_density,
                            modes=modes, simulation=simulation, title=title,
-                           max_frames=max_frames)
+                           max_frames=max_frames, magnify=magnify)
     return figure_html(fig)
+
+
+#: A script for pages with animations.  ``Plotly.animate`` rejects the promise of an
+#: animation that a click interrupts (pause, another mode, the slider) with no reason, and
+#: plotly's buttons and slider leave it unhandled: Chromium would log "Uncaught (in promise)
+#: undefined" as an error at each such click.  Rejections with a reason are left alone.
+QUIET_INTERRUPTS = ("<script>window.addEventListener('unhandledrejection', function (e) "
+                    "{ if (e.reason === undefined) { e.preventDefault(); } });</script>")
 
 
 def figure_html(fig: Any) -> str:
     """A plotly figure as one self-contained page: plotly.js inside, filling the window.
 
-    The animation waits for the page's controls (no auto-play).
+    The animation waits for the page's controls (no auto-play); an interrupted
+    animation logs no error (:data:`QUIET_INTERRUPTS`).
     """
     page: str = fig.to_html(full_html=True, include_plotlyjs=True, auto_play=False,
                             default_width="100%", default_height="100vh",
                             config={"responsive": True, "displaylogo": False})
     # no page margin, so that the figure fills the window without a scroll bar
     return page.replace("</head>", "<style>html, body {margin: 0; height: 100%; "
-                        "overflow: hidden}</style></head>", 1)
+                        f"overflow: hidden}}</style>{QUIET_INTERRUPTS}</head>", 1)
 
 
 def write_view(structure: Structure, path: str | os.PathLike[str], *, modes: Any = None,
                simulation: Any = None, title: str | None = None,
                color_by: str | None = "force", force_density: Any = None,
-               max_frames: int = MAX_FRAMES) -> Path:
+               max_frames: int = MAX_FRAMES, magnify: float | None = None) -> Path:
     """Write the interactive view to ``path`` (HTML) atomically and return the path.
 
     Parameters as for :func:`structure_figure`; ``modes`` is a count, a
@@ -696,6 +735,7 @@ def write_view(structure: Structure, path: str | os.PathLike[str], *, modes: Any
     from ..io.atomic import atomic_write
 
     html = view_html(structure, modes=modes, simulation=simulation, title=title,
-                     color_by=color_by, force_density=force_density, max_frames=max_frames)
+                     color_by=color_by, force_density=force_density, max_frames=max_frames,
+                     magnify=magnify)
     atomic_write(path, html.encode("utf-8"))
     return Path(path)
