@@ -3,31 +3,46 @@
 ``SimulationResult.plot(kind=...)`` draws one of
 
 * ``"energy"``: kinetic, string, gravity and total energy over time;
-* ``"nodes"``: the paths of the nodes projected on two axes, start and end marked;
-* ``"tensions"``: the tension of every string over time (0 while slack);
+* ``"nodes"``: the paths of the nodes projected on two axes, start and end
+  marked, the motion magnified about the initial configuration so that small
+  vibrations show (the factor is in the title: "motion x 200");
+* ``"tensions"``: the tension of every string over time (0 while slack); up to
+  ten strings each have a legend entry, beyond that the five of the largest
+  peak tension are coloured and named and the others drawn grey as one entry;
 * ``"unit_error"``: the drift max_j | ||b_j|| - 1 | over time (log scale).
+
+A figure made here uses matplotlib's constrained layout, so that a legend
+beside the axes and every label are kept by a plain ``savefig`` too; on axes
+of your own, give the figure ``layout="constrained"`` or save it with
+``bbox_inches="tight"`` (as :func:`tenseg.plot.save_figure` does).
 """
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._colors import BAR_COLOR, SLACK_COLOR, STRING_COLOR
 from ..errors import StructureError
-from .structure import BAR_COLOR, STRING_COLOR
+from ..validation import check_positive
 
 if TYPE_CHECKING:
     from ..dynamics.result import SimulationResult
 
-__all__ = ["SIMULATION_PLOTS", "plot_simulation"]
+__all__ = ["SIMULATION_PLOTS", "motion_magnification", "plot_simulation"]
 
 #: The ``kind`` values of :func:`plot_simulation`.
 SIMULATION_PLOTS = ("energy", "nodes", "tensions", "unit_error")
 
 _AXIS = "xyz"
-# Curves get their own legend entry up to this many; more share one entry.
-_LEGEND_MAX = 12
+# Up to this many strings each get a legend entry; beyond, only the _NAMED of the largest
+# peak tension are named and the others share one grey entry.
+_LEGEND_MAX = 10
+_NAMED = 5
+#: Largest node motion of the automatic magnification, as a fraction of the structure's size.
+MOTION_FRACTION = 0.1
 
 
 def _axes(ax: Any) -> Any:
@@ -38,7 +53,8 @@ def _axes(ax: Any) -> Any:
     # lazily: tenseg itself never needs matplotlib
     plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
 
-    _, ax = plt.subplots(figsize=(6.4, 4.2))
+    # constrained layout keeps the legend beside the axes inside the saved figure
+    _, ax = plt.subplots(figsize=(6.4, 4.2), layout="constrained")
     return ax
 
 
@@ -50,6 +66,31 @@ def _select(which: Any, count: int, what: str) -> np.ndarray:
             or idx.min() < 0 or idx.max() >= count:
         raise StructureError(f"{what} = {which!r} must be indices from 0 to {count - 1}")
     return idx
+
+
+def _round_down(x: float) -> float:
+    """``x`` (> 0) rounded down to two significant digits: 1880 -> 1800."""
+    power = 10.0 ** (math.floor(math.log10(x)) - 1)
+    return math.floor(x / power * (1 + 1e-12)) * power
+
+
+def motion_magnification(nodes: np.ndarray, *, fraction: float = MOTION_FRACTION) -> float:
+    """The automatic magnification of node motions: the largest is ``fraction`` of the size.
+
+    ``nodes`` has shape (T, d, n): positions over time.  The largest distance
+    of a node from its initial position, times the factor, is about
+    ``fraction`` (default 0.1) of the initial configuration's size (its
+    largest extent), the factor rounded down to two significant digits.
+    Motions that are already that large, or none, get 1: the figure never
+    shrinks them.
+    """
+    N = np.asarray(nodes, dtype=float)
+    motion = float(np.linalg.norm(N - N[:1], axis=1).max(initial=0.0))
+    size = float(np.ptp(N[0], axis=1).max(initial=0.0)) if N[0].size else 0.0
+    if not (motion > 0 and size > 0 and math.isfinite(motion)):
+        return 1.0
+    want = fraction * size / motion
+    return _round_down(want) if want > 1.0 else 1.0
 
 
 def _energy(result: SimulationResult, ax: Any) -> None:
@@ -66,7 +107,8 @@ def _energy(result: SimulationResult, ax: Any) -> None:
     ax.legend()
 
 
-def _nodes(result: SimulationResult, ax: Any, nodes: Any, axes: tuple[int, int]) -> None:
+def _nodes(result: SimulationResult, ax: Any, nodes: Any, axes: tuple[int, int],
+           magnify: Any) -> None:
     N = result.nodes
     d = N.shape[1]
     if len(axes) != 2 or any(not 0 <= a < d for a in axes) or axes[0] == axes[1]:
@@ -74,18 +116,27 @@ def _nodes(result: SimulationResult, ax: Any, nodes: Any, axes: tuple[int, int])
                              f"{d - 1} (0 = x, 1 = y, 2 = z)")
     a, b = axes
     idx = _select(nodes, N.shape[2], "nodes")
+    P = N[:, [a, b], :]  # the projection, (T, 2, n)
+    if magnify is None:
+        factor = motion_magnification(P[:, :, idx])
+    else:
+        factor = check_positive("magnify", magnify,
+                                "the factor on the motion about the initial configuration")
+    # magnified about the initial configuration: N(0) + factor (N(t) - N(0))
+    shown = P[:1] + factor * (P - P[:1])
+    scale = "" if factor == 1.0 else f", motion x {factor:g}"
     for j, i in enumerate(idx):
-        ax.plot(N[:, a, i], N[:, b, i], lw=0.9, color=BAR_COLOR, alpha=0.7,
-                label="node paths" if j == 0 else None)
-    ax.plot(N[0, a, idx], N[0, b, idx], "o", mfc="none", color="k",
+        ax.plot(shown[:, 0, i], shown[:, 1, i], lw=0.9, color=BAR_COLOR, alpha=0.7,
+                label=f"node paths{scale}" if j == 0 else None)
+    ax.plot(shown[0, 0, idx], shown[0, 1, idx], "o", mfc="none", color="k",
             label=f"t = {result.times[0]:g} s")
-    ax.plot(N[-1, a, idx], N[-1, b, idx], "s", color="k", ms=4,
+    ax.plot(shown[-1, 0, idx], shown[-1, 1, idx], "s", color="k", ms=4,
             label=f"t = {result.times[-1]:g} s")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel(f"{_AXIS[a]} (m)")
     ax.set_ylabel(f"{_AXIS[b]} (m)")
-    ax.set_title(f"paths of {idx.size} nodes ({_AXIS[a]}{_AXIS[b]}-projection)")
-    ax.legend()
+    ax.set_title(f"paths of {idx.size} nodes ({_AXIS[a]}{_AXIS[b]}-projection){scale}")
+    ax.legend(fontsize="small")
 
 
 def _tensions(result: SimulationResult, ax: Any, strings: Any) -> None:
@@ -96,19 +147,30 @@ def _tensions(result: SimulationResult, ax: Any, strings: Any) -> None:
     import matplotlib.pyplot as plt
 
     idx = _select(strings, S.shape[1], "strings")
-    # one distinct colour per string (the default cycle repeats after 10)
-    colors = plt.get_cmap("tab20" if idx.size <= 20 else "viridis")(
-        np.arange(idx.size) / (20 if idx.size <= 20 else max(idx.size - 1, 1)))
-    for j, i in enumerate(idx):
-        label = f"string {i}" if idx.size <= _LEGEND_MAX else ("strings" if j == 0 else None)
-        ax.plot(t, S[:, i], lw=1.0, label=label, color=colors[j])
+    if idx.size <= _LEGEND_MAX:
+        named, others = idx, idx[:0]
+    else:
+        # the strings of the largest peak tension, in string order; a legend entry each
+        peak = S[:, idx].max(axis=0)
+        named = np.sort(idx[np.argsort(-peak, kind="stable")[:_NAMED]])
+        others = np.setdiff1d(idx, named)
+    for j, i in enumerate(others):
+        ax.plot(t, S[:, i], lw=0.6, color=SLACK_COLOR, alpha=0.6,
+                label=f"other {others.size} strings" if j == 0 else None)
+    colors = plt.get_cmap("tab10")(np.arange(named.size) % 10)
+    for j, i in enumerate(named):
+        ax.plot(t, S[:, i], lw=1.1, label=f"string {i}", color=colors[j], zorder=3)
     ax.axhline(0.0, color="k", lw=0.6)
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("string tension ||t_i|| (N), 0 when slack")
     ax.set_title(f"string tensions: {result.slack_events} taut-to-slack switches")
-    # beside the axes: the curves fill the plot
-    ax.legend(fontsize="small", ncol=2 if idx.size > 6 else 1, loc="upper left",
-              bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    # beside the axes: the curves fill the plot; at most _LEGEND_MAX entries
+    handles, labels = ax.get_legend_handles_labels()
+    if others.size:  # the named strings first, the grey rest last
+        handles, labels = handles[1:] + handles[:1], labels[1:] + labels[:1]
+    ax.legend(handles, labels, fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0),
+              borderaxespad=0.0, title="largest peaks" if others.size else None,
+              title_fontsize="small")
 
 
 def _unit_error(result: SimulationResult, ax: Any) -> None:
@@ -123,7 +185,7 @@ def _unit_error(result: SimulationResult, ax: Any) -> None:
 
 def plot_simulation(result: SimulationResult, kind: str = "energy", *, ax: Any = None,
                     nodes: Any = None, strings: Any = None,
-                    axes: tuple[int, int] = (0, 1)) -> Any:
+                    axes: tuple[int, int] = (0, 1), magnify: float | None = None) -> Any:
     """Draw a simulation; returns the axes.
 
     Parameters
@@ -131,24 +193,34 @@ def plot_simulation(result: SimulationResult, kind: str = "energy", *, ax: Any =
     kind : {"energy", "nodes", "tensions", "unit_error"}
         What to draw (see the module notes).
     ax : matplotlib axes, optional
+        Draw here; by default a new figure with constrained layout (which keeps
+        the legend beside the axes of ``"tensions"`` when saved).
     nodes, strings : sequence of int, optional
         The nodes (``"nodes"``) or strings (``"tensions"``) to draw; all by default.
     axes : (int, int)
         The two coordinates of the ``"nodes"`` projection (0 = x, 1 = y, 2 = z).
+    magnify : float, optional
+        ``"nodes"``: draw :math:`\\mathbf N(0) + m(\\mathbf N(t) - \\mathbf N(0))`,
+        the motion magnified by ``m`` about the initial configuration.  By
+        default :func:`motion_magnification`: the largest motion becomes 10 %
+        of the structure's size (1 when it is already as large).  A factor
+        other than 1 is stated in the title and the legend ("motion x 200").
 
     Raises
     ------
     StructureError
-        For an unknown ``kind`` or bad indices.
+        For an unknown ``kind``, bad indices or a ``magnify`` that is not positive.
     """
     if kind not in SIMULATION_PLOTS:
         raise StructureError(f"kind = {kind!r} is not one of "
                              f"{', '.join(repr(k) for k in SIMULATION_PLOTS)}")
+    if magnify is not None and kind != "nodes":
+        raise StructureError(f"magnify applies to kind='nodes' only, not kind={kind!r}")
     ax = _axes(ax)
     if kind == "energy":
         _energy(result, ax)
     elif kind == "nodes":
-        _nodes(result, ax, nodes, tuple(axes))  # type: ignore[arg-type]
+        _nodes(result, ax, nodes, tuple(axes), magnify)  # type: ignore[arg-type]
     elif kind == "tensions":
         _tensions(result, ax, strings)
     else:
