@@ -22,11 +22,20 @@ from tenseg.plot import (
     plot_result,
     result_projection,
 )
-from tenseg.plot.structure import SUPPORT_COLOR
+from tenseg.plot.structure import BAR_COLOR, STRING_COLOR, SUPPORT_COLOR
 from tenseg.results import Result
 from tenseg.statics import modes, self_stress
 from tenseg.structure import Structure
-from tenseg.topologies import planar_cross, plate, prism_tower, regular_prism, tbar
+from tenseg.topologies import (
+    class1_prism,
+    dbar,
+    michell_topology,
+    planar_cross,
+    plate,
+    prism_tower,
+    regular_prism,
+    tbar,
+)
 
 
 @pytest.fixture(autouse=True)
@@ -171,6 +180,118 @@ def test_figures_render(tmp_path):
         ax = draw(s, color_by="force", labels=labels)
         tenseg.plot.save_figure(ax.figure, tmp_path / f"{i}.png", dpi=50)
         assert (tmp_path / f"{i}.png").read_bytes()[:4] == b"\x89PNG"
+
+
+# --------------------------------------------------------------------------- legend
+def _legend_labels(ax) -> list[str]:
+    legend = ax.get_legend()
+    return [] if legend is None else [t.get_text() for t in legend.get_texts()]
+
+
+def _display_points(ax, s: Structure) -> np.ndarray:
+    """Nine points along every member, in display coordinates (a 2-D axes)."""
+    a, b = s.nodes[:, s.members[:, 0]], s.nodes[:, s.members[:, 1]]
+    t = np.linspace(0.0, 1.0, 9)
+    P = (a[:, :, None] + (b - a)[:, :, None] * t).reshape(2, -1)
+    return ax.transData.transform(P.T)
+
+
+def test_the_legend_names_bars_strings_supports_and_loads_in_their_colours():
+    ax = draw(michell_topology())  # supports on the left, a load on the right
+    assert _legend_labels(ax) == ["bars", "strings", "supports", "loads"]
+    bars, strings = ax.get_legend().legend_handles[:2]
+    assert to_rgba(bars.get_color()) == to_rgba(BAR_COLOR)
+    assert to_rgba(strings.get_color()) == to_rgba(STRING_COLOR)
+    assert bars.get_linewidth() == 3.0 and strings.get_linewidth() == 1.0
+    assert _legend_labels(draw(michell_topology(), show_supports=False, show_loads=False)) == [
+        "bars", "strings"]
+    assert draw(michell_topology(), legend=False).get_legend() is None
+
+
+def test_the_legend_names_slack_strings_and_sliding_supports():
+    assert _legend_labels(draw(tbar(2))) == ["bars", "slack strings", "loads"]  # no prestress
+    s = Structure(np.array([[0.0, 1.0, 2.0], [0.0, 0.5, 0.0]]), bars=[[0, 1]],
+                  strings=[[1, 2]], supports=[(0, "xy"), (2, "y")])
+    assert _legend_labels(draw(s)) == ["bars", "strings", "supports", "sliding supports"]
+
+
+def test_coloured_by_force_the_legend_tells_bars_from_strings_by_width():
+    ax = draw(planar_cross(gamma=0.5), color_by="force")
+    assert _legend_labels(ax) == ["bars", "strings"]
+    bars, strings = ax.get_legend().legend_handles
+    assert bars.get_color() == strings.get_color()  # the colour bar explains the colours
+    assert bars.get_linewidth() >= 2 * strings.get_linewidth()
+
+
+@pytest.mark.parametrize("make", [michell_topology, planar_cross, lambda: tbar(2)],
+                         ids=["michell", "cross", "tbar"])
+def test_the_legend_covers_no_member(make):
+    s = make()
+    ax = draw(s)
+    ax.figure.canvas.draw()
+    box = ax.get_legend().get_window_extent(ax.figure.canvas.get_renderer())
+    xy = _display_points(ax, s)
+    inside = (xy[:, 0] >= box.x0) & (xy[:, 0] <= box.x1) & (xy[:, 1] >= box.y0) \
+        & (xy[:, 1] <= box.y1)
+    assert not inside.any()
+
+
+# --------------------------------------------------------------------------- crowded 3-D
+def _members(ax):
+    strings, bars = ax.collections[:2]
+    return strings, bars
+
+
+def test_a_crowded_3d_drawing_thins_its_bars_and_draws_its_strings_on_top():
+    ax = draw(dbar(2, N=3))  # 36 bars meeting at few nodes: they hid every string
+    strings, bars = _members(ax)
+    assert 1.5 <= bars.get_linewidths()[0] < 2.0 and strings.get_linewidths()[0] == 1.0
+    assert strings.get_zorder() > bars.get_zorder() and not ax.computed_zorder
+    # a tower keeps thick bars over its strings, a prism its full 3-point bars
+    strings, bars = _members(draw(prism_tower(10)))
+    assert bars.get_linewidths()[0] >= 2.0 and bars.get_zorder() > strings.get_zorder()
+    assert _members(draw(regular_prism(3)))[1].get_linewidths()[0] == 3.0
+    # a plate's strings outweigh its bars: thin bars stay over them
+    strings, bars = _members(draw(plate(3, topology="A", h=0.5), bar_width=1.5))
+    assert bars.get_zorder() > strings.get_zorder()
+    assert bars.get_linewidths()[0] == 1.5 and strings.get_linewidths()[0] == 1.0
+
+
+def _label_hits(ax, axis) -> list[str]:
+    """The tick labels (within the axis' range) that the axis label overlaps."""
+    ax.figure.canvas.draw()
+    renderer = ax.figure.canvas.get_renderer()
+    label = axis.label.get_window_extent(renderer)
+    lo, hi = sorted(axis.get_view_interval())
+    return [t.label1.get_text() for t in axis.get_major_ticks()
+            if lo <= t.get_loc() <= hi and t.label1.get_visible() and t.label1.get_text()
+            and t.label1.get_window_extent(renderer).overlaps(label)]
+
+
+@pytest.mark.parametrize("make", [lambda: dbar(2, N=3), lambda: prism_tower(10), regular_prism],
+                         ids=["dbar", "tower", "prism"])
+def test_the_z_label_clears_the_z_tick_labels(make):
+    ax = draw(make())
+    assert ax.get_zlabel() == "z (m)" and _label_hits(ax, ax.zaxis) == []
+
+
+def test_a_top_view_keeps_the_x_and_y_labels_off_their_ticks():
+    ax = _axes3d()
+    ax.view_init(elev=90, azim=-90)
+    draw(class1_prism(), ax)  # its middle ticks (0.25) sat under the labels
+    assert _label_hits(ax, ax.xaxis) == [] and _label_hits(ax, ax.yaxis) == []
+
+
+def test_the_3d_colour_bar_stands_clear_of_the_z_axis():
+    ax = draw(regular_prism(3), color_by="force")
+    ax.figure.canvas.draw()
+    renderer = ax.figure.canvas.get_renderer()
+    (cbar,) = _colorbars(ax)
+    left = cbar.get_window_extent(renderer).x0
+    lo, hi = sorted(ax.zaxis.get_view_interval())
+    texts = [t.label1 for t in ax.zaxis.get_major_ticks() if lo <= t.get_loc() <= hi]
+    ends = [x.get_window_extent(renderer).x1 for x in [*texts, ax.zaxis.label]]
+    assert max(ends) < left
 
 
 # --------------------------------------------------------------------------- modes

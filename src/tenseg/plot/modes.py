@@ -16,9 +16,10 @@ from typing import Any
 
 import numpy as np
 
+from .._colors import LOAD_COLOR
 from ..errors import StructureError
 from ..structure import Structure
-from .structure import LOAD_COLOR, default_scale, draw_displacement, scale_text
+from .structure import default_scale, draw_displacement, scale_text
 
 __all__ = ["draw_mode", "draw_modes", "mode_displacement"]
 

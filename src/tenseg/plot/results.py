@@ -45,10 +45,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .._colors import BAR_COLOR, STRING_COLOR
 from ..errors import StructureError
 from .dynamics import plot_simulation
 from .modes import draw_mode
-from .structure import BAR_COLOR, STRING_COLOR, draw, draw_displacement
+from .structure import draw, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
     from ..design.complexity import ComplexityCurve
@@ -255,7 +256,8 @@ def plot_geometry_warning(warning: Any, ax: Any = None) -> Any:
     if structure is None:
         raise TypeError("this GeometryWarning carries no structure; take it from "
                         "tenseg.geometry_warnings(structure) to draw it")
-    ax = draw(structure, ax, title=f"{warning.kind}", alpha=0.25, show_loads=False)
+    ax = draw(structure, ax, title=f"{warning.kind}", alpha=0.25, show_loads=False,
+              legend=False)
     N = structure.nodes
     if warning.members:
         pairs = structure.members[list(warning.members)]

@@ -17,17 +17,18 @@ from typing import Any
 
 import numpy as np
 
+# re-exported: the colours of the drawings are those of the view and the MJCF export
+from .._colors import BAR_COLOR as BAR_COLOR
+from .._colors import LOAD_COLOR as LOAD_COLOR
+from .._colors import SLACK_COLOR as SLACK_COLOR
+from .._colors import STRING_COLOR as STRING_COLOR
+from .._colors import SUPPORT_COLOR as SUPPORT_COLOR
 from ..errors import StructureError
 from ..structure import Structure
 
 __all__ = ["color_values", "default_scale", "draw", "draw_displacement", "figure_size", "frame",
            "member_cmap", "save_figure", "scale_text"]
 
-BAR_COLOR = "#8b1a1a"
-STRING_COLOR = "#1f5fbf"
-SLACK_COLOR = "#9a9a9a"
-SUPPORT_COLOR = "#2e7d32"
-LOAD_COLOR = "darkorange"
 #: Diverging map for member values: compression (negative) red, tension blue.
 FORCE_CMAP = "RdBu"
 
@@ -150,6 +151,24 @@ def _support_markers(structure: Structure) -> tuple[np.ndarray, np.ndarray]:
     return nodes, held[nodes] >= structure.dim
 
 
+def _draw_supports(ax: Any, structure: Structure, N: np.ndarray,
+                   alpha: float) -> tuple[bool, bool]:
+    """Triangles on the supported nodes; whether any is held fully, and any may slide."""
+    at, full = _support_markers(structure)
+    if at.size:
+        from matplotlib.colors import to_rgba
+
+        # alpha goes into the colours: scatter(alpha=...) would make "none" faces opaque
+        edge = to_rgba(SUPPORT_COLOR, alpha)
+        faces = np.where(full[:, None], edge, (1.0, 1.0, 1.0, 0.0))
+        kw: dict[str, Any] = {"marker": "^", "s": 70, "facecolors": faces,
+                              "edgecolors": [edge], "linewidths": 1.5, "zorder": 4}
+        if N.shape[0] == 3:
+            kw["depthshade"] = False
+        ax.scatter(*N[:, at], **kw)
+    return bool(full.any()), bool((~full).any())
+
+
 def _draw_loads(ax: Any, N: np.ndarray, W: np.ndarray, span: float) -> np.ndarray:
     """Arrows whose heads touch the loaded nodes; returns their tails (for the frame).
 
@@ -161,7 +180,8 @@ def _draw_loads(ax: Any, N: np.ndarray, W: np.ndarray, span: float) -> np.ndarra
     V = W[:, loaded] * scale
     tails = N[:, loaded] - V
     if N.shape[0] == 3:
-        ax.quiver(*tails, *V, color=LOAD_COLOR, linewidth=1.5, arrow_length_ratio=0.25)
+        ax.quiver(*tails, *V, color=LOAD_COLOR, linewidth=1.5, arrow_length_ratio=0.25,
+                  zorder=5)
     else:
         ax.quiver(*tails, *V, color=LOAD_COLOR, angles="xy", scale_units="xy", scale=1,
                   width=0.006, zorder=5)
@@ -189,8 +209,9 @@ def member_cmap(name: str = FORCE_CMAP) -> Any:
 def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = None,
          title: str | None = None, color_by: str | None = None, labels: bool | str = False,
          show_nodes: bool = True, show_supports: bool = True, show_loads: bool = True,
-         colorbar: bool = True, cmap: str = FORCE_CMAP, bar_width: float = 3.0,
-         string_width: float = 1.0, alpha: float = 1.0) -> Any:
+         colorbar: bool = True, legend: bool = True, cmap: str = FORCE_CMAP,
+         bar_width: float | None = None, string_width: float | None = None,
+         alpha: float = 1.0) -> Any:
     """Draw a structure and return the matplotlib axes.
 
     Parameters
@@ -216,12 +237,33 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
         as arrows ending at their nodes, the largest 20 % of the structure's size.
     colorbar : bool
         Add a colour bar when colouring (default True).
+    legend : bool
+        Add a legend of what is drawn: bars, strings (and slack strings),
+        supports, loads (default True).  With ``color_by`` its bar and string
+        entries are grey, thick and thin: the colour bar explains the colours.
+        It goes into the corner of the axes that covers the fewest members.
     cmap : str
         Diverging matplotlib colour map for ``color_by`` (default ``"RdBu"``:
         compression red, tension blue), used without its pale centre
         (:func:`member_cmap`).
-    bar_width, string_width, alpha : float
-        Line widths and opacity.
+    bar_width : float, optional
+        Bar line width (points).  By default 3, and thinner for a crowded
+        drawing (many bars for its size, a 3-D D-Bar), down to 1.5, so that
+        the strings between the bars stay visible.
+    string_width : float, optional
+        String line width (points); by default 1, or two thirds of the bar
+        width where that is less, so that bars stay the thicker lines.
+    alpha : float
+        Opacity.
+
+    Notes
+    -----
+    In 3-D the members are layered strings, bars, nodes, supports, loads
+    (matplotlib's depth sort orders whole collections, not members); when the
+    bars are thinner than 2 points (a crowded drawing) and longer in all than
+    the strings (a D-Bar), the strings are drawn over the bars, which would
+    otherwise hide most of them.
+    The axis labels are moved clear of the tick labels.
 
     Raises
     ------
@@ -247,9 +289,18 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
                              f"make it with fig.add_subplot(projection={want})")
     if d == 3:
         from mpl_toolkits.mplot3d.art3d import Line3DCollection as LC
+
+        # the zorders below decide, not the depth of whole collections
+        ax.computed_zorder = False
     else:
         from matplotlib.collections import LineCollection as LC
     nb = structure.n_bars
+    if bar_width is None:
+        bar_width = _bar_line_width(structure, N)
+    if string_width is None:
+        string_width = min(_STRING_WIDTH, bar_width / 1.5)
+    # in a crowded drawing the node dots shrink with the bars
+    dot = bar_width / _BAR_WIDTH
     norm = colors = None
     if values is not None:
         from matplotlib.colors import Normalize
@@ -257,14 +308,16 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
         colors = member_cmap(cmap)
         peak = float(np.abs(values).max(initial=0.0)) or 1.0
         norm = Normalize(-peak, peak)
+    slack = np.zeros(structure.n_strings, dtype=bool)
+    if values is None and structure.force_density is not None:
+        slack = structure.force_density[nb:] <= 0
     if structure.n_strings:
-        kw: dict[str, Any] = {"linewidths": string_width, "alpha": alpha, "zorder": 1}
+        on_top = d == 3 and bar_width < _STRINGS_ON_TOP and _bars_outweigh_strings(structure, N)
+        kw: dict[str, Any] = {"linewidths": string_width, "alpha": alpha,
+                              "zorder": 2.5 if on_top else 1}
         if values is not None:
             kw.update(array=values[nb:], cmap=colors, norm=norm)
         else:
-            slack = np.zeros(structure.n_strings, dtype=bool)
-            if structure.force_density is not None:
-                slack = structure.force_density[nb:] <= 0
             kw["colors"] = list(np.where(slack, SLACK_COLOR, STRING_COLOR))
         ax.add_collection(LC(_segments(N, structure.strings), **kw))
     if nb:
@@ -276,25 +329,14 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
         ax.add_collection(LC(_segments(N, structure.bars), **kw))
     if show_nodes:
         if d == 3:
-            ax.scatter(*N, s=6, color="black", alpha=alpha, zorder=3, depthshade=False)
+            ax.scatter(*N, s=6 * dot, color="black", alpha=alpha, zorder=3, depthshade=False)
         else:
-            ax.scatter(*N, s=10, color="black", alpha=alpha, zorder=3)
-    if show_supports:
-        at, full = _support_markers(structure)
-        if at.size:
-            from matplotlib.colors import to_rgba
-
-            # alpha goes into the colours: scatter(alpha=...) would make "none" faces opaque
-            edge = to_rgba(SUPPORT_COLOR, alpha)
-            faces = np.where(full[:, None], edge, (1.0, 1.0, 1.0, 0.0))
-            kw = {"marker": "^", "s": 70, "facecolors": faces, "edgecolors": [edge],
-                  "linewidths": 1.5, "zorder": 4}
-            if d == 3:
-                kw["depthshade"] = False
-            ax.scatter(*N[:, at], **kw)
+            ax.scatter(*N, s=10 * dot, color="black", alpha=alpha, zorder=3)
+    held = _draw_supports(ax, structure, N, alpha) if show_supports else None
     span = _span(N) or 1.0
     framed = [N]
-    if show_loads and structure.loads is not None and np.any(structure.loads):
+    loaded = show_loads and structure.loads is not None and bool(np.any(structure.loads))
+    if loaded:
         framed.append(_draw_loads(ax, N, np.asarray(structure.loads, dtype=float), span))
     if show_node_labels:
         for i in range(structure.n_nodes):  # text, one per node: only asked for small figures
@@ -305,19 +347,210 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
             ax.text(*mid[:, k], structure.member_label(k), fontsize=7, color="dimgray",
                     ha="center", va="center")
     frame(ax, np.hstack(framed))
+    renderer = _renderer(ax.figure)
+    right = 1.0  # in 3-D, where the z axis and its labels end (axes fraction)
+    if d == 3 and renderer is not None:
+        right = _clear_axis_labels(ax, renderer)
     if values is not None and colorbar:
         from matplotlib.cm import ScalarMappable
 
         # An inset in axes coordinates follows the axes as equal aspect shrinks them,
         # so the colour bar is as tall as the drawing, not as the figure.
-        where = [1.02, 0.0, 0.03, 1.0] if d == 2 else [1.0, 0.15, 0.03, 0.7]
+        where = [1.02, 0.0, 0.03, 1.0] if d == 2 else [right + 0.03, 0.15, 0.03, 0.7]
         cax = ax.inset_axes(where)
         bar = ax.figure.colorbar(ScalarMappable(norm=norm, cmap=colors), cax=cax)
         bar.set_label(label, fontsize=8)
         bar.ax.tick_params(labelsize=7)
+    if legend:
+        handles = _legend_handles(
+            bars=nb > 0, strings=int(np.count_nonzero(~slack)), slack=int(slack.sum()),
+            coloured=values is not None, bar_width=bar_width, string_width=string_width,
+            held=held, loads=loaded, alpha=alpha)
+        if handles:
+            leg = ax.legend(handles=handles, fontsize=7 if d == 3 else 8, framealpha=0.85,
+                            loc="upper right")
+            if renderer is not None:
+                _emptiest_corner(ax, leg, renderer, _member_points(structure, N, framed))
     if title:
         ax.set_title(title)
     return ax
+
+
+#: Bar line width (points) of a drawing with few bars for its size, the thinnest
+#: automatic one, and the string width (at most two thirds of the bar width).
+_BAR_WIDTH = 3.0
+_MIN_BAR_WIDTH = 1.5
+_STRING_WIDTH = 1.0
+#: Below this bar width (points) a 3-D drawing whose bars outweigh its strings puts the
+#: strings over the bars.
+_STRINGS_ON_TOP = 2.0
+#: Total bar length, in sizes of the drawing, up to which bars keep the full width.
+_SPARSE_BARS = 8.0
+
+
+def _bar_line_width(structure: Structure, N: np.ndarray) -> float:
+    """Bar width (points) for how crowded the drawing is.
+
+    Crowding is the total bar length over the drawing's size, the geometric
+    mean of its two largest extents.  Up to :data:`_SPARSE_BARS` the bars are
+    3 points wide; beyond, the width falls as the inverse square root of the
+    crowding, down to 1.5 points: a prism keeps 3, a tower of 10 prisms gets
+    2.2, a 3-D D-Bar of 216 bars 1.5, and its strings show between the bars.
+    """
+    if not structure.n_bars:
+        return _BAR_WIDTH
+    extents = np.sort(np.ptp(N, axis=1))[::-1]
+    size = float(np.sqrt(extents[0] * extents[1])) or float(extents[0]) or 1.0
+    B = N[:, structure.bars[:, 1]] - N[:, structure.bars[:, 0]]
+    crowding = float(np.linalg.norm(B, axis=0).sum()) / size
+    factor = np.sqrt(_SPARSE_BARS / crowding) if crowding > _SPARSE_BARS else 1.0
+    return round(float(max(_BAR_WIDTH * factor, _MIN_BAR_WIDTH)), 2)
+
+
+def _bars_outweigh_strings(structure: Structure, N: np.ndarray) -> bool:
+    """Whether the bars are longer in all than the strings (a D-Bar; not a plate)."""
+    L = np.linalg.norm(N[:, structure.members[:, 1]] - N[:, structure.members[:, 0]], axis=0)
+    return bool(L[:structure.n_bars].sum() >= L[structure.n_bars:].sum())
+
+
+def _renderer(fig: Any) -> Any:
+    """The figure's renderer, to measure texts before drawing; None where the canvas has none."""
+    get = getattr(fig.canvas, "get_renderer", None)
+    return get() if callable(get) else None
+
+
+def _clear_axis_labels(ax: Any, renderer: Any) -> float:
+    """Move the labels of a 3-D axes clear of their tick labels; where the z axis ends.
+
+    matplotlib offsets a label from its axis by ``labelpad`` in units that scale
+    with the box, not with the width of the tick labels, so that a narrow box
+    (a D-Bar, a tower) puts the z label on top of a long tick label such as
+    ``-0.5``, and a top view the x and y labels on the middle ticks.  A label
+    lying along the screen's axes (within 15 degrees) is moved out until it
+    clears every tick label by 4 points; a slanted one, whose bounding box is
+    no measure of its extent, is left as it is.  Returns the right end of the
+    z axis with its labels in axes fraction (where the colour bar can go), 1
+    without them.
+    """
+    ax.apply_aspect()
+    ax.M = ax.get_proj()
+    ax.invM = np.linalg.inv(ax.M)
+    margin = 4 * ax.figure.dpi / 72
+    ends = [0.0]
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        for _ in range(30):
+            axis.get_tightbbox(renderer)  # places the tick labels and the label
+            label = axis.label
+            lo, hi = sorted(axis.get_view_interval())
+            ticks = [t.label1.get_window_extent(renderer) for t in axis.get_major_ticks()
+                     if lo <= t.get_loc() <= hi and t.label1.get_visible()
+                     and t.label1.get_text()]
+            if axis is ax.zaxis:
+                ends = [b.x1 for b in ticks] + ([label.get_window_extent(renderer).x1]
+                                                if label.get_text() else [])
+            slant = abs(float(label.get_rotation()) % 90.0)
+            if not label.get_text() or 15.0 < slant < 75.0:
+                break
+            text = label.get_window_extent(renderer).padded(margin)
+            if not any(b.overlaps(text) for b in ticks):
+                break
+            axis.labelpad += 1.5
+    if not ends:  # a top view: no z labels
+        return 1.0
+    return float(ax.transAxes.inverted().transform((max(ends), 0.0))[0])
+
+
+def _member_points(structure: Structure, N: np.ndarray, framed: list[np.ndarray]) -> np.ndarray:
+    """Points along every member (nine each), the nodes and the load tails: what a legend covers."""
+    t = np.linspace(0.0, 1.0, 9)
+    a, b = N[:, structure.members[:, 0]], N[:, structure.members[:, 1]]
+    along = a[:, :, None] + (b - a)[:, :, None] * t
+    return np.hstack([along.reshape(N.shape[0], -1), *framed])
+
+
+def _display(ax: Any, P: np.ndarray) -> np.ndarray:
+    """Points (d, m) in display coordinates, (m, 2)."""
+    if P.shape[0] == 3:
+        from mpl_toolkits.mplot3d import proj3d
+
+        ax.apply_aspect()
+        x, y, _ = proj3d.proj_transform(*P, ax.get_proj())
+        return np.asarray(ax.transData.transform(np.column_stack([x, y])))
+    ax.apply_aspect()
+    return np.asarray(ax.transData.transform(P.T))
+
+
+def _axis_texts(ax: Any, renderer: Any) -> list[Any]:
+    """Window extents of the tick labels and axis labels of a 3-D axes (inside its box)."""
+    out = []
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.get_tightbbox(renderer)  # places them
+        texts = [t.label1 for t in axis.get_major_ticks()] + [axis.label]
+        out += [x.get_window_extent(renderer) for x in texts
+                if x.get_visible() and x.get_text()]
+    return out
+
+
+def _emptiest_corner(ax: Any, leg: Any, renderer: Any, points: np.ndarray) -> None:
+    """Put the legend in the corner of the axes over the fewest of ``points``.
+
+    matplotlib's ``loc="best"`` sees the nodes but not the lines between them.
+    In 3-D the axes' tick labels lie inside the axes too, and the legend keeps
+    off them; there the top left corner (usually an empty pane) is tried first.
+    """
+    xy = _display(ax, points)
+    obstacles = _axis_texts(ax, renderer) if points.shape[0] == 3 else []
+    corners = ["upper right", "upper left", "lower left", "lower right"]
+    if points.shape[0] == 3:
+        corners[:2] = corners[1::-1]
+    best, fewest = corners[0], None
+    for loc in corners:
+        leg.set_loc(loc)
+        bb = leg.get_window_extent(renderer)
+        inside = int(np.count_nonzero((xy[:, 0] >= bb.x0) & (xy[:, 0] <= bb.x1)
+                                      & (xy[:, 1] >= bb.y0) & (xy[:, 1] <= bb.y1)))
+        # a label under the legend is worse than a few members
+        inside += 100 * sum(bool(o.overlaps(bb)) for o in obstacles)
+        if fewest is None or inside < fewest:
+            best, fewest = loc, inside
+        if inside == 0:
+            break
+    leg.set_loc(best)
+
+
+def _legend_handles(*, bars: bool, strings: int, slack: int, coloured: bool, bar_width: float,
+                    string_width: float, held: tuple[bool, bool] | None, loads: bool,
+                    alpha: float) -> list[Any]:
+    """Legend entries for what :func:`draw` drew.
+
+    Coloured by value, bars and strings are told apart by their widths (grey
+    entries); by kind, by their colours too.
+    """
+    from matplotlib.lines import Line2D
+
+    grey = "0.3"
+    out = []
+    if bars:
+        out.append(Line2D([], [], color=grey if coloured else BAR_COLOR, lw=bar_width,
+                          solid_capstyle="round", alpha=alpha, label="bars"))
+    if strings:
+        out.append(Line2D([], [], color=grey if coloured else STRING_COLOR, lw=string_width,
+                          alpha=alpha, label="strings"))
+    if slack:
+        out.append(Line2D([], [], color=SLACK_COLOR, lw=string_width, alpha=alpha,
+                          label="slack strings"))
+    if held is not None:
+        full, partial = held
+        if full:
+            out.append(Line2D([], [], ls="none", marker="^", ms=7, color=SUPPORT_COLOR,
+                              label="supports"))
+        if partial:
+            out.append(Line2D([], [], ls="none", marker="^", ms=7, mfc="none",
+                              color=SUPPORT_COLOR, mew=1.5, label="sliding supports"))
+    if loads:
+        out.append(Line2D([], [], color=LOAD_COLOR, lw=1.5, marker=">", ms=5, markevery=[-1],
+                          label="loads"))
+    return out
 
 
 def figure_size(structure: Structure, *, base: float = 6.0, panels: int = 1,
@@ -384,8 +617,8 @@ def draw_displacement(structure: Structure, displacement: np.ndarray, ax: Any = 
     elif not np.isfinite(scale):
         raise StructureError(f"scale={scale!r} must be a finite number")
     moved = structure.nodes + scale * H
-    ax = draw(structure, ax, alpha=0.25, show_loads=False)
-    draw(structure, ax, nodes=moved, title=title, show_loads=False)
+    ax = draw(structure, ax, alpha=0.25, show_loads=False, legend=False)
+    draw(structure, ax, nodes=moved, title=title, show_loads=False, legend=False)
     frame(ax, np.hstack([structure.nodes, moved]))
     _scale_legend(ax, scale_text(scale) if label is None else f"{label}, {scale_text(scale)}")
     return ax
