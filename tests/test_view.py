@@ -148,10 +148,22 @@ def run():
 
 def test_animated_simulation_follows_the_node_history(run):
     s, result = run
-    fig = structure_figure(s, simulation=result, max_frames=40)
+    fig = structure_figure(s, simulation=result, max_frames=40, magnify=1.0)
     assert len(fig.frames) == 40 < result.n_saved
     last = fig.frames[-1]
     np.testing.assert_allclose(_xyz(last.data[3]), result.nodes[-1], rtol=1e-6, atol=1e-7)
+    # by default the motion is drawn as SimulationResult.plot(kind="nodes") draws it, about
+    # the first frame, and the title says by how much
+    from tenseg.dynamics.result import motion_magnification
+
+    shown = structure_figure(s, simulation=result, max_frames=40)
+    picks = [int(round(v)) for v in np.linspace(0, result.n_saved - 1, 40)]
+    mag = motion_magnification(result.nodes[picks])
+    assert mag > 1
+    base = result.nodes[0]
+    np.testing.assert_allclose(_xyz(shown.frames[-1].data[3]),
+                               base + mag * (result.nodes[-1] - base), rtol=1e-6, atol=1e-6)
+    assert f"(motion × {mag:.3g})" in shown.frames[-1].layout.title.text
     # the strings are coloured by their tension at that time, and hover shows it
     np.testing.assert_allclose(np.asarray(last.data[1].line.color)[::3], result.tensions[-1])
     k = s.n_bars

@@ -24,7 +24,8 @@ from ..errors import FileFormatError, MissingFileError, StructureError
 from ..io.atomic import atomic_write
 from ..results import Result
 
-__all__ = ["ENERGY_COLUMNS", "SimulationResult", "load_simulation"]
+__all__ = ["ENERGY_COLUMNS", "MOTION_FRACTION", "SimulationResult", "load_simulation",
+           "motion_magnification"]
 
 #: The columns of :attr:`SimulationResult.energy`.
 ENERGY_COLUMNS = ("kinetic", "strings", "gravity", "total")
@@ -241,3 +242,31 @@ def load_simulation(path: str | Path) -> SimulationResult:
     except (TypeError, StructureError) as exc:  # pragma: no cover - shapes checked above
         raise FileFormatError(f"{target}: {exc}") from None
 
+
+#: Largest node motion of the automatic magnification, as a fraction of the structure's size.
+MOTION_FRACTION = 0.1
+
+
+def _round_down(x: float) -> float:
+    """``x`` (> 0) rounded down to two significant digits: 1880 -> 1800."""
+    power = 10.0 ** (math.floor(math.log10(x)) - 1)
+    return math.floor(x / power * (1 + 1e-12)) * power
+
+
+def motion_magnification(nodes: np.ndarray, *, fraction: float = MOTION_FRACTION) -> float:
+    """The automatic magnification of node motions: the largest is ``fraction`` of the size.
+
+    ``nodes`` has shape (T, d, n): positions over time.  The largest distance
+    of a node from its initial position, times the factor, is about
+    ``fraction`` (default 0.1) of the initial configuration's size (its
+    largest extent), the factor rounded down to two significant digits.
+    Motions that are already that large, or none, get 1: the figure never
+    shrinks them.
+    """
+    N = np.asarray(nodes, dtype=float)
+    motion = float(np.linalg.norm(N - N[:1], axis=1).max(initial=0.0))
+    size = float(np.ptp(N[0], axis=1).max(initial=0.0)) if N[0].size else 0.0
+    if not (motion > 0 and size > 0 and math.isfinite(motion)):
+        return 1.0
+    want = fraction * size / motion
+    return _round_down(want) if want > 1.0 else 1.0

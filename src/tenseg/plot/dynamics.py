@@ -19,12 +19,12 @@ of your own, give the figure ``layout="constrained"`` or save it with
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .._colors import BAR_COLOR, SLACK_COLOR, STRING_COLOR
+from ..dynamics.result import motion_magnification
 from ..errors import StructureError
 from ..validation import check_positive
 
@@ -41,9 +41,6 @@ _AXIS = "xyz"
 # peak tension are named and the others share one grey entry.
 _LEGEND_MAX = 10
 _NAMED = 5
-#: Largest node motion of the automatic magnification, as a fraction of the structure's size.
-MOTION_FRACTION = 0.1
-
 
 def _axes(ax: Any) -> Any:
     if ax is not None:
@@ -66,31 +63,6 @@ def _select(which: Any, count: int, what: str) -> np.ndarray:
             or idx.min() < 0 or idx.max() >= count:
         raise StructureError(f"{what} = {which!r} must be indices from 0 to {count - 1}")
     return idx
-
-
-def _round_down(x: float) -> float:
-    """``x`` (> 0) rounded down to two significant digits: 1880 -> 1800."""
-    power = 10.0 ** (math.floor(math.log10(x)) - 1)
-    return math.floor(x / power * (1 + 1e-12)) * power
-
-
-def motion_magnification(nodes: np.ndarray, *, fraction: float = MOTION_FRACTION) -> float:
-    """The automatic magnification of node motions: the largest is ``fraction`` of the size.
-
-    ``nodes`` has shape (T, d, n): positions over time.  The largest distance
-    of a node from its initial position, times the factor, is about
-    ``fraction`` (default 0.1) of the initial configuration's size (its
-    largest extent), the factor rounded down to two significant digits.
-    Motions that are already that large, or none, get 1: the figure never
-    shrinks them.
-    """
-    N = np.asarray(nodes, dtype=float)
-    motion = float(np.linalg.norm(N - N[:1], axis=1).max(initial=0.0))
-    size = float(np.ptp(N[0], axis=1).max(initial=0.0)) if N[0].size else 0.0
-    if not (motion > 0 and size > 0 and math.isfinite(motion)):
-        return 1.0
-    want = fraction * size / motion
-    return _round_down(want) if want > 1.0 else 1.0
 
 
 def _energy(result: SimulationResult, ax: Any) -> None:

@@ -16,7 +16,7 @@ in 3-D with member forces on hover (:func:`tenseg.view.write_view`);
 simulation (:func:`tenseg.dynamics.simulate`, RK4 with the rods kept at unit
 length by projection after each step) with the options and defaults of
 ``tenseg simulate`` (``--t 1``, ``--perturb 1e-4``, ...), its motion drawn
-larger (``--magnify``, by default so that it shows as 5 % of the size),
+larger (``--magnify``, by default so that it shows as a tenth of the size),
 ``--simulation`` a run saved by ``tenseg simulate -o run.npz``.  Member data
 the structure does not give come from the member model every command shares
 (:mod:`tenseg.member_model`).  The default output is
@@ -182,7 +182,7 @@ def _is_number(text: str) -> bool:
               help="Initial displacement of --simulate, relative to the size [default 1e-4].")
 @click.option("--magnify", default=None, metavar="FLOAT",
               help="Draw the simulated motion this many times larger [default: so that it "
-                   "shows as 5 % of the size].")
+                   "shows as a tenth of the size].")
 @click.option("--seed", default=None, metavar="INT", help="Seed of --perturb [default 0].")
 @click.option("--gravity", is_flag=True, help="Gravity 9.80665 m/s^2 down in --simulate.")
 @click.option("--damping", default=None, metavar="FLOAT",

@@ -43,7 +43,7 @@ from ..results import format_number
 from ..structure import Structure
 from ..validation import check_member_values, check_real
 
-__all__ = ["COLOR_BY", "MAX_FRAMES", "SHOWN_MOTION", "figure_html", "modal_inputs",
+__all__ = ["COLOR_BY", "MAX_FRAMES", "figure_html", "modal_inputs",
            "structure_figure", "view_html", "write_view"]
 
 #: Accepted values of ``color_by``.
@@ -64,10 +64,6 @@ MODE_PERIODS = 3
 #: Largest nodal displacement of an animated mode, as a fraction of the structure's size
 #: (the same as :func:`tenseg.plot.draw_displacement`).
 MODE_AMPLITUDE = 0.15
-
-#: A simulation's largest motion is drawn as this fraction of the structure's size, unless
-#: it is larger already (a prestressed steel structure moves by 1e-4 of its size).
-SHOWN_MOTION = 0.05
 
 BAR_WIDTH = 10
 STRING_WIDTH = 3
@@ -414,9 +410,11 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         Most frames of the simulation.
     magnify : float, optional
         The simulation's motion is drawn this many times larger, about its
-        first frame (hover texts give the true lengths).  Default: so that the
-        largest motion shows as :data:`SHOWN_MOTION` of the structure's size
-        (never smaller than it is); the title says the factor.
+        first frame (hover texts give the true lengths).  Default: as
+        ``SimulationResult.plot(kind="nodes")`` draws it
+        (:func:`tenseg.dynamics.result.motion_magnification`: the largest
+        motion shows as a tenth of the structure's size, never smaller than it
+        is); the title says the factor.
 
     Returns
     -------
@@ -588,7 +586,7 @@ def _simulation_frames(structure: Structure, simulation: Any, max_frames: int,
                        ) -> tuple[list[tuple[str, float, np.ndarray, np.ndarray]], float, float]:
     """(name, t, nodes as drawn (d, n), string tensions) at evenly spaced saved states, the
     peak tension and the magnification of the motion (see :func:`structure_figure`)."""
-    from ..dynamics.result import SimulationResult
+    from ..dynamics.result import SimulationResult, motion_magnification
 
     if not isinstance(simulation, SimulationResult):
         raise StructureError(f"simulation must be a SimulationResult (tenseg.dynamics.simulate); "
@@ -611,11 +609,9 @@ def _simulation_frames(structure: Structure, simulation: Any, max_frames: int,
     peak = float(tensions[picks].max(initial=0.0)) or 1.0
     times = np.asarray(simulation.times)
     base = nodes[picks[0]]
-    motion = float(np.linalg.norm(nodes[picks] - base, axis=1).max(initial=0.0))
-    size = float(np.linalg.norm(np.ptp(base, axis=1))) or 1.0
     if magnify is None:
-        mag = max(1.0, SHOWN_MOTION * size / motion) if motion > 0 else 1.0
-        mag = float(f"{mag:.2g}")  # a round factor for the title
+        # the factor of SimulationResult.plot(kind="nodes"): the same picture of the motion
+        mag = motion_magnification(nodes[picks])
     else:
         mag = check_real("magnify", magnify, low=0.0, low_open=True,
                          hint="factor of the drawn motion")
