@@ -527,7 +527,9 @@ def fail_usage(message: str) -> NoReturn:
               help="Force densities to analyse: the structure's own (given; the default when "
                    "it has some) or the prestress LP's (lp; the default otherwise).")
 @click.option("--report", "report_path", type=click.Path(), default=None, metavar="FILE.html",
-              help="Also write the analysis as an HTML page with the interactive structure.")
+              help="Also write the analysis as one HTML page, with the structure in the "
+                   "interactive 3-D view of tenseg view (forces on hover, the lowest mode "
+                   "animated; needs tenseg[view], else a still picture).")
 @member_options
 @click.pass_context
 def analyze(ctx: click.Context, /, target: str, as_json: bool, modes: int,

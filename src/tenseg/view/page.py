@@ -2,10 +2,17 @@ r"""The HTML analysis report: one self-contained page a newcomer can read.
 
 :func:`report_html` turns an :class:`~tenseg.report.AnalysisReport` (from
 :func:`tenseg.report.analyze`) and its structure into one HTML page with
-inline CSS and inline PNG pictures (no network, no scripts):
+inline CSS, inline PNG pictures and, where plotly is installed, the
+interactive view with plotly.js inlined (nothing is fetched from the network):
 
 - the verdict in words, first;
-- a picture of the structure (:func:`tenseg.plot.draw`);
+- the structure as the interactive 3-D view of ``tenseg view``
+  (:func:`tenseg.view.structure_figure`: turn it, hover a member for its
+  force, play the lowest mode), drawn with the numbers of the report; its
+  still picture (:func:`tenseg.plot.draw`) is what a printout shows, and what
+  the screen shows without plotly, with a line naming the extra to install;
+- the command that opens this structure in ``tenseg view`` (its label as
+  typed, e.g. ``tenseg view prism --p 5``, or its file);
 - the counts (nodes, bars, strings, class, rank of the equilibrium matrix,
   self-stress states, mechanisms) each with a plain explanation;
 - the prestress: which force densities were used, whether strings pull and
@@ -29,16 +36,19 @@ import io
 import json
 import math
 import os
+import shlex
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
-from ..errors import StructureError, TensegError
+from .._optional import install_hint, require
+from ..errors import MissingDependencyError, StructureError, TensegError
 from ..results import format_number
 from ..structure import Structure
 
-__all__ = ["MAX_MEMBER_ROWS", "report_html", "write_report"]
+__all__ = ["MAX_MEMBER_ROWS", "NO_PLOTLY", "VIEW_HEIGHT", "report_html", "view_target",
+           "write_report"]
 
 #: Most rows of the members table (the rest are counted, not listed).
 MAX_MEMBER_ROWS = 400
@@ -55,7 +65,7 @@ _PRESENTED = frozenset({
     "equilibrium_residual", "lowest_elastic_eigenvalues", "stiffness_verdict", "stable",
     "verdict", "load_case", "loads", "member_forces", "displacements", "max_displacement",
     "max_displacement_node", "displacement_message", "reactions", "warnings", "notes",
-    "member_labels", "node_labels", "member_lengths", "null_reasons"})
+    "member_labels", "node_labels", "member_lengths", "null_reasons", "assumed"})
 
 _CSS = """
 body { font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
@@ -88,6 +98,12 @@ dl.glossary dt { font-weight: 600; margin-top: 8px; }
 dl.glossary dd { margin-left: 16px; color: #33394a; }
 pre { background: #f5f6f8; padding: 8px; overflow-x: auto; font-size: 13px; }
 .scroll { max-height: 520px; overflow-y: auto; border: 1px solid #e3e6ec; }
+.interactive { border: 1px solid #e3e6ec; border-radius: 4px; margin: 8px 0; }
+p.caption { font-size: 13px; color: #4a5366; margin: 4px 0 8px; }
+p.note { background: #fff6e0; border-left: 6px solid #d68910; padding: 6px 12px; }
+/* on screen the interactive view, on paper its still picture (WebGL does not print) */
+@media screen { .interactive ~ .figures.still { display: none; } }
+@media print { .interactive { display: none; } }
 """
 
 _VERDICTS = {
@@ -168,7 +184,6 @@ def _png(fig: Any) -> str:
 
 
 def _figure(draw: Any, dim: int) -> str:
-    from .._optional import require
     from ..plot.figures import use_headless_backend
 
     require("matplotlib", "plot", "the report page")  # its pictures, the printed one included
@@ -185,8 +200,8 @@ def _sigma(report: Any, m: int) -> np.ndarray | None:
     return None if report.force_density is None else np.asarray(report.force_density, float)
 
 
-def _lowest_mode(structure: Structure, report: Any) -> tuple[np.ndarray | None, str]:
-    """The displacement of the lowest elastic mode, or why there is none."""
+def _lowest_mode(structure: Structure, report: Any) -> tuple[Any, str]:
+    """The stability result of the lowest elastic mode (a StabilityResult), or why there is none."""
     if not report.lowest_elastic_eigenvalues:
         return None, "no elastic eigenvalues were computed"
     from ..statics.stability_check import stability
@@ -199,7 +214,126 @@ def _lowest_mode(structure: Structure, report: Any) -> tuple[np.ndarray | None, 
                        loads=np.zeros_like(structure.nodes))
     except TensegError as exc:
         return None, f"the mode could not be computed: {exc}"
-    return st.mode_shape(0), ""
+    return st, ""
+
+
+#: Height of the interactive view in the page.
+VIEW_HEIGHT = "620px"
+
+#: The line the page shows where plotly is missing.
+NO_PLOTLY = ("The interactive 3-D view needs plotly, which is not installed: "
+             + install_hint("view"))
+
+
+def view_target(name: str, target: str | None = None) -> str | None:
+    """What follows ``tenseg view`` to open this structure, or None if no command can.
+
+    Parameters
+    ----------
+    name : str
+        The report's name: for ``tenseg analyze`` the label of the target, a
+        built-in with its parameters as typed (``"prism --p 5"``) or a file name.
+    target : str, optional
+        The file the structure was read from, as typed (a path); it wins over
+        ``name``.
+
+    Returns
+    -------
+    str or None
+        ``"prism --p 5"``, ``"'my prism.json'"`` (quoted for a POSIX shell), or
+        None when ``name`` is neither a built-in nor a structure file (a
+        structure built in Python).
+    """
+    from ..cli import STRUCTURE_SUFFIXES
+    from ..topologies import GENERATORS
+
+    if target:
+        return shlex.quote(str(target))
+    words = str(name).split()
+    if words and words[0].removeprefix("builtin:") in GENERATORS:
+        return str(name)
+    if os.path.splitext(str(name))[1].lower() in STRUCTURE_SUFFIXES:
+        return shlex.quote(str(name))
+    return None
+
+
+def _view_hint(report: Any, target: str | None, *, interactive: bool) -> str:
+    """The sentence that names the ``tenseg view`` command of this structure."""
+    count = len(report.lowest_elastic_eigenvalues)
+    args = view_target(str(report.name), target)
+    if args is None:
+        call = (f'tenseg.view.write_view(structure, "view.html"'
+                f'{f", modes={count}" if count else ""})')
+        return (f"To open it in a page of its own{' with more modes' if count else ''}, from "
+                f"Python: <code>{_esc(call)}</code>.")
+    more = f" --modes {count}" if count > 1 else ""
+    what = f"with its {count} lowest modes" if count > 1 else "in a page of its own"
+    if not interactive:
+        return (f"For a view you can turn, with the forces on hover: <code>tenseg view "
+                f"{_esc(args)}{_esc(more)}</code>.")
+    return (f"To open it {what}, or to play a simulation (see <code>tenseg view --help</code>)"
+            f": <code>tenseg view {_esc(args)}{_esc(more)}</code>.")
+
+
+def _interactive(structure: Structure, report: Any, lowest: Any) -> str | None:
+    """The interactive view of ``tenseg view`` drawn with the report's numbers, as an HTML block.
+
+    None where plotly is not installed.  The force densities and stiffnesses
+    are those of the report (nothing is analysed again); the lowest mode, when
+    there is one, is animated.
+    """
+    try:
+        require("plotly.graph_objects", "view", "the interactive view")
+    except MissingDependencyError:
+        return None
+    from . import interactive as iv
+
+    m = structure.n_members
+    sigma = _sigma(report, m)
+    shown = structure
+    try:  # the hover texts then give the report's stiffnesses and their rest lengths (2.7)
+        shown = structure.replace(force_density=np.zeros(m) if sigma is None else sigma,
+                                  stiffness=np.asarray(report.stiffness, dtype=float))
+    except TensegError:
+        pass
+    colour = None if sigma is None else "force"
+    try:
+        fig = iv.structure_figure(shown, color_by=colour, force_density=sigma, modes=lowest,
+                                  title=str(report.name))
+    except TensegError:  # a mode the view cannot draw: the structure still is
+        fig = iv.structure_figure(shown, color_by=colour, force_density=sigma,
+                                  title=str(report.name))
+    if fig.frames:  # the view calls them "given modes": here, the report's lowest one
+        counts = str(fig.layout.title.subtitle.text).split("<br>")[0]
+        fig.update_layout(title_subtitle_text=(
+            f"{counts}<br>the lowest elastic mode plays from the menu below; amplitude "
+            f"{iv.MODE_AMPLITUDE:.0%} of the size"))
+    # the page's own scripts: plotly.js and the figure, inline (no network)
+    div: str = fig.to_html(full_html=False, include_plotlyjs=True, auto_play=False,
+                           div_id="structure-view", default_width="100%",
+                           default_height=VIEW_HEIGHT,
+                           config={"responsive": True, "displaylogo": False})
+    return iv.QUIET_INTERRUPTS + div
+
+
+def _structure_section(report: Any, picture: str, view: str | None,
+                       target: str | None, has_mode: bool) -> str:
+    still = ('<div class="figures still"><figure>'
+             f'<img alt="the structure" src="{picture}"><figcaption>Bars thick dark red, '
+             "strings thin blue (grey when slack), supports as green triangles, loads as "
+             "orange arrows.</figcaption></figure></div>")
+    hint = _view_hint(report, target, interactive=view is not None)
+    if view is None:
+        return (f'<h2 id="structure">The structure</h2>{still}<p class="caption">{hint}</p>'
+                f'<p class="note" id="no-plotly">{_esc(NO_PLOTLY)}.</p>')
+    mode = (" The menu below it plays the lowest mode (the first row of the table under "
+            "Stiffness); <i>rest shape</i> brings the structure back." if has_mode else "")
+    caption = ("Drag to turn the structure, scroll to zoom, hover a member or a node for its "
+               "numbers (force, force density, length, rest length, stiffness, as in the "
+               "members table). Bars are thick lines, strings thin ones, coloured by their "
+               f"force: compression red, tension blue.{mode} {hint}")
+    return (f'<h2 id="structure">The structure</h2><div class="interactive">{view}</div>'
+            f'<p class="caption">{caption}</p>{still}')
 
 
 def _draw_mode(structure: Structure, H: np.ndarray, ax: Any, title: str) -> None:
@@ -297,7 +431,11 @@ def _prestress(report: Any) -> str:
             ("Equilibrium residual", f"{_num(report.equilibrium_residual, 3)} N (the largest "
              "unbalanced force at a node; zero up to rounding at an equilibrium)")]
     table = "<table>" + "".join(_row([a, b]) for a, b in rows) + "</table>"
-    return f"<p>{lp}</p>{table}{_signs(report)}"
+    assumed = tuple(getattr(report, "assumed", ()) or ())
+    said = ("" if not assumed else
+            "<p><b>Assumed</b> (member data the structure does not give):</p><ul>"
+            + "".join(f"<li>{_esc(a)}</li>" for a in assumed) + "</ul>")
+    return f"<p>{lp}</p>{said}{table}{_signs(report)}"
 
 
 _STATE_NOTE = {"unloaded": "unloaded", "slack": "slack"}
@@ -481,7 +619,8 @@ def _contents(report: Any) -> str:
     return f'<p class="contents">Contents: {links}</p>'
 
 
-def report_html(structure: Structure, report: Any, *, title: str | None = None) -> str:
+def report_html(structure: Structure, report: Any, *, title: str | None = None,
+                target: str | None = None) -> str:
     """The analysis report of ``structure`` as one self-contained HTML page.
 
     Parameters
@@ -492,11 +631,15 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
         From :func:`tenseg.report.analyze` of this structure.
     title : str, optional
         Heading of the page (default: "Analysis of <report.name>").
+    target : str, optional
+        The structure file as typed on the command line, for the ``tenseg view``
+        command the page gives (default: from ``report.name``, see :func:`view_target`).
 
     Returns
     -------
     str
-        The page (inline CSS and PNG pictures; no scripts, no external references).
+        The page: inline CSS and PNG pictures, and where plotly is installed
+        the interactive view with plotly.js inline; no external references.
 
     Raises
     ------
@@ -531,11 +674,13 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
         long += explain[2]
     picture = _figure(lambda ax: plot.draw(structure, ax, title=str(report.name)),
                       structure.dim)
-    H, why = _lowest_mode(structure, report)
+    lowest, why = _lowest_mode(structure, report)
     mode_img = None
-    if H is not None:
+    if lowest is not None:
+        H = lowest.mode_shape(0)
         mode_img = _figure(lambda ax: _draw_mode(structure, H, ax, "lowest mode"),
                            structure.dim)
+    view = _interactive(structure, report, lowest)
     moved = None
     if report.displacements is not None and np.any(report.displacements):
         D = np.asarray(report.displacements, dtype=float)
@@ -561,11 +706,7 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
         parts.append(f'<div class="verdict warn"><b>Geometry warnings</b><ul>{warnings}</ul>'
                      "</div>")
     parts += [
-        '<h2 id="structure">The structure</h2><div class="figures"><figure>'
-        f'<img alt="the structure" src="{picture}"><figcaption>Bars thick dark red, strings '
-        "thin blue (grey when slack), supports as green triangles, loads as orange arrows. "
-        "For a view you can turn, with the forces on hover: <code>tenseg view TARGET</code>."
-        "</figcaption></figure></div>",
+        _structure_section(report, picture, view, target, lowest is not None),
         '<h2 id="counts">Counts</h2>', _counts(report),
         '<h2 id="prestress">Prestress</h2>', _prestress(report),
         '<h2 id="members">Members</h2>', _members(structure, report),
@@ -584,8 +725,10 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None) 
 
 
 def write_report(structure: Structure, report: Any, path: str | os.PathLike[str], *,
-                 title: str | None = None) -> None:
+                 title: str | None = None, target: str | None = None) -> None:
     """Write :func:`report_html` to ``path`` atomically.
+
+    ``title`` and ``target`` are those of :func:`report_html`.
 
     Raises
     ------
@@ -594,4 +737,5 @@ def write_report(structure: Structure, report: Any, path: str | os.PathLike[str]
     """
     from ..io.atomic import atomic_write
 
-    atomic_write(path, report_html(structure, report, title=title).encode("utf-8"))
+    atomic_write(path, report_html(structure, report, title=title,
+                                   target=target).encode("utf-8"))
