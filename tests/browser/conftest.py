@@ -31,7 +31,8 @@ SHOTS = Path(__file__).resolve().parents[2] / "build" / "browser"
 #: 2 busy cores.
 TIMEOUT_MS = 60_000
 
-VIEWPORT = {"width": 1200, "height": 900}
+#: The window: SwiftShader draws the WebGL scene on the CPU, so a smaller one is quicker.
+VIEWPORT = {"width": 1000, "height": 750}
 
 #: The figure is drawn: its 3-D scene exists.
 READY = """() => { const g = document.querySelector('.js-plotly-plot');
@@ -66,7 +67,7 @@ def browser(chromium: str) -> Iterator[Any]:
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
-        pytest.skip("playwright is not installed: pip install tenseg[browser] (or [test])")
+        pytest.skip("playwright is not installed: pip install \"tenseg[browser]\" (or [test])")
     with sync_playwright() as pw:
         # --no-sandbox: the tests may run as root (containers, CI)
         b = pw.chromium.launch(executable_path=chromium, args=["--no-sandbox"])

@@ -119,7 +119,7 @@ def test_the_mode_menu_lists_the_modes(modes):
 def test_clicking_a_mode_plays_it(modes, shots, red_pixels):
     rest = modes.nodes()
     modes.click_menu("mode 2:")
-    modes.wait_for_frames(4)
+    modes.wait_for_frames(2)
     shown = modes.frames_shown()
     assert shown[:2] == ["mode2-00", "mode2-01"]
     assert "mode 2" in modes.title()
@@ -139,7 +139,7 @@ def test_clicking_a_mode_plays_it(modes, shots, red_pixels):
     assert _moved(modes.nodes(), rest) < 1e-6
     before = len(modes.frames_shown())
     modes.click_menu("▶ play all modes")
-    modes.wait_for_frames(before + 3)
+    modes.wait_for_frames(before + 2)
     assert modes.frames_shown()[before:before + 2] == ["mode1-00", "mode1-01"]
     modes.click_menu("■ stop")
     modes.check_clean()
