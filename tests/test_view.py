@@ -157,7 +157,7 @@ def test_animated_simulation_follows_the_node_history(run):
     from tenseg.dynamics.result import motion_magnification
 
     shown = structure_figure(s, simulation=result, max_frames=40)
-    picks = [int(round(v)) for v in np.linspace(0, result.n_saved - 1, 40)]
+    picks = np.linspace(0, result.n_saved - 1, 40).round().astype(int)
     mag = motion_magnification(result.nodes[picks])
     assert mag > 1
     base = result.nodes[0]

@@ -587,7 +587,8 @@ def analyze(ctx: click.Context, /, target: str, as_json: bool, modes: int,
         try:
             from .view.page import write_report
 
-            write_report(structure, report, report_path)
+            write_report(structure, report, report_path,
+                         target=target if os.path.exists(target) else None)
         except TensegError as exc:
             fail(exc)
         click.echo(f"wrote {report_path}", err=True)
