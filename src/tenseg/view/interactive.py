@@ -666,7 +666,7 @@ def _simulation_animation(go: Any, structure: Structure,
                  "args": [[None], {"frame": {"duration": 0, "redraw": False},
                                    "mode": "immediate"}]}]}
     # one tick per frame: the tick labels would overlap, so only the current time is written
-    slider = {"active": 0, "x": 0.3, "len": 0.55, "y": 0.0, "yanchor": "bottom",
+    slider = {"active": 0, "x": 0.15, "len": 0.55, "y": 0.0, "yanchor": "bottom",
               "pad": {"t": 10, "b": 4}, "font": {"color": "rgba(0,0,0,0)"},
               "currentvalue": {"prefix": "t = ", "suffix": " s", "visible": True,
                                "font": {"color": "#2a3f5f", "size": 13}},
