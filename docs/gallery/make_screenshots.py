@@ -99,12 +99,15 @@ def main(argv: list[str] | None = None) -> int:
         _write_figure(_at_frame(fig, MODE_FRAMES // 4), pages / "view_prism_mode.html")
         shots.append(("view_prism_mode.html", "view_prism_mode.png", (1400, 1000)))
 
-        # what tenseg view prism --simulate 1 --perturb 0.05 runs
-        model = rod_model(prism)
-        run = simulate(model, 1.0, model.perturbed_state(0.05), integrator=RK4(1e-4),
+        # what tenseg view prism --simulate runs: the member model, 1 s from a 1e-4 push
+        from tenseg.member_model import DEFAULT_MEMBERS
+
+        members = DEFAULT_MEMBERS.apply(prism).structure
+        model = rod_model(members)
+        run = simulate(model, 1.0, model.perturbed_state(1e-4), integrator=RK4(1e-4),
                        save_every=50, project=True)
-        fig = structure_figure(prism, simulation=run,
-                               title="prism (tenseg view prism --simulate 1 --perturb 0.05)")
+        fig = structure_figure(members, simulation=run,
+                               title="prism (tenseg view prism --simulate)")
         _write_figure(_at_frame(fig, len(fig.frames) // 2), pages / "view_simulation.html")
         shots.append(("view_simulation.html", "view_simulation.png", (1400, 1000)))
 
