@@ -143,19 +143,40 @@ def segment_distances(P0: np.ndarray, P1: np.ndarray, Q0: np.ndarray, Q1: np.nda
     return np.sqrt(np.einsum("ij,ij->j", diff, diff))
 
 
-def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
-    import scipy.sparse as sp  # here: importing the module needs no SciPy
-    from scipy.sparse.csgraph import connected_components
+# Up to this many points the close pairs come from all pairwise distances (NumPy); beyond,
+# from a k-d tree (scipy.spatial.cKDTree, whose import alone takes ~0.1 s).
+_DENSE_PAIRS_MAX = 256
+
+
+def _close_pairs(points: np.ndarray, radius: float) -> np.ndarray:
+    """Index pairs ``(i, j)``, ``i < j``, of the columns of ``points`` (d, k) within ``radius``.
+
+    The pairs of :meth:`scipy.spatial.cKDTree.query_pairs` (distance <= radius),
+    sorted; from the pairwise distances for at most :data:`_DENSE_PAIRS_MAX` points.
+    """
+    k = points.shape[1]
+    if k <= _DENSE_PAIRS_MAX:
+        diff = points[:, :, None] - points[:, None, :]
+        close = np.sqrt(np.einsum("dij,dij->ij", diff, diff)) <= radius
+        i, j = np.nonzero(np.triu(close, 1))
+        return np.column_stack([i, j]).astype(np.intp)
     from scipy.spatial import cKDTree
 
+    pairs = cKDTree(points.T).query_pairs(radius, output_type="ndarray")
+    order = np.lexsort((pairs[:, 1], pairs[:, 0])) if pairs.size else np.zeros(0, np.intp)
+    return np.asarray(pairs[order], dtype=np.intp).reshape(-1, 2)
+
+
+def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
     n = structure.n_nodes
     if n < 2:
         return []
-    tree = cKDTree(structure.nodes.T)
-    pairs = tree.query_pairs(COINCIDENT_RTOL * max(size, np.finfo(float).tiny),
-                             output_type="ndarray")
+    pairs = _close_pairs(structure.nodes, COINCIDENT_RTOL * max(size, np.finfo(float).tiny))
     if pairs.size == 0:
         return []
+    import scipy.sparse as sp  # here: importing the module needs no SciPy
+    from scipy.sparse.csgraph import connected_components
+
     graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, labels = connected_components(graph, directed=False)
     involved = np.unique(pairs.ravel())
@@ -221,8 +242,6 @@ def _parts(structure: Structure) -> list[GeometryWarning]:
 
 
 def _intersecting_bars(structure: Structure, size: float) -> list[GeometryWarning]:
-    from scipy.spatial import cKDTree
-
     nb = structure.n_bars
     if structure.dim != 3 or nb < 2:
         return []
@@ -234,7 +253,7 @@ def _intersecting_bars(structure: Structure, size: float) -> list[GeometryWarnin
     clearance = BAR_CLEARANCE_RTOL * size
     # two bars can come within the clearance only if their midpoints are within the sum
     # of their half lengths plus it: the tree finds those candidates without forming all pairs
-    pairs = cKDTree(mid.T).query_pairs(2 * float(half.max()) + clearance, output_type="ndarray")
+    pairs = _close_pairs(mid, 2 * float(half.max()) + clearance)
     if pairs.size == 0:
         return []
     i, j = pairs[:, 0], pairs[:, 1]

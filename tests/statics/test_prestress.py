@@ -162,3 +162,42 @@ def test_infeasible_prestress_exports_strict_json():
     d = json.loads(json.dumps(res.to_dict(), allow_nan=False))
     assert d["force_density"] is None and d["reactions"] is None and d["residual"] is None
     assert d["status"] == "infeasible" and d["loaded"] is True
+
+
+@pytest.mark.parametrize("name, kwargs", [
+    ("regular-prism", {}), ("regular-prism", {"p": 5}), ("regular-prism", {"p": 8}),
+    ("planar-cross", {}), ("class1-prism", {}), ("six-bar-ball", {}),
+])
+def test_one_state_closed_form_is_the_lp_optimum(name, kwargs, monkeypatch):
+    """A small unloaded structure with s = 1 skips HiGHS (issue 16: the LP's import was
+    most of the start of tenseg analyze); its answer is the LP's vertex to rounding."""
+    from tenseg.statics import feasibility
+    from tenseg.topologies import GENERATORS
+
+    s = GENERATORS[name](**kwargs)
+    fast = feasibility.prestress(s)
+    monkeypatch.setattr(feasibility, "_CLOSED_FORM_MEMBERS", -1)  # the LP for everything
+    lp = feasibility.prestress(s)
+    assert (fast.status, fast.feasible) == (lp.status, lp.feasible)
+    if fast.feasible:
+        np.testing.assert_allclose(fast.force_density, lp.force_density, atol=1e-12)
+        assert fast.margin == pytest.approx(lp.margin, abs=1e-12)
+        assert float(np.abs(fast.force_density).max()) == pytest.approx(1.0, abs=1e-15)
+        assert fast.residual <= 1e-12
+
+
+def test_infeasible_single_states_go_to_the_lp_for_their_diagnosis(monkeypatch):
+    """The closed form takes strictly feasible states only: a state whose signs are wrong
+    gets the LP's message naming the members (unchanged)."""
+    from tenseg.statics import feasibility
+
+    calls = []
+    real = feasibility._lp
+    monkeypatch.setattr(feasibility, "_lp", lambda *a: calls.append(1) or real(*a))
+    assert feasibility.prestress(planar_cross()).feasible and not calls
+    # one diagonal a bar, the other a string: the single state pushes that string
+    pushed = planar_cross().replace(bars=[[0, 2]],
+                                    strings=[[1, 3], [0, 1], [1, 2], [2, 3], [3, 0]],
+                                    force_density=None)
+    r = feasibility.prestress(pushed)
+    assert not r.feasible and calls and "self-stress" in r.message

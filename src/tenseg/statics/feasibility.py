@@ -9,7 +9,10 @@ A tensegrity prestress is a force-density vector :math:`\boldsymbol\sigma`
 
 with :math:`\mathbf A` the equilibrium matrix of the free coordinates
 (:func:`~tenseg.statics.equilibrium.equilibrium_matrix`).  It is found by
-linear programming (``scipy.optimize.linprog``, HiGHS, sparse constraints).
+linear programming (``scipy.optimize.linprog``, HiGHS, sparse constraints); a
+small unloaded structure with one self-stress state gets the LP's optimum in
+closed form (the state scaled to :math:`\max_k|\sigma_k| = 1`, margin
+:math:`\min_k|\sigma_k|`), which HiGHS would return too.
 
 Without loads the *margin* t is maximised,
 
@@ -63,6 +66,10 @@ __all__ = ["MARGIN_TOL", "PrestressResult", "prestress"]
 
 #: Relative margin below which a prestress does not count as strictly feasible.
 MARGIN_TOL = 1e-6
+
+# Structures up to this many members and free coordinates with one self-stress state get
+# the margin LP's optimum in closed form (_single_state_optimum).
+_CLOSED_FORM_MEMBERS = 200
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,6 +253,12 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
         bound = 1.0
         normalisation = ("self-stress scaled so that max |sigma_k| = 1 N/m (the LP bound); "
                          "any positive multiple is also a prestress")
+        x = _single_state_optimum(structure)
+        if x is not None:
+            margin = float(np.min(np.where(structure.is_bar, -x, x)))
+            return _finish(structure, x, margin, W, "feasible",
+                           "every string in tension and every bar in compression",
+                           1.0, loaded, require, normalisation)
     # margin LP: v = ell t + u, u >= 0, so every signed force density is >= t;
     # max t  s.t.  Abar sgn (ell t + u) = b,  ell t + u <= ell * bound,  |t| <= bound.
     # (Substituting v keeps the margin out of m inequality rows: several times faster.)
@@ -275,6 +288,34 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
             msg = _no_prestress_reason(structure, A_signed, margin, blocked)
     return _finish(structure, x, margin, W, status, msg, peak * c, loaded, require,
                    normalisation)
+
+
+def _single_state_optimum(structure: Structure) -> np.ndarray | None:
+    r"""The margin LP's optimum in closed form, for one self-stress state (or None).
+
+    With a single state :math:`\mathbf z` (s = 1) every self-stress is
+    :math:`\alpha\mathbf z`.  With :math:`q_k = \pm z_k` (+ strings, - bars) of
+    one sign, the LP (module notes) maximises :math:`\min_k \alpha q_k` subject
+    to :math:`\alpha q_k \le 1`: the optimum is :math:`\alpha = 1/\max_k q_k`,
+    margin :math:`\min_k q_k / \max_k q_k`, the same vertex HiGHS finds, without
+    the LP (and without importing :mod:`scipy.optimize`, which dominates the
+    start of ``tenseg analyze`` on a small structure).  Only small structures
+    (the dense SVD of :func:`self_stress`) and strictly feasible states take this
+    path; the others, and every diagnosis of infeasibility, go to the LP.
+    """
+    if structure.n_members > _CLOSED_FORM_MEMBERS or structure.n_free > _CLOSED_FORM_MEMBERS:
+        return None
+    ss = self_stress(structure)
+    if ss.n_self_stress != 1 or ss.self_stress is None:
+        return None
+    z = np.asarray(ss.self_stress[:, 0], dtype=float)
+    q = np.where(structure.is_bar, -z, z)
+    if q.sum() < 0:
+        z, q = -z, -q
+    peak = float(q.max(initial=0.0))
+    if not (peak > 0 and float(q.min()) > MARGIN_TOL * peak):
+        return None
+    return z / peak
 
 
 def _unstressable(structure: Structure, A_signed: sp.csr_matrix) -> np.ndarray | None:
