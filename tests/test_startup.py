@@ -94,3 +94,12 @@ def test_a_structure_needs_scipy_only_for_its_matrices() -> None:
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, timeout=120).stdout.strip()
     assert out == "True True (12, 6)"
+
+
+def test_analyze_of_a_small_structure_needs_neither_the_lp_nor_the_kd_tree() -> None:
+    """scipy.optimize and scipy.spatial were a third of the start of `tenseg analyze prism`:
+    one self-stress state has the LP's optimum in closed form, and a few nodes their close
+    pairs from all distances (tests/statics/test_prestress.py, tests/test_geometry_pairs.py)."""
+    loaded = _heavy_modules("analyze", "prism")
+    assert not [m for m in loaded if m.startswith(("scipy.optimize", "scipy.spatial"))]
+    assert "scipy.sparse" in loaded  # the statics itself: the check sees the real run
