@@ -164,7 +164,7 @@ def test_run_simulate_returns_what_it_printed():
     (["prism", "--t", "10", "--dt", "1e-9"], ["steps", "--dt"]),
     (["prism", "--t", "1e300"], ["1e+304 steps", "--dt"]),
     (["nowhere"], ["neither a file nor a built-in"]),
-    (["tower", "--n", "2"], ["class 2", "class 1"]),
+    (["tower", "--n", "2"], ["class 2", "class-1"]),
     (["prism", "--t", "1", "--dt", "0.1", "--perturb", "0.01"],
      ["dt = 0.1 is too large", "--adaptive"]),
     # a stable step that is still too coarse for a 5 % shake: not called "too large"
