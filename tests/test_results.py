@@ -184,7 +184,10 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive",
                # the interactive view's internal frame data
-               "_Members", "_Mode"}
+               "_Members", "_Mode",
+               # the member model of the commands (a value, like Material) and the structure
+               # it completes with its notes (tenseg.member_model)
+               "MemberModel", "AssumedMembers"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
