@@ -29,7 +29,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .._threads import blas_threads
+from .._threads import blas_threads, sparse_blas_threads
 from ..errors import ConvergenceError, SolverError, StructureError
 from ..results import Result, strict_data
 from ..structure import Structure
@@ -170,7 +170,15 @@ def _gershgorin_lower(K: sp.spmatrix) -> float:
 
 
 def _factor(A: sp.spmatrix) -> tuple[Any, int | None]:
-    """Sparse LU of symmetric A and, when no pivoting happened, its inertia (negative pivots)."""
+    """Sparse LU of symmetric A and, when no pivoting happened, its inertia (negative pivots).
+
+    With diagonal pivots (``perm_r == perm_c``) and symmetric A, ``U = D L^T`` and the
+    signs of ``diag(U)`` are the inertia (Sylvester's law).  In floating point this
+    holds while the factors stay symmetric: for a definite A (the shift below the
+    spectrum, where it is used) they do; for an indefinite one with pivots that grow
+    (a shift among tiny eigenvalues) ``U`` departs from ``D L^T`` and the count is no
+    certificate (:mod:`tenseg.statics.stability_check`).
+    """
     try:
         lu = spla.splu(sp.csc_matrix(A), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                        options={"SymmetricMode": True})
@@ -195,7 +203,10 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
     :math:`\sigma = -\text{shift\_rtol}\,\|\mathbf K\|_\infty`; if the inertia of
     :math:`\mathbf K - \sigma\mathbf I` shows eigenvalues below the shift (or cannot
     be read), the shift moves below the Gershgorin bound so that no negative
-    eigenvalue is hidden (Sylvester's law).
+    eigenvalue is hidden (Sylvester's law).  Every step runs under one BLAS
+    thread (:func:`tenseg._threads.sparse_blas_threads`): the factorisation, the
+    solves and ARPACK's ``n x ncv`` Lanczos basis are sparse or a few dozen
+    columns wide.
 
     Parameters
     ----------
@@ -216,6 +227,27 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
     ConvergenceError
         When ARPACK does not converge.
     """
+    vals, vecs, _ = shifted_lowest_eigenpairs(K, k, scale=scale, maxiter=maxiter,
+                                              deflate=deflate, shift_rtol=shift_rtol)
+    return vals, vecs
+
+
+def shifted_lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float,
+                              maxiter: int | None = None, deflate: np.ndarray | None = None,
+                              shift_rtol: float = 1e-9
+                              ) -> tuple[np.ndarray, np.ndarray, float]:
+    """:func:`lowest_eigenpairs` and the shift whose inertia showed no eigenvalue below it.
+
+    Every eigenvalue of K is at least the returned shift (the pivots of the
+    symmetric LU of K minus the shift are all positive, Sylvester's law).
+    """
+    with sparse_blas_threads():
+        return _lowest_eigenpairs(K, k, scale, maxiter, deflate, shift_rtol)
+
+
+def _lowest_eigenpairs(K: sp.spmatrix, k: int, scale: float, maxiter: int | None,
+                       deflate: np.ndarray | None, shift_rtol: float
+                       ) -> tuple[np.ndarray, np.ndarray, float]:
     n = K.shape[0]
     eye = sp.identity(n, format="csr")
     shift = -shift_rtol * scale if scale > 0 else -1e-12
@@ -250,7 +282,7 @@ def lowest_eigenpairs(K: sp.spmatrix, k: int, *, scale: float, maxiter: int | No
             "method='dense' if the matrix is small enough"
         ) from None
     order = np.argsort(vals)
-    return vals[order], vecs[:, order]
+    return vals[order], vecs[:, order], float(shift)
 
 
 def _as_matrix(K: Any) -> Any:
@@ -375,7 +407,8 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
             vals, vecs = lowest_eigenpairs(Ks, int(k), scale=norm_inf(Ks))
         else:
             try:
-                vals, vecs = spla.eigsh(Ks, k=int(k), which="LA")
+                with sparse_blas_threads():  # ARPACK's n x ncv basis: a tall, narrow block
+                    vals, vecs = spla.eigsh(Ks, k=int(k), which="LA")
             except spla.ArpackNoConvergence:
                 raise ConvergenceError(
                     f"ARPACK did not find the {k} highest modes; ask for fewer or use "

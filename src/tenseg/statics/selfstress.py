@@ -61,6 +61,7 @@ Methods
 from __future__ import annotations
 
 import math
+from contextlib import nullcontext
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -70,7 +71,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from .._threads import blas_threads
+from .._threads import blas_threads, sparse_blas_threads
 from ..errors import SolverError, StructureError
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure, derived
@@ -362,8 +363,7 @@ def _lu_pivots(Abar: sp.csr_matrix, seed: int) -> tuple[np.ndarray, Any, sp.csc_
     # the first q columns do not depend on them, and they never look like a nonzero pivot.
     pad = sp.csc_matrix(_EPS * (1.0 + rng.random((p, p - q))))
     M = sp.hstack([noisy, pad], format="csc")
-    with blas_threads(M.shape[0]):
-        lu = spla.splu(M, permc_spec="NATURAL", diag_pivot_thresh=1.0)
+    lu = spla.splu(M, permc_spec="NATURAL", diag_pivot_thresh=1.0)
     pos = np.asarray(lu.perm_c)[:q]
     if not np.array_equal(np.sort(pos), np.arange(q)):
         raise RuntimeError("SuperLU moved a padding column among the real ones")
@@ -510,6 +510,17 @@ def self_stress(structure: Structure, *, method: str = "auto",
 
 def _self_stress(structure: Structure, method: str, rt: float | None,
                  bases: bool) -> SelfStressResult:
+    # The LU count, the power iteration, the block iterations and the rigid motions work on
+    # sparse matrices and narrow blocks: one BLAS thread (tenseg._threads).  The dense SVD
+    # sets its own limit by its size.
+    rows, cols = normalized_equilibrium_matrix(structure).shape
+    dense = method == "dense" or (method == "auto" and bases and rows * cols <= AUTO_SPARSE_SIZE)
+    with nullcontext() if dense else sparse_blas_threads():
+        return _self_stress_counted(structure, method, rt, bases)
+
+
+def _self_stress_counted(structure: Structure, method: str, rt: float | None,
+                         bases: bool) -> SelfStressResult:
     Abar = normalized_equilibrium_matrix(structure)
     rows, cols = Abar.shape
     notes = []
@@ -535,8 +546,7 @@ def _self_stress(structure: Structure, method: str, rt: float | None,
         if method == "auto":
             method = "sparse" if rows * cols > AUTO_SPARSE_SIZE else "dense"
         if method == "sparse" and min(rows, cols) > 0:
-            with blas_threads(max(rows, cols)):  # its dense block QRs and SVDs
-                out = _sparse(Abar, rt, _sigma_max(Abar) if smax is None else smax)
+            out = _sparse(Abar, rt, _sigma_max(Abar) if smax is None else smax)
         else:  # also the degenerate sparse cases (no members or no free coordinates)
             method = "dense"
             with blas_threads(max(rows, cols)):
