@@ -133,10 +133,23 @@ class AnalysisReport(Result):
         Of :math:`\\mathbf K_E` (N/m), ascending.
     stiffness_verdict : str
         The test of :math:`\\mathbf K_E` alone: ``"stable"``, ``"infinitesimal
-        mechanism"`` or ``"unstable"``.
+        mechanism"``, ``"unresolved"`` (the smallest eigenvalue lies within its
+        error bound of the rounding level: not stable, not known to be a
+        mechanism) or ``"unstable"`` (:func:`tenseg.statics.stability`).
+    stiffness_margin : float or None
+        The smallest elastic eigenvalue over what the computation resolves
+        (error bound plus rounding level, :attr:`StabilityResult.margin
+        <tenseg.statics.stability_check.StabilityResult.margin>`): above 1
+        stable, below -1 unstable.
+    stiffness_error_bound, stiffness_rounding_level : float or None
+        The numbers behind it (N/m): the smallest elastic eigenvalue lies in
+        ``[lowest - error_bound, lowest]``, and within ``rounding_level`` of 0
+        it counts as zero.
+    stiffness_explanation : str
+        The stiffness test in one sentence, with those numbers.
     stable : bool
         A stable tensegrity equilibrium: in equilibrium, no string pushing,
-        :math:`\\mathbf K_E \\succ 0`.
+        :math:`\\mathbf K_E \\succ 0` resolved (False for ``"unresolved"``).
     verdict : str
         The overall verdict in words.
     load_case : str
@@ -222,6 +235,10 @@ class AnalysisReport(Result):
     member_labels: tuple[str, ...] = field(default_factory=tuple, repr=False)
     node_labels: tuple[str, ...] = field(default_factory=tuple, repr=False)
     member_lengths: tuple[float, ...] = field(default_factory=tuple, repr=False)
+    stiffness_margin: float | None = None
+    stiffness_error_bound: float | None = None
+    stiffness_rounding_level: float | None = None
+    stiffness_explanation: str = ""
 
     def _export(self) -> dict[str, Any]:
         data = {name: getattr(self, name) for name in self.__dataclass_fields__}
@@ -363,6 +380,11 @@ def _choose_stiffness(structure: Structure, value: float | None, sigma: np.ndarr
     return kappa, "default", (f"none given: {_fmt(default)} N/m ({how}) for {where}, so that "
                               "every rest length stays positive (2.7); give the stiffness "
                               "(--stiffness) for real displacements and eigenvalues"), notes
+
+
+def _finite(value: float) -> float | None:
+    """A finite float, else None (the report's numbers are strict JSON)."""
+    return float(value) if math.isfinite(value) else None
 
 
 def _relative_residual(structure: Structure, sigma: np.ndarray, W: np.ndarray
@@ -552,6 +574,8 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
     elif pushed:
         verdict = (f"not a tensegrity prestress: {len(pushed)} string(s) push "
                    f"({_names(pushed)}); the stiffness test alone says {st.verdict}")
+    elif st.verdict == "unresolved":
+        verdict = st.explanation
     else:
         verdict = str(st.verdict)
     if pulled and not pushed and in_equilibrium:
@@ -591,6 +615,10 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
         equilibrium_residual=float(residual),
         lowest_elastic_eigenvalues=tuple(float(v) for v in st.lowest_elastic_eigenvalues),
         stiffness_verdict=str(st.verdict),
+        stiffness_margin=_finite(st.margin),
+        stiffness_error_bound=_finite(st.error_bound),
+        stiffness_rounding_level=_finite(st.rounding_level),
+        stiffness_explanation=st.explanation,
         stable=stable,
         verdict=verdict,
         load_case=load_case,
@@ -777,6 +805,11 @@ def _renderables(report: AnalysisReport, *, fancy: bool, max_members: int, max_n
     if r.lowest_elastic_eigenvalues:
         rows.append(("lowest elastic eigenvalues",
                      ", ".join(_fmt(v, 6) for v in r.lowest_elastic_eigenvalues) + " N/m"))
+    if r.stiffness_margin is not None and r.stiffness_rounding_level is not None:
+        bound = ("no lower bound" if r.stiffness_error_bound is None
+                 else f"error bound {_fmt(r.stiffness_error_bound, 3)} N/m")
+        rows.append(("resolution", f"margin {_fmt(r.stiffness_margin, 4)} ({bound}, rounding "
+                                   f"level {_fmt(r.stiffness_rounding_level, 3)} N/m)"))
     rows.append(("verdict", f"[bold {'green' if r.stable else 'red'}]{_escape(r.verdict)}[/]"
                  if fancy else r.verdict))
     out.append(_pairs(rows, fancy))

@@ -12,7 +12,6 @@ from plot_checks import check_displacement_plot
 from tenseg import Structure, StructureError
 from tenseg.statics.rigid import rigid_body_motions
 from tenseg.statics.stability_check import (
-    DEFAULT_RTOL,
     StabilityResult,
     elastic_basis,
     elastic_stiffness,
@@ -103,13 +102,14 @@ def test_out_of_equilibrium_falls_back_to_dense():
     np.testing.assert_allclose(res.lowest_elastic_eigenvalues, ref.lowest_elastic_eigenvalues)
 
 
-def test_rtol_sets_the_tolerance():
+def test_rtol_widens_the_zero_band():
     s = simple_planar(0.3, 1e-6).with_stiffness(bars=5.0, strings=2.0)
     assert stability(s).verdict == "stable"
     loose = stability(s, rtol=1e-3)
     assert loose.verdict == "infinitesimal mechanism"
-    assert loose.tolerance == pytest.approx(1e-3 * loose.scale)
-    assert stability(s).rtol == DEFAULT_RTOL
+    assert loose.rounding_level == pytest.approx(1e-3 * loose.scale)
+    assert loose.tolerance == pytest.approx(loose.error_bound + 1e-3 * loose.scale)
+    assert stability(s).rtol is None
 
 
 def test_k_is_capped_and_results_export():
@@ -190,7 +190,7 @@ def test_steel_tower_is_stable_against_the_rounding_level():
     assert res.verdict == "stable"
     ratio = res.smallest_elastic_eigenvalue / res.scale
     assert 1e-12 < ratio < 1e-10
-    assert res.tolerance == pytest.approx(1000 * np.finfo(float).eps * res.scale)
+    assert res.tolerance == pytest.approx(res.error_bound + res.rounding_level)
     assert res.margin == pytest.approx(res.smallest_elastic_eigenvalue / res.tolerance)
     assert res.margin > 10
     assert res.to_dict()["margin"] == pytest.approx(res.margin)

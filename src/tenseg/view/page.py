@@ -65,7 +65,9 @@ _PRESENTED = frozenset({
     "equilibrium_residual", "lowest_elastic_eigenvalues", "stiffness_verdict", "stable",
     "verdict", "load_case", "loads", "member_forces", "displacements", "max_displacement",
     "max_displacement_node", "displacement_message", "reactions", "warnings", "notes",
-    "member_labels", "node_labels", "member_lengths", "null_reasons", "assumed"})
+    "member_labels", "node_labels", "member_lengths", "null_reasons", "assumed",
+    "stiffness_margin", "stiffness_error_bound", "stiffness_rounding_level",
+    "stiffness_explanation"})
 
 _CSS = """
 body { font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
@@ -116,6 +118,10 @@ _VERDICTS = {
                                 "stretching or compressing any member, so it gives way under "
                                 "some loads. More prestress, more strings or supports stiffen "
                                 "it."),
+    "unresolved": ("warn", "Not resolved.", "The smallest elastic eigenvalue is so close to "
+                   "zero that the error of its computation covers the difference: the "
+                   "computation cannot tell whether the structure is stable or gives way in "
+                   "some direction, so it is not called stable. The verdict gives the numbers."),
     "unstable": ("bad", "Unstable.", "At least one elastic eigenvalue of the stiffness matrix "
                  "is negative: some small displacement releases energy, so the structure "
                  "would not stay in this shape. Compression in the bars is too high for "
@@ -558,6 +564,8 @@ def _modes(structure: Structure, report: Any, mode_img: str | None, why: str) ->
     text = ("<p>Each eigenvalue is the stiffness of the structure along one pattern of "
             "node displacements (a mode), rigid motions left out. Positive: the structure "
             "resists that pattern; zero: it gives way; negative: it runs away from it.</p>")
+    if getattr(report, "stiffness_explanation", ""):  # the numbers behind the verdict
+        text += f"<p>Resolution: {_esc(report.stiffness_explanation)}.</p>"
     if mode_img is None:
         pic = f"<p>{_esc(why)}</p>" if why else ""
     else:
