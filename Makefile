@@ -7,8 +7,10 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 # The newest versions of everything, for `make test-latest` (no constraints).
 LATEST := .venv-latest
-# Two workers: the suite is CPU-bound and the machines have two cores.
+# Two workers of one BLAS thread each: the suite is CPU-bound, the machines have two cores,
+# and two workers with a threaded BLAS each oversubscribe them (dense SVDs ran 10x slower).
 PYTEST := -m pytest -q -p no:cacheprovider -n 2
+ONE_THREAD := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1
 
 .PHONY: demo test test-long test-all test-latest lint chromium constraints bench fuzz docs \
 	screenshots clean
@@ -24,12 +26,12 @@ demo: $(STAMP)
 
 # The quick suite: lint, then every test but the long ones (about 2 minutes on 2 cores).
 test: lint
-	$(PY) $(PYTEST) -m "not slow and not browser"
+	$(ONE_THREAD) $(PY) $(PYTEST) -m "not slow and not browser"
 
 # The long checks (1e5-step runs, the docs build, the fuzz run, the big structures, the
 # pages in headless Chromium, a venv without the extras); .ci/run runs them after make test.
 test-long: $(STAMP) chromium
-	$(PY) $(PYTEST) -m "slow or browser"
+	$(ONE_THREAD) $(PY) $(PYTEST) -m "slow or browser"
 
 # Everything: the quick suite, then the long checks.
 test-all: test test-long
@@ -42,7 +44,7 @@ test-latest:
 	$(LATEST)/bin/python -m pip install --quiet --upgrade -e ".[test]"
 	$(LATEST)/bin/python -m ruff check src tests benchmarks examples docs
 	$(LATEST)/bin/python -m mypy
-	$(LATEST)/bin/python $(PYTEST) -m "not browser"
+	$(ONE_THREAD) $(LATEST)/bin/python $(PYTEST) -m "not browser"
 
 # Pin what test-latest installed (run it first; review the diff).
 constraints:
