@@ -41,8 +41,8 @@ COMMANDS: dict[str, list[str]] = {
     "tenseg design tbar": ["tenseg", "design", "tbar"],
     # what `analyze` cannot do without: the libraries it imports, and nothing of tenseg
     "analyze's libraries alone": [
-        sys.executable, "-c", "import scipy.sparse, scipy.linalg, scipy.optimize, rich.console, "
-        "rich.table, click"],
+        sys.executable, "-c", "import scipy.sparse, scipy.sparse.linalg, scipy.linalg, "
+        "scipy.sparse.csgraph, rich.console, rich.table, click"],
 }
 
 
