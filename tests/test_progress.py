@@ -106,3 +106,39 @@ def test_the_bar_is_drawn_on_a_terminal_and_gone_at_the_end(monkeypatch: pytest.
     with cli.progress_stages("design dbar", ["build"]) as step:
         step("build")
     assert quiet.getvalue() == ""
+
+
+@pytest.mark.parametrize(("args", "label", "stages", "big_args"), [
+    (["draw", "prism", "-o", "{tmp}/p.png"], "draw prism", ["draw", "save"],
+     ["draw", "tower", "--n", "400", "-o", "{tmp}/t.png"]),
+    (["export", "prism", "-o", "{tmp}/p.vtp"], "export prism", ["members", "write"],
+     ["export", "tower", "--n", "400", "-o", "{tmp}/t.vtp"]),
+    (["view", "prism", "-o", "{tmp}/p.html"], "view prism", ["members", "page"],
+     ["view", "prism", "--simulate", "--t", "0.001", "-o", "{tmp}/s.html"]),
+], ids=["draw", "export", "view"])
+def test_draw_export_and_view_show_their_stages_where_they_take_a_while(
+        monkeypatch: pytest.MonkeyPatch, tmp_path: Any, args: list[str], label: str,
+        stages: list[str], big_args: list[str]) -> None:
+    """Issue 16: a bar on every phase over 1 s.  Saving the PNG of a 5,000-stage tower takes
+    1 s, its MJCF 1.5 s, a simulation in the view seconds: those get a bar (on a terminal);
+    a prism does not."""
+    bars: list[dict[str, Any]] = []
+
+    @contextmanager
+    def recorded(label: str, stages: Sequence[str], *, enabled: bool | None = None
+                 ) -> Iterator[Callable[[str], None]]:
+        bar: dict[str, Any] = {"label": label, "stages": list(stages), "enabled": enabled,
+                               "seen": []}
+        bars.append(bar)
+        yield bar["seen"].append
+
+    monkeypatch.setattr(cli, "progress_stages", recorded)
+    runner = CliRunner()
+    res = runner.invoke(cli.main, [a.format(tmp=tmp_path) for a in args])
+    assert res.exit_code == 0, res.output
+    assert (bars[-1]["label"], bars[-1]["stages"]) == (label, stages)
+    assert bars[-1]["enabled"] is False and bars[-1]["seen"] == stages  # quick: no bar
+    res = runner.invoke(cli.main, [a.format(tmp=tmp_path) for a in big_args])
+    assert res.exit_code == 0, res.output
+    assert bars[-1]["enabled"] is None  # a bar on a terminal
+    assert bars[-1]["seen"] == bars[-1]["stages"]

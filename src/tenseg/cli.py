@@ -700,10 +700,16 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool, color_by: s
     colour = {"kind": None, "force": "force", "force-density": "force_density"}[color_by]
     fig = None
     try:
-        # without axes, draw makes a figure shaped like the structure (towers tall)
-        ax = draw_structure(structure, None, title=label, labels=labels, color_by=colour)
-        fig = ax.figure
-        save_figure(fig, output)
+        # a bar only where drawing and saving take a second or more (thousands of members)
+        with progress_stages(f"draw {label}", ("draw", "save"),
+                             enabled=None if structure.n_members >= PROGRESS_MEMBERS
+                             else False) as stage:
+            stage("draw")
+            # without axes, draw makes a figure shaped like the structure (towers tall)
+            ax = draw_structure(structure, None, title=label, labels=labels, color_by=colour)
+            fig = ax.figure
+            stage("save")
+            save_figure(fig, output)
     except TensegError as exc:  # no force densities, an unknown extension: one line
         fail(exc)
     finally:

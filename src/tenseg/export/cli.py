@@ -35,6 +35,7 @@ from ..validation import check_choice
 
 if TYPE_CHECKING:
     from ..member_model import MemberModel
+    from ..structure import Structure
 
 __all__ = ["FORMATS", "export_command", "format_for", "run_export"]
 
@@ -79,16 +80,19 @@ def format_for(path: str, fmt: str | None = None) -> str:
 def run_export(target: str, args: list[str], output: str, *, fmt: str | None = None,
                table: str | None = None, gravity: bool = False, actuated: bool = False,
                integrator: str | None = None, members: MemberModel | None = None,
-               assumed: list[str] | None = None, **values: str | None) -> list[str]:
+               assumed: list[str] | None = None, progress: bool | None = None,
+               **values: str | None) -> list[str]:
     """Export TARGET (a file or a built-in generator with ``args``) to ``output``.
 
     ``values`` are the MuJoCo options as text (``rod_mass="0.1"``), converted
     here so that a bad one is a one-line error.  ``members`` is the member
     model for the data the structure does not give (default
     :data:`~tenseg.member_model.DEFAULT_MEMBERS`); what it assumed is appended
-    to ``assumed`` when given.  Returns the paths written.
+    to ``assumed`` when given.  ``progress``: a bar over the stages on stderr
+    (None: on a terminal, for structures of 1000 members or more).  Returns the
+    paths written.
     """
-    from ..cli import resolve_target
+    from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
     from ..member_model import DEFAULT_MEMBERS
 
     fmt = format_for(output, fmt)
@@ -108,11 +112,23 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     if os.path.isdir(output):
         raise OutputError(f"cannot write {output}: it is a directory; give a file name",
                           path=output)
-    structure, _ = resolve_target(target, args)
-    done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
-    structure = done.structure
-    if assumed is not None:
-        assumed.extend(done.notes)
+    structure, label = resolve_target(target, args)
+    # a bar only where completing the members and writing take a second or more
+    big = structure.n_members >= PROGRESS_MEMBERS
+    enabled = progress if progress is not None else (None if big else False)
+    with progress_stages(f"export {label}", ("members", "write"), enabled=enabled) as stage:
+        stage("members")
+        done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
+        if assumed is not None:
+            assumed.extend(done.notes)
+        stage("write")
+        return _write(done.structure, output, fmt, table, gravity, actuated, integrator,
+                      given)
+
+
+def _write(structure: Structure, output: str, fmt: str, table: str | None, gravity: bool,
+           actuated: bool, integrator: str | None, given: dict[str, str]) -> list[str]:
+    """Write the completed structure in ``fmt``; return the paths written."""
     if fmt == "csv":
         from .csv import write_csv
 
@@ -155,9 +171,10 @@ def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, ta
     assumed: list[str] = []
     try:
         members = member_model(values)
+        mjcf: dict[str, Any] = dict(values)  # the MuJoCo options, as text
         written = run_export(target, list(ctx.args), output, fmt=fmt, table=table,
                              gravity=gravity, actuated=actuated, integrator=integrator,
-                             members=members, assumed=assumed, **values)
+                             members=members, assumed=assumed, **mjcf)
     except TensegError as exc:
         click.echo(f"error: {exc}", err=True)
         ctx.exit(2)

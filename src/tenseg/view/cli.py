@@ -86,7 +86,7 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
         The output cannot be written.
     """
     from .._optional import require
-    from ..cli import resolve_target
+    from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
     from ..dynamics.cli import DEFAULT_PERTURB, DEFAULT_T
     from ..member_model import DEFAULT_MEMBERS
     from .interactive import write_view
@@ -129,30 +129,37 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
                              f"more than {MAX_VIEW_STEPS:,}: give a larger --dt or a shorter "
                              "--t")
     structure, label = resolve_target(target, args)
-    # the members every command assumes: the hover forces are those of tenseg analyze
-    done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
-    structure = done.structure
-    if assumed is not None:
-        assumed.extend(done.notes)
-    run = None
-    if simulation is not None:
-        from ..dynamics.result import load_simulation
+    stages = ["members", *(["simulate"] if simulate else []), "page"]
+    # a bar where the work takes a second or more: a simulation, or thousands of members
+    long = simulate or structure.n_members >= PROGRESS_MEMBERS
+    with progress_stages(f"view {label}", stages, enabled=None if long else False) as stage:
+        stage("members")
+        # the members every command assumes: the hover forces are those of tenseg analyze
+        done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
+        structure = done.structure
+        if assumed is not None:
+            assumed.extend(done.notes)
+        run = None
+        if simulation is not None:
+            from ..dynamics.result import load_simulation
 
-        run = load_simulation(simulation)
-    elif simulate:
-        from ..dynamics import RK4, rod_model
-        from ..dynamics import simulate as integrate
+            run = load_simulation(simulation)
+        elif simulate:
+            from ..dynamics import RK4, rod_model
+            from ..dynamics import simulate as integrate
 
-        model = rod_model(structure, gravity=True if gravity else None, damping=c)
-        x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
-        steps = math.ceil(span / step - 1e-9)
-        # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not stop
-        # on the slow drift of the rod lengths, which tenseg simulate reports instead
-        run = integrate(model, (0.0, span), x0, integrator=RK4(step),
-                        save_every=max(1, steps // 200), project=True)
-    path = output if output is not None else default_output(label)
-    write_view(structure, path, modes=k, simulation=run, title=title or label,
-               color_by=COLOR_CHOICES[color_by], magnify=mag)
+            stage("simulate")
+            model = rod_model(structure, gravity=True if gravity else None, damping=c)
+            x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
+            steps = math.ceil(span / step - 1e-9)
+            # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not
+            # stop on the slow drift of the rod lengths, which tenseg simulate reports instead
+            run = integrate(model, (0.0, span), x0, integrator=RK4(step),
+                            save_every=max(1, steps // 200), project=True)
+        stage("page")
+        path = output if output is not None else default_output(label)
+        write_view(structure, path, modes=k, simulation=run, title=title or label,
+                   color_by=COLOR_CHOICES[color_by], magnify=mag)
     return path
 
 
