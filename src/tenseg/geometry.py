@@ -100,7 +100,10 @@ def _names(labels: list[str]) -> str:
 
 def _node_names(structure: Structure, nodes: Any) -> str:
     label = structure.topology.node_label
-    return _names([label(int(i)) for i in nodes])
+    nodes = np.asarray(nodes, dtype=np.intp).ravel()
+    # label only those shown: a group can hold every node of a structure
+    shown = ", ".join(label(int(i)) for i in nodes[:_SHOWN])
+    return shown + (f" and {nodes.size - _SHOWN} more" if nodes.size > _SHOWN else "")
 
 
 def isolated_nodes(structure: Structure) -> np.ndarray:
@@ -167,11 +170,48 @@ def _close_pairs(points: np.ndarray, radius: float) -> np.ndarray:
     return np.asarray(pairs[order], dtype=np.intp).reshape(-1, 2)
 
 
+# Each node is linked to at most this many of its nearest neighbours within the radius when
+# the coincident nodes are grouped: O(n) links, where all pairs of m nodes at one place are
+# m^2/2 (10^5 such nodes took 17 GB).
+_NEAR_LINKS = 8
+
+
+def _near_links(points: np.ndarray, radius: float) -> np.ndarray:
+    """Pairs linking each point to its (at most :data:`_NEAR_LINKS`) nearest within ``radius``.
+
+    Their connected components are those of all pairs within the radius wherever a
+    point has at most that many such neighbours; a denser cluster still comes out as
+    one group or a few (every point of it is linked), at O(n) memory.
+    """
+    from scipy.spatial import cKDTree
+
+    # exact duplicates first, each linked to the first of its kind (a k-d tree over many
+    # equal points degenerates: 10^5 nodes at one place took 37 s)
+    uniq, first, inverse = np.unique(points.T, axis=0, return_index=True, return_inverse=True)
+    inverse = inverse.ravel()
+    rep = first[inverse]  # the first node at each node's exact position
+    dup = np.flatnonzero(rep != np.arange(points.shape[1]))
+    links = [np.column_stack([rep[dup], dup])]
+    u = uniq.shape[0]
+    if u > 1:
+        k = min(_NEAR_LINKS + 1, u)
+        dist, idx = cKDTree(uniq).query(uniq, k=k, distance_upper_bound=radius)
+        rows = np.repeat(np.arange(u), k).reshape(u, k)
+        keep = np.isfinite(dist) & (idx != rows) & (idx < u)
+        links.append(np.column_stack([first[rows[keep]], first[idx[keep]]]))
+    pairs = np.concatenate(links).astype(np.intp)
+    return np.column_stack([pairs.min(axis=1), pairs.max(axis=1)])
+
+
 def _coincident(structure: Structure, size: float) -> list[GeometryWarning]:
     n = structure.n_nodes
     if n < 2:
         return []
-    pairs = _close_pairs(structure.nodes, COINCIDENT_RTOL * max(size, np.finfo(float).tiny))
+    radius = COINCIDENT_RTOL * max(size, np.finfo(float).tiny)
+    if n <= _DENSE_PAIRS_MAX:
+        pairs = _close_pairs(structure.nodes, radius)
+    else:
+        pairs = _near_links(structure.nodes, radius)
     if pairs.size == 0:
         return []
     import scipy.sparse as sp  # here: importing the module needs no SciPy
