@@ -145,3 +145,54 @@ def test_guide_commands_and_code_run(tmp_path, monkeypatch):
         exec(compile(block, "docs/export.md", "exec"), namespace)
     assert namespace["data"].time == pytest.approx(2.0)
     assert (namespace["data"].ctrl[6:9] < namespace["l0"][6:9]).all()
+
+
+# ------------------------------------------------------------------ exports that run (issue 18)
+@pytest.mark.parametrize("args, names", [
+    # MuJoCo would load timestep="0.0" and never advance
+    (["prism", "--stiffness", "1e308", "--rod-mass", "1", "-o", "p.xml"], r"--stiffness 1e\+308"),
+    # zero inertias, which MuJoCo refuses
+    (["prism", "--stiffness", "1e200", "--rod-mass", "1e-200", "-o", "p.xml"],
+     r"--stiffness 1e\+200"),
+    (["prism", "--stiffness", "100", "--rod-mass", "1e-200", "-o", "p.xml"],
+     "--rod-mass 1e-200 is below 1e-50"),
+    # an overflow inside the generator: "length[0] is np.float64(inf)" and RuntimeWarnings
+    (["dbar", "--length", "1e300", "-o", "d.xml"], r"dbar --length 1e\+300 is beyond 1e50"),
+    (["dbar", "--length", "1e300", "-o", "d.vtp"], r"dbar --length 1e\+300 is beyond 1e50"),
+    (["dbar", "--length", "1e300", "-o", "d.csv"], r"dbar --length 1e\+300 is beyond 1e50"),
+    (["dbar", "--length", "1e400", "-o", "d.csv"], "dbar --length inf: it must be a finite"),
+    # within range, but a time step MuJoCo cannot take (4.5e-27 s) or an inertia it refuses
+    (["prism", "--stiffness", "1e50", "--rod-mass", "1", "-o", "p.xml"],
+     "time step .* is 4.5e-27 s, below 1e-15 s.*--stiffness.*--rod-mass"),
+    (["prism", "--stiffness", "1e6", "--rod-mass", "1e-20", "-o", "p.xml"],
+     r"--rod-mass of bar 0 \('b0'\) is 1e-20 kg: .* below 1e-12"),
+    (["prism", "--stiffness", "1e6", "--rod-mass", "1", "--timestep", "1e-20", "-o", "p.xml"],
+     "--timestep must be a finite number with 1e-15 <= timestep"),
+    (["prism", "--stiffness", "1e6", "--rod-mass", "1", "--timestep", "1e300", "-o", "p.xml"],
+     r"--timestep 1e\+300 is beyond 1e50"),
+])
+def test_exports_that_cannot_run_are_refused(tmp_path, monkeypatch, args, names):
+    import re
+
+    monkeypatch.chdir(tmp_path)
+    res = CliRunner().invoke(main, ["export", *args])
+    line = one_line_error(res)
+    assert re.search(names, line), line
+    for internal in ("np.float64", "[0]", "Warning", "x0", "inf)"):
+        assert internal not in res.output, res.output
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_a_runnable_export_keeps_its_warnings_and_timestep(tmp_path):
+    # the extreme that still runs: a positive, representable step and positive inertias
+    out = tmp_path / "p.xml"
+    res = invoke("prism", "--stiffness", "1e12", "--rod-mass", "1e-6", "-o", str(out))
+    assert res.exit_code == 0, res.output
+    root = ET.parse(out).getroot()
+    option = root.find("option")
+    assert option is not None
+    assert float(str(option.get("timestep"))) >= 1e-15
+    for inertial in root.iter("inertial"):
+        I6 = np.array(str(inertial.get("fullinertia")).split(), dtype=float)
+        I = np.array([[I6[0], I6[3], I6[4]], [I6[3], I6[1], I6[5]], [I6[4], I6[5], I6[2]]])
+        assert np.linalg.eigvalsh(I).min() >= 1e-12 * 0.99

@@ -275,7 +275,8 @@ def test_point_masses_and_world_sites():
     ({"stiffness": 10.0, "rod_mass": 1.0, "integrator": "rk4"}, "integrator must be one of"),
     ({"stiffness": 10.0, "rod_mass": 1.0, "gravity": [0, 1]}, "gravity must be"),
     ({"stiffness": 10.0, "rod_mass": 1.0, "damping": -1}, "damping of string 0"),
-    ({"stiffness": 10.0, "rod_mass": 1.0, "timestep": 0}, "timestep must be positive"),
+    ({"stiffness": 10.0, "rod_mass": 1.0, "timestep": 0},
+     "timestep must be a finite number with 1e-15 <="),
     ({"stiffness": 10.0, "rod_mass": 1.0, "actuated": "yes"}, "actuated must be True or False"),
 ])
 def test_bad_input_names_the_member_and_the_fix(options, message):

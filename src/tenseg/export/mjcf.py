@@ -73,9 +73,10 @@ from .._colors import BAR_COLOR, STRING_COLOR, rgba_text
 from ..errors import StructureError
 from ..io.problems import counted
 from ..structure import Structure, as_structure
-from ..validation import check_choice, check_real
+from ..validation import MAX_MAGNITUDE, check_choice, check_real
 
-__all__ = ["INTEGRATORS", "STANDARD_GRAVITY", "to_mjcf", "write_mjcf"]
+__all__ = ["INTEGRATORS", "MIN_INERTIA", "MIN_TIMESTEP", "STANDARD_GRAVITY", "to_mjcf",
+           "write_mjcf"]
 
 #: Gravitational acceleration of ``gravity=True`` (m/s^2).
 STANDARD_GRAVITY = 9.80665
@@ -86,14 +87,32 @@ INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
 #: Steps per period of the fastest string-rod oscillation in the automatic time step.
 _STEPS_PER_PERIOD = 40.0
 _MAX_TIMESTEP = 1e-3
+#: The smallest time step written (s): MuJoCo's mjMINVAL.  Below it a second of motion takes
+#: more than 1e15 steps, and a step rounds to nothing against the time.
+MIN_TIMESTEP = 1e-15
+#: The smallest mass (kg) and principal moment of inertia (kg m^2) of a moving body written:
+#: MuJoCo refuses inertias whose eigenvalues it finds below about 1e-13 ("inertia must have
+#: positive eigenvalues"), and masses below mjMINVAL = 1e-15.
+MIN_INERTIA = 1e-12
 # the member colours of draw and view
 _BAR_RGBA = rgba_text(BAR_COLOR)
 _STRING_RGBA = rgba_text(STRING_COLOR)
 
 
 def _f(x: Any) -> str:
-    """Numbers as MJCF text, each with repr precision (an exact round trip)."""
-    return " ".join(repr(float(v)) for v in np.ravel(x))
+    """Numbers as MJCF text, each with repr precision (an exact round trip).
+
+    ``repr`` prints every finite double as a finite number that reads back as
+    itself (a nonzero value never as 0, a finite one never as inf); a value
+    that is not finite is a bug of the caller, refused here rather than
+    written as ``inf`` or ``nan`` that MuJoCo would load.
+    """
+    flat = np.ravel(np.asarray(x, dtype=float))
+    if not np.isfinite(flat).all():
+        raise StructureError("the MuJoCo model would hold a number that is not finite; "
+                             "express the structure in other units (metres, kilograms, "
+                             "newtons of ordinary size)")
+    return " ".join(repr(float(v)) for v in flat.tolist())
 
 
 # ------------------------------------------------------------------ member data
@@ -114,8 +133,14 @@ def _per_item(value: Any, count: int, name: str, what: str, label: Callable[[int
     if bad.size:
         k = int(bad[0])
         sign = "non-negative" if allow_zero else "positive"
-        raise StructureError(f"{name} of {label(k)} is {float(arr[k])!r}; it must be finite "
+        raise StructureError(f"{name} of {label(k)} is {float(arr[k]):g}; it must be finite "
                              f"and {sign}")
+    big = np.flatnonzero(np.abs(arr) > MAX_MAGNITUDE)
+    if big.size:
+        k = int(big[0])
+        raise StructureError(f"{name} of {label(k)} is {float(arr[k]):g}, beyond 1e50, the "
+                             "largest magnitude tenseg writes (so that every product MuJoCo "
+                             "forms stays a finite float); express the structure in other units")
     return arr
 
 
@@ -179,14 +204,32 @@ def _rod_masses(s: Structure, rod_mass: Any, moving: np.ndarray) -> np.ndarray:
     return np.where(mass > 0, mass, 0.0)
 
 
+def _check_rod_inertia(s: Structure, mass: np.ndarray, J: np.ndarray, length: np.ndarray,
+                       moving: np.ndarray, given: bool) -> None:
+    """Refuse a moving rod whose mass or inertia m l^2/12 is below MuJoCo's smallest."""
+    bad = np.flatnonzero(moving & ((mass < MIN_INERTIA) | (J < MIN_INERTIA)))
+    if not bad.size:
+        return
+    k = int(bad[0])
+    need = max(MIN_INERTIA, 12.0 * MIN_INERTIA / float(length[k]) ** 2)
+    name = "rod_mass" if given else "mass"
+    raise StructureError(
+        f"{name} of {s.member_label(k)} is {float(mass[k]):g} kg: with its length "
+        f"{float(length[k]):g} m its inertia m l^2/12 is {float(J[k]):.3g} kg m^2, below "
+        f"{MIN_INERTIA:g}, the smallest MuJoCo accepts; give rods of at least {need:.3g} kg "
+        "(rod_mass=..., tenseg export --rod-mass M) or express the structure in other units")
+
+
 def _point_masses(s: Structure, point_mass: Any, nodes: np.ndarray) -> np.ndarray:
     """Masses of the moving nodes on no bar: given, else half the mass of their strings."""
     if nodes.size == 0:
         return np.zeros(0)
     label = s.topology.node_label
     if point_mass is not None:
-        return _per_item(point_mass, nodes.size, "point_mass", "node on no bar",
-                         lambda k: label(int(nodes[k])))
+        pm = _per_item(point_mass, nodes.size, "point_mass", "node on no bar",
+                       lambda k: label(int(nodes[k])))
+        _check_point_masses(pm, nodes, label, "point_mass")
+        return pm
     kb = s.n_bars
     ms = s.member_properties.mass[kb:]
     strings = s.strings
@@ -201,7 +244,20 @@ def _point_masses(s: Structure, point_mass: Any, nodes: np.ndarray) -> np.ndarra
             f"{label(i)} is on no bar and may move, but has no mass (half the mass of its "
             "strings, which are massless or of unknown mass): give point_mass=... (kg; "
             "tenseg export --point-mass M), string masses (with_mass), or fix the node")
+    _check_point_masses(half[nodes], nodes, label, "mass")
     return half[nodes]
+
+
+def _check_point_masses(pm: np.ndarray, nodes: np.ndarray, label: Callable[[int], str],
+                        name: str) -> None:
+    """Refuse a point mass below MuJoCo's smallest (MIN_INERTIA kg)."""
+    bad = np.flatnonzero(pm < MIN_INERTIA)
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(
+            f"{name} of {label(int(nodes[k]))} (on no bar) is {float(pm[k]):g} kg, below "
+            f"{MIN_INERTIA:g} kg, the smallest MuJoCo accepts; give point_mass=... (kg; "
+            "tenseg export --point-mass M) or express the structure in other units")
 
 
 # ------------------------------------------------------------------ supports
@@ -245,13 +301,13 @@ def _gravity(gravity: Any, d: int) -> np.ndarray:
     if gravity is True:
         return STANDARD_GRAVITY * down
     if np.ndim(gravity) == 0:
-        return check_real("gravity", gravity, low=0.0,
+        return check_real("gravity", gravity, low=0.0, high=MAX_MAGNITUDE,
                           hint="magnitude in m/s^2, pointing along -z (-y in the plane)") * down
     try:
         v = np.array(gravity, dtype=float).reshape(-1)
     except (TypeError, ValueError):
         v = np.zeros(0)
-    if v.shape != (d,) or not np.isfinite(v).all():
+    if v.shape != (d,) or not np.isfinite(v).all() or (np.abs(v) > MAX_MAGNITUDE).any():
         raise StructureError(f"gravity must be False, True, a magnitude or a finite vector of "
                              f"{d} numbers (m/s^2); got {gravity!r}")
     out = np.zeros(3)
@@ -359,17 +415,32 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
     r_in = sections.inner_radius[:kb] if sections is not None else np.zeros(kb)
     r_axial = sections.radius[:kb] if sections is not None else r_show
     J = mass * length**2 / 12.0
+    _check_rod_inertia(s, mass, J, length, ~still, rod_mass is not None)
+    # a fixed rod's inertia plays no part: none is written where it would be below MuJoCo's
+    mass = np.where(still & (J < MIN_INERTIA), 0.0, mass)
+    J = np.where(mass > 0, J, 0.0)
     # a thin rod's axial inertia, kept below J: MuJoCo checks the triangle inequality
-    # J + J >= J_a of the principal moments, which a short thick section would break
-    Ja = np.minimum(0.5 * mass * (r_axial**2 + r_in**2), J)
+    # J + J >= J_a of the principal moments, which a short thick section would break.  It is
+    # kept above 1e-6 J and MIN_INERTIA too (the spin about the axis stays zero: no string
+    # acts off the axis, so the value does not change the motion), or MuJoCo's eigenvalue
+    # test of the full inertia matrix fails for a slender or light rod.
+    Ja = np.minimum(np.maximum(0.5 * mass * (r_axial**2 + r_in**2),
+                               np.maximum(1e-6 * J, MIN_INERTIA)), J)
     u = vec / np.where(length > 0, length, 1.0)
     site_size = float(np.median(r_show)) if kb else 0.02 * float(np.ptp(P, axis=1).max() or 1.0)
 
     if timestep is None:
         dt = _auto_timestep(s, kappa, mass, still, loose, pm)
+        if not dt >= MIN_TIMESTEP:
+            shown = f"{dt:.2g} s" if math.isfinite(dt) and dt > 0 else "0 s (it underflows)"
+            raise StructureError(
+                f"the MuJoCo time step these members need (1/40 of the fastest string-rod "
+                f"period) is {shown}, below {MIN_TIMESTEP:g} s, the smallest MuJoCo steps "
+                "meaningfully; soften the strings (stiffness=..., tenseg export --stiffness) "
+                "or make the rods heavier (rod_mass=..., tenseg export --rod-mass)")
     else:
-        dt = check_real("timestep", timestep, low=0.0, low_open=True,
-                        hint="MuJoCo's time step, s")
+        dt = check_real("timestep", timestep, low=MIN_TIMESTEP, high=1.0,
+                        hint="MuJoCo's time step in s, from 1e-15, MuJoCo's smallest, to 1")
 
     top = 0.5 * (P.min(axis=1) + P.max(axis=1))
     top[2] = P[2].max() + float(np.ptp(P, axis=1).max() or 1.0)
@@ -396,7 +467,8 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
                          equality)
     for i, m_i in zip(loose.tolist(), pm.tolist(), strict=True):
         E = _free_directions(fixed.get(i), d)
-        inertia = 0.4 * m_i * site_size**2
+        # the body only slides: its inertia plays no part, but MuJoCo checks it
+        inertia = max(0.4 * m_i * site_size**2, MIN_INERTIA)
         out += [f'    <body name="p{i}" pos="{_f(P[:, i])}">',
                 *(f'      <joint name="p{i}.slide{a}" type="slide" axis="{_f(e)}"/>'
                   for a, e in enumerate(E)),
@@ -518,11 +590,13 @@ def _auto_timestep(s: Structure, kappa: np.ndarray, mass: np.ndarray, still: np.
     # a free rod's end moves as a mass m/4 (translation m and rotation J = m l^2/12)
     np.minimum.at(m_eff, bars[moving].ravel(), np.repeat(0.25 * mass[moving], 2))
     m_eff[loose] = pm
-    with np.errstate(divide="ignore"):
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
         omega2 = np.where(np.isfinite(m_eff) & (m_eff > 0), k_node / m_eff, 0.0)
     top = float(omega2.max(initial=0.0))
-    if top <= 0:
+    if not top > 0:
         return _MAX_TIMESTEP
+    if not math.isfinite(top):
+        return 0.0  # refused by the caller, naming the options
     period = 2.0 * math.pi / math.sqrt(top)
     return min(_MAX_TIMESTEP, float(f"{period / _STEPS_PER_PERIOD:.2g}"))
 
