@@ -4,8 +4,9 @@ r"""The logic of ``tenseg simulate`` (Chapter 5 dynamics from the command line).
 
     tenseg simulate TARGET [--t 1] [--dt 1e-4] [--gravity] [--damping C] [--perturb 1e-4]
                            [--seed S] [--adaptive] [--save-every K] [--json] [-o run.npz]
-                           [--material M] [--bar-radius R] [--string-radius R]
-                           [--prestress-level F] [--stiffness KAPPA] [--PARAM VALUE ...]
+                           [--max-steps N] [--max-wall S] [--material M] [--bar-radius R]
+                           [--string-radius R] [--prestress-level F] [--stiffness KAPPA]
+                           [--PARAM VALUE ...]
 
 TARGET is a structure file or a built-in generator (its parameters follow as
 ``--PARAM VALUE``, as for ``tenseg analyze``).  The structure becomes a rod
@@ -71,6 +72,11 @@ SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
     ("--seed", "seed", int, "seed of the --perturb displacement, >= 0 [default 0]"),
     ("--save-every", "save_every", int, "keep every K-th step, >= 1 [default: about 1000 "
                                         "states in all]"),
+    ("--max-steps", "max_steps", int, "step bound, >= 1 [default 100,000,000 with RK4, "
+                                      "1,000,000 with --adaptive]: a run that needs more is "
+                                      "refused or stopped"),
+    ("--max-wall", "max_wall", float, "wall-clock guard (s), > 0 [default 3600]: the run "
+                                      "stops past it"),
 )
 
 #: Simulated time (s) of ``tenseg simulate`` without ``--t``.
@@ -80,8 +86,16 @@ DEFAULT_T = 1.0
 #: strings of the default member model (prestrain about 1e-3) stay taut, large enough to see.
 DEFAULT_PERTURB = 1e-4
 
-#: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days).
+#: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days);
+#: ``--max-steps`` changes it.  The adaptive bound is :data:`.integrate.ADAPTIVE_MAX_STEPS`.
 MAX_STEPS = 100_000_000
+
+#: Wall-clock guard of one command (s); ``--max-wall`` changes it.
+MAX_WALL_S = 3600.0
+
+#: Largest displacement ``--perturb`` times the structure's size may ask for (m, relative to
+#: a size of at least 1): beyond it the squared coordinates overflow.
+MAX_DISPLACEMENT = 1e150
 
 
 # --------------------------------------------------------------------------- the summary
@@ -379,6 +393,7 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
                  damping: float | str = 0.0, perturb: float | str = DEFAULT_PERTURB,
                  seed: int | str = 0, members: MemberModel | None = None,
                  adaptive: bool = False, save_every: int | str | None = None,
+                 max_steps: int | str | None = None, max_wall: float | str | None = None,
                  as_json: bool = False, output: str | None = None,
                  progress: bool | None = None,
                  echo: Callable[..., Any] = click.echo) -> SimulationRun:
@@ -415,6 +430,13 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
         rtol 1e-9, atol 1e-12) instead of fixed-step RK4.
     save_every : int, optional
         Keep every k-th step (default: about 1000 states in all).
+    max_steps : int, optional
+        Step bound (default :data:`MAX_STEPS` with RK4,
+        :data:`~tenseg.dynamics.integrate.ADAPTIVE_MAX_STEPS` adaptive): a run
+        that needs more is refused before it starts (RK4, or an adaptive one
+        with ``dt``) or stopped (:class:`~tenseg.dynamics.Adaptive`).
+    max_wall : float, optional
+        Wall-clock guard (s, default :data:`MAX_WALL_S`): the run stops past it.
     as_json : bool
         Print one strict-JSON object instead of the text summary.
     output : str, optional
@@ -455,6 +477,12 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     save_every = parse_number("--save-every", int, save_every)
     if save_every is not None:
         save_every = check_int("--save-every", save_every, 1, "keep every K-th step")
+    max_steps = parse_number("--max-steps", int, max_steps)
+    if max_steps is not None:
+        max_steps = check_int("--max-steps", max_steps, 1, "the step bound")
+    max_wall = parse_number("--max-wall", float, max_wall)
+    wall_guard = MAX_WALL_S if max_wall is None else check_real(
+        "--max-wall", max_wall, low=0.0, low_open=True, hint="the wall-clock guard, s")
     _check_extra_args(target, args)
 
     structure, label = resolve_target(target, args)
@@ -474,21 +502,40 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     g = np.zeros(structure.dim)
     if gravity:
         g[-1] = -STANDARD_GRAVITY
-    model = rod_model(structure, gravity=g if gravity else None, damping=damping)
-    x0 = model.perturbed_state(perturb, seed=seed) if perturb > 0 else model.initial_state()
-
+    size = float(np.linalg.norm(np.ptp(np.asarray(structure.nodes, dtype=float), axis=1)))
+    if perturb * max(size, 1.0) > MAX_DISPLACEMENT:
+        raise StructureError(f"--perturb {perturb:g} is out of range: times the structure's "
+                             f"size ({size:.3g} m) it displaces the nodes by more than "
+                             f"{MAX_DISPLACEMENT:g} m, where the arithmetic overflows; give "
+                             f"--perturb <= {MAX_DISPLACEMENT / max(size, 1.0):.3g}")
     integrator: Any
     if adaptive:
-        integrator = Adaptive() if dt is None else Adaptive(max_step=dt)
+        from .integrate import ADAPTIVE_MAX_STEPS
+
+        bound = ADAPTIVE_MAX_STEPS if max_steps is None else max_steps
+        if dt is not None and not t / dt <= bound:
+            raise StructureError(f"--t {t:g} with --adaptive --dt {dt:g} (the largest step) is at "
+                                 f"least {t / dt:.3g} steps, more than --max-steps {bound:,}: "
+                                 "give a larger --dt, a shorter --t or a larger --max-steps")
+        integrator = Adaptive(max_step=math.inf if dt is None else dt, max_steps=bound,
+                              max_wall_s=wall_guard)
         steps_estimate = None
     else:
         dt = 1e-4 if dt is None else dt
+        bound = MAX_STEPS if max_steps is None else max_steps
         ratio = t / dt
-        if not ratio <= MAX_STEPS:
+        if not ratio <= bound:
             raise StructureError(f"--t {t:g} with --dt {dt:g} is {ratio:.3g} steps, more than "
-                                 f"{MAX_STEPS:,}: give a larger --dt or a shorter --t")
+                                 f"--max-steps {bound:,}: give a larger --dt, a shorter --t or "
+                                 "a larger --max-steps")
         steps_estimate = math.ceil(ratio - 1e-9)
-        integrator = RK4(dt)
+        integrator = RK4(dt, max_wall_s=wall_guard)
+
+    model = rod_model(structure, gravity=g if gravity else None, damping=damping)
+    # the range check above keeps the displaced coordinates finite; numpy's warnings on
+    # the way to a later error are never the message
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        x0 = model.perturbed_state(perturb, seed=seed) if perturb > 0 else model.initial_state()
     if save_every is None:
         save_every = max(1, (steps_estimate or 1000) // 1000)
 
@@ -510,7 +557,6 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     nodes = np.asarray(result.nodes, dtype=float)
     motion = np.linalg.norm(nodes - nodes[:1], axis=1) if nodes.size else np.zeros((1, 1))
     where = np.unravel_index(int(np.argmax(motion)), motion.shape) if motion.size else (0, 0)
-    span = np.ptp(np.asarray(structure.nodes, dtype=float), axis=1)
     if output is not None:
         result.save(output)
     run = SimulationRun(
@@ -532,7 +578,7 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
         tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
         max_motion=float(motion[where]) if motion.size else 0.0,
         max_motion_node=structure.topology.node_label(int(where[1])) if motion.size else "",
-        size=float(np.linalg.norm(span)),
+        size=size,
         assumed=() if assumed is None else assumed.notes,
         notes=tuple(notes), output=output,
         extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
@@ -575,7 +621,9 @@ for _flag, _dest, _kind, _help in reversed(SIMULATE_OPTIONS):
 _callback = click.option("--gravity", is_flag=True,
                          help="gravity 9.80665 m/s^2 down the last axis")(_callback)
 _callback = click.option("--adaptive", is_flag=True,
-                         help="adaptive DOP853 (rtol 1e-9) instead of RK4")(_callback)
+                         help="adaptive DOP853 (rtol 1e-9) instead of RK4; bounded by "
+                              "--max-steps and --max-wall, and stopped when its step "
+                              "underflows against t")(_callback)
 _callback = click.option("--json", "as_json", is_flag=True,
                          help="print one JSON object")(_callback)
 # a plain path: the atomic writer refuses a directory with one line naming it

@@ -55,6 +55,20 @@ _PROGRESS_CALLS = 100
 # step on large structures.  Non-finite states and slack switches are checked every step.
 _CHECK_EVERY = 8
 
+#: Most steps :class:`Adaptive` takes by default (``Adaptive(max_steps=...)`` changes it):
+#: about half an hour of DOP853 on the prism (12 right-hand-side calls a step).
+ADAPTIVE_MAX_STEPS = 1_000_000
+# An adaptive step below this many machine epsilons of max(|t|, the span) has underflowed
+# against t (scipy stops only at about 10 eps |t|, which near t = 0 is never).
+_UNDERFLOW_EPS = 1e3
+# The underflow test waits this many steps: the first step is a guess that grows
+# by at most 10 a step.
+_UNDERFLOW_AFTER = 20
+# Every this many adaptive steps the steps still needed are projected from the rate so far;
+# a projection beyond _PROJECTION_MARGIN times max_steps stops the run at once.
+_PROJECT_EVERY = 1000
+_PROJECTION_MARGIN = 10
+
 
 class SimulationModel(Protocol):
     """What :func:`simulate` needs of a model (:class:`~tenseg.dynamics.model.RodModel` has it)."""
@@ -93,17 +107,28 @@ class RK4:
     :math:`h\omega < 2\sqrt2`.  When ``dt`` does not divide the time span the
     last step is shortened to end exactly at ``t_span[1]``.
 
+    Parameters
+    ----------
+    dt : float
+        The step (s, > 0).
+    max_wall_s : float
+        Wall-clock guard (s, > 0, default ``inf``): the run stops with a
+        :class:`~tenseg.errors.SolverError` once it has lasted this long
+        (checked every 8 steps).
+
     Raises
     ------
     StructureError
-        For ``dt`` not a finite number > 0.
+        For ``dt`` not a finite number > 0 or ``max_wall_s`` not > 0.
     """
 
     dt: float
+    max_wall_s: float = math.inf
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "dt", check_real(
             "dt", self.dt, low=0.0, low_open=True, hint="the RK4 time step, s"))
+        object.__setattr__(self, "max_wall_s", _check_wall(self.max_wall_s))
 
     def __str__(self) -> str:
         return f"RK4(dt={self.dt:g})"
@@ -111,7 +136,7 @@ class RK4:
 
 @dataclass(frozen=True)
 class Adaptive:
-    """An adaptive scipy.integrate solver (``solve_ivp``'s methods), DOP853 by default.
+    r"""An adaptive scipy.integrate solver (``solve_ivp``'s methods), DOP853 by default.
 
     Parameters
     ----------
@@ -123,17 +148,34 @@ class Adaptive:
         Relative and absolute local error tolerances (> 0).
     max_step : float
         Largest step (s, > 0; ``inf`` lets the solver choose).
+    max_steps : int
+        Step bound (>= 1, default :data:`ADAPTIVE_MAX_STEPS`, 10^6).  A span
+        of more than ``max_steps * max_step`` is refused before the first
+        step; a run that takes ``max_steps`` steps stops, and so does one whose
+        steps so far project to more than 10 times ``max_steps`` (checked every
+        1000 steps).
+    max_wall_s : float
+        Wall-clock guard (s, > 0, default ``inf``): the run stops once it has
+        lasted this long.
+
+    A step that underflows against t (below :math:`10^3\,\epsilon\max(|t|,
+    t_1 - t_0)`, :math:`\epsilon` the machine epsilon, after the first 20
+    steps) stops the run too: the model is too stiff for the span.  Each stop
+    is a :class:`~tenseg.errors.SolverError` giving the cause.
 
     Raises
     ------
     StructureError
-        For an unknown method or a non-positive tolerance or step.
+        For an unknown method, a non-positive tolerance or step, or a bound
+        out of range.
     """
 
     method: str = "DOP853"
     rtol: float = 1e-9
     atol: float = 1e-12
     max_step: float = math.inf
+    max_steps: int = ADAPTIVE_MAX_STEPS
+    max_wall_s: float = math.inf
 
     def __post_init__(self) -> None:
         if not isinstance(self.method, str) or self.method not in ADAPTIVE_METHODS:
@@ -150,6 +192,9 @@ class Adaptive:
             raise StructureError(f"max_step = {step!r} is outside (0, inf]: the largest step "
                                  "of the adaptive solver, s")
         object.__setattr__(self, "max_step", float(step))
+        object.__setattr__(self, "max_steps", check_int(
+            "max_steps", self.max_steps, 1, "the most steps of the adaptive solver"))
+        object.__setattr__(self, "max_wall_s", _check_wall(self.max_wall_s))
 
     def __str__(self) -> str:
         extra = "" if math.isinf(self.max_step) else f", max_step={self.max_step:g}"
@@ -157,6 +202,23 @@ class Adaptive:
 
 
 Integrator = RK4 | Adaptive
+
+
+def _check_wall(value: Any) -> float:
+    """A wall-clock guard in (0, inf], else a StructureError naming max_wall_s."""
+    if isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool):
+        v = float(value)
+        if v > 0 and not math.isnan(v):
+            return v
+    raise StructureError(f"max_wall_s = {value!r} is outside (0, inf]: the wall-clock guard of "
+                         "a run, s")
+
+
+def _wall_stop(integrator: Integrator, t: float, t1: float, step: int) -> SolverError:
+    return SolverError(
+        f"simulation stopped at t = {t:.6g} s of {t1:g} s (step {step}): it ran past the "
+        f"wall-clock guard max_wall_s = {integrator.max_wall_s:g} s (tenseg simulate "
+        "--max-wall); raise it, shorten the span or use a larger step")
 
 
 def _time_span(t_span: Any) -> tuple[float, float]:
@@ -331,6 +393,7 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
     # a model that remembers the slack flags of its last evaluation saves one string
     # evaluation per step: the first stage of step k sees the state after step k - 1
     last_slack = getattr(model, "last_slack", None)
+    deadline = time.perf_counter() + integrator.max_wall_s
     for k in range(1, n + 1):
         t = t0 + (k - 1) * dt
         h = dt if (k < n or exact) else t1 - t
@@ -360,6 +423,8 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
         t_new = t1 if k == n else t0 + k * dt
         if not math.isfinite(float(x.sum())):
             raise _blow_up(model, integrator, t, k, start, "the state is no longer finite")
+        if k % _CHECK_EVERY == 0 and time.perf_counter() > deadline:
+            raise _wall_stop(integrator, t_new, t1, k)
         if k % _CHECK_EVERY == 0 or k % rec.save_every == 0 or k == n:
             drift = _check_drift(model, integrator, x, start, t_new, k, limit)
             rec.max_drift = max(rec.max_drift, drift) if project else 0.0
@@ -371,6 +436,23 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
     return n, 4 * n
 
 
+def _underflow(integrator: Adaptive, h: float, t: float, t0: float, t1: float,
+               step: int) -> SolverError:
+    """The SolverError of an adaptive step too small for t or for the span."""
+    span = t1 - t0
+    if abs(t) >= span:
+        why = ("below the resolution of t: the model is too stiff for this span (check the "
+               "stiffest string and the lightest rod)")
+    else:
+        why = (f"at that size the span of {span:g} s needs more than {span / max(h, 1e-300):.3g} "
+               f"steps, more than max_steps = {integrator.max_steps:,} (--max-steps): the model "
+               "is too stiff for this span (check the stiffest string and the lightest rod) or "
+               "the span is too long")
+    return SolverError(
+        f"simulation stopped at step {step}: the adaptive step of {integrator.method} fell to "
+        f"{h:.3g} s at t = {t:.3g} s; {why}")
+
+
 def _run_adaptive(model: SimulationModel, integrator: Adaptive, x: np.ndarray, t0: float,
                   t1: float, rec: _Recorder, project: bool, limit: float) -> tuple[int, int]:
     from scipy import integrate
@@ -378,18 +460,48 @@ def _run_adaptive(model: SimulationModel, integrator: Adaptive, x: np.ndarray, t
     if project and integrator.method not in _PROJECTABLE:
         raise StructureError(f"project=True works with RK4 or the explicit methods "
                              f"{', '.join(_PROJECTABLE)}; got method = {integrator.method!r}")
+    span = t1 - t0
+    bound = integrator.max_steps
+    if span / integrator.max_step > bound:
+        raise StructureError(
+            f"the span {span:g} s at a largest step max_step = {integrator.max_step:g} s (--dt) "
+            f"is at least {span / integrator.max_step:.3g} steps, more than max_steps = "
+            f"{bound:,} (--max-steps): give a larger max_step or a shorter span")
     solver = getattr(integrate, integrator.method)(
         model.rhs, t0, x, t1, rtol=integrator.rtol, atol=integrator.atol,
         max_step=integrator.max_step)
     k = 0
     start = (t0, x.copy())
+    deadline = time.perf_counter() + integrator.max_wall_s
+    t_prev = t0
+    h_floor = _UNDERFLOW_EPS * np.finfo(float).eps
     while solver.status == "running":
+        if k >= bound:
+            raise SolverError(
+                f"simulation stopped at t = {t_prev:.6g} s of {t1:g} s: {integrator.method} "
+                f"took max_steps = {bound:,} steps (--max-steps); raise it, shorten the span "
+                "or use RK4 with a fixed step")
         message = solver.step()
         k += 1
         t = float(solver.t)
         if solver.status == "failed":
             raise _blow_up(model, integrator, t, k, start, f"{integrator.method} failed "
                            f"({message})")
+        h = t - t_prev
+        if solver.status == "running":
+            if k >= _UNDERFLOW_AFTER and h < h_floor * max(abs(t), span):
+                raise _underflow(integrator, h, t, t0, t1, k)
+            if k % _PROJECT_EVERY == 0:
+                need = k * span / (t - t0)
+                if need > _PROJECTION_MARGIN * bound:
+                    raise SolverError(
+                        f"simulation stopped at t = {t:.6g} s of {t1:g} s (step {k}): at the "
+                        f"steps so far (about {(t - t0) / k:.3g} s) {integrator.method} would "
+                        f"need about {need:.3g} steps, more than max_steps = {bound:,} "
+                        "(--max-steps): shorten the span or raise max_steps")
+            if time.perf_counter() > deadline:
+                raise _wall_stop(integrator, t, t1, k)
+        t_prev = t
         y = solver.y
         if not np.all(np.isfinite(y)):
             raise _blow_up(model, integrator, t, k, start, "the state is no longer finite")

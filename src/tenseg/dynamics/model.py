@@ -703,11 +703,22 @@ class RodModel:
         :math:`\epsilon\bar\ell_p\boldsymbol\zeta''_p` along its free directions, with
         :math:`\bar\ell_p` the mean length of its strings (drawn after the rods' numbers, so
         the rods move as without point masses).  Velocities zero.
+
+        Raises
+        ------
+        StructureError
+            For eps < 0, or so large that :math:`\epsilon\ell_j` exceeds 1e150 m
+            (the squared coordinates would overflow).
         """
         eps = check_real("eps", eps, low=0.0, hint="relative size of the perturbation")
         seed = check_int("seed", seed, 0, "random seed")
-        rng = np.random.default_rng(seed)
         c = self._core
+        scale = max(float(np.max(self.lengths, initial=0.0)),
+                    float(np.max(c.p_scale, initial=0.0)) if c.p else 0.0, 1.0)
+        if eps * scale > 1e150:  # the squared coordinates would overflow
+            raise StructureError(f"eps = {eps:g} is out of range: it displaces the rods by about "
+                                 f"{eps * scale:.3g} m; give eps <= {1e150 / scale:.3g}")
+        rng = np.random.default_rng(seed)
         x0 = self.initial_state()
         Qt, _ = self._Q(x0)
         Qt = Qt.copy()
