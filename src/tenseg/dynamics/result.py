@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import FileFormatError, MissingFileError, StructureError
 from ..io.atomic import atomic_write
+from ..io.npz import Entry, printable, read_npz
 from ..results import Result
 
 __all__ = ["ENERGY_COLUMNS", "MOTION_FRACTION", "SimulationResult", "load_simulation",
@@ -189,19 +190,38 @@ def _check_shapes(r: dict[str, Any], path: Path) -> None:
     wanted = {"states": 2, "nodes": 3, "rod_points": 3, "rod_vectors": 3, "tensions": 2,
               "slack": 2, "energy": 2, "unit_error": 1}
     if T < 1:
-        raise FileFormatError(f"{path}: times must be a non-empty 1-D array")
+        raise FileFormatError(f"{printable(path)}: times must be a non-empty 1-D array")
     for name, ndim in wanted.items():
         a = r[name]
         if a.ndim != ndim or a.shape[0] != T:
-            raise FileFormatError(f"{path}: {name} has shape {a.shape}; expected {ndim} "
-                                  f"dimensions with {T} saved states first")
+            raise FileFormatError(f"{printable(path)}: {name} has shape {a.shape}; "
+                                  f"expected {ndim} dimensions with {T} saved states first")
     if r["energy"].shape[1] != 4:
-        raise FileFormatError(f"{path}: energy has {r['energy'].shape[1]} columns; expected 4 "
-                              f"({', '.join(ENERGY_COLUMNS)})")
+        raise FileFormatError(f"{printable(path)}: energy has {r['energy'].shape[1]} "
+                              f"columns; expected 4 ({', '.join(ENERGY_COLUMNS)})")
+
+
+def _entries() -> dict[str, Entry]:
+    spec = {"format": Entry("U", 0), "version": Entry("i", 0)}
+    ndims = {"times": 1, "states": 2, "nodes": 3, "rod_points": 3, "rod_vectors": 3,
+             "tensions": 2, "slack": 2, "energy": 2, "unit_error": 1}
+    for name, ndim in ndims.items():
+        spec[name] = Entry("b" if name == "slack" else "f", ndim)
+    kinds = {int: "i", float: "f", str: "U", bool: "b"}
+    for name, kind in _SCALARS.items():
+        spec[name] = Entry(kinds[kind], 0)
+    spec["notes"] = Entry("U", 1)
+    return spec
 
 
 def load_simulation(path: str | Path) -> SimulationResult:
     """Read a :class:`SimulationResult` written by :meth:`SimulationResult.save`.
+
+    The file is read by :func:`tenseg.io.npz.read_npz`: its inflated size and
+    entry count are bounded (1 GiB, 64 entries: :data:`tenseg.io.npz.MAX_NPZ_BYTES`,
+    :data:`~tenseg.io.npz.MAX_NPZ_ENTRIES`) before anything is inflated, and
+    every entry's dtype (float64, bool, int64 or text), dimensions and byte
+    size are checked before its data is read, then the floats for finiteness.
 
     Raises
     ------
@@ -210,37 +230,41 @@ def load_simulation(path: str | Path) -> SimulationResult:
         ``FileNotFoundError``).
     FileFormatError
         When the file is not a tenseg simulation (``.npz`` with the format
-        tag), lacks a field, or holds arrays of inconsistent shapes.
+        tag), is damaged or over a limit, lacks a field, or holds an entry of
+        the wrong dtype, non-finite values or arrays of inconsistent shapes:
+        one line naming the file and the entry.
     """
     target = Path(path)
     if not target.exists():
-        raise MissingFileError(f"no simulation file {target}", path=str(target))
-    try:
-        with np.load(target, allow_pickle=False) as f:
-            files = {k: f[k] for k in f.files}
-    except (OSError, ValueError) as exc:
-        raise FileFormatError(f"{target} is not a .npz file written by "
-                              f"SimulationResult.save: {exc}") from None
-    if "format" not in files or str(files["format"]) != _FORMAT:
-        raise FileFormatError(f"{target} is a .npz file but not a tenseg simulation (its "
-                              "'format' entry is missing or different)")
-    version = int(files.get("version", np.array(-1)))
+        raise MissingFileError(f"no simulation file {printable(target)}", path=str(target))
+    spec = _entries()
+    head = read_npz(target, {k: spec[k] for k in ("format", "version")}, required=())
+    if "format" not in head or str(head["format"]) != _FORMAT:
+        raise FileFormatError(f"{printable(target)} is a .npz file but not a tenseg simulation "
+                              "(its 'format' entry is missing or different)")
+    version = int(head["version"]) if "version" in head else -1
     if version != _VERSION:
-        raise FileFormatError(f"{target}: simulation file version {version}; this tenseg "
-                              f"reads version {_VERSION}")
-    missing = [k for k in (*_ARRAYS, *_SCALARS, "notes") if k not in files]
-    if missing:
-        raise FileFormatError(f"{target}: the simulation file lacks {', '.join(missing)}")
+        raise FileFormatError(f"{printable(target)}, entry 'version': simulation file version "
+                              f"{version}; this tenseg reads version {_VERSION}")
+    files = read_npz(target, spec)
     fields: dict[str, Any] = {k: files[k] for k in _ARRAYS}
-    fields["slack"] = fields["slack"].astype(bool)
     _check_shapes(fields, target)
     for name, kind in _SCALARS.items():
         fields[name] = kind(files[name].item())
+    for name in ("wall_s", "max_drift_corrected"):
+        if fields[name] < 0:
+            raise FileFormatError(f"{printable(target)}, entry {name!r}: {fields[name]!r} is "
+                                  "negative; expected a value >= 0")
+    for name in ("steps", "rhs_calls", "slack_events"):
+        if fields[name] < 0:
+            raise FileFormatError(f"{printable(target)}, entry {name!r}: {fields[name]} is "
+                                  "negative; expected a count >= 0")
+    fields["integrator"] = printable(fields["integrator"])
     fields["notes"] = tuple(str(s) for s in files["notes"].reshape(-1))
     try:
         return SimulationResult(**fields)
     except (TypeError, StructureError) as exc:  # pragma: no cover - shapes checked above
-        raise FileFormatError(f"{target}: {exc}") from None
+        raise FileFormatError(f"{printable(target)}: {printable(exc)}") from None
 
 
 #: Largest node motion of the automatic magnification, as a fraction of the structure's size.
