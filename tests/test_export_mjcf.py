@@ -294,3 +294,39 @@ def test_no_prestress_and_two_supported_ends_are_refused():
     still = regular_prism(3).with_supports([(0, "xyz"), (3, "xyz")])
     root = ET.fromstring(to_mjcf(still, stiffness=100.0, rod_mass=1.0))
     assert root.find(".//body[@name='b0']/joint") is None  # held still: no joints
+
+
+# ------------------------------------------------------------------ exports that run (issue 18)
+def test_numbers_that_would_not_run_are_refused():
+    from tenseg.export.mjcf import MIN_INERTIA, MIN_TIMESTEP, _f
+
+    s = regular_prism(3)
+    # 1e308 N/m made the automatic step 0 s (timestep="0.0": MuJoCo never advances)
+    with pytest.raises(StructureError, match=r"stiffness of string 0 .* is 1e\+308, beyond 1e50"):
+        to_mjcf(s, stiffness=1e308, rod_mass=1.0)
+    with pytest.raises(StructureError, match=r"time step .* is 4.5e-27 s, below 1e-15 s"):
+        to_mjcf(s, stiffness=1e50, rod_mass=1.0)
+    # 1e-200 kg gave zero inertias, which MuJoCo refuses
+    with pytest.raises(StructureError, match=r"^rod_mass of bar 0 .* below 1e-12"):
+        to_mjcf(s, stiffness=100.0, rod_mass=1e-200)
+    with pytest.raises(StructureError, match=r"^timestep must be a finite number with 1e-15"):
+        to_mjcf(s, stiffness=100.0, rod_mass=1.0, timestep=1e-300)
+    with pytest.raises(StructureError, match="gravity must be"):
+        to_mjcf(s, stiffness=100.0, rod_mass=1.0, gravity=1e300)
+    # the formatting never writes 0 for a nonzero number nor inf for a finite one
+    assert _f([MIN_TIMESTEP, 5e-324, 1.7976931348623157e308]) == (
+        "1e-15 5e-324 1.7976931348623157e+308")
+    for bad in (np.inf, np.nan, [1.0, -np.inf]):
+        with pytest.raises(StructureError, match="not finite"):
+            _f(bad)
+    assert MIN_INERTIA == 1e-12
+
+
+def test_light_slender_rods_have_inertias_mujoco_takes(mujoco):
+    # a slender rod of 1e-6 kg: its thin-rod axial inertia 5e-15 failed MuJoCo's eigenvalue test
+    s = regular_prism(3)
+    model = mujoco.MjModel.from_xml_string(to_mjcf(s, stiffness=10.0, rod_mass=1e-6, radius=1e-4))
+    assert model.body_inertia[1:].min() >= 1e-12 * 0.99
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data, 5)
+    assert np.isfinite(data.qpos).all()

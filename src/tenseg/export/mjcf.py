@@ -348,6 +348,9 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         string-rod oscillation (:math:`2\pi\sqrt{m_e/k_n}` with the
         effective mass :math:`m/4` of a rod end, the point masses, and the
         summed string stiffness :math:`k_n` at each node), at most 1e-3 s.
+        Given or automatic, it is at least :data:`MIN_TIMESTEP` (1e-15 s,
+        MuJoCo's mjMINVAL); members that need a shorter step are refused,
+        naming the stiffness and the rod masses.
     integrator : {"RK4", "Euler", "implicit", "implicitfast"}
     actuated : bool
         Strings as actuators whose controls are the rest lengths (see the
@@ -367,7 +370,10 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
     StructureError
         Missing data (a string without stiffness or rest length, a rod
         without mass, a movable node on no bar without mass), a rod with two
-        supported ends that are not both fixed, bad options.
+        supported ends that are not both fixed, bad options; a value beyond
+        1e50; a moving rod or point mass whose mass or inertia is below
+        :data:`MIN_INERTIA` (1e-12, the smallest MuJoCo's eigenvalue test of
+        the inertia takes); a time step below :data:`MIN_TIMESTEP`.
 
     Examples
     --------

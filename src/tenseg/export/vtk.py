@@ -29,6 +29,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from ..errors import StructureError
 from ..structure import Structure, as_structure
 
 __all__ = ["to_vtk", "write_vtk"]
@@ -73,12 +74,21 @@ def to_vtk(structure: Structure) -> str:
     n, m, kb = s.n_nodes, s.n_members, s.n_bars
     points = np.zeros((n, 3))
     points[:, : s.dim] = s.nodes.T
+    with np.errstate(over="ignore", invalid="ignore"):
+        lengths = s.lengths
+    for what, values in (("node coordinates", points), ("member lengths", lengths)):
+        # a reader would load "inf" or "nan" and draw nothing meaningful
+        if not np.isfinite(values).all():
+            raise StructureError(f"the {what} of the VTK file would not all be finite numbers; "
+                                 "express the structure in other units")
     props = s.member_properties
     cells = [_array("member", np.arange(m), "Int32"),
              _array("kind", (np.arange(m) >= kb).astype(np.uint8), "UInt8"),
-             _array("length_m", s.lengths, "Float64")]
+             _array("length_m", lengths, "Float64")]
     sigma = props.force_density
-    optional = (("force_density_N_per_m", sigma), ("force_N", sigma * s.lengths),
+    with np.errstate(over="ignore", invalid="ignore"):
+        force = sigma * lengths  # an overflow is left out with the unknown arrays below
+    optional = (("force_density_N_per_m", sigma), ("force_N", force),
                 ("stiffness_N_per_m", props.stiffness), ("rest_length_m", props.rest_length),
                 ("area_m2", props.area), ("mass_kg", props.mass))
     # only arrays known for every member: a partly known one would colour by NaN
