@@ -78,8 +78,12 @@ def _resolve(dotted: str):
 
     parts = dotted.split(".")
     obj = importlib.import_module(parts[0])
-    for part in parts[1:]:
-        obj = getattr(obj, part)
+    for i, part in enumerate(parts[1:], start=2):
+        try:
+            obj = getattr(obj, part)
+        except AttributeError:
+            # a submodule that nothing has imported yet (the order of the tests decides)
+            obj = importlib.import_module(".".join(parts[:i]))
     return obj
 
 
