@@ -232,8 +232,8 @@ def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, ta
     """
     assumed: list[str] = []
     # warnings wait for the outcome: an error is one line, with no numerical warning before it
+    # (recorded under the filters in force, and shown as they would have been on success)
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
         try:
             _check_option_ranges(values)
             members = member_model(values)
