@@ -89,9 +89,22 @@ def test_adaptive_projects_the_steps_it_still_needs(prism, monkeypatch):
 
     model, x0 = prism
     monkeypatch.setattr(integrate, "_PROJECT_EVERY", 10)
-    # about 1200 steps for 0.1 s: ten times max_steps = 12 is exceeded at the first projection
-    with pytest.raises(SolverError, match=r"would need about .* steps, more than max_steps = 12"):
-        simulate(model, 0.1, x0, integrator=Adaptive(max_steps=12))
+    # about 1200 steps for 0.1 s: more than max_steps = 100 at the first projection (step 10)
+    with pytest.raises(SolverError, match=r"would need about .* steps, more than max_steps = 100"):
+        simulate(model, 0.1, x0, integrator=Adaptive(max_steps=100))
+
+
+@pytest.mark.parametrize(("integrator", "span"), [(Adaptive(max_wall_s=60.0), 1e5),
+                                                  (RK4(1e-4, max_wall_s=60.0), 1e4)])
+def test_a_run_whose_pace_projects_past_the_wall_guard_stops_at_once(prism, monkeypatch,
+                                                                     integrator, span):
+    import tenseg.dynamics.integrate as integrate
+
+    model, x0 = prism
+    monkeypatch.setattr(integrate, "_PROJECT_EVERY", 10)
+    with pytest.raises(SolverError, match=r"\(step 10\): at its pace so far the run would take "
+                                          r"about .* more than the wall-clock guard"):
+        simulate(model, span, x0, integrator=integrator)
 
 
 @pytest.mark.parametrize("integrator", [Adaptive(max_wall_s=1e-9), RK4(1e-4, max_wall_s=1e-9)])
@@ -118,6 +131,7 @@ def test_perturbed_state_refuses_an_overflowing_eps(prism):
     (["--adaptive", "--t", "1", "--max-steps", "30"], ["max_steps = 30", "--max-steps"]),
     (["--t", "1", "--max-steps", "30"], ["1e+04 steps", "--max-steps 30"]),
     (["--t", "1", "--max-wall", "1e-9"], ["wall-clock guard", "--max-wall"]),
+    (["--t", "1e4", "--max-wall", "100"], ["step 1000", "would take about", "--max-wall"]),
     (["--adaptive", "--t", "1", "--max-wall", "1e-9"], ["wall-clock guard", "--max-wall"]),
     (["--max-steps", "0"], ["--max-steps", ">= 1"]),
     (["--max-wall", "-1"], ["--max-wall", "positive"]),

@@ -76,7 +76,7 @@ SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
                                       "1,000,000 with --adaptive]: a run that needs more is "
                                       "refused or stopped"),
     ("--max-wall", "max_wall", float, "wall-clock guard (s), > 0 [default 3600]: the run "
-                                      "stops past it"),
+                                      "stops past it, or once its pace projects past it"),
 )
 
 #: Simulated time (s) of ``tenseg simulate`` without ``--t``.
@@ -436,7 +436,8 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
         that needs more is refused before it starts (RK4, or an adaptive one
         with ``dt``) or stopped (:class:`~tenseg.dynamics.Adaptive`).
     max_wall : float, optional
-        Wall-clock guard (s, default :data:`MAX_WALL_S`): the run stops past it.
+        Wall-clock guard (s, default :data:`MAX_WALL_S`): the run stops past
+        it, or as soon as its pace so far projects past it.
     as_json : bool
         Print one strict-JSON object instead of the text summary.
     output : str, optional

@@ -64,10 +64,10 @@ _UNDERFLOW_EPS = 1e3
 # The underflow test waits this many steps: the first step is a guess that grows
 # by at most 10 a step.
 _UNDERFLOW_AFTER = 20
-# Every this many adaptive steps the steps still needed are projected from the rate so far;
-# a projection beyond _PROJECTION_MARGIN times max_steps stops the run at once.
+# Every this many steps the steps (adaptive) and the wall time (both integrators) the whole
+# span needs are projected from the run so far; a projection beyond max_steps or max_wall_s
+# stops the run at once, rather than when the bound is reached.
 _PROJECT_EVERY = 1000
-_PROJECTION_MARGIN = 10
 
 
 class SimulationModel(Protocol):
@@ -114,7 +114,8 @@ class RK4:
     max_wall_s : float
         Wall-clock guard (s, > 0, default ``inf``): the run stops with a
         :class:`~tenseg.errors.SolverError` once it has lasted this long
-        (checked every 8 steps).
+        (checked every 8 steps), or when its pace projects to longer (every
+        1000 steps).
 
     Raises
     ------
@@ -152,11 +153,12 @@ class Adaptive:
         Step bound (>= 1, default :data:`ADAPTIVE_MAX_STEPS`, 10^6).  A span
         of more than ``max_steps * max_step`` is refused before the first
         step; a run that takes ``max_steps`` steps stops, and so does one whose
-        steps so far project to more than 10 times ``max_steps`` (checked every
-        1000 steps).
+        steps so far project to more than ``max_steps`` for the span (checked
+        every 1000 steps).
     max_wall_s : float
         Wall-clock guard (s, > 0, default ``inf``): the run stops once it has
-        lasted this long.
+        lasted this long, or when its pace so far projects to longer
+        (checked every 1000 steps).
 
     A step that underflows against t (below :math:`10^3\,\epsilon\max(|t|,
     t_1 - t_0)`, :math:`\epsilon` the machine epsilon, after the first 20
@@ -212,6 +214,21 @@ def _check_wall(value: Any) -> float:
             return v
     raise StructureError(f"max_wall_s = {value!r} is outside (0, inf]: the wall-clock guard of "
                          "a run, s")
+
+
+def _wall_projection(integrator: Integrator, t: float, t0: float, t1: float, step: int,
+                     started: float) -> SolverError | None:
+    """A SolverError when the wall time the run so far projects for the span is past the guard."""
+    if math.isinf(integrator.max_wall_s) or not t > t0:
+        return None
+    need = (time.perf_counter() - started) * (t1 - t0) / (t - t0)
+    if need <= integrator.max_wall_s:
+        return None
+    return SolverError(
+        f"simulation stopped at t = {t:.6g} s of {t1:g} s (step {step}): at its pace so far the "
+        f"run would take about {need:.3g} s, more than the wall-clock guard max_wall_s = "
+        f"{integrator.max_wall_s:g} s (tenseg simulate --max-wall); raise it, shorten the span "
+        "or use a larger step")
 
 
 def _wall_stop(integrator: Integrator, t: float, t1: float, step: int) -> SolverError:
@@ -393,7 +410,8 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
     # a model that remembers the slack flags of its last evaluation saves one string
     # evaluation per step: the first stage of step k sees the state after step k - 1
     last_slack = getattr(model, "last_slack", None)
-    deadline = time.perf_counter() + integrator.max_wall_s
+    started = time.perf_counter()
+    deadline = started + integrator.max_wall_s
     for k in range(1, n + 1):
         t = t0 + (k - 1) * dt
         h = dt if (k < n or exact) else t1 - t
@@ -425,6 +443,10 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
             raise _blow_up(model, integrator, t, k, start, "the state is no longer finite")
         if k % _CHECK_EVERY == 0 and time.perf_counter() > deadline:
             raise _wall_stop(integrator, t_new, t1, k)
+        if k % _PROJECT_EVERY == 0 and k < n:
+            late = _wall_projection(integrator, t_new, t0, t1, k, started)
+            if late is not None:
+                raise late
         if k % _CHECK_EVERY == 0 or k % rec.save_every == 0 or k == n:
             drift = _check_drift(model, integrator, x, start, t_new, k, limit)
             rec.max_drift = max(rec.max_drift, drift) if project else 0.0
@@ -472,7 +494,8 @@ def _run_adaptive(model: SimulationModel, integrator: Adaptive, x: np.ndarray, t
         max_step=integrator.max_step)
     k = 0
     start = (t0, x.copy())
-    deadline = time.perf_counter() + integrator.max_wall_s
+    started = time.perf_counter()
+    deadline = started + integrator.max_wall_s
     t_prev = t0
     h_floor = _UNDERFLOW_EPS * np.finfo(float).eps
     while solver.status == "running":
@@ -492,8 +515,11 @@ def _run_adaptive(model: SimulationModel, integrator: Adaptive, x: np.ndarray, t
             if k >= _UNDERFLOW_AFTER and h < h_floor * max(abs(t), span):
                 raise _underflow(integrator, h, t, t0, t1, k)
             if k % _PROJECT_EVERY == 0:
+                late = _wall_projection(integrator, t, t0, t1, k, started)
+                if late is not None:
+                    raise late
                 need = k * span / (t - t0)
-                if need > _PROJECTION_MARGIN * bound:
+                if need > bound:
                     raise SolverError(
                         f"simulation stopped at t = {t:.6g} s of {t1:g} s (step {k}): at the "
                         f"steps so far (about {(t - t0) / k:.3g} s) {integrator.method} would "
