@@ -187,7 +187,9 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                "_Members", "_Mode",
                # the member model of the commands (a value, like Material) and the structure
                # it completes with its notes (tenseg.member_model)
-               "MemberModel", "AssumedMembers"}
+               "MemberModel", "AssumedMembers",
+               # what one entry of a saved run must be (tenseg.io.npz)
+               "Entry"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
