@@ -95,6 +95,12 @@ def test_the_lp_gives_the_pattern_when_there_is_none():
     ({"string_radius": float("nan")}, "string radius must be a positive"),
     ({"stiffness": float("inf")}, "stiffness must be a positive"),
     ({"material": "steel"}, "must be a tenseg.Material"),
+    # refused before anything is computed: no overflow warning, no derived quantity named
+    ({"bar_radius": 1e300}, "bar radius must lie within 1e-50..1e"),
+    ({"string_radius": 1e-300}, "string radius must lie within"),
+    ({"stiffness": 1e300}, "stiffness must lie within"),
+    ({"prestress_level": 1e-13}, "prestress level must be at least 1e-12"),
+    ({"material": Material("x", 1e308, 1e308, 1e-308)}, "'x': density must lie within"),
 ])
 def test_bad_models_are_refused(options, match):
     with pytest.raises(StructureError, match=match):
@@ -204,3 +210,17 @@ def test_export_of_the_ball_to_mujoco_needs_no_options(tmp_path):
     # the same string stiffnesses as the analysis: E A / l0 of 1 mm steel strings
     report = json.loads(CliRunner().invoke(main, ["analyze", "ball", "--json"]).output)
     np.testing.assert_allclose(model.tendon_stiffness, report["stiffness"][6:], rtol=1e-9)
+
+
+@pytest.mark.parametrize(("option", "value"), [
+    ("--bar-radius", "1e300"), ("--string-radius", "1e-300"), ("--stiffness", "1e300"),
+    ("--prestress-level", "1e-300"), ("--material", "x:1e308,1e308,1e-308")])
+def test_huge_member_options_are_one_line_without_warnings(option, value):
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "tenseg.cli", "analyze", "prism", option,
+                           value], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {option}"), proc.stderr

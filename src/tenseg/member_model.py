@@ -53,9 +53,10 @@ import numpy as np
 from .errors import StructureError
 from .materials import STEEL, Material, check_material, material_named
 from .structure import Structure, as_structure
+from .validation import MAX_MAGNITUDE, MIN_MAGNITUDE
 
 __all__ = ["DEFAULT_BAR_RADIUS", "DEFAULT_MEMBERS", "DEFAULT_PRESTRESS_LEVEL",
-           "DEFAULT_STRING_RADIUS", "AssumedMembers", "MemberModel"]
+           "DEFAULT_STRING_RADIUS", "MIN_PRESTRESS_LEVEL", "AssumedMembers", "MemberModel"]
 
 #: Radius (m) of the solid bars the member model assumes.
 DEFAULT_BAR_RADIUS = 0.01
@@ -65,12 +66,20 @@ DEFAULT_STRING_RADIUS = 0.001
 DEFAULT_PRESTRESS_LEVEL = 0.3
 
 
+#: Smallest prestress level: below it the force densities leave the range tenseg computes in.
+MIN_PRESTRESS_LEVEL = 1e-12
+
+
 def _positive(name: str, value: object, hint: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
         raise StructureError(f"{name} must be a number ({hint}); got {value!r}")
     v = float(value)
     if not (math.isfinite(v) and v > 0):
         raise StructureError(f"{name} must be a positive finite number ({hint}); got {value!r}")
+    # the range of tenseg.validation: refused here, before any product can overflow
+    if not MIN_MAGNITUDE <= v <= MAX_MAGNITUDE:
+        raise StructureError(f"{name} must lie within {MIN_MAGNITUDE:g}..{MAX_MAGNITUDE:g} "
+                             f"({hint}); got {v:g}")
     return v
 
 
@@ -135,6 +144,9 @@ class MemberModel:
 
     def __post_init__(self) -> None:
         check_material("material", self.material)
+        for what in ("density", "youngs_modulus", "yield_strength"):
+            _positive(f"material {self.material.name!r}: {what.replace('_', ' ')}",
+                      getattr(self.material, what), "SI units")
         object.__setattr__(self, "bar_radius",
                            _positive("bar radius", self.bar_radius, "m"))
         object.__setattr__(self, "string_radius",
@@ -145,6 +157,9 @@ class MemberModel:
             if f > 1:
                 raise StructureError(
                     f"prestress level must be at most 1 (the yield strength); got {f:g}")
+            if f < MIN_PRESTRESS_LEVEL:
+                raise StructureError(f"prestress level must be at least "
+                                     f"{MIN_PRESTRESS_LEVEL:g} of the yield strength; got {f:g}")
             object.__setattr__(self, "prestress_level", f)
         if self.stiffness is not None:
             object.__setattr__(self, "stiffness",
