@@ -60,8 +60,9 @@ def test_every_built_design_solves_then_sizes(family: str) -> None:
     assert seen[0] == "build" and seen[-1] == "size" and "solve" in seen
 
 
-def test_the_design_command_shows_its_stages_on_a_bar(monkeypatch: pytest.MonkeyPatch
-                                                      ) -> None:
+def _record_bars(monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
+    """Replace the command line's progress bar by one that records its label, stages,
+    setting and the stages reported; returns the list the bars are appended to."""
     bars: list[dict[str, Any]] = []
 
     @contextmanager
@@ -73,6 +74,12 @@ def test_the_design_command_shows_its_stages_on_a_bar(monkeypatch: pytest.Monkey
         yield bar["seen"].append
 
     monkeypatch.setattr(cli, "progress_stages", recorded)
+    return bars
+
+
+def test_the_design_command_shows_its_stages_on_a_bar(monkeypatch: pytest.MonkeyPatch
+                                                      ) -> None:
+    bars = _record_bars(monkeypatch)
     runner = CliRunner()
     res = runner.invoke(cli.main, ["design", "dbar", "--N", "3", "--n", "2", "--verify"])
     assert res.exit_code == 0, res.output
@@ -122,17 +129,7 @@ def test_draw_export_and_view_show_their_stages_where_they_take_a_while(
     """Issue 16: a bar on every phase over 1 s.  Saving the PNG of a 5,000-stage tower takes
     1 s, its MJCF 1.5 s, a simulation in the view seconds: those get a bar (on a terminal);
     a prism does not."""
-    bars: list[dict[str, Any]] = []
-
-    @contextmanager
-    def recorded(label: str, stages: Sequence[str], *, enabled: bool | None = None
-                 ) -> Iterator[Callable[[str], None]]:
-        bar: dict[str, Any] = {"label": label, "stages": list(stages), "enabled": enabled,
-                               "seen": []}
-        bars.append(bar)
-        yield bar["seen"].append
-
-    monkeypatch.setattr(cli, "progress_stages", recorded)
+    bars = _record_bars(monkeypatch)
     runner = CliRunner()
     res = runner.invoke(cli.main, [a.format(tmp=tmp_path) for a in args])
     assert res.exit_code == 0, res.output
