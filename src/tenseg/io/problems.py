@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import difflib
 import json
-import re
+import unicodedata
 from collections.abc import Iterable, Sequence
 from typing import Any
 
 from ..errors import FileFormatError
 
-__all__ = ["MAX_SHOWN", "Problems", "error", "fail", "join_path", "short", "suggest"]
+__all__ = ["MAX_SHOWN", "Problems", "error", "fail", "join_path", "printable", "quote", "short",
+           "suggest"]
 
 #: The number of problems a message lists before "... and k more".
 MAX_SHOWN = 25
@@ -47,10 +48,14 @@ class Problems:
 
 
 def error(items: Sequence[tuple[str, str]], source: str | None) -> FileFormatError:
-    """A FileFormatError listing every problem, prefixed by the file name."""
-    # a key may hold a newline: the message stays one line per problem
-    lines = [f"{_printable(p)}: {m}" if p else m for p, m in items]
-    prefix = f"{source}: " if source else ""
+    """A FileFormatError listing every problem, prefixed by the file name.
+
+    The file name, the paths and the messages pass through :func:`printable`:
+    a key, a name or a file name may hold a newline, a lone surrogate or a
+    bidi override, and the message stays one printable line per problem.
+    """
+    lines = [f"{printable(p)}: {printable(m)}" if p else printable(m) for p, m in items]
+    prefix = f"{printable(source)}: " if source else ""
     if len(lines) == 1:
         text = prefix + lines[0]
     else:
@@ -62,12 +67,39 @@ def error(items: Sequence[tuple[str, str]], source: str | None) -> FileFormatErr
     return err
 
 
-def _printable(path: str) -> str:
-    """A path with its control characters escaped (``"a\nb"`` -> ``"a\\nb"``)."""
-    return _CONTROL.sub(lambda m: repr(m.group())[1:-1], path)
+# The categories of characters that printable() escapes: controls (Cc), format
+# characters (Cf: bidi overrides and isolates, zero-width joiners, the byte-order
+# mark), lone surrogates (Cs) and the line and paragraph separators (Zl, Zp).
+_UNPRINTABLE = frozenset(("Cc", "Cf", "Cs", "Zl", "Zp"))
 
 
-_CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+def printable(text: object) -> str:
+    """User text (or ``str(text)``: a path, an exception) made safe to quote in a one-line message.
+
+    Every control character, format character (bidi overrides such as
+    U+202E, zero-width characters), lone surrogate (``"\\ud800"``: what
+    :func:`os.fsdecode` makes of undecodable bytes in a file name) and line
+    or paragraph separator becomes its Python escape (``"a\\nb"``,
+    ``"\\u202e"``, ``"\\udcff"``); other text, accented letters included,
+    is kept.  The result prints on any UTF-8 stream, and on an ASCII stream
+    when the text was ASCII apart from the escaped characters.
+
+    Examples
+    --------
+    >>> printable("node\\ud800\\n1")
+    'node\\\\ud800\\\\n1'
+    """
+    s = str(text)
+    if s.isascii() and s.isprintable():
+        return s
+    return "".join(repr(c)[1:-1] if unicodedata.category(c) in _UNPRINTABLE else c for c in s)
+
+
+def quote(text: str, limit: int = 60) -> str:
+    """User text in quotes for a message, made :func:`printable`, cut to about ``limit``."""
+    cut = text if len(text) <= limit else text[:limit - 3]
+    quoted = repr(cut)
+    return quoted if cut is text else f"{quoted[:-1]}...{quoted[-1]} ({len(text)} characters)"
 
 
 def fail(path: str, message: str, source: str | None = None) -> FileFormatError:

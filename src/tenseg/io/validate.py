@@ -38,7 +38,7 @@ from typing import Any
 import numpy as np
 
 from .limits import MAX_DEPTH, HugeInteger
-from .problems import Problems, fail, join_path, short, suggest
+from .problems import Problems, fail, join_path, quote, short, suggest
 
 __all__ = [
     "AXES",
@@ -130,12 +130,23 @@ def check_version(doc: Mapping[str, Any], source: str | None) -> None:
     if fmt is None:
         raise fail("format", f"missing; a tenseg file starts with \"format\": \"{FORMAT}\"",
                    source)
-    m = re.fullmatch(r"tenseg/(\d+)", fmt) if isinstance(fmt, str) else None
-    if m and int(m.group(1)) > VERSION:
-        raise fail("format", f"format {fmt!r} is newer than this tenseg reads ({FORMAT}); "
+    m = re.fullmatch(r"tenseg/([0-9]+)", fmt) if isinstance(fmt, str) else None
+    shown = quote(fmt) if isinstance(fmt, str) else short(fmt)
+    if m and _newer(m.group(1)):
+        raise fail("format", f"format {shown} is newer than this tenseg reads ({FORMAT}); "
                              "upgrade tenseg to read this file", source)
-    raise fail("format", f"{fmt!r} is not a format this tenseg reads (expected {FORMAT!r})",
+    raise fail("format", f"{shown} is not a format this tenseg reads (expected {FORMAT!r})",
                source)
+
+
+def _newer(digits: str) -> bool:
+    """Whether a version number written in ``digits`` is above :data:`VERSION`.
+
+    Compared as text: Python refuses ``int()`` of more than 4,300 digits.
+    """
+    digits = digits.lstrip("0") or "0"
+    ours = str(VERSION)
+    return (len(digits), digits) > (len(ours), ours)
 
 
 # ------------------------------------ values: numbers, text, keys, depth

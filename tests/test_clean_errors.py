@@ -1,0 +1,187 @@
+"""Errors are one clean line: no escaping exception, no raw user text, no warnings first.
+
+Issue 18, deliverable 4: a ``format`` version too long for ``int()``; keys,
+names, values and file names holding lone surrogates, control characters or
+bidi overrides, printed to UTF-8 and ASCII streams; material constants
+refused as a range error before any product overflows.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import warnings
+
+import pytest
+
+import tenseg.io as tio
+from tenseg.errors import FileFormatError, OutputError, TensegError
+from tenseg.io.problems import printable, quote
+from tenseg.topologies import regular_prism
+
+BASE = {"format": "tenseg/1", "dim": 2, "nodes": [[0, 0], [1, 0]], "bars": [[0, 1]],
+        "strings": []}
+
+
+def _doc(**changes: object) -> dict[str, object]:
+    d = dict(BASE)
+    d.update(changes)
+    return d
+
+
+def _prints_cleanly(exc: BaseException) -> str:
+    """The message, after checking it prints to a UTF-8 and to a strict ASCII stream."""
+    text = str(exc)
+    text.encode("utf-8")  # a raw lone surrogate raises UnicodeEncodeError here
+    for encoding in ("utf-8", "ascii"):
+        stream = io.TextIOWrapper(io.BytesIO(), encoding=encoding, errors="strict")
+        print(exc, file=stream)
+        stream.flush()
+    assert text.isprintable(), text
+    return text
+
+
+# ------------------------------------------------------------- the version
+def test_a_version_beyond_the_integer_digit_limit_is_a_format_error() -> None:
+    with pytest.raises(FileFormatError) as info:
+        tio.from_dict(_doc(format="tenseg/" + "9" * 4301))
+    text = _prints_cleanly(info.value)
+    assert text.startswith("format: ")
+    assert "newer than this tenseg reads (tenseg/1)" in text
+    assert len(text) < 200  # the 4,308 characters are cut
+
+
+@pytest.mark.parametrize("fmt", ["tenseg/" + "0" * 5000 + "1", "tenseg/" + "0" * 5000])
+def test_leading_zeros_do_not_make_a_version_newer(fmt: str) -> None:
+    with pytest.raises(FileFormatError, match="is not a format this tenseg reads"):
+        tio.from_dict(_doc(format=fmt))
+
+
+def test_a_version_in_other_digits_is_not_read_as_a_number() -> None:
+    # \d matches Arabic-Indic digits, which int() reads: "tenseg/٣" is not version 3
+    with pytest.raises(FileFormatError, match="is not a format this tenseg reads"):
+        tio.from_dict(_doc(format="tenseg/\u0663"))
+
+
+def test_a_huge_version_in_a_json_file_is_a_format_error(tmp_path: os.PathLike[str]) -> None:
+    path = os.path.join(tmp_path, "v.json")
+    with open(path, "w") as f:
+        f.write('{"format": "tenseg/' + "7" * 5000 + '", "dim": 2}')
+    with pytest.raises(FileFormatError, match="newer than this tenseg reads"):
+        tio.load(path)
+
+
+# ----------------------------------------------------- user text in messages
+@pytest.mark.parametrize("doc", [
+    _doc(**{"\ud800": 1}),
+    _doc(materials={"\ud800": {"density": 1}}),
+    _doc(**{"x\u202eevil": 1}),
+    _doc(**{"a\x1b[31mb": 1}),
+    _doc(**{"a\nb": 1}),
+    _doc(name="\ud800"),
+    _doc(format="\ud800"),
+    _doc(format="tenseg/1\u202e"),
+    _doc(node_names=["\ud800", "b"]),
+    _doc(nodes=[[0, "\ud800"], [1, 0]]),
+], ids=["key", "nested-key", "bidi-key", "escape-key", "newline-key", "name", "format",
+        "bidi-format", "node-name", "value"])
+def test_messages_quoting_user_text_print_on_any_stream(doc: dict[str, object]) -> None:
+    with pytest.raises(FileFormatError) as info:
+        tio.from_dict(doc)
+    text = _prints_cleanly(info.value)
+    assert "\n" not in text
+
+
+def test_a_json_file_with_a_surrogate_key_prints_cleanly(tmp_path: os.PathLike[str]) -> None:
+    path = os.path.join(tmp_path, "k.json")
+    with open(path, "w") as f:
+        f.write('{"format": "tenseg/1", "\\ud800": 1, "dim": 2, "nodes": [], "bars": [],'
+                ' "strings": []}')
+    with pytest.raises(FileFormatError) as info:
+        tio.load(path)
+    assert "\\ud800" in _prints_cleanly(info.value)
+
+
+def test_a_yaml_file_with_a_surrogate_key_prints_cleanly(tmp_path: os.PathLike[str]) -> None:
+    path = os.path.join(tmp_path, "k.yaml")
+    with open(path, "w") as f:
+        f.write('format: tenseg/1\n"\\ud800": 1\ndim: 2\nnodes: []\nbars: []\nstrings: []\n')
+    with pytest.raises(FileFormatError) as info:
+        tio.load(path)
+    _prints_cleanly(info.value)
+
+
+def _undecodable(tmp_path: os.PathLike[str], name: bytes) -> str:
+    """A path whose name holds bytes that are not UTF-8: os.fsdecode makes them surrogates."""
+    return os.fsdecode(os.path.join(os.fsencode(tmp_path), name))
+
+
+@pytest.mark.parametrize("content", [
+    b'{"format": "tenseg/2"}',  # a problem inside the document
+    b'{"format": ',  # not valid JSON
+    b"\xff\xfe",  # not UTF-8
+], ids=["document", "syntax", "encoding"])
+def test_a_file_name_with_undecodable_bytes_prints_cleanly(tmp_path: os.PathLike[str],
+                                                           content: bytes) -> None:
+    path = _undecodable(tmp_path, b"\xff.json")
+    with open(path, "wb") as f:
+        f.write(content)
+    with pytest.raises(FileFormatError) as info:
+        tio.load(path)
+    assert "\\udcff.json: " in _prints_cleanly(info.value)
+
+
+def test_a_missing_file_with_undecodable_bytes_prints_cleanly(
+        tmp_path: os.PathLike[str]) -> None:
+    with pytest.raises(FileFormatError) as info:
+        tio.load(_undecodable(tmp_path, b"missing\xff.json"))
+    assert "does not exist" in _prints_cleanly(info.value)
+
+
+def test_a_mat_file_with_undecodable_bytes_prints_cleanly(tmp_path: os.PathLike[str]) -> None:
+    path = _undecodable(tmp_path, b"\xfe.mat")
+    with open(path, "wb") as f:
+        f.write(b"not a mat file")
+    with pytest.raises(FileFormatError) as info:
+        tio.load(path)
+    assert "\\udcfe.mat" in _prints_cleanly(info.value)
+
+
+@pytest.mark.parametrize("name", [b"nofolder\xff/x.json", b"x\xff.txt"])
+def test_saving_to_an_undecodable_name_fails_cleanly(tmp_path: os.PathLike[str],
+                                                      name: bytes) -> None:
+    with pytest.raises((OutputError, FileFormatError)) as info:
+        tio.save(regular_prism(3), _undecodable(tmp_path, name))
+    assert "\\udcff" in _prints_cleanly(info.value)
+
+
+def test_printable_escapes_only_what_cannot_be_shown() -> None:
+    assert printable("plain ascii") == "plain ascii"
+    assert printable("Brücke-é") == "Brücke-é"  # letters are kept
+    assert printable("a\ud800b") == "a\\ud800b"
+    assert printable("a\nb\tc\x1b") == "a\\nb\\tc\\x1b"
+    assert printable("\u202eevil\u2066") == "\\u202eevil\\u2066"
+    assert printable("\u2028\ufeff\u200b") == "\\u2028\\ufeff\\u200b"
+    assert printable(os.fsdecode(b"\xff.json")) == "\\udcff.json"
+
+
+def test_quote_cuts_long_text_and_says_how_long() -> None:
+    assert quote("ab") == "'ab'"
+    long = quote("x" * 1000)
+    assert long.endswith("...' (1000 characters)") and len(long) < 90
+    assert quote("\ud800") == "'\\ud800'"
+
+
+def test_every_io_error_is_a_tenseg_error() -> None:
+    # the version check used to let a ValueError out, which is not a FileFormatError
+    with pytest.raises(TensegError):
+        tio.loads(json.dumps(_doc(format="tenseg/" + "1" * 4400)))
+
+
+def test_no_warning_is_emitted_by_a_refused_file() -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(FileFormatError):
+            tio.from_dict(_doc(nodes=[[1e308, 1e308], [-1e308, -1e308]], bars=[[0, 1]],
+                               force_density=[1e308]))
