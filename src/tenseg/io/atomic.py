@@ -20,6 +20,7 @@ from collections.abc import Callable
 from typing import IO
 
 from ..errors import OutputError
+from .problems import printable
 
 __all__ = ["atomic_write"]
 
@@ -43,25 +44,26 @@ if hasattr(errno, "EDQUOT"):
 def _error(user: str, exc: OSError, folder: str | None = None) -> OutputError:
     """An OutputError naming the user's path (never the temporary one) for ``exc``."""
     code = exc.errno
+    shown, where = printable(user), printable(folder)
     if code == errno.ENOENT and folder is not None:
         if os.path.isdir(folder):
             # the folder is there but creating a file in it fails as if it were not: a
             # virtual file system (/proc) answers so
             why = exc.strerror or "No such file or directory"
-            return OutputError(f"cannot write {user}: the folder {folder} does not take new "
+            return OutputError(f"cannot write {shown}: the folder {where} does not take new "
                                f"files (creating one fails with {why!r}, as in a virtual file "
                                "system such as /proc); choose another folder",
                                path=user, errno=code)
-        return OutputError(f"cannot write {user}: the folder {folder} does not exist; create it "
+        return OutputError(f"cannot write {shown}: the folder {where} does not exist; create it "
                            "first or choose another path", path=user, errno=code)
     if code in (errno.EACCES, errno.EPERM) and folder is not None:
-        return OutputError(f"cannot write {user}: the folder {folder} is not writable "
+        return OutputError(f"cannot write {shown}: the folder {where} is not writable "
                            "(permission denied); choose a folder you may write to",
                            path=user, errno=code)
     advice = _ADVICE.get(code) if code is not None else None
     if advice is None:
         advice = exc.strerror or str(exc) or type(exc).__name__
-    return OutputError(f"cannot write {user}: {advice}", path=user, errno=code)
+    return OutputError(f"cannot write {shown}: {advice}", path=user, errno=code)
 
 
 def _kind(mode: int) -> str:
@@ -114,6 +116,7 @@ def atomic_write(path: str | os.PathLike[str],
     user = os.fspath(path)
     target = os.path.realpath(user) if os.path.islink(user) else os.path.abspath(user)
     folder = os.path.dirname(target)
+    shown, where = printable(user), printable(folder)
     try:
         st: os.stat_result | None = os.stat(target)
     except FileNotFoundError:
@@ -123,23 +126,23 @@ def atomic_write(path: str | os.PathLike[str],
     mode: int | None = None
     if st is not None:
         if stat.S_ISDIR(st.st_mode):
-            raise OutputError(f"cannot write {user}: it is a directory; give a file name",
+            raise OutputError(f"cannot write {shown}: it is a directory; give a file name",
                               path=user, errno=errno.EISDIR)
         if not stat.S_ISREG(st.st_mode) and not replace_special:
-            raise OutputError(f"refusing to replace {user}: it is {_kind(st.st_mode)}, not a "
+            raise OutputError(f"refusing to replace {shown}: it is {_kind(st.st_mode)}, not a "
                               "regular file; choose another path or remove it first "
                               "(from Python, replace_special=True replaces it)", path=user)
         if stat.S_ISREG(st.st_mode):
             mode = stat.S_IMODE(st.st_mode)
             # the mode bits, not os.access: as root access() says yes to every file
             if not mode & 0o222 and not replace_special:
-                raise OutputError(f"refusing to replace {user}: the file is read-only; make "
+                raise OutputError(f"refusing to replace {shown}: the file is read-only; make "
                                   f"it writable (chmod u+w) or choose another path "
                                   "(from Python, replace_special=True replaces it)", path=user)
     if not os.path.isdir(folder):
         exists = os.path.lexists(folder)
         reason = "is not a folder" if exists else "does not exist"
-        raise OutputError(f"cannot write {user}: the folder {folder} {reason}; create it first "
+        raise OutputError(f"cannot write {shown}: the folder {where} {reason}; create it first "
                           "or choose another path", path=user,
                           errno=errno.ENOTDIR if exists else errno.ENOENT)
     flags = (os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0)
@@ -156,7 +159,7 @@ def atomic_write(path: str | os.PathLike[str],
         except OSError as exc:
             raise _error(user, exc, folder) from exc
     else:  # pragma: no cover - 100 random collisions
-        raise OutputError(f"cannot write {user}: cannot create a temporary file in {folder}",
+        raise OutputError(f"cannot write {shown}: cannot create a temporary file in {where}",
                           path=user)
     try:
         with os.fdopen(fd, "wb") as f:

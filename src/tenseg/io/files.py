@@ -22,6 +22,7 @@ from .atomic import atomic_write
 from .document import from_dict, to_dict
 from .limits import check_file_size, read_limited
 from .matlab import from_matlab_dict, load_matlab, save_matlab, to_matlab_dict
+from .problems import printable
 from .text import decode, json_text, parse_text, yaml_text
 
 __all__ = ["FORMATS", "dumps", "load", "loads", "save"]
@@ -153,7 +154,7 @@ def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None =
         source: str | None = name
         if not os.path.isfile(name):
             why = "is a directory" if os.path.isdir(name) else "does not exist"
-            raise FileFormatError(f"{name}: the file {why}")
+            raise FileFormatError(f"{printable(name)}: the file {why}")
     elif hasattr(path_or_file, "read"):
         file_name = getattr(path_or_file, "name", None)
         source = str(file_name) if isinstance(file_name, str | os.PathLike) else None
@@ -172,8 +173,8 @@ def load(path_or_file: str | os.PathLike[str] | IO[Any], *, format: str | None =
         else:
             data = read_limited(path_or_file, source)
     except OSError as exc:  # permissions, a device error, a file removed meanwhile
-        raise FileFormatError(f"{source or 'the file'}: cannot read it: "
-                              f"{exc.strerror or exc}") from None
+        raise FileFormatError(f"{printable(source or 'the file')}: cannot read it: "
+                              f"{printable(exc.strerror or exc)}") from None
     text = decode(data, source) if isinstance(data, bytes) else data
     result: Structure | tuple[Structure, dict[str, Any]] = _from_text(text, fmt, source,
                                                                       with_metadata)
@@ -206,11 +207,12 @@ def save(structure: Structure, path: str | os.PathLike[str], *, format: str | No
     path = Path(os.fspath(path))
     fmt = _check_format(format) or _format_of(path.name)
     if fmt is None:
-        raise FileFormatError(f"{path}: cannot tell the format from the extension "
+        raise FileFormatError(f"{printable(path)}: cannot tell the format from the extension "
                               f"{path.suffix!r}; use .json, .yaml, .yml or .mat, or pass format=")
     if fmt in ("matlab", "matlab-json"):
         if metadata:
-            raise FileFormatError(f"{path}: the MATLAB convention has no place for metadata")
+            raise FileFormatError(f"{printable(path)}: the MATLAB convention has no place for "
+                                  "metadata")
         if fmt == "matlab":
             return save_matlab(structure, path, connectivity=connectivity or "matrix")
         doc = to_matlab_dict(structure, connectivity=connectivity or "matrix", dense=True)

@@ -48,6 +48,7 @@ import numpy as np
 from numpy.lib import format as npy_format
 
 from ..errors import FileFormatError, MissingFileError
+from .problems import printable
 
 __all__ = ["MAX_NPZ_BYTES", "MAX_NPZ_ENTRIES", "Entry", "printable", "read_npz"]
 
@@ -82,12 +83,6 @@ class Entry:
     kind: str
     ndim: int
     finite: bool = True
-
-
-def printable(text: object) -> str:
-    """``text`` as one printable line: control characters and lone surrogates escaped."""
-    s = str(text)
-    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in s)
 
 
 def _fail(path: Path, entry: str | None, message: str) -> FileFormatError:
