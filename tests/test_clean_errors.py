@@ -185,3 +185,22 @@ def test_no_warning_is_emitted_by_a_refused_file() -> None:
         with pytest.raises(FileFormatError):
             tio.from_dict(_doc(nodes=[[1e308, 1e308], [-1e308, -1e308]], bars=[[0, 1]],
                                force_density=[1e308]))
+
+
+# ---------------------------------------------------- long integer literals
+def _yaml_with(value: str) -> str:
+    return f"format: tenseg/1\ndim: 2\nnodes: [[0, {value}], [1, 0]]\nbars: [[0, 1]]\nstrings: []\n"
+
+
+def test_a_yaml_octal_with_many_leading_zeros_is_its_value() -> None:
+    # YAML 1.1 reads a leading 0 as octal; it used to be refused as "an integer of 1 digits"
+    s = tio.loads(_yaml_with("0" * 5000 + "7"), "yaml")
+    assert s.nodes[1, 0] == 7
+
+
+@pytest.mark.parametrize(("value", "digits"), [("1_" * 3000 + "1", 3001),
+                                                ("9" * 5000 + ":30", 5000),
+                                                ("-" + "9" * 4301, 4301)])
+def test_a_long_yaml_integer_counts_its_digits(value: str, digits: int) -> None:
+    with pytest.raises(FileFormatError, match=f"nodes/0/1: an integer of {digits} digits"):
+        tio.loads(_yaml_with(value), "yaml")

@@ -126,9 +126,9 @@ class HugeInteger:
     __slots__ = ("digits", "negative")
 
     def __init__(self, text: str) -> None:
-        body = text.strip().lstrip("+-")
+        body = text.strip().lstrip("+-").replace("_", "")
         self.negative = text.strip().startswith("-")
-        self.digits = len(body.lstrip("0_")) or 1
+        self.digits = len(body.lstrip("0")) or 1
 
     def __float__(self) -> float:
         # numpy converts list items with float(): the MATLAB readers then report an overflow

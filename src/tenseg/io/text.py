@@ -85,11 +85,17 @@ class _YamlLoader(_YAML_LOADER_BASE):  # type: ignore[misc]
         return mapping
 
     def construct_yaml_int(self, node: Any) -> Any:
-        # Python refuses to convert more than 4,300 digits, and far fewer are beyond the
-        # float range: keep the literal for validation to report at its path.
-        if len(node.value) > MAX_INT_DIGITS and \
-                sum(map(str.isdigit, node.value)) > MAX_INT_DIGITS:
-            return HugeInteger(node.value)
+        # Python refuses to convert more than 4,300 decimal digits, and far fewer are beyond
+        # the float range: keep the literal for validation to report at its path.  Only the
+        # decimal part before a sexagesimal ':' can be long (the others are 0..59); hex,
+        # octal (YAML 1.1: a leading 0) and binary literals convert without a digit limit.
+        text = str(node.value)
+        if len(text) > MAX_INT_DIGITS:
+            body = text.replace("_", "").lstrip("+-")
+            decimal = not body.startswith("0") or body == "0"
+            first = body.partition(":")[0]
+            if decimal and len(first) > MAX_INT_DIGITS:
+                return HugeInteger(("-" if text.lstrip().startswith("-") else "") + first)
         return super().construct_yaml_int(node)
 
 
