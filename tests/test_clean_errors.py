@@ -204,3 +204,66 @@ def test_a_yaml_octal_with_many_leading_zeros_is_its_value() -> None:
 def test_a_long_yaml_integer_counts_its_digits(value: str, digits: int) -> None:
     with pytest.raises(FileFormatError, match=f"nodes/0/1: an integer of {digits} digits"):
         tio.loads(_yaml_with(value), "yaml")
+
+
+# -------------------------------------------------------- material constants
+@pytest.mark.parametrize(("values", "message"), [
+    ((1e308, 1e308, 1e-308), "material 'x': density must lie within 1e-50..1e+50 (SI units); "
+                             "got 1e+308"),
+    ((1.0, 1e51, 1.0), "material 'x': youngs_modulus must lie within 1e-50..1e+50 (SI units); "
+                       "got 1e+51"),
+    ((1.0, 1.0, 1e-60), "material 'x': yield_strength must lie within 1e-50..1e+50 (SI units); "
+                        "got 1e-60"),
+    ((float("nan"), 1.0, 1.0), "material 'x': density must be a positive finite number (SI "
+                               "units); got nan"),
+])
+def test_material_constants_are_bounded_when_the_material_is_made(
+        values: tuple[float, float, float], message: str) -> None:
+    from tenseg import Material
+    from tenseg.errors import StructureError
+
+    with pytest.raises(StructureError) as info:
+        Material("x", *values)
+    assert str(info.value) == message
+
+
+def test_the_bounds_of_a_material_are_included() -> None:
+    from tenseg import Material
+
+    m = Material("x", 1e-50, 1e50, 1e50)
+    assert (m.density, m.youngs_modulus, m.yield_strength) == (1e-50, 1e50, 1e50)
+    assert isinstance(Material("y", 1, 2, 3).density, float)
+
+
+def test_a_material_of_a_file_beyond_the_range_is_refused_at_its_path() -> None:
+    doc = _doc(materials={"m": {"density": 1.0, "youngs_modulus": 1e300,
+                                "yield_strength": 1.0}}, member_materials=["m"])
+    with pytest.raises(FileFormatError, match=r"^materials/m: material 'm': youngs_modulus "
+                                              r"must lie within 1e-50\.\.1e\+50"):
+        tio.from_dict(doc)
+
+
+def _cli(*argv: str) -> tuple[int, list[str]]:
+    """Run the command with every warning an error: a warning printed would be an exit 1."""
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = CliRunner().invoke(main, list(argv))
+    return res.exit_code, res.output.splitlines()
+
+
+@pytest.mark.parametrize("family", ["clothesline", "tbar", "dbar", "michell"])
+def test_a_design_with_huge_material_constants_is_one_line(family: str) -> None:
+    # was: a RuntimeWarning (overflow in sizing.py) before the error, for clothesline --verify
+    code, lines = _cli("design", family, "--material", "x:1e308,1e308,1e-308", "--verify")
+    assert code == 2, lines
+    assert len(lines) == 1 and "density must lie within 1e-50..1e+50" in lines[0], lines
+
+
+def test_a_command_names_the_material_option() -> None:
+    code, lines = _cli("analyze", "prism", "--material", "x:1,1,1e308")
+    assert (code, lines) == (2, ["error: --material 'x': yield_strength must lie within "
+                                 "1e-50..1e+50 (SI units); got 1e+308"])

@@ -322,12 +322,6 @@ RANGE_CASES = {
     "rest length 1e300": (lambda s: s.replace(force_density=None,
                                               rest_length=np.full(s.n_members, 1e300)),
                           r"rest length of bar 0", ("rest_length", 0)),
-    "material 1e300": (lambda s: s.replace(materials=Material("m", density=1.0,
-                                                              youngs_modulus=1e300,
-                                                              yield_strength=1.0)),
-                       r"Young's modulus of material 'm' is 1e\+300: beyond 1e50.* \(the "
-                       r"material of bar 0 \('b0'\)\)",
-                       ("materials", 0)),
     "E A / l 1e59": (lambda s: s.replace(
         force_density=None, sections=Sections(np.full(s.n_members, 1e5), np.zeros(s.n_members)),
         materials=Material("m", density=1.0, youngs_modulus=1e49, yield_strength=1.0)),

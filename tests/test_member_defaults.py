@@ -100,11 +100,18 @@ def test_the_lp_gives_the_pattern_when_there_is_none():
     ({"string_radius": 1e-300}, "string radius must lie within"),
     ({"stiffness": 1e300}, "stiffness must lie within"),
     ({"prestress_level": 1e-13}, "prestress level must be at least 1e-12"),
-    ({"material": Material("x", 1e308, 1e308, 1e-308)}, "'x': density must lie within"),
 ])
 def test_bad_models_are_refused(options, match):
     with pytest.raises(StructureError, match=match):
         MemberModel(**options)
+
+
+def test_a_material_beyond_the_range_is_refused_when_it_is_made():
+    # the constants are bounded by Material itself, before a member model or any product
+    with pytest.raises(StructureError, match=r"'x': density must lie within 1e-50\.\.1e"):
+        MemberModel(material=Material("x", 1e308, 1e308, 1e-308))
+    with pytest.raises(StructureError, match="material 'x': yield_strength must lie within"):
+        MemberModel.from_options(material="x:1,1,1e-308")
 
 
 def test_from_options_reads_the_command_line_values():

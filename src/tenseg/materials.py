@@ -21,9 +21,11 @@ mass ratio in Chapter 3 is (3.11)
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 from .errors import StructureError
+from .validation import MAX_MAGNITUDE, MIN_MAGNITUDE
 
 __all__ = [
     "MATERIALS",
@@ -65,14 +67,12 @@ class Material:
     yield_strength: float
 
     def __post_init__(self) -> None:
-        for field in ("density", "youngs_modulus", "yield_strength"):
-            value = getattr(self, field)
-            if isinstance(value, bool) or not (
-                    isinstance(value, int | float) and math.isfinite(value) and value > 0):
-                raise StructureError(
-                    f"material {self.name!r}: {field} is {value!r}; it must be a positive "
-                    "finite number in SI units"
-                )
+        # refused here, before any constant of Chapter 3 (rho / sigma, sqrt(pi E), ...) or
+        # any product of a design can overflow
+        for field in _FIELDS:
+            value = check_constant(f"material {self.name!r}: {field}", getattr(self, field),
+                                   "SI units")
+            object.__setattr__(self, field, value)
 
     @property
     def c_string(self) -> float:
@@ -88,6 +88,31 @@ class Material:
     def c_yield(self) -> float:
         r""":math:`\rho/\sigma`, the constant of a bar sized by yield (Sec. 3.1.1, line 1485)."""
         return self.density / self.yield_strength
+
+
+#: The constants of a material, by the names of its fields (and of its file keys).
+_FIELDS = ("density", "youngs_modulus", "yield_strength")
+
+
+def check_constant(name: str, value: object, hint: str) -> float:
+    """``value`` as a float within 1e-50..1e50, else a StructureError naming ``name``.
+
+    The bound of every positive constant a user gives (material constants, radii,
+    stiffness): :data:`tenseg.validation.MIN_MAGNITUDE` ..
+    :data:`~tenseg.validation.MAX_MAGNITUDE`, the range within which the
+    products tenseg forms stay finite floats.  The messages have one shape:
+    ``"<name> must be a positive finite number (<hint>); got nan"``,
+    ``"<name> must lie within 1e-50..1e+50 (<hint>); got 1e+308"``.
+    """
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise StructureError(f"{name} must be a number ({hint}); got {value!r}")
+    v = float(value)
+    if not (math.isfinite(v) and v > 0):
+        raise StructureError(f"{name} must be a positive finite number ({hint}); got {v:g}")
+    if not MIN_MAGNITUDE <= v <= MAX_MAGNITUDE:
+        raise StructureError(f"{name} must lie within {MIN_MAGNITUDE:g}..{MAX_MAGNITUDE:g} "
+                             f"({hint}); got {v:g}")
+    return v
 
 
 #: Steel as the book uses it (Chapter 3, book line 1614): rho = 7862 kg/m^3,

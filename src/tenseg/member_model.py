@@ -45,15 +45,13 @@ Rules, member by member (what the structure gives always wins):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .errors import StructureError
-from .materials import STEEL, Material, check_material, material_named
+from .materials import STEEL, Material, check_constant, check_material, material_named
 from .structure import Structure, as_structure
-from .validation import MAX_MAGNITUDE, MIN_MAGNITUDE
 
 __all__ = ["DEFAULT_BAR_RADIUS", "DEFAULT_MEMBERS", "DEFAULT_PRESTRESS_LEVEL",
            "DEFAULT_STRING_RADIUS", "MIN_PRESTRESS_LEVEL", "AssumedMembers", "MemberModel"]
@@ -71,16 +69,9 @@ MIN_PRESTRESS_LEVEL = 1e-12
 
 
 def _positive(name: str, value: object, hint: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
-        raise StructureError(f"{name} must be a number ({hint}); got {value!r}")
-    v = float(value)
-    if not (math.isfinite(v) and v > 0):
-        raise StructureError(f"{name} must be a positive finite number ({hint}); got {value!r}")
-    # the range of tenseg.validation: refused here, before any product can overflow
-    if not MIN_MAGNITUDE <= v <= MAX_MAGNITUDE:
-        raise StructureError(f"{name} must lie within {MIN_MAGNITUDE:g}..{MAX_MAGNITUDE:g} "
-                             f"({hint}); got {v:g}")
-    return v
+    # the bound and messages of every positive constant (tenseg.materials.check_constant):
+    # refused here, before any product can overflow
+    return check_constant(name, value, hint)
 
 
 @dataclass(frozen=True)
@@ -143,10 +134,7 @@ class MemberModel:
     stiffness: float | None = None
 
     def __post_init__(self) -> None:
-        check_material("material", self.material)
-        for what in ("density", "youngs_modulus", "yield_strength"):
-            _positive(f"material {self.material.name!r}: {what.replace('_', ' ')}",
-                      getattr(self.material, what), "SI units")
+        check_material("material", self.material)  # its constants are in range (Material)
         object.__setattr__(self, "bar_radius",
                            _positive("bar radius", self.bar_radius, "m"))
         object.__setattr__(self, "string_radius",
