@@ -39,8 +39,14 @@ class Payload:
     """The bytes of one input file, the format it claims and a note of how it was made."""
 
     data: bytes
-    fmt: str  # "json", "yaml", "matlab-json" or "mat"
+    fmt: str  # "json", "yaml", "matlab-json", "mat"; for commands also "npz", "none"
     note: str
+    #: a command line (:mod:`.surfaces`): ``"{in}"`` stands for the input file (``data``),
+    #: ``"{out}"`` for the output file; empty for a structure file read by ``analyze``
+    argv: tuple[str, ...] = ()
+    out: str = ""  # the output file's name ("" when the command writes none)
+    check: str = ""  # how an output written on exit 0 is read back (see oracle.OUTPUT_CHECKS)
+    previous: bool = False  # an earlier complete file stands at the output path
 
 
 class Raw:
@@ -68,8 +74,17 @@ EXTREME_FLOATS = [1e308, -1e308, 1e154, 1e155, -1e154, 1e200, 1e-320, 5e-324, 1e
 BAD_DIMS: list[Any] = [2.0, 3.0, 4, "3", "2", 3.5, True, False, 1, 0, -3, None, [3],
                        {"d": 3}, Raw(HUGE_INT), Raw("NaN", ".nan"), Raw("3e0"), Raw("1e308"),
                        2**63, 2**64 + 3]
+#: mutated strings: every string field of a document (``format`` included) may get one
+BAD_STRINGS: list[str] = [
+    "tenseg/" + "9" * 4301, "tenseg/" + "1" * 5000, "tenseg/1.0", "tenseg/-1", "tenseg/+1",
+    "tenseg/1e3", "tenseg/\u0661", "tenseg/\uff11", "tenseg/ 1", "tenseg/1 ", "tenseg/0",
+    "tenseg/1_0", "tenseg/0x1", "tenseg/\ud800", "tenseg\u202e/1", "tenseg/1\n", "TENSEG/1",
+    "tenseg/", "tenseg", "", " ", "\x00", "\ud800", "\udcff", "名前", "é" * 50,
+    "x" * 100000, "1e308", "NaN", "-0", "\u2028", "\x1b[31m",
+]
 BAD_FORMATS: list[Any] = ["tenseg/2", "tenseg/1.0", "TENSEG/1", "tenseg/", "", 1, None,
-                          ["tenseg/1"], "tenseg/1\x00", "tenseg/01", "tenseg/99999999999999"]
+                          ["tenseg/1"], "tenseg/1\x00", "tenseg/01", "tenseg/99999999999999",
+                          "tenseg/" + "9" * 4301, "tenseg/-1", "tenseg/\u0661", "\ud800"]
 BAD_INDICES: list[Any] = [-1, -2, 10**6, 2**31, 2**63, 2**64, 1.5, 0.0, 1.0, -0.0, "0", None,
                           True, Raw(HUGE_INT), Raw("1e308"), Raw("NaN", ".nan"), [0], {}]
 BAD_NAMES = ["\ud800", "a\udfffb", "\udc00\ud800", "\x00", "tab\there", "new\nline",
@@ -221,7 +236,7 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
         return "not a mapping"
     op = rng.choice(["swap", "swap", "extreme", "extreme", "delete", "duplicate", "insert",
                      "dim", "format", "index", "member", "name", "unknown", "required",
-                     "nest", "letters", "field", "roller", "empty"])
+                     "nest", "letters", "field", "roller", "empty", "string", "string"])
     paths = _paths(doc)
     if op in ("swap", "extreme", "delete", "duplicate", "insert", "nest") and not paths:
         op = "unknown"
@@ -260,6 +275,8 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
     if op == "format":
         doc["format"] = rng.choice(BAD_FORMATS)
         return "format"
+    if op == "string":
+        return _mutate_string(doc, paths, rng)
     if op == "index":
         keys = _members_of(doc) + [k for k in ("supports", "loads") if isinstance(doc.get(k),
                                                                                 list)]
@@ -351,6 +368,44 @@ def _one_tree_mutation(doc: Any, rng: random.Random) -> str:
         node[k] = type(node[k])()
         return f"empty {k!r}"
     return "nothing to empty"
+
+
+def mutated_string(value: str, rng: random.Random) -> str:
+    """A string of :data:`BAD_STRINGS`, or ``value`` cut, doubled, padded or with a bad
+    character inside."""
+    how = rng.choice(["bad", "bad", "bad", "cut", "double", "pad", "insert", "case"])
+    if how == "bad" or not value:
+        return rng.choice(BAD_STRINGS)
+    if how == "cut":
+        return value[:rng.randrange(len(value))]
+    if how == "double":
+        return value * rng.choice([2, 1000])
+    if how == "pad":
+        return rng.choice([" ", "\t", "\n", "\x00", "\ufeff"]) + value
+    if how == "insert":
+        k = rng.randrange(len(value) + 1)
+        return value[:k] + rng.choice(["\ud800", "\x00", "/", "9" * 4301, "é", "\u202e"]) \
+            + value[k:]
+    return value.swapcase()
+
+
+def _mutate_string(doc: dict[str, Any], paths: list[tuple[Any, Any]],
+                   rng: random.Random) -> str:
+    """One string value (``format``, a name, a material, support letters, ...) or one
+    string key of a mapping (a material's name, an ``x-`` key) mutated."""
+    values = [(n, k) for n, k in paths if isinstance(n[k], str)]
+    keys = [(n, k) for n, k in paths if isinstance(n, dict) and isinstance(k, str)]
+    if keys and (not values or rng.random() < 0.25):
+        node, k = rng.choice(keys)
+        new = mutated_string(k, rng)
+        node[new] = node.pop(k)
+        return f"key {k[:12]!r} -> {new[:12]!r}"
+    if not values:
+        doc["format"] = rng.choice(BAD_STRINGS)
+        return "string format"
+    node, k = rng.choice(values)
+    node[k] = mutated_string(node[k], rng)
+    return f"string at {k!r}: {node[k][:12]!r}"
 
 
 #: numeric fields with the magnitudes that overflow the statics when set throughout
