@@ -16,17 +16,37 @@ The properties:
 * the command line exits 0 with one strict JSON object on standard output, or exits 2
   with one line ``error: ...`` on standard error; never exit 1, never a traceback;
 * no ``RuntimeWarning`` (an overflow or invalid value in numpy, as in the test suite);
-* every case within its time bound (enforced by the runner).
+* every case within its time bound (enforced by the runner);
+* an error message can be printed (no lone surrogate: ``str(exc).encode()`` works).
+
+A command case (a payload with ``argv``, :mod:`.surfaces`) runs ``tenseg ARGV`` in a fresh
+folder (``via`` ``"cli"`` in this process, ``"subprocess"`` as a real process) with the same
+command-line property: exit 0 (strict JSON on standard output where ``--json`` is given)
+or exit 2 with one ``error:`` line.  Besides:
+
+* after exit 2 the output path does not exist, or still holds the earlier complete file;
+* no file is left in the folder but the input and the outputs the command names;
+* on exit 0 every output is read back (:data:`OUTPUT_CHECKS`): a run file by
+  ``load_simulation``, a structure file by ``tenseg.load``, MJCF by MuJoCo (loaded and
+  stepped: positive time step, finite state), VTK PolyData parsed (counts, finite
+  numbers), CSV tables parsed (finite numbers), HTML complete (ends with ``</html>``).
+
+A ``.npz`` case read through the API (``via="api"``) calls
+``tenseg.dynamics.load_simulation``: a run whose ``summary()`` is strict JSON, or a
+``FileFormatError`` naming the file.
 """
 
 from __future__ import annotations
 
+import csv
 import hashlib
 import io
 import json
+import math
 import os
 import random
 import re
+import shutil
 import subprocess
 import sys
 import traceback
@@ -47,7 +67,11 @@ VIA_WEIGHTS = (70, 15, 15)
 #: digests of the structures this process has analysed (many mutations load as the same)
 _ANALYSED: set[bytes] = set()
 
-_SUFFIX = {"json": ".json", "yaml": ".yaml", "matlab-json": ".json", "mat": ".mat"}
+_SUFFIX = {"json": ".json", "yaml": ".yaml", "matlab-json": ".json", "mat": ".mat",
+           "npz": ".npz", "none": ""}
+
+#: what the earlier complete file at an output path holds (``Payload.previous``)
+PREVIOUS = b"the earlier complete file\n"
 
 
 class CaseTimeout(BaseException):
@@ -67,10 +91,26 @@ class Case:
     suffix: str  # of the file for "file", "cli" and "subprocess"
     with_metadata: bool
 
+    @property
+    def surface(self) -> str:
+        """The surface of the summary table: the command, ``npz``, or for a structure file
+        read by the loaders ``api`` and by ``tenseg analyze FILE`` ``analyze-file``."""
+        from .surfaces import SURFACE_OF
+
+        if self.generator in SURFACE_OF:
+            return SURFACE_OF[self.generator]
+        if self.payload.fmt == "npz":
+            return "npz"
+        if self.payload.argv:
+            return str(self.payload.argv[0])
+        return "analyze-file" if self.via in ("cli", "subprocess") else "api"
+
     def describe(self) -> dict[str, Any]:
         d = asdict(self)
-        d["payload"] = {"fmt": self.payload.fmt, "note": self.payload.note,
-                        "size": len(self.payload.data)}
+        p = self.payload
+        d["payload"] = {"fmt": p.fmt, "note": p.note, "size": len(p.data), "argv": list(p.argv),
+                        "out": p.out, "check": p.check, "previous": p.previous}
+        d["surface"] = self.surface
         return d
 
 
@@ -78,6 +118,10 @@ def make_case(generator: str, index: int, payload: Payload, run_seed: int,
               via: str | None = None) -> Case:
     """How a payload is read: drawn from the case's own random stream."""
     rng = random.Random(f"{run_seed}:{generator}:{index}:via")
+    if payload.argv or payload.fmt in ("npz", "none"):  # a command (or a run file)
+        if via is None:
+            via = rng.choice(["api", "cli"]) if payload.fmt == "npz" else "cli"
+        return Case(generator, index, payload, via, None, _SUFFIX[payload.fmt], False)
     if via is None:
         via = "api" if payload.fmt == "mat" and rng.random() < 0.5 else rng.choices(
             VIAS, VIA_WEIGHTS)[0]
@@ -160,12 +204,16 @@ def run_case(case: Case, workdir: Path) -> Outcome:
         warnings.simplefilter("always")
         warnings.simplefilter("error", RuntimeWarning)
         try:
-            if case.via in ("cli", "subprocess"):
+            if case.payload.fmt == "npz" and case.via == "api":
+                outcome = _run_npz_api(case, workdir)
+            elif case.payload.argv:
+                outcome = _run_command(case, workdir)
+            elif case.via in ("cli", "subprocess"):
                 outcome = _run_cli(case, workdir)
             else:
                 outcome = _run_api(case, workdir)
         except TensegError as exc:
-            outcome = Outcome("error", type(exc).__name__, str(exc)[:500])
+            outcome = _error(exc)
         except NonStrictJSON as exc:
             outcome = Outcome("non-strict JSON", "", str(exc)[:2000])
         except CaseTimeout:
@@ -177,6 +225,17 @@ def run_case(case: Case, workdir: Path) -> Outcome:
     outcome.warnings = sorted({f"{w.category.__name__}: {str(w.message)[:80]}"
                                for w in caught})
     return outcome
+
+
+def _error(exc: BaseException) -> Outcome:
+    """A ``TensegError``: an error outcome, or a failure when its message cannot be printed."""
+    message = str(exc)
+    try:
+        message.encode("utf-8")
+    except UnicodeEncodeError:
+        return Outcome("unprintable message", type(exc).__name__,
+                       message.encode("utf-8", "backslashreplace").decode()[:500])
+    return Outcome("error", type(exc).__name__, message[:500])
 
 
 def _write(case: Case, workdir: Path) -> Path:
@@ -240,13 +299,18 @@ def _loaded(s: Any, loaded: Any) -> Outcome:
 
 
 def _check_cli(code: int, out: str, err: str, exc: BaseException | None = None,
-               tb: str = "") -> Outcome:
+               tb: str = "", *, want_json: bool = True,
+               what: str = "tenseg analyze --json") -> Outcome:
     if exc is not None and not isinstance(exc, SystemExit):
         return Outcome("exception", type(exc).__name__, tb)
     if "Traceback (most recent call last)" in err:
         return Outcome("cli", "traceback", err[-3000:])
+    if "RuntimeWarning" in err:
+        return Outcome("cli", "RuntimeWarning on stderr", err[-3000:])
     if code == 0:
-        strict_json(out, "tenseg analyze --json")
+        if not want_json:
+            return Outcome("ok")
+        strict_json(out, what)
         if not out.strip().startswith("{"):
             return Outcome("cli", "exit 0 without a JSON object", out[:500])
         return Outcome("ok")
@@ -290,3 +354,288 @@ def _run_cli(case: Case, workdir: Path) -> Outcome:
         if isinstance(result.exception, CaseTimeout):
             raise result.exception
     return _check_cli(result.exit_code, result.stdout, result.stderr, result.exception, tb)
+
+
+# ------------------------------------------------------------------ commands
+
+
+def _subprocess_env() -> dict[str, str]:
+    return dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
+                MKL_NUM_THREADS="1", PYTHONWARNINGS="default::RuntimeWarning")
+
+
+def _invoke(argv: list[str], via: str) -> tuple[int, str, str, BaseException | None, str] | \
+        Outcome:
+    """Run ``tenseg ARGV``: (exit code, stdout, stderr, exception, traceback)."""
+    if via == "subprocess":
+        exe = Path(sys.executable).with_name("tenseg")
+        try:
+            proc = subprocess.run([str(exe), *argv], capture_output=True, timeout=60,
+                                  env=_subprocess_env(), check=False)
+        except subprocess.TimeoutExpired:
+            return Outcome("timeout", "subprocess", "over 60 s")
+        out = proc.stdout.decode("utf-8", "replace")
+        err = proc.stderr.decode("utf-8", "replace")
+        if proc.returncode < 0:
+            return Outcome("crash", f"signal {-proc.returncode}", err[-3000:])
+        return proc.returncode, out, err, None, ""
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+
+    result = CliRunner().invoke(main, argv)
+    tb = ""
+    if result.exc_info is not None and not isinstance(result.exception, SystemExit):
+        if isinstance(result.exception, CaseTimeout):
+            raise result.exception
+        tb = "".join(traceback.format_exception(*result.exc_info)[-12:])
+    return result.exit_code, result.stdout, result.stderr, result.exception, tb
+
+
+def expected_outputs(case: Case) -> set[str]:
+    """The names of the files the command may write in its folder."""
+    p = case.payload
+    if not p.out:
+        return set()
+    stem, _dot, _ = p.out.rpartition(".")
+    if p.check == "csv" and "--table" not in p.argv:
+        return {f"{stem or p.out}.members.csv", f"{stem or p.out}.nodes.csv", p.out}
+    return {p.out}
+
+
+def _run_command(case: Case, workdir: Path) -> Outcome:
+    p = case.payload
+    folder = workdir / "cmd"
+    shutil.rmtree(folder, ignore_errors=True)
+    folder.mkdir(parents=True)
+    inp = folder / f"in{case.suffix}"
+    if p.fmt != "none":
+        inp.write_bytes(p.data)
+    out = folder / p.out if p.out else None
+    if out is not None and p.previous:
+        out.write_bytes(PREVIOUS)
+    before = set(os.listdir(folder))
+    argv = [str(inp) if a == "{in}" else str(out) if a == "{out}" else a for a in p.argv]
+    ran = _invoke(argv, case.via)
+    if isinstance(ran, Outcome):
+        return ran
+    code, stdout, stderr, exc, tb = ran
+    want_json = "--json" in argv or p.check == "stdout-json"
+    outcome = _check_cli(code, stdout, stderr, exc, tb, want_json=want_json,
+                         what=f"tenseg {argv[0]}" + (" --json" if "--json" in argv else ""))
+    if outcome.failed:
+        return outcome
+    expected = expected_outputs(case)
+    left = sorted(set(os.listdir(folder)) - before - expected)
+    if left:
+        return Outcome("output", "leftover file", f"{left[:5]} after exit {code}")
+    if outcome.kind == "error":
+        if out is not None and out.exists() and (not p.previous or
+                                                 out.read_bytes() != PREVIOUS):
+            return Outcome("output", "half-written file after exit 2",
+                           f"{out.name}: {out.read_bytes()[:200]!r}")
+        new = sorted((set(os.listdir(folder)) - before) & expected)
+        if new:
+            return Outcome("output", "file written before exit 2", str(new))
+        return outcome
+    if out is None or not p.check or p.check == "stdout-json":
+        return outcome
+    return _check_output(case, folder, out)
+
+
+def _check_output(case: Case, folder: Path, out: Path) -> Outcome:
+    """An output written on exit 0, read back."""
+    check = case.payload.check
+    try:
+        if check.startswith("csv"):
+            table = check.partition("-")[2]
+            if table in ("members", "nodes"):
+                paths = [out]
+            else:
+                stem = out.name.rpartition(".")[0] or out.name
+                paths = [folder / f"{stem}.members.csv", folder / f"{stem}.nodes.csv"]
+            for path in paths:
+                check_csv(path)
+        elif check == "mjcf":
+            check_mjcf(out, timestep_given="--timestep" in case.payload.argv)
+        else:
+            OUTPUT_CHECKS[check](out)
+    except OutputError as exc:
+        return Outcome("output", f"{check}: {exc.args[0]}", str(exc.args[1:])[:2000])
+    return Outcome("ok")
+
+
+class OutputError(Exception):
+    """An output file that cannot be read back: (short label, detail)."""
+
+
+def _finite_text(text: str, where: str) -> None:
+    for tok in text.split():
+        try:
+            v = float(tok)
+        except ValueError:
+            continue
+        if not math.isfinite(v):
+            raise OutputError("non-finite number", f"{where}: {tok}")
+
+
+def check_structure(path: Path) -> None:
+    import tenseg
+    from tenseg.errors import TensegError
+
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    try:
+        tenseg.load(path)
+    except TensegError as exc:
+        raise OutputError("written structure does not load", str(exc)[:500]) from None
+
+
+def check_npz(path: Path) -> None:
+    from tenseg.dynamics import load_simulation
+    from tenseg.errors import TensegError
+
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    try:
+        run = load_simulation(path)
+    except TensegError as exc:
+        raise OutputError("written run does not load", str(exc)[:500]) from None
+    strict_json(json.dumps(run.summary()), "SimulationResult.summary() of the written run")
+
+
+def check_html(path: Path) -> None:
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    tail = path.read_bytes()[-200:].rstrip()
+    if not tail.lower().endswith(b"</html>"):
+        raise OutputError("incomplete HTML", repr(tail[-80:]))
+
+
+def check_mjcf(path: Path, timestep_given: bool = False) -> None:
+    """MuJoCo loads the model and steps it: positive finite time step, finite state, and
+    with the default time step no instability warning in five steps."""
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    try:
+        import mujoco  # type: ignore[import-untyped]
+    except ImportError:  # without MuJoCo: the XML and its numbers
+        mujoco = None
+    if mujoco is None:
+        import xml.etree.ElementTree as ET
+
+        root = ET.parse(path).getroot()
+        opt = root.find("option")
+        ts = float(opt.get("timestep", "0.002")) if opt is not None else 0.002
+        if not (ts > 0 and math.isfinite(ts)):
+            raise OutputError("timestep not positive", ts)
+        for el in root.iter():
+            for key, value in el.attrib.items():
+                _finite_text(value, f"{el.tag}@{key}")
+        return
+    try:
+        model = mujoco.MjModel.from_xml_path(str(path))
+    except Exception as exc:  # MuJoCo's own error: the export cannot run
+        raise OutputError("MuJoCo refuses the model", str(exc)[:500]) from None
+    ts = float(model.opt.timestep)
+    if not (ts > 0 and math.isfinite(ts)):
+        raise OutputError("timestep not positive", ts)
+    data = mujoco.MjData(model)
+    t0 = data.time
+    mujoco.set_mju_user_warning(lambda text: None)  # counted in data.warning, not printed
+    for _ in range(5):
+        mujoco.mj_step(model, data)
+    if not data.time > t0:
+        raise OutputError("MuJoCo does not advance", data.time)
+    import numpy as np
+
+    if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
+        raise OutputError("non-finite state after 5 steps", data.qpos[:6].tolist())
+    bad = [w.name for w in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQVEL,
+                            mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_INERTIA)
+           if data.warning[int(w)].number > 0]
+    if bad and not timestep_given:
+        # with the time step tenseg chose (1/40 of the fastest period) the model must not
+        # blow up in five steps; a --timestep of the user's is the user's choice
+        raise OutputError("MuJoCo unstable with the default time step", bad)
+
+
+def check_vtk(path: Path) -> None:
+    """VTK PolyData (XML, ascii): point and line counts, finite numbers."""
+    import xml.etree.ElementTree as ET
+
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise OutputError("VTK is not XML", str(exc)) from None
+    piece = root.find("PolyData/Piece")
+    if root.tag != "VTKFile" or piece is None:
+        raise OutputError("not VTK PolyData", root.tag)
+    n_points = int(piece.get("NumberOfPoints", "-1"))
+    n_lines = int(piece.get("NumberOfLines", "-1"))
+    for section, count in (("PointData", n_points), ("CellData", n_lines)):
+        for arr in piece.findall(f"{section}/DataArray"):
+            values = (arr.text or "").split()
+            comps = int(arr.get("NumberOfComponents", "1"))
+            if len(values) != count * comps:
+                raise OutputError("VTK array length", f"{arr.get('Name')}: {len(values)} "
+                                                      f"values for {count} x {comps}")
+            _finite_text(arr.text or "", f"{section}/{arr.get('Name')}")
+    points = piece.find("Points/DataArray")
+    if points is None or len((points.text or "").split()) != 3 * n_points:
+        raise OutputError("VTK points", "missing or wrong length")
+    _finite_text(points.text or "", "Points")
+    conn = piece.find("Lines/DataArray[@Name='connectivity']")
+    if conn is None or len((conn.text or "").split()) != 2 * n_lines:
+        raise OutputError("VTK lines", "missing or wrong length")
+    if any(not 0 <= int(v) < n_points for v in (conn.text or "").split()):
+        raise OutputError("VTK lines", "index out of range")
+
+
+def check_csv(path: Path) -> None:
+    """A CSV table: a header and rows of its width, every number finite."""
+    if not path.exists():
+        raise OutputError("no file after exit 0", path.name)
+    with path.open(newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    if not rows or not rows[0]:
+        raise OutputError("CSV without a header", path.name)
+    for k, row in enumerate(rows[1:], 1):
+        if len(row) != len(rows[0]):
+            raise OutputError("CSV row width", f"{path.name} row {k}")
+        for cell in row:
+            try:
+                v = float(cell)
+            except ValueError:
+                continue
+            if not math.isfinite(v):
+                raise OutputError("non-finite number", f"{path.name} row {k}: {cell}")
+
+
+OUTPUT_CHECKS = {"structure": check_structure, "npz": check_npz, "html": check_html,
+                 "mjcf": check_mjcf, "vtk": check_vtk}
+
+
+def _run_npz_api(case: Case, workdir: Path) -> Outcome:
+    """``load_simulation`` of a run file: a run with a strict-JSON summary, or a
+    ``FileFormatError`` that names the file."""
+    from tenseg.dynamics import load_simulation
+    from tenseg.errors import FileFormatError, TensegError
+
+    path = workdir / f"run{case.suffix}"
+    path.write_bytes(case.payload.data)
+    try:
+        run = load_simulation(path)
+    except TensegError as exc:
+        outcome = _error(exc)
+        if outcome.failed:
+            return outcome
+        if not isinstance(exc, FileFormatError):
+            return Outcome("npz", f"{type(exc).__name__}, not FileFormatError", str(exc)[:500])
+        if path.name not in str(exc):
+            return Outcome("npz", "error does not name the file", str(exc)[:500])
+        return outcome
+    strict_json(json.dumps(run.summary()), "SimulationResult.summary()")
+    return Outcome("ok")

@@ -37,10 +37,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--subprocesses", type=int, default=None,
                         help="cases run as real `tenseg analyze` processes "
                              "(default: one in two thousand, at least 2)")
+    parser.add_argument("--generators", default=None,
+                        help="comma-separated generators to run (default: all of them)")
     parser.add_argument("--replay", type=Path, help="run one saved case again")
     args = parser.parse_args(argv)
     if args.replay is not None:
         outcome = replay(args.replay, args.case_timeout)
+        note = json.loads(args.replay.read_text())
+        if note.get("command"):
+            print(note["command"])
         print(f"{outcome.key} in {outcome.elapsed:.3f} s")
         if outcome.detail:
             print(outcome.detail)
@@ -48,7 +53,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.cases < 1:
         parser.error("--cases must be at least 1")
     summary = run(args.cases, seed=args.seed, jobs=args.jobs, case_timeout=args.case_timeout,
-                  subprocesses=args.subprocesses, failures_dir=args.failures)
+                  subprocesses=args.subprocesses, failures_dir=args.failures,
+                  generators=args.generators.split(",") if args.generators else None)
     print(summary.table())
     if summary.saved:
         print(f"failing inputs saved under {args.failures}/ "

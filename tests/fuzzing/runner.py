@@ -17,6 +17,7 @@ import json
 import multiprocessing as mp
 import os
 import re
+import shlex
 import shutil
 import signal
 import sys
@@ -45,14 +46,24 @@ class HarnessError(Exception):
 def generator_weights() -> dict[str, float]:
     from .mutations import MUTATORS
     from .strategies import STRATEGIES
+    from .surfaces import COMMANDS
 
     return {**{k: w for k, (_, w) in MUTATORS.items()},
-            **{k: w for k, (_, w) in STRATEGIES.items()}}
+            **{k: w for k, (_, w) in STRATEGIES.items()},
+            **{k: w for k, (_, w) in COMMANDS.items()}}
 
 
-def plan(cases: int, subprocesses: int) -> list[tuple[str, int, int, str | None]]:
-    """Chunks (generator, first index, count, forced via) summing to ``cases``."""
+def plan(cases: int, subprocesses: int, generators: list[str] | None = None
+         ) -> list[tuple[str, int, int, str | None]]:
+    """Chunks (generator, first index, count, forced via) summing to ``cases``; only the
+    named ``generators`` when given."""
     weights = generator_weights()
+    if generators:
+        unknown = set(generators) - set(weights)
+        if unknown:
+            raise ValueError(f"no generator {', '.join(sorted(unknown))}; generators: "
+                             f"{', '.join(sorted(weights))}")
+        weights = {g: w for g, w in weights.items() if g in generators}
     total = sum(weights.values())
     api_cases = cases - subprocesses
     counts = {g: int(api_cases * w / total) for g, w in weights.items()}
@@ -62,7 +73,10 @@ def plan(cases: int, subprocesses: int) -> list[tuple[str, int, int, str | None]
     chunks: list[tuple[str, int, int, str | None]] = []
     for g, n in counts.items():
         chunks += [(g, start, min(CHUNK, n - start), None) for start in range(0, n, CHUNK)]
-    sub_gens = ["tree", "extreme", "yaml", "nesting", "unicode", "bytes", "hyp-schema", "mat"]
+    sub_gens = ["tree", "simulate", "extreme", "design", "yaml", "export", "nesting", "view",
+                "unicode", "npz", "bytes", "generate", "hyp-schema", "export-file", "mat",
+                "simulate-file"]
+    sub_gens = [g for g in sub_gens if g in weights] or sorted(weights)
     for k in range(subprocesses):  # distinct from the in-process cases: indices from 10**9
         chunks.append((sub_gens[k % len(sub_gens)], 10**9 + k, 1, "subprocess"))
     # interleave generators so that an interrupted or partial run still sees all of them
@@ -137,17 +151,47 @@ def _warm_up(workdir: Path) -> None:
     from tenseg.report import analyze
     from tenseg.topologies import GENERATORS
 
+    from .surfaces import BOMB_SIZES, _bomb_body, npz_seeds
+
     s = GENERATORS["prism"]()
     analyze(tenseg.io.loads(tenseg.io.dumps(s))).to_json()
     path = workdir / "warm.json"
     path.write_text(tenseg.io.dumps(s))
     CliRunner().invoke(main, ["analyze", str(path), "--json"])
+    # the command surfaces: their imports, the run files and the zip bombs made once
+    for argv in (["simulate", "prism", "--t", "0.001", "--json"],
+                 ["design", "tbar", "--json"],
+                 ["export", "prism", "-o", str(workdir / "warm.xml")],
+                 ["export", "prism", "-o", str(workdir / "warm.vtp")],
+                 ["view", "prism", "--simulate", "--t", "0.001", "-o",
+                  str(workdir / "warm.html")]):
+        CliRunner().invoke(main, argv)
+    try:
+        import mujoco  # type: ignore[import-untyped]
+
+        mujoco.MjModel.from_xml_path(str(workdir / "warm.xml"))
+    except Exception:
+        pass
+    for name in ("warm.xml", "warm.vtp", "warm.html"):
+        (workdir / name).unlink(missing_ok=True)
+    npz_seeds()
+    for size in BOMB_SIZES:
+        _bomb_body(size)
 
 
 def _run_chunk(gen: str, start: int, count: int, via: str | None, run_seed: int,
                one: Any, make_case: Any) -> None:
     from .mutations import MUTATORS, make_payload
+    from .surfaces import COMMANDS, make_command
 
+    if gen in COMMANDS:
+        for i in range(start, start + count):
+            try:
+                payload = make_command(gen, i, run_seed)
+            except Exception as exc:  # a bug of the generator: reported, the run goes on
+                raise HarnessError(f"{gen}#{i}: {type(exc).__name__}: {exc}") from exc
+            one(make_case(gen, i, payload, run_seed, via))
+        return
     if gen in MUTATORS:
         for i in range(start, start + count):
             try:
@@ -196,7 +240,10 @@ class Summary:
     by_outcome: Counter[str] = field(default_factory=Counter)
     by_generator: dict[str, Counter[str]] = field(default_factory=lambda: defaultdict(Counter))
     by_via: dict[str, Counter[str]] = field(default_factory=lambda: defaultdict(Counter))
+    by_surface: dict[str, Counter[str]] = field(default_factory=lambda: defaultdict(Counter))
     max_seconds: dict[str, float] = field(default_factory=lambda: defaultdict(float))
+    max_surface_seconds: dict[str, float] = field(default_factory=lambda: defaultdict(float))
+    total_surface_seconds: dict[str, float] = field(default_factory=lambda: defaultdict(float))
     slowest: tuple[float, str] = (0.0, "")
     warnings: Counter[str] = field(default_factory=Counter)
     signatures: Counter[str] = field(default_factory=Counter)
@@ -213,8 +260,13 @@ class Summary:
                                                  else "failure")
         self.by_generator[case.generator][col] += 1
         self.by_via[case.via][col] += 1
+        surface = case.surface
+        self.by_surface[surface][col] += 1
         self.max_seconds[case.generator] = max(self.max_seconds[case.generator],
                                                outcome.elapsed)
+        self.max_surface_seconds[surface] = max(self.max_surface_seconds[surface],
+                                                outcome.elapsed)
+        self.total_surface_seconds[surface] += outcome.elapsed
         if outcome.elapsed > self.slowest[0]:
             self.slowest = (outcome.elapsed, f"{case.generator}#{case.index}: "
                                              f"{case.payload.note[:80]}")
@@ -233,6 +285,10 @@ class Summary:
             "by_outcome": dict(self.by_outcome.most_common()),
             "by_generator": {g: dict(c) | {"max_s": round(self.max_seconds[g], 3)}
                              for g, c in sorted(self.by_generator.items())},
+            "by_surface": {s: dict(c) | {
+                "max_s": round(self.max_surface_seconds[s], 3),
+                "mean_s": round(self.total_surface_seconds[s] / max(sum(c.values()), 1), 4)}
+                for s, c in sorted(self.by_surface.items(), key=_surface_order)},
             "by_via": {v: dict(c) for v, c in sorted(self.by_via.items())},
             "slowest": {"seconds": round(self.slowest[0], 3), "case": self.slowest[1]},
             "failure_classes": dict(self.signatures.most_common()),
@@ -260,6 +316,16 @@ class Summary:
                          f"{c['TensegError']:>11}  {c['failure']:>8}  "
                          f"{self.max_seconds[g]:>6.2f}")
         lines.append("")
+        sw = max([len(s) for s in self.by_surface] + [12])
+        head = f"{'surface':<{sw}}  {'cases':>7}  {'ok':>7}  {'TensegError':>11}  " \
+               f"{'failures':>8}  {'max s':>6}  {'mean s':>6}"
+        lines += [head, "-" * len(head)]
+        for name, c in sorted(self.by_surface.items(), key=_surface_order):
+            n = sum(c.values())
+            lines.append(f"{name:<{sw}}  {n:>7}  {c['ok']:>7}  {c['TensegError']:>11}  "
+                         f"{c['failure']:>8}  {self.max_surface_seconds[name]:>6.2f}  "
+                         f"{self.total_surface_seconds[name] / max(n, 1):>6.3f}")
+        lines.append("")
         lines.append("read by: " + ", ".join(f"{v} {sum(c.values())}"
                                              for v, c in sorted(self.by_via.items())))
         lines.append(f"slowest case: {self.slowest[0]:.2f} s ({self.slowest[1]})")
@@ -276,6 +342,13 @@ class Summary:
         for h in self.harness:
             lines.append(f"harness error: {h}")
         return "\n".join(lines)
+
+
+def _surface_order(item: tuple[str, Any]) -> tuple[int, str]:
+    from .surfaces import SURFACES
+
+    name = item[0]
+    return (SURFACES.index(name) if name in SURFACES else len(SURFACES), name)
 
 
 def _outcome_order(item: tuple[str, int]) -> tuple[int, str]:
@@ -296,8 +369,13 @@ def save_failure(case: Case, outcome: Outcome, folder: Path, run_seed: int) -> P
     data = sub / f"{stem}{case.suffix or '.bin'}"
     data.write_bytes(case.payload.data)
     note = sub / f"{stem}.case.json"
+    command = ""
+    if case.payload.argv:  # a one-line reproducer of a command case
+        command = "tenseg " + shlex.join(
+            str(data) if a == "{in}" else case.payload.out if a == "{out}" else a
+            for a in case.payload.argv)
     note.write_text(json.dumps({
-        "input": data.name, "seed": run_seed, "case": case.describe(),
+        "input": data.name, "seed": run_seed, "case": case.describe(), "command": command,
         "outcome": {"kind": outcome.kind, "label": outcome.label,
                     "elapsed": round(outcome.elapsed, 3), "detail": outcome.detail},
         "replay": f".venv/bin/python tests/fuzzing/run.py --replay {note}",
@@ -307,17 +385,18 @@ def save_failure(case: Case, outcome: Outcome, folder: Path, run_seed: int) -> P
 
 def run(cases: int, *, seed: int = 1, jobs: int = 2, case_timeout: float = 20.0,
         subprocesses: int | None = None, failures_dir: Path | None = None,
-        progress: bool = True) -> Summary:
+        progress: bool = True, generators: list[str] | None = None) -> Summary:
     """Run ``cases`` fuzz cases on ``jobs`` worker processes; return the summary."""
     for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")  # inherited by the workers: one core each
     if subprocesses is None:
         subprocesses = max(2, cases // 2000)
     subprocesses = min(subprocesses, cases)
-    queue = plan(cases, subprocesses)
+    queue = plan(cases, subprocesses, generators)
     queue.reverse()  # pop() from the end
     summary = Summary(config={"cases": cases, "seed": seed, "jobs": jobs,
-                              "case_timeout": case_timeout, "subprocesses": subprocesses})
+                              "case_timeout": case_timeout, "subprocesses": subprocesses,
+                              "generators": generators or "all"})
     saved_per_signature: Counter[str] = Counter()
     topped_up = [0]
     ctx = mp.get_context("spawn")
@@ -448,8 +527,10 @@ def replay(note_path: Path, case_timeout: float = 20.0) -> Outcome:
     note = json.loads(note_path.read_text())
     c = note["case"]
     data = (note_path.parent / note["input"]).read_bytes()
-    case = Case(c["generator"], c["index"], Payload(data, c["payload"]["fmt"],
-                                                    c["payload"]["note"]),
+    pl = c["payload"]
+    case = Case(c["generator"], c["index"],
+                Payload(data, pl["fmt"], pl["note"], tuple(pl.get("argv", ())),
+                        pl.get("out", ""), pl.get("check", ""), pl.get("previous", False)),
                 c["via"], c["fmt_arg"], c["suffix"], c["with_metadata"])
     workdir = Path(tempfile.mkdtemp(prefix="tenseg-fuzz-"))
     try:
