@@ -29,6 +29,7 @@ from fuzzing.mutations import HUGE_INT, INT_2_1100, MUTATORS, Payload, make_payl
 from fuzzing.oracle import Case, NonStrictJSON, make_case, run_case, strict_json
 from fuzzing.runner import plan, run, timed_run
 from fuzzing.strategies import STRATEGIES
+from fuzzing.surfaces import COMMANDS, SURFACE_OF, SURFACES, make_command
 from tenseg.topologies import GENERATORS
 
 #: a reproducible short run; TENSEG_FUZZ_SEED=S runs another one
@@ -47,8 +48,9 @@ def test_short_fuzz_run(tmp_path: Path) -> None:
     assert not summary.harness, report
     assert summary.failures == 0 and summary.over_limit == 0, \
         report + f"\nsaved: {summary.saved[:5]}"
-    # every generator ran, and the run reached both sides of the property
-    assert set(summary.by_generator) == set(MUTATORS) | set(STRATEGIES), report
+    # every generator and every surface ran, and the run reached both sides of the property
+    assert set(summary.by_generator) == set(MUTATORS) | set(STRATEGIES) | set(COMMANDS), report
+    assert set(summary.by_surface) == set(SURFACES), report
     assert summary.by_outcome["ok"] > 0, report
     assert sum(n for k, n in summary.by_outcome.items() if k.startswith("TensegError")) > 0
     assert {"api", "file", "cli", "subprocess"} <= set(summary.by_via), report
@@ -61,7 +63,9 @@ def test_plan_covers_every_generator_with_the_requested_count() -> None:
     chunks = plan(10_000, 10)
     assert sum(c[2] for c in chunks) == 10_000
     assert sum(c[2] for c in chunks if c[3] == "subprocess") == 10
-    assert {c[0] for c in chunks} == set(MUTATORS) | set(STRATEGIES)
+    assert {c[0] for c in chunks} == set(MUTATORS) | set(STRATEGIES) | set(COMMANDS)
+    only = plan(100, 2, ["npz", "design"])
+    assert {c[0] for c in only} == {"npz", "design"} and sum(c[2] for c in only) == 100
 
 
 def test_cases_are_reproducible_from_generator_index_and_seed() -> None:
@@ -324,3 +328,174 @@ def test_corrupt_mat_files_do_not_crash(tmp_path: Path, path: Path) -> None:
 def test_make_case_draws_every_way_of_reading() -> None:
     vias = {make_case("tree", i, make_payload("tree", i, 0), 0).via for i in range(200)}
     assert vias == {"api", "file", "cli"}
+
+
+# ------------------------------------------------------------------ the command surfaces
+
+
+def test_command_cases_are_reproducible_and_cover_every_surface() -> None:
+    for gen in COMMANDS:
+        a, b = make_command(gen, 5, 3), make_command(gen, 5, 3)
+        assert a == b and a.argv, gen
+    assert set(SURFACE_OF.values()) | {"api", "analyze-file"} == set(SURFACES)
+    design = " ".join(" ".join(make_command("design", i, 0).argv) for i in range(400))
+    from tenseg.design.families import FAMILIES
+
+    for family in FAMILIES:
+        assert f"design {family} " in design + " ", family
+    for flag in ("--verify", "--material", "--q", "--rings", "--p", "-o"):
+        assert flag in design, flag
+    exports = [make_command(g, i, 0) for g in ("export", "export-file") for i in range(300)]
+    assert {p.check for p in exports} >= {"csv", "vtk", "mjcf", "csv-members", "csv-nodes"}
+    npz = " ".join(make_command("npz", i, 0).note for i in range(400))
+    for kind in ("bit flip", "truncated", "renamed", "bad CRC", "header shape", "header descr",
+                 "header fortran", ": text", ": object", ": complex", ": nan", ": scalar",
+                 "missing entries", "an extra entry", "zip bomb", "empty"):
+        assert kind in npz, kind
+
+
+def test_string_fields_are_mutated_format_included() -> None:
+    texts = [p.data for p in _corpus("tree", 600)]
+    assert any(b'"format": "tenseg/' + b"9" * 4301 in t or b"tenseg/" + b"9" * 4301 in t
+               for t in texts)
+    assert any(b"string at 'format'" in p.note.encode() for p in _corpus("tree", 600))
+
+
+def _command_case(gen: str, argv: tuple[str, ...], *, data: bytes = b"", fmt: str = "none",
+                  out: str = "", check: str = "", previous: bool = False,
+                  via: str = "cli") -> Case:
+    payload = Payload(data, fmt, "explicit", argv, out, check, previous)
+    return make_case(gen, 0, payload, 0, via)
+
+
+def _fake_command(monkeypatch: pytest.MonkeyPatch, name: str, body: Any) -> None:
+    """Make ``tenseg NAME ...`` run ``body(output=...)``: a fake command line."""
+    import click
+
+    import tenseg.cli
+
+    @click.group()
+    def fake() -> None:
+        pass
+
+    @fake.command(name, context_settings={"ignore_unknown_options": True,
+                                          "allow_extra_args": True})
+    @click.option("-o", "--output", default=None)
+    @click.option("--json", "as_json", is_flag=True)
+    @click.argument("target", required=False)
+    def command(output: str | None, as_json: bool, target: str | None) -> None:
+        body(output=output)
+
+    monkeypatch.setattr(tenseg.cli, "main", fake)
+
+
+def test_harness_notices_a_failure_on_every_command_surface(tmp_path: Path,
+                                                             monkeypatch) -> None:
+    """A traceback, exit 1, a bad error line, non-strict JSON, a half-written or leftover
+    file and an unreadable output: each is a failure of the surface it happens on."""
+    cases = {
+        "simulate": _command_case("simulate", ("simulate", "prism", "--t", "0.001", "--json")),
+        "design": _command_case("design", ("design", "tbar", "--json")),
+        "export": _command_case("export", ("export", "prism", "-o", "{out}"), out="out.xml",
+                                check="mjcf"),
+        "view": _command_case("view", ("view", "prism", "-o", "{out}"), out="out.html",
+                              check="html"),
+        "generate": _command_case("generate", ("generate", "prism")),
+        "npz": _command_case("npz", ("view", "prism", "--simulation", "{in}", "-o", "{out}"),
+                             data=b"", fmt="npz", out="out.html", check="html"),
+    }
+    for name, case in cases.items():  # the real commands pass
+        assert case.surface == name
+        outcome = timed_run(case, tmp_path, 120.0)
+        assert not outcome.failed, f"{name}: {outcome.key}\n{outcome.detail}"
+
+    def boom(**kwargs: Any) -> None:
+        raise ZeroDivisionError("raw")
+
+    def exit1(**kwargs: Any) -> None:
+        raise SystemExit(1)
+
+    def two_lines(**kwargs: Any) -> None:
+        import click
+
+        click.echo("error: one\nsecond line", err=True)
+        raise SystemExit(2)
+
+    def nan_json(**kwargs: Any) -> None:
+        import click
+
+        click.echo('{"energy": NaN}')
+
+    def half_written(**kwargs: Any) -> None:
+        Path(kwargs["output"]).write_text("<html><body>")
+        import click
+
+        click.echo("error: failed half way", err=True)
+        raise SystemExit(2)
+
+    def leftover(**kwargs: Any) -> None:
+        Path(kwargs["output"] + ".tmp").write_text("x")
+
+    def incomplete(**kwargs: Any) -> None:
+        Path(kwargs["output"]).write_text("<html><body>")
+
+    expectations = [
+        ("simulate", boom, "exception: ZeroDivisionError"),
+        ("design", exit1, "cli: exit 1"),
+        ("generate", two_lines, "cli: exit 2 without an error line"),
+        ("simulate", nan_json, "non-strict JSON"),
+        ("view", half_written, "output: half-written file after exit 2"),
+        ("export", leftover, "output: leftover file"),
+        ("view", incomplete, "output: html: incomplete HTML"),
+        ("export", incomplete, "output: mjcf: MuJoCo refuses the model"),
+    ]
+    for surface, fake, key in expectations:
+        with monkeypatch.context() as m:
+            _fake_command(m, cases[surface].payload.argv[0], fake)
+            outcome = run_case(cases[surface], tmp_path)
+        assert outcome.key == key, f"{surface}: {outcome.key}\n{outcome.detail}"
+    with monkeypatch.context() as m:  # view --simulation, the CLI of the npz surface
+        _fake_command(m, "view", boom)
+        assert run_case(cases["npz"], tmp_path).key == "exception: ZeroDivisionError"
+
+
+def test_harness_checks_the_npz_api(tmp_path: Path, monkeypatch) -> None:
+    import tenseg.dynamics
+    from tenseg.errors import FileFormatError, StructureError
+
+    case = _command_case("npz", ("view", "prism", "--simulation", "{in}", "-o", "{out}"),
+                         data=b"", fmt="npz", via="api")
+    assert case.surface == "npz"
+    assert run_case(case, tmp_path).key == "TensegError: FileFormatError"
+
+    def raising(exc: BaseException) -> Any:
+        def load(path: Any) -> Any:
+            raise exc
+        return load
+
+    for exc, key in [(ValueError("x"), "exception: ValueError"),
+                     (StructureError("run.npz: x"), "npz: StructureError, not FileFormatError"),
+                     (FileFormatError("damaged"), "npz: error does not name the file"),
+                     (FileFormatError("run.npz: \ud800"),
+                      "unprintable message: FileFormatError")]:
+        monkeypatch.setattr(tenseg.dynamics, "load_simulation", raising(exc))
+        assert run_case(case, tmp_path).key == key
+
+
+def test_output_checks_read_the_exports_back(tmp_path: Path) -> None:
+    from fuzzing.oracle import OutputError, check_csv, check_mjcf, check_vtk
+
+    bad = tmp_path / "bad.csv"
+    bad.write_text("a,b\n1,nan\n")
+    with pytest.raises(OutputError, match="non-finite"):
+        check_csv(bad)
+    xml = tmp_path / "m.xml"
+    xml.write_text('<mujoco><option timestep="0"/><worldbody/></mujoco>')
+    with pytest.raises(OutputError):
+        check_mjcf(xml)
+    vtp = tmp_path / "p.vtp"
+    vtp.write_text('<VTKFile type="PolyData"><PolyData><Piece NumberOfPoints="1" '
+                   'NumberOfLines="0"><Points><DataArray>0 0 inf</DataArray></Points>'
+                   '</Piece></PolyData></VTKFile>')
+    with pytest.raises(OutputError, match="non-finite"):
+        check_vtk(vtp)
