@@ -87,7 +87,7 @@ def test_bad_input():
         clothesline_design(mode="bending")
     with pytest.raises(StructureError, match=r"beta_deg must be .* 0 <= beta_deg < 90"):
         clothesline_design(beta_deg=-5.0)
-    with pytest.raises(StructureError, match="t must be positive"):
+    with pytest.raises(StructureError, match="t must be a positive finite number"):
         clothesline_design(t=0.0)
     with pytest.raises(StructureError, match=r"alpha = 0 deg is outside \(0, 90\) deg"):
         clothesline_pole_angle(0.0)
@@ -95,3 +95,19 @@ def test_bad_input():
         clothesline_mass(np.radians([10.0, 100.0]))
     with pytest.raises(StructureError, match="ratio must be positive"):
         clothesline_yield_angle(0.5, ratio=0.0)
+
+
+def test_extreme_inputs_are_range_errors_before_any_overflow():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # was: RuntimeWarning (overflow in scalar divide)
+        with pytest.raises(StructureError, match=r"^alpha_deg = \S+ deg is below 1e-50 deg"):
+            clothesline_design(alpha_deg=1e-320)
+        with pytest.raises(StructureError, match=r"h must lie within 1e-50\.\.1e\+50"):
+            clothesline_design(h=1e300)
+        with pytest.raises(StructureError, match=r"t must lie within 1e-50\.\.1e\+50"):
+            clothesline_design(t=1e-300)
+        with pytest.raises(StructureError, match=r"span must lie within 1e-50\.\.1e\+50"):
+            clothesline_design(span=1e60)
+        assert clothesline_design(alpha_deg=1e-50, build=False).mass_ratio > 0

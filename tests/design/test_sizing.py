@@ -150,3 +150,23 @@ def test_result_exports_strict_json():
     data = res.to_dict()
     assert data["bars"]["name"] == "steel" and data["mode"][0] in ("buckling", "yield")
     assert data["null_reasons"] == {}
+
+
+def test_forces_and_lengths_beyond_1e50_are_refused_before_any_mass():
+    import warnings
+
+    from tenseg.design.sizing import bar_mass_buckling, hollow_bar_mass, string_mass
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an overflow warning would fail here
+        with pytest.raises(StructureError, match=r"^force is 1e\+300; it must be at most 1e\+50"):
+            string_mass(1e300, 1.0)
+        with pytest.raises(StructureError, match=r"^length\[1\] is 1e\+60; it must be at most"):
+            bar_mass_buckling(1.0, np.array([1.0, 1e60]))
+        with pytest.raises(StructureError, match=r"^force is inf; it must be non-negative"):
+            bar_mass_buckling(np.inf, 1.0)  # a Python float in the message, no np.float64(
+        # within the bounds the tube's mass is finite, though 4 rho^2 l^4 f / (pi E) is not
+        heavy = Material("heavy", density=1e50, youngs_modulus=1e-50, yield_strength=1.0)
+        m = hollow_bar_mass(1e50, 1e50, 1.0, heavy)
+        assert np.isfinite(m) and m > 0
+        assert hollow_bar_mass(0.0, 1.0, 0.0) == 0.0  # no force, no mass (was 0/0 = nan)

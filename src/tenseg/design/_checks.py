@@ -167,8 +167,8 @@ def check_positive_values(name: str, value: Any, what: str = "lengths, m") -> An
     bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0)))
     if bad.size:
         k = int(bad[0])
-        raise StructureError(f"{name}[{k}] is {arr.ravel()[k]!r}; {name} must be positive "
-                             f"and finite ({what})")
+        raise StructureError(f"{name}[{k}] is {float(arr.ravel()[k]):g}; {name} must be "
+                             f"positive and finite ({what})")
     return arr
 
 

@@ -47,7 +47,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_constant
 from ..validation import check_choice, check_positive, check_real
 from ._checks import DEG, check_materials
 from ._common import bar_group, string_group
@@ -62,6 +62,8 @@ __all__ = ["MODES", "ClotheslineForces", "ClotheslineMass", "check_clothesline",
 
 #: How the pole fails.
 MODES = ("buckling", "yield")
+# The smallest guy angle designed (deg): below it the pole force leaves the float range.
+_MIN_ALPHA_DEG = 1e-50
 
 
 class ClotheslineForces(NamedTuple):
@@ -328,10 +330,16 @@ def _inputs(alpha_deg: Any, mode: Any, material: Any, strings: Any, h: Any, t: A
     """
     alpha_deg = check_real("alpha_deg", alpha_deg, low=0.0, high=90.0, low_open=True,
                            high_open=True, hint="guy wire angle from the vertical, deg")
+    if alpha_deg < _MIN_ALPHA_DEG:
+        # the pole force t / (cos b tan a + sin b) overflows as the guy closes on the pole
+        raise StructureError(f"alpha_deg = {alpha_deg:g} deg is below {_MIN_ALPHA_DEG:g} deg, "
+                             "the smallest guy wire angle from the vertical designed (the pole "
+                             "force grows as 1/alpha and leaves the float range)")
     mode = check_choice("mode", mode, MODES)
     mat, smat = check_materials(material, strings)
-    h = check_positive("h", h, "the pole height, m")
-    t = check_positive("t", t, "the clothesline tension, N")
+    # within 1e-50..1e50, as every constant: the masses multiply h^2, t and the materials'
+    h = check_constant("h", h, "the pole height, m")
+    t = check_constant("t", t, "the clothesline tension, N")
     return alpha_deg, math.radians(alpha_deg), mode, mat, smat, h, t
 
 
@@ -386,7 +394,7 @@ def clothesline_design(*, alpha_deg: float = 45.0, mode: str = "buckling",
     DesignResult
     """
     alpha_deg, a, mode, mat, smat, h, t = _inputs(alpha_deg, mode, material, strings, h, t)
-    span = 2.0 * h if span is None else check_positive("span", span, "the line drawn, m")
+    span = 2.0 * h if span is None else check_constant("span", span, "the line drawn, m")
     book = _book_angle(a, mode, mat, smat)
     if beta_deg is None:
         b = clothesline_optimal_angle(a, mode=mode, h=h, t=t, material=mat, strings=smat)

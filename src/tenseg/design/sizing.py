@@ -39,7 +39,7 @@ from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..results import Result
 from ..structure import Structure, as_structure
-from ..validation import check_choice, check_real
+from ..validation import MAX_MAGNITUDE, check_choice, check_real
 from ._checks import check_material as _material
 
 __all__ = ["SizingResult", "bar_mass_buckling", "bar_mass_yield", "bar_radius_buckling",
@@ -58,8 +58,17 @@ def _values(name: str, value: Any, what: str, *, allow_zero: bool = True) -> np.
     if bad.size:
         k = int(bad[0])
         where = f"[{k}]" if arr.ndim else ""
-        raise StructureError(f"{name}{where} is {arr.ravel()[k]!r}; it must be "
+        raise StructureError(f"{name}{where} is {float(arr.ravel()[k]):g}; it must be "
                              f"{'non-negative' if allow_zero else 'positive'} and finite ({what})")
+    # refused before any mass or radius is formed: c_b l^2 sqrt(f) and rho l^4 f / E stay
+    # finite floats for forces, lengths and radii within 1e50 (materials are within 1e+-50)
+    big = np.flatnonzero(arr.ravel() > MAX_MAGNITUDE)
+    if big.size:
+        k = int(big[0])
+        where = f"[{k}]" if arr.ndim else ""
+        raise StructureError(f"{name}{where} is {float(arr.ravel()[k]):g}; it must be at most "
+                             f"{MAX_MAGNITUDE:g} ({what}), the largest magnitude tenseg sizes "
+                             "with; express it in other units")
     return arr
 
 
@@ -124,9 +133,13 @@ def hollow_bar_mass(force: Any, length: Any, inner_radius: Any,
     ri = _values("inner_radius", inner_radius, "the inner radius, m")
     mat = _material("material", material)
     b = math.pi * mat.density * ell * ri**2
-    c = 4.0 * mat.density**2 * ell**4 * f / (math.pi * mat.youngs_modulus)
-    # m = -b + sqrt(b^2 + c), written without cancellation for large r_i
-    return c / (b + np.sqrt(b * b + c))
+    # m = -b + sqrt(b^2 + c) with c = 4 rho^2 l^4 f / (pi E), written without cancellation for
+    # large r_i and without forming c or b^2 (beyond the float range for l, f and rho near
+    # 1e50): m = sqrt(c) / (x + sqrt(x^2 + 1)), x = b / sqrt(c); no force, no mass
+    root = 2.0 * mat.density * ell**2 * np.sqrt(f / (math.pi * mat.youngs_modulus))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = b / root
+    return np.where(root > 0, root / (x + np.hypot(x, 1.0)), 0.0)[()]
 
 
 def _inner_ratio(value: Any) -> float:
