@@ -267,3 +267,14 @@ def test_a_command_names_the_material_option() -> None:
     code, lines = _cli("analyze", "prism", "--material", "x:1,1,1e308")
     assert (code, lines) == (2, ["error: --material 'x': yield_strength must lie within "
                                  "1e-50..1e+50 (SI units); got 1e+308"])
+
+
+def test_a_numpy_wall_guard_is_shown_as_a_number() -> None:
+    import numpy as np
+
+    from tenseg.dynamics.integrate import RK4
+    from tenseg.errors import StructureError
+
+    with pytest.raises(StructureError) as info:
+        RK4(1e-3, max_wall_s=np.float64("nan"))
+    assert str(info.value).startswith("max_wall_s = nan is outside (0, inf]")

@@ -212,7 +212,8 @@ def _check_wall(value: Any) -> float:
         v = float(value)
         if v > 0 and not math.isnan(v):
             return v
-    raise StructureError(f"max_wall_s = {value!r} is outside (0, inf]: the wall-clock guard of "
+    shown = f"{float(value):g}" if isinstance(value, np.integer | np.floating) else repr(value)
+    raise StructureError(f"max_wall_s = {shown} is outside (0, inf]: the wall-clock guard of "
                          "a run, s")
 
 
