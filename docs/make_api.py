@@ -27,7 +27,7 @@ from typing import Any
 
 MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
-           "tenseg.materials",
+           "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
            "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",

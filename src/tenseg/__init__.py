@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from .errors import FileFormatError as FileFormatError
     from .errors import InfeasibleError as InfeasibleError
     from .errors import OutputError as OutputError
+    from .errors import ResourceLimitError as ResourceLimitError
     from .errors import SolverError as SolverError
     from .errors import StaticsError as StaticsError
     from .errors import StructureError as StructureError
@@ -70,6 +71,7 @@ _EXPORTS: dict[str, str] = {
     "Material": "materials",
     "MemberProperties": "elastic",
     "OutputError": "errors",
+    "ResourceLimitError": "errors",
     "Roller": "supports",
     "STEEL": "materials",
     "Sections": "sections",

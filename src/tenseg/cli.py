@@ -112,6 +112,26 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
 BUILTIN_PREFIX = "builtin:"
 
 
+#: What each command spends on a structure after building it, bytes per member (measured
+#: on 10^4-10^5-member towers; tenseg.resources): the JSON text it writes, the statics it
+#: solves, the figure or page it draws.  The generators' estimates use it before building.
+COMMAND_BYTES_PER_MEMBER: dict[str, tuple[float, str]] = {
+    "generate": (600.0, "to build and write"),
+    "analyze": (8000.0, "to analyse"),
+    "draw": (3000.0, "to draw"),
+    "export": (2500.0, "to export"),
+    "view": (12000.0, "to view"),
+    "simulate": (5000.0, "to simulate"),
+}
+
+
+def _command_cost() -> tuple[float, str]:
+    """(bytes per member, what) of the command running now (0 outside the command line)."""
+    ctx = click.get_current_context(silent=True)
+    name = ctx.info_name if ctx is not None else None
+    return COMMAND_BYTES_PER_MEMBER.get(name or "", (0.0, ""))
+
+
 def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, str]:
     """Load a structure file or build a registered generator; return it with a label.
 
@@ -142,7 +162,15 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
             )
         from .io import load
 
-        return load(target), os.path.basename(target)
+        loaded = load(target)
+        cost, doing = _command_cost()
+        if cost:
+            from .resources import check_memory
+
+            check_memory(cost * max(loaded.n_members, 1),
+                         f"{os.path.basename(target)} ({loaded.n_nodes:,} nodes and "
+                         f"{loaded.n_members:,} members, {doing})", "give a smaller structure")
+        return loaded, os.path.basename(target)
     if target in gens:
         values = parse_generator_args(target, args)
         # the command line as typed: a flag has no value ("prism --diagonal")
@@ -150,7 +178,11 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
                          for k, v in values.items())
         label = target + (" " + shown if shown else "")
         try:
-            return gens[target](**values), label
+            from .resources import spending
+
+            cost, doing = _command_cost()
+            with spending(cost, doing):  # the generator checks it before building
+                return gens[target](**values), label
         except StructureError as exc:
             if not shown:
                 raise
@@ -355,6 +387,16 @@ class _Commands(click.Group):
             if debug:
                 raise
             click.echo(f"error: {exc}", err=True)
+            ctx.exit(2)
+        except MemoryError as exc:
+            # past every estimate (another process took the memory, or a limit set outside):
+            # one line, as for any error; what failed to allocate is all numpy says
+            if debug:
+                raise
+            detail = str(exc).split(";")[0].strip()
+            click.echo(f"error: out of memory{f' ({detail})' if detail else ''}; give smaller "
+                       f"parameters or free memory (tenseg's estimates are limited by "
+                       f"TENSEG_MAX_MEMORY, see tenseg.resources)", err=True)
             ctx.exit(2)
         except KeyboardInterrupt:
             if debug:

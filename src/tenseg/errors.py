@@ -18,6 +18,7 @@ __all__ = [
     "MissingDependencyError",
     "MissingFileError",
     "OutputError",
+    "ResourceLimitError",
     "SolverError",
     "StaticsError",
     "StructureError",
@@ -63,6 +64,30 @@ class FileFormatError(TensegError, ValueError):
     """
 
     problems: tuple[tuple[str, str], ...] = ()
+
+
+class ResourceLimitError(TensegError, MemoryError):
+    """A computation would need more memory than tenseg's limit allows.
+
+    Raised before the memory is allocated, from an estimate of what the
+    parameters imply (:mod:`tenseg.resources`).  The message gives the
+    estimate, the limit, the parameter that drives it and how to raise the
+    limit (the environment variable ``TENSEG_MAX_MEMORY``).  Being a
+    ``MemoryError`` too, ``except MemoryError`` keeps catching it.
+
+    Attributes
+    ----------
+    estimate : float
+        The estimated peak memory (bytes).
+    limit : float
+        The limit in force (bytes).
+    """
+
+    def __init__(self, message: str = "", *, estimate: float = 0.0, limit: float = 0.0
+                 ) -> None:
+        super().__init__(message)
+        self.estimate = float(estimate)
+        self.limit = float(limit)
 
 
 class MissingDependencyError(TensegError, ImportError):

@@ -81,6 +81,7 @@ from .michell import michell_joint_complexity as michell_joint_complexity
 from .michell import michell_joint_cost as michell_joint_cost
 from .michell import michell_load_forces as michell_load_forces
 from .michell import michell_node_index as michell_node_index
+from .michell import michell_node_number as michell_node_number
 from .michell import michell_normalized_cost as michell_normalized_cost
 from .michell import michell_optimal_beta as michell_optimal_beta
 from .michell import michell_optimal_cost as michell_optimal_cost
@@ -252,6 +253,7 @@ __all__ = [
     "michell_joint_cost",
     "michell_load_forces",
     "michell_node_index",
+    "michell_node_number",
     "michell_normalized_cost",
     "michell_optimal_beta",
     "michell_optimal_cost",

@@ -16,7 +16,8 @@ from .._progress import reporting, stage
 from ..errors import StructureError
 from .result import DesignResult
 
-__all__ = ["FAMILIES", "design", "design_function", "family_options"]
+__all__ = ["FAMILIES", "WORK_BYTES_PER_MEMBER", "design", "design_function", "family_options",
+           "work_cost"]
 
 #: family -> (module, function, summary)
 FAMILIES: dict[str, tuple[str, str, str]] = {
@@ -32,6 +33,30 @@ FAMILIES: dict[str, tuple[str, str, str]] = {
     "michell": ("michell", "michell_design",
                 "Michell topologies under a bending load (Chapter 4)"),
 }
+
+
+#: family -> the peak memory of building, solving and sizing its structure, bytes per
+#: member, measured with ``tests/test_resources.py`` (the sparse factorisation of the
+#: equilibrium dominates: the plate's hexagonal grid fills it most; a D-Bar's nodes join
+#: 2N bars, so its fill grows with N).  The generators' checks use it (tenseg.resources)
+#: before anything is allocated.
+WORK_BYTES_PER_MEMBER: dict[str, float | Callable[[Any], float]] = {
+    "tbar": 3000.0,
+    "dbar": lambda a: 1000.0 + 800.0 * float(a.get("N", 2)),
+    "box": 1500.0,
+    "prism": 2000.0,
+    "prism-column": 3000.0,
+    "plate": 6500.0,
+    "clothesline": 3000.0,
+    "michell": 4000.0,
+}
+
+
+def work_cost(family: str) -> Any:
+    """A context in which the structures built are estimated at the work of ``family``."""
+    from ..resources import spending
+
+    return spending(WORK_BYTES_PER_MEMBER.get(family, 5000.0), "to build, solve and size")
 
 
 def design_function(family: str) -> Callable[..., DesignResult]:
@@ -75,7 +100,7 @@ def design(family: str, *, progress: Callable[[str], None] | None = None,
         raise StructureError(
             f"design {family} has no option {', '.join('--' + _cli(k) for k in unknown)}; its "
             f"options: {', '.join('--' + _cli(k) for k in allowed)}")
-    with reporting(progress):
+    with reporting(progress), work_cost(family):
         stage("build")
         return func(**options)
 

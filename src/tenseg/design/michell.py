@@ -57,6 +57,7 @@ import numpy as np
 
 from ..errors import StructureError
 from ..materials import STEEL, Material
+from ..resources import check_memory
 from ..results import Result
 from ..validation import check_int, check_positive, check_real
 from ._checks import check_counts, check_material, check_real_values
@@ -83,6 +84,7 @@ __all__ = [
     "michell_joint_cost",
     "michell_load_forces",
     "michell_node_index",
+    "michell_node_number",
     "michell_normalized_cost",
     "michell_optimal_beta",
     "michell_optimal_cost",
@@ -229,20 +231,59 @@ def michell_angles(a: float, c: float) -> tuple[float, float]:
 
 
 def michell_node_index(q: int) -> np.ndarray:
-    r"""Node index of :math:`\mathbf n_{ik}` in the Michell topology of order q.
+    r"""Node index of :math:`\mathbf n_{ik}` in the Michell topology of order q, as a table.
 
     Nodes are stored band by band, :math:`\alpha = i + k = 0..q`, and within a
-    band by k: index :math:`\alpha(\alpha+1)/2 + k`.
+    band by k: index :math:`\alpha(\alpha+1)/2 + k` (:func:`michell_node_number`
+    computes it for given (i, k) without the table; tenseg's own code uses that).
 
     Returns
     -------
     numpy.ndarray of int, shape (q + 1, q + 1)
         ``index[i, k]``; -1 where :math:`i + k > q`.
+
+    Raises
+    ------
+    ResourceLimitError
+        When the table, :math:`8 (q + 1)^2` bytes, exceeds the memory limit
+        (:mod:`tenseg.resources`).
     """
     q = _order(q)
+    check_memory(3 * 8.0 * (q + 1) ** 2, f"michell_node_index({q}): a ({q + 1} x {q + 1}) table",
+                 "lower q (michell_node_number gives single indices)")
     i, k = np.meshgrid(np.arange(q + 1), np.arange(q + 1), indexing="ij")
     band = i + k
     return np.where(band <= q, band * (band + 1) // 2 + k, -1)
+
+
+def michell_node_number(i: Any, k: Any) -> np.ndarray:
+    r"""The node index of :math:`\mathbf n_{ik}`: :math:`(i+k)(i+k+1)/2 + k`, elementwise.
+
+    The order of :func:`michell_node_index`, for arrays of (i, k) of any shape,
+    in memory proportional to them.
+
+    >>> michell_node_number([0, 1, 0], [0, 0, 1]).tolist()
+    [0, 1, 2]
+    """
+    i = np.asarray(i, dtype=np.int64)
+    k = np.asarray(k, dtype=np.int64)
+    band = i + k
+    out: np.ndarray = band * (band + 1) // 2 + k
+    return out
+
+
+#: Peak memory of the arrays of a Michell topology of order q, bytes per member (q (q + 1)
+#: members): coordinates, indices, the member names, the forces of every band (measured
+#: with tests/test_resources.py: about 170).
+MICHELL_BYTES_PER_MEMBER = 250.0
+
+
+def _check_michell_size(q: int, what: str) -> None:
+    """Refuse, before allocating, an order whose arrays exceed the memory limit."""
+    members = float(q) * (q + 1)
+    check_memory(MICHELL_BYTES_PER_MEMBER * members,
+                 f"{what} of order q = {q}: {(q + 1) * (q + 2) // 2:,} nodes and "
+                 f"{q * (q + 1):,} members", "lower q")
 
 
 @dataclass(frozen=True, eq=False)
@@ -345,16 +386,16 @@ def michell_geometry(q: int, phi: float, beta: float, r0: float = 1.0) -> Michel
     q = _order(q)
     phi, beta = _check_angles(phi, beta, q)
     r0 = check_positive("r0", r0, "radius of the tip node n_00, m")
+    _check_michell_size(q, "the Michell geometry")
     a, c = michell_parameters(phi, beta)
-    idx = michell_node_index(q)
     band = np.repeat(np.arange(q + 1), np.arange(1, q + 2))
     node_k = np.arange(band.size) - band * (band + 1) // 2
     node_i = band - node_k
     radii = r0 * a ** np.arange(q + 1)
     z = radii[band] * np.exp(1j * (node_i - node_k) * phi)
     ii, kk = np.nonzero(np.add.outer(np.arange(q), np.arange(q)) < q)
-    spiral = np.column_stack([idx[ii, kk], idx[ii, kk + 1]])
-    conj = np.column_stack([idx[kk, ii], idx[kk + 1, ii]])
+    spiral = np.column_stack([michell_node_number(ii, kk), michell_node_number(ii, kk + 1)])
+    conj = np.column_stack([michell_node_number(kk, ii), michell_node_number(kk + 1, ii)])
     lengths = c * radii[:q]
     names = tuple([f"m_{i}_{k}" for i, k in zip(ii, kk, strict=True)]
                   + [f"mbar_{i}_{k}" for i, k in zip(ii, kk, strict=True)])
@@ -567,9 +608,15 @@ class MichellForces(Result):
         return float(np.sum((np.abs(self.spiral[tri]) + np.abs(self.conjugate[tri])) * p))
 
 
+def _triangle(q: int) -> tuple[np.ndarray, np.ndarray]:
+    """(i, k) of every node, i + k <= q, in the order of :func:`michell_node_index`."""
+    band = np.repeat(np.arange(q + 1), np.arange(1, q + 2))
+    k = np.arange(band.size) - band * (band + 1) // 2
+    return band - k, k
+
+
 def _complex_loads(q: int, loads: Any) -> np.ndarray:
     """Loads as a complex (q + 1, q + 1) array w[i, k] (0 where i + k > q)."""
-    idx = michell_node_index(q)
     n_nodes = (q + 1) * (q + 2) // 2
     w = np.zeros((q + 1, q + 1), dtype=complex)
     if isinstance(loads, Mapping):
@@ -605,8 +652,8 @@ def _complex_loads(q: int, loads: Any) -> np.ndarray:
             raise StructureError(f"loads[i, k] must be 0 where i + k > q = {q} (no such node)")
         w = arr.astype(complex)
     elif arr.dtype.kind in "iuf" and arr.shape == (2, n_nodes):
-        i_all, k_all = np.nonzero(idx >= 0)
-        w[i_all, k_all] = (arr[0] + 1j * arr[1])[idx[i_all, k_all]]
+        i_all, k_all = _triangle(q)
+        w[i_all, k_all] = (arr[0] + 1j * arr[1])[michell_node_number(i_all, k_all)]
     else:
         raise StructureError(
             f"loads must be a mapping {{(i, k): complex or (wx, wy)}}, a complex array of shape "
@@ -685,6 +732,7 @@ def michell_load_forces(q: int, phi: float, beta: float, loads: Any, *,
     q = _order(q)
     phi, beta = _check_angles(phi, beta, q)
     r0 = check_positive("r0", r0, "radius of the tip node n_00, m")
+    _check_michell_size(q, "the forces of the Michell truss")
     w = _complex_loads(q, loads)
     a, c = michell_parameters(phi, beta)
     Omega = _omega(phi, beta) / a      # forces, not normalised forces: p_{l-1}/p_l = 1/a
@@ -710,11 +758,11 @@ def michell_load_forces(q: int, phi: float, beta: float, loads: Any, *,
     is_bar = compression > 0
     order = np.concatenate([np.flatnonzero(is_bar), np.flatnonzero(~is_bar)])
     natural = -compression
-    idx = michell_node_index(q)
-    i_all, k_all = np.nonzero(idx >= 0)
+    i_all, k_all = _triangle(q)
+    number = michell_node_number(i_all, k_all)
     W = np.zeros((2, (q + 1) * (q + 2) // 2))
-    W[0, idx[i_all, k_all]] = w[i_all, k_all].real
-    W[1, idx[i_all, k_all]] = w[i_all, k_all].imag
+    W[0, number] = w[i_all, k_all].real
+    W[1, number] = w[i_all, k_all].imag
     names = tuple([f"m_{i}_{k}" for i, k in zip(ii, kk, strict=True)]
                   + [f"mbar_{i}_{k}" for i, k in zip(ii, kk, strict=True)])
     return MichellForces(q=q, phi=phi, beta=beta, r0=r0, spiral=f, conjugate=t, loads=W,

@@ -147,7 +147,9 @@ def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
     except KeyError:
         raise StructureError(f"no design check {name!r}; known: "
                              f"{', '.join(sorted(CHECKS))}") from None
-    with reporting(progress):
+    from .families import work_cost
+
+    with reporting(progress), work_cost(name):
         stage("build")
         return check(**parameters)
 

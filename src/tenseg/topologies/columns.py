@@ -31,6 +31,13 @@ def _check_lengths(length: float, width: float) -> tuple[float, float]:
             check_positive("width", width, "the column width w, m"))
 
 
+def _size(n: float, p: float = 3, diagonal: bool = False, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`column`: as the prism tower, p more strings per unit with
+    diagonals."""
+    n, p = float(n), float(p)
+    return p * (n + 1), p * n + p * (2 * n + 1) + (p * n if diagonal else 0.0)
+
+
 @register("column",
           Param("n", int, None, "number of units (default n* of (3.54))"),
           Param("p", int, 3, "bars per unit, p >= 3"),
@@ -38,6 +45,7 @@ def _check_lengths(length: float, width: float) -> tuple[float, float]:
           Param("width", float, 1.0, "width w = 2r (m)"),
           Param("alpha-deg", float, None, "twist of every unit, default 90 - 180/p"),
           Param("diagonal", bool, False, "use non-minimal units with diagonal strings"),
+          size=_size, bytes_per_member=200,
           summary="class-2 column of n stacked right-handed regular prisms (Figs. 1.27, 3.31)")
 def column(n: int | None = None, p: int = 3, *, length: float = 10.0,
            width: float | None = None, r: float | None = None, alpha: float | None = None,

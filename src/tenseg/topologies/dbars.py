@@ -50,6 +50,7 @@ import numpy as np
 from ..design.dbar import dbar_unit_forces, dbar_unit_lengths
 from ..structure import Structure
 from ._compressive import (
+    MAX_BARS,
     Assembly,
     check_angles,
     check_case,
@@ -115,6 +116,17 @@ def build_dbar(asm: Assembly, P: np.ndarray, Q: np.ndarray, F: np.ndarray,
     asm.add_bars(P, Q, F)
 
 
+def _size(n: float, N: float = 2, **_: object) -> tuple[float, float] | None:
+    """(nodes, members) of :func:`dbar`: (2N)^n bars, about as many nodes and 1.5 times as
+    many strings (exact for N = 2: 65 nodes, 64 bars, 84 strings at n = 3)."""
+    if not float(n) <= 64 or not float(N) <= 1e6:  # beyond MAX_BARS: check_order refuses it
+        return None
+    bars = (2.0 * float(N)) ** float(n)
+    if bars > MAX_BARS:  # check_order refuses it first, naming the largest order
+        return None
+    return bars + 1, 2.5 * bars
+
+
 @register("dbar",
           Param("n", int, 1, "order: number of D-Bar self-similar levels"),
           Param("alpha-deg", float, 15.0, "bar angle alpha_i of every level (deg, 0..90)"),
@@ -122,6 +134,7 @@ def build_dbar(asm: Assembly, P: np.ndarray, Q: np.ndarray, F: np.ndarray,
           Param("length", float, 1.0, "length l0 between the loaded end nodes (m)"),
           Param("f", float, 1.0, "compressive design load f(l0) at each end node (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
+          size=_size, bytes_per_member=250,
           summary="D-Bar of order n, planar (Figs. 3.4, 3.17) or with N bars per node (Fig. 3.22)")
 def dbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
          length: float = 1.0, f: float = 1.0, case: str = "loaded") -> Structure:

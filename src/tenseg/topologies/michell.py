@@ -75,6 +75,12 @@ __all__ = ["michell_angles", "michell_forces", "michell_node_index", "michell_pa
            "michell_topology"]
 
 
+def _size(q: float, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`michell_topology`: (q + 1)(q + 2)/2 nodes, q (q + 1) members."""
+    q = float(q)
+    return (q + 1) * (q + 2) / 2, q * (q + 1)
+
+
 @register("michell",
           Param("q", int, 4, "order of the Michell topology"),
           Param("phi-deg", float, 180.0 / 16, "spiral angle phi (deg)"),
@@ -82,6 +88,7 @@ __all__ = ["michell_angles", "michell_forces", "michell_node_index", "michell_pa
           Param("r0", float, 1.0, "radius of the tip node n_00 (m)"),
           Param("theta-deg", float, 90.0, "load direction from the radial line at n_00 (deg)"),
           Param("w", float, 1.0, "load magnitude at n_00 (N)"),
+          size=_size, bytes_per_member=400,
           summary="Michell topology of order q with a single load at n_00, Fig. 4.3, 4.6")
 def michell_topology(q: int = 4, phi: float | None = None, beta: float | None = None,
                      r0: float = 1.0, *, a: float | None = None, c: float | None = None,

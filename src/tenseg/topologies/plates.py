@@ -103,11 +103,20 @@ def plate_units(centres: np.ndarray, *, topology: str = "A", r: float = 1.0, h: 
     return split_string_at_node(merged, on_s, on_n, tol=1e-9 * max(r, h))
 
 
+def _size(rings: float, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`plate`: u = 1 + 3 n_r (n_r - 1) prisms of 6 nodes, 3 bars
+    and at most 14 strings each (9 of its own, the rest joining its neighbours)."""
+    r = float(rings)
+    units = 1 + 3 * r * (r - 1)
+    return 6 * units, 17 * units
+
+
 @register("plate",
           Param("rings", int, 2, "number of rings n_r >= 1 (n = 1 + 3 n_r (n_r - 1) prisms)"),
           Param("topology", str, "A", "how neighbouring prisms connect", ("A", "B")),
           Param("r", float, 1.0, "radius of every prism (m)"),
           Param("h", float, 1.0, "height of every prism (m)"),
+          size=_size, bytes_per_member=500,
           summary="hexagonal class-1 plate of three-bar minimal prisms (Figs. 3.36-3.41)")
 def plate(rings: int = 2, *, topology: str = "A", r: float = 1.0, h: float = 1.0,
           lambda_: float = 1.0) -> Structure:

@@ -32,10 +32,17 @@ from ..design.prism import prism_twist as prism_twist
 from ..errors import StructureError
 from ..structure import Structure
 from ..validation import check_choice, check_positive
-from .registry import Param, register
+from .registry import Param, check_size, register
 
 __all__ = ["PrismForceDensities", "loaded_prism", "prism_force_densities", "prism_twist",
            "regular_prism"]
+
+def _size(p: float, diagonal: bool = False, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`regular_prism`: 2p nodes, p bars, 3p strings (4p with
+    diagonals)."""
+    p = float(p)
+    return 2 * p, (5 if diagonal else 4) * p
+
 
 @register("prism",
           Param("p", int, 3, "number of bars p >= 2"),
@@ -45,6 +52,7 @@ __all__ = ["PrismForceDensities", "loaded_prism", "prism_force_densities", "pris
           Param("alpha-deg", float, None, "twist, default 90 - 180/p (3.50)"),
           Param("handedness", str, "right", "right- or left-handed", ("right", "left")),
           Param("diagonal", bool, False, "add p diagonal strings (non-minimal prism, Sec. 3.9)"),
+          size=_size, bytes_per_member=300,
           summary="regular p-bar tensegrity prism, minimal or with diagonals (Figs. 3.28, 3.43)")
 def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: float = 1.0,
                   alpha: float | None = None, handedness: str = "right",
@@ -178,6 +186,7 @@ def loaded_prism(p: int = 3, alpha: float | None = None, *, load: float = 1.0, r
         With ``loads`` set and the loaded force densities.
     """
     p = _check_p(p, 3)
+    check_size("loaded_prism", _size, 300, {"p": p})
     if alpha is None:
         alpha = 0.5 * (prism_twist(p) + np.pi - 2 * np.pi / p)
     alpha = float(check_loaded_twist(p, alpha))

@@ -20,6 +20,8 @@ name without the suffix (``--alpha-deg 30`` becomes ``alpha=pi/6``).
 
 from __future__ import annotations
 
+import functools
+import inspect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -28,8 +30,8 @@ from typing import Any
 from ..errors import StructureError
 from ..structure import Structure
 
-__all__ = ["GENERATORS", "PARAM_ALIASES", "Generator", "Param", "Registry", "build",
-           "canonical_name", "register"]
+__all__ = ["BYTES_PER_MEMBER", "GENERATORS", "PARAM_ALIASES", "Generator", "Param", "Registry",
+           "SizeFunction", "build", "canonical_name", "check_size", "register", "size_counts"]
 
 
 @dataclass(frozen=True)
@@ -85,6 +87,8 @@ class Generator:
     func: Callable[..., Structure]
     summary: str
     params: tuple[Param, ...]
+    size: SizeFunction | None = None
+    bytes_per_member: float = 0.0
 
     def __call__(self, **cli_values: Any) -> Structure:
         """Build the structure from command-line values (missing ones take defaults)."""
@@ -105,6 +109,16 @@ class Generator:
             value = cli_values.get(key, p.default)
             if value is not None:
                 kwargs[p.kwarg] = p.convert(value)
+        if self.size is not None:  # in the command line's words, before the function's check
+            given = {p.kwarg: f"--{p.cli}" for p in self.params}
+            shown = " ".join(f"{given[k]} {v}" for k, v in kwargs.items()
+                             if k in given and cli_values.get(k) is not None
+                             and not isinstance(v, bool))
+            arguments = dict(inspect.signature(self.func).bind_partial(**kwargs).arguments)
+            defaults = {k: p.default for k, p in inspect.signature(self.func).parameters.items()
+                        if p.default is not p.empty}
+            check_size(f"{self.name} {shown}".strip(), self.size, self.bytes_per_member,
+                       {**defaults, **arguments}, given)
         return self.func(**kwargs)
 
 
@@ -150,18 +164,105 @@ def canonical_name(name: str) -> str:
     return GENERATORS.canonical(name)
 
 
-def register(name: str, *params: Param, summary: str | None = None
+#: ``size(**arguments) -> (nodes, members)``: the counts a generator's arguments imply
+SizeFunction = Callable[..., "tuple[float, float] | None"]
+
+#: The measured peak memory of building a structure, bytes per member (``tenseg.resources``):
+#: about 160-200 for the generators that stack units, more where each unit is placed in 3-D.
+BYTES_PER_MEMBER = 200.0
+
+
+def size_counts(size: SizeFunction, arguments: dict[str, Any]) -> tuple[float, float] | None:
+    """The (nodes, members) of ``size`` for these arguments; None when they are not numbers.
+
+    Arguments of the wrong type are left to the generator's own checks, which name
+    them; the counts are computed in floats so that 10**30 stages give 1e30, not a
+    huge integer.
+    """
+    try:
+        counts = size(**arguments)
+    except OverflowError:  # 2.0 ** 1e6 levels: beyond every limit
+        return math.inf, math.inf
+    except (TypeError, ValueError, ArithmeticError):
+        return None
+    if counts is None:
+        return None
+    nodes, members = (float(c) for c in counts)
+    return (nodes, members) if nodes >= 0 and members >= 0 else None
+
+
+def check_size(name: str, size: SizeFunction, bytes_per_member: float,
+               arguments: dict[str, Any], options: dict[str, str] | None = None) -> None:
+    """Refuse, before building, a generator call whose structure exceeds the memory limit.
+
+    ``name`` is what the message calls the call (``"prism_tower"``; the command
+    line's ``"tower --n 100000000"``), ``options`` the names of the arguments
+    there (``{"n": "--n"}``); without them the message shows ``name(n=...)``.
+    """
+    from ..resources import check_memory, pipeline_cost
+
+    counts = size_counts(size, arguments)
+    if counts is None:
+        return
+    nodes, members = counts
+    named = [p.name for p in inspect.signature(size).parameters.values()
+             if p.kind is not p.VAR_KEYWORD]
+    drivers = [k for k in named if isinstance(arguments.get(k), int | float)
+               and not isinstance(arguments.get(k), bool)]
+    if options is None:
+        what = f"{name}({', '.join(f'{k}={arguments[k]!r}' for k in drivers)})"
+        names = drivers
+    else:
+        what = name
+        names = [options.get(k, k) for k in drivers]
+    work, doing = pipeline_cost(arguments)
+    if work > bytes_per_member:
+        bytes_per_member = work
+        what += f" ({doing})" if doing else ""
+    check_memory(bytes_per_member * max(members, 1.0),
+                 f"{what}: {_count(nodes)} nodes and {_count(members)} members",
+                 f"lower {' or '.join(names) or 'the parameters'}")
+
+
+def _count(x: float) -> str:
+    return f"{x:,.0f}" if x < 1e15 else f"{x:.3g}" if math.isfinite(x) else "more than 1e308"
+
+
+def register(name: str, *params: Param, summary: str | None = None,
+             size: SizeFunction | None = None, bytes_per_member: float = BYTES_PER_MEMBER
              ) -> Callable[[Callable[..., Structure]], Callable[..., Structure]]:
-    """Decorator recording a generator under ``name`` with its command-line parameters."""
+    """Decorator recording a generator under ``name`` with its command-line parameters.
+
+    ``size``, given the function's arguments (defaults applied), returns the
+    ``(nodes, members)`` they imply; the registered function then refuses, before
+    building, a structure whose estimated memory (``bytes_per_member`` times the
+    members) exceeds :func:`tenseg.resources.memory_limit`.
+    """
 
     def deco(func: Callable[..., Structure]) -> Callable[..., Structure]:
+        if size is not None:
+            signature = inspect.signature(func)
+            inner = func
+
+            @functools.wraps(inner)
+            def checked(*args: Any, **kwargs: Any) -> Structure:
+                try:
+                    bound = signature.bind(*args, **kwargs)
+                except TypeError:
+                    return inner(*args, **kwargs)  # let Python name the wrong argument
+                bound.apply_defaults()
+                check_size(inner.__name__, size, bytes_per_member, dict(bound.arguments))
+                return inner(*args, **kwargs)
+
+            func = checked
         # one name between Python and the command line: the function's
         canonical = func.__name__.replace("_", "-")
         if name in GENERATORS or canonical in GENERATORS:
             raise RuntimeError(f"generator {name!r} registered twice")
         doc = (func.__doc__ or "").strip().splitlines()
         dict.__setitem__(GENERATORS, canonical,
-                         Generator(canonical, func, summary or (doc[0] if doc else name), params))
+                         Generator(canonical, func, summary or (doc[0] if doc else name), params,
+                                   size, bytes_per_member))
         if name != canonical:
             GENERATORS.aliases[name] = canonical
         return func

@@ -27,6 +27,7 @@ from ..design.selfsimilar import box_unit_forces, c4t16_forces, uss_unit_angle
 from ..errors import StructureError
 from ..structure import Structure
 from ._compressive import (
+    MAX_BARS,
     Assembly,
     check_case,
     check_int,
@@ -54,12 +55,19 @@ def _chain_axis(asm: Assembly, n: int, length: float) -> np.ndarray:
     return axis
 
 
+def _box_size(n: float, **_: object) -> tuple[float, float]:
+    """(nodes, members): 2 n + 2 nodes, 2 n bars, 3 n + 1 strings."""
+    n = float(n)
+    return 2 * n + 2, 2 * n + 3 * n + 1
+
+
 @register("uss-box",
           Param("n", int, None, "number of Box units (default: eq. 3.48)"),
           Param("length", float, 1.0, "column length l0 (m)"),
           Param("width", float, 0.25, "column width w (m)"),
           Param("f", float, 1.0, "compressive load f(l0) at each of the 4 corner nodes (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
+          size=_box_size, bytes_per_member=250,
           summary="unit-self-similar column of n Box units, Fig. 3.24, (3.48)")
 def uss_box(n: int | None = None, *, length: float = 1.0, width: float = 0.25,
             f: float = 1.0, case: str = "loaded") -> Structure:
@@ -168,8 +176,15 @@ def _uss_setup(n: Any, length: Any, width: Any, f: Any, case: str, units: str
     return n, f, prestress, alpha, asm, axis
 
 
+def _dbar_size(n: float, **_: object) -> tuple[float, float]:
+    """(nodes, members): 4 n + 1 nodes, 4 n bars, 6 n - 2 strings."""
+    n = float(n)
+    return 4 * n + 1, 4 * n + 6 * n - 2
+
+
 @register("uss-dbar",
           *_uss_params("D-Bar"),
+          size=_dbar_size, bytes_per_member=250,
           summary="unit-self-similar column of n D-Bar units with boundary strings, Fig. 3.25")
 def uss_dbar(n: int = 4, *, length: float = 1.0, width: float = 0.25, f: float = 1.0,
              case: str = "loaded") -> Structure:
@@ -199,8 +214,15 @@ def uss_dbar(n: int = 4, *, length: float = 1.0, width: float = 0.25, f: float =
     return asm.structure(loads=end_loads(asm.nodes, 0, 1, 0.0 if prestress else f))
 
 
+def _tbar_size(n: float, **_: object) -> tuple[float, float]:
+    """(nodes, members): 4 n + 1 nodes, 4 n bars, 6 n - 2 strings."""
+    n = float(n)
+    return 4 * n + 1, 4 * n + 6 * n - 2
+
+
 @register("uss-tbar",
           *_uss_params("T-Bar"),
+          size=_tbar_size, bytes_per_member=250,
           summary="unit-self-similar column of n T-Bar units with boundary strings, Fig. 3.26")
 def uss_tbar(n: int = 4, *, length: float = 1.0, width: float = 0.25, f: float = 1.0,
              case: str = "loaded") -> Structure:
@@ -225,12 +247,22 @@ def uss_tbar(n: int = 4, *, length: float = 1.0, width: float = 0.25, f: float =
     return asm.structure(loads=end_loads(asm.nodes, 0, 1, 0.0 if prestress else f))
 
 
+def _deployable_size(n: float, **_: object) -> tuple[float, float] | None:
+    """(nodes, members): 3 2^n - 1 nodes, one bar fewer, 2^(n + 2) - 4 strings."""
+    n = float(n)
+    if not n <= 64:  # beyond MAX_BARS: check_order refuses it, naming the largest order
+        return None
+    two = 2.0 ** n
+    return (3 * two - 1, 3 * two - 2 + 4 * two - 4) if 3 * two - 2 <= MAX_BARS else None
+
+
 @register("deployable-column",
           Param("n", int, 5, "levels: n - 1 T-Bar iterations, then one D-Bar iteration"),
           Param("length", float, 1.0, "column length l0 (m)"),
           Param("width", float, 0.1, "column width w (m), w <= l0"),
           Param("f", float, 1.0, "compressive design load f(l0) at each end node (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
+          size=_deployable_size, bytes_per_member=250,
           summary="deployable constant-width T-Bar column, last iteration D-Bar, Fig. 3.21")
 def deployable_column(n: int = 5, *, length: float = 1.0, width: float = 0.1,
                       f: float = 1.0, case: str = "loaded") -> Structure:

@@ -40,7 +40,7 @@ from ..design.prism import check_bar_count as _check_p
 from ..errors import InfeasibleError, StructureError
 from ..structure import Structure
 from ..validation import check_int, check_positive, check_real
-from .registry import Param, register
+from .registry import Param, register, size_counts
 
 __all__ = ["snelson_tower", "snelson_tower_geometry"]
 
@@ -107,6 +107,12 @@ def snelson_tower_geometry(n: int = 3, p: int = 3, *, r: float = 1.0, h: float =
     return Structure(nodes, bars=bars, strings=strings)
 
 
+def _size(n: float, p: float = 3, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`snelson_tower`: 2 p n nodes, p n bars, p (7 n - 4) strings."""
+    n, p = float(n), float(p)
+    return 2 * p * n, p * n + p * (7 * n - 4)
+
+
 @register("snelson-tower",
           Param("n", int, 3, "number of stages n >= 2"),
           Param("p", int, 3, "bars per stage p >= 3"),
@@ -114,6 +120,7 @@ def snelson_tower_geometry(n: int = 3, p: int = 3, *, r: float = 1.0, h: float =
           Param("h", float, 1.0, "height of one stage (m)"),
           Param("overlap", float, 0.3, "overlap of consecutive stages, fraction of h"),
           Param("alpha-deg", float, None, "twist of every stage (default a* + (90 - a*)/6)"),
+          size=_size, bytes_per_member=300,
           summary="Snelson-style class-1 tower of overlapping alternating prisms (Fig. 1.14)")
 def snelson_tower(n: int = 3, p: int = 3, *, r: float = 1.0, h: float = 1.0,
                   overlap: float = 0.3, alpha: float | None = None,
@@ -150,9 +157,14 @@ def snelson_tower(n: int = 3, p: int = 3, *, r: float = 1.0, h: float = 1.0,
         When this geometry admits no strictly feasible prestress (choose a
         twist nearer the default, or another overlap).
     """
+    from ..resources import check_lp_members
     from ..statics.feasibility import prestress
 
     lambda_ = check_positive("lambda_", lambda_, "the bar force density, N/m")
+    counts = size_counts(_size, {"n": n, "p": p})
+    if counts is not None:
+        check_lp_members(counts[1], f"the prestress of snelson_tower(n={n!r}, p={p!r})",
+                         "give a smaller n or p")
     s = snelson_tower_geometry(n, p, r=r, h=h, overlap=overlap, alpha=alpha)
     result = prestress(s)
     if not result.feasible:

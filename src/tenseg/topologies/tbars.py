@@ -63,6 +63,7 @@ from ..design.tbar import tbar_unit_lengths
 from ..errors import StructureError
 from ..structure import Structure
 from ._compressive import (
+    MAX_BARS,
     Assembly,
     check_angles,
     check_case,
@@ -137,6 +138,20 @@ def axis_ends(dim: int, length: float) -> np.ndarray:
     return X
 
 
+def _size(n: float, N: float = 2, tip_strings: bool = False, **_: object
+          ) -> tuple[float, float] | None:
+    """(nodes, members) of :func:`tbar`: 2^n axial and N (2^n - 1) radial bars, one node
+    more, 2 N (2^n - 1) strings (N more per unit with tip strings)."""
+    if not float(n) <= 64:  # beyond MAX_BARS: check_order refuses it, naming the largest order
+        return None
+    units = 2.0 ** float(n) - 1
+    N = float(N)
+    bars = units + 1 + N * units
+    if bars > MAX_BARS:  # check_order refuses it first, naming the largest order
+        return None
+    return bars + 1, bars + (3 if tip_strings else 2) * N * units
+
+
 @register("tbar",
           Param("n", int, 1, "order: number of T-Bar self-similar levels"),
           Param("alpha-deg", float, 15.0, "string angle alpha_i of every level (deg, 0..90)"),
@@ -145,6 +160,7 @@ def axis_ends(dim: int, length: float) -> np.ndarray:
           Param("f", float, 1.0, "compressive design load f(l0) at each end node (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
           Param("tip-strings", bool, False, "3-D: ring of strings joining each unit's tips"),
+          size=_size, bytes_per_member=200,
           summary="T-Bar of order n, planar (Fig. 3.7, 3.9) or with N radial bars (Fig. 3.15)")
 def tbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
          length: float = 1.0, f: float = 1.0, case: str = "loaded",
@@ -202,12 +218,22 @@ def tbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     return asm.structure(loads=W)
 
 
+def _cw_size(n: float, **_: object) -> tuple[float, float] | None:
+    """(nodes, members) of :func:`tbar_constant_width`: 3 2^n - 1 nodes, one bar fewer,
+    2^(n + 2) - 4 strings."""
+    if not float(n) <= 64:  # beyond MAX_BARS: check_order refuses it, naming the largest order
+        return None
+    two = 2.0 ** float(n)
+    return (3 * two - 1, 3 * two - 2 + 4 * two - 4) if 3 * two - 2 <= MAX_BARS else None
+
+
 @register("tbar-constant-width",
           Param("n", int, 3, "order: number of T-Bar levels"),
           Param("length", float, 1.0, "column length l0 (m)"),
           Param("width", float, 1.0 / 2.3, "column width w (m), w <= l0"),
           Param("f", float, 1.0, "compressive design load f(l0) at each end node (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
+          size=_cw_size, bytes_per_member=200,
           summary="constant-width planar T-Bar column, (3.22), Figs. 3.10, 3.13")
 def tbar_constant_width(n: int = 3, *, length: float = 1.0, width: float = 1.0 / 2.3,
                         f: float = 1.0, case: str = "loaded") -> Structure:

@@ -18,12 +18,19 @@ from .registry import Param, register
 __all__ = ["prism_tower"]
 
 
+def _size(n: float, p: float = 3, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`prism_tower`: p (n + 1) nodes, p n bars, p (2 n + 1) strings."""
+    n, p = float(n), float(p)
+    return p * (n + 1), p * n + p * (2 * n + 1)
+
+
 @register("tower",
           Param("n", int, 10, "number of stages"),
           Param("p", int, 3, "bars per stage"),
           Param("r", float, 1.0, "radius of every ring (m)"),
           Param("h", float, 1.0, "height of one stage (m)"),
           Param("alpha-deg", float, None, "twist per stage (default 90 - 180/p)"),
+          size=_size, bytes_per_member=200,
           summary="tower of n stacked regular minimal p-bar prisms (class 2)")
 def prism_tower(n: int = 10, p: int = 3, r: float = 1.0, h: float = 1.0,
                 alpha: float | None = None, lambda_: float = 1.0) -> Structure:

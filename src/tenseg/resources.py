@@ -1,0 +1,227 @@
+r"""Memory and work estimates, checked before the memory is spent.
+
+Every builder and command whose parameters can ask for an arbitrarily large
+computation (a generator's order or number of stages, a design's complexity, a
+Michell order, a linear program over every member) estimates what its
+parameters imply *before* it allocates, and refuses beyond a limit with a
+:class:`~tenseg.ResourceLimitError`: one line giving the estimate, the limit,
+the parameter that drives it and the environment variable that raises it.
+
+=========================  =========  ================================================
+environment variable       default    bounds
+=========================  =========  ================================================
+``TENSEG_MAX_MEMORY``      1 GiB      the estimated peak memory of one build, design,
+                                      analysis, export or view (``4G``, ``512M``,
+                                      ``2.5GiB``, ``3e9`` bytes, or ``unlimited``)
+``TENSEG_MAX_LP_MEMBERS``  10,000     the members of the linear program a generator
+                                      solves for its prestress (the Snelson tower,
+                                      :func:`~tenseg.topologies.snelson_tower`): HiGHS
+                                      takes about quadratic time in them on that
+                                      structure (some 10 s at 10^4 members here)
+=========================  =========  ================================================
+
+The memory model is linear in the counts: a structure of ``m`` members costs
+about ``c m`` bytes to build, with ``c`` measured for each generator and each
+stage of a command (build, write, solve and size, analyse) and kept within a
+factor of two of the measured peak (``tests/test_resources.py`` measures it at
+three sizes for every capped parameter).  The default of 1 GiB keeps every
+command below about 2 GiB; raise it on a larger machine::
+
+    TENSEG_MAX_MEMORY=16G tenseg generate tower --n 1000000 -o tower.json
+
+A ``MemoryError`` that escapes an estimate anyway (another process took the
+memory) is one line with exit status 2 on the command line, like any other
+:class:`~tenseg.TensegError`.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
+from typing import Any
+
+from .errors import ResourceLimitError, StructureError
+
+__all__ = [
+    "DEFAULT_LP_MEMBERS",
+    "DEFAULT_MEMORY_LIMIT",
+    "LP_MEMBERS_ENV",
+    "MEMORY_ENV",
+    "check_lp_members",
+    "check_memory",
+    "format_bytes",
+    "lp_member_limit",
+    "memory_limit",
+    "parse_size",
+    "pipeline_cost",
+    "spending",
+]
+
+#: The environment variable holding the memory limit.
+MEMORY_ENV = "TENSEG_MAX_MEMORY"
+#: The memory limit when :data:`MEMORY_ENV` is not set (bytes): 1 GiB.
+DEFAULT_MEMORY_LIMIT = float(1 << 30)
+#: The environment variable holding the largest linear program (members).
+LP_MEMBERS_ENV = "TENSEG_MAX_LP_MEMBERS"
+#: The members of the largest linear program when :data:`LP_MEMBERS_ENV` is not set.
+DEFAULT_LP_MEMBERS = 10_000
+
+_UNITS = {"": 1, "b": 1, "k": 1 << 10, "m": 1 << 20, "g": 1 << 30, "t": 1 << 40}
+_SIZE = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:e[+-]?[0-9]+)?)\s*([kmgt]?)(?:i?b)?\s*$", re.I)
+
+
+def parse_size(text: str, name: str = MEMORY_ENV) -> float:
+    """A memory size from text: ``"4G"``, ``"512M"``, ``"2.5GiB"``, ``"3e9"`` or ``"unlimited"``.
+
+    The units are binary (``1K`` = 1024 bytes); a bare number is bytes.
+
+    Raises
+    ------
+    StructureError
+        For text that is not such a size, naming ``name``.
+    """
+    value = text.strip().lower()
+    if value in ("unlimited", "none", "inf"):
+        return math.inf
+    match = _SIZE.match(value)
+    number = float(match.group(1)) * _UNITS[match.group(2).lower()] if match else math.nan
+    if not (math.isfinite(number) and number >= 1):
+        raise StructureError(f"{name}={text[:40]!r} is not a memory size; write it like 4G, "
+                             "512M, 2.5GiB, 3e9 (bytes) or unlimited")
+    return number
+
+
+def memory_limit() -> float:
+    """The memory limit in force (bytes): :data:`MEMORY_ENV`, else 1 GiB."""
+    text = os.environ.get(MEMORY_ENV)
+    return DEFAULT_MEMORY_LIMIT if text is None or not text.strip() else parse_size(text)
+
+
+def format_bytes(n: float) -> str:
+    """``1.5 GiB``, ``300 MiB``, ``12 KiB``: binary units, three significant digits."""
+    if not math.isfinite(n):
+        return "unlimited"
+    for unit, size in (("TiB", 1 << 40), ("GiB", 1 << 30), ("MiB", 1 << 20), ("KiB", 1 << 10)):
+        if n >= size:
+            return f"{n / size:.3g} {unit}"
+    return f"{n:.0f} bytes"
+
+
+def _suggest(estimate: float) -> str:
+    """A value of the memory limit that would admit ``estimate``: the next power of two GiB."""
+    if not estimate < 1 << 60:
+        return "unlimited"
+    gib = max(1, 2 ** math.ceil(math.log2(max(estimate / (1 << 30), 1e-9))))
+    return f"{gib}G" if gib < 1 << 10 else f"{gib >> 10}T"
+
+
+def check_memory(estimate: float, what: str, fix: str) -> None:
+    """Refuse a computation whose estimated peak memory exceeds :func:`memory_limit`.
+
+    Parameters
+    ----------
+    estimate : float
+        Estimated peak memory (bytes); may be huge (``1e30``) or infinite.
+    what : str
+        What would be built and why it is large, e.g.
+        ``"prism_tower(n=100000000): 300,000,003 nodes and 900,000,003 members"``.
+    fix : str
+        The parameter to change, e.g. ``"give a smaller n"``.
+
+    Raises
+    ------
+    ResourceLimitError
+        ``{what} needs about {estimate} of memory, more than the limit of
+        {limit}; {fix}, or raise the limit with TENSEG_MAX_MEMORY=...``.
+    """
+    limit = memory_limit()
+    if estimate > limit:
+        shown = ("about " + format_bytes(estimate) if estimate < 1 << 60 else
+                 f"about {estimate:.3g} bytes" if math.isfinite(estimate) else
+                 "more than 1e308 bytes")
+        raise ResourceLimitError(
+            f"{what} needs {shown} of memory (estimated), more than the limit of "
+            f"{format_bytes(limit)}; {fix}, or raise the limit with "
+            f"{MEMORY_ENV}={_suggest(estimate)}", estimate=estimate, limit=limit)
+
+
+def lp_member_limit() -> int:
+    """The members of the largest linear program: :data:`LP_MEMBERS_ENV`, else 10,000."""
+    text = os.environ.get(LP_MEMBERS_ENV, "").strip()
+    if not text:
+        return DEFAULT_LP_MEMBERS
+    if not text.isdigit() or int(text) < 1 or len(text) > 12:
+        raise StructureError(f"{LP_MEMBERS_ENV}={text[:40]!r} is not a number of members; "
+                             "give a positive integer such as 20000")
+    return int(text)
+
+
+def check_lp_members(members: float, what: str, fix: str) -> None:
+    """Refuse a generator's linear program over more members than :func:`lp_member_limit`.
+
+    HiGHS's time grows about quadratically with the members of the Snelson
+    tower's prestress program (7,200 members: 6 s; 21,000: 2 min, on this
+    project's two-core machine), so the limit bounds the work, not the memory.
+
+    Raises
+    ------
+    ResourceLimitError
+    """
+    limit = lp_member_limit()
+    if members > limit:
+        raise ResourceLimitError(
+            f"{what} is found by a linear program over {members:,.0f} members, more than the "
+            f"limit of {limit:,} (about quadratic time: some 10 s at 10,000); {fix}, or raise "
+            f"the limit with {LP_MEMBERS_ENV}={int(min(members, 1e12)):d}",
+            estimate=members, limit=limit)
+
+
+#: What the work under way spends on each member of a structure it builds (bytes), and
+#: what that work is: set by :func:`spending`.
+_PIPELINE: ContextVar[tuple[float | Callable[[Mapping[str, Any]], float], str] | None] = \
+    ContextVar("tenseg_pipeline", default=None)
+
+
+@contextmanager
+def spending(bytes_per_member: float | Callable[[Mapping[str, Any]], float], doing: str
+             ) -> Iterator[None]:
+    """Within this block, a structure that is built is estimated at what the work on it costs.
+
+    A generator estimates the memory of building its structure (a few hundred
+    bytes per member); a design that then solves and sizes it spends far more
+    (a sparse factorisation: thousands of bytes per member).  The design
+    commands wrap their work in this context, so that the generator's check,
+    made before anything is allocated, uses the larger figure.
+
+    Parameters
+    ----------
+    bytes_per_member : float or callable
+        The peak memory per member of the work, measured; or a function of the
+        generator's arguments giving it (a D-Bar with N bars per node fills its
+        factorisation in proportion to N).
+    doing : str
+        What the work is, for the message (``"to build, solve and size"``).
+    """
+    token = _PIPELINE.set((bytes_per_member, doing))
+    try:
+        yield
+    finally:
+        _PIPELINE.reset(token)
+
+
+def pipeline_cost(arguments: Mapping[str, Any]) -> tuple[float, str]:
+    """``(bytes per member, what)`` of the work under way (:func:`spending`), else ``(0, "")``."""
+    current = _PIPELINE.get()
+    if current is None:
+        return 0.0, ""
+    cost, doing = current
+    if callable(cost):
+        try:
+            cost = float(cost(arguments))
+        except (TypeError, ValueError, ArithmeticError):
+            return 0.0, ""
+    return float(cost), doing
