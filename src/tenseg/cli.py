@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING, Any, ClassVar, NoReturn
 
 import click
 
-from .errors import TensegError
+from .errors import ResourceLimitError, TensegError
 
 if TYPE_CHECKING:
     from .member_model import MemberModel
@@ -820,8 +820,13 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
         if material is not None:
             from .materials import material_named
 
-            given["material"] = material_named(material)
+            try:
+                given["material"] = material_named(material)
+            except StructureError as exc:
+                raise StructureError(_material_message(str(exc))) from None
         allowed = family_options(family)
+        if family == "michell":
+            _michell_needs(given)
         for key in given:
             if key not in allowed:
                 opts = [o for o, k, _, _ in _DESIGN_OPTIONS if k in allowed]
@@ -860,7 +865,7 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
 
             save(result.structure, output)
     except TensegError as exc:
-        fail(exc)
+        fail(_design_error(exc, family))
     except (ArithmeticError, ValueError) as exc:
         fail(StructureError(f"design {family}: cannot evaluate these parameters "
                             f"({type(exc).__name__}: {exc})"))
@@ -881,6 +886,93 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
         assert s is not None
         click.echo(f"wrote the {family} design ({s.n_nodes} nodes, {s.n_bars} bars, "
                    f"{s.n_strings} strings) to {output}", err=True)
+
+
+def _design_error(exc: TensegError, family: str) -> TensegError:
+    """``exc`` with the Python names of the family's options replaced by their flags.
+
+    The design functions name their keywords (``alpha_deg must be ...``,
+    ``... with 0 < alpha_deg < 90``); the command line says ``--alpha-deg``.
+    Names with an underscore are replaced wherever they stand as a word; the
+    others (``p``, ``eps``, ``rings``) only where the message starts with them,
+    since a lone letter elsewhere is often a symbol of a formula (``n = 3``).
+    """
+    import re
+
+    from .design.families import family_options
+
+    text = str(exc)
+    try:
+        allowed = set(family_options(family))
+    except TensegError:
+        return exc
+    flags = {dest: flag for flag, dest, _kind, _help in _DESIGN_OPTIONS if dest in allowed}
+    new = _lower_flags(_command_form(text, f"design {family}", flags), flags)
+    for flag, dest, _kind, _help in _DESIGN_OPTIONS:
+        if dest not in allowed:
+            continue
+        if "_" in dest:
+            new = re.sub(rf"(?<![\w-]){dest}(?!\w)", flag, new)
+        else:
+            new = re.sub(rf"^{re.escape(dest)}(?=[ \[=:,;]|$)", flag, new)
+    if new == text:
+        return exc
+    if isinstance(exc, ResourceLimitError):
+        return ResourceLimitError(new, estimate=exc.estimate, limit=exc.limit)
+    try:
+        out = type(exc)(new)
+    except TypeError:  # a subclass with another signature
+        from .errors import StructureError
+
+        out = StructureError(new)
+    return out
+
+
+def _command_form(text: str, command: str, flags: dict[str, str]) -> str:
+    """A resource message about a generator call, ``regular_prism(p=100000000) ...; lower
+    p, ...``, said as the command that made it, ``design prism --p 100000000 ...; lower
+    --p, ...``, when every argument it names is one of the command's options (``flags``)."""
+    import re
+
+    call = re.match(r"^[a-z_]\w*\(([^()]*)\)", text)
+    if call is None:
+        return text
+    pairs = [kv.split("=", 1) for kv in call.group(1).split(", ") if kv]
+    if not all(len(kv) == 2 and kv[0] in flags for kv in pairs):
+        return text
+    return " ".join([command, *(f"{flags[k]} {v}" for k, v in pairs)]) + text[call.end():]
+
+
+def _lower_flags(text: str, flags: dict[str, str]) -> str:
+    """``...; lower q or p, or raise ...`` of a resource message with the options' flags."""
+    import re
+
+    return re.sub(r"; lower ([\w ]+?), or raise",
+                  lambda m: "; lower " + " or ".join(flags.get(w, w)
+                                                     for w in m.group(1).split(" or "))
+                  + ", or raise", text)
+
+
+def _material_message(text: str) -> str:
+    """A message of :func:`~tenseg.materials.material_named` that names ``--material``."""
+    if text.startswith("material "):
+        return "--material " + text[len("material "):]
+    return "--material: " + text
+
+
+def _michell_needs(given: dict[str, Any]) -> None:
+    """The options ``design michell`` needs on the command line, named by their flags.
+
+    (The Python function also takes ``rq`` and ``r0`` for the ratio, which the
+    command does not offer.)
+    """
+    from .errors import StructureError
+
+    if "rho" not in given:
+        raise StructureError("design michell needs --rho, the radius ratio r_q / r_0 in (0, 1)")
+    if "q" not in given and "joint_mass" not in given:
+        raise StructureError("design michell needs --q (the order, >= 1) or --joint-mass "
+                             "(the joint mass ratio mu > 0, to choose the optimal q)")
 
 
 def parse_number(flag: str, kind: type, value: Any) -> Any:

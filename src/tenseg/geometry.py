@@ -38,8 +38,8 @@ import numpy as np
 from .results import Result
 from .structure import Structure, as_structure
 
-__all__ = ["BAR_CLEARANCE_RTOL", "COINCIDENT_RTOL", "GeometryWarning", "geometry_warnings",
-           "isolated_nodes", "segment_distances"]
+__all__ = ["BAR_CLEARANCE_RTOL", "COINCIDENT_RTOL", "MAX_BAR_PAIRS", "GeometryWarning",
+           "geometry_warnings", "isolated_nodes", "segment_distances"]
 
 #: Nodes closer than this times the structure size count as coincident.  Far above the
 #: rounding of coordinates (1e-16 relative), far below any member of a real design.
@@ -59,8 +59,9 @@ class GeometryWarning(Result):
     Attributes
     ----------
     kind : str
-        ``"coincident nodes"``, ``"isolated nodes"``, ``"disconnected parts"`` or
-        ``"intersecting bars"``.
+        ``"coincident nodes"``, ``"isolated nodes"``, ``"disconnected parts"``,
+        ``"intersecting bars"`` or ``"crossings not checked"`` (more than
+        :data:`MAX_BAR_PAIRS` pairs of bars within reach of each other).
     message : str
         One sentence naming the nodes or members and the fix.
     nodes : tuple of int
@@ -168,6 +169,27 @@ def _close_pairs(points: np.ndarray, radius: float) -> np.ndarray:
     pairs = cKDTree(points.T).query_pairs(radius, output_type="ndarray")
     order = np.lexsort((pairs[:, 1], pairs[:, 0])) if pairs.size else np.zeros(0, np.intp)
     return np.asarray(pairs[order], dtype=np.intp).reshape(-1, 2)
+
+
+#: The most candidate pairs of bars checked for crossings (each pair costs some 200 bytes
+#: while checked): beyond, the check is skipped with a warning saying so.
+MAX_BAR_PAIRS = 2_000_000
+
+
+def _count_close_pairs(points: np.ndarray, radius: float) -> int:
+    """The number of pairs ``i < j`` within ``radius``, without forming them.
+
+    A dual-tree count (:meth:`scipy.spatial.cKDTree.count_neighbors`) takes
+    whole boxes within reach at once: 10^5 points at one place (5e9 pairs)
+    take a millisecond.
+    """
+    k = points.shape[1]
+    if k <= _DENSE_PAIRS_MAX:
+        return k * (k - 1) // 2  # at most 32,640: formed directly
+    from scipy.spatial import cKDTree
+
+    tree = cKDTree(points.T)
+    return (int(tree.count_neighbors(tree, radius)) - k) // 2
 
 
 # Each node is linked to at most this many of its nearest neighbours within the radius when
@@ -293,7 +315,16 @@ def _intersecting_bars(structure: Structure, size: float) -> list[GeometryWarnin
     clearance = BAR_CLEARANCE_RTOL * size
     # two bars can come within the clearance only if their midpoints are within the sum
     # of their half lengths plus it: the tree finds those candidates without forming all pairs
-    pairs = _close_pairs(mid, 2 * float(half.max()) + clearance)
+    reach = 2 * float(half.max()) + clearance
+    candidates = _count_close_pairs(mid, reach)
+    if candidates > MAX_BAR_PAIRS:
+        # all the pairs would not fit (10^5 bars about one point: 5e9 pairs, 17 GB)
+        return [GeometryWarning(
+            "crossings not checked",
+            f"{candidates:,} pairs of bars lie within reach of each other, more than the "
+            f"{MAX_BAR_PAIRS:,} tenseg checks for crossings; the check was skipped (many bars "
+            "about one place: see the coincident-node warning, or check the geometry)")]
+    pairs = _close_pairs(mid, reach)
     if pairs.size == 0:
         return []
     i, j = pairs[:, 0], pairs[:, 1]

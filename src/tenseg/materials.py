@@ -168,7 +168,7 @@ def _pair(bars: object, strings: object) -> tuple[Material, Material]:
 def _positive(name: str, value: object, what: str) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float) \
             or not math.isfinite(value) or value <= 0:
-        raise StructureError(f"{name} = {value!r}: it must be positive and finite ({what})")
+        raise StructureError(f"{name} = {value!r}: it must be a positive finite number ({what})")
     return float(value)
 
 

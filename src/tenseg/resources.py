@@ -56,6 +56,7 @@ __all__ = [
     "format_bytes",
     "lp_member_limit",
     "memory_limit",
+    "normal_matrix_bytes",
     "parse_size",
     "pipeline_cost",
     "spending",
@@ -135,7 +136,7 @@ def check_memory(estimate: float, what: str, fix: str) -> None:
     Raises
     ------
     ResourceLimitError
-        ``{what} needs about {estimate} of memory, more than the limit of
+        ``{what} would take about {estimate} of memory, more than the limit of
         {limit}; {fix}, or raise the limit with TENSEG_MAX_MEMORY=...``.
     """
     limit = memory_limit()
@@ -144,7 +145,7 @@ def check_memory(estimate: float, what: str, fix: str) -> None:
                  f"about {estimate:.3g} bytes" if math.isfinite(estimate) else
                  "more than 1e308 bytes")
         raise ResourceLimitError(
-            f"{what} needs {shown} of memory (estimated), more than the limit of "
+            f"{what} would take {shown} of memory (estimated), more than the limit of "
             f"{format_bytes(limit)}; {fix}, or raise the limit with "
             f"{MEMORY_ENV}={_suggest(estimate)}", estimate=estimate, limit=limit)
 
@@ -225,3 +226,23 @@ def pipeline_cost(arguments: Mapping[str, Any]) -> tuple[float, str]:
         except (TypeError, ValueError, ArithmeticError):
             return 0.0, ""
     return float(cost), doing
+
+
+#: The sparse LU of a normal matrix B^T B takes this many times the bytes of B^T B itself
+#: (12 bytes a nonzero): the fill of the symmetric minimum-degree ordering on tenseg's
+#: structures, measured from 2 (towers) to 6 (the plate's hexagonal grid).
+NORMAL_FILL = 6.0
+
+
+def normal_matrix_bytes(op: Any) -> float:
+    r"""An upper estimate of the memory of forming and factorising ``op^T op`` (op sparse).
+
+    The nonzeros of :math:`B^T B` are at most :math:`\sum_r (\text{nnz of row } r)^2`
+    (each row contributes the products of its entries), which the row
+    counts give without forming anything: a node joined to 10^4 bars makes
+    a dense 3 10^4 block, refused before the product is formed.
+    """
+    import numpy as np
+
+    rows = np.diff(op.tocsr().indptr).astype(float)
+    return 12.0 * float(np.dot(rows, rows)) * (1.0 + NORMAL_FILL)

@@ -91,7 +91,7 @@ def test_design_bad_input():
         prism_column_design(n=0)
     with pytest.raises(StructureError, match="p must be an integer >= 3"):
         prism_column_design(p=2)
-    with pytest.raises(StructureError, match="aspect must be positive"):
+    with pytest.raises(StructureError, match="aspect must be a positive finite number"):
         prism_column_design(aspect=0.0)
     with pytest.raises(StructureError, match="eps must be positive"):
         prism_column_design(eps=-1.0)
@@ -101,5 +101,5 @@ def test_design_bad_input():
         column_mass_ratio(np.array([1, 0]), 10.0, 0.0)
     with pytest.raises(StructureError, match="n must be integers >= 1"):
         column_mass_ratio(np.array([1.5]), 10.0, 0.0)
-    with pytest.raises(StructureError, match="aspect must be positive"):
+    with pytest.raises(StructureError, match="aspect must be a positive finite number"):
         column_optimal_mass_ratio(0.0, 0.0)

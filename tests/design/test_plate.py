@@ -93,7 +93,7 @@ def test_design_results():
 def test_design_bad_input():
     with pytest.raises(StructureError, match="rings must be an integer >= 2"):
         plate_design(rings=1)
-    with pytest.raises(StructureError, match="area_ratio must be positive"):
+    with pytest.raises(StructureError, match="area_ratio must be a positive finite number"):
         plate_design(area_ratio=0.0)
     with pytest.raises(StructureError, match="eps must be positive"):
         plate_design(eps=0.0)

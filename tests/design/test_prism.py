@@ -126,7 +126,7 @@ def test_design_bad_input():
         prism_design(alpha_deg=61.0)
     with pytest.raises(StructureError, match="eps must be positive"):
         prism_design(eps=0.0)
-    with pytest.raises(StructureError, match="aspect must be positive"):
+    with pytest.raises(StructureError, match="aspect must be a positive finite number"):
         prism_design(aspect=-1.0)
     with pytest.raises(StructureError, match="length must be positive"):
         prism_design(length=0.0)
@@ -137,7 +137,7 @@ def test_design_bad_input():
         prism_loaded_force_densities(3, np.pi / 6)
     with pytest.raises(StructureError, match=r"alpha\[1\] = .* is outside"):
         check_loaded_twist(3, [0.7, 2.0])
-    with pytest.raises(StructureError, match=r"aspect\[0\] = -1.0 is outside"):
+    with pytest.raises(StructureError, match=r"aspect\[0\] must be a positive finite .*got -1"):
         prism_mass_ratio(3, [-1.0, 1.0], 0.1)
     with pytest.raises(StructureError, match="eps must be a finite number with 0 <= eps"):
         prism_mass_ratio(3, 1.0, -0.1)

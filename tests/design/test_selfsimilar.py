@@ -160,9 +160,9 @@ def test_box_design():
 
 
 def test_box_design_bad_input():
-    with pytest.raises(StructureError, match="aspect must be positive"):
+    with pytest.raises(StructureError, match="aspect must be a positive finite number"):
         box_design(aspect=0.0)
-    with pytest.raises(StructureError, match="aspect must be positive"):
+    with pytest.raises(StructureError, match="aspect must be a positive finite number"):
         box_design(aspect=float("inf"))
     with pytest.raises(StructureError, match="n must be an integer >= 1"):
         box_design(n=0)

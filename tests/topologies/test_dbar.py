@@ -145,8 +145,8 @@ def test_registry_builds_dbar() -> None:
     (dict(alpha=-0.1), "between 0 and 90 deg"),
     (dict(alpha=1.6), "between 0 and 90 deg"),
     (dict(n=3, alpha=[0.1, 0.2]), "3 angles"),
-    (dict(length=-1.0), "length must be positive"),
-    (dict(f=0.0), "f must be positive"),
+    (dict(length=-1.0), "length must be a positive finite number"),
+    (dict(f=0.0), "f must be a positive finite number"),
     (dict(case="prestress"), "case must be"),
     (dict(n=9, N=6), "choose a smaller order"),
 ])

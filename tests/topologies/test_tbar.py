@@ -212,8 +212,8 @@ def test_registry_builds_tbar() -> None:
     (dict(alpha=math.pi / 2), "between 0 and 90 deg"),
     (dict(n=2, alpha=[0.1, 0.2, 0.3]), "2 angles"),
     (dict(n=2, alpha=[0.1, 2.0]), r"alpha\[1\] \(level 2\)"),
-    (dict(length=0.0), "length must be positive"),
-    (dict(f=-1.0), "f must be positive"),
+    (dict(length=0.0), "length must be a positive finite number"),
+    (dict(f=-1.0), "f must be a positive finite number"),
     (dict(case="both"), "case must be 'loaded' or 'unloaded'"),
     (dict(tip_strings=True), "tip_strings needs N >= 3"),
 ])

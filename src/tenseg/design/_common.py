@@ -10,26 +10,38 @@ r"""Design plumbing shared by the family modules (private).
 * the yield cap of a complexity curve: the largest order whose bars still
   buckle before they yield (T-Bar (3.26), D-Bar (3.44));
 * :func:`design_curve`, the complexity curve of a design and the order it uses;
-* :func:`as_output`, a float for a 0-d result and the array otherwise.
+* :func:`as_output`, a float for a 0-d result and the array otherwise;
+* the bounds checked before computing: :func:`check_magnitude` (a ratio
+  within 1e-50..1e50, tenseg's range, so that its powers stay finite),
+  :func:`check_curve_points` (the memory of a complexity curve) and
+  :func:`building` (a structure whose members are too short beside the others
+  to build, named by the option that made it so).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
 
+from ..errors import StructureError
 from ..materials import Material, load_for_epsilon
-from ..validation import check_positive, check_real
+from ..validation import MAX_MAGNITUDE, MIN_MAGNITUDE, check_positive, check_real
 from ._checks import check_epsilon
 from .complexity import ComplexityCurve
 from .result import MemberGroup
 from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
 
-__all__ = ["as_output", "bar_group", "design_curve", "design_load", "member_group",
-           "reference_mass", "string_group", "yield_cap"]
+__all__ = ["CURVE_BYTES_PER_POINT", "as_output", "bar_group", "building", "check_curve_points",
+           "check_magnitude", "design_curve", "design_load", "member_group", "reference_mass",
+           "string_group", "yield_cap"]
+
+#: Peak memory of a complexity curve per order evaluated (bytes): the order array and the
+#: few float arrays of the mass-ratio formulas (:func:`check_curve_points`).
+CURVE_BYTES_PER_POINT = 160.0
 
 
 def as_output(x: Any) -> Any:
@@ -127,3 +139,72 @@ def design_curve(curve_to: Callable[[int | None], ComplexityCurve], n: int | Non
     if n is not None and n > int(curve.n[-1]):
         curve = curve_to(n)
     return curve, (curve.optimal_n if n is None else n)
+
+
+def check_magnitude(name: str, value: Any, hint: str) -> Any:
+    """A positive ratio (a number or an array) within 1e-50..1e50, else a StructureError.
+
+    The range of :func:`tenseg.materials.check_constant`
+    (:data:`~tenseg.validation.MIN_MAGNITUDE` ..
+    :data:`~tenseg.validation.MAX_MAGNITUDE`): the powers the design formulas
+    take of it (``aspect**2.5``) stay finite floats, so nothing overflows.
+    The message names the first value outside, ``"aspect must lie within
+    1e-50..1e+50 (<hint>); got 1e+308"``.
+    """
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be a positive finite number ({hint}); got {value!r}"
+                             ) from None
+    flat = arr.ravel()
+    bad = np.flatnonzero(~(np.isfinite(flat) & (flat > 0)))
+    where = "" if arr.ndim == 0 else "[{}]"
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(f"{name}{where.format(k)} must be a positive finite number "
+                             f"({hint}); got {float(flat[k]):g}")
+    bad = np.flatnonzero((flat < MIN_MAGNITUDE) | (flat > MAX_MAGNITUDE))
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(f"{name}{where.format(k)} must lie within {MIN_MAGNITUDE:g}.."
+                             f"{MAX_MAGNITUDE:g} ({hint}); got {float(flat[k]):g}")
+    return as_output(arr)
+
+
+def check_curve_points(points: int, curve: str, fix: str) -> None:
+    """Refuse a complexity curve of ``points`` orders whose memory exceeds the limit.
+
+    :func:`tenseg.resources.check_memory` at :data:`CURVE_BYTES_PER_POINT` per
+    order, before the curve is evaluated; ``curve`` names it (``"the box
+    column's mass-ratio curve"``) and ``fix`` the parameters that shorten it.
+    """
+    from ..resources import check_memory
+
+    shown = f"{points:,}" if points < 10**9 else f"{float(points):.3g}"
+    check_memory(CURVE_BYTES_PER_POINT * float(points), f"{curve} over n = 1..{shown}", fix)
+
+
+@contextmanager
+def building(name: str, value: float, what: str) -> Iterator[None]:
+    """Build and solve a design's structure; a failure at an extreme ratio names the option.
+
+    A structure's members are zero when shorter than 1e-12 of its size
+    (:class:`~tenseg.structure.Structure`), and its equilibrium loses the
+    short direction in rounding: a ratio such as ``aspect`` far from 1 (here
+    outside 1e-3..1e3) does both.  Such a failure is raised again naming the
+    option and its value, ``"aspect = 1e+12 is too far from 1 to design the
+    3-bar prism in floating point (...); give aspect nearer 1"``; nearer 1 it
+    passes unchanged.  Forces beyond 1e50 N (the sizing's bound) are blamed
+    on it too.
+    """
+    from ..errors import SolverError, StaticsError
+
+    try:
+        yield
+    except (StructureError, StaticsError, SolverError) as exc:
+        if 1e-3 <= value <= 1e3:
+            raise
+        raise type(exc)(f"{name} = {value:g} is too far from 1 to design the {what} in "
+                        "floating point (its members come out shorter than 1e-12 of its size, "
+                        "or their forces beyond 1e50 N, or its equilibrium loses the short "
+                        f"direction); give {name} nearer 1") from exc

@@ -20,7 +20,15 @@ from ..materials import STEEL, Material
 from ..validation import check_int, check_positive
 from ._checks import check_counts, check_material, check_real_values
 from ._common import as_output as _out
-from ._common import design_curve, design_load, member_group, reference_mass
+from ._common import (
+    building,
+    check_curve_points,
+    check_magnitude,
+    design_curve,
+    design_load,
+    member_group,
+    reference_mass,
+)
 from .prism import (
     PrismMassRatio,
     check_aspect,
@@ -122,9 +130,10 @@ _UNITS = "the number of units of a column"
 
 
 def _column_inputs(p: Any, aspect: Any) -> tuple[int, float]:
-    """Bars per unit p >= 3 and the aspect ratio l0/w > 0 of a column (scalars)."""
+    """Bars per unit p >= 3 and the aspect ratio l0/w of a column within 1e-50..1e50."""
     return (check_design_bar_count(p),
-            check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the column, > 0"))
+            float(check_magnitude("aspect", aspect,
+                                  "the aspect ratio l0/w = z^2 of the column")))
 
 
 def column_mass_ratio(n: Any, aspect: Any, eps: Any, *, p: int = 3,
@@ -172,7 +181,7 @@ def column_mass_ratio(n: Any, aspect: Any, eps: Any, *, p: int = 3,
     z4 = np.asarray(check_aspect(aspect)) ** 2
     e = np.asarray(check_eps(eps))
     s = np.sin(np.pi / p)
-    bars = np.sqrt(p) / (nn * z4**1.25) * ((nn**2 * (1 + s) + 2 * z4) / 2) ** 1.25
+    bars = np.sqrt(float(p)) / (nn * z4**1.25) * ((nn**2 * (1 + s) + 2 * z4) / 2) ** 1.25
     strings = e * (1 + nn**2 * (1 + s) / (2 * z4))
     return PrismMassRatio(_out(bars), _out(strings), _out(bars + strings))
 
@@ -207,7 +216,7 @@ def column_optimal_mass_ratio(aspect: Any, eps: Any, *, p: int = 3) -> Any:
     p = check_design_bar_count(p)
     a = np.asarray(check_aspect(aspect))
     e = np.asarray(check_eps(eps))
-    c = 5 * 15**0.25 / 6 * np.sqrt(p * (1 + np.sin(np.pi / p)))
+    c = 5 * 15**0.25 / 6 * np.sqrt(float(p) * (1 + np.sin(np.pi / p)))
     return _out(c / a + 10 / 6 * e)
 
 
@@ -243,6 +252,8 @@ def column_mass_ratios(aspect: float, eps: float, *, p: int = 3, n_max: int | No
     if n_max is None:
         n_max = max(20, 2 * int(np.ceil(column_bar_optimum(z2, p))))
     n_max = check_int("n_max", n_max, 1, "the largest number of units searched")
+    check_curve_points(n_max, f"the prism column's mass-ratio curve (aspect = {z2:g})",
+                       "give a smaller aspect, n or n_max")
     return optimal_complexity(lambda n: column_mass_ratio(n, z2, e, p=p).total, n_max=n_max,
                               formula="(3.52)-(3.53)")
 
@@ -329,7 +340,8 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
                                    2 * ring_t, mat))
     structure = None
     if build and n_used * p * 2 + (n_used + 1) * p <= COLUMN_BUILD_LIMIT:
-        s, cases = _column_cases(n_used, p, l0, w, f)
+        with building("aspect", z2, f"{n_used}-unit prism column"):
+            s, cases = _column_cases(n_used, p, l0, w, f)
         structure = size_members(s, mat, cases=cases).apply(s)
     n_star = column_optimal_units(l0, w, p)
     mu = column_mass_ratio(n_used, z2, e, p=p).total

@@ -15,7 +15,15 @@ from ..materials import STEEL, Material
 from ..validation import check_choice, check_int, check_positive, check_real
 from ._checks import check_counts, check_material, check_real_values
 from ._common import as_output as _out
-from ._common import design_curve, design_load, member_group, reference_mass
+from ._common import (
+    building,
+    check_curve_points,
+    check_magnitude,
+    design_curve,
+    design_load,
+    member_group,
+    reference_mass,
+)
 from .prism import (
     PrismMassRatio,
     check_eps,
@@ -133,9 +141,9 @@ def check_area_ratio(area_ratio: Any) -> Any:
 
 
 def _area_ratio(area_ratio: Any) -> float:
-    """One area ratio A/l0^2 = z^4 > 0 (a design's; :func:`check_area_ratio` takes arrays)."""
-    return check_real("area_ratio", area_ratio, low=0.0, low_open=True,
-                      hint="the plate area over its thickness squared, A/l0^2 = z^4 > 0")
+    """One area ratio A/l0^2 = z^4 within 1e-50..1e50 (a design's; arrays: check_area_ratio)."""
+    return float(check_magnitude("area_ratio", area_ratio,
+                                 "the plate area over its thickness squared, A/l0^2 = z^4"))
 
 
 def plate_area_factor(rings: Any) -> Any:
@@ -270,7 +278,7 @@ def plate_unit_radius(rings: int, area_ratio: float, length: float = 1.0) -> flo
 
 def _check_design_rings(rings: Any, name: str = "rings") -> int:
     return check_int(name, rings, 2, "rings of a hexagonal plate; (3.65) defines xi for n_r > 1, "
-                     "a single prism is prism_design")
+                     "a single prism is the design family prism")
 
 
 def plate_mass_ratios(area_ratio: float, eps: float, *, rings_max: int | None = None) -> Any:
@@ -304,6 +312,8 @@ def plate_mass_ratios(area_ratio: float, eps: float, *, rings_max: int | None = 
         n_c = 3 * (2 + np.sqrt(3.0)) * z4 / (2 * np.pi * PLATE_AREA_FACTOR_LIMIT)
         rings_max = max(12, 2 * int(np.ceil(np.sqrt(n_c / 3))) + 2)
     rings_max = _check_design_rings(rings_max, "rings_max")
+    check_curve_points(rings_max, f"the plate's mass-ratio curve (area_ratio = {z4:g})",
+                       "give a smaller area_ratio or rings")
     return optimal_complexity(lambda nr: hexagonal_plate_mass_ratio(nr, z4, e).total,
                               n_min=2, n_max=rings_max, formula="(3.62)-(3.65)")
 
@@ -394,7 +404,8 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
     )
     structure = None
     if build and nr <= PLATE_BUILD_LIMIT:
-        s, cases = _plate_cases(nr, topology, r, l0, f)
+        with building("area_ratio", z4, f"{nr}-ring plate"):
+            s, cases = _plate_cases(nr, topology, r, l0, f)
         structure = size_members(s, mat, cases=cases).apply(s)
     xi = float(plate_area_factor(nr))
     mu = hexagonal_plate_mass_ratio(nr, z4, e).total

@@ -30,7 +30,7 @@ from ..materials import STEEL, Material
 from ..validation import check_int, check_positive, check_real
 from ._checks import check_material, check_real_values
 from ._common import as_output as _out
-from ._common import design_load, member_group, reference_mass
+from ._common import building, check_magnitude, design_load, member_group, reference_mass
 from .verification import DesignCheck, register_check
 
 if TYPE_CHECKING:
@@ -252,9 +252,12 @@ def check_design_bar_count(p: Any) -> int:
 
 
 def check_aspect(aspect: Any) -> Any:
-    r"""The aspect ratio :math:`\ell_0/w = z^2 > 0` (a number or an array)."""
-    return check_real_values("aspect", aspect, low=0.0, low_open=True,
-                             hint="the aspect ratio l0/w = z^2 of the design, > 0")
+    r"""The aspect ratio :math:`\ell_0/w = z^2` within 1e-50..1e50 (a number or an array).
+
+    The formulas take :math:`z^{10} = (\ell_0/w)^5`: tenseg's range keeps it a
+    finite float (:func:`~tenseg.design._common.check_magnitude`).
+    """
+    return check_magnitude("aspect", aspect, "the aspect ratio l0/w = z^2 of the design")
 
 
 def check_eps(eps: Any) -> Any:
@@ -552,7 +555,7 @@ def prism_mass_ratio(p: int, aspect: Any, eps: Any, *, alpha: Any = None,
     e = np.asarray(check_eps(eps))
     s = np.sin(np.pi / p)
     if alpha is None:
-        bars = np.sqrt(p) * ((1 + 2 * z4 + s) / 2) ** 1.25
+        bars = np.sqrt(float(p)) * ((1 + 2 * z4 + s) / 2) ** 1.25
         if not printed:
             bars = bars / z4**1.25
         strings = e * (1 + (1 + s) / (2 * z4))
@@ -562,7 +565,7 @@ def prism_mass_ratio(p: int, aspect: Any, eps: Any, *, alpha: Any = None,
                                  "leave alpha unset")
         a = np.asarray(check_loaded_twist(p, alpha))
         fd = prism_loaded_force_densities(p, a, 1.0)
-        kappa = np.asarray(fd.lambda_b) * p  # f = h = 1
+        kappa = np.asarray(fd.lambda_b) * float(p)  # f = h = 1
         gv = np.asarray(fd.gamma_v) / np.asarray(fd.lambda_b)
         gr = np.asarray(fd.gamma_b) / np.asarray(fd.lambda_b)
         phi = 2 * np.pi / p
@@ -588,7 +591,7 @@ def _design_inputs(p: Any, alpha_deg: Any, aspect: Any, eps: Any, length: Any, m
     mat = check_material("material", material)
     p = check_design_bar_count(p)
     alpha = _prism_twist_deg(p, alpha_deg)
-    z2 = check_positive("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism, > 0")
+    z2 = float(check_magnitude("aspect", aspect, "the aspect ratio l0/w = z^2 of the prism"))
     return (mat, p, alpha, z2, *design_load(eps, length, mat))
 
 
@@ -697,7 +700,8 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
     )
     structure = None
     if build:
-        s, cases = _prism_cases(p, alpha, r, l0, f)
+        with building("aspect", z2, f"{p}-bar prism"):
+            s, cases = _prism_cases(p, alpha, r, l0, f)
         structure = size_members(s, mat, cases=cases).apply(s)
     twist = prism_twist(p) if alpha is None else alpha
     params = {"p": p, "alpha_deg": float(np.degrees(twist)), "eps": e, "aspect": z2,

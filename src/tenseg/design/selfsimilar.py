@@ -20,7 +20,16 @@ from ..errors import StructureError
 from ..materials import STEEL, Material
 from ..validation import check_choice, check_int
 from ._checks import check_angle, check_counts, check_epsilon, check_materials, check_positive
-from ._common import bar_group, design_curve, design_load, reference_mass, string_group
+from ._common import (
+    bar_group,
+    building,
+    check_curve_points,
+    check_magnitude,
+    design_curve,
+    design_load,
+    reference_mass,
+    string_group,
+)
 from .complexity import ComplexityCurve, optimal_complexity
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
@@ -197,8 +206,9 @@ _UNITS = "units of the column"
 
 def _aspect(aspect: Any) -> float:
     # any l0/w > 0: a column of n units reaches its boundary at every n (tan alpha_n = n w/l0);
-    # the constant-width T-Bar column needs l0/w >= 1 instead (tbar._aspect)
-    return check_positive("aspect", aspect, "the column's aspect ratio l0 / w")
+    # the constant-width T-Bar column needs l0/w >= 1 instead (tbar._aspect); within
+    # 1e-50..1e50 so that (n w/l0)^2.5 stays finite
+    return float(check_magnitude("aspect", aspect, "the column's aspect ratio l0 / w"))
 
 
 def _unit(unit: Any) -> str:
@@ -394,6 +404,8 @@ def uss_complexity(aspect: float, eps: float = 0.0, *, unit: str = "box",
         n_max = max(8, math.ceil(2 * star) + 2)
     n_max = check_int("n_max", n_max, 1, "the largest number of units searched")
     eps = check_epsilon(eps)
+    check_curve_points(n_max, f"the {unit} column's mass-ratio curve (aspect = {aspect:g})",
+                       "give a smaller aspect or n")
     return optimal_complexity(lambda k: uss_mass_ratio(k, aspect, eps, unit=unit), n_max=n_max,
                               formula="(3.48)" if unit == "box" else "Sec. 3.4.2")
 
@@ -552,8 +564,9 @@ def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: flo
                                  n)
     width = length / aspect
     mu = float(uss_mass_ratio(n_used, aspect, eps, unit=unit))
-    groups = uss_member_groups(n_used, aspect, f, length, unit=unit, material=mat,
-                               strings=smat)
+    with building("aspect", aspect, f"{unit} column"):
+        groups = uss_member_groups(n_used, aspect, f, length, unit=unit, material=mat,
+                                   strings=smat)
     star = uss_stationary_units(aspect, unit=unit)
     bars_only = uss_complexity(aspect, 0.0, unit=unit).optimal_n
     ref = "two bars l0 carrying f each" if unit == "box" else "one bar l0 carrying f"
@@ -565,8 +578,9 @@ def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: flo
              f"n = {curve.optimal_n}"]
     structure = None
     if build:
-        s = _uss_build(n_used, unit, length, width, f)
-        cases = _uss_cases(s, unit, f, width, math.atan(n_used / aspect))
+        with building("aspect", aspect, f"{unit} column"):
+            s = _uss_build(n_used, unit, length, width, f)
+            cases = _uss_cases(s, unit, f, width, math.atan(n_used / aspect))
         sizing = size_members(s, mat, strings=smat, cases=cases, bars="buckling")
         if np.any(sizing.radius == 0):
             rmin = float(sizing.radius[sizing.radius > 0].min())

@@ -31,13 +31,14 @@ check.
 from __future__ import annotations
 
 import math
+from contextlib import nullcontext
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from ..errors import StructureError
 from ..materials import STEEL, Material
-from ..validation import check_int, check_real
+from ..validation import MAX_MAGNITUDE, check_int, check_real
 from ._checks import (
     DEG,
     check_angle,
@@ -53,6 +54,7 @@ from ._checks import (
 )
 from ._common import (
     as_output,
+    building,
     design_curve,
     design_load,
     member_group,
@@ -656,7 +658,8 @@ def tbar_two_load_bar_mass_ratio(alpha: Any, zeta: Any, *, with_prestress: bool 
 def _aspect(aspect: Any) -> float:
     # l0/w >= 1, not only > 0 as for the unit-self-similar columns (selfsimilar._aspect):
     # the constant-width rule (3.22) starts from tan(alpha_1) = w/l0 <= 1
-    return check_real("aspect", aspect, low=1.0,
+    # and at most 1e50 (tenseg's range): the curve takes powers of sqrt(l0/w)
+    return check_real("aspect", aspect, low=1.0, high=MAX_MAGNITUDE,
                       hint="aspect = l0/w of the constant-width column; (3.22) needs w <= l0")
 
 
@@ -1256,8 +1259,10 @@ def tbar_design(*, n: int | None = None, alpha_deg: float | None = None,
         from ..topologies import tbar
         from .sizing import size_members
 
-        s = tbar(n_used, alphas, N=N, length=length, f=f)
-        cases = list(_case_forces(n_used, alphas, N, f))
+        with (building("aspect", aspect, f"order-{n_used} T-Bar column") if aspect is not None
+              else nullcontext()):
+            s = tbar(n_used, alphas, N=N, length=length, f=f)
+            cases = list(_case_forces(n_used, alphas, N, f))
         structure = size_members(s, mat, strings=smat, cases=cases, bars="buckling").apply(s)
     elif build:
         notes.append(f"structure not built: {members} members exceed {MAX_BUILD_MEMBERS}")

@@ -31,6 +31,7 @@ import scipy.sparse.linalg as spla
 
 from .._progress import stage
 from ..errors import StaticsError, StructureError
+from ..resources import check_memory, normal_matrix_bytes
 from ..results import Result
 from ..structure import Structure, as_structure
 from ..validation import check_rtol
@@ -152,6 +153,9 @@ def _solve(A: Any, b: np.ndarray, structure: Structure, unknown: np.ndarray
         return x, float(s[0] / s[-1])
     # Normal equations with a sparse LU: its pivots reveal a lost rank (squared condition)
     A = sp.csc_matrix(A)               # a column slice of the csc equilibrium matrix already
+    check_memory(normal_matrix_bytes(A), f"the sparse solve for the forces of {cols:,} members "
+                 "(dense where many members meet at a node)",
+                 "give a structure with fewer members at each node")
     At = A.T.tocsr()
     N = (At @ A).tocsc()
     try:

@@ -73,6 +73,7 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from .._threads import blas_threads, sparse_blas_threads
 from ..errors import SolverError, StructureError
+from ..resources import check_memory, normal_matrix_bytes
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure, derived
 from ..validation import check_rtol
@@ -298,14 +299,17 @@ def _dense(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:
                 left=U[:, rank:], lo=lo, hi=hi)
 
 
-def _null_block(op: sp.csr_matrix, tol: float, smax: float,
-                rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, float, int]:
+def _null_block(op: sp.csr_matrix, tol: float, smax: float, rng: np.random.Generator,
+                kind: str = "null vectors") -> tuple[np.ndarray, np.ndarray, float, int]:
     """Null space of ``op`` (p x q sparse) by block inverse iteration on op^T op + delta I.
 
     Returns the orthonormal null basis (q x nullity), the ascending Ritz
     values, delta and the final block size.
     """
     q = op.shape[1]
+    check_memory(normal_matrix_bytes(op), f"the sparse factorisation for the {kind} of this "
+                 f"structure ({op.shape[0]:,} x {q:,}, dense where many members meet at a node)",
+                 "analyse a structure with fewer members at each node")
     G = (op.T @ op).tocsc()
     delta = _SHIFT * smax**2
     G = (G + delta * sp.identity(q, format="csc")).tocsc()
@@ -322,6 +326,13 @@ def _null_block(op: sp.csr_matrix, tol: float, smax: float,
     estimate = int(np.count_nonzero(pivots < 1e3 * delta))
     block = min(q, estimate + max(_OVERSAMPLE, estimate // 20))
     while True:
+        # the basis is dense, q x nullity: refuse one that cannot fit before forming it
+        # (10^4 free bars have 5 10^4 mechanisms: 24 GB)
+        check_memory(8.0 * block * (2 * q + op.shape[0] + block),
+                     f"the {estimate:,} {kind} of this structure (a dense {q:,} x {block:,} "
+                     "basis)",
+                     "analyse a structure with fewer free members or nodes (or a more "
+                     "constrained one)")
         X = rng.standard_normal((q, block))
         for _ in range(2):
             X = np.linalg.qr(lu.solve(X))[0]
@@ -441,8 +452,8 @@ def _sparse(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, A
         return dict(sv=np.zeros(cols), tol=tol, smax=0.0, rank=0, null=np.eye(cols),
                     left=np.eye(rows), lo=0.0, hi=math.nan, delta=0.0)
     rng = np.random.default_rng(_SEED)
-    null, ritz, delta, _ = _null_block(Abar, tol, smax, rng)
-    left, ritz_left, _, _ = _null_block(Abar.T.tocsr(), tol, smax, rng)
+    null, ritz, delta, _ = _null_block(Abar, tol, smax, rng, "self-stress states")
+    left, ritz_left, _, _ = _null_block(Abar.T.tocsr(), tol, smax, rng, "mechanisms")
     rank_a, rank_b = cols - null.shape[1], rows - left.shape[1]
     if rank_a != rank_b:
         raise SolverError(

@@ -30,8 +30,9 @@ from ..design.prism import check_loaded_twist, prism_admissible_twist, prism_loa
 from ..design.prism import prism_force_densities as prism_force_densities
 from ..design.prism import prism_twist as prism_twist
 from ..errors import StructureError
+from ..materials import check_constant
 from ..structure import Structure
-from ..validation import check_choice, check_positive
+from ..validation import check_choice
 from .registry import Param, check_size, register
 
 __all__ = ["PrismForceDensities", "loaded_prism", "prism_force_densities", "prism_twist",
@@ -110,8 +111,13 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
     """
     p = _check_p(p)
     rt = rb if rt is None else rt
-    rb, rt, h = (check_positive(name, v, "a length of the prism, m")
+    rb, rt, h = (check_constant(name, v, "a length of the prism, m")
                  for name, v in (("rb", rb), ("rt", rt), ("h", h)))
+    for name, v in (("rt", rt), ("h", h)):  # lengths 1e50 apart would lose one in rounding
+        if not 1e-12 <= v / rb <= 1e12:
+            raise StructureError(f"{name} = {v:g} m is {v / rb:.3g} times rb = {rb:g} m: the "
+                                 "prism's lengths must lie within a factor 1e12 of each other "
+                                 "(shorter members count as zero)")
     check_choice("handedness", handedness, ("right", "left"))
     if p == 2 and diagonal:
         raise StructureError("a 2-bar prism cannot have diagonal strings: each diagonal would "
@@ -190,7 +196,7 @@ def loaded_prism(p: int = 3, alpha: float | None = None, *, load: float = 1.0, r
     if alpha is None:
         alpha = 0.5 * (prism_twist(p) + np.pi - 2 * np.pi / p)
     alpha = float(check_loaded_twist(p, alpha))
-    load = check_positive("load", load, "the crushing load f, N")
+    load = check_constant("load", load, "the crushing load f, N")
     fd = prism_loaded_force_densities(p, alpha, load, height=h)
     base = regular_prism(p, rb=r, h=h, alpha=prism_twist(p))
     # the geometry of regular_prism at another twist: turn the top ring
