@@ -308,3 +308,31 @@ def test_the_message_of_a_nan_energy(good, tmp_path):
     bad = _replace(good, tmp_path, "energy", _npy(e))
     assert _refused(bad) == (f"{bad}, entry 'energy': value[1, 0] is nan; every value must be "
                              "finite")
+
+
+def test_shapes_that_disagree_are_refused_before_any_data_is_inflated(good, tmp_path,
+                                                                     monkeypatch):
+    # a times entry of 10^8 states (800 MB of zeros, a few MB deflated) beside states of T:
+    # the headers alone refuse it; no member's data is read
+    read = npz._read_member
+
+    def never(zf, info, want, head, path, name):
+        # the format and version tags are read first, alone
+        assert name in ("format", "version"), f"{name} read before the shapes were checked"
+        return read(zf, info, want, head, path, name)
+
+    members = _members(good)
+    members["times.npy"] = _npy_header((10**8,)) + bytes(8 * 10**8)
+    bad = _write(tmp_path / "bomb.npz", members, zipfile.ZIP_DEFLATED)
+    monkeypatch.setattr(npz, "_read_member", never)
+    _refused(bad, match="states has shape (3, 36); expected 2 dimensions with 100000000 saved "
+                        "states first")
+
+
+def test_the_inflated_size_follows_the_memory_limit(good, tmp_path, monkeypatch):
+    monkeypatch.setenv("TENSEG_MAX_MEMORY", "1K")
+    message = _refused(good, match="more than 0.0 MiB (TENSEG_MAX_MEMORY), refused before "
+                                   "reading")
+    assert "MAX_NPZ_BYTES" not in message
+    monkeypatch.setenv("TENSEG_MAX_MEMORY", "4G")
+    assert load_simulation(good).steps == 20

@@ -185,19 +185,21 @@ class SimulationResult(Result):
         return target
 
 
-def _check_shapes(r: dict[str, Any], path: Path) -> None:
-    T = r["times"].shape[0] if r["times"].ndim == 1 else -1
+def _check_shapes(shapes: dict[str, tuple[int, ...]], path: Path) -> None:
+    """The entries' shapes agree (from their headers, before any data is read)."""
+    times = shapes.get("times", ())
+    T = times[0] if len(times) == 1 else -1
     wanted = {"states": 2, "nodes": 3, "rod_points": 3, "rod_vectors": 3, "tensions": 2,
               "slack": 2, "energy": 2, "unit_error": 1}
     if T < 1:
         raise FileFormatError(f"{printable(path)}: times must be a non-empty 1-D array")
     for name, ndim in wanted.items():
-        a = r[name]
-        if a.ndim != ndim or a.shape[0] != T:
-            raise FileFormatError(f"{printable(path)}: {name} has shape {a.shape}; "
+        shape = shapes.get(name, ())
+        if len(shape) != ndim or shape[0] != T:
+            raise FileFormatError(f"{printable(path)}: {name} has shape {shape}; "
                                   f"expected {ndim} dimensions with {T} saved states first")
-    if r["energy"].shape[1] != 4:
-        raise FileFormatError(f"{printable(path)}: energy has {r['energy'].shape[1]} "
+    if shapes["energy"][1] != 4:
+        raise FileFormatError(f"{printable(path)}: energy has {shapes['energy'][1]} "
                               f"columns; expected 4 ({', '.join(ENERGY_COLUMNS)})")
 
 
@@ -218,10 +220,12 @@ def load_simulation(path: str | Path) -> SimulationResult:
     """Read a :class:`SimulationResult` written by :meth:`SimulationResult.save`.
 
     The file is read by :func:`tenseg.io.npz.read_npz`: its inflated size and
-    entry count are bounded (1 GiB, 64 entries: :data:`tenseg.io.npz.MAX_NPZ_BYTES`,
-    :data:`~tenseg.io.npz.MAX_NPZ_ENTRIES`) before anything is inflated, and
+    entry count are bounded (the memory limit, 1 GiB unless ``TENSEG_MAX_MEMORY``
+    says otherwise, and 64 entries: :data:`tenseg.io.npz.MAX_NPZ_BYTES`,
+    :data:`~tenseg.io.npz.MAX_NPZ_ENTRIES`) before anything is inflated;
     every entry's dtype (float64, bool, int64 or text), dimensions and byte
-    size are checked before its data is read, then the floats for finiteness.
+    size, and the agreement of the shapes, are checked before any data is
+    read, then the floats for finiteness.
 
     Raises
     ------
@@ -246,9 +250,8 @@ def load_simulation(path: str | Path) -> SimulationResult:
     if version != _VERSION:
         raise FileFormatError(f"{printable(target)}, entry 'version': simulation file version "
                               f"{version}; this tenseg reads version {_VERSION}")
-    files = read_npz(target, spec)
+    files = read_npz(target, spec, check_shapes=lambda shapes: _check_shapes(shapes, target))
     fields: dict[str, Any] = {k: files[k] for k in _ARRAYS}
-    _check_shapes(fields, target)
     for name, kind in _SCALARS.items():
         fields[name] = kind(files[name].item())
     for name in ("wall_s", "max_drift_corrected"):

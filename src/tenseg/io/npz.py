@@ -17,8 +17,9 @@ limit                  value           checked
 =====================  ==============  ==============================================
 inflated size          1 GiB           the sum of the members' ``file_size`` in the
                                        zip directory, before any member is read
-                                       (:data:`MAX_NPZ_BYTES`); each member is read
-                                       up to its declared size and no further
+                                       (``TENSEG_MAX_MEMORY``, or
+                                       :data:`MAX_NPZ_BYTES` when set); each member
+                                       is read up to its declared size and no further
 entries                64              the zip directory (:data:`MAX_NPZ_ENTRIES`)
 file size              1 GiB           from the file system, before the zip directory
                                        is read
@@ -28,8 +29,15 @@ file size              1 GiB           from the file system, before the zip dire
 A saved simulation holds 19 entries and, for T saved states of a structure
 with n nodes, about 8 T (13 n + ...) bytes: 1 GiB is some 10^5 saved states of
 a 100-node structure.  Reading a larger run needs a larger limit:
-``read_npz(..., max_bytes=...)``, or :data:`MAX_NPZ_BYTES` set before
+``TENSEG_MAX_MEMORY=4G`` (:mod:`tenseg.resources`), ``read_npz(...,
+max_bytes=...)``, or :data:`MAX_NPZ_BYTES` set before
 :func:`tenseg.dynamics.load_simulation` is called.
+
+Every entry's header is read before any entry's data, and the caller's
+``check_shapes`` sees all the shapes first: a file whose entries disagree
+(a ``times`` of 10^8 states beside ``states`` of 3) is refused without
+inflating anything.  Data are read straight into their array (no copy), so
+the peak memory of a read is the inflated size and little more.
 """
 
 from __future__ import annotations
@@ -39,7 +47,7 @@ import os
 import stat
 import zipfile
 import zlib
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
@@ -52,8 +60,10 @@ from .problems import printable
 
 __all__ = ["MAX_NPZ_BYTES", "MAX_NPZ_ENTRIES", "Entry", "printable", "read_npz"]
 
-#: The most bytes the members of an ``.npz`` file may inflate to, together (1 GiB).
-MAX_NPZ_BYTES = 1 << 30
+#: The most bytes the members of an ``.npz`` file may inflate to, together; ``None`` (the
+#: default): the memory limit of :func:`tenseg.resources.memory_limit` (1 GiB unless
+#: ``TENSEG_MAX_MEMORY`` says otherwise).
+MAX_NPZ_BYTES: int | None = None
 #: The most members an ``.npz`` file may hold.
 MAX_NPZ_ENTRIES = 64
 
@@ -124,14 +134,14 @@ def _check_dtype(dtype: np.dtype, want: Entry, path: Path, name: str) -> np.dtyp
 
 def _check_values(a: np.ndarray, want: Entry, path: Path, name: str) -> np.ndarray:
     if want.kind == "f":
-        a = a.astype(np.float64)
+        a = a.astype(np.float64, copy=False)
         if want.finite and not np.all(np.isfinite(a)):
             bad = np.argwhere(~np.isfinite(a))[0]
             at = f"[{', '.join(str(int(k)) for k in bad)}]" if a.ndim else ""
             value = float(a[tuple(bad)])
             raise _fail(path, name, f"value{at} is {value!r}; every value must be finite")
     elif want.kind == "i":
-        a = a.astype(np.int64)
+        a = a.astype(np.int64, copy=False)
     elif want.kind == "b":
         a = np.ascontiguousarray(a).view(np.uint8) != 0
     elif want.kind == "U":
@@ -142,9 +152,19 @@ def _check_values(a: np.ndarray, want: Entry, path: Path, name: str) -> np.ndarr
     return a
 
 
+def _default_limit() -> tuple[int, str]:
+    if MAX_NPZ_BYTES is not None:
+        return int(MAX_NPZ_BYTES), "tenseg.io.npz.MAX_NPZ_BYTES"
+    from ..resources import MEMORY_ENV, memory_limit
+
+    return int(min(memory_limit(), 1 << 62)), MEMORY_ENV
+
+
 def read_npz(path: str | os.PathLike[str], entries: Mapping[str, Entry], *,
              required: tuple[str, ...] | None = None, max_bytes: int | None = None,
-             max_entries: int | None = None) -> dict[str, np.ndarray]:
+             max_entries: int | None = None,
+             check_shapes: Callable[[dict[str, tuple[int, ...]]], None] | None = None
+             ) -> dict[str, np.ndarray]:
     """Read the entries of an ``.npz`` file, each checked against ``entries`` before use.
 
     Parameters
@@ -158,8 +178,12 @@ def read_npz(path: str | os.PathLike[str], entries: Mapping[str, Entry], *,
     required : tuple of str, optional
         Entries that must be present (default: all of ``entries``).
     max_bytes, max_entries : int, optional
-        The limits (default :data:`MAX_NPZ_BYTES`, :data:`MAX_NPZ_ENTRIES`,
-        read at the call).
+        The limits (default: the memory limit, ``TENSEG_MAX_MEMORY``, or
+        :data:`MAX_NPZ_BYTES` when set; :data:`MAX_NPZ_ENTRIES`; read at the call).
+    check_shapes : callable, optional
+        Called with the shapes of the entries present (from their headers)
+        after every header is read and before any data is: it raises
+        :class:`~tenseg.errors.FileFormatError` for shapes that disagree.
 
     Returns
     -------
@@ -176,7 +200,8 @@ def read_npz(path: str | os.PathLike[str], entries: Mapping[str, Entry], *,
         values where finite ones are needed; one line naming the file and the entry.
     """
     target = Path(path)
-    limit = MAX_NPZ_BYTES if max_bytes is None else int(max_bytes)
+    limit, limit_name = _default_limit() if max_bytes is None else (int(max_bytes),
+                                                                     "max_bytes")
     count_limit = MAX_NPZ_ENTRIES if max_entries is None else int(max_entries)
     needed = tuple(entries) if required is None else required
     try:
@@ -193,7 +218,7 @@ def read_npz(path: str | os.PathLike[str], entries: Mapping[str, Entry], *,
         raise _fail(target, None, "the file is empty; expected a .npz file")
     if size > max(limit, 1 << 20):
         raise _fail(target, None, f"the file is {_size(size)}, over the {_size(limit)} limit "
-                                  "of .npz files (tenseg.io.npz.MAX_NPZ_BYTES)")
+                                  f"of .npz files ({limit_name})")
     out: dict[str, np.ndarray] = {}
     try:
         zf = zipfile.ZipFile(target)
@@ -214,27 +239,41 @@ def read_npz(path: str | os.PathLike[str], entries: Mapping[str, Entry], *,
             total += info.file_size
             if total > limit:
                 raise _fail(target, name, f"the entries inflate to more than {_size(limit)} "
-                                          "(tenseg.io.npz.MAX_NPZ_BYTES), refused before "
-                                          "reading")
+                                          f"({limit_name}), refused before reading")
         missing = [k for k in needed if k not in members]
         if missing:
             raise _fail(target, missing[0], "missing; the file lacks "
                                             + ", ".join(printable(k) for k in missing))
-        for name, want in entries.items():
-            if name in members:
-                out[name] = _read_member(zf, members[name], want, target, name)
+        # every header first: the shapes are checked together before any data is inflated
+        headers = {name: _member_header(zf, members[name], want, target, name)
+                   for name, want in entries.items() if name in members}
+        if check_shapes is not None:
+            check_shapes({name: h[0] for name, h in headers.items()})
+        for name, head in headers.items():
+            out[name] = _read_member(zf, members[name], entries[name], head, target, name)
     return out
 
 
-def _read_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, want: Entry, path: Path,
-                 name: str) -> np.ndarray:
+_Header = tuple[tuple[int, ...], bool, np.dtype]
+
+#: Bytes inflated at a time into an entry's array.
+_CHUNK = 1 << 24
+
+
+def _open_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, path: Path, name: str
+                 ) -> IO[bytes]:
     if not info.filename.endswith(".npy"):
         raise _fail(path, name, "the member is not a .npy array")
     try:
-        f = zf.open(info)
+        return zf.open(info)
     except _ZIP_ERRORS as exc:
         raise _fail(path, name, f"damaged member: {exc}") from None
-    with f:
+
+
+def _member_header(zf: zipfile.ZipFile, info: zipfile.ZipInfo, want: Entry, path: Path,
+                   name: str) -> _Header:
+    """The shape, order and dtype of a member, checked against ``want`` and its size."""
+    with _open_member(zf, info, path, name) as f:
         shape, fortran, dtype = _read_header(f, path, name)
         _check_dtype(dtype, want, path, name)
         if len(shape) != want.ndim:
@@ -249,13 +288,30 @@ def _read_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, want: Entry, path: 
             raise _fail(path, name, f"the header's shape {shape} of {dtype.str} implies "
                                     f"{nbytes} bytes of data; the member holds "
                                     f"{max(0, info.file_size - header)}")
+    return shape, fortran, dtype
+
+
+def _read_member(zf: zipfile.ZipFile, info: zipfile.ZipInfo, want: Entry, head: _Header,
+                 path: Path, name: str) -> np.ndarray:
+    shape, fortran, dtype = head
+    with _open_member(zf, info, path, name) as f:
+        if _read_header(f, path, name) != head:  # pragma: no cover - the same bytes again
+            raise _fail(path, name, "the header changed while the file was read")
+        # into the array in chunks: no bytes object of the whole member beside it
+        a = np.empty(shape, dtype=dtype, order="F" if fortran else "C")
+        view = a.reshape(-1, order="A").view(np.uint8)
         try:
-            data = f.read(nbytes)
+            got = 0
+            while got < view.size:
+                chunk = f.read(min(view.size - got, _CHUNK))
+                if not chunk:
+                    break
+                view[got:got + len(chunk)] = np.frombuffer(chunk, dtype=np.uint8)
+                got += len(chunk)
             rest = f.read()  # the end of the member: where the CRC is checked
         except _ZIP_ERRORS as exc:
             raise _fail(path, name, f"damaged member: {exc}") from None
-    if len(data) != nbytes or rest:
-        raise _fail(path, name, f"holds {len(data) + len(rest)} bytes of data; its header "
-                                f"implies {nbytes}")
-    a = np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
+    if got != view.size or rest:
+        raise _fail(path, name, f"holds {got + len(rest)} bytes of data; its header "
+                                f"implies {view.size}")
     return _check_values(a, want, path, name)

@@ -50,6 +50,10 @@ COLOR_CHOICES: dict[str, str | None] = {"kind": None, "force": "force",
 #: Most RK4 steps ``--simulate`` runs (the view keeps at most 200 frames of them).
 MAX_VIEW_STEPS = 2_000_000
 
+#: Memory of an animation frame per point drawn (bytes): plotly's validated traces and the
+#: page's JSON, measured with --modes 1, 12 and 50 on a 200-stage tower (about 200).
+BYTES_PER_FRAME_POINT = 250.0
+
 
 def default_output(label: str) -> str:
     """``<name>.html`` from a target label: ``"prism --p 5"`` gives ``prism_p5.html``."""
@@ -129,6 +133,8 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
                              f"more than {MAX_VIEW_STEPS:,}: give a larger --dt or a shorter "
                              "--t")
     structure, label = resolve_target(target, args)
+    if k is not None:
+        _check_mode_frames(structure, k)
     stages = ["members", *(["simulate"] if simulate else []), "page"]
     # a bar where the work takes a second or more: a simulation, or thousands of members
     long = simulate or structure.n_members >= PROGRESS_MEMBERS
@@ -161,6 +167,20 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
         write_view(structure, path, modes=k, simulation=run, title=title or label,
                    color_by=COLOR_CHOICES[color_by], magnify=mag)
     return path
+
+
+def _check_mode_frames(structure: Any, modes: int) -> None:
+    """Refuse, before any mode is computed, a page of mode frames beyond the memory limit."""
+    from ..cli import COMMAND_BYTES_PER_MEMBER
+    from ..resources import check_memory
+    from .interactive import frame_points, mode_frame_count
+
+    frames = modes * mode_frame_count(structure, modes)
+    points = frame_points(structure)
+    check_memory(COMMAND_BYTES_PER_MEMBER["view"][0] * structure.n_members
+                 + BYTES_PER_FRAME_POINT * frames * points,
+                 f"view --modes {modes} of {structure.n_members:,} members ({frames:,} frames "
+                 f"of {points:,} points)", "give fewer --modes")
 
 
 def _is_number(text: str) -> bool:

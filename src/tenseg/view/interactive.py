@@ -43,7 +43,8 @@ from ..results import format_number
 from ..structure import Structure
 from ..validation import check_member_values, check_real
 
-__all__ = ["COLOR_BY", "MAX_FRAMES", "figure_html", "modal_inputs",
+__all__ = ["COLOR_BY", "MAX_FRAMES", "MAX_MODE_FRAMES", "figure_html", "frame_points",
+           "modal_inputs", "mode_frame_count",
            "structure_figure", "view_html", "write_view"]
 
 #: Accepted values of ``color_by``.
@@ -60,6 +61,11 @@ MAX_FRAME_POINTS = 600_000
 #: periods one click plays.
 MODE_FRAMES = 32
 MODE_PERIODS = 3
+
+#: Most frames over all animated modes: many modes get fewer frames each (at least 8), so
+#: that 50 modes build in seconds (plotly validates every frame's traces) and the page
+#: stays small.
+MAX_MODE_FRAMES = 480
 
 #: Largest nodal displacement of an animated mode, as a fraction of the structure's size
 #: (the same as :func:`tenseg.plot.draw_displacement`).
@@ -541,14 +547,32 @@ def _play(names: list[str], duration: float) -> dict[str, Any]:
             "transition": {"duration": 0}, "fromcurrent": False}
 
 
+def frame_points(structure: Structure) -> int:
+    """The points one animation frame draws: three per member (two ends and a gap), two
+    per node (the markers and their hover points)."""
+    return 3 * structure.n_members + 2 * structure.n_nodes
+
+
+def mode_frame_count(structure: Structure, modes: int) -> int:
+    """Frames per period of each of ``modes`` animated modes (a multiple of 4, 8 to 32).
+
+    Large structures and many modes get fewer: at most :data:`MAX_FRAME_POINTS`
+    points and :data:`MAX_MODE_FRAMES` frames over all modes, but never fewer
+    than 8 frames a period (so a page of many modes of a large structure can be
+    large: the view command estimates its memory from this count first).
+    """
+    budget = min(MAX_FRAME_POINTS // max(frame_points(structure) * modes, 1),
+                 MAX_MODE_FRAMES // max(modes, 1))
+    return int(max(8, min(MODE_FRAMES, 4 * (budget // 4))))
+
+
 def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head: str
                     ) -> tuple[list[Any], list[dict[str, Any]]]:
     """Frames N + sin(phase) H for each mode; a menu that plays one mode, play-all and stop."""
-    # large structures get fewer frames per period (a multiple of 4, at least 8), so that
-    # the page stays a few megabytes; each frame then shows for longer, the period is kept
-    points = 3 * structure.n_members + 2 * structure.n_nodes
-    budget = MAX_FRAME_POINTS // max(points * len(mode_list), 1)
-    count = int(max(8, min(MODE_FRAMES, 4 * (budget // 4))))
+    # large structures and many modes get fewer frames per period (a multiple of 4, at
+    # least 8), so that the page stays a few megabytes and builds in seconds; each frame
+    # then shows for longer, the period is kept
+    count = mode_frame_count(structure, len(mode_list))
     ms = 40.0 * MODE_FRAMES / count
     phases = np.sin(2 * np.pi * np.arange(count) / count)
     frames, buttons, every = [], [], []
@@ -600,7 +624,7 @@ def _simulation_frames(structure: Structure, simulation: Any, max_frames: int,
         raise StructureError(f"the simulation has {tensions.shape[1]} strings, the structure "
                              f"{structure.n_strings}: simulate this structure")
     T = nodes.shape[0]
-    points = 3 * structure.n_members + 2 * structure.n_nodes
+    points = frame_points(structure)
     count = int(min(max_frames, T, max(2, MAX_FRAME_POINTS // max(points, 1))))
     picks = np.unique(np.linspace(0, T - 1, count).round().astype(int))
     if not (np.isfinite(nodes[picks]).all() and np.isfinite(tensions[picks]).all()):
