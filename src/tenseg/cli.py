@@ -118,10 +118,10 @@ BUILTIN_PREFIX = "builtin:"
 COMMAND_BYTES_PER_MEMBER: dict[str, tuple[float, str]] = {
     "generate": (600.0, "to build and write"),
     "analyze": (8000.0, "to analyse"),
-    "draw": (3000.0, "to draw"),
+    "draw": (2000.0, "to draw"),
     "export": (2500.0, "to export"),
     "view": (12000.0, "to view"),
-    "simulate": (5000.0, "to simulate"),
+    "simulate": (2000.0, "to simulate"),
 }
 
 
@@ -456,6 +456,10 @@ def main(ctx: click.Context, debug: bool) -> None:
     SI units throughout: lengths in m, forces in N, force densities and
     stiffnesses in N/m, angles in degrees on the command line.  Every command
     takes -h/--help.
+
+    Work is estimated before it is done: a command whose structure or
+    analysis would take more memory than TENSEG_MAX_MEMORY (default 1G; 4G,
+    512M or unlimited) is refused in one line naming the option to lower.
 
     \b
     Examples:
@@ -864,6 +868,15 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
             from .io import save
 
             save(result.structure, output)
+        if as_json and result.curve is not None:
+            from .design._common import CURVE_JSON_BYTES_PER_POINT
+            from .resources import check_memory
+
+            # the JSON of a curve takes several times the memory of the curve itself
+            points = len(result.curve.n)
+            check_memory(CURVE_JSON_BYTES_PER_POINT * points,
+                         f"the JSON of design {family}'s mass-ratio curve of {points:,} orders",
+                         "give a smaller --n (--rings), or leave out --json")
     except TensegError as exc:
         fail(_design_error(exc, family))
     except (ArithmeticError, ValueError) as exc:

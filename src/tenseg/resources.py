@@ -42,15 +42,19 @@ import re
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from contextvars import ContextVar
-from typing import Any
+from typing import Any, NamedTuple
 
 from .errors import ResourceLimitError, StructureError
 
 __all__ = [
     "DEFAULT_LP_MEMBERS",
     "DEFAULT_MEMORY_LIMIT",
+    "DENSE_FACTOR",
+    "DENSE_ROW",
     "LP_MEMBERS_ENV",
     "MEMORY_ENV",
+    "NORMAL_FILL",
+    "Estimate",
     "check_lp_members",
     "check_memory",
     "format_bytes",
@@ -59,6 +63,7 @@ __all__ = [
     "normal_matrix_bytes",
     "parse_size",
     "pipeline_cost",
+    "recorded_estimates",
     "spending",
 ]
 
@@ -139,6 +144,9 @@ def check_memory(estimate: float, what: str, fix: str) -> None:
         ``{what} would take about {estimate} of memory, more than the limit of
         {limit}; {fix}, or raise the limit with TENSEG_MAX_MEMORY=...``.
     """
+    seen = _RECORDED.get()
+    if seen is not None:
+        seen.append(Estimate(float(estimate), what))
     limit = memory_limit()
     if estimate > limit:
         shown = ("about " + format_bytes(estimate) if estimate < 1 << 60 else
@@ -148,6 +156,38 @@ def check_memory(estimate: float, what: str, fix: str) -> None:
             f"{what} would take {shown} of memory (estimated), more than the limit of "
             f"{format_bytes(limit)}; {fix}, or raise the limit with "
             f"{MEMORY_ENV}={_suggest(estimate)}", estimate=estimate, limit=limit)
+
+
+class Estimate(NamedTuple):
+    """One memory estimate checked by :func:`check_memory`: its bytes and what it is of."""
+
+    bytes: float
+    what: str
+
+
+_RECORDED: ContextVar[list[Estimate] | None] = ContextVar("tenseg_estimates", default=None)
+
+
+@contextmanager
+def recorded_estimates() -> Iterator[list[Estimate]]:
+    """Collect every memory estimate checked within the block, admitted or refused.
+
+    What a call would cost, without running it: with ``TENSEG_MAX_MEMORY=1``
+    the first estimate refuses it; under a large limit the call runs and the
+    list gives every estimate made on the way (the largest bounds its peak)::
+
+        with recorded_estimates() as seen:
+            prism_tower(10_000)
+        max(e.bytes for e in seen)   # 200 bytes for each of its 90,003 members
+
+    ``tests/test_resources.py`` compares these with the peak memory measured.
+    """
+    seen: list[Estimate] = []
+    token = _RECORDED.set(seen)
+    try:
+        yield seen
+    finally:
+        _RECORDED.reset(token)
 
 
 def lp_member_limit() -> int:
@@ -228,21 +268,48 @@ def pipeline_cost(arguments: Mapping[str, Any]) -> tuple[float, str]:
     return float(cost), doing
 
 
-#: The sparse LU of a normal matrix B^T B takes this many times the bytes of B^T B itself
-#: (12 bytes a nonzero): the fill of the symmetric minimum-degree ordering on tenseg's
-#: structures, measured from 2 (towers) to 6 (the plate's hexagonal grid).
-NORMAL_FILL = 6.0
+#: The sparse LU of a normal matrix B^T B, with the product and its workspace, takes about
+#: this many times the bytes of B^T B itself (12 bytes a nonzero): the fill of the
+#: symmetric minimum-degree ordering on tenseg's structures (towers, prisms, plates, D-Bars;
+#: kept within a factor of two of the measured peak by tests/test_resources.py).
+NORMAL_FILL = 12.0
+#: Rows of more entries than this (a node of many members) make dense blocks of ``B^T B``,
+#: whose factor takes about :data:`DENSE_FACTOR` times their entries instead.
+DENSE_ROW = 32
+DENSE_FACTOR = 4.0
 
 
 def normal_matrix_bytes(op: Any) -> float:
     r"""An upper estimate of the memory of forming and factorising ``op^T op`` (op sparse).
 
-    The nonzeros of :math:`B^T B` are at most :math:`\sum_r (\text{nnz of row } r)^2`
-    (each row contributes the products of its entries), which the row
-    counts give without forming anything: a node joined to 10^4 bars makes
-    a dense 3 10^4 block, refused before the product is formed.
+    Each row of ``op`` with :math:`k` entries makes at most :math:`k^2` entries of
+    :math:`B^T B` (the products of its entries); rows with the same columns (the
+    coordinates of one node, which meet the same members) make the same ones,
+    so they are counted once: the nonzeros of :math:`B^T B` are at most
+    :math:`\sum k^2` over the distinct column sets, which the sparse pattern
+    gives without forming anything.  A node joined to 10^4 bars makes a dense
+    10^4 block, refused before the product is formed.  The factor counts
+    12 bytes a nonzero and the fill of :data:`NORMAL_FILL`.
     """
     import numpy as np
 
-    rows = np.diff(op.tocsr().indptr).astype(float)
-    return 12.0 * float(np.dot(rows, rows)) * (1.0 + NORMAL_FILL)
+    csr = op.tocsr()
+    counts = np.diff(csr.indptr)
+    rows = np.flatnonzero(counts)
+    if rows.size == 0:
+        return 0.0
+    # a fingerprint of each row's column set: two wrapping sums of mixed column numbers
+    cols = csr.indices.astype(np.uint64) + np.uint64(1)
+    with np.errstate(over="ignore"):
+        mix1 = cols * np.uint64(0x9E3779B97F4A7C15)
+        mix2 = (cols * cols) * np.uint64(0xC2B2AE3D27D4EB4F) ^ (cols >> np.uint64(3))
+    starts = csr.indptr[rows]
+    keys = np.stack([counts[rows].astype(np.uint64), np.add.reduceat(mix1, starts),
+                     np.add.reduceat(mix2, starts)], axis=1)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    k = counts[rows][first].astype(float)
+    # a node of many members makes a dense block, which the factorisation does not fill
+    # (SuperLU keeps it, L and U, as a supernode: about 4 times its entries, measured)
+    dense = k > DENSE_ROW
+    return 12.0 * (float(np.dot(k[~dense], k[~dense])) * (1.0 + NORMAL_FILL)
+                   + float(np.dot(k[dense], k[dense])) * DENSE_FACTOR)

@@ -152,3 +152,37 @@ def test_no_convergence_is_reported(monkeypatch):
     monkeypatch.setattr(spla, "eigsh", fail)
     with pytest.raises(ConvergenceError, match="fewer modes"):
         modes(tower(10), k=5, method="sparse")
+
+
+def test_an_arpack_error_is_retried_with_a_wider_krylov_space_then_a_convergence_error(
+        monkeypatch):
+    # ARPACK error 3 ("no shifts could be applied") met a structure of 700 free bars with
+    # 4,200 equal mechanism eigenvalues (tenseg analyze gave a traceback): retried once with
+    # ncv = max(4k, 60); a second failure is a ConvergenceError, not an ArpackError
+    import scipy.sparse as sps
+    import scipy.sparse.linalg as spla
+
+    import tenseg.statics.modal as modal
+    from tenseg.errors import ConvergenceError
+
+    K = sps.diags(np.arange(1.0, 201.0)).tocsr()
+    real = spla.eigsh
+    seen = []
+
+    def flaky(*args, **kwargs):
+        seen.append(kwargs.get("ncv"))
+        if len(seen) == 1:
+            raise spla.ArpackError(3)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(modal.spla, "eigsh", flaky)
+    vals, _, _ = modal.shifted_lowest_eigenpairs(K, 4, scale=1.0)
+    assert seen == [None, 60] and np.allclose(vals, [1, 2, 3, 4])
+
+    def broken(*args, **kwargs):
+        raise spla.ArpackError(3)
+
+    monkeypatch.setattr(modal.spla, "eigsh", broken)
+    with pytest.raises(ConvergenceError, match=r"ARPACK could not find the 4 lowest eigenpairs "
+                                               r"of a 200 x 200 stiffness matrix \(ARPACK error 3"):
+        modal.shifted_lowest_eigenpairs(K, 4, scale=1.0)

@@ -35,13 +35,17 @@ from .complexity import ComplexityCurve
 from .result import MemberGroup
 from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
 
-__all__ = ["CURVE_BYTES_PER_POINT", "as_output", "bar_group", "building", "check_curve_points",
-           "check_magnitude", "design_curve", "design_load", "member_group", "reference_mass",
-           "string_group", "yield_cap"]
+__all__ = ["CURVE_BYTES_PER_POINT", "CURVE_JSON_BYTES_PER_POINT", "as_output", "bar_group",
+           "building", "check_curve_points", "check_magnitude", "design_curve", "design_load",
+           "member_group", "reference_mass", "string_group", "yield_cap"]
 
 #: Peak memory of a complexity curve per order evaluated (bytes): the order array and the
-#: few float arrays of the mass-ratio formulas (:func:`check_curve_points`).
-CURVE_BYTES_PER_POINT = 160.0
+#: few float arrays of the mass-ratio formulas (:func:`check_curve_points`; measured 40 to
+#: 60 bytes with 10^5 to 3 10^6 orders).
+CURVE_BYTES_PER_POINT = 100.0
+#: Peak memory of a curve's JSON per order (bytes): the rows as Python lists and the text
+#: (measured 270 bytes; ``tenseg design --json`` checks it before writing).
+CURVE_JSON_BYTES_PER_POINT = 300.0
 
 
 def as_output(x: Any) -> Any:

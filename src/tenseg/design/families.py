@@ -41,14 +41,16 @@ FAMILIES: dict[str, tuple[str, str, str]] = {
 #: 2N bars, so its fill grows with N).  The generators' checks use it (tenseg.resources)
 #: before anything is allocated.
 WORK_BYTES_PER_MEMBER: dict[str, float | Callable[[Any], float]] = {
-    "tbar": 3000.0,
-    "dbar": lambda a: 1000.0 + 800.0 * float(a.get("N", 2)),
-    "box": 1500.0,
+    "tbar": 1200.0,
+    # with many bars at a node (large N) the dense blocks of the factorisation dominate:
+    # the solve's own estimate (tenseg.resources.normal_matrix_bytes) sees them
+    "dbar": 1500.0,
+    "box": 1000.0,
     "prism": 2000.0,
-    "prism-column": 3000.0,
-    "plate": 6500.0,
+    "prism-column": 1200.0,
+    "plate": 5500.0,
     "clothesline": 3000.0,
-    "michell": 4000.0,
+    "michell": 2200.0,
 }
 
 

@@ -273,12 +273,26 @@ def _lowest_eigenpairs(K: sp.spmatrix, k: int, scale: float, maxiter: int | None
         solve = lu.solve
     op = spla.LinearOperator((n, n), matvec=solve, dtype=float)
     try:
-        vals, vecs = spla.eigsh(K, k=k, sigma=shift, OPinv=op, which="LM", maxiter=maxiter,
-                                v0=v0)
+        try:
+            vals, vecs = spla.eigsh(K, k=k, sigma=shift, OPinv=op, which="LM",
+                                    maxiter=maxiter, v0=v0)
+        except spla.ArpackNoConvergence:
+            raise
+        except spla.ArpackError:
+            # "no shifts could be applied": the Krylov space is too small beside a large
+            # cluster (thousands of equal eigenvalues); once more with a wider one
+            vals, vecs = spla.eigsh(K, k=k, sigma=shift, OPinv=op, which="LM",
+                                    maxiter=maxiter, v0=v0, ncv=min(n - 1, max(4 * k, 60)))
     except spla.ArpackNoConvergence as exc:
         raise ConvergenceError(
             f"ARPACK found only {len(exc.eigenvalues)} of the {k} lowest eigenpairs of a "
             f"{n} x {n} stiffness matrix; ask for fewer modes (k), raise maxiter, or use "
+            "method='dense' if the matrix is small enough"
+        ) from None
+    except spla.ArpackError as exc:
+        raise ConvergenceError(
+            f"ARPACK could not find the {k} lowest eigenpairs of a {n} x {n} stiffness matrix "
+            f"({' '.join(str(exc).split())[:160]}); ask for fewer modes (k) or use "
             "method='dense' if the matrix is small enough"
         ) from None
     order = np.argsort(vals)

@@ -285,6 +285,10 @@ def _dense(Abar: sp.csr_matrix, rtol: float | None) -> dict[str, Any]:
         sv = np.zeros(0)
         return dict(sv=sv, tol=0.0, smax=0.0, rank=0, null=np.eye(cols), left=np.eye(rows),
                     lo=math.nan, hi=math.nan)
+    # the dense matrix, U (rows^2), Vt (cols^2) and gesdd's workspace (about 4 min^2)
+    check_memory(8.0 * (2.0 * rows * cols + rows**2 + cols**2 + 4.0 * min(rows, cols)**2),
+                 f"the dense SVD of this structure's {rows:,} x {cols:,} equilibrium matrix",
+                 "use method='sparse' or 'auto'")
     U, sv, Vt = sla.svd(Abar.toarray(), full_matrices=True, lapack_driver="gesdd")
     smax = float(sv[0])
     tol = rank_tolerance((rows, cols), smax, rtol)
@@ -327,8 +331,10 @@ def _null_block(op: sp.csr_matrix, tol: float, smax: float, rng: np.random.Gener
     block = min(q, estimate + max(_OVERSAMPLE, estimate // 20))
     while True:
         # the basis is dense, q x nullity: refuse one that cannot fit before forming it
-        # (10^4 free bars have 5 10^4 mechanisms: 24 GB)
-        check_memory(8.0 * block * (2 * q + op.shape[0] + block),
+        # (10^4 free bars have 5 10^4 mechanisms: 24 GB).  Alive at the peak: X, its
+        # solve and QR (q x block each), op X and its SVD (p x block), and with fewer
+        # rows than the block the completed right basis (block x block, three times)
+        check_memory(8.0 * block * (3 * q + 2 * op.shape[0] + 3 * block),
                      f"the {estimate:,} {kind} of this structure (a dense {q:,} x {block:,} "
                      "basis)",
                      "analyse a structure with fewer free members or nodes (or a more "

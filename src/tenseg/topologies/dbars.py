@@ -134,7 +134,7 @@ def _size(n: float, N: float = 2, **_: object) -> tuple[float, float] | None:
           Param("length", float, 1.0, "length l0 between the loaded end nodes (m)"),
           Param("f", float, 1.0, "compressive design load f(l0) at each end node (N)"),
           Param("case", str, "loaded", "design case", choices=("loaded", "unloaded")),
-          size=_size, bytes_per_member=250,
+          size=_size, bytes_per_member=200,
           summary="D-Bar of order n, planar (Figs. 3.4, 3.17) or with N bars per node (Fig. 3.22)")
 def dbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
          length: float = 1.0, f: float = 1.0, case: str = "loaded") -> Structure:
