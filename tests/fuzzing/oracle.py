@@ -330,19 +330,10 @@ def _check_cli(code: int, out: str, err: str, exc: BaseException | None = None,
 def _run_cli(case: Case, workdir: Path) -> Outcome:
     path = _write(case, workdir)
     if case.via == "subprocess":
-        exe = Path(sys.executable).with_name("tenseg")
-        env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1",
-                   MKL_NUM_THREADS="1")
-        try:
-            proc = subprocess.run([str(exe), "analyze", str(path), "--json"],
-                                  capture_output=True, timeout=60, env=env, check=False)
-        except subprocess.TimeoutExpired:
-            return Outcome("timeout", "subprocess", "over 60 s")
-        out = proc.stdout.decode("utf-8", "replace")
-        err = proc.stderr.decode("utf-8", "replace")
-        if proc.returncode < 0:
-            return Outcome("crash", f"signal {-proc.returncode}", err[-3000:])
-        return _check_cli(proc.returncode, out, err)
+        ran = _invoke(["analyze", str(path), "--json"], "subprocess")
+        if isinstance(ran, Outcome):
+            return ran
+        return _check_cli(ran[0], ran[1], ran[2])
     from click.testing import CliRunner
 
     from tenseg.cli import main

@@ -184,18 +184,11 @@ def _run_chunk(gen: str, start: int, count: int, via: str | None, run_seed: int,
     from .mutations import MUTATORS, make_payload
     from .surfaces import COMMANDS, make_command
 
-    if gen in COMMANDS:
+    if gen in COMMANDS or gen in MUTATORS:
+        make = make_command if gen in COMMANDS else make_payload
         for i in range(start, start + count):
             try:
-                payload = make_command(gen, i, run_seed)
-            except Exception as exc:  # a bug of the generator: reported, the run goes on
-                raise HarnessError(f"{gen}#{i}: {type(exc).__name__}: {exc}") from exc
-            one(make_case(gen, i, payload, run_seed, via))
-        return
-    if gen in MUTATORS:
-        for i in range(start, start + count):
-            try:
-                payload = make_payload(gen, i, run_seed)
+                payload = make(gen, i, run_seed)
             except Exception as exc:  # a bug of the generator: reported, the run goes on
                 raise HarnessError(f"{gen}#{i}: {type(exc).__name__}: {exc}") from exc
             one(make_case(gen, i, payload, run_seed, via))
