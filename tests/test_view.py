@@ -286,3 +286,16 @@ def test_hover_texts_never_print_minus_zero():
     page = view_html(GENERATORS["tbar"]())
     assert "force -0 N" not in page and "\u03c3 -0 " not in page
     assert "force 0 N" in page
+
+
+def test_view_simulate_has_the_wall_clock_guard_of_simulate(tmp_path, monkeypatch):
+    import tenseg.dynamics.cli as dcli
+    from tenseg.cli import main
+
+    monkeypatch.setattr(dcli, "MAX_WALL_S", 1e-9)
+    monkeypatch.chdir(tmp_path)
+    res = CliRunner().invoke(main, ["view", "prism", "--simulate", "--t", "0.01", "-o", "v.html"])
+    lines = [ln for ln in res.output.splitlines() if not ln.startswith("assumed:")]
+    assert res.exit_code == 2 and len(lines) == 1, res.output
+    assert lines[0].startswith("error: simulation stopped") and "wall-clock guard" in lines[0]
+    assert not (tmp_path / "v.html").exists()

@@ -91,7 +91,7 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     """
     from .._optional import require
     from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
-    from ..dynamics.cli import DEFAULT_PERTURB, DEFAULT_T
+    from ..dynamics.cli import DEFAULT_PERTURB, DEFAULT_T, MAX_WALL_S
     from ..member_model import DEFAULT_MEMBERS
     from .interactive import write_view
 
@@ -160,7 +160,9 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
             steps = math.ceil(span / step - 1e-9)
             # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not
             # stop on the slow drift of the rod lengths, which tenseg simulate reports instead
-            run = integrate(model, (0.0, span), x0, integrator=RK4(step),
+            # the wall-clock guard of tenseg simulate: a run whose pace projects past it
+            # stops at once, in one line
+            run = integrate(model, (0.0, span), x0, integrator=RK4(step, max_wall_s=MAX_WALL_S),
                             save_every=max(1, steps // 200), project=True)
         stage("page")
         path = output if output is not None else default_output(label)
@@ -200,7 +202,8 @@ def _is_number(text: str) -> bool:
 @click.option("--modes", default=None, metavar="K",
               help="Animate the K lowest elastic modes (1 to 50).")
 @click.option("--simulate", is_flag=True,
-              help="Animate a simulation (Chapter 5, RK4), as tenseg simulate runs it.")
+              help="Animate a simulation (Chapter 5, RK4), as tenseg simulate runs it "
+                   "(at most 2,000,000 steps and simulate's wall-clock guard of 3600 s).")
 @click.option("--t", default=None, metavar="FLOAT",
               help="Simulated time of --simulate (s) [default 1].")
 @click.option("--dt", default=None, metavar="FLOAT", help="RK4 step of --simulate (s) "
