@@ -16,7 +16,7 @@ import warnings
 import pytest
 
 import tenseg.io as tio
-from tenseg.errors import FileFormatError, OutputError, TensegError
+from tenseg.errors import FileFormatError, OutputError, StructureError, TensegError
 from tenseg.io.problems import printable, quote
 from tenseg.topologies import regular_prism
 
@@ -278,3 +278,57 @@ def test_a_numpy_wall_guard_is_shown_as_a_number() -> None:
     with pytest.raises(StructureError) as info:
         RK4(1e-3, max_wall_s=np.float64("nan"))
     assert str(info.value).startswith("max_wall_s = nan is outside (0, inf]")
+
+
+@pytest.mark.parametrize(("args", "words"), [
+    (["generate", "pinned-rod", "--radius", "1e300"], "pinned-rod --radius 1e+300 is beyond 1e50"),
+    (["generate", "clothesline", "--h", "1e-300"], "clothesline --h 1e-300 is below 1e-50"),
+    (["analyze", "uss-dbar", "--length", "1e308"], "uss-dbar --length 1e+308 is beyond 1e50"),
+    (["draw", "snelson-tower", "--h", "-1e308", "-o", "x.png"],
+     "snelson-tower --h -1e+308 is beyond 1e50"),
+])
+def test_every_command_checks_a_generator_s_magnitudes_before_building(args, words, tmp_path,
+                                                                        monkeypatch):
+    # the fuzzing found RuntimeWarnings printed before the error (an overflow inside the
+    # generator); the range is checked where every command resolves its target
+    import warnings
+
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = CliRunner().invoke(main, args)
+    assert res.exit_code == 2 and res.output.splitlines() == [f"error: {words}" + res.output[
+        len(f"error: {words}"):].rstrip("\n")], res.output
+    assert len(res.output.splitlines()) == 1 and words in res.output
+
+
+@pytest.mark.parametrize("name", ["\udcff", "a\tb", "x\u202ey", "", " ", "n" * 101])
+def test_a_material_name_must_be_printable(name):
+    from tenseg.materials import Material, material_named
+
+    with pytest.raises(StructureError, match=r"material name .* must be printable text of 1 to "
+                                             r"100 characters"):
+        Material(name, 1.0, 1.0, 1.0)
+    if name.strip():
+        with pytest.raises(StructureError, match="must be printable text"):
+            material_named(f"{name}:7862,2e11,7e8")
+    assert Material("aluminium 6061-T6 (é)", 2700.0, 7e10, 2.7e8).name.startswith("alu")
+
+
+def test_huge_integers_are_named_by_their_size():
+    from tenseg.cli import parse_number
+    from tenseg.validation import check_int
+
+    with pytest.raises(StructureError, match=r"--save-every expects an integer; got an integer "
+                                             r"of 5,000 digits$"):
+        parse_number("--save-every", int, "9" * 5000)
+    with pytest.raises(StructureError, match=r"--n must be an integer >= 1 \(x\); got a negative "
+                                             r"integer of about 501 digits$"):
+        check_int("--n", -(10**500), 1, "x")
+    assert check_int("--n", 10**400, 1) == 10**400  # no float conversion on the way
+    with pytest.raises(StructureError, match=r"got 'x999.*\.\.\.'$"):
+        parse_number("--n", int, "x" + "9" * 500)

@@ -330,3 +330,47 @@ def test_light_slender_rods_have_inertias_mujoco_takes(mujoco):
     data = mujoco.MjData(model)
     mujoco.mj_step(model, data, 5)
     assert np.isfinite(data.qpos).all()
+
+
+def _damped_light_tower() -> Structure:
+    # 1 g rods on soft strings (100 N/m), damped at 10 N s/m
+    return _soft(prism_tower(n=2)).with_mass(
+        np.r_[np.full(6, 1e-3), np.zeros(prism_tower(n=2).n_strings)])
+
+
+@pytest.mark.parametrize("actuated", [False, True])
+def test_the_automatic_step_follows_the_damping_where_it_is_explicit(mujoco, actuated):
+    # 1 g rods (m_e = 0.25 g) and c = 10 N s/m: the damping rate c_n / m_e is 10^5 1/s, far
+    # above the strings' frequency; RK4 at the strings' 1e-3 s diverged (mjWARN_BADQACC)
+    s = _damped_light_tower()
+    xml = to_mjcf(s, damping=10.0, actuated=actuated)
+    dt = float(re.search(r'timestep="([^"]+)"', xml).group(1))  # type: ignore[union-attr]
+    assert dt < 1e-5
+    model, data, _ = _load(mujoco, xml)
+    mujoco.set_mju_user_warning(lambda text: None)
+    for _ in range(500):
+        mujoco.mj_step(model, data)
+    assert np.all(np.isfinite(data.qvel)) and np.abs(data.qvel).max() < 1e-3
+    assert all(data.warning[w].number == 0 for w in range(len(data.warning)))
+    # MuJoCo's implicit integrator takes a passive string's damping implicitly
+    implicit = to_mjcf(s, damping=10.0, actuated=actuated, integrator="implicit")
+    dt_implicit = float(re.search(r'timestep="([^"]+)"', implicit).group(1))  # type: ignore[union-attr]
+    if actuated:  # an actuator's damping is explicit even there (measured: it diverged)
+        assert dt_implicit == dt
+    else:  # the strings' period alone: 2 pi sqrt(0.25 g / k_n) / 40, k_n 300 to 400 N/m
+        assert 2 * np.pi * np.sqrt(2.5e-4 / 400) / 40 * 0.95 <= dt_implicit \
+            <= 2 * np.pi * np.sqrt(2.5e-4 / 300) / 40 and dt_implicit > 10 * dt
+
+
+def test_a_given_step_on_which_the_integration_diverges_is_refused():
+    s = regular_prism(3)
+    # omega = sqrt(3e6 / 0.25) = 3464 rad/s: stable to dt = 2 / omega = 5.8e-4 s
+    to_mjcf(s, stiffness=1e6, rod_mass=1.0, timestep=5e-4)
+    with pytest.raises(StructureError, match=r"timestep 0.001 s is too long for these strings: "
+                                             r"the fastest string-rod oscillation \(3.46e\+03 "
+                                             r"rad/s\) needs a step below 0.00058 s"):
+        to_mjcf(s, stiffness=1e6, rod_mass=1.0, timestep=1e-3)
+    with pytest.raises(StructureError, match=r"too long for the string damping: its fastest "
+                                             r"rate .* --integrator implicit"):
+        to_mjcf(_damped_light_tower(), damping=10.0, timestep=1e-4)
+    to_mjcf(_damped_light_tower(), damping=10.0, timestep=1e-4, integrator="implicit")

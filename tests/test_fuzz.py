@@ -499,3 +499,33 @@ def test_output_checks_read_the_exports_back(tmp_path: Path) -> None:
                    '</Piece></PolyData></VTKFile>')
     with pytest.raises(OutputError, match="non-finite"):
         check_vtk(vtp)
+
+
+@pytest.mark.parametrize(("out", "tables"), [("out.csv", ("out.members.csv", "out.nodes.csv")),
+                                             ("out.txt", ("out.txt.members.csv",
+                                                          "out.txt.nodes.csv"))])
+def test_the_oracle_expects_the_csv_tables_export_writes(out, tables):
+    # tenseg.export.csv.table_paths takes only a .csv ending off; the oracle took any
+    # ending off and counted out.txt.members.csv as a leftover file (the 10^5 run of
+    # 2026-12-22)
+    from tenseg.export.csv import table_paths
+
+    p = Payload(b"", "none", "export", argv=("export", "prism", "-o", "{out}", "--format",
+                                                "csv"), out=out, check="csv")
+    case = make_case("export", 0, p, 1, None)
+    assert oracle.expected_outputs(case) == {*tables, out}
+    assert set(table_paths(out)) == set(tables)
+
+
+def test_the_oracle_steps_an_actuated_model_from_its_keyframe(tmp_path):
+    # the actuated strings' controls are their rest lengths, held in the "equilibrium"
+    # keyframe; from MuJoCo's default data (controls 0) a stiff actuated model blew up
+    pytest.importorskip("mujoco")
+    from tenseg.export import write_mjcf
+    from tenseg.member_model import MemberModel
+    from tenseg.topologies import prism_tower
+
+    s = MemberModel(string_radius=1.0).apply(prism_tower(n=2)).structure
+    path = tmp_path / "out.xml"
+    write_mjcf(s, path, actuated=True)
+    oracle.check_mjcf(path, timestep_given=False)

@@ -44,8 +44,8 @@ if TYPE_CHECKING:
     from .structure import Structure
     from .topologies.registry import Registry
 
-__all__ = ["fail", "generator_help_epilog", "main", "parse_generator_args", "parse_number",
-           "progress_stages", "resolve_target"]
+__all__ = ["check_range", "fail", "generator_help_epilog", "main", "parse_generator_args",
+           "parse_number", "progress_stages", "resolve_target"]
 
 #: File extensions the structure files can have (the format follows from them).
 STRUCTURE_SUFFIXES = (".json", ".yaml", ".yml", ".mat")
@@ -132,6 +132,34 @@ def _command_cost() -> tuple[float, str]:
     return COMMAND_BYTES_PER_MEMBER.get(name or "", (0.0, ""))
 
 
+def check_range(flag: str, raw: str, prefix: str = "") -> None:
+    """Refuse a number given as text beyond the magnitudes tenseg computes with, naming ``flag``.
+
+    ``|value|`` above 1e50 or below 1e-50 (zero allowed), or not finite; text that is not a
+    number passes (the option's own parser says so).
+    """
+    import math
+
+    from .errors import StructureError
+    from .validation import MAX_MAGNITUDE, MIN_MAGNITUDE
+
+    try:
+        value = float(raw)
+    except ValueError:
+        return  # not a number: the option's own parser says so
+    if not math.isfinite(value):
+        raise StructureError(f"{prefix}{flag} {raw}: it must be a finite number")
+    size = abs(value)
+    if size > MAX_MAGNITUDE:
+        raise StructureError(f"{prefix}{flag} {value:g} is beyond 1e50, the largest magnitude "
+                             "tenseg computes with (so that every product stays a finite "
+                             "float); express the structure in other units")
+    if 0 < size < MIN_MAGNITUDE:
+        raise StructureError(f"{prefix}{flag} {value:g} is below 1e-50, the smallest nonzero "
+                             "magnitude tenseg computes with (so that no product underflows "
+                             "to 0); express the structure in other units")
+
+
 def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, str]:
     """Load a structure file or build a registered generator; return it with a label.
 
@@ -177,6 +205,11 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
         shown = " ".join(f"--{k.replace('_', '-')}" + ("" if v is True else f" {v}")
                          for k, v in values.items())
         label = target + (" " + shown if shown else "")
+        # before the generator runs: "dbar --length 1e300" names --length rather than
+        # overflowing inside the generator (and printing its RuntimeWarnings)
+        for key, value in values.items():
+            if isinstance(value, float):
+                check_range(f"--{key.replace('_', '-')}", repr(value), prefix=f"{target} ")
         try:
             from .resources import spending
 
@@ -1001,8 +1034,15 @@ def parse_number(flag: str, kind: type, value: Any) -> Any:
     try:
         return kind(value)
     except ValueError:
+        from .io.problems import printable
+
+        text = value.strip().lstrip("+-")
+        if kind is int and text.isdigit():  # beyond Python's 4,300 digits of int()
+            shown = f"an integer of {len(text):,} digits"
+        else:
+            shown = repr(printable(value if len(value) <= 60 else value[:57] + "..."))
         raise StructureError(f"{flag} expects {'an integer' if kind is int else 'a number'}; "
-                             f"got {value!r}") from None
+                             f"got {shown}") from None
 
 
 def _convert(flag: str, kind: type, raw: str) -> Any:

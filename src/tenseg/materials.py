@@ -67,6 +67,15 @@ class Material:
     yield_strength: float
 
     def __post_init__(self) -> None:
+        # the name is printed in reports and written to files: plain printable text (str
+        # .isprintable refuses control, format, surrogate and separator characters; repr
+        # escapes them in the message)
+        if not isinstance(self.name, str) or not self.name.strip() or len(self.name) > 100 \
+                or not self.name.isprintable():
+            shown = (repr(self.name[:60]) if isinstance(self.name, str)
+                     else type(self.name).__name__)
+            raise StructureError(f"material name {shown} must be printable text of 1 to 100 "
+                                 "characters (no control, format or undecodable characters)")
         # refused here, before any constant of Chapter 3 (rho / sigma, sqrt(pi E), ...) or
         # any product of a design can overflow
         for field in _FIELDS:

@@ -131,6 +131,12 @@ def _sparse(a: Any, path: str, reasons: dict[str, str]) -> dict[str, Any]:
             "col": coo.col.tolist(), "data": _array(coo.data, _join(path, "data"), reasons)}
 
 
+def _plain(x: Any) -> bool:
+    """A Python int or a finite Python float (not a bool, not numpy's)."""
+    t = type(x)
+    return t is int or (t is float and x - x == 0)
+
+
 def _convert(value: Any, path: str, reasons: dict[str, str]) -> Any:
     if value is None or isinstance(value, str | bool):
         return value
@@ -157,6 +163,11 @@ def _convert(value: Any, path: str, reasons: dict[str, str]) -> Any:
             out[k] = _convert(v, _join(path, k), reasons)
         return out
     if isinstance(value, list | tuple):
+        # plain finite numbers, or rows of them (a curve's table): kept as they are, in one
+        # pass (x - x == 0 is false for inf and nan), without a path for every entry
+        if all(_plain(v) for v in value) or all(isinstance(r, list | tuple)
+                                                and all(_plain(v) for v in r) for r in value):
+            return [list(v) if isinstance(v, tuple | list) else v for v in value]
         return [_convert(v, f"{path}[{i}]", reasons) for i, v in enumerate(value)]
     raise TypeError(f"{path or 'value'}: {type(value).__name__} has no JSON form; "
                     "export a summary of it instead")

@@ -39,8 +39,11 @@ def check_int(name: str, value: Any, minimum: int | None = None, hint: str = "",
 
     Floats with an integral value (``3.0``) are accepted; booleans are not.
     """
-    ok = (not isinstance(value, bool) and isinstance(value, int | np.integer | float)
-          and math.isfinite(value) and float(value).is_integer())
+    if isinstance(value, int | np.integer) and not isinstance(value, bool):
+        ok = True  # any size: a Python int may be beyond the range of floats
+    else:
+        ok = (isinstance(value, float) and math.isfinite(value)
+              and float(value).is_integer())
     if ok:
         ok = (minimum is None or value >= minimum) and (maximum is None or value <= maximum)
     if not ok:
@@ -53,8 +56,18 @@ def check_int(name: str, value: Any, minimum: int | None = None, hint: str = "",
         else:
             rng = ""
         extra = f" ({hint})" if hint else ""
-        raise StructureError(f"{name} must be an integer{rng}{extra}; got {value!r}")
+        raise StructureError(f"{name} must be an integer{rng}{extra}; got {_shown(value)}")
     return int(value)
+
+
+def _shown(value: Any) -> str:
+    """``value`` for a message; an integer of many digits by its size (repr is refused
+    beyond 4,300 digits, and would not be read anyway)."""
+    if isinstance(value, int) and not isinstance(value, bool) and value.bit_length() > 100:
+        digits = int(value.bit_length() * math.log10(2)) + 1
+        return f"{'a negative' if value < 0 else 'an'} integer of about {digits:,} digits"
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
 
 
 def check_real(name: str, value: Any, *, low: float | None = None, high: float | None = None,

@@ -388,9 +388,11 @@ def expected_outputs(case: Case) -> set[str]:
     p = case.payload
     if not p.out:
         return set()
-    stem, _dot, _ = p.out.rpartition(".")
     if p.check == "csv" and "--table" not in p.argv:
-        return {f"{stem or p.out}.members.csv", f"{stem or p.out}.nodes.csv", p.out}
+        # tenseg.export.csv.table_paths: only a .csv ending is taken off (out.txt writes
+        # out.txt.members.csv)
+        stem = p.out[:-4] if p.out.lower().endswith(".csv") else p.out
+        return {f"{stem}.members.csv", f"{stem}.nodes.csv", p.out}
     return {p.out}
 
 
@@ -443,8 +445,9 @@ def _check_output(case: Case, folder: Path, out: Path) -> Outcome:
             if table in ("members", "nodes"):
                 paths = [out]
             else:
-                stem = out.name.rpartition(".")[0] or out.name
-                paths = [folder / f"{stem}.members.csv", folder / f"{stem}.nodes.csv"]
+                from tenseg.export.csv import table_paths
+
+                paths = [Path(q) for q in table_paths(out)]
             for path in paths:
                 check_csv(path)
         elif check == "mjcf":
@@ -532,6 +535,10 @@ def check_mjcf(path: Path, timestep_given: bool = False) -> None:
     if not (ts > 0 and math.isfinite(ts)):
         raise OutputError("timestep not positive", ts)
     data = mujoco.MjData(model)
+    if model.nkey:
+        # the "equilibrium" keyframe holds the actuated strings' controls (their rest
+        # lengths); from the default data (controls 0) an actuated model starts far from rest
+        mujoco.mj_resetDataKeyframe(model, data, 0)
     t0 = data.time
     mujoco.set_mju_user_warning(lambda text: None)  # counted in data.warning, not printed
     for _ in range(5):

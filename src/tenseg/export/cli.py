@@ -24,7 +24,6 @@ Every bad input is one line ``error: ...`` on stderr and exit status 2.
 
 from __future__ import annotations
 
-import math
 import os
 import warnings
 from typing import TYPE_CHECKING, Any
@@ -114,7 +113,6 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     if os.path.isdir(output):
         raise OutputError(f"cannot write {output}: it is a directory; give a file name",
                           path=output)
-    _check_generator_ranges(target, args)
     structure, label = resolve_target(target, args)
     # a bar only where completing the members and writing take a second or more
     big = structure.n_members >= PROGRESS_MEMBERS
@@ -159,30 +157,9 @@ def _write(structure: Structure, output: str, fmt: str, table: str | None, gravi
     return [output]
 
 
-def _check_range(flag: str, raw: str, prefix: str = "") -> None:
-    """Refuse a number beyond the magnitudes tenseg computes with, naming ``flag``."""
-    from ..validation import MAX_MAGNITUDE, MIN_MAGNITUDE
-
-    try:
-        value = float(raw)
-    except ValueError:
-        return  # not a number: the option's own parser says so
-    if not math.isfinite(value):
-        raise StructureError(f"{prefix}{flag} {raw}: it must be a finite number")
-    size = abs(value)
-    if size > MAX_MAGNITUDE:
-        raise StructureError(f"{prefix}{flag} {value:g} is beyond 1e50, the largest magnitude "
-                             "tenseg computes with (so that every product stays a finite "
-                             "float); express the structure in other units")
-    if 0 < size < MIN_MAGNITUDE:
-        raise StructureError(f"{prefix}{flag} {value:g} is below 1e-50, the smallest nonzero "
-                             "magnitude tenseg computes with (so that no product underflows "
-                             "to 0); express the structure in other units")
-
-
 def _check_option_ranges(values: dict[str, Any]) -> None:
     """Every numeric member or MuJoCo option within the magnitudes tenseg computes with."""
-    from ..cli import MEMBER_OPTIONS
+    from ..cli import MEMBER_OPTIONS, check_range
 
     flags = [(flag, dest) for flag, dest, kind, *_ in MEMBER_OPTIONS if kind is not str]
     flags += [("--prestress-level", "prestress_level")]
@@ -190,24 +167,7 @@ def _check_option_ranges(values: dict[str, Any]) -> None:
     for flag, dest in flags:
         raw = values.get(dest)
         if isinstance(raw, str):
-            _check_range(flag, raw)
-
-
-def _check_generator_ranges(target: str, args: list[str]) -> None:
-    """A generator's numeric parameters within the magnitudes tenseg computes with.
-
-    Checked before the generator runs, so that ``dbar --length 1e300`` is one line naming
-    ``--length`` rather than an overflow inside the generator (and its RuntimeWarnings).
-    """
-    from ..cli import BUILTIN_PREFIX, _generators, parse_generator_args
-
-    name = target[len(BUILTIN_PREFIX):] if target.startswith(BUILTIN_PREFIX) else target
-    if name not in _generators() or (name == target and os.path.exists(target)):
-        return
-    values = parse_generator_args(name, args)
-    for key, value in values.items():
-        if isinstance(value, float) and not isinstance(value, bool):
-            _check_range(f"--{key.replace('_', '-')}", repr(value), prefix=f"{name} ")
+            check_range(flag, raw)
 
 
 def _export(ctx: click.Context, /, target: str, output: str, fmt: str | None, table: str | None,

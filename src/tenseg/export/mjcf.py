@@ -347,10 +347,14 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         MuJoCo's time step (s).  Default: 1/40 of the period of the fastest
         string-rod oscillation (:math:`2\pi\sqrt{m_e/k_n}` with the
         effective mass :math:`m/4` of a rod end, the point masses, and the
-        summed string stiffness :math:`k_n` at each node), at most 1e-3 s.
-        Given or automatic, it is at least :data:`MIN_TIMESTEP` (1e-15 s,
-        MuJoCo's mjMINVAL); members that need a shorter step are refused,
-        naming the stiffness and the rod masses.
+        summed string stiffness :math:`k_n` at each node), and as short beside
+        the damping rate :math:`c_n/m_e` (unless MuJoCo takes the damping
+        implicitly: ``implicit`` or ``implicitfast`` with passive strings), at
+        most 1e-3 s.  Given or automatic, it is at least :data:`MIN_TIMESTEP`
+        (1e-15 s, MuJoCo's mjMINVAL); members that need a shorter step are
+        refused, naming the stiffness and the rod masses.  A given step must
+        be stable: :math:`\omega\,dt \le 2` and, where the damping is explicit,
+        :math:`(c_n/m_e)\,dt \le 2`, or it is refused naming ``timestep``.
     integrator : {"RK4", "Euler", "implicit", "implicitfast"}
     actuated : bool
         Strings as actuators whose controls are the rest lengths (see the
@@ -435,8 +439,13 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
     u = vec / np.where(length > 0, length, 1.0)
     site_size = float(np.median(r_show)) if kb else 0.02 * float(np.ptp(P, axis=1).max() or 1.0)
 
+    omega, rate = _rates(s, kappa, c, mass, still, loose, pm)
+    # MuJoCo's implicit integrators take a passive tendon's damping implicitly (not an
+    # actuator's, whose force is clamped to pull only: measured, it diverges as RK4 does);
+    # every integrator takes the springs explicitly
+    explicit = integrator in ("RK4", "Euler") or bool(actuated)
     if timestep is None:
-        dt = _auto_timestep(s, kappa, mass, still, loose, pm)
+        dt = _auto_timestep(omega, rate if explicit else 0.0)
         if not dt >= MIN_TIMESTEP:
             shown = f"{dt:.2g} s" if math.isfinite(dt) and dt > 0 else "0 s (it underflows)"
             raise StructureError(
@@ -447,6 +456,7 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
     else:
         dt = check_real("timestep", timestep, low=MIN_TIMESTEP, high=1.0,
                         hint="MuJoCo's time step in s, from 1e-15, MuJoCo's smallest, to 1")
+        _check_stable_step(dt, omega, rate, explicit, integrator)
 
     top = 0.5 * (P.min(axis=1) + P.max(axis=1))
     top[2] = P[2].max() + float(np.ptp(P, axis=1).max() or 1.0)
@@ -581,30 +591,73 @@ def _loaded_nodes(s: Structure, movable: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.any(s.loads != 0, axis=0) & movable)
 
 
-def _auto_timestep(s: Structure, kappa: np.ndarray, mass: np.ndarray, still: np.ndarray,
-                   loose: np.ndarray, pm: np.ndarray) -> float:
-    """1/40 of the shortest period sqrt(m_e / k_n), at most 1e-3 s (see :func:`to_mjcf`)."""
+def _rates(s: Structure, kappa: np.ndarray, c: np.ndarray, mass: np.ndarray,
+           still: np.ndarray, loose: np.ndarray, pm: np.ndarray) -> tuple[float, float]:
+    """(fastest string-rod frequency sqrt(k_n / m_e) in rad/s, fastest damping rate
+    c_n / m_e in 1/s) over the moving nodes; 0 where there is none, inf on overflow."""
     n = s.n_nodes
     if kappa.size == 0:
-        return _MAX_TIMESTEP
+        return 0.0, 0.0
     strings = s.strings
-    k_node = (np.bincount(strings[:, 0], weights=kappa, minlength=n)
-              + np.bincount(strings[:, 1], weights=kappa, minlength=n))
+
+    def at_nodes(w: np.ndarray) -> np.ndarray:
+        return (np.bincount(strings[:, 0], weights=w, minlength=n)
+                + np.bincount(strings[:, 1], weights=w, minlength=n))
+
     m_eff = np.full(n, np.inf)
     bars = s.bars
     moving = np.flatnonzero(~still)
     # a free rod's end moves as a mass m/4 (translation m and rotation J = m l^2/12)
     np.minimum.at(m_eff, bars[moving].ravel(), np.repeat(0.25 * mass[moving], 2))
     m_eff[loose] = pm
+    ok = np.isfinite(m_eff) & (m_eff > 0)
     with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
-        omega2 = np.where(np.isfinite(m_eff) & (m_eff > 0), k_node / m_eff, 0.0)
+        omega2 = np.where(ok, at_nodes(kappa) / m_eff, 0.0)
+        rate = np.where(ok, at_nodes(c) / m_eff, 0.0)
     top = float(omega2.max(initial=0.0))
-    if not top > 0:
+    return (math.sqrt(top) if math.isfinite(top) else math.inf,
+            float(rate.max(initial=0.0)))
+
+
+def _auto_timestep(omega: float, rate: float) -> float:
+    """1/40 of the shortest period 2 pi / omega, and as short beside the damping rate
+    (omega dt = rate dt = 2 pi / 40), at most 1e-3 s (see :func:`to_mjcf`)."""
+    fastest = max(omega, rate)
+    if not fastest > 0:
         return _MAX_TIMESTEP
-    if not math.isfinite(top):
+    if not math.isfinite(fastest):
         return 0.0  # refused by the caller, naming the options
-    period = 2.0 * math.pi / math.sqrt(top)
-    return min(_MAX_TIMESTEP, float(f"{period / _STEPS_PER_PERIOD:.2g}"))
+    step = 2.0 * math.pi / fastest / _STEPS_PER_PERIOD
+    return min(_MAX_TIMESTEP, float(f"{step:.2g}"))
+
+
+#: Largest omega dt (and, for the explicit integrators, damping rate times dt) of a given
+#: time step: explicit Euler is stable to 2 on an oscillation, RK4 to 2.8; beyond, the
+#: model blows up within a few steps.
+_MAX_STEP_RATE = 2.0
+
+
+def _check_stable_step(dt: float, omega: float, rate: float, explicit: bool,
+                       integrator: str) -> None:
+    """Refuse a given time step on which MuJoCo's integration of these strings diverges."""
+    def bound(x: float) -> str:
+        return f"{_MAX_STEP_RATE / x:.2g} s" if x > 0 and math.isfinite(x) else "0 s"
+
+    if omega * dt > _MAX_STEP_RATE:
+        raise StructureError(
+            f"timestep {dt:g} s is too long for these strings: the fastest string-rod "
+            f"oscillation ({omega:.3g} rad/s) needs a step below {bound(omega)} or "
+            f"{integrator} diverges; give a shorter step (timestep=..., tenseg export "
+            "--timestep) or leave it out (1/40 of the period is chosen), or soften the strings "
+            "(--stiffness)")
+    if explicit and rate * dt > _MAX_STEP_RATE:
+        raise StructureError(
+            f"timestep {dt:g} s is too long for the string damping: its fastest rate "
+            f"({rate:.3g} 1/s) needs a step below {bound(rate)} with {integrator}; give a "
+            "shorter step (timestep=..., tenseg export --timestep) or leave it out"
+            + ("" if integrator in ("implicit", "implicitfast") else
+               ", or use --integrator implicit (which takes a passive string's damping "
+               "implicitly)"))
 
 
 def write_mjcf(structure: Structure, path: str | os.PathLike[str], **options: Any) -> None:
