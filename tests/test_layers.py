@@ -1,0 +1,153 @@
+"""The layers of the code (docs/architecture.md), held by a ratchet.
+
+Issue 19 asks for an import graph without cycles between tenseg's units and no
+library package importing the command line.  Until that work is done, the
+imports that break those rules today are listed here, each to be removed by it:
+a *new* cycle edge, command-line import, over-long module or function fails,
+and so does an entry here that the code no longer needs (remove it: the lists
+only shrink).  ``tests/layers.py`` reads the graph with :mod:`ast`, imports
+inside functions included; a lazy import of ``tenseg.plot`` or ``tenseg.view``
+inside a presentation method (``plot``, ``_repr_html_``, ...) is allowed.
+"""
+
+from __future__ import annotations
+
+import ast
+
+import pytest
+
+import layers
+
+#: Unit edges on a cycle of the import graph today (issue 19 removes them): the closed
+#: forms that the generators take from design, the command line inside dynamics, export
+#: and view, the figures dispatched by importing every result type, Structure's transforms.
+KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset({
+    ("tenseg.cli", "tenseg.design"),
+    ("tenseg.cli", "tenseg.member_model"),
+    ("tenseg.cli", "tenseg.report"),
+    ("tenseg.cli", "tenseg.topologies"),
+    ("tenseg.cli", "tenseg.view"),
+    ("tenseg.design", "tenseg.statics"),
+    ("tenseg.design", "tenseg.topologies"),
+    ("tenseg.dynamics", "tenseg.cli"),
+    ("tenseg.dynamics", "tenseg.member_model"),
+    ("tenseg.dynamics", "tenseg.statics"),
+    ("tenseg.dynamics", "tenseg.topologies"),
+    ("tenseg.member_model", "tenseg.statics"),
+    ("tenseg.plot", "tenseg.design"),
+    ("tenseg.plot", "tenseg.dynamics"),
+    ("tenseg.plot", "tenseg.report"),
+    ("tenseg.plot", "tenseg.statics"),
+    ("tenseg.report", "tenseg.member_model"),
+    ("tenseg.report", "tenseg.statics"),
+    ("tenseg.statics", "tenseg.plot"),
+    ("tenseg.structure", "tenseg.transforms"),
+    ("tenseg.topologies", "tenseg.design"),
+    ("tenseg.topologies", "tenseg.statics"),
+    ("tenseg.transforms", "tenseg.structure"),
+    ("tenseg.view", "tenseg.cli"),
+    ("tenseg.view", "tenseg.dynamics"),
+    ("tenseg.view", "tenseg.member_model"),
+    ("tenseg.view", "tenseg.plot"),
+    ("tenseg.view", "tenseg.report"),
+    ("tenseg.view", "tenseg.statics"),
+    ("tenseg.view", "tenseg.topologies"),
+})
+
+#: Command-line modules that live inside library packages today (to move to tenseg.cli/).
+KNOWN_CLI_MODULES = frozenset({"tenseg.dynamics.cli", "tenseg.export.cli", "tenseg.view.cli"})
+
+#: Library modules (not command-line ones) that import a command-line module today.
+KNOWN_LIBRARY_CLI_IMPORTS = frozenset({("tenseg.view.page", "tenseg.cli")})
+
+#: Modules over 800 lines and functions over 100 lines today (issue 19 splits them).
+MAX_MODULE_LINES = 800
+MAX_FUNCTION_LINES = 100
+LONG_MODULES = frozenset({
+    "tenseg.cli", "tenseg.design.dbar", "tenseg.design.michell", "tenseg.design.tbar",
+    "tenseg.dynamics.model", "tenseg.report", "tenseg.structure"})
+LONG_FUNCTIONS = frozenset({
+    "tenseg.cli.design", "tenseg.design.dbar.dbar_design",
+    "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
+    "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
+    "tenseg.dynamics.cli.run_simulate", "tenseg.dynamics.integrate.simulate",
+    "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
+    "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
+    "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
+    "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
+    "tenseg.plot.structure.draw", "tenseg.report.analyze",
+    "tenseg.statics.condensation.condense", "tenseg.statics.feasibility.prestress",
+    "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
+    "tenseg.topologies.geometry.merge_coincident_nodes",
+    "tenseg.topologies.geometry.split_string_at_node",
+    "tenseg.topologies.prism.regular_prism", "tenseg.view.cli.run_view",
+    "tenseg.view.interactive.structure_figure", "tenseg.view.page.report_html"})
+
+
+@pytest.fixture(scope="module")
+def found() -> list[layers.Import]:
+    return list(layers.imports())
+
+
+def _where(imps: list[layers.Import]) -> str:
+    return ", ".join(sorted({f"{i.module}:{i.line}" for i in imps})[:6])
+
+
+def _ratchet(now: set, known: frozenset, what: str, detail=lambda item: "") -> None:
+    new = sorted(now - known)
+    gone = sorted(known - now)
+    assert not new, f"new {what} (fix the import, do not list it): " + "; ".join(
+        f"{item} {detail(item)}" for item in new)
+    assert not gone, f"{what} no longer there: remove from the list in tests/test_layers.py " \
+        f"(it only shrinks): {gone}"
+
+
+def test_no_new_cycle_between_units(found):
+    edges = layers.unit_edges(found)
+    _ratchet(layers.cycle_edges(edges), KNOWN_CYCLE_EDGES, "import cycle edges",
+             lambda e: f"({_where(edges[e])})")
+
+
+def test_no_library_module_imports_the_command_line(found):
+    now = {(i.module, layers.unit(i.target) if i.target.startswith("tenseg.cli") else i.target)
+           for i in found if layers.is_cli(i.target) and not layers.is_cli(i.module)}
+    _ratchet(now, KNOWN_LIBRARY_CLI_IMPORTS, "library imports of the command line")
+
+
+def test_command_line_modules_stay_where_they_are(found):
+    modules = {i.module for i in found} | {i.target for i in found}
+    now = {m for m in modules if layers.is_cli(m) and not m.startswith("tenseg.cli")
+           and m.startswith("tenseg.")}
+    _ratchet(now, KNOWN_CLI_MODULES, "command-line modules inside library packages")
+
+
+def _lengths() -> tuple[set[str], set[str]]:
+    modules, functions = set(), set()
+    for path in sorted(layers.SOURCE.rglob("*.py")):
+        name, _ = layers._module_name(path)
+        text = path.read_text(encoding="utf-8")
+        if len(text.splitlines()) > MAX_MODULE_LINES:
+            modules.add(name)
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) and \
+                    node.end_lineno is not None and \
+                    node.end_lineno - node.lineno + 1 > MAX_FUNCTION_LINES:
+                functions.add(f"{name}.{node.name}")
+    return modules, functions
+
+
+def test_no_new_long_module_or_function():
+    modules, functions = _lengths()
+    _ratchet(modules, LONG_MODULES, f"modules over {MAX_MODULE_LINES} lines")
+    _ratchet(functions, LONG_FUNCTIONS, f"functions over {MAX_FUNCTION_LINES} lines")
+
+
+def test_the_graph_reader_sees_relative_and_function_imports():
+    # topologies/prism.py imports the closed forms of design/prism.py at module level
+    # (from ..design.prism import ...), and Structure.plot imports tenseg.plot lazily
+    found = list(layers.imports())
+    assert any(i.module == "tenseg.topologies.prism" and i.target == "tenseg.design.prism"
+               and i.function is None for i in found)
+    lazy = [i for i in found if i.module == "tenseg.structure" and i.target_unit == "tenseg.plot"]
+    assert lazy and all(i.function is not None for i in lazy)
+    assert all(i.presentation for i in lazy if i.function in layers.PRESENTATION_FUNCTIONS)
