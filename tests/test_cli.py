@@ -369,3 +369,19 @@ def test_a_file_named_like_a_builtin_is_not_silently_preferred(runner, tmp_path,
     assert res.exit_code == 2 and "./prism" in res.output and "built-in" not in res.output
     res = runner.invoke(main, ["analyze", "builtin:nothing"])
     assert res.exit_code == 2 and "no built-in structure 'nothing'" in res.output
+
+
+def test_the_clothesline_tension_has_a_name_that_view_does_not_take_for_time(tmp_path):
+    # view and simulate read --t as the simulated time; --tension reaches the generator
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+
+    res = CliRunner().invoke(main, ["analyze", "clothesline", "--tension", "2", "--json"])
+    assert res.exit_code == 0 and '"clothesline --t 2.0"' in res.stdout
+    pytest.importorskip("plotly")
+    res = CliRunner().invoke(main, ["view", "clothesline", "--tension", "2", "-o",
+                                    str(tmp_path / "c.html")])
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(main, ["generate", "--list"])
+    assert "--tension: the same as --t" in res.output

@@ -155,8 +155,10 @@ class Registry(dict[str, Generator]):
 GENERATORS: Registry = Registry()
 
 #: Parameter aliases, ``{generator: {alias: parameter}}``: the prism takes ``--r`` as the
-#: towers and plates do (both radii: r_t defaults to r_b).
-PARAM_ALIASES: dict[str, dict[str, str]] = {"regular-prism": {"r": "rb"}}
+#: towers and plates do (both radii: r_t defaults to r_b); the clothesline's tension
+#: ``--t`` is also ``--tension``, since ``view`` and ``simulate`` take ``--t`` for time.
+PARAM_ALIASES: dict[str, dict[str, str]] = {"regular-prism": {"r": "rb"},
+                                            "clothesline": {"tension": "t"}}
 
 
 def canonical_name(name: str) -> str:
