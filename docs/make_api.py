@@ -34,7 +34,9 @@ MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.export", "tenseg.report", "tenseg.errors"]
 
 #: Modules of the package left out of the reference, and where they are described.
-NOT_IN_REFERENCE = {"tenseg.cli": "the command line, docs/cli.md"}
+NOT_IN_REFERENCE = {"tenseg.cli": "the command line, docs/cli.md",
+                    "tenseg.formulas": "the closed forms, documented where tenseg.design "
+                                       "and tenseg.topologies export them"}
 
 DOCS = Path(__file__).resolve().parent
 REFERENCE = DOCS / "reference"
@@ -97,10 +99,18 @@ def _data_home(module: ModuleType, name: str, obj: Any) -> tuple[str, str]:
     return module.__name__, ""
 
 
+#: Packages whose objects are documented under another that exports them all: the closed
+#: forms of tenseg.formulas under tenseg.design, where they were documented before.
+DOCUMENTED_UNDER = {"tenseg.formulas": "tenseg.design"}
+
+
 def _owner(exporters: list[str], home: str) -> str:
     """The page of an object: ``tenseg`` for the main names, else its own package."""
     if "tenseg" in exporters:
         return "tenseg"
+    for package, page in DOCUMENTED_UNDER.items():
+        if (home == package or home.startswith(package + ".")) and page in exporters:
+            return page
     own = [m for m in exporters if home == m or home.startswith(m + ".")]
     return max(own, key=len) if own else exporters[0]
 

@@ -18,9 +18,10 @@ import pytest
 
 import layers
 
-#: Unit edges on a cycle of the import graph today (issue 19 removes them): the closed
-#: forms that the generators take from design, the command line inside dynamics, export
-#: and view, the figures dispatched by importing every result type, Structure's transforms.
+#: Unit edges on a cycle of the import graph today (issue 19 removes them): the command line
+#: inside dynamics, export and view, the figures dispatched by importing every result type,
+#: Structure's transforms.  (The closed forms the generators took from design are in
+#: tenseg.formulas now: topologies -> design is gone.)
 KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset({
     ("tenseg.cli", "tenseg.design"),
     ("tenseg.cli", "tenseg.member_model"),
@@ -42,7 +43,6 @@ KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset({
     ("tenseg.report", "tenseg.statics"),
     ("tenseg.statics", "tenseg.plot"),
     ("tenseg.structure", "tenseg.transforms"),
-    ("tenseg.topologies", "tenseg.design"),
     ("tenseg.topologies", "tenseg.statics"),
     ("tenseg.transforms", "tenseg.structure"),
     ("tenseg.view", "tenseg.cli"),
@@ -143,11 +143,13 @@ def test_no_new_long_module_or_function():
 
 
 def test_the_graph_reader_sees_relative_and_function_imports():
-    # topologies/prism.py imports the closed forms of design/prism.py at module level
-    # (from ..design.prism import ...), and Structure.plot imports tenseg.plot lazily
+    # topologies/prism.py imports the closed forms of formulas/prism.py at module level
+    # (from ..formulas.prism import ...), and Structure.plot imports tenseg.plot lazily
     found = list(layers.imports())
-    assert any(i.module == "tenseg.topologies.prism" and i.target == "tenseg.design.prism"
+    assert any(i.module == "tenseg.topologies.prism" and i.target == "tenseg.formulas.prism"
                and i.function is None for i in found)
+    assert not any(i.source_unit == "tenseg.topologies" and i.target_unit == "tenseg.design"
+                   for i in found), "the generators never import the design package"
     lazy = [i for i in found if i.module == "tenseg.structure" and i.target_unit == "tenseg.plot"]
     assert lazy and all(i.function is not None for i in lazy)
     assert all(i.presentation for i in lazy if i.function in layers.PRESENTATION_FUNCTIONS)

@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
+from ..formulas._common import as_output
 from ..materials import Material, load_for_epsilon
 from ..validation import MAX_MAGNITUDE, MIN_MAGNITUDE, check_positive, check_real
 from ._checks import check_epsilon
@@ -46,12 +47,6 @@ CURVE_BYTES_PER_POINT = 100.0
 #: Peak memory of a curve's JSON per order (bytes): the rows as Python lists and the text
 #: (measured 270 bytes; ``tenseg design --json`` checks it before writing).
 CURVE_JSON_BYTES_PER_POINT = 300.0
-
-
-def as_output(x: Any) -> Any:
-    """A float for a 0-d result, the float array otherwise (the shape of the inputs)."""
-    arr = np.asarray(x, dtype=float)
-    return float(arr) if arr.ndim == 0 else arr
 
 
 def design_load(eps: Any, length: Any, bars: Material,

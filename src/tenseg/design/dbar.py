@@ -25,19 +25,23 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
+from ..formulas.dbar import (
+    DBarUnitForces,
+    DBarUnitLengths,
+    dbar_unit_forces,
+    dbar_unit_lengths,
+)
 from ..materials import STEEL, Material
 from ..validation import check_int, check_real
 from ._checks import (
     DEG,
     check_angle,
     check_angles,
-    check_case,
     check_counts,
     check_epsilon,
     check_material,
     check_materials,
     check_positive,
-    check_positive_values,
     check_radial_count,
 )
 from ._common import (
@@ -84,108 +88,6 @@ __all__ = [
 #: 1e-60 l0 beyond it (no structure; the closed forms would underflow).
 MAX_DESIGN_ORDER = 200
 _TOO_FINE = f"; at most {MAX_DESIGN_ORDER}: deeper levels have members below 1e-60 l0"
-
-
-class DBarUnitForces(NamedTuple):
-    r"""Member forces (N, magnitudes) of one D-Bar unit.
-
-    :math:`f(\ell_i)` (bars, compressive), :math:`t(s_i)` and :math:`t(s_{vi})`
-    (strings, tensile).
-    """
-
-    bar: Any
-    axial: Any
-    lateral: Any
-
-
-class DBarUnitLengths(NamedTuple):
-    r"""Member lengths (m) of one D-Bar unit and the distance of its side nodes from the axis.
-
-    :math:`\ell_i`, :math:`s_i`, :math:`s_{vi}` and :math:`\ell_i\sin\alpha_i`.
-    """
-
-    bar: Any
-    axial: Any
-    lateral: Any
-    radius: Any
-
-
-def dbar_unit_lengths(length: Any, alpha: float, *, N: int = 2) -> DBarUnitLengths:
-    r"""Member lengths of a D-Bar unit replacing a bar of length :math:`\ell_{i-1}`, (3.31).
-
-    Book line 1884 and Sec. 3.3.4 (book line 2044, with ERRATA 14):
-
-    .. math:: \ell_i = \frac{\ell_{i-1}}{2\cos\alpha_i},\qquad s_i = \ell_i\cos\alpha_i,
-              \qquad s_{vi} = \begin{cases} \ell_i\sin\alpha_i, & N = 2,\\
-              2\ell_i\sin\alpha_i\sin(\pi/N), & N \ge 3. \end{cases}
-
-    In the plane :math:`s_{vi}` joins a side node to the centre; in space
-    the N side nodes lie on a circle of radius :math:`\ell_i\sin\alpha_i`
-    and :math:`s_{vi}` is a side of their ring (the printed
-    :math:`\cos(\pi/(2N))` is :math:`\sin(\pi/N)`, ERRATA 14; they agree for
-    N = 3).
-
-    Parameters
-    ----------
-    length : float or array_like
-        Length :math:`\ell_{i-1}` of the replaced bar(s) (m).
-    alpha : float
-        Bar angle to the axis :math:`\alpha_i` (rad), in :math:`(0, \pi/2)`.
-    N : int
-        Bars at each loaded node: 2 planar, >= 3 spatial.
-
-    Returns
-    -------
-    DBarUnitLengths
-        ``bar`` :math:`\ell_i`, ``axial`` :math:`s_i`, ``lateral``
-        :math:`s_{vi}` and ``radius`` :math:`\ell_i\sin\alpha_i` (the side
-        nodes' distance from the axis), each shaped like ``length``.
-    """
-    ell = check_positive_values("length", length) / (2 * math.cos(check_angle("alpha", alpha)))
-    N = check_radial_count(N)
-    side = ell * math.sin(alpha)
-    lateral = side if N == 2 else 2 * side * math.sin(math.pi / N)
-    return DBarUnitLengths(ell, ell * math.cos(alpha), lateral, side)
-
-
-def dbar_unit_forces(alpha: float, f: Any = 1.0, *, N: int = 2,
-                     case: str = "unloaded") -> DBarUnitForces:
-    r"""Forces in a D-Bar unit whose replaced bar carried :math:`f(\ell_{i-1})`, (3.32).
-
-    Book line 1886 and Sec. 3.3.4 (book line 2046, with ERRATA 14):
-
-    .. math:: N f(\ell_i)\cos\alpha_i = f(\ell_{i-1}),\qquad
-              t(s_{vi}) = \begin{cases} 2 f(\ell_i)\sin\alpha_i, & N = 2,\\
-              f(\ell_i)\sin\alpha_i/\sin(\pi/N), & N \ge 3; \end{cases}
-
-    the axial strings carry :math:`t(s_i) = 0` in the loaded case and
-    :math:`\bar t(s_i) = f(\ell_{i-1})` in the unloaded one (book line
-    1912), where they replace the external load with the same geometry and
-    the same bar forces.
-
-    Parameters
-    ----------
-    alpha : float
-        Bar angle to the axis (rad), :math:`0 < \alpha < \pi/2`.
-    f : float or array_like
-        Force :math:`f(\ell_{i-1})` of the replaced bar(s) (N).
-    N : int
-        Bars at each loaded node: 2 planar, >= 3 spatial.
-    case : {"loaded", "unloaded"}
-
-    Returns
-    -------
-    DBarUnitForces
-        Shaped like ``f``.
-    """
-    alpha = check_angle("alpha", alpha)
-    F = check_positive_values("f", f, "forces, N")
-    N = check_radial_count(N)
-    prestress = check_case(case)
-    bar = F / (N * math.cos(alpha))
-    lateral = (2 * bar * math.sin(alpha) if N == 2
-               else bar * math.sin(alpha) / math.sin(math.pi / N))
-    return DBarUnitForces(bar, F if prestress else 0.0 * F, lateral)
 
 
 def dbar_bar_force_ratio(alphas: Any, *, N: int = 2) -> float:

@@ -7,10 +7,14 @@ one lie on strings of the other (topology A: (3.56)-(3.57); topology B:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..formulas.plate import (
+    PlateOffset,
+    plate_offset,
+)
 from ..materials import STEEL, Material
 from ..validation import check_choice, check_int, check_positive, check_real
 from ._checks import check_counts, check_material, check_real_values
@@ -53,62 +57,6 @@ PLATE_UNIT_SPACING = float(3 * np.sqrt(2 - np.sqrt(3)))
 #: :math:`\lim_{n_r\to\infty}\xi(n_r) = \|\mathbf t_3\|^2/3 = 3(2-\sqrt3) \approx 0.804`
 #: of (3.65) (book line 2403).
 PLATE_AREA_FACTOR_LIMIT = float(3 * (2 - np.sqrt(3)))
-
-
-class PlateOffset(NamedTuple):
-    """Translation between two connected plate units and the contact positions."""
-
-    t: np.ndarray
-    beta_b: float
-    beta_t: float
-
-
-def plate_offset(topology: str = "A", r: float = 1.0, alpha: float = np.pi / 6) -> PlateOffset:
-    r"""Translation :math:`\mathbf t_3` of the second unit and the contact parameters (Sec. 3.11.2).
-
-    Topology A (book line 2557):
-
-    .. math:: \beta_b = \beta_t = \tfrac12\left(1 + \sqrt3\tan(\alpha/2)\right),\qquad
-              \mathbf t_{3A} = -\frac{3r}{2}\begin{bmatrix}1\\ \tan(\alpha/2)\end{bmatrix};
-
-    topology B (book line 2581, with the factor r of ERRATA 17):
-
-    .. math:: \beta_b = \beta_t = \frac{3 - 6\cos\alpha}{\sqrt3\sin\alpha - 3\cos\alpha} - 1,\qquad
-              \mathbf t_{3B} = \frac{3r}{2}\begin{bmatrix} -1\\
-              \dfrac{\sqrt3\cos\alpha + 3\sin\alpha - 2\sqrt3}{\sqrt3\sin\alpha - 3\cos\alpha}
-              \end{bmatrix}.
-
-    At :math:`\alpha = \pi/6` these are (3.58) and (3.61):
-    :math:`\beta = \sqrt3 - 1`, :math:`\mathbf t_{3A} = \tfrac{3r}{2}(-1, \sqrt3-2)` and
-    :math:`\beta = 2 - \sqrt3`, :math:`\mathbf t_{3B} = \tfrac{3r}{2}(-1, 2-\sqrt3)`, both of
-    length :math:`3\sqrt{2-\sqrt3}\,r`.  The formulas hold for the node
-    placement of ERRATA 16 (they were derived with it).
-
-    Parameters
-    ----------
-    topology : {"A", "B"}
-        Connection of Sec. 3.8.1 or 3.8.2.
-    r : float
-        Radius of the units (m).
-    alpha : float
-        Twist of the units (rad).
-
-    Returns
-    -------
-    PlateOffset
-    """
-    check_choice("topology", topology, ("A", "B"))
-    r = check_positive("r", r, "the plate unit radius, m")
-    alpha = check_real("alpha", alpha, hint="the twist, rad")
-    s3 = np.sqrt(3.0)
-    if topology == "A":
-        beta = 0.5 * (1 + s3 * np.tan(alpha / 2))
-        t = -1.5 * r * np.array([1.0, np.tan(alpha / 2)])
-    else:
-        den = s3 * np.sin(alpha) - 3 * np.cos(alpha)
-        beta = (3 - 6 * np.cos(alpha)) / den - 1
-        t = 1.5 * r * np.array([-1.0, (s3 * np.cos(alpha) + 3 * np.sin(alpha) - 2 * s3) / den])
-    return PlateOffset(t, float(beta), float(beta))
 
 
 def hexagonal_plate_units(rings: int) -> int:

@@ -26,8 +26,20 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
+from ..formulas.prism import (
+    TWIST_TOL,
+    PrismForceDensities,
+    check_bar_count,
+    check_design_bar_count,
+    check_loaded_twist,
+    prism_admissible_twist,
+    prism_force_densities,
+    prism_loaded_force_densities,
+    prism_loaded_twist_range,
+    prism_twist,
+)
 from ..materials import STEEL, Material
-from ..validation import check_int, check_positive, check_real
+from ..validation import check_positive, check_real
 from ._checks import check_material, check_real_values
 from ._common import as_output as _out
 from ._common import building, check_magnitude, design_load, member_group, reference_mass
@@ -60,161 +72,6 @@ __all__ = [
     "prism_twist",
 ]
 
-#: Twists within this distance (rad) of an admissible bound are snapped to it, so
-#: that a twist typed in degrees on the command line is accepted.
-TWIST_TOL = 1e-9
-
-
-class PrismForceDensities(NamedTuple):
-    """Force densities of a regular prism (N/m); compression positive for the bars."""
-
-    lambda_b: float
-    gamma_t: float
-    gamma_b: float
-    gamma_v: float
-    gamma_d: float
-
-
-def check_bar_count(p: Any, smallest: int = 2) -> int:
-    """The number of bars p of a regular prism, an integer >= ``smallest``."""
-    return check_int("p", p, smallest, "the number of bars of a regular prism")
-
-
-def prism_twist(p: int) -> float:
-    r"""Equilibrium twist of the minimal regular p-bar prism, (3.50) (book line 2162).
-
-    .. math:: \alpha = \frac{\pi}{2} - \frac{\pi}{p}
-
-    30 deg for p = 3, 45 deg for p = 4, 60 deg for p = 6 (book line 2164).
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 2.
-
-    Returns
-    -------
-    float
-        The twist (rad).
-    """
-    p = check_bar_count(p)
-    return float(np.pi / 2 - np.pi / p)
-
-
-def prism_admissible_twist(p: int, alpha: float | None = None, *, diagonal: bool) -> float:
-    r"""The twist ``alpha`` checked against (3.50) or, with diagonal strings, (3.67).
-
-    .. math:: \alpha = \frac{\pi}{2} - \frac{\pi}{p}\ \text{(minimal, 3.50)},\qquad
-              \frac{\pi}{2} - \frac{\pi}{p} \le \alpha \le \frac{\pi}{2}\
-              \text{(with diagonals, 3.67)}.
-
-    Twists within :data:`TWIST_TOL` of a bound are snapped to it.
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 2.
-    alpha : float, optional
-        Twist (rad); default the minimal twist (3.50).
-    diagonal : bool
-        Whether the prism has diagonal strings (Sec. 3.9).
-
-    Returns
-    -------
-    float
-        The twist (rad).
-
-    Raises
-    ------
-    StructureError
-        Outside (3.50) for a minimal prism, outside (3.67) with diagonals.
-    """
-    p = check_bar_count(p)
-    lo = prism_twist(p)
-    if alpha is None:
-        return lo
-    alpha = check_real("alpha", alpha, hint="the twist, rad")
-    if not diagonal:
-        if abs(alpha - lo) > TWIST_TOL:
-            raise StructureError(
-                f"a minimal regular {p}-bar prism is in equilibrium only at the twist "
-                f"alpha = pi/2 - pi/p = {np.degrees(lo):.6g} deg (3.50); got "
-                f"{np.degrees(alpha):.6g} deg. Add diagonal strings (diagonal=True) for twists "
-                f"in [{np.degrees(lo):.6g}, 90] deg (3.67)"
-            )
-        return lo
-    if alpha < lo - TWIST_TOL or alpha > np.pi / 2 + TWIST_TOL:
-        raise StructureError(
-            f"twist alpha = {np.degrees(alpha):.6g} deg is outside the admissible range "
-            f"pi/2 - pi/p <= alpha <= pi/2, i.e. [{np.degrees(lo):.6g}, 90] deg for p = {p} "
-            "(3.67): outside it a vertical or diagonal string would have to push"
-        )
-    if abs(alpha - lo) <= TWIST_TOL:
-        return lo
-    if abs(alpha - np.pi / 2) <= TWIST_TOL:
-        return float(np.pi / 2)
-    return float(alpha)
-
-
-def prism_force_densities(p: int, alpha: float | None = None, *, rho: float = 1.0,
-                          lambda_: float = 1.0) -> PrismForceDensities:
-    r"""Force densities of a regular p-bar prism in self-equilibrium, (3.49) and (3.66).
-
-    With :math:`\rho = r_t/r_b` (Sec. 3.9.1, book line 2437; Sec. 3.11.1):
-
-    .. math::
-        \begin{pmatrix}\gamma_t\\ \gamma_b\\ \gamma_v\\ \gamma_d\end{pmatrix}
-        = \frac{\lambda_b}{\cos(\alpha-\pi/p)}
-        \begin{pmatrix}\rho^{-1}\cos(\pi/p)\\ \rho\cos(\pi/p)\\
-        2\cos\alpha\cos(\pi/p)\\ -\cos(\alpha+\pi/p)\end{pmatrix},
-        \qquad \frac{\pi}{2}-\frac{\pi}{p} \le \alpha \le \frac{\pi}{2}. \quad (3.66)
-
-    At the minimal twist :math:`\alpha = \pi/2 - \pi/p` (3.50) the diagonal
-    force density vanishes and (3.66) reduces to (3.49) (book line 2158),
-
-    .. math:: (\gamma_t, \gamma_b, \gamma_v)
-              = \lambda_b\left(\frac{\rho^{-1}}{2\sin(\pi/p)},
-              \frac{\rho}{2\sin(\pi/p)}, 1\right);
-
-    at :math:`\alpha = \pi/2` the vertical strings are slack.  Both hold for
-    the node placement of ERRATA 16.
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 2.
-    alpha : float, optional
-        Twist (rad); default the minimal twist (3.50).
-    rho : float
-        Radius ratio :math:`r_t / r_b > 0`.
-    lambda_ : float
-        Bar force density :math:`\lambda_b > 0` (compression).
-
-    Returns
-    -------
-    PrismForceDensities
-
-    Raises
-    ------
-    StructureError
-        Outside the twist range (3.67), where some string would have to push.
-    """
-    p = check_bar_count(p)
-    rho = check_positive("rho", rho, "the radius ratio r_t/r_b")
-    lambda_ = check_positive("lambda_", lambda_, "the bar force density, N/m")
-    alpha = prism_admissible_twist(p, alpha, diagonal=p > 2)
-    if alpha == prism_twist(p):
-        # (3.49) exactly; (3.66) is 0/0 there for p = 2
-        ring = lambda_ / (2 * np.sin(np.pi / p))
-        return PrismForceDensities(lambda_, float(ring / rho), float(ring * rho), lambda_, 0.0)
-    c = np.cos(alpha - np.pi / p)
-    cp = np.cos(np.pi / p)
-    gv = 0.0 if alpha == np.pi / 2 else 2 * np.cos(alpha) * cp / c
-    gd = -np.cos(alpha + np.pi / p) / c
-    return PrismForceDensities(lambda_, float(lambda_ * cp / (rho * c)),
-                               float(lambda_ * rho * cp / c), float(lambda_ * gv),
-                               float(lambda_ * gd))
-
 
 # --------------------------------------------------------------------------------------------
 # Design under compressive load (Sec. 3.6.2, book lines 2172-2208) and Chapter 1 (1.1)-(1.2)
@@ -246,11 +103,6 @@ class PrismMassRatio(NamedTuple):
     total: Any
 
 
-def check_design_bar_count(p: Any) -> int:
-    """Bars p of a prism designed under load: an integer >= 3 (a 2-bar prism is planar)."""
-    return check_int("p", p, 3, "the number of bars of a prism under a compressive load")
-
-
 def check_aspect(aspect: Any) -> Any:
     r"""The aspect ratio :math:`\ell_0/w = z^2` within 1e-50..1e50 (a number or an array).
 
@@ -264,53 +116,6 @@ def check_eps(eps: Any) -> Any:
     r"""The string/bar parameter :math:`\epsilon \ge 0` of (3.11) (a number or an array)."""
     return check_real_values("eps", eps, low=0.0,
                              hint="the string parameter epsilon of (3.11), >= 0")
-
-
-def prism_loaded_twist_range(p: int) -> tuple[float, float]:
-    r"""Twists at which a loaded minimal regular prism is in equilibrium (book line 262).
-
-    .. math:: \frac{\pi}{2} - \frac{\pi}{p} < \alpha \le \pi - \frac{2\pi}{p}.
-
-    Sec. 1.4.1: under the crushing load :math:`f/p` at each of the 2p nodes
-    the twist can be anywhere in this range; the upper bound is where the
-    p bars meet on the axis (the vertical strings go slack there).  The
-    lower bound is the unloaded twist (3.50), where the load is not carried
-    (it would need infinite forces, see :func:`prism_loaded_force_densities`).
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 3.
-
-    Returns
-    -------
-    (float, float)
-        The bounds (rad): open below, closed above.
-    """
-    p = check_design_bar_count(p)
-    return prism_twist(p), float(np.pi - 2 * np.pi / p)
-
-
-def check_loaded_twist(p: int, alpha: Any) -> Any:
-    r"""``alpha`` (rad, number or array) in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]`, else StructureError.
-
-    Values within :data:`TWIST_TOL` above the upper bound are snapped to it.
-    """
-    lo, hi = prism_loaded_twist_range(p)
-    try:
-        a = np.asarray(alpha, dtype=float)
-    except (TypeError, ValueError):
-        a = np.asarray(np.nan)
-    if np.ndim(alpha) == 0 and not (np.isfinite(a) and lo < a <= hi + TWIST_TOL):
-        raise StructureError(
-            f"alpha = {np.degrees(a):.6g} deg is outside the loaded twist range "
-            f"(pi/2 - pi/p, pi - 2pi/p] = ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg "
-            f"for p = {p} (book line 262): at the lower bound (3.50) the prism cannot carry "
-            "a crushing load, above the upper one the vertical strings would push")
-    a = check_real_values("alpha", a, low=lo, high=hi + TWIST_TOL, low_open=True,
-                          hint=f"twist in ({np.degrees(lo):.6g}, {np.degrees(hi):.6g}] deg (rad) "
-                               "for a loaded prism, book line 262")
-    return _out(np.minimum(a, hi))
 
 
 def prism_lengths(p: int, alpha: Any = None, *, radius: float = 1.0,
@@ -397,64 +202,6 @@ def prism_design_force_densities(p: int, load: float = 1.0, length: float = 1.0
     f = check_positive("load", load, "the crushing load f(l0), N")
     l0 = check_positive("length", length, "the prism height l0, m")
     return prism_force_densities(p, rho=1.0, lambda_=f / (l0 * p))
-
-
-def prism_loaded_force_densities(p: int, alpha: Any, load: float = 1.0, *,
-                                 height: float = 1.0) -> PrismForceDensities:
-    r"""Force densities of a loaded minimal regular prism at any twist of its range (Sec. 1.4.1).
-
-    The exact equilibrium (no small-displacement assumption) of a minimal
-    regular prism with :math:`r_t = r_b = r`, height h and twist
-    :math:`\alpha`, crushed by :math:`f/p` on each of its 2p nodes (book line
-    262): at a bottom node, in its radial, tangential and vertical directions,
-
-    .. math::
-        \lambda_b(1-\cos(\alpha+\phi)) - \gamma_v(1-\cos\alpha) - 2\gamma_b(1-\cos\phi) = 0,
-        \quad -\lambda_b\sin(\alpha+\phi) + \gamma_v\sin\alpha = 0,
-        \quad (\gamma_v - \lambda_b) h + f/p = 0,
-
-    with :math:`\phi = 2\pi/p`, so
-
-    .. math::
-        \lambda_b = \frac{f}{p h}\,\frac{\sin\alpha}{\sin\alpha - \sin(\alpha+\phi)},\qquad
-        \gamma_v = \lambda_b\frac{\sin(\alpha+\phi)}{\sin\alpha},\qquad
-        \gamma_t = \gamma_b = \lambda_b\,
-        \frac{\sin\alpha - \sin(\alpha+\phi) + \sin\phi}{2(1-\cos\phi)\sin\alpha},
-
-    independent of r; the top nodes give the same by the prism's symmetry.
-    All are positive exactly in :math:`\pi/2-\pi/p < \alpha \le \pi - 2\pi/p`
-    (:math:`\gamma_v = 0` at the upper bound); at the lower bound
-    :math:`\sin\alpha = \sin(\alpha+\phi)` and the forces grow without bound,
-    the small-displacement reason for the book's design rule
-    (:func:`prism_design_force_densities`).  The bar mass these forces need is
-    (1.1) (:func:`prism_bar_mass`).
-
-    Parameters
-    ----------
-    p : int
-        Number of bars, p >= 3.
-    alpha : float or array_like
-        Twist (rad) in :math:`(\pi/2-\pi/p,\ \pi-2\pi/p]`.
-    load : float
-        Total crushing load f > 0 (N).
-    height : float
-        Prism height h > 0 (m).
-
-    Returns
-    -------
-    PrismForceDensities
-        Fields shaped like ``alpha``; ``gamma_d`` is 0.
-    """
-    p = check_design_bar_count(p)
-    a = check_loaded_twist(p, alpha)
-    f = check_positive("load", load, "the crushing load f, N")
-    h = check_positive("height", height, "the prism height h, m")
-    phi = 2 * np.pi / p
-    sa, sap = np.sin(a), np.sin(np.asarray(a) + phi)
-    lam = f / (p * h) * sa / (sa - sap)
-    gv = lam * sap / sa
-    ring = lam * (sa - sap + np.sin(phi)) / (2 * (1 - np.cos(phi)) * sa)
-    return PrismForceDensities(_out(lam), _out(ring), _out(ring), _out(gv), _out(0.0 * lam))
 
 
 def prism_bar_mass(p: int, alpha: Any, load: float = 1.0, *, radius: float = 1.0,

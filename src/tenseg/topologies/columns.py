@@ -16,9 +16,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.column import column_optimal_units as column_optimal_units
-from ..design.prism import check_bar_count, prism_admissible_twist, prism_force_densities
 from ..errors import StructureError
+from ..formulas.column import column_optimal_units as column_optimal_units
+from ..formulas.prism import check_bar_count, prism_admissible_twist, prism_force_densities
 from ..structure import Structure
 from ..validation import check_int, check_positive
 from .registry import Param, register

@@ -47,7 +47,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.dbar import dbar_unit_forces, dbar_unit_lengths
+from ..formulas.dbar import dbar_unit_forces, dbar_unit_lengths
 from ..structure import Structure
 from ._compressive import (
     MAX_BARS,

@@ -56,7 +56,8 @@ from typing import Any
 
 import numpy as np
 
-from ..design.michell import (
+from ..errors import StructureError
+from ..formulas.michell import (
     _check_angles,
     michell_angles,
     michell_forces,
@@ -65,7 +66,6 @@ from ..design.michell import (
     michell_node_index,
     michell_parameters,
 )
-from ..errors import StructureError
 from ..structure import Structure
 from ..validation import check_real
 from ._compressive import check_int, check_positive

@@ -26,9 +26,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.plate import PlateOffset as PlateOffset
-from ..design.plate import plate_offset as plate_offset
 from ..errors import StructureError
+from ..formulas.plate import PlateOffset as PlateOffset
+from ..formulas.plate import plate_offset as plate_offset
 from ..structure import Structure
 from ..transforms import merge, translate
 from ..validation import check_choice, check_int, check_positive

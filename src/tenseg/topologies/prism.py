@@ -24,12 +24,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.prism import PrismForceDensities as PrismForceDensities
-from ..design.prism import check_bar_count as _check_p
-from ..design.prism import check_loaded_twist, prism_admissible_twist, prism_loaded_force_densities
-from ..design.prism import prism_force_densities as prism_force_densities
-from ..design.prism import prism_twist as prism_twist
 from ..errors import StructureError
+from ..formulas.prism import PrismForceDensities as PrismForceDensities
+from ..formulas.prism import check_bar_count as _check_p
+from ..formulas.prism import (
+    check_loaded_twist,
+    prism_admissible_twist,
+    prism_loaded_force_densities,
+)
+from ..formulas.prism import prism_force_densities as prism_force_densities
+from ..formulas.prism import prism_twist as prism_twist
 from ..materials import check_constant
 from ..structure import Structure
 from ..validation import check_choice

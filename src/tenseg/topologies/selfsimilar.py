@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from ..design.selfsimilar import box_optimal_units as box_optimal_units
-from ..design.selfsimilar import box_unit_forces, c4t16_forces, uss_unit_angle
 from ..errors import StructureError
+from ..formulas.selfsimilar import box_optimal_units as box_optimal_units
+from ..formulas.selfsimilar import box_unit_forces, c4t16_forces, uss_unit_angle
 from ..structure import Structure
 from ._compressive import (
     MAX_BARS,

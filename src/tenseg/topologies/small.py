@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.clothesline import clothesline_forces, clothesline_pole_angle
 from ..errors import StructureError
+from ..formulas.clothesline import clothesline_forces, clothesline_pole_angle
 from ..structure import Structure
 from ..validation import check_positive, check_real
 from .prism import regular_prism

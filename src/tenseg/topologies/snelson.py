@@ -36,8 +36,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..design.prism import check_bar_count as _check_p
 from ..errors import InfeasibleError, StructureError
+from ..formulas.prism import check_bar_count as _check_p
 from ..structure import Structure
 from ..validation import check_int, check_positive, check_real
 from .registry import Param, register, size_counts

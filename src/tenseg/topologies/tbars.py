@@ -56,11 +56,11 @@ import math
 
 import numpy as np
 
-from ..design.tbar import TBarUnitForces as TBarUnitForces
-from ..design.tbar import constant_width_angles as constant_width_angles
-from ..design.tbar import tbar_unit_forces as tbar_unit_forces
-from ..design.tbar import tbar_unit_lengths
 from ..errors import StructureError
+from ..formulas.tbar import TBarUnitForces as TBarUnitForces
+from ..formulas.tbar import constant_width_angles as constant_width_angles
+from ..formulas.tbar import tbar_unit_forces as tbar_unit_forces
+from ..formulas.tbar import tbar_unit_lengths
 from ..structure import Structure
 from ._compressive import (
     MAX_BARS,
