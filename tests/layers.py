@@ -4,8 +4,9 @@ Every ``import`` and ``from ... import`` is counted, those inside functions too,
 with relative imports resolved.  The nodes of the graph are tenseg's *units*: its
 top-level modules (``tenseg.structure``) and its subpackages (``tenseg.design``).
 An import of :mod:`tenseg.plot` or :mod:`tenseg.view` made inside a presentation
-method (``plot``, ``draw``, ``_repr_html_``, ...) is the one allowed upward
-import, as scikit-fem's ``Mesh.draw`` does; it is kept apart.
+method (``plot``, ``draw``, ``_repr_html_``, ...) or a thin presentation helper
+(``plot_...``, ``draw_...``) is the one allowed upward import, as scikit-fem's
+``Mesh.draw`` does; it is kept apart.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ SOURCE = Path(__file__).resolve().parent.parent / "src" / "tenseg"
 PRESENTATION_FUNCTIONS = frozenset({"plot", "draw", "show", "_repr_html_", "_repr_png_",
                                     "_repr_svg_", "_ipython_display_", "_repr_mimebundle_"})
 PRESENTATION_UNITS = frozenset({"tenseg.plot", "tenseg.view"})
+PRESENTATION_PREFIXES = ("plot_", "draw_")
 
 
 @dataclass(frozen=True)
@@ -42,9 +44,11 @@ class Import:
 
     @property
     def presentation(self) -> bool:
-        """A lazy import of the plot or view package inside a presentation method."""
-        return self.target_unit in PRESENTATION_UNITS and self.function in \
-            PRESENTATION_FUNCTIONS
+        """A lazy import of the plot or view package inside a presentation method or a
+        thin presentation helper (``plot_displacement``, ``draw_mode``)."""
+        return self.target_unit in PRESENTATION_UNITS and self.function is not None and (
+            self.function in PRESENTATION_FUNCTIONS
+            or self.function.startswith(PRESENTATION_PREFIXES))
 
 
 def unit(module: str) -> str:

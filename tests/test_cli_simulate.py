@@ -1,7 +1,7 @@
 """``tenseg simulate`` (issue 9, item 7): options, summary, JSON, output file, errors; the guide.
 
 The command is run through ``tenseg.cli.main`` when it is registered there,
-and through :data:`tenseg.dynamics.cli.simulate_command` otherwise (the same
+and through :data:`tenseg.cli.simulate.simulate_command` otherwise (the same
 command object).  Runs are short (100-500 RK4 steps of the 3-bar prism) so
 the file stays fast.
 """
@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from tenseg.dynamics.cli import SimulationRun, _Progress, run_simulate, simulate_command
+from tenseg.cli.simulate import SimulationRun, _Progress, run_simulate, simulate_command
 
 ROOT = Path(__file__).resolve().parents[1]
 

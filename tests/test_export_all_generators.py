@@ -3,7 +3,7 @@
 Each generator of :data:`tenseg.topologies.GENERATORS` (default parameters:
 the largest has 95 nodes, so no size is reduced), completed by the default
 member model (:data:`tenseg.member_model.DEFAULT_MEMBERS`, as ``tenseg
-export`` applies it), is written through :func:`tenseg.export.cli.run_export`
+export`` applies it), is written through :func:`tenseg.cli.export.run_export`
 (the command's logic) as MJCF, VTK PolyData and CSV, and read back:
 
 * the MJCF by MuJoCo's loader (``mujoco.MjModel.from_xml_path``; skipped with
@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from tenseg.export.cli import run_export
+from tenseg.cli.export import run_export
 from tenseg.member_model import DEFAULT_MEMBERS
 from tenseg.structure import Structure
 from tenseg.topologies import GENERATORS

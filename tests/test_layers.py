@@ -18,47 +18,22 @@ import pytest
 
 import layers
 
-#: Unit edges on a cycle of the import graph today (issue 19 removes them): the command line
-#: inside dynamics, export and view, the figures dispatched by importing every result type,
-#: Structure's transforms.  (The closed forms the generators took from design are in
-#: tenseg.formulas now: topologies -> design is gone.)
+#: Unit edges on a cycle of the import graph today (issue 19 removes them): Structure's
+#: dual() and affine() call tenseg.transforms, which builds Structures.  (Gone: topologies
+#: -> design, with the closed forms in tenseg.formulas; every cycle through the command
+#: line, now the tenseg.cli package; the figures' cycle, once statics.modal's
+#: plot_displacement counts as the lazy presentation helper it is.)
 KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset({
-    ("tenseg.cli", "tenseg.design"),
-    ("tenseg.cli", "tenseg.member_model"),
-    ("tenseg.cli", "tenseg.report"),
-    ("tenseg.cli", "tenseg.topologies"),
-    ("tenseg.cli", "tenseg.view"),
-    ("tenseg.design", "tenseg.statics"),
-    ("tenseg.design", "tenseg.topologies"),
-    ("tenseg.dynamics", "tenseg.cli"),
-    ("tenseg.dynamics", "tenseg.member_model"),
-    ("tenseg.dynamics", "tenseg.statics"),
-    ("tenseg.dynamics", "tenseg.topologies"),
-    ("tenseg.member_model", "tenseg.statics"),
-    ("tenseg.plot", "tenseg.design"),
-    ("tenseg.plot", "tenseg.dynamics"),
-    ("tenseg.plot", "tenseg.report"),
-    ("tenseg.plot", "tenseg.statics"),
-    ("tenseg.report", "tenseg.member_model"),
-    ("tenseg.report", "tenseg.statics"),
-    ("tenseg.statics", "tenseg.plot"),
     ("tenseg.structure", "tenseg.transforms"),
-    ("tenseg.topologies", "tenseg.statics"),
     ("tenseg.transforms", "tenseg.structure"),
-    ("tenseg.view", "tenseg.cli"),
-    ("tenseg.view", "tenseg.dynamics"),
-    ("tenseg.view", "tenseg.member_model"),
-    ("tenseg.view", "tenseg.plot"),
-    ("tenseg.view", "tenseg.report"),
-    ("tenseg.view", "tenseg.statics"),
-    ("tenseg.view", "tenseg.topologies"),
 })
 
-#: Command-line modules that live inside library packages today (to move to tenseg.cli/).
-KNOWN_CLI_MODULES = frozenset({"tenseg.dynamics.cli", "tenseg.export.cli", "tenseg.view.cli"})
+#: Command-line modules that live inside library packages (none: every command is in the
+#: tenseg.cli package).
+KNOWN_CLI_MODULES: frozenset[str] = frozenset()
 
-#: Library modules (not command-line ones) that import a command-line module today.
-KNOWN_LIBRARY_CLI_IMPORTS = frozenset({("tenseg.view.page", "tenseg.cli")})
+#: Library modules (not command-line ones) that import a command-line module (none).
+KNOWN_LIBRARY_CLI_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 
 #: Modules over 800 lines and functions over 100 lines today (issue 19 splits them).
 MAX_MODULE_LINES = 800
@@ -70,7 +45,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.cli.design", "tenseg.design.dbar.dbar_design",
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
     "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
-    "tenseg.dynamics.cli.run_simulate", "tenseg.dynamics.integrate.simulate",
+    "tenseg.cli.simulate.run_simulate", "tenseg.dynamics.integrate.simulate",
     "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
@@ -80,7 +55,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
     "tenseg.topologies.geometry.merge_coincident_nodes",
     "tenseg.topologies.geometry.split_string_at_node",
-    "tenseg.topologies.prism.regular_prism", "tenseg.view.cli.run_view",
+    "tenseg.topologies.prism.regular_prism", "tenseg.cli.view.run_view",
     "tenseg.view.interactive.structure_figure", "tenseg.view.page.report_html"})
 
 

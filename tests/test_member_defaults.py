@@ -170,7 +170,7 @@ def test_member_options_are_accepted_alike(tmp_path):
 def test_simulate_with_no_options_shows_motion_and_keeps_the_strings_taut():
     """`tenseg simulate prism` with no options moves (issue 16): perturbed by 1e-4, the
     strings at 30 % of yield stay taut.  (0.2 s here of the default 1 s.)"""
-    from tenseg.dynamics.cli import DEFAULT_PERTURB, DEFAULT_T
+    from tenseg.cli.simulate import DEFAULT_PERTURB, DEFAULT_T
 
     assert (DEFAULT_T, DEFAULT_PERTURB) == (1.0, 1e-4)
     res = CliRunner().invoke(main, ["simulate", "prism", "--t", "0.2", "--json"])

@@ -152,8 +152,8 @@ _design_results()
 
 
 def _dynamics_results() -> None:
+    from tenseg.cli.simulate import SimulationRun, run_simulate
     from tenseg.dynamics import RK4, SimulationResult, rod_model, simulate
-    from tenseg.dynamics.cli import SimulationRun, run_simulate
     from tenseg.topologies import class1_prism
 
     def run() -> SimulationResult:

@@ -289,7 +289,7 @@ def test_hover_texts_never_print_minus_zero():
 
 
 def test_view_simulate_has_the_wall_clock_guard_of_simulate(tmp_path, monkeypatch):
-    import tenseg.dynamics.cli as dcli
+    import tenseg.cli.simulate as dcli
     from tenseg.cli import main
 
     monkeypatch.setattr(dcli, "MAX_WALL_S", 1e-9)

@@ -330,9 +330,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--list", action="store_true", help="print the cases and stop")
     args = ap.parse_args(argv)
     import tenseg.cli
-    import tenseg.dynamics.cli
-    import tenseg.export.cli
-    import tenseg.view.cli  # noqa: F401
+    import tenseg.cli.export
+    import tenseg.cli.simulate
+    import tenseg.cli.view  # noqa: F401
 
     todo = list(cases(set(args.only) if args.only else None, tuple(args.targets)))
     if args.list:

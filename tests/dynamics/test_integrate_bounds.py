@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from tenseg.dynamics.cli import simulate_command
+from tenseg.cli.simulate import simulate_command
 from tenseg.dynamics.integrate import ADAPTIVE_MAX_STEPS, RK4, Adaptive, simulate
 from tenseg.dynamics.model import rod_model
 from tenseg.errors import SolverError, StructureError

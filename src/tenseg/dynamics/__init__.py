@@ -16,7 +16,7 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 - :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
   energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
   :func:`load_simulation`;
-- :mod:`~tenseg.dynamics.cli`: the ``tenseg simulate`` command.
+- the ``tenseg simulate`` command is :mod:`tenseg.cli.simulate`.
 
 >>> from tenseg.topologies import class1_prism
 >>> m = rod_model(class1_prism())

@@ -12,7 +12,7 @@
   (a dead-band spring, or actuators whose controls are the rest lengths)
   (:mod:`tenseg.export.mjcf`).
 
-The command line is ``tenseg export TARGET -o FILE`` (:mod:`tenseg.export.cli`).
+The command line is ``tenseg export TARGET -o FILE`` (:mod:`tenseg.cli.export`).
 """
 
 from .csv import member_table as member_table

@@ -25,11 +25,13 @@ from .matlab import from_matlab_dict, load_matlab, save_matlab, to_matlab_dict
 from .problems import printable
 from .text import decode, json_text, parse_text, yaml_text
 
-__all__ = ["FORMATS", "dumps", "load", "loads", "save"]
+__all__ = ["FORMATS", "SUFFIXES", "dumps", "load", "loads", "save"]
 
 #: The values of the ``format`` argument.
 FORMATS = ("json", "yaml", "matlab-json", "matlab")
 _EXTENSIONS = {".json": "json", ".yaml": "yaml", ".yml": "yaml", ".mat": "matlab"}
+#: The endings of structure files (what ``tenseg generate -o`` writes and a target may be).
+SUFFIXES = tuple(_EXTENSIONS)
 
 
 def _check_format(fmt: str | None) -> str | None:

@@ -503,8 +503,8 @@ def plot_michell_optimum(optimum: MichellOptimum, ax: Any = None) -> Any:
 def plot_simulation_run(run: Any, ax: Any = None) -> Any:
     """The energy terms at the start and the end of a ``tenseg simulate`` run (J).
 
-    ``run`` is a :class:`tenseg.dynamics.cli.SimulationRun` (not imported here,
-    even for type checking: that module imports the command line).
+    ``run`` is a :class:`tenseg.cli.simulate.SimulationRun` (not imported here,
+    even for type checking: that module is the command line).
     """
     ax = _axes(ax)
     keys = list(run.energy_parts_initial)

@@ -5,7 +5,7 @@
   hover, animated modes and animated simulations, as one self-contained HTML file;
 - :func:`report_html`, :func:`write_report` (:mod:`tenseg.view.page`): the page
   of ``tenseg analyze TARGET --report out.html``;
-- :data:`~tenseg.view.cli.view_command`: ``tenseg view``.
+- ``tenseg view`` is :data:`tenseg.cli.view.view_command`.
 """
 
 from .interactive import figure_html as figure_html

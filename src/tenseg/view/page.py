@@ -250,7 +250,7 @@ def view_target(name: str, target: str | None = None) -> str | None:
         None when ``name`` is neither a built-in nor a structure file (a
         structure built in Python).
     """
-    from ..cli import STRUCTURE_SUFFIXES
+    from ..io.files import SUFFIXES as STRUCTURE_SUFFIXES
     from ..topologies import GENERATORS
 
     if target:

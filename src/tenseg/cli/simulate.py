@@ -497,8 +497,8 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     if assumed is not None:
         structure = assumed.structure
 
-    from .integrate import RK4, Adaptive, simulate
-    from .model import rod_model
+    from ..dynamics.integrate import RK4, Adaptive, simulate
+    from ..dynamics.model import rod_model
 
     g = np.zeros(structure.dim)
     if gravity:
@@ -511,7 +511,7 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
                              f"--perturb <= {MAX_DISPLACEMENT / max(size, 1.0):.3g}")
     integrator: Any
     if adaptive:
-        from .integrate import ADAPTIVE_MAX_STEPS
+        from ..dynamics.integrate import ADAPTIVE_MAX_STEPS
 
         bound = ADAPTIVE_MAX_STEPS if max_steps is None else max_steps
         if dt is not None and not t / dt <= bound:

@@ -91,9 +91,9 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     """
     from .._optional import require
     from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
-    from ..dynamics.cli import DEFAULT_PERTURB, DEFAULT_T, MAX_WALL_S
     from ..member_model import DEFAULT_MEMBERS
-    from .interactive import write_view
+    from ..view.interactive import write_view
+    from .simulate import DEFAULT_PERTURB, DEFAULT_T, MAX_WALL_S
 
     # before a simulation that can take a while
     require("plotly.graph_objects", "view", "tenseg view")
@@ -175,7 +175,7 @@ def _check_mode_frames(structure: Any, modes: int) -> None:
     """Refuse, before any mode is computed, a page of mode frames beyond the memory limit."""
     from ..cli import COMMAND_BYTES_PER_MEMBER
     from ..resources import check_memory
-    from .interactive import frame_points, mode_frame_count
+    from ..view.interactive import frame_points, mode_frame_count
 
     frames = modes * mode_frame_count(structure, modes)
     points = frame_points(structure)

@@ -37,22 +37,21 @@ from typing import TYPE_CHECKING, Any, ClassVar, NoReturn
 
 import click
 
-from .errors import ResourceLimitError, TensegError
+from ..errors import ResourceLimitError, TensegError
 
 if TYPE_CHECKING:
-    from .member_model import MemberModel
-    from .structure import Structure
-    from .topologies.registry import Registry
+    from ..member_model import MemberModel
+    from ..structure import Structure
+    from ..topologies.registry import Registry
 
 __all__ = ["check_range", "fail", "generator_help_epilog", "main", "parse_generator_args",
            "parse_number", "progress_stages", "resolve_target"]
 
 #: File extensions the structure files can have (the format follows from them).
-STRUCTURE_SUFFIXES = (".json", ".yaml", ".yml", ".mat")
 
 
 def _generators() -> Registry:
-    from . import topologies
+    from .. import topologies
 
     return topologies.GENERATORS
 
@@ -63,8 +62,8 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
     Raises :class:`~tenseg.errors.StructureError` for an unknown option, a
     missing value or a value of the wrong type, naming the option.
     """
-    from .errors import StructureError
-    from .topologies.registry import PARAM_ALIASES
+    from ..errors import StructureError
+    from ..topologies.registry import PARAM_ALIASES
 
     gen = _generators()[name]
     params = {p.cli: p for p in gen.params}
@@ -140,8 +139,8 @@ def check_range(flag: str, raw: str, prefix: str = "") -> None:
     """
     import math
 
-    from .errors import StructureError
-    from .validation import MAX_MAGNITUDE, MIN_MAGNITUDE
+    from ..errors import StructureError
+    from ..validation import MAX_MAGNITUDE, MIN_MAGNITUDE
 
     try:
         value = float(raw)
@@ -167,7 +166,7 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
     the built-in, ``./NAME`` always the file.  A bare name that is both (a file
     ``prism`` in the current folder) is an error that says how to choose.
     """
-    from .errors import StructureError
+    from ..errors import StructureError
 
     gens = _generators()
     builtin = target.startswith(BUILTIN_PREFIX)
@@ -188,12 +187,12 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
                 f"parameters {' '.join(args)} apply to built-in structures, not to the file "
                 f"{target}"
             )
-        from .io import load
+        from ..io import load
 
         loaded = load(target)
         cost, doing = _command_cost()
         if cost:
-            from .resources import check_memory
+            from ..resources import check_memory
 
             check_memory(cost * max(loaded.n_members, 1),
                          f"{os.path.basename(target)} ({loaded.n_nodes:,} nodes and "
@@ -211,7 +210,7 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
             if isinstance(value, float):
                 check_range(f"--{key.replace('_', '-')}", repr(value), prefix=f"{target} ")
         try:
-            from .resources import spending
+            from ..resources import spending
 
             cost, doing = _command_cost()
             with spending(cost, doing):  # the generator checks it before building
@@ -238,10 +237,11 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
 
 def check_structure_suffix(path: str, option: str = "-o") -> None:
     """A one-line error for a structure file name whose extension gives no format."""
-    from .errors import FileFormatError
+    from ..errors import FileFormatError
+    from ..io.files import SUFFIXES  # the endings of structure files
 
     suffix = os.path.splitext(path)[1].lower()
-    if suffix not in STRUCTURE_SUFFIXES:
+    if suffix not in SUFFIXES:
         raise FileFormatError(
             f"{option} {path}: cannot tell the file format from the extension "
             f"{suffix or '(none)'!r}; give the file a .json, .yaml, .yml or .mat extension")
@@ -346,9 +346,9 @@ class _Commands(click.Group):
     """
 
     LAZY: ClassVar[dict[str, tuple[str, str]]] = {
-        "simulate": ("tenseg.dynamics.cli", "simulate_command"),
-        "view": ("tenseg.view.cli", "view_command"),
-        "export": ("tenseg.export.cli", "export_command")}
+        "simulate": ("tenseg.cli.simulate", "simulate_command"),
+        "view": ("tenseg.cli.view", "view_command"),
+        "export": ("tenseg.cli.export", "export_command")}
 
     def list_commands(self, ctx: click.Context) -> list[str]:
         return sorted(set(super().list_commands(ctx)) | set(self.LAZY))
@@ -567,8 +567,8 @@ def member_model(values: dict[str, Any]) -> MemberModel:
     Raises :class:`~tenseg.errors.StructureError` naming the option for a
     value that is not a number, not positive, or a level outside (0, 1].
     """
-    from .errors import StructureError
-    from .member_model import MemberModel
+    from ..errors import StructureError
+    from ..member_model import MemberModel
 
     given: dict[str, Any] = {}
     for flag, dest, kind, _metavar, _help in MEMBER_OPTIONS:
@@ -635,11 +635,11 @@ def analyze(ctx: click.Context, /, target: str, as_json: bool, modes: int,
       tenseg analyze structure.json --prestress lp --json
       tenseg analyze prism --report prism.html
     """
-    from .report import analyze as run
+    from ..report import analyze as run
 
     try:
         if report_path is not None:  # before the analysis, which can take a while
-            from ._optional import require
+            from .._optional import require
 
             require("matplotlib", "plot", "tenseg analyze --report")
         members = member_model(values)
@@ -664,7 +664,7 @@ def analyze(ctx: click.Context, /, target: str, as_json: bool, modes: int,
         click.echo(report.to_text())
     if report_path is not None:
         try:
-            from .view.page import write_report
+            from ..view.page import write_report
 
             write_report(structure, report, report_path,
                          target=target if os.path.exists(target) else None)
@@ -678,7 +678,7 @@ def _stdout_is_terminal() -> bool:
 
 
 def _list_generators() -> str:
-    from .topologies.registry import PARAM_ALIASES
+    from ..topologies.registry import PARAM_ALIASES
 
     lines = []
     gens = _generators()
@@ -719,7 +719,7 @@ def generate(ctx: click.Context, name: str | None, output: str | None, list_: bo
         fail(click.UsageError("give a generator name or --list"))
     try:
         if name not in _generators():
-            from .errors import StructureError
+            from ..errors import StructureError
 
             raise StructureError(
                 f"no built-in structure {name!r}; known: {', '.join(sorted(_generators()))} "
@@ -729,11 +729,11 @@ def generate(ctx: click.Context, name: str | None, output: str | None, list_: bo
             check_structure_suffix(output)
         structure, label = resolve_target(name, ctx.args)
         if output is None:
-            from .io import dumps
+            from ..io import dumps
 
             click.echo(dumps(structure))
             return
-        from .io import save
+        from ..io import save
 
         save(structure, output)
     except TensegError as exc:
@@ -768,13 +768,13 @@ def draw(ctx: click.Context, target: str, output: str, labels: bool, color_by: s
         structure, label = resolve_target(target, ctx.args)
     except TensegError as exc:
         fail(exc)
-    from ._optional import require
+    from .._optional import require
 
     require("matplotlib", "plot", "tenseg draw").use("Agg")
     import matplotlib.pyplot as plt
 
-    from .plot import draw as draw_structure
-    from .plot import save_figure
+    from ..plot import draw as draw_structure
+    from ..plot import save_figure
 
     colour = {"kind": None, "force": "force", "force-density": "force_density"}[color_by]
     fig = None
@@ -842,9 +842,9 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
       tenseg design dbar --N 3 --n 3 --verify -o dbar.json
       tenseg design michell --rho 0.25 --q 4
     """
-    from .design.families import design as run
-    from .design.families import family_options
-    from .errors import StructureError
+    from ..design.families import design as run
+    from ..design.families import family_options
+    from ..errors import StructureError
 
     try:
         extra = click.get_current_context().args
@@ -855,7 +855,7 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
         kinds = {dest: (flag, kind) for flag, dest, kind, _ in _DESIGN_OPTIONS}
         given = {k: _convert(*kinds[k], v) for k, v in values.items() if v is not None}
         if material is not None:
-            from .materials import material_named
+            from ..materials import material_named
 
             try:
                 given["material"] = material_named(material)
@@ -884,7 +884,7 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
             result = run(family, progress=stage, **given)
             check = None
             if verify:
-                from .design.verification import check_options, verify_design
+                from ..design.verification import check_options, verify_design
 
                 accepted = check_options(family)
                 chosen = {k: v for k, v in given.items() if k in accepted}
@@ -898,12 +898,12 @@ def design(family: str, material: str | None, as_json: bool, verify: bool,
             if result.structure is None:
                 raise StructureError(f"design {family}: the structure at n = {result.n} was not "
                                      "built (too many members); give a smaller --n to write it")
-            from .io import save
+            from ..io import save
 
             save(result.structure, output)
         if as_json and result.curve is not None:
-            from .design._common import CURVE_JSON_BYTES_PER_POINT
-            from .resources import check_memory
+            from ..design._common import CURVE_JSON_BYTES_PER_POINT
+            from ..resources import check_memory
 
             # the JSON of a curve takes several times the memory of the curve itself
             points = len(result.curve.n)
@@ -945,7 +945,7 @@ def _design_error(exc: TensegError, family: str) -> TensegError:
     """
     import re
 
-    from .design.families import family_options
+    from ..design.families import family_options
 
     text = str(exc)
     try:
@@ -968,7 +968,7 @@ def _design_error(exc: TensegError, family: str) -> TensegError:
     try:
         out = type(exc)(new)
     except TypeError:  # a subclass with another signature
-        from .errors import StructureError
+        from ..errors import StructureError
 
         out = StructureError(new)
     return out
@@ -1012,7 +1012,7 @@ def _michell_needs(given: dict[str, Any]) -> None:
     (The Python function also takes ``rq`` and ``r0`` for the ratio, which the
     command does not offer.)
     """
-    from .errors import StructureError
+    from ..errors import StructureError
 
     if "rho" not in given:
         raise StructureError("design michell needs --rho, the radius ratio r_q / r_0 in (0, 1)")
@@ -1027,14 +1027,14 @@ def parse_number(flag: str, kind: type, value: Any) -> Any:
     ``None`` and values that are not text (defaults, numbers from Python)
     come back unchanged; range checks are the caller's.
     """
-    from .errors import StructureError
+    from ..errors import StructureError
 
     if not isinstance(value, str):
         return value
     try:
         return kind(value)
     except ValueError:
-        from .io.problems import printable
+        from ..io.problems import printable
 
         text = value.strip().lstrip("+-")
         if kind is int and text.isdigit():  # beyond Python's 4,300 digits of int()
@@ -1047,7 +1047,7 @@ def parse_number(flag: str, kind: type, value: Any) -> Any:
 
 def _convert(flag: str, kind: type, raw: str) -> Any:
     """A design option's value, or a one-line error naming the option."""
-    from .errors import StructureError
+    from ..errors import StructureError
 
     value = parse_number(flag, kind, raw)
     if kind is float and value != value:

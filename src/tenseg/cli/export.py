@@ -98,7 +98,7 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
 
     fmt = format_for(output, fmt)
     if table is not None:
-        from .csv import TABLES
+        from ..export.csv import TABLES
 
         check_choice("--table", table, TABLES)
     given = {k: v for k, v in values.items() if v is not None}
@@ -131,15 +131,15 @@ def _write(structure: Structure, output: str, fmt: str, table: str | None, gravi
            actuated: bool, integrator: str | None, given: dict[str, str]) -> list[str]:
     """Write the completed structure in ``fmt``; return the paths written."""
     if fmt == "csv":
-        from .csv import write_csv
+        from ..export.csv import write_csv
 
         return write_csv(structure, output, table=table)
     if fmt == "vtk":
-        from .vtk import write_vtk
+        from ..export.vtk import write_vtk
 
         write_vtk(structure, output)
         return [output]
-    from .mjcf import write_mjcf
+    from ..export.mjcf import write_mjcf
 
     kinds = {dest: (flag, kind) for flag, dest, kind, _ in _MJCF_OPTIONS}
     options: dict[str, Any] = {k: parse_number(*kinds[k], v) for k, v in given.items()}
