@@ -18,15 +18,12 @@ import pytest
 
 import layers
 
-#: Unit edges on a cycle of the import graph today (issue 19 removes them): Structure's
-#: dual() and affine() call tenseg.transforms, which builds Structures.  (Gone: topologies
-#: -> design, with the closed forms in tenseg.formulas; every cycle through the command
-#: line, now the tenseg.cli package; the figures' cycle, once statics.modal's
-#: plot_displacement counts as the lazy presentation helper it is.)
-KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset({
-    ("tenseg.structure", "tenseg.transforms"),
-    ("tenseg.transforms", "tenseg.structure"),
-})
+#: Unit edges on a cycle of the import graph (none).  Gone under issue 19: topologies ->
+#: design (the closed forms are in tenseg.formulas), every cycle through the command line
+#: (now the tenseg.cli package), the figures' cycle (statics.modal's plot_displacement is a
+#: lazy presentation helper), Structure <-> transforms (Structure.dual and .affine are
+#: its own methods, the field layouts in tenseg._fields).  A new cycle fails.
+KNOWN_CYCLE_EDGES: frozenset[tuple[str, str]] = frozenset()
 
 #: Command-line modules that live inside library packages (none: every command is in the
 #: tenseg.cli package).

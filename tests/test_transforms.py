@@ -268,7 +268,7 @@ def test_field_layout_of_every_field():
 
 def test_field_layout_from_sizes():
     # a field not known to the transforms is classified by its sizes
-    from tenseg.transforms import _candidates
+    from tenseg._fields import _candidates
 
     s = regular_prism(3)  # 6 nodes, 12 members
     assert _candidates(s, np.zeros(12)) == {"member"}

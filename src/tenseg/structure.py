@@ -44,6 +44,7 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._fields import data_fields, field_layout, take
 from .elastic import MemberProperties, resolve_members
 from .errors import StructureError
 from .kernels import force_density_law, member_lengths, member_vectors
@@ -825,18 +826,54 @@ class Structure:
 
         See :func:`tenseg.transforms.dual`.
         """
-        from .transforms import dual
-
-        return dual(self)
+        mb = self.n_bars
+        swap = np.concatenate([np.arange(mb, self.n_members), np.arange(mb)])
+        changes: dict[str, Any] = {
+            "bars": self.strings, "strings": self.bars,
+            "bar_names": self.string_names, "string_names": self.bar_names,
+        }
+        for f in data_fields(type(self)):
+            value = getattr(self, f.name)
+            if value is not None and field_layout(f.name, type(self), self) == "member":
+                changes[f.name] = take(value, swap)
+        if self.force_density is not None:
+            changes["force_density"] = -changes["force_density"]
+            if self.rest_length is not None and (self.stiffness is not None or (
+                    self.sections is not None and self.materials is not None)):
+                # -Sigma and the old rest lengths contradict (2.6): the rest lengths follow
+                changes["rest_length"] = None
+        if self.loads is not None:
+            changes["loads"] = -self.loads
+        return self.replace(**changes)
 
     def affine(self, T: Any = None, t: Any = None) -> Structure:
         r"""Apply the affine node map N -> T N + t 1^T of Sec. 2.4.1.
 
         See :func:`tenseg.transforms.affine`.
         """
-        from .transforms import affine
-
-        return affine(self, T, t)
+        d = self.dim
+        Tm = np.eye(d) if T is None else np.asarray(T, dtype=float)
+        if Tm.shape != (d, d):
+            raise StructureError(f"T has shape {Tm.shape}; expected ({d}, {d})")
+        if not np.all(np.isfinite(Tm)):
+            raise StructureError("T has non-finite entries")
+        cond = np.linalg.cond(Tm)
+        if not np.isfinite(cond) or cond > 1e12:
+            raise StructureError(
+                f"T is singular (condition number {cond:.3g}); an affine map must be "
+                "nonsingular to keep the structure"
+            )
+        tv = np.zeros(d) if t is None else np.asarray(t, dtype=float).reshape(-1)
+        if tv.shape != (d,) or not np.all(np.isfinite(tv)):
+            raise StructureError(f"t must be a finite vector of length {d}")
+        changes: dict[str, Any] = {"nodes": Tm @ self.nodes + tv[:, None], "loads": None}
+        if self.loads is not None and np.allclose(Tm.T @ Tm, np.eye(d), atol=1e-12):
+            changes["loads"] = Tm @ self.loads
+        if self.rollers:
+            # a fixed direction f (f . u = 0) maps to T^-T f: the rows F become F T^-1
+            Tinv = np.linalg.inv(Tm)
+            changes["rollers"] = tuple(Roller(r.node, r.fixed @ Tinv) for r in self.rollers)
+        return self.replace(**changes)
 
     # ------------------------------------------------------------- misc
     def __repr__(self) -> str:

@@ -31,13 +31,15 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
-from typing import Any, Literal, cast
+from typing import Any, cast
 
 import numpy as np
 
+from ._fields import Layout, data_fields
+from ._fields import field_layout as _field_layout
+from ._fields import take as _take
 from .errors import StructureError
 from .structure import Structure
-from .supports import Roller
 
 __all__ = [
     "affine",
@@ -49,25 +51,6 @@ __all__ = [
     "rotation_matrix",
     "translate",
 ]
-
-Layout = Literal["member", "node", "node_ref", "structure"]
-
-#: Fields with a fixed meaning: the topology and the member names, handled by name.
-_TOPOLOGY = frozenset({"nodes", "bars", "strings", "bar_names", "string_names"})
-#: The layout of today's fields (they need no sizes to be recognised).
-_KNOWN: dict[str, Layout] = {
-    "supports": "node",
-    "loads": "node",
-    "node_names": "node",
-    "force_density": "member",
-    "stiffness": "member",
-    "rest_length": "member",
-    "mass": "member",
-    "materials": "member",
-    "sections": "member",
-    "rollers": "node_ref",
-}
-
 
 # ---------------------------------------------------------------- helpers
 def _check(s: Any, what: str = "structure") -> Structure:
@@ -88,39 +71,7 @@ def _vector(v: Any, d: int, name: str) -> np.ndarray:
 
 def _data_fields() -> list[dataclasses.Field[Any]]:
     """The fields of Structure that its constructor takes, apart from the topology."""
-    return [f for f in dataclasses.fields(Structure) if f.init and f.name not in _TOPOLOGY]
-
-
-def _shape(value: Any) -> tuple[int, ...] | None:
-    if isinstance(value, np.ndarray):
-        return value.shape
-    if isinstance(value, tuple | list) or (hasattr(value, "take") and hasattr(value, "__len__")):
-        return (len(value),)
-    return None
-
-
-def _refers_to_nodes(value: Any) -> bool:
-    """A tuple of entries that each name a node by index (``entry.node``), like rollers."""
-    return (isinstance(value, tuple | list) and len(value) > 0
-            and all(isinstance(getattr(x, "node", None), int | np.integer) for x in value))
-
-
-def _candidates(s: Structure, value: Any) -> set[Layout]:
-    """Layouts that the sizes of ``value`` allow in structure ``s``."""
-    if _refers_to_nodes(value):
-        return {"node_ref"}
-    shape = _shape(value)
-    if not shape:
-        return {"structure"}
-    if (isinstance(value, np.ndarray) and value.ndim >= 2
-            and value.shape[0] == s.dim and value.shape[-1] == s.n_nodes):
-        return {"node"}  # the (d, n) layout of N: one column per node
-    found: set[Layout] = set()
-    if shape[0] == s.n_members:
-        found.add("member")
-    if s.n_nodes in shape:
-        found.add("node")
-    return found or {"structure"}
+    return data_fields(Structure)
 
 
 def field_layout(name: str, *structures: Structure) -> Layout:
@@ -147,39 +98,7 @@ def field_layout(name: str, *structures: Structure) -> Layout:
     StructureError
         When the values in different structures fit no common layout.
     """
-    field = {f.name: f for f in dataclasses.fields(Structure)}.get(name)
-    if field is None:
-        raise StructureError(f"Structure has no field {name!r}")
-    per = field.metadata.get("per")
-    if per is not None:
-        if per not in ("member", "node", "node_ref", "structure"):
-            raise StructureError(f"field {name!r} has metadata per={per!r}; expected "
-                                 "'member', 'node', 'node_ref' or 'structure'")
-        return cast(Layout, per)
-    if name in _KNOWN:
-        return _KNOWN[name]
-    common: set[Layout] = {"member", "node", "node_ref", "structure"}
-    for s in structures:
-        value = getattr(s, name)
-        if value is not None:
-            common &= _candidates(s, value)
-    if not common:
-        raise StructureError(f"cannot tell how field {name!r} is indexed: its sizes fit neither "
-                             "one value per member nor one per node in every structure")
-    if len(common) == 1:
-        return next(iter(common))
-    if "node" in common and (name.startswith("node") or "support" in name):
-        return "node"
-    return "member" if "member" in common else "node"
-
-
-def _take(value: Any, index: np.ndarray) -> Any:
-    """Entries ``index`` along the first axis of an array, tuple or ``take``-able object."""
-    if isinstance(value, np.ndarray):
-        return value[index]
-    if hasattr(value, "take"):
-        return value.take(index)
-    return tuple(value[i] for i in index)
+    return _field_layout(name, Structure, *structures)
 
 
 def _items(value: Any) -> list[Any]:
@@ -292,30 +211,7 @@ def affine(structure: Structure, T: Any = None, t: Any = None) -> Structure:
     >>> affine(planar_cross(), [[1, 1], [0, 1]], [1, 1]).nodes.tolist()
     [[2.0, 2.0, 0.0, 0.0], [1.0, 2.0, 1.0, 0.0]]
     """
-    s = _check(structure)
-    d = s.dim
-    Tm = np.eye(d) if T is None else np.asarray(T, dtype=float)
-    if Tm.shape != (d, d):
-        raise StructureError(f"T has shape {Tm.shape}; expected ({d}, {d})")
-    if not np.all(np.isfinite(Tm)):
-        raise StructureError("T has non-finite entries")
-    cond = np.linalg.cond(Tm)
-    if not np.isfinite(cond) or cond > 1e12:
-        raise StructureError(
-            f"T is singular (condition number {cond:.3g}); an affine map must be "
-            "nonsingular to keep the structure"
-        )
-    tv = np.zeros(d) if t is None else np.asarray(t, dtype=float).reshape(-1)
-    if tv.shape != (d,) or not np.all(np.isfinite(tv)):
-        raise StructureError(f"t must be a finite vector of length {d}")
-    changes: dict[str, Any] = {"nodes": Tm @ s.nodes + tv[:, None], "loads": None}
-    if s.loads is not None and np.allclose(Tm.T @ Tm, np.eye(d), atol=1e-12):
-        changes["loads"] = Tm @ s.loads
-    if s.rollers:
-        # a fixed direction f (f . u = 0) maps to T^-T f: the rows F become F T^-1
-        Tinv = np.linalg.inv(Tm)
-        changes["rollers"] = tuple(Roller(r.node, r.fixed @ Tinv) for r in s.rollers)
-    return s.replace(**changes)
+    return _check(structure).affine(T, t)
 
 
 def _check_supports_kept(s: Structure, T: np.ndarray, what: str) -> None:
@@ -437,26 +333,7 @@ def dual(structure: Structure) -> Structure:
     (2.6), and :attr:`~tenseg.Structure.member_properties` gives the ones
     that agree.  Otherwise ``dual(dual(s))`` gives ``s`` back.
     """
-    s = _check(structure)
-    mb = s.n_bars
-    swap = np.concatenate([np.arange(mb, s.n_members), np.arange(mb)])
-    changes: dict[str, Any] = {
-        "bars": s.strings, "strings": s.bars,
-        "bar_names": s.string_names, "string_names": s.bar_names,
-    }
-    for f in _data_fields():
-        value = getattr(s, f.name)
-        if value is not None and field_layout(f.name, s) == "member":
-            changes[f.name] = _take(value, swap)
-    if s.force_density is not None:
-        changes["force_density"] = -changes["force_density"]
-        if s.rest_length is not None and (s.stiffness is not None or (
-                s.sections is not None and s.materials is not None)):
-            # -Sigma and the old rest lengths contradict (2.6): the rest lengths follow
-            changes["rest_length"] = None
-    if s.loads is not None:
-        changes["loads"] = -s.loads
-    return s.replace(**changes)
+    return _check(structure).dual()
 
 
 # ------------------------------------------------------------------- merge
