@@ -44,8 +44,8 @@ if TYPE_CHECKING:
     from ..structure import Structure
     from ..topologies.registry import Registry
 
-__all__ = ["check_range", "fail", "generator_help_epilog", "main", "parse_generator_args",
-           "parse_number", "progress_stages", "resolve_target"]
+__all__ = ["check_range", "fail", "generator_help_epilog", "is_number", "main",
+           "parse_generator_args", "parse_number", "progress_stages", "resolve_target"]
 
 #: File extensions the structure files can have (the format follows from them).
 
@@ -131,8 +131,17 @@ def _command_cost() -> tuple[float, str]:
     return COMMAND_BYTES_PER_MEMBER.get(name or "", (0.0, ""))
 
 
-def check_range(flag: str, raw: str, prefix: str = "") -> None:
-    """Refuse a number given as text beyond the magnitudes tenseg computes with, naming ``flag``.
+def is_number(text: str) -> bool:
+    """Whether ``text`` reads as a number (``-1``, ``2.5e3``): a value, not an option."""
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def check_range(flag: str, raw: str | float, prefix: str = "") -> None:
+    """Refuse a number (or its text) beyond the magnitudes tenseg computes with, naming ``flag``.
 
     ``|value|`` above 1e50 or below 1e-50 (zero allowed), or not finite; text that is not a
     number passes (the option's own parser says so).
@@ -208,7 +217,7 @@ def resolve_target(target: str, args: Sequence[str] = ()) -> tuple[Structure, st
         # overflowing inside the generator (and printing its RuntimeWarnings)
         for key, value in values.items():
             if isinstance(value, float):
-                check_range(f"--{key.replace('_', '-')}", repr(value), prefix=f"{target} ")
+                check_range(f"--{key.replace('_', '-')}", value, prefix=f"{target} ")
         try:
             from ..resources import spending
 

@@ -44,7 +44,7 @@ from typing import IO, TYPE_CHECKING, Any
 import click
 import numpy as np
 
-from ..cli import OneLineCommand, fail, member_model, member_options, parse_number
+from ..cli import OneLineCommand, fail, is_number, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
@@ -365,21 +365,13 @@ def _check_extra_args(target: str, args: Sequence[str]) -> None:
     known += ", --gravity, --adaptive, --json, -o"
     params = {p.cli for p in gens[target].params} if target in gens else set()
     for tok in args:
-        if tok.startswith("-") and not tok.startswith("--") and not _isparse_number(tok):
+        if tok.startswith("-") and not tok.startswith("--") and not is_number(tok):
             raise StructureError(f"simulate: unknown option {tok!r}; options: {known}")
         if tok.startswith("--") and tok[2:].partition("=")[0] not in params:
             where = (f"; {target}'s parameters: "
                      f"{', '.join('--' + p for p in sorted(params)) or 'none'}"
                      if target in gens else "")
             raise StructureError(f"simulate: unknown option {tok!r}; options: {known}{where}")
-
-
-def _isparse_number(tok: str) -> bool:
-    try:
-        float(tok)
-    except ValueError:
-        return False
-    return True
 
 
 def _energy_parts(row: np.ndarray) -> dict[str, float]:

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from ..cli import OneLineCommand, member_model, member_options, parse_number
+from ..cli import OneLineCommand, is_number, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
 
@@ -100,7 +100,7 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     if color_by not in COLOR_CHOICES:
         raise StructureError(f"--color-by must be one of {', '.join(COLOR_CHOICES)}; "
                              f"got {color_by!r}")
-    if simulate and args and _is_number(args[0]):
+    if simulate and args and is_number(args[0]):
         raise StructureError(f"--simulate takes no value; give the simulated time as --t "
                              f"{args[0]} (as tenseg simulate does)")
     k = parse_number("--modes", int, modes)
@@ -183,14 +183,6 @@ def _check_mode_frames(structure: Any, modes: int) -> None:
                  + BYTES_PER_FRAME_POINT * frames * points,
                  f"view --modes {modes} of {structure.n_members:,} members ({frames:,} frames "
                  f"of {points:,} points)", "give fewer --modes")
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
 
 
 @click.command("view", cls=OneLineCommand,

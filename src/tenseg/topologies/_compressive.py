@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import StructureError
-from ..materials import check_constant
+from ..materials import check_constant as check_constant
 from ..structure import Structure
 from ..validation import check_int as check_int
 from ..validation import check_positive as check_positive
@@ -30,15 +30,6 @@ from ..validation import check_positive as check_positive
 __all__: list[str] = []
 
 CASES = ("loaded", "unloaded")
-
-
-def check_scale(name: str, value: Any, hint: str) -> float:
-    """A generator's length or force within 1e-50..1e50 (:func:`tenseg.materials.check_constant`).
-
-    Beyond that range the squares and norms of the geometry overflow or
-    underflow: refused before anything is built, naming ``name``.
-    """
-    return check_constant(name, value, hint)
 
 
 class Assembly:

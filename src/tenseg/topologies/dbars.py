@@ -54,9 +54,9 @@ from ._compressive import (
     Assembly,
     check_angles,
     check_case,
+    check_constant,
     check_int,
     check_order,
-    check_scale,
     end_loads,
     perpendicular_frames,
 )
@@ -172,8 +172,8 @@ def dbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     n = check_int("n", n, 1, "order of the D-Bar")
     N = check_int("N", N, 2, "bars per loaded node")
     alphas = check_angles("alpha", alpha, n)
-    length = check_scale("length", length, "the D-Bar length l0, m")
-    f = check_scale("f", f, "the compressive load on each end, N")
+    length = check_constant("length", length, "the D-Bar length l0, m")
+    f = check_constant("f", f, "the compressive load on each end, N")
     prestress = check_case(case)
     check_order(n, lambda k: (2 * N) ** k, f"a D-Bar with N = {N}")
     asm = Assembly(2 if N == 2 else 3)

@@ -67,9 +67,9 @@ from ._compressive import (
     Assembly,
     check_angles,
     check_case,
+    check_constant,
     check_int,
     check_order,
-    check_scale,
     end_loads,
     perpendicular_frames,
 )
@@ -206,8 +206,8 @@ def tbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     N = check_int("N", N, 2, "radial bars per unit")
     check_order(n, lambda k: (N + 1) * 2**k - N, f"a T-Bar with N = {N}")
     alphas = check_angles("alpha", alpha, n)
-    length = check_scale("length", length, "the T-Bar length l0, m")
-    f = check_scale("f", f, "the compressive load on each end, N")
+    length = check_constant("length", length, "the T-Bar length l0, m")
+    f = check_constant("f", f, "the compressive load on each end, N")
     prestress = check_case(case)
     if tip_strings and N < 3:
         raise StructureError("tip_strings needs N >= 3 radial bars (three-dimensional T-Bar)")
