@@ -106,6 +106,11 @@ def _first_difference(a: Any, b: Any, path: str = "") -> str:
 
 
 def compare(first: Path, second: Path) -> int:
+    for folder in (first, second):
+        if not folder.is_dir() or not any(folder.glob("*.json")):
+            print(f"error: {folder} holds no record (make one with: record {folder})",
+                  file=sys.stderr)
+            return 2
     names = sorted({p.name for p in first.glob("*.json")} | {p.name for p in second.glob("*.json")})
     differ = 0
     for name in names:
