@@ -7,6 +7,7 @@ from tenseg import (
     Structure,
     StructureError,
     force_density_from_rest_length,
+    mass_matrix,
     nodal_forces,
     rest_length_from_force_density,
 )
@@ -78,3 +79,20 @@ def test_force_density_from_rest_length_rejects_nonphysical_members(kwargs, matc
     s = planar_cross()
     with pytest.raises(StructureError, match=match):
         force_density_from_rest_length(s, **kwargs)
+
+
+@pytest.mark.parametrize(("field", "value"), [("rest_length", 0.0), ("stiffness", -10.0),
+                                              ("mass", -1.0)])
+def test_member_laws_and_structure_refuse_with_one_sign_rule(field, value):
+    """members.py and Structure apply the one rule (validation.check_member_signs): the
+    same member named with the same words."""
+    s = planar_cross().replace(force_density=None, stiffness=np.full(6, 10.0),
+                               rest_length=np.ones(6), mass=np.ones(6))
+    with pytest.raises(StructureError) as from_structure:
+        s.replace(**{field: np.full(6, value)})
+    law = {"rest_length": lambda: force_density_from_rest_length(s, rest_length=value),
+           "stiffness": lambda: force_density_from_rest_length(s, stiffness=value),
+           "mass": lambda: mass_matrix(s, mass=value)}[field]
+    with pytest.raises(StructureError) as from_law:
+        law()
+    assert str(from_law.value) == str(from_structure.value)

@@ -32,6 +32,7 @@ __all__ = [
     "STEEL",
     "Material",
     "check_material",
+    "check_materials",
     "epsilon",
     "load_for_epsilon",
     "mass_reduction_threshold",
@@ -168,10 +169,19 @@ def check_material(name: str, value: object) -> Material:
     return value
 
 
+def check_materials(material: object, strings: object = None, *,
+                    name: str = "material") -> tuple[Material, Material]:
+    """(bar material, string material) of a design: the strings default to the bars'.
+
+    ``name`` is the bars' argument in messages (``strings`` is the strings').
+    """
+    mat = check_material(name, material)
+    return mat, (mat if strings is None else check_material("strings", strings))
+
+
 def _pair(bars: object, strings: object) -> tuple[Material, Material]:
     """(bar material, string material): the strings default to the bars'."""
-    b = check_material("bars", bars)
-    return b, (b if strings is None else check_material("strings", strings))
+    return check_materials(bars, strings, name="bars")
 
 
 def _positive(name: str, value: object, what: str) -> float:

@@ -23,7 +23,7 @@ import scipy.sparse as sp
 from .errors import StructureError
 from .kernels import force_density_law, internal_forces, rest_length_law
 from .structure import Structure
-from .validation import check_member_values
+from .validation import check_member_signs, check_member_values
 
 __all__ = [
     "force_density_from_rest_length",
@@ -81,15 +81,8 @@ def force_density_from_rest_length(
         )
     l0 = check_member_values(l0, m, "rest length", structure.member_label)
     kappa = check_member_values(kappa, m, "stiffness", structure.member_label)
-    # The same rule as Structure: a non-positive rest length or stiffness is not a member
-    # (a negative l0 would turn (2.6) into a tension at any length).
-    for name, arr in (("rest length", l0), ("stiffness", kappa)):
-        bad = np.flatnonzero(arr <= 0)
-        if bad.size:
-            k = int(bad[0])
-            raise StructureError(
-                f"{name} of {structure.member_label(k)} is {arr[k]:.6g}; it must be positive"
-            )
+    check_member_signs(l0, "rest length", structure.member_label)
+    check_member_signs(kappa, "stiffness", structure.member_label)
     return force_density_law(kappa, l0, structure.lengths, structure.is_bar)
 
 
@@ -116,10 +109,7 @@ def rest_length_from_force_density(
         )
     sigma = check_member_values(sigma, m, "force density", structure.member_label)
     kappa = check_member_values(kappa, m, "stiffness", structure.member_label)
-    bad = np.flatnonzero(kappa <= 0)
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(f"stiffness of {structure.member_label(k)} is {kappa[k]}; must be > 0")
+    check_member_signs(kappa, "stiffness", structure.member_label)
     push = np.flatnonzero(~structure.is_bar & (sigma < 0))
     if push.size:
         k = int(push[0])
@@ -172,12 +162,7 @@ def member_stiffness(structure: Structure, stiffness: Any = None) -> np.ndarray:
             "(with_materials, with_sections) for E A / l0"))
     kappa = check_member_values(stiffness, structure.n_members, "stiffness",
                                 structure.member_label)
-    bad = np.flatnonzero(kappa < 0)
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(
-            f"stiffness of {structure.member_label(k)} is {kappa[k]}; it cannot be negative"
-        )
+    check_member_signs(kappa, "stiffness", structure.member_label, allow_zero=True)
     return kappa
 
 
@@ -202,10 +187,7 @@ def _member_masses(structure: Structure, mass: Any) -> np.ndarray:
             "mass", "give masses (with_mass), or materials and sections (with_materials, "
             "with_sections) for rho A l")
     arr = check_member_values(mass, structure.n_members, "mass", structure.member_label)
-    bad = np.flatnonzero(arr < 0)
-    if bad.size:
-        raise StructureError(f"mass of {structure.member_label(int(bad[0]))} is "
-                             f"{arr[bad[0]]}; it cannot be negative")
+    check_member_signs(arr, "mass", structure.member_label, allow_zero=True)
     return arr
 
 

@@ -1,25 +1,50 @@
-"""Argument checks shared by the public entry points.
+"""The argument checks of tenseg, in one module.
 
 Each check returns the value converted to the type the code needs, or raises
 :class:`~tenseg.errors.StructureError` naming the argument, the admissible
 range and what was given: ``p must be an integer >= 2; got 'x'``.  Python's
 own ``TypeError``/``ValueError`` from a failed conversion never reaches the
 caller.
+
+The checks, by what they take:
+
+* numbers: :func:`check_int`, :func:`check_real`, :func:`check_positive`,
+  :func:`check_choice`, :func:`check_rtol`;
+* numbers or arrays of them, the vectorised formulas' arguments:
+  :func:`check_real_values`, :func:`check_positive_values`,
+  :func:`check_counts`;
+* angles: :func:`check_angle`, :func:`check_angles`,
+  :func:`check_level_angles`;
+* the data of a structure: :func:`check_member_values`,
+  :func:`check_member_signs`, :func:`check_loads`,
+  :func:`check_magnitudes`, :func:`check_extent`,
+  :func:`check_prestress_level`;
+* the book's design parameters: :func:`check_case`, :func:`check_epsilon`
+  (3.11), :func:`check_radial_count`, and the size cap of the self-similar
+  generators :func:`check_order`.
+
+It imports nothing of tenseg but :mod:`tenseg.errors`, so that every layer
+(the model, the formulas, the generators, the designs) takes its checks from
+here.  The checks of materials are :func:`tenseg.materials.check_material`
+and :func:`tenseg.materials.check_materials`, next to the materials.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 
 from .errors import StructureError
 
-__all__ = ["MAX_MAGNITUDE", "MIN_MAGNITUDE", "check_choice", "check_extent", "check_int",
-           "check_loads", "check_magnitudes", "check_member_values", "check_positive",
-           "check_prestress_level", "check_real", "check_rtol"]
+__all__ = ["CASES", "DEG", "MAX_BARS", "MAX_MAGNITUDE", "MIN_MAGNITUDE", "check_angle",
+           "check_angles", "check_case", "check_choice", "check_counts", "check_epsilon",
+           "check_extent", "check_int", "check_level_angles", "check_loads",
+           "check_magnitudes", "check_member_signs", "check_member_values", "check_order",
+           "check_positive", "check_positive_values", "check_prestress_level",
+           "check_radial_count", "check_real", "check_real_values", "check_rtol", "show_deg"]
 
 #: The largest magnitude of a coordinate, load, force density, stiffness, rest length,
 #: mass or material constant of a Structure (:func:`check_magnitudes`).
@@ -113,30 +138,6 @@ def check_choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return value
 
 
-def check_member_values(value: Any, m: int, name: str, label: Any = None) -> np.ndarray:
-    """One finite value per member (bars first): a scalar is repeated ``m`` times.
-
-    ``label(k)`` names member k in messages (e.g. ``Structure.member_label``);
-    without it members are named by index.
-    """
-    try:
-        arr = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be numbers, one per member; got {value!r}") from None
-    if arr.ndim == 0:
-        arr = np.full(m, float(arr))
-    if arr.shape != (m,):
-        raise StructureError(
-            f"{name} has shape {arr.shape}; expected ({m},), one value per member (bars first)"
-        )
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        k = int(bad[0])
-        who = label(k) if label is not None else f"member {k}"
-        raise StructureError(f"{name} of {who} is {arr[k]}; it must be finite")
-    return arr
-
-
 def check_rtol(value: Any, *, name: str = "rtol", allow_zero: bool = False) -> float:
     """A relative tolerance in (0, 1), or [0, 1) with ``allow_zero``, else a StructureError.
 
@@ -149,6 +150,213 @@ def check_rtol(value: Any, *, name: str = "rtol", allow_zero: bool = False) -> f
     except StructureError:
         lo = "[0" if allow_zero else "(0"
         raise StructureError(f"{name} must be a number in {lo}, 1); got {value!r}") from None
+
+
+# -- numbers or arrays of them: the vectorised formulas and designs ---------------------
+
+
+def _one_per_item(value: Any, count: int, not_numbers: Callable[[], str],
+                  wrong_shape: Callable[[tuple[int, ...]], str]) -> np.ndarray:
+    """``value`` as a fresh float array of shape (count,), a scalar repeated; else a
+    StructureError with the message ``not_numbers()`` or ``wrong_shape(shape)``."""
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(not_numbers()) from None
+    if arr.ndim == 0:
+        arr = np.full(count, float(arr))
+    if arr.shape != (count,):
+        raise StructureError(wrong_shape(arr.shape))
+    return arr
+
+
+def check_real_values(name: str, value: Any, *, low: float | None = None,
+                      high: float | None = None, low_open: bool = False,
+                      high_open: bool = False, hint: str = "") -> Any:
+    """A finite number, or an array of them, in the interval given; else a StructureError.
+
+    Scalars go through :func:`check_real`; for arrays the message names the
+    first offending element, its value and the interval.
+    """
+    if np.ndim(value) == 0:
+        return check_real(name, value, low=low, high=high, low_open=low_open,
+                          high_open=high_open, hint=hint)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be numbers ({hint}); got {value!r}") from None
+    ok = np.isfinite(arr)
+    if low is not None:
+        ok &= (arr > low) if low_open else (arr >= low)
+    if high is not None:
+        ok &= (arr < high) if high_open else (arr <= high)
+    bad = np.flatnonzero(~ok.ravel())
+    if bad.size:
+        k = int(bad[0])
+        lo = "" if low is None else f"{low:g} {'<' if low_open else '<='} "
+        hi = "" if high is None else f" {'<' if high_open else '<='} {high:g}"
+        raise StructureError(f"{name}[{k}] = {arr.ravel()[k].item()!r} is outside {lo}{name}{hi} "
+                             f"({hint})")
+    return arr
+
+
+def check_positive_values(name: str, value: Any, what: str = "lengths, m") -> Any:
+    """A positive number (float) or an array of them (one per unit), else a StructureError."""
+    if np.ndim(value) == 0:
+        return check_positive(name, value, what)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be positive numbers ({what}); got {value!r}") from None
+    bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0)))
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(f"{name}[{k}] is {float(arr.ravel()[k]):g}; {name} must be "
+                             f"positive and finite ({what})")
+    return arr
+
+
+def check_counts(name: str, value: Any, minimum: int, what: str, *,
+                 whole_floats: bool = False) -> Any:
+    """A count >= ``minimum`` (an order, units, rings) as an int, or an int64 array of them.
+
+    Scalars (also a 0-d array from a vectorised caller) go through
+    :func:`check_int`.  Arrays must hold integers; with ``whole_floats`` a
+    float array of whole numbers is accepted too (the prism-column and plate
+    formulas are evaluated on float grids).  The message names the first
+    count below ``minimum``.
+    """
+    if np.ndim(value) == 0:
+        if isinstance(value, np.ndarray):
+            value = value.item()
+        return check_int(name, value, minimum, what)
+    try:
+        arr = np.asarray(value)
+        ok = arr.dtype.kind in "iu" or (whole_floats and arr.dtype.kind == "f" and bool(
+            np.all(np.isfinite(arr) & (arr == np.round(arr)))))
+        # the order searches (T-Bar, D-Bar) take no empty curve; the float grids may be empty
+        ok = ok and (whole_floats or arr.size > 0)
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise StructureError(f"{name} must be integers >= {minimum} ({what}); got {value!r}")
+    bad = np.flatnonzero(arr.ravel() < minimum)
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(f"{name}[{k}] = {arr.ravel()[k].item()!r}: {name} must be integers "
+                             f">= {minimum} ({what})")
+    return arr.astype(np.int64)
+
+
+# -- angles -----------------------------------------------------------------------------
+
+#: Degrees per radian: messages give angles in degrees whatever unit they came in.
+DEG = 180.0 / math.pi
+
+
+def show_deg(value: Any) -> str:
+    """An angle (rad) as ``"<degrees> deg"`` for a message, or its repr if it is not a number."""
+    try:
+        return f"{float(value) * DEG:.6g} deg"
+    except (TypeError, ValueError):
+        return repr(value)
+
+
+def check_angle(name: str, value: Any, hint: str = "rad") -> float:
+    r"""An angle strictly between 0 and :math:`\pi/2` (rad)."""
+    return check_real(name, value, low=0.0, high=math.pi / 2, low_open=True, high_open=True,
+                      hint=hint)
+
+
+def check_angles(name: str, value: Any, high: float = math.pi / 2, why: str = "angle") -> Any:
+    """Angles (rad) in (0, high): a float, or a float array checked entry by entry.
+
+    The message gives the offending angle and the interval in degrees,
+    ``"alpha = 50 deg is outside (0, 45) deg: <why> (angles in rad)"``; a
+    ``name`` ending in ``_deg`` was given in degrees (converted by the
+    caller), so the radian note is left out.
+    """
+    why += "" if name.endswith("_deg") else " (angles in rad)"
+    if np.ndim(value) == 0:
+        try:
+            v = float(value) if not isinstance(value, bool | str | bytes) else math.nan
+        except (TypeError, ValueError):
+            v = math.nan
+        if not (math.isfinite(v) and 0.0 < v < high):
+            raise StructureError(
+                f"{name} = {show_deg(value)} is outside (0, {high * DEG:.6g}) deg: {why}")
+        return v
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise StructureError(f"{name} must be angles in rad; got {value!r}") from None
+    bad = np.flatnonzero(~(np.isfinite(arr) & (arr > 0.0) & (arr < high)))
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(
+            f"{name}[{k}] = {show_deg(arr.ravel()[k])} is outside (0, {high * DEG:.6g}) deg: "
+            f"{why}")
+    return arr
+
+
+def check_level_angles(name: str, value: Any, n: int, lo: float = 0.0,
+                       hi: float = math.pi / 2) -> np.ndarray:
+    """One angle per level of a self-similar generator: a scalar (repeated) or a sequence of
+    length ``n``, each in (lo, hi) rad; the message names the level."""
+    a = _one_per_item(
+        value, n, lambda: f"{name} must be an angle in radians or a sequence of them; "
+                          f"got {value!r}",
+        lambda shape: f"{name} must be one angle or {n} angles (one per level); got shape "
+                      f"{shape}")
+    bad = np.flatnonzero(~(np.isfinite(a) & (a > lo) & (a < hi)))
+    if bad.size:
+        k = int(bad[0])
+        raise StructureError(
+            f"{name}[{k}] (level {k + 1}) is {a[k]:.6g} rad = {math.degrees(a[k]):.6g} deg; "
+            f"it must lie strictly between {math.degrees(lo):g} and {math.degrees(hi):g} deg "
+            f"({lo:.6g} and {hi:.6g} rad)")
+    return a
+
+
+# -- the data of a structure ------------------------------------------------------------
+
+
+def check_member_values(value: Any, m: int, name: str, label: Any = None) -> np.ndarray:
+    """One finite value per member (bars first): a scalar is repeated ``m`` times.
+
+    ``label(k)`` names member k in messages (e.g. ``Structure.member_label``);
+    without it members are named by index.
+    """
+    arr = _one_per_item(
+        value, m, lambda: f"{name} must be numbers, one per member; got {value!r}",
+        lambda shape: f"{name} has shape {shape}; expected ({m},), one value per member "
+                      "(bars first)")
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        k = int(bad[0])
+        who = label(k) if label is not None else f"member {k}"
+        raise StructureError(f"{name} of {who} is {arr[k]}; it must be finite")
+    return arr
+
+
+def check_member_signs(values: np.ndarray, what: str, label: Any, *, allow_zero: bool = False,
+                       path: str | None = None) -> None:
+    """Refuse a member value <= 0, or < 0 with ``allow_zero``, naming the first such member.
+
+    The one sign rule of member data, for :class:`~tenseg.Structure` and the
+    member laws (:mod:`tenseg.members`): a rest length or stiffness must be
+    positive (a member without it is not a member, and a negative rest length
+    would turn (2.6) into a tension at any length); a mass, or a stiffness
+    argument of the stiffness matrix, cannot be negative (``allow_zero``).
+    ``values`` are finite (:func:`check_member_values` first); ``label(k)``
+    names member k; ``path`` is the field of the error's ``path``.
+    """
+    bad = np.flatnonzero(values < 0 if allow_zero else values <= 0)
+    if bad.size:
+        k = int(bad[0])
+        rule = "it cannot be negative" if allow_zero else "it must be positive"
+        raise StructureError(f"{what} of {label(k)} is {values[k]}; {rule}",
+                             path=(path, k) if path else ())
 
 
 _AXES = "xyz"
@@ -276,3 +484,62 @@ def check_prestress_level(sigma: np.ndarray, label: Any) -> None:
         raise StructureError(
             f"the largest force density, of {label(k)}, is {float(sigma[k]):.6g}: {_TINY} (a "
             "prestress is scaled by its largest force density)", path=("force_density", k))
+
+
+# -- the book's design parameters -------------------------------------------------------
+
+#: The design cases of Chapter 3: under the design load, or prestressed without it.
+CASES = ("loaded", "unloaded")
+
+
+def check_case(case: Any) -> bool:
+    """True for the unloaded (prestressed) design case, False for the loaded one."""
+    if not isinstance(case, str) or case not in CASES:
+        raise StructureError(f"case must be {' or '.join(repr(c) for c in CASES)}; "
+                             f"got {case!r}")
+    return case == "unloaded"
+
+
+def check_epsilon(value: Any, *, positive: bool = False, arrays: bool = False) -> Any:
+    """The string-to-bar parameter epsilon of (3.11): >= 0 (0 neglects the strings).
+
+    The one check of epsilon.  A number, returned as a float; with ``arrays``
+    also an array of them, checked entry by entry (:func:`check_real_values`),
+    for the vectorised mass ratios.  ``positive`` asks for eps > 0: an optimal
+    complexity or a design needs the strings (with eps = 0 mass only falls
+    with the order).
+    """
+    check = check_real_values if arrays else check_real
+    return check("eps", value, low=0.0, low_open=positive,
+                 hint="epsilon of (3.11), c_s sqrt(f) / (c_b l0)"
+                 + ("; > 0 for a design or an optimal complexity" if positive
+                    else "; 0 drops strings"))
+
+
+def check_radial_count(N: Any) -> int:
+    """Bars (or radial bars) per loaded node: 2 in the plane, >= 3 in space."""
+    return check_int("N", N, 2, "bars per loaded node: 2 planar, >= 3 three-dimensional")
+
+
+#: Largest number of bars a self-similar generator builds: (2N)^n and (N + 1) 2^n grow
+#: so fast that a few more levels exhaust the memory.
+MAX_BARS = 2_000_000
+
+
+def check_order(n: int, bars: Callable[[int], int], what: str) -> None:
+    """Refuse an order ``n`` whose structure has more than :data:`MAX_BARS` bars.
+
+    ``bars(k)`` is the number of bars of order k (increasing in k); the message
+    names the largest admissible order, without ever forming ``bars(n)`` for a
+    huge ``n`` (a (2N)^n with thousands of digits).
+    """
+    n_max = 0
+    while bars(n_max + 1) <= MAX_BARS:
+        n_max += 1
+    if n_max == 0:
+        raise StructureError(f"{what} has {bars(1)} bars already at order 1, more than "
+                             f"{MAX_BARS:,}: choose fewer bars per node")
+    if n > n_max:
+        raise StructureError(
+            f"n must be at most {n_max} for {what}; got n = {n} (order {n_max + 1} already "
+            f"has {bars(n_max + 1)} bars, more than {MAX_BARS:,}): choose a smaller order")

@@ -1,10 +1,10 @@
-"""The size cap shared by the self-similar generators (tenseg.topologies._compressive)."""
+"""The size cap shared by the self-similar generators (tenseg.validation.check_order)."""
 
 import pytest
 
 from tenseg.errors import StructureError
 from tenseg.topologies import GENERATORS
-from tenseg.topologies._compressive import MAX_BARS
+from tenseg.validation import MAX_BARS
 
 
 @pytest.mark.parametrize(("name", "kw", "bars"), [

@@ -9,9 +9,9 @@ import pytest
 
 from support import check_counts, residual
 from tenseg.errors import StructureError
-from tenseg.topologies._compressive import MAX_BARS
 from tenseg.topologies.dbars import dbar
 from tenseg.topologies.registry import build
+from tenseg.validation import MAX_BARS
 
 # rounding of sums of O(1) forces over a few members: 1e-12 relative
 RTOL = 1e-12

@@ -1,24 +1,14 @@
-"""Argument checks of the design functions (private): those of :mod:`tenseg.formulas._checks`."""
+"""Argument checks of the design functions (private): moved to tenseg.validation.
+
+Moved to :mod:`tenseg.validation` (the material checks to
+:mod:`tenseg.materials`); the lead removes this after merging.  It re-exports
+the names of :mod:`tenseg.formulas._checks` (the same shim) so that the design
+modules other branches edit meanwhile keep importing.
+"""
 
 from __future__ import annotations
 
-from ..formulas._checks import (
-    CASES,
-    DEG,
-    check_angle,
-    check_angles,
-    check_case,
-    check_counts,
-    check_epsilon,
-    check_material,
-    check_materials,
-    check_positive,
-    check_positive_values,
-    check_radial_count,
-    check_real_values,
-    show_deg,
-)
+from ..formulas import _checks as _moved
+from ..formulas._checks import *  # noqa: F403
 
-__all__ = ["CASES", "DEG", "check_angle", "check_angles", "check_case", "check_counts",
-           "check_epsilon", "check_material", "check_materials", "check_positive",
-           "check_positive_values", "check_radial_count", "check_real_values", "show_deg"]
+__all__ = list(_moved.__all__)

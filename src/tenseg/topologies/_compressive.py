@@ -10,26 +10,22 @@ book's force formulas appear literally in the generators.
 Every structure carries its design load: a compressive force of magnitude
 f(l0) at each end node, pointing into the structure, stored as
 ``Structure.loads`` so that :math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C = \mathbf W`.
+
+Their argument checks (the design case, the angles of the levels, the size cap
+:data:`~tenseg.validation.MAX_BARS`) are in :mod:`tenseg.validation`.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..errors import StructureError
-from ..materials import check_constant as check_constant
 from ..structure import Structure
-from ..validation import check_int as check_int
-from ..validation import check_positive as check_positive
 
-__all__: list[str] = []
-
-CASES = ("loaded", "unloaded")
+__all__ = ["Assembly", "end_loads", "perpendicular_frames"]
 
 
 class Assembly:
@@ -116,57 +112,3 @@ def perpendicular_frames(u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     e2 /= np.linalg.norm(e2, axis=0)
     e1 = np.cross(e2.T, u.T).T
     return e1, e2
-
-
-#: Largest number of bars a self-similar generator builds: (2N)^n and (N + 1) 2^n grow
-#: so fast that a few more levels exhaust the memory.
-MAX_BARS = 2_000_000
-
-
-def check_order(n: int, bars: Callable[[int], int], what: str) -> None:
-    """Refuse an order ``n`` whose structure has more than :data:`MAX_BARS` bars.
-
-    ``bars(k)`` is the number of bars of order k (increasing in k); the message
-    names the largest admissible order, without ever forming ``bars(n)`` for a
-    huge ``n`` (a (2N)^n with thousands of digits).
-    """
-    n_max = 0
-    while bars(n_max + 1) <= MAX_BARS:
-        n_max += 1
-    if n_max == 0:
-        raise StructureError(f"{what} has {bars(1)} bars already at order 1, more than "
-                             f"{MAX_BARS:,}: choose fewer bars per node")
-    if n > n_max:
-        raise StructureError(
-            f"n must be at most {n_max} for {what}; got n = {n} (order {n_max + 1} already "
-            f"has {bars(n_max + 1)} bars, more than {MAX_BARS:,}): choose a smaller order")
-
-
-def check_case(case: str) -> bool:
-    """True for the unloaded (prestressed) case, False for the loaded case."""
-    if case not in CASES:
-        raise StructureError(f"case must be 'loaded' or 'unloaded'; got {case!r}")
-    return case == "unloaded"
-
-
-def check_angles(name: str, value: Any, n: int, lo: float = 0.0, hi: float = math.pi / 2
-                 ) -> np.ndarray:
-    """One angle per level: a scalar (repeated) or a sequence of length ``n``, in (lo, hi)."""
-    try:
-        a = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise StructureError(f"{name} must be an angle in radians or a sequence of them; "
-                             f"got {value!r}") from None
-    if a.ndim == 0:
-        a = np.full(n, float(a))
-    if a.shape != (n,):
-        raise StructureError(f"{name} must be one angle or {n} angles (one per level); "
-                             f"got shape {a.shape}")
-    bad = np.flatnonzero(~(np.isfinite(a) & (a > lo) & (a < hi)))
-    if bad.size:
-        k = int(bad[0])
-        raise StructureError(
-            f"{name}[{k}] (level {k + 1}) is {a[k]:.6g} rad = {math.degrees(a[k]):.6g} deg; "
-            f"it must lie strictly between {math.degrees(lo):g} and {math.degrees(hi):g} deg "
-            f"({lo:.6g} and {hi:.6g} rad)")
-    return a

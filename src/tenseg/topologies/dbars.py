@@ -48,18 +48,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..formulas.dbar import dbar_unit_forces, dbar_unit_lengths
+from ..materials import check_constant
 from ..structure import Structure
-from ._compressive import (
-    MAX_BARS,
-    Assembly,
-    check_angles,
-    check_case,
-    check_constant,
-    check_int,
-    check_order,
-    end_loads,
-    perpendicular_frames,
-)
+from ..validation import MAX_BARS, check_case, check_int, check_level_angles, check_order
+from ._compressive import Assembly, end_loads, perpendicular_frames
 from .registry import Param, register
 from .tbars import DEFAULT_ALPHA, axis_ends
 
@@ -171,7 +163,7 @@ def dbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     """
     n = check_int("n", n, 1, "order of the D-Bar")
     N = check_int("N", N, 2, "bars per loaded node")
-    alphas = check_angles("alpha", alpha, n)
+    alphas = check_level_angles("alpha", alpha, n)
     length = check_constant("length", length, "the D-Bar length l0, m")
     f = check_constant("f", f, "the compressive load on each end, N")
     prestress = check_case(case)

@@ -67,8 +67,7 @@ from ..formulas.michell import (
     michell_parameters,
 )
 from ..structure import Structure
-from ..validation import check_real
-from ._compressive import check_int, check_positive
+from ..validation import check_int, check_positive, check_real
 from .registry import Param, register
 
 __all__ = ["michell_angles", "michell_forces", "michell_node_index", "michell_parameters",

@@ -26,15 +26,8 @@ from ..errors import StructureError
 from ..formulas.selfsimilar import box_optimal_units as box_optimal_units
 from ..formulas.selfsimilar import box_unit_forces, c4t16_forces, uss_unit_angle
 from ..structure import Structure
-from ._compressive import (
-    MAX_BARS,
-    Assembly,
-    check_case,
-    check_int,
-    check_order,
-    check_positive,
-    end_loads,
-)
+from ..validation import MAX_BARS, check_case, check_int, check_order, check_positive
+from ._compressive import Assembly, end_loads
 from .dbars import dbar_level
 from .registry import Param, register
 from .tbars import build_tbar, constant_width_angles, tbar_level

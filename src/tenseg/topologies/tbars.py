@@ -61,18 +61,10 @@ from ..formulas.tbar import TBarUnitForces as TBarUnitForces
 from ..formulas.tbar import constant_width_angles as constant_width_angles
 from ..formulas.tbar import tbar_unit_forces as tbar_unit_forces
 from ..formulas.tbar import tbar_unit_lengths
+from ..materials import check_constant
 from ..structure import Structure
-from ._compressive import (
-    MAX_BARS,
-    Assembly,
-    check_angles,
-    check_case,
-    check_constant,
-    check_int,
-    check_order,
-    end_loads,
-    perpendicular_frames,
-)
+from ..validation import MAX_BARS, check_case, check_int, check_level_angles, check_order
+from ._compressive import Assembly, end_loads, perpendicular_frames
 from .registry import Param, register
 
 __all__ = ["DEFAULT_ALPHA", "TBarUnitForces", "constant_width_angles", "tbar",
@@ -205,7 +197,7 @@ def tbar(n: int = 1, alpha: float | list[float] = DEFAULT_ALPHA, *, N: int = 2,
     n = check_int("n", n, 1, "order of the T-Bar")
     N = check_int("N", N, 2, "radial bars per unit")
     check_order(n, lambda k: (N + 1) * 2**k - N, f"a T-Bar with N = {N}")
-    alphas = check_angles("alpha", alpha, n)
+    alphas = check_level_angles("alpha", alpha, n)
     length = check_constant("length", length, "the T-Bar length l0, m")
     f = check_constant("f", f, "the compressive load on each end, N")
     prestress = check_case(case)
