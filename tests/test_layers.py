@@ -45,14 +45,12 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.cli.simulate.run_simulate", "tenseg.dynamics.integrate.simulate",
     "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
-    "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
+    "tenseg.member_model.apply",
     "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
     "tenseg.plot.structure.draw", "tenseg.report.analyze",
     "tenseg.statics.condensation.condense", "tenseg.statics.feasibility.prestress",
     "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
-    "tenseg.topologies.geometry.merge_coincident_nodes",
-    "tenseg.topologies.geometry.split_string_at_node",
-    "tenseg.topologies.prism.regular_prism", "tenseg.cli.view.run_view",
+    "tenseg.cli.view.run_view",
     "tenseg.view.interactive.structure_figure", "tenseg.view.page.report_html"})
 
 

@@ -116,35 +116,53 @@ def atomic_write(path: str | os.PathLike[str],
     user = os.fspath(path)
     target = os.path.realpath(user) if os.path.islink(user) else os.path.abspath(user)
     folder = os.path.dirname(target)
-    shown, where = printable(user), printable(folder)
+    mode = _kept_mode(user, target, replace_special)
+    _check_folder(user, folder)
+    fd, tmp = _open_temporary(user, folder)
+    _write_and_rename(fd, tmp, target, content, mode, user, folder)
+    _sync_folder(folder)
+
+
+def _kept_mode(user: str, target: str, replace_special: bool) -> int | None:
+    """The permission bits an existing regular target keeps (None for a new file), after
+    refusing a directory, and without ``replace_special`` a special or read-only file."""
+    shown = printable(user)
     try:
-        st: os.stat_result | None = os.stat(target)
+        st = os.stat(target)
     except FileNotFoundError:
-        st = None
+        return None
     except OSError as exc:  # ELOOP, ENAMETOOLONG, ENOTDIR, EACCES on a parent
         raise _error(user, exc) from exc
-    mode: int | None = None
-    if st is not None:
-        if stat.S_ISDIR(st.st_mode):
-            raise OutputError(f"cannot write {shown}: it is a directory; give a file name",
-                              path=user, errno=errno.EISDIR)
-        if not stat.S_ISREG(st.st_mode) and not replace_special:
+    if stat.S_ISDIR(st.st_mode):
+        raise OutputError(f"cannot write {shown}: it is a directory; give a file name",
+                          path=user, errno=errno.EISDIR)
+    if not stat.S_ISREG(st.st_mode):
+        if not replace_special:
             raise OutputError(f"refusing to replace {shown}: it is {_kind(st.st_mode)}, not a "
                               "regular file; choose another path or remove it first "
                               "(from Python, replace_special=True replaces it)", path=user)
-        if stat.S_ISREG(st.st_mode):
-            mode = stat.S_IMODE(st.st_mode)
-            # the mode bits, not os.access: as root access() says yes to every file
-            if not mode & 0o222 and not replace_special:
-                raise OutputError(f"refusing to replace {shown}: the file is read-only; make "
-                                  f"it writable (chmod u+w) or choose another path "
-                                  "(from Python, replace_special=True replaces it)", path=user)
+        return None
+    mode = stat.S_IMODE(st.st_mode)
+    # the mode bits, not os.access: as root access() says yes to every file
+    if not mode & 0o222 and not replace_special:
+        raise OutputError(f"refusing to replace {shown}: the file is read-only; make "
+                          f"it writable (chmod u+w) or choose another path "
+                          "(from Python, replace_special=True replaces it)", path=user)
+    return mode
+
+
+def _check_folder(user: str, folder: str) -> None:
+    """Refuse a target whose folder is missing or not a folder."""
     if not os.path.isdir(folder):
         exists = os.path.lexists(folder)
         reason = "is not a folder" if exists else "does not exist"
-        raise OutputError(f"cannot write {shown}: the folder {where} {reason}; create it first "
-                          "or choose another path", path=user,
+        raise OutputError(f"cannot write {printable(user)}: the folder {printable(folder)} "
+                          f"{reason}; create it first or choose another path", path=user,
                           errno=errno.ENOTDIR if exists else errno.ENOENT)
+
+
+def _open_temporary(user: str, folder: str) -> tuple[int, str]:
+    """(descriptor, path) of a new temporary file ``.tsg-<8 hex>.tmp`` in ``folder``."""
     flags = (os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_BINARY", 0)
              | getattr(os, "O_CLOEXEC", 0))
     for _ in range(100):
@@ -152,15 +170,21 @@ def atomic_write(path: str | os.PathLike[str],
         tmp = os.path.join(folder, f".tsg-{secrets.token_hex(4)}.tmp")
         try:
             # O_EXCL: never reuse someone else's file; 0o666 lets the umask decide the mode
-            fd = os.open(tmp, flags, 0o666)
-            break
+            return os.open(tmp, flags, 0o666), tmp
         except FileExistsError:
             continue
         except OSError as exc:
             raise _error(user, exc, folder) from exc
-    else:  # pragma: no cover - 100 random collisions
-        raise OutputError(f"cannot write {shown}: cannot create a temporary file in {where}",
-                          path=user)
+    raise OutputError(  # pragma: no cover - 100 random collisions
+        f"cannot write {printable(user)}: cannot create a temporary file in "
+        f"{printable(folder)}", path=user)
+
+
+def _write_and_rename(fd: int, tmp: str, target: str,
+                      content: bytes | Callable[[IO[bytes]], None], mode: int | None,
+                      user: str, folder: str) -> None:
+    """Write ``content`` to the temporary file, flush it to disk, give it ``mode`` and
+    rename it over ``target``; on any failure remove it."""
     try:
         with os.fdopen(fd, "wb") as f:
             if callable(content):
@@ -178,11 +202,13 @@ def atomic_write(path: str | os.PathLike[str],
         if isinstance(exc, OSError) and not isinstance(exc, OutputError):
             raise _error(user, exc, folder) from exc
         raise
-    # make the rename itself durable where the platform allows it
+
+
+def _sync_folder(folder: str) -> None:
+    """Make the rename itself durable where the platform allows it."""
     with contextlib.suppress(OSError, AttributeError):
         dfd = os.open(folder, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
         try:
             os.fsync(dfd)
         finally:
             os.close(dfd)
-

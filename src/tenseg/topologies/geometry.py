@@ -13,7 +13,7 @@ keep working.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -89,12 +89,35 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
         tol = 1e-9 * _size(s)
     if not (np.isfinite(tol) and tol >= 0):
         raise StructureError(f"tol must be a non-negative distance; got {tol}")
-    n = s.n_nodes
+    new, keep = _node_clusters(s.nodes, tol)
+    supports, loads = _merged_node_fields(s, new, len(keep))
+    members = new[s.members]
+    gid, reps = _parallel_groups(s, members, tol)
+    new_members = members[reps]
+    mb = int(s.is_bar[reps].sum())
+    force_density, stiffness, rest_length, mass = _combined_member_fields(s, gid, reps)
+
+    def pick(names: tuple[str, ...] | None, offset: int, sel: np.ndarray) -> Any:
+        return None if names is None else tuple(names[i - offset] for i in sel)
+
+    # any other field (materials, node names, ...) keeps the first member's / node's value
+    carried = take_fields(s, members=reps, nodes=keep, node_map=new, skip=_COMBINED)
+    return Structure(
+        s.nodes[:, keep], bars=new_members[:mb], strings=new_members[mb:], supports=supports,
+        loads=loads, force_density=force_density, stiffness=stiffness, rest_length=rest_length,
+        mass=mass, bar_names=pick(s.bar_names, 0, reps[:mb]),
+        string_names=pick(s.string_names, s.n_bars, reps[mb:]), **carried)
+
+
+def _node_clusters(nodes: np.ndarray, tol: float) -> tuple[np.ndarray, np.ndarray]:
+    """(new index of every node, old index of every new node): the nodes within ``tol``
+    of each other (transitively) are one, numbered in the order of their first node."""
+    n = nodes.shape[1]
     import scipy.sparse as sp  # lazily: `import tenseg.topologies` stays fast
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
 
-    pairs = cKDTree(s.nodes.T).query_pairs(tol, output_type="ndarray")
+    pairs = cKDTree(nodes.T).query_pairs(tol, output_type="ndarray")
     graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, label = connected_components(graph, directed=False)
     # renumber clusters by their first node so that node order is kept
@@ -102,9 +125,13 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     np.minimum.at(first, label, np.arange(n))
     rank = np.empty_like(first)
     rank[np.argsort(first)] = np.arange(len(first))
-    new = rank[label]
-    keep = np.sort(first)
-    n_new = len(keep)
+    return rank[label], np.sort(first)
+
+
+def _merged_node_fields(s: Structure, new: np.ndarray, n_new: int
+                        ) -> tuple[np.ndarray, np.ndarray | None]:
+    """(supports, loads) of the merged nodes: a coordinate fixed in any merged node stays
+    fixed; loads add."""
     supports = np.zeros((s.dim, n_new), dtype=bool)
     for c in range(s.dim):
         supports[c] = np.bincount(new, weights=s.supports[c], minlength=n_new) > 0
@@ -112,7 +139,16 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     if s.loads is not None:
         loads = np.vstack([np.bincount(new, weights=s.loads[c], minlength=n_new)
                            for c in range(s.dim)])
-    members = new[s.members]
+    return supports, loads
+
+
+def _parallel_groups(s: Structure, members: np.ndarray, tol: float
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """(group of every member, first member of every group): the members that join the
+    same two merged nodes, groups in the order of their first member (bars first).
+
+    Refuses a member whose ends merge, and a bar and a string on the same two nodes.
+    """
     loop = np.flatnonzero(members[:, 0] == members[:, 1])
     if loop.size:
         k = int(loop[0])
@@ -135,8 +171,14 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
     # groups in order of their first member (bars come first, so bar groups stay first)
     g_rank = np.empty(len(first_m), dtype=np.intp)
     g_rank[np.argsort(first_m)] = np.arange(len(first_m))
-    gid = g_rank[group]
-    reps = np.sort(first_m)
+    return g_rank[group], np.sort(first_m)
+
+
+def _combined_member_fields(s: Structure, gid: np.ndarray, reps: np.ndarray
+                            ) -> tuple[np.ndarray | None, ...]:
+    r"""(force density, stiffness, rest length, mass) of the groups of parallel members:
+    force densities, stiffnesses and masses add; the rest length is the stiffness-weighted
+    mean (see :func:`merge_coincident_nodes`)."""
     n_groups = len(reps)
 
     def total(arr: np.ndarray) -> np.ndarray:
@@ -151,30 +193,7 @@ def merge_coincident_nodes(s: Structure, tol: float | None = None) -> Structure:
             rest = s.rest_length[reps]
         else:
             rest = total(s.stiffness * s.rest_length) / total(s.stiffness)
-    new_members = members[reps]
-    is_bar = s.is_bar[reps]
-    mb = int(is_bar.sum())
-
-    def pick(names: tuple[str, ...] | None, offset: int, sel: np.ndarray) -> Any:
-        return None if names is None else tuple(names[i - offset] for i in sel)
-
-    # any other field (materials, node names, ...) keeps the first member's / node's value
-    carried = take_fields(s, members=reps, nodes=keep, node_map=new, skip=_COMBINED)
-    return Structure(
-        s.nodes[:, keep],
-        bars=new_members[:mb],
-        strings=new_members[mb:],
-        supports=supports,
-        loads=loads,
-        force_density=add(s.force_density),
-        stiffness=add(s.stiffness),
-        rest_length=rest,
-        mass=add(s.mass),
-        bar_names=pick(s.bar_names, 0, reps[:mb]),
-        string_names=pick(s.string_names, s.n_bars, reps[mb:]),
-        **carried,
-    )
-
+    return add(s.force_density), add(s.stiffness), rest, add(s.mass)
 
 def _segment_param(s: Structure, strings: np.ndarray, nodes: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
@@ -270,13 +289,52 @@ def split_string_at_node(s: Structure, string: Any, node: Any, *,
         the node does not lie on the string's segment within ``tol``.
     """
     _check(s)
+    k, c = _split_indices(s, string, node)
+    if k.size == 0:
+        return s
+    t = _positions_on_strings(s, k, c, tol)
+    # chain the split points of each string in order along it
+    order = np.lexsort((t, k))
+    pieces = _string_pieces(s, k[order], c[order], t[order])
+    mb = s.n_bars
+    replaced, extra = pieces.replaced, ~pieces.replaced
+    strings = s.strings.copy()
+    strings[pieces.source[replaced]] = pieces.ends[replaced]
+    new_strings = np.vstack([strings, pieces.ends[extra]])
+    src_member = np.concatenate([np.arange(s.n_members), mb + pieces.source[extra]])
+    frac = np.ones(s.n_members)
+    frac[mb + pieces.source[replaced]] = pieces.fraction[replaced]
+    frac = np.concatenate([frac, pieces.fraction[extra]])
+
+    def scaled(arr: np.ndarray | None, power: int) -> np.ndarray | None:
+        return None if arr is None else arr[src_member] * frac ** power
+
+    # any other per-member field (materials, ...) is copied to every piece
+    carried = take_fields(s, members=src_member, skip=_SCALED)
+    return Structure(
+        s.nodes,
+        bars=s.bars,
+        strings=new_strings,
+        force_density=scaled(s.force_density, -1),
+        stiffness=scaled(s.stiffness, -1),
+        rest_length=scaled(s.rest_length, 1),
+        mass=scaled(s.mass, 1),
+        bar_names=s.bar_names,
+        string_names=_piece_names(s.string_names, pieces),
+        **carried,
+    )
+
+
+def _split_indices(s: Structure, string: Any, node: Any) -> tuple[np.ndarray, np.ndarray]:
+    """The string and node indices of :func:`split_string_at_node` as two equal-length
+    integer arrays, each index in range and no node an end of its string."""
     k = np.atleast_1d(np.asarray(string))
     c = np.atleast_1d(np.asarray(node))
     if k.ndim != 1 or k.shape != c.shape:
         raise StructureError("string and node must be two integers or two sequences of equal "
                              f"length; got shapes {k.shape} and {c.shape}")
     if k.size == 0:
-        return s
+        return k, c
     for arr, what in ((k, "string"), (c, "node")):
         if not np.issubdtype(arr.dtype, np.integer):
             raise StructureError(f"{what} indices must be integers; got {arr.tolist()}")
@@ -294,6 +352,13 @@ def split_string_at_node(s: Structure, string: Any, node: Any, *,
         e = int(end[0])
         raise StructureError(f"node {int(c[e])} is an end of string {int(k[e])}; it cannot "
                              "split it")
+    return k, c
+
+
+def _positions_on_strings(s: Structure, k: np.ndarray, c: np.ndarray,
+                          tol: float | None) -> np.ndarray:
+    """The position t in (0, 1) of node c[e] along string k[e], else a StructureError: the
+    node must lie on the segment within ``tol`` (default 1e-9 of the string's length)."""
     t, dist = _segment_param(s, k, c)
     L = s.string_lengths[k]
     tl = 1e-9 * L if tol is None else np.full(k.shape, float(tol))
@@ -301,13 +366,27 @@ def split_string_at_node(s: Structure, string: Any, node: Any, *,
     if off.size:
         e = int(off[0])
         raise StructureError(
-            f"node {int(c[e])} does not lie on string {int(k[e])} (nodes {ij[e].tolist()}): "
-            f"distance {dist[e]:.3g} m from the line, position {t[e]:.3g} along it (must be "
-            f"strictly between 0 and 1 within tol = {tl[e]:.3g} m)"
+            f"node {int(c[e])} does not lie on string {int(k[e])} (nodes "
+            f"{s.strings[k[e]].tolist()}): distance {dist[e]:.3g} m from the line, position "
+            f"{t[e]:.3g} along it (must be strictly between 0 and 1 within tol = {tl[e]:.3g} m)"
         )
-    # chain the split points of each string in order along it
-    order = np.lexsort((t, k))
-    k, c, t = k[order], c[order], t[order]
+    return t
+
+
+class _Pieces(NamedTuple):
+    """The pieces of the split strings: the first piece of each string replaces it, the
+    others are appended."""
+
+    ends: np.ndarray      # (pieces, 2) node indices
+    source: np.ndarray    # the string (0-based among the strings) each piece comes from
+    fraction: np.ndarray  # its length over the string's length
+    replaced: np.ndarray  # True for the first piece of a string (it keeps the index)
+    number: np.ndarray    # 1, 2, ... along the string
+
+
+def _string_pieces(s: Structure, k: np.ndarray, c: np.ndarray, t: np.ndarray) -> _Pieces:
+    """The pieces when string k[e] is split at node c[e], position t[e]: (k, t) sorted,
+    so that the split points of a string follow each other along it."""
     first = np.ones(k.size, dtype=bool)
     first[1:] = k[1:] != k[:-1]
     last = np.ones(k.size, dtype=bool)
@@ -315,50 +394,26 @@ def split_string_at_node(s: Structure, string: Any, node: Any, *,
     start = np.where(first, s.strings[k, 0], np.roll(c, 1))
     t_start = np.where(first, 0.0, np.roll(t, 1))
     # pieces: (start -> c) for every entry, plus (c -> j) after the last entry of a string
-    piece_ij = np.vstack([np.column_stack([start, c]),
-                          np.column_stack([c[last], s.strings[k[last], 1]])])
-    piece_src = np.concatenate([k, k[last]])
-    piece_frac = np.concatenate([t - t_start, 1.0 - t[last]])
-    replaced = first.copy()
-    replaced = np.concatenate([replaced, np.zeros(int(last.sum()), dtype=bool)])
-    piece_no = np.concatenate([np.zeros(k.size, dtype=np.intp), np.zeros(int(last.sum()),
-                                                                          dtype=np.intp)])
+    ends = np.vstack([np.column_stack([start, c]),
+                      np.column_stack([c[last], s.strings[k[last], 1]])])
+    n_last = int(last.sum())
+    replaced = np.concatenate([first, np.zeros(n_last, dtype=bool)])
     # number the pieces of each string 1, 2, ... along it
     seq = np.arange(k.size) - np.flatnonzero(first)[np.cumsum(first) - 1]
-    piece_no[: k.size] = seq + 1
-    piece_no[k.size:] = seq[last] + 2
-    mb = s.n_bars
-    strings = s.strings.copy()
-    strings[piece_src[replaced]] = piece_ij[replaced]
-    extra = ~replaced
-    new_strings = np.vstack([strings, piece_ij[extra]])
-    src_member = np.concatenate([np.arange(s.n_members), mb + piece_src[extra]])
-    frac = np.ones(s.n_members)
-    frac[mb + piece_src[replaced]] = piece_frac[replaced]
-    frac = np.concatenate([frac, piece_frac[extra]])
+    return _Pieces(ends=ends, source=np.concatenate([k, k[last]]),
+                   fraction=np.concatenate([t - t_start, 1.0 - t[last]]), replaced=replaced,
+                   number=np.concatenate([seq + 1, seq[last] + 2]).astype(np.intp))
 
-    def scaled(arr: np.ndarray | None, power: int) -> np.ndarray | None:
-        return None if arr is None else arr[src_member] * frac ** power
 
-    names = None
-    if s.string_names is not None:
-        nm = list(s.string_names)
-        for idx, no in zip(piece_src[replaced], piece_no[replaced], strict=True):
-            nm[idx] = f"{s.string_names[idx]}/{no}"
-        nm += [f"{s.string_names[idx]}/{no}"
-               for idx, no in zip(piece_src[extra], piece_no[extra], strict=True)]
-        names = tuple(nm)
-    # any other per-member field (materials, ...) is copied to every piece
-    carried = take_fields(s, members=src_member, skip=_SCALED)
-    return Structure(
-        s.nodes,
-        bars=s.bars,
-        strings=new_strings,
-        force_density=scaled(s.force_density, -1),
-        stiffness=scaled(s.stiffness, -1),
-        rest_length=scaled(s.rest_length, 1),
-        mass=scaled(s.mass, 1),
-        bar_names=s.bar_names,
-        string_names=names,
-        **carried,
-    )
+def _piece_names(names: tuple[str, ...] | None, pieces: _Pieces) -> tuple[str, ...] | None:
+    """String names with the pieces named ``name/1``, ``name/2``, ... (appended pieces
+    after the existing strings)."""
+    if names is None:
+        return None
+    replaced, extra = pieces.replaced, ~pieces.replaced
+    nm = list(names)
+    for idx, no in zip(pieces.source[replaced], pieces.number[replaced], strict=True):
+        nm[idx] = f"{names[idx]}/{no}"
+    nm += [f"{names[idx]}/{no}"
+           for idx, no in zip(pieces.source[extra], pieces.number[extra], strict=True)]
+    return tuple(nm)

@@ -114,7 +114,26 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
     True
     """
     p = _check_p(p)
-    rt = rb if rt is None else rt
+    rb, rt, h = _check_lengths(rb, rb if rt is None else rt, h)
+    check_choice("handedness", handedness, ("right", "left"))
+    if p == 2 and diagonal:
+        raise StructureError("a 2-bar prism cannot have diagonal strings: each diagonal would "
+                             "join the same nodes as a bar; use p >= 3")
+    alpha = prism_admissible_twist(p, alpha, diagonal=bool(diagonal))
+    fd = prism_force_densities(p, alpha, rho=rt / rb, lambda_=lambda_)
+    strings, sigma, string_names = _prism_strings(p, fd, bool(diagonal))
+    i = np.arange(p)
+    return Structure(
+        _prism_nodes(p, rb, rt, h, alpha, handedness), bars=np.column_stack([i, p + i]),
+        strings=strings, force_density=np.concatenate([np.full(p, -lambda_), sigma]),
+        node_names=tuple(f"n{k}" for k in range(2 * p)),
+        bar_names=tuple(f"b{k}" for k in range(p)),
+        string_names=string_names,
+    )
+
+
+def _check_lengths(rb: float, rt: float, h: float) -> tuple[float, float, float]:
+    """(rb, rt, h) as lengths in range, within a factor 1e12 of each other."""
     rb, rt, h = (check_constant(name, v, "a length of the prism, m")
                  for name, v in (("rb", rb), ("rt", rt), ("h", h)))
     for name, v in (("rt", rt), ("h", h)):  # lengths 1e50 apart would lose one in rounding
@@ -122,12 +141,13 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
             raise StructureError(f"{name} = {v:g} m is {v / rb:.3g} times rb = {rb:g} m: the "
                                  "prism's lengths must lie within a factor 1e12 of each other "
                                  "(shorter members count as zero)")
-    check_choice("handedness", handedness, ("right", "left"))
-    if p == 2 and diagonal:
-        raise StructureError("a 2-bar prism cannot have diagonal strings: each diagonal would "
-                             "join the same nodes as a bar; use p >= 3")
-    alpha = prism_admissible_twist(p, alpha, diagonal=bool(diagonal))
-    fd = prism_force_densities(p, alpha, rho=rt / rb, lambda_=lambda_)
+    return rb, rt, h
+
+
+def _prism_nodes(p: int, rb: float, rt: float, h: float, alpha: float,
+                 handedness: str) -> np.ndarray:
+    """The 2p nodes of Sec. 3.11.1 with the sign of ERRATA 16 (the module docstring):
+    bottom ring first, the top ring turned by ``alpha``; mirrored in y if left-handed."""
     phi = 2 * np.pi / p
     i = np.arange(p)
     theta_t = (i + 1) * phi + alpha
@@ -140,7 +160,15 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
     if p == 2:
         # both sides of the 2-gon are one string (sin(alpha) = 0 keeps it planar)
         nodes[1] = 0.0
-    bars = np.column_stack([i, p + i])
+    return nodes
+
+
+def _prism_strings(p: int, fd: PrismForceDensities, diagonal: bool
+                   ) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """(strings, their force densities, their names): bottom ``sb*``, top ``st*``,
+    vertical ``sv*`` and, with ``diagonal``, diagonal ``sd*`` strings; the 2-bar prism has
+    one bottom and one top string carrying twice the force density."""
+    i = np.arange(p)
     groups = [np.column_stack([i, (i + 1) % p]), np.column_stack([p + i, p + (i + 1) % p]),
               np.column_stack([i, p + (i - 1) % p])]
     sigmas = [fd.gamma_b, fd.gamma_t, fd.gamma_v]
@@ -154,16 +182,10 @@ def regular_prism(p: int = 3, *, rb: float = 1.0, rt: float | None = None, h: fl
         groups[0], groups[1] = groups[0][:1], groups[1][:1]
         counts[0] = counts[1] = 1
         sigmas[0], sigmas[1] = 2 * sigmas[0], 2 * sigmas[1]
-    sigma = np.concatenate([np.full(p, -lambda_)] +
-                           [np.full(c, g) for c, g in zip(counts, sigmas, strict=True)])
-    return Structure(
-        nodes, bars=bars, strings=np.vstack(groups), force_density=sigma,
-        node_names=tuple(f"n{k}" for k in range(2 * p)),
-        bar_names=tuple(f"b{k}" for k in range(p)),
-        string_names=tuple(f"{lab}{k}" for lab, c in zip(labels, counts, strict=True)
-                           for k in range(c)),
-    )
-
+    sigma = np.concatenate([np.full(c, g) for c, g in zip(counts, sigmas, strict=True)])
+    names = tuple(f"{lab}{k}" for lab, c in zip(labels, counts, strict=True)
+                  for k in range(c))
+    return np.vstack(groups), sigma, names
 
 def loaded_prism(p: int = 3, alpha: float | None = None, *, load: float = 1.0, r: float = 1.0,
                  h: float = 1.0) -> Structure:
