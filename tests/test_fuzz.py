@@ -136,9 +136,10 @@ def test_oracle_recognises_every_kind_of_failure(tmp_path: Path, monkeypatch) ->
     out = run_case(_case(MINIMAL), tmp_path)
     assert out.key == "exception: ZeroDivisionError" and "raw" in out.detail
 
-    import tenseg.cli
+    import tenseg.cli.analyze
 
-    monkeypatch.setattr(tenseg.cli, "resolve_target", boom)
+    # the analyze command's own name for it (run_case's "cli" way is tenseg analyze FILE)
+    monkeypatch.setattr(tenseg.cli.analyze, "resolve_target", boom)
     assert run_case(_case(MINIMAL, via="cli"), tmp_path).key == "exception: ZeroDivisionError"
 
     def slow(*args: Any, **kwargs: Any) -> Any:

@@ -73,7 +73,9 @@ def _record_bars(monkeypatch: pytest.MonkeyPatch) -> list[dict[str, Any]]:
         bars.append(bar)
         yield bar["seen"].append
 
-    monkeypatch.setattr(cli, "progress_stages", recorded)
+    # each command's own name for it (imported from tenseg.cli.options)
+    for command in ("analyze", "design", "draw", "export", "view"):
+        monkeypatch.setattr(f"tenseg.cli.{command}.progress_stages", recorded)
     return bars
 
 

@@ -163,13 +163,13 @@ def cases(only: set[str] | None, targets: tuple[str, ...]) -> Iterator[Case]:
                     yield Case(f"{command} (params)", [command, target, *_BASE[command], flag,
                                                        value], f"{target} {flag}")
     if wanted("design"):
-        from tenseg.cli import _DESIGN_OPTIONS
+        from tenseg.cli.design import DESIGN_OPTIONS
         from tenseg.design.families import family_options
 
         for family in FAMILIES:
             allowed = family_options(family)
             for verify in ([], ["--verify"]):
-                for flag, dest, kind, _ in _DESIGN_OPTIONS:
+                for flag, dest, kind, _ in DESIGN_OPTIONS:
                     if dest not in allowed or kind is str:
                         continue
                     for value in _values("int" if kind is int else "float"):

@@ -239,9 +239,9 @@ _SIMULATED = ["regular-prism", "class1-prism", "planar-cross", "simple-planar", 
 
 @functools.cache
 def _design_flags() -> dict[str, tuple[str, type]]:
-    from tenseg.cli import _DESIGN_OPTIONS
+    from tenseg.cli.design import DESIGN_OPTIONS
 
-    return {dest: (flag, kind) for flag, dest, kind, _ in _DESIGN_OPTIONS}
+    return {dest: (flag, kind) for flag, dest, kind, _ in DESIGN_OPTIONS}
 
 
 _DESIGN_ORDINARY: dict[str, list[str]] = {

@@ -30,9 +30,20 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from ..cli import _EXTRA, OneLineCommand, member_model, member_options, parse_number
 from ..errors import OutputError, StructureError, TensegError
 from ..validation import check_choice
+from .options import (
+    EXTRA,
+    MEMBER_OPTIONS,
+    PROGRESS_MEMBERS,
+    OneLineCommand,
+    check_range,
+    member_model,
+    member_options,
+    parse_number,
+    progress_stages,
+    resolve_target,
+)
 
 if TYPE_CHECKING:
     from ..member_model import MemberModel
@@ -93,7 +104,6 @@ def run_export(target: str, args: list[str], output: str, *, fmt: str | None = N
     (None: on a terminal, for structures of 1000 members or more).  Returns the
     paths written.
     """
-    from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
     from ..member_model import DEFAULT_MEMBERS
 
     fmt = format_for(output, fmt)
@@ -159,8 +169,6 @@ def _write(structure: Structure, output: str, fmt: str, table: str | None, gravi
 
 def _check_option_ranges(values: dict[str, Any]) -> None:
     """Every numeric member or MuJoCo option within the magnitudes tenseg computes with."""
-    from ..cli import MEMBER_OPTIONS, check_range
-
     flags = [(flag, dest) for flag, dest, kind, *_ in MEMBER_OPTIONS if kind is not str]
     flags += [("--prestress-level", "prestress_level")]
     flags += [(flag, dest) for flag, dest, _, _ in _MJCF_OPTIONS]
@@ -234,4 +242,4 @@ _callback = click.argument("target")(_callback)
 
 #: ``tenseg export`` (registered lazily by :mod:`tenseg.cli`).
 export_command: click.Command = click.command(
-    "export", cls=OneLineCommand, context_settings=_EXTRA)(_callback)
+    "export", cls=OneLineCommand, context_settings=EXTRA)(_callback)

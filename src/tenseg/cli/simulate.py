@@ -44,10 +44,19 @@ from typing import IO, TYPE_CHECKING, Any
 import click
 import numpy as np
 
-from ..cli import OneLineCommand, fail, is_number, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..results import Result, strict_data
 from ..validation import check_int, check_real
+from .options import (
+    EXTRA,
+    OneLineCommand,
+    fail,
+    is_number,
+    member_model,
+    member_options,
+    parse_number,
+    resolve_target,
+)
 
 if TYPE_CHECKING:
     from ..member_model import MemberModel
@@ -455,8 +464,6 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     SolverError
         When the integration blows up (e.g. "dt = 0.1 is too large").
     """
-    from ..cli import resolve_target
-
     t = check_real("--t", parse_number("--t", float, t), low=0.0, low_open=True,
                    hint="simulated time, s")
     dt = parse_number("--dt", float, dt)
@@ -629,6 +636,4 @@ _callback = click.argument("target")(_callback)
 
 #: ``tenseg simulate``: register with ``main.add_command(simulate_command, "simulate")``.
 simulate_command: click.Command = click.command(
-    "simulate", cls=OneLineCommand,
-    context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
-                      "help_option_names": ["-h", "--help"]})(_callback)
+    "simulate", cls=OneLineCommand, context_settings=EXTRA)(_callback)

@@ -33,9 +33,21 @@ from typing import TYPE_CHECKING, Any
 
 import click
 
-from ..cli import OneLineCommand, is_number, member_model, member_options, parse_number
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
+from .options import (
+    COLOR_BY,
+    COMMAND_BYTES_PER_MEMBER,
+    EXTRA,
+    PROGRESS_MEMBERS,
+    OneLineCommand,
+    is_number,
+    member_model,
+    member_options,
+    parse_number,
+    progress_stages,
+    resolve_target,
+)
 
 if TYPE_CHECKING:
     from ..member_model import MemberModel
@@ -44,8 +56,7 @@ __all__ = ["COLOR_CHOICES", "run_view", "view_command"]
 
 #: ``--color-by`` values (those of ``tenseg draw``) and the ``color_by`` of
 #: :func:`tenseg.view.structure_figure`.
-COLOR_CHOICES: dict[str, str | None] = {"kind": None, "force": "force",
-                                        "force-density": "force_density"}
+COLOR_CHOICES: dict[str, str | None] = COLOR_BY
 
 #: Most RK4 steps ``--simulate`` runs (the view keeps at most 200 frames of them).
 MAX_VIEW_STEPS = 2_000_000
@@ -90,7 +101,6 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
         The output cannot be written.
     """
     from .._optional import require
-    from ..cli import PROGRESS_MEMBERS, progress_stages, resolve_target
     from ..member_model import DEFAULT_MEMBERS
     from ..view.interactive import write_view
     from .simulate import DEFAULT_PERTURB, DEFAULT_T, MAX_WALL_S
@@ -173,7 +183,6 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
 
 def _check_mode_frames(structure: Any, modes: int) -> None:
     """Refuse, before any mode is computed, a page of mode frames beyond the memory limit."""
-    from ..cli import COMMAND_BYTES_PER_MEMBER
     from ..resources import check_memory
     from ..view.interactive import frame_points, mode_frame_count
 
@@ -185,9 +194,7 @@ def _check_mode_frames(structure: Any, modes: int) -> None:
                  f"of {points:,} points)", "give fewer --modes")
 
 
-@click.command("view", cls=OneLineCommand,
-               context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
-                                 "help_option_names": ["-h", "--help"]})
+@click.command("view", cls=OneLineCommand, context_settings=EXTRA)
 @click.argument("target")
 @click.option("-o", "--output", type=click.Path(), default=None,
               help="HTML file to write [default: <name>.html].")
