@@ -29,7 +29,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import click
 
@@ -50,7 +50,9 @@ from .options import (
 )
 
 if TYPE_CHECKING:
+    from ..dynamics import SimulationResult
     from ..member_model import MemberModel
+    from ..structure import Structure
 
 __all__ = ["COLOR_CHOICES", "run_view", "view_command"]
 
@@ -72,6 +74,18 @@ def default_output(label: str) -> str:
         ".json", ".yaml", ".yml", ".mat") else label
     stem = re.sub(r"[^A-Za-z0-9._-]+", "_", base.replace("--", "")).strip("_.") or "structure"
     return stem + ".html"
+
+
+class _Settings(NamedTuple):
+    """The view's options, checked: the modes to animate and the simulation to run."""
+
+    modes: int | None
+    t: float
+    dt: float
+    perturb: float
+    seed: int
+    damping: float
+    magnify: float | None
 
 
 def run_view(target: str, args: list[str], *, output: str | None = None,
@@ -103,7 +117,6 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     from .._optional import require
     from ..member_model import DEFAULT_MEMBERS
     from ..view.interactive import write_view
-    from .simulate import DEFAULT_PERTURB, DEFAULT_T, MAX_WALL_S
 
     # before a simulation that can take a while
     require("plotly.graph_objects", "view", "tenseg view")
@@ -113,6 +126,44 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     if simulate and args and is_number(args[0]):
         raise StructureError(f"--simulate takes no value; give the simulated time as --t "
                              f"{args[0]} (as tenseg simulate does)")
+    settings = _settings(modes, t, dt, perturb, seed, damping, magnify)
+    _check_simulation_options(settings, simulate, simulation,
+                              (t, dt, perturb, seed, damping, magnify) != (None,) * 6
+                              or gravity)
+    structure, label = resolve_target(target, args)
+    if settings.modes is not None:
+        _check_mode_frames(structure, settings.modes)
+    stages = ["members", *(["simulate"] if simulate else []), "page"]
+    # a bar where the work takes a second or more: a simulation, or thousands of members
+    long = simulate or structure.n_members >= PROGRESS_MEMBERS
+    with progress_stages(f"view {label}", stages, enabled=None if long else False) as stage:
+        stage("members")
+        # the members every command assumes: the hover forces are those of tenseg analyze
+        done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
+        structure = done.structure
+        if assumed is not None:
+            assumed.extend(done.notes)
+        run = None
+        if simulation is not None:
+            from ..dynamics.result import load_simulation
+
+            run = load_simulation(simulation)
+        elif simulate:
+            stage("simulate")
+            run = _simulated(structure, settings, gravity)
+        stage("page")
+        path = output if output is not None else default_output(label)
+        write_view(structure, path, modes=settings.modes, simulation=run,
+                   title=title or label, color_by=COLOR_CHOICES[color_by],
+                   magnify=settings.magnify)
+    return path
+
+
+def _settings(modes: str | None, t: str | None, dt: str | None, perturb: str | None,
+              seed: str | None, damping: str | None, magnify: str | None) -> _Settings:
+    """The options as numbers, each checked (defaults those of ``tenseg simulate``)."""
+    from .simulate import DEFAULT_PERTURB, DEFAULT_T
+
     k = parse_number("--modes", int, modes)
     if k is not None:
         k = check_int("--modes", k, 1, "number of lowest elastic modes to animate",
@@ -131,54 +182,41 @@ def run_view(target: str, args: list[str], *, output: str | None = None,
     mag = None if magnify is None else check_real(
         "--magnify", parse_number("--magnify", float, magnify), low=0.0, low_open=True,
         hint="factor of the drawn motion")
-    simulated = (t, dt, perturb, seed, damping, magnify) != (None,) * 6 or gravity
+    return _Settings(k, span, step, eps, s, c, mag)
+
+
+def _check_simulation_options(settings: _Settings, simulate: bool, simulation: str | None,
+                              simulated: bool) -> None:
+    """``--simulate`` with its options and a bounded number of steps, or none of them."""
     if not simulate and simulated:
         raise StructureError("--t, --dt, --perturb, --seed, --damping, --magnify and --gravity "
                              "set up a simulation: give --simulate as well")
     if simulate and simulation is not None:
         raise StructureError("give either --simulate (run a simulation) or --simulation "
                              "FILE (show a saved one), not both")
+    span, step = settings.t, settings.dt
     if simulate and not span / step <= MAX_VIEW_STEPS:
         raise StructureError(f"--t {span:g} with --dt {step:g} is {span / step:.3g} steps, "
                              f"more than {MAX_VIEW_STEPS:,}: give a larger --dt or a shorter "
                              "--t")
-    structure, label = resolve_target(target, args)
-    if k is not None:
-        _check_mode_frames(structure, k)
-    stages = ["members", *(["simulate"] if simulate else []), "page"]
-    # a bar where the work takes a second or more: a simulation, or thousands of members
-    long = simulate or structure.n_members >= PROGRESS_MEMBERS
-    with progress_stages(f"view {label}", stages, enabled=None if long else False) as stage:
-        stage("members")
-        # the members every command assumes: the hover forces are those of tenseg analyze
-        done = (DEFAULT_MEMBERS if members is None else members).apply(structure)
-        structure = done.structure
-        if assumed is not None:
-            assumed.extend(done.notes)
-        run = None
-        if simulation is not None:
-            from ..dynamics.result import load_simulation
 
-            run = load_simulation(simulation)
-        elif simulate:
-            from ..dynamics import RK4, rod_model
-            from ..dynamics import simulate as integrate
 
-            stage("simulate")
-            model = rod_model(structure, gravity=True if gravity else None, damping=c)
-            x0 = model.perturbed_state(eps, seed=s) if eps > 0 else model.initial_state()
-            steps = math.ceil(span / step - 1e-9)
-            # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not
-            # stop on the slow drift of the rod lengths, which tenseg simulate reports instead
-            # the wall-clock guard of tenseg simulate: a run whose pace projects past it
-            # stops at once, in one line
-            run = integrate(model, (0.0, span), x0, integrator=RK4(step, max_wall_s=MAX_WALL_S),
-                            save_every=max(1, steps // 200), project=True)
-        stage("page")
-        path = output if output is not None else default_output(label)
-        write_view(structure, path, modes=k, simulation=run, title=title or label,
-                   color_by=COLOR_CHOICES[color_by], magnify=mag)
-    return path
+def _simulated(structure: Structure, settings: _Settings, gravity: bool) -> SimulationResult:
+    """The run ``--simulate`` animates: RK4, about 200 frames, the rods kept at unit length."""
+    from ..dynamics import RK4, rod_model, simulate
+    from .simulate import MAX_WALL_S
+
+    model = rod_model(structure, gravity=True if gravity else None, damping=settings.damping)
+    x0 = (model.perturbed_state(settings.perturb, seed=settings.seed) if settings.perturb > 0
+          else model.initial_state())
+    steps = math.ceil(settings.t / settings.dt - 1e-9)
+    # projected onto ||b_j|| = 1 after every step (5.27): a long playback must not
+    # stop on the slow drift of the rod lengths, which tenseg simulate reports instead;
+    # the wall-clock guard of tenseg simulate: a run whose pace projects past it
+    # stops at once, in one line
+    return simulate(model, (0.0, settings.t), x0,
+                    integrator=RK4(settings.dt, max_wall_s=MAX_WALL_S),
+                    save_every=max(1, steps // 200), project=True)
 
 
 def _check_mode_frames(structure: Any, modes: int) -> None:
