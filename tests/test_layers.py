@@ -42,7 +42,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.design.dbar.dbar_design",
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
     "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
-    "tenseg.cli.simulate.run_simulate", "tenseg.dynamics.integrate.simulate",
+    "tenseg.dynamics.integrate.simulate",
     "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",

@@ -24,9 +24,11 @@ was assumed, the largest motion of a node, the energies (kinetic, string
 potential, gravity) at the start and the end and their drift, the largest
 :math:`|\|b_j\| - 1|`, and the number of times a string went slack.
 
-:func:`run_simulate` does the work and prints the summary through ``echo``;
-:data:`simulate_command` is the click command that calls it (registered as
-``tenseg simulate`` by :mod:`tenseg.cli`).  Every bad input raises a
+:func:`run_simulate` checks the options, builds the structure and its
+integrator, runs :func:`tenseg.dynamics.run.simulation_run` (the model, the
+integration and the summary, a :class:`~tenseg.dynamics.run.SimulationRun`) and
+prints the summary through ``echo``; :data:`simulate_command` is the click command
+that calls it (registered as ``tenseg simulate`` by :mod:`tenseg.cli`).  Every bad input raises a
 :class:`~tenseg.errors.TensegError` whose message is one line naming the
 option, its value and what is admissible; the command prints it and exits
 with status 2.
@@ -37,15 +39,14 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
-from typing import IO, TYPE_CHECKING, Any
+from collections.abc import Callable, Sequence
+from typing import IO, TYPE_CHECKING, Any, NamedTuple
 
 import click
-import numpy as np
 
+from ..dynamics import STANDARD_GRAVITY
+from ..dynamics.run import SimulationRun, simulation_run, structure_size
 from ..errors import StructureError, TensegError
-from ..results import Result, strict_data
 from ..validation import check_int, check_real
 from .options import (
     EXTRA,
@@ -59,14 +60,14 @@ from .options import (
 )
 
 if TYPE_CHECKING:
+    from ..dynamics import RK4, Adaptive
     from ..member_model import MemberModel
+    from ..structure import Structure
 
-__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "SIMULATE_OPTIONS", "STANDARD_GRAVITY", "SimulationRun",
-           "run_simulate",
-           "simulate_command"]
-
-#: Gravitational acceleration of ``--gravity`` (m/s^2), along the last axis, downwards.
-STANDARD_GRAVITY = 9.80665
+# SimulationRun is tenseg.dynamics.run's, named here too (what tenseg simulate returns);
+# STANDARD_GRAVITY is the rod model's, the gravity of --gravity.
+__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "SIMULATE_OPTIONS", "STANDARD_GRAVITY",
+           "SimulationRun", "run_simulate", "simulate_command"]
 
 #: The options of ``tenseg simulate``: (flag, keyword of run_simulate, kind, help).
 SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
@@ -105,194 +106,6 @@ MAX_WALL_S = 3600.0
 #: Largest displacement ``--perturb`` times the structure's size may ask for (m, relative to
 #: a size of at least 1): beyond it the squared coordinates overflow.
 MAX_DISPLACEMENT = 1e150
-
-
-# --------------------------------------------------------------------------- the summary
-@dataclass(frozen=True, eq=False)
-class SimulationRun(Result):
-    r"""What ``tenseg simulate`` reports: the run's settings, cost, energies and checks.
-
-    Attributes
-    ----------
-    label : str
-        The structure (file name, or generator with its parameters).
-    dim, nodes, rods, strings : int
-        Dimension and counts of the structure.
-    formulation : str
-        ``"free"`` (Theorem 5.1, :math:`(\ddot Q + Q \Xi) M = F_Q`, (5.37)) or
-        ``"constrained"`` (:math:`M(q)\ddot q + g = H f_q`, (5.49)-(5.51)).
-    n_state : int
-        Length of the state :math:`x = (q, \dot q)`.
-    integrator : str
-        As the simulation names it (``"RK4(dt=0.0001)"``, ``"DOP853"`` ...).
-    t_end : float
-        Simulated time (s).
-    dt : float or None
-        RK4 step (s); the largest step of an adaptive run, or None.
-    steps : int
-        Integrator steps taken.
-    saved : int
-        States kept in the result (``save_every``).
-    wall_s : float
-        Wall time of the integration (s), without building the model.
-    steps_per_s, simulated_per_wall_s : float
-        ``steps / wall_s`` and ``t_end / wall_s``.
-    perturb : float
-        Relative size of the initial displacement (0: none).
-    seed : int
-    gravity : tuple of float
-        The gravity vector used (zeros without ``--gravity``).
-    damping : float
-        Linear string damping (N s/m).
-    energy_initial, energy_final : float
-        Total energy T + V_strings + V_gravity at the start and the end (J).
-    energy_parts_initial, energy_parts_final : dict
-        ``{"kinetic": T, "strings": V_s, "gravity": V_g}`` (J).
-    energy_change : float
-        ``energy_final - energy_initial`` (J).  Zero up to the integration
-        error when there is no damping (the strings are conservative, slack
-        or not); negative with damping (dissipation, not an error).
-    energy_drift : float
-        :meth:`SimulationResult.energy_drift`: the largest
-        :math:`|E(t) - E(0)|` over the run relative to the energy in motion
-        (kinetic + string + gravity exchanged).
-    max_unit_error : float
-        Largest :math:`\max_j |\|b_j\| - 1|` over the saved states: how far
-        the integration left the rod-length constraint (5.6).
-    slack_events : int
-        Number of taut-to-slack switches of any string over the saved states.
-    slack_final : int
-        Strings slack at the end.
-    tension_final_min, tension_final_max : float
-        Smallest and largest string tension at the end (N).
-    max_motion : float
-        Largest displacement of a node from its starting position over the
-        saved states (m): how much the structure moved.
-    max_motion_node : str
-        The node that moved most.
-    size : float
-        The structure's size (the diagonal of its bounding box, m), the scale
-        of ``--perturb`` and of ``max_motion``.
-    assumed : tuple of str
-        What the member model (:mod:`tenseg.member_model`) assumed for member
-        data the structure does not give.
-    notes : tuple of str
-        The defaults the model applied (member data the structure lacks) and
-        remarks on the run.
-    output : str or None
-        The ``.npz`` file written, if any.
-    """
-
-    label: str
-    dim: int
-    nodes: int
-    rods: int
-    strings: int
-    formulation: str
-    n_state: int
-    integrator: str
-    t_end: float
-    dt: float | None
-    steps: int
-    saved: int
-    wall_s: float
-    steps_per_s: float
-    simulated_per_wall_s: float
-    perturb: float
-    seed: int
-    gravity: tuple[float, ...]
-    damping: float
-    energy_initial: float
-    energy_final: float
-    energy_parts_initial: dict[str, float]
-    energy_parts_final: dict[str, float]
-    energy_change: float
-    energy_drift: float
-    max_unit_error: float
-    slack_events: int
-    slack_final: int
-    tension_final_min: float
-    tension_final_max: float
-    max_motion: float = 0.0
-    max_motion_node: str = ""
-    size: float = 0.0
-    assumed: tuple[str, ...] = ()
-    notes: tuple[str, ...] = ()
-    output: str | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
-
-    def _export(self) -> dict[str, Any]:
-        data = super()._export()
-        extra = data.pop("extra")
-        # the simulation's own summary keys that this one does not already hold
-        for key, value in extra.items():
-            data.setdefault(key, value)
-        return data
-
-    def to_dict(self) -> dict[str, Any]:
-        """Strict JSON data (see :class:`tenseg.results.Result`)."""
-        return strict_data(self._export())
-
-    def to_text(self) -> str:
-        """The text summary ``tenseg simulate`` prints."""
-        g = "none" if not any(self.gravity) else "(" + ", ".join(
-            f"{v:.6g}" for v in self.gravity) + ") m/s^2"
-        lines = [f"tenseg simulate: {self.label}", ""]
-        lines.append(f"  structure           {self.dim}-D, {_count(self.nodes, 'node')}, "
-                     f"{_count(self.rods, 'rod')}, {_count(self.strings, 'string')}")
-        form = {"free": "free rods, Theorem 5.1 (5.37)",
-                "constrained": "constrained rods, (5.49)-(5.51)"}.get(self.formulation,
-                                                                    self.formulation)
-        lines.append(f"  formulation         {form}; {self.n_state} state variables")
-        lines.append(f"  integrator          {self.integrator}")
-        start = ("the structure's configuration, at rest" if self.perturb == 0 else
-                 f"perturbed, eps = {self.perturb:g} (seed {self.seed}), at rest")
-        lines.append(f"  initial state       {start}")
-        lines.append(f"  gravity, damping    {g}; {self.damping:g} N s/m")
-        if self.assumed:
-            lines.append("")
-            lines.append("Assumed (member data the structure does not give)")
-            lines.extend(f"  - {n}" for n in self.assumed)
-        lines.append("")
-        lines.append("Run")
-        lines.append(f"  time span           0 .. {self.t_end:g} s")
-        lines.append(f"  steps               {self.steps} ({self.saved} states saved)")
-        lines.append(f"  wall time           {self.wall_s:.3g} s: {self.steps_per_s:,.0f} steps/s, "
-                     f"{self.simulated_per_wall_s:.3g} simulated s per wall s")
-        rel = self.max_motion / self.size if self.size > 0 else 0.0
-        lines.append(f"  largest motion      {self.max_motion:.3g} m ({self.max_motion_node}), "
-                     f"{rel:.3g} of the structure's size {self.size:.3g} m")
-        lines.append("")
-        lines.append(f"Energy (J)            {'initial':>13} {'final':>13}")
-        for key, name in (("kinetic", "kinetic"), ("strings", "string potential"),
-                          ("gravity", "gravity")):
-            a = self.energy_parts_initial.get(key, math.nan)
-            b = self.energy_parts_final.get(key, math.nan)
-            lines.append(f"  {name:<19} {a + 0.0:>13.6g} {b + 0.0:>13.6g}")  # no "-0"
-        lines.append(f"  {'total':<19} {self.energy_initial + 0.0:>13.6g} "
-                     f"{self.energy_final + 0.0:>13.6g}")
-        why = ("damping dissipates energy" if self.damping > 0 else
-               "integration error: no damping, so the energy is conserved")
-        lines.append(f"  change              {self.energy_change:.3g} J (final - initial)")
-        lines.append(f"  largest drift       {self.energy_drift:.2g} of the energy in motion "
-                     f"({why})")
-        lines.append("")
-        lines.append("Checks")
-        lines.append(f"  max | ||b|| - 1 |   {self.max_unit_error:.3g}  (rod-length constraint "
-                     "(5.6), not projected)")
-        lines.append(f"  slack events        {self.slack_events}  (taut -> slack switches of any "
-                     "string)")
-        lines.append(f"  slack at the end    {self.slack_final} of {self.strings} strings; "
-                     f"tensions {self.tension_final_min:.4g} .. {self.tension_final_max:.4g} N")
-        if self.notes:
-            lines.append("")
-            lines.append("Defaults and notes")
-            lines.extend(f"  - {n}" for n in self.notes)
-        return "\n".join(lines)
-
-
-def _count(n: int, what: str) -> str:
-    return f"{n} {what}" + ("" if n == 1 else "s")
 
 
 # --------------------------------------------------------------------------- progress
@@ -366,27 +179,17 @@ class _Progress:
 
 
 # --------------------------------------------------------------------------- the work
-def _check_extra_args(target: str, args: Sequence[str]) -> None:
-    """Name the simulate options when an argument is neither theirs nor the generator's."""
-    from ..topologies import GENERATORS as gens
+class _Settings(NamedTuple):
+    """The options of a run, checked (None: the default, which depends on the integrator)."""
 
-    known = ", ".join(flag for flag, *_ in SIMULATE_OPTIONS)
-    known += ", --gravity, --adaptive, --json, -o"
-    params = {p.cli for p in gens[target].params} if target in gens else set()
-    for tok in args:
-        if tok.startswith("-") and not tok.startswith("--") and not is_number(tok):
-            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}")
-        if tok.startswith("--") and tok[2:].partition("=")[0] not in params:
-            where = (f"; {target}'s parameters: "
-                     f"{', '.join('--' + p for p in sorted(params)) or 'none'}"
-                     if target in gens else "")
-            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}{where}")
-
-
-def _energy_parts(row: np.ndarray) -> dict[str, float]:
-    # + 0.0 turns -0.0 (a zero gravity term) into 0.0
-    return {"kinetic": float(row[0]) + 0.0, "strings": float(row[1]) + 0.0,
-            "gravity": float(row[2]) + 0.0}
+    t: float
+    dt: float | None
+    damping: float
+    perturb: float
+    seed: int
+    save_every: int | None
+    max_steps: int | None
+    max_wall: float
 
 
 def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFAULT_T,
@@ -464,6 +267,29 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     SolverError
         When the integration blows up (e.g. "dt = 0.1 is too large").
     """
+    settings = _settings(t, dt, damping, perturb, seed, save_every, max_steps, max_wall)
+    _check_extra_args(target, args)
+    structure, label, assumed = _structure(target, args, members)
+    _check_perturb(settings.perturb, structure)
+    integrator, every = _integrator(settings, adaptive)
+    bar = _Progress(label, force=progress)
+    try:
+        run = simulation_run(structure, settings.t, integrator, label=label, gravity=gravity,
+                             damping=settings.damping, perturb=settings.perturb,
+                             seed=settings.seed, save_every=every, progress=bar,
+                             assumed=assumed, output=output)
+    finally:
+        bar.close()
+    echo(run.to_json() if as_json else run.to_text())
+    if output is not None:
+        echo(f"wrote {label}: {run.saved} states of {run.steps} steps to {output}", err=True)
+    return run
+
+
+def _settings(t: float | str, dt: float | str | None, damping: float | str,
+              perturb: float | str, seed: int | str, save_every: int | str | None,
+              max_steps: int | str | None, max_wall: float | str | None) -> _Settings:
+    """Each option as a number in its range, or a one-line error naming it."""
     t = check_real("--t", parse_number("--t", float, t), low=0.0, low_open=True,
                    hint="simulated time, s")
     dt = parse_number("--dt", float, dt)
@@ -483,109 +309,83 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     max_wall = parse_number("--max-wall", float, max_wall)
     wall_guard = MAX_WALL_S if max_wall is None else check_real(
         "--max-wall", max_wall, low=0.0, low_open=True, hint="the wall-clock guard, s")
-    _check_extra_args(target, args)
+    return _Settings(t, dt, damping, perturb, seed, save_every, max_steps, wall_guard)
+
+
+def _check_extra_args(target: str, args: Sequence[str]) -> None:
+    """Name the simulate options when an argument is neither theirs nor the generator's."""
+    from ..topologies import GENERATORS as gens
+
+    known = ", ".join(flag for flag, *_ in SIMULATE_OPTIONS)
+    known += ", --gravity, --adaptive, --json, -o"
+    params = {p.cli for p in gens[target].params} if target in gens else set()
+    for tok in args:
+        if tok.startswith("-") and not tok.startswith("--") and not is_number(tok):
+            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}")
+        if tok.startswith("--") and tok[2:].partition("=")[0] not in params:
+            where = (f"; {target}'s parameters: "
+                     f"{', '.join('--' + p for p in sorted(params)) or 'none'}"
+                     if target in gens else "")
+            raise StructureError(f"simulate: unknown option {tok!r}; options: {known}{where}")
+
+
+def _structure(target: str, args: Sequence[str], members: MemberModel | None
+               ) -> tuple[Structure, str, tuple[str, ...]]:
+    """The structure to simulate, its label and what the member model assumed for it."""
+    from ..member_model import DEFAULT_MEMBERS
 
     structure, label = resolve_target(target, args)
     if structure.n_bars == 0:
         raise StructureError(f"{label} has no bars: tenseg simulate moves rigid rods (the bars) "
                              "under the string forces; give a structure with at least one bar")
-    from ..member_model import DEFAULT_MEMBERS
-
     model_of_members = DEFAULT_MEMBERS if members is None else members
     assumed = model_of_members.apply(structure) if structure.class_k == 1 else None
-    if assumed is not None:
-        structure = assumed.structure
+    if assumed is None:
+        return structure, label, ()
+    return assumed.structure, label, assumed.notes
 
-    from ..dynamics.integrate import RK4, Adaptive, simulate
-    from ..dynamics.model import rod_model
 
-    g = np.zeros(structure.dim)
-    if gravity:
-        g[-1] = -STANDARD_GRAVITY
-    size = float(np.linalg.norm(np.ptp(np.asarray(structure.nodes, dtype=float), axis=1)))
+def _check_perturb(perturb: float, structure: Structure) -> None:
+    """Refuse a displacement whose squared coordinates would overflow."""
+    size = structure_size(structure)
     if perturb * max(size, 1.0) > MAX_DISPLACEMENT:
         raise StructureError(f"--perturb {perturb:g} is out of range: times the structure's "
                              f"size ({size:.3g} m) it displaces the nodes by more than "
                              f"{MAX_DISPLACEMENT:g} m, where the arithmetic overflows; give "
                              f"--perturb <= {MAX_DISPLACEMENT / max(size, 1.0):.3g}")
-    integrator: Any
-    if adaptive:
-        from ..dynamics.integrate import ADAPTIVE_MAX_STEPS
 
-        bound = ADAPTIVE_MAX_STEPS if max_steps is None else max_steps
+
+def _integrator(settings: _Settings, adaptive: bool) -> tuple[RK4 | Adaptive, int]:
+    """The integrator of the options and the steps kept (about 1000 states by default).
+
+    A run that needs more than ``--max-steps`` is refused before it starts.
+    """
+    from ..dynamics import RK4, Adaptive
+    from ..dynamics.integrate import ADAPTIVE_MAX_STEPS
+
+    t, dt = settings.t, settings.dt
+    integrator: RK4 | Adaptive
+    if adaptive:
+        bound = ADAPTIVE_MAX_STEPS if settings.max_steps is None else settings.max_steps
         if dt is not None and not t / dt <= bound:
             raise StructureError(f"--t {t:g} with --adaptive --dt {dt:g} (the largest step) is at "
                                  f"least {t / dt:.3g} steps, more than --max-steps {bound:,}: "
                                  "give a larger --dt, a shorter --t or a larger --max-steps")
         integrator = Adaptive(max_step=math.inf if dt is None else dt, max_steps=bound,
-                              max_wall_s=wall_guard)
+                              max_wall_s=settings.max_wall)
         steps_estimate = None
     else:
         dt = 1e-4 if dt is None else dt
-        bound = MAX_STEPS if max_steps is None else max_steps
+        bound = MAX_STEPS if settings.max_steps is None else settings.max_steps
         ratio = t / dt
         if not ratio <= bound:
             raise StructureError(f"--t {t:g} with --dt {dt:g} is {ratio:.3g} steps, more than "
                                  f"--max-steps {bound:,}: give a larger --dt, a shorter --t or "
                                  "a larger --max-steps")
         steps_estimate = math.ceil(ratio - 1e-9)
-        integrator = RK4(dt, max_wall_s=wall_guard)
-
-    model = rod_model(structure, gravity=g if gravity else None, damping=damping)
-    # the range check above keeps the displaced coordinates finite; numpy's warnings on
-    # the way to a later error are never the message
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        x0 = model.perturbed_state(perturb, seed=seed) if perturb > 0 else model.initial_state()
-    if save_every is None:
-        save_every = max(1, (steps_estimate or 1000) // 1000)
-
-    bar = _Progress(label, force=progress)
-    try:
-        result = simulate(model, (0.0, t), x0, integrator=integrator, save_every=save_every,
-                          progress=bar)
-    finally:
-        bar.close()
-
-    energy = np.asarray(result.energy, dtype=float)
-    tensions = np.asarray(result.tensions, dtype=float)
-    slack = np.asarray(result.slack, dtype=bool)
-    e0, e1 = float(energy[0, 3]), float(energy[-1, 3])
-    wall = float(result.wall_s)
-    steps = int(result.steps)
-    summary: Mapping[str, Any] = result.summary() if hasattr(result, "summary") else {}
-    notes = list(getattr(model, "notes", ()))
-    nodes = np.asarray(result.nodes, dtype=float)
-    motion = np.linalg.norm(nodes - nodes[:1], axis=1) if nodes.size else np.zeros((1, 1))
-    where = np.unravel_index(int(np.argmax(motion)), motion.shape) if motion.size else (0, 0)
-    if output is not None:
-        result.save(output)
-    run = SimulationRun(
-        label=label, dim=int(structure.dim), nodes=int(structure.n_nodes),
-        rods=int(structure.n_bars), strings=int(structure.n_strings),
-        formulation=str(model.formulation), n_state=int(model.n_state),
-        integrator=str(result.integrator), t_end=float(t), dt=dt, steps=steps,
-        saved=int(energy.shape[0]), wall_s=wall,
-        steps_per_s=steps / wall if wall > 0 else math.inf,
-        simulated_per_wall_s=t / wall if wall > 0 else math.inf,
-        perturb=perturb, seed=seed, gravity=tuple(float(v) for v in model.gravity),
-        damping=damping, energy_initial=e0, energy_final=e1,
-        energy_parts_initial=_energy_parts(energy[0]),
-        energy_parts_final=_energy_parts(energy[-1]), energy_change=e1 - e0,
-        energy_drift=float(result.energy_drift()),
-        max_unit_error=float(np.max(result.unit_error)),
-        slack_events=int(result.slack_events), slack_final=int(slack[-1].sum()),
-        tension_final_min=float(tensions[-1].min()) if tensions.shape[1] else 0.0,
-        tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
-        max_motion=float(motion[where]) if motion.size else 0.0,
-        max_motion_node=structure.topology.node_label(int(where[1])) if motion.size else "",
-        size=size,
-        assumed=() if assumed is None else assumed.notes,
-        notes=tuple(notes), output=output,
-        extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
-    echo(run.to_json() if as_json else run.to_text())
-    if output is not None:
-        echo(f"wrote {label}: {run.saved} states of {run.steps} steps to {output}", err=True)
-    return run
+        integrator = RK4(dt, max_wall_s=settings.max_wall)
+    every = settings.save_every
+    return integrator, max(1, (steps_estimate or 1000) // 1000) if every is None else every
 
 
 # --------------------------------------------------------------------------- the command
