@@ -25,8 +25,8 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
-           "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
+MODULES = ["tenseg", "tenseg.structure", "tenseg.resolved", "tenseg.topology",
+           "tenseg.supports", "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
            "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
            "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",

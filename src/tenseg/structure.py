@@ -44,36 +44,37 @@ from typing import TYPE_CHECKING, Any, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ._field_checks import (
+    MEMBER_FIELDS,
+    by_group,
+    check_affine_map,
+    check_derived,
+    check_materials,
+    check_member_field,
+    check_nodes,
+    check_sections,
+    check_zero_lengths,
+)
+from ._field_checks import frozen as _frozen
 from ._fields import data_fields, field_layout, take
-from .elastic import MemberProperties, resolve_members
+from .elastic import MemberProperties, material_arrays, resolve_members
 from .errors import StructureError
 from .kernels import force_density_law, member_lengths, member_vectors
 from .materials import Material
+from .resolved import ResolvedStructure
 from .sections import Sections
 from .supports import Roller, parse_supports
 from .topology import Topology
-from .validation import (
-    check_extent,
-    check_loads,
-    check_magnitudes,
-    check_member_values,
-    check_prestress_level,
-)
+from .validation import check_loads, check_magnitudes
 
 if TYPE_CHECKING:
     import scipy.sparse as sp  # the connectivity matrices; imported where they are built
 
-__all__ = ["Structure", "as_structure", "derived", "parse_supports"]
+__all__ = ["Structure", "as_structure", "derived", "parse_supports", "resolve"]
 
 _AXES = "xyz"
 _TOPOLOGY_FIELDS = frozenset({"bars", "strings", "supports", "rollers", "node_names",
                               "bar_names", "string_names"})
-_MEMBER_FIELDS = ("force_density", "stiffness", "rest_length", "mass")
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a.flags.writeable = False
-    return a
 
 
 def derived(structure: Structure, key: str, factory: Any) -> Any:
@@ -109,31 +110,16 @@ def as_structure(obj: Any) -> Structure:
     return obj
 
 
-def _check_nodes(value: Any, node_label: Any = None) -> np.ndarray:
-    try:
-        # C order whatever the input's layout (a loaded file gives the transpose of a
-        # row list): the same numbers then give bit-identical statics results.
-        nodes = np.array(value, dtype=float, order="C")
-    except (TypeError, ValueError) as exc:
-        raise StructureError(f"nodes must be a numeric array of shape (d, n): {exc}",
-                             path=("nodes",)) from None
-    if nodes.ndim != 2 or nodes.shape[0] not in (2, 3):
-        raise StructureError(
-            f"nodes has shape {nodes.shape}; expected (d, n) with d = 2 or 3 "
-            "(one node per column; transpose a list of points)", path=("nodes",))
-    if nodes.shape[1] < 1:
-        raise StructureError("a structure needs at least one node", path=("nodes",))
-    if np.isfinite(nodes).all():
-        check_extent(nodes, node_label)
-        return _frozen(nodes)
-    bad = np.flatnonzero(~np.isfinite(nodes).all(axis=0))
-    if bad.size:
-        i = int(bad[0])
-        c = int(np.flatnonzero(~np.isfinite(nodes[:, i]))[0])
-        name = node_label(i) if node_label is not None else f"node {i}"
-        raise StructureError(f"{name} has a non-finite coordinate {_AXES[c]} = {nodes[c, i]}",
-                             path=("nodes", i))
-    return _frozen(nodes)
+def resolve(obj: Structure | ResolvedStructure) -> ResolvedStructure:
+    """The resolved data of a structure (:meth:`Structure.resolved`); resolved data pass through.
+
+    For the stages of an analysis that accept either: a :class:`Structure` is
+    checked (:func:`as_structure`) and resolved once, a
+    :class:`~tenseg.resolved.ResolvedStructure` is returned as it is.
+    """
+    if isinstance(obj, ResolvedStructure):
+        return obj
+    return as_structure(obj).resolved()
 
 
 @dataclass(frozen=True, eq=False)
@@ -240,7 +226,7 @@ class Structure:
         set_ = object.__setattr__
         set_(self, "_geometry_cache", {})
         names = self.node_names
-        nodes = _check_nodes(self.nodes, None if names is None else
+        nodes = check_nodes(self.nodes, None if names is None else
                              (lambda i: f"node {i}" + (f" ({names[i]!r})" if i < len(names)
                                                        else "")))
         set_(self, "nodes", nodes)
@@ -250,10 +236,11 @@ class Structure:
         self._adopt_topology(topo)
         self._check_lengths()
         set_(self, "loads", self._check_loads(self.loads))
-        for name in _MEMBER_FIELDS:
-            set_(self, name, self._check_member_field(name, getattr(self, name)))
-        set_(self, "materials", self._check_materials(self.materials))
-        set_(self, "sections", self._check_sections(self.sections))
+        m, label = self.n_members, self.member_label
+        for name in MEMBER_FIELDS:
+            set_(self, name, check_member_field(name, getattr(self, name), m, label))
+        set_(self, "materials", check_materials(self.materials, m, label))
+        set_(self, "sections", check_sections(self.sections, m, label))
         self._check_law()
 
     def _adopt_topology(self, topo: Topology) -> None:
@@ -268,87 +255,11 @@ class Structure:
         if self.n_members:
             _ = self.M  # computing the member vectors checks their lengths
 
-    def _zero_length_check(self, length: np.ndarray) -> None:
-        scale = float(np.ptp(self.nodes, axis=1).max())
-        if length.min() > 1e-12 * scale:
-            return
-        zero = np.flatnonzero(length <= 1e-12 * scale)
-        if zero.size:
-            k = int(zero[0])
-            raise StructureError(
-                f"{self.member_label(k)} has zero length: nodes {self.members[k].tolist()} "
-                "coincide (merge them or move one)", path=self._topology.member_path(k))
-
     def _check_loads(self, value: Any) -> np.ndarray | None:
         if value is None:
             return None
         d, n = self.nodes.shape
         return _frozen(check_loads(value, d, n, self._topology.node_label))
-
-    def _check_member_field(self, name: str, value: Any) -> np.ndarray | None:
-        if value is None:
-            return None
-        what = name.replace("_", " ")
-        try:
-            arr = check_member_values(value, self.n_members, what, self.member_label)
-        except StructureError as exc:
-            raise StructureError(str(exc), path=(name,)) from None
-        if name in ("stiffness", "rest_length"):
-            bad = np.flatnonzero(arr <= 0)
-            if bad.size:
-                k = int(bad[0])
-                raise StructureError(
-                    f"{what} of {self.member_label(k)} is {arr[k]}; it must be positive",
-                    path=(name, k))
-        elif name == "mass":
-            bad = np.flatnonzero(arr < 0)
-            if bad.size:
-                k = int(bad[0])
-                raise StructureError(
-                    f"mass of {self.member_label(k)} is {arr[k]}; it cannot be negative",
-                    path=(name, k))
-        check_magnitudes(arr, what, self.member_label, tiny=name != "force_density", path=name)
-        if name == "force_density":
-            check_prestress_level(arr, self.member_label)
-        return _frozen(arr)
-
-    def _check_materials(self, value: Any) -> tuple[Material | None, ...] | None:
-        if value is None:
-            return None
-        mats = (value,) * self.n_members if isinstance(value, Material) else tuple(value)
-        if len(mats) != self.n_members:
-            raise StructureError(f"materials has {len(mats)} entries; expected {self.n_members}",
-                                 path=("materials",))
-        if not set(map(type, mats)) <= {Material, type(None)}:
-            for k, mat in enumerate(mats):
-                if mat is not None and not isinstance(mat, Material):
-                    raise StructureError(f"material of {self.member_label(k)} is not a Material",
-                                         path=("materials", k))
-        first: dict[int, int] = {}
-        for k, mat in enumerate(mats):  # one check per distinct material
-            if mat is not None and first.setdefault(id(mat), k) == k:
-                for what, value in (("density", mat.density),
-                                    ("Young's modulus", mat.youngs_modulus),
-                                    ("yield strength", mat.yield_strength)):
-                    try:
-                        check_magnitudes(np.full(1, value), what,
-                                         lambda _, name=mat.name: f"material {name!r}",
-                                         tiny=True)
-                    except StructureError as exc:
-                        raise StructureError(f"{exc} (the material of {self.member_label(k)})",
-                                             path=("materials", k)) from None
-        return mats
-
-    def _check_sections(self, value: Any) -> Sections | None:
-        if value is None:
-            return None
-        sections = Sections.of(value, self.n_members, self.member_label)
-        # before any area (pi r^2) or E A is formed
-        check_magnitudes(sections.radius, "section radius", self.member_label, tiny=True,
-                         path="sections")
-        check_magnitudes(sections.inner_radius, "inner section radius", self.member_label,
-                         tiny=True, path="sections")
-        return sections
 
     def _check_law(self) -> None:
         """Over-determined member data must satisfy (2.6); computing the law checks it.
@@ -359,19 +270,7 @@ class Structure:
         derives = self.materials is not None and self.sections is not None
         if (self.force_density is not None and self.rest_length is not None) or derives:
             self.__dict__.pop("member_properties", None)
-            self._check_derived(self.member_properties)
-
-    def _check_derived(self, props: MemberProperties) -> None:
-        for name in ("force_density", "stiffness", "rest_length", "mass"):
-            source = props.sources.get(name, "given")
-            if source in ("given", "unknown"):
-                continue  # given values were checked as given
-            # unknown entries are nan (0 here); an overflow to inf is refused as too large
-            values = np.nan_to_num(getattr(props, name), nan=0.0)
-            # only too large: what the law derives is small only where the given values
-            # are (a tiny area, or a rest length close to the length)
-            check_magnitudes(values, f"{name.replace('_', ' ')} ({source})", self.member_label,
-                             path="sections" if " A " in f" {source} " else "rest_length")
+            check_derived(self.member_properties, self.member_label)
 
     # ------------------------------------------------------------- fast copies
     def _copy(self, **changes: Any) -> Structure:
@@ -434,15 +333,16 @@ class Structure:
         new = self._copy(**out)
         if "loads" in changes:
             object.__setattr__(new, "loads", new._check_loads(changes["loads"]))
-        for name in _MEMBER_FIELDS:
+        m, label = new.n_members, new.member_label
+        for name in MEMBER_FIELDS:
             if name in changes:
-                object.__setattr__(new, name, new._check_member_field(name, changes[name]))
+                object.__setattr__(new, name, check_member_field(name, changes[name], m, label))
         if "materials" in changes:
-            object.__setattr__(new, "materials", new._check_materials(changes["materials"]))
+            object.__setattr__(new, "materials", check_materials(changes["materials"], m, label))
             new.__dict__.pop("_material_arrays", None)
         if "sections" in changes:
-            object.__setattr__(new, "sections", new._check_sections(changes["sections"]))
-        member_change = set(changes) & {*_MEMBER_FIELDS, "materials", "sections"}
+            object.__setattr__(new, "sections", check_sections(changes["sections"], m, label))
+        member_change = set(changes) & {*MEMBER_FIELDS, "materials", "sections"}
         if "nodes" in out and not member_change and new._overdetermined():
             # The law ties sigma to the geometry: moved nodes give new force densities (2.6).
             l0 = cast(np.ndarray, new.rest_length)  # given: _overdetermined
@@ -588,7 +488,8 @@ class Structure:
         M = _frozen(member_vectors(self.nodes, self.members))
         if M.shape[1]:
             length = _frozen(member_lengths(M))
-            self._zero_length_check(length)
+            check_zero_lengths(self.nodes, length, self.members, self.member_label,
+                               self._topology.member_path)
             self.__dict__["lengths"] = length
         return M
 
@@ -662,25 +563,7 @@ class Structure:
     @cached_property
     def _material_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(E, rho, yield strength) per member, nan where a member has no material."""
-        m = self.n_members
-        if self.materials is None:
-            nan = np.full(m, np.nan)
-            return nan, nan, nan
-        table: dict[int, int] = {}
-        props: list[tuple[float, float, float]] = [(np.nan, np.nan, np.nan)]
-        idx = np.empty(m, dtype=np.intp)
-        # one pass over the tuple to index it; the arrays are then gathered at once
-        for k, mat in enumerate(self.materials):
-            if mat is None:
-                idx[k] = 0
-                continue
-            key = id(mat)
-            if key not in table:
-                table[key] = len(props)
-                props.append((mat.youngs_modulus, mat.density, mat.yield_strength))
-            idx[k] = table[key]
-        P = np.array(props)[idx]
-        return P[:, 0].copy(), P[:, 1].copy(), P[:, 2].copy()
+        return material_arrays(self.materials, self.n_members)
 
     @cached_property
     def member_properties(self) -> MemberProperties:
@@ -698,6 +581,35 @@ class Structure:
             stiffness=self.stiffness, rest_length=self.rest_length, mass=self.mass,
             area=area, youngs_modulus=E, density=rho, yield_strength=fy,
             label=self.member_label)
+
+    def resolved(self) -> ResolvedStructure:
+        r"""The arrays the analyses compute with, built once (:mod:`tenseg.resolved`).
+
+        The connectivity :math:`\mathbf C` (Sec. 2.1), the member vectors
+        :math:`\mathbf M = \mathbf N\mathbf C^T` (2.3) and lengths, the free and
+        fixed coordinates, the loads, and the member data completed by the elastic
+        law (2.6)-(2.7) (:attr:`member_properties`).  Built on the first call and
+        kept on this object: a copy (``with_*``) resolves its own, sharing the
+        cache of geometry-derived quantities when it keeps the nodes, members and
+        supports.
+
+        >>> from tenseg.topologies import planar_cross
+        >>> s = planar_cross()
+        >>> s.resolved() is s.resolved(), s.resolved().n_free
+        (True, 8)
+        """
+        try:
+            return cast(ResolvedStructure, self.__dict__["_resolved"])
+        except KeyError:
+            pass
+        topo = self._topology
+        value = ResolvedStructure(
+            nodes=self.nodes, members=self.members, is_bar=self.is_bar, M=self.M,
+            lengths=self.lengths, directions=self.directions, topology=topo,
+            free_dofs=None if topo.has_rollers else topo.free_dofs, n_free=topo.n_free,
+            loads=self.loads, properties=self.member_properties, cache=self._geometry_cache)
+        self.__dict__["_resolved"] = value
+        return value
 
     @property
     def total_mass(self) -> float:
@@ -724,7 +636,7 @@ class Structure:
         return self._copy(nodes=self._new_nodes(nodes))
 
     def _new_nodes(self, nodes: Any) -> np.ndarray:
-        new = _check_nodes(nodes, self._topology.node_label)
+        new = check_nodes(nodes, self._topology.node_label)
         if new.shape != self.nodes.shape:
             raise StructureError(
                 f"new nodes have shape {new.shape}; expected {self.nodes.shape} (changing "
@@ -735,16 +647,6 @@ class Structure:
         """Copy with force densities sigma (bars first, tension positive)."""
         return self.replace(force_density=force_density)
 
-    def _groups(self, value: Any, bars: Any, strings: Any, what: str) -> Any:
-        if value is not None:
-            if bars is not None or strings is not None:
-                raise StructureError(f"give either {what} or bars=/strings=, not both")
-            return value
-        if bars is None or strings is None:
-            raise StructureError(f"with_{what} needs both bars= and strings= (or one {what} "
-                                 "for all members)")
-        return bars, strings
-
     def with_stiffness(self, stiffness: Any = None, *, bars: Any = None,
                        strings: Any = None) -> Structure:
         """Copy with axial stiffnesses: one array for all members, or per group.
@@ -752,16 +654,7 @@ class Structure:
         ``with_stiffness(bars=5.0, strings=2.0)`` sets every bar to 5 N/m and
         every string to 2 N/m.
         """
-        g = self._groups(stiffness, bars, strings, "stiffness")
-        if g is stiffness:
-            return self.replace(stiffness=stiffness)
-        try:
-            kb = np.broadcast_to(np.asarray(g[0], dtype=float), (self.n_bars,))
-            ks = np.broadcast_to(np.asarray(g[1], dtype=float), (self.n_strings,))
-        except (TypeError, ValueError):
-            raise StructureError("bars= and strings= stiffness must be numbers or one per "
-                                 "member of the group") from None
-        return self.replace(stiffness=np.concatenate([kb, ks]))
+        return self.replace(stiffness=self._by_group("stiffness", stiffness, bars, strings))
 
     def with_rest_length(self, rest_length: Any) -> Structure:
         """Copy with member rest lengths l0 (bars first)."""
@@ -775,10 +668,7 @@ class Structure:
                        bars: Material | None = None, strings: Material | None = None
                        ) -> Structure:
         """Copy with materials: one for all members, one per member, or per group."""
-        g = self._groups(material, bars, strings, "materials")
-        if g is material:
-            return self.replace(materials=material)
-        return self.replace(materials=(g[0],) * self.n_bars + (g[1],) * self.n_strings)
+        return self.replace(materials=self._by_group("materials", material, bars, strings))
 
     def with_sections(self, sections: Any = None, *, bars: Any = None, strings: Any = None
                       ) -> Structure:
@@ -792,15 +682,10 @@ class Structure:
         >>> [round(float(r), 4) for r in s.sections.radius[[0, 2]]]
         [0.01, 0.002]
         """
-        g = self._groups(sections, bars, strings, "sections")
-        if g is sections:
-            return self.replace(sections=sections)
-        b = Sections.of(g[0], self.n_bars) if self.n_bars else None
-        s = Sections.of(g[1], self.n_strings) if self.n_strings else None
-        parts = [p for p in (b, s) if p is not None]
-        return self.replace(sections=Sections(
-            np.concatenate([p.radius for p in parts]),
-            np.concatenate([p.inner_radius for p in parts])))
+        return self.replace(sections=self._by_group("sections", sections, bars, strings))
+
+    def _by_group(self, what: str, value: Any, bars: Any, strings: Any) -> Any:
+        return by_group(what, value, bars, strings, self.n_bars, self.n_strings)
 
     def with_supports(self, supports: Any) -> Structure:
         """Copy with new supports (axis pairs, masks and Rollers; see :mod:`tenseg.supports`)."""
@@ -852,20 +737,7 @@ class Structure:
         See :func:`tenseg.transforms.affine`.
         """
         d = self.dim
-        Tm = np.eye(d) if T is None else np.asarray(T, dtype=float)
-        if Tm.shape != (d, d):
-            raise StructureError(f"T has shape {Tm.shape}; expected ({d}, {d})")
-        if not np.all(np.isfinite(Tm)):
-            raise StructureError("T has non-finite entries")
-        cond = np.linalg.cond(Tm)
-        if not np.isfinite(cond) or cond > 1e12:
-            raise StructureError(
-                f"T is singular (condition number {cond:.3g}); an affine map must be "
-                "nonsingular to keep the structure"
-            )
-        tv = np.zeros(d) if t is None else np.asarray(t, dtype=float).reshape(-1)
-        if tv.shape != (d,) or not np.all(np.isfinite(tv)):
-            raise StructureError(f"t must be a finite vector of length {d}")
+        Tm, tv = check_affine_map(T, t, d)
         changes: dict[str, Any] = {"nodes": Tm @ self.nodes + tv[:, None], "loads": None}
         if self.loads is not None and np.allclose(Tm.T @ Tm, np.eye(d), atol=1e-12):
             changes["loads"] = Tm @ self.loads
