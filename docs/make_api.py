@@ -26,8 +26,8 @@ from types import ModuleType
 from typing import Any
 
 MODULES = ["tenseg", "tenseg.structure", "tenseg.resolved", "tenseg.topology",
-           "tenseg.supports", "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
-           "tenseg.resources", "tenseg.materials",
+           "tenseg.supports", "tenseg.sections", "tenseg.elastic", "tenseg.members",
+           "tenseg.member_model", "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
            "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",

@@ -20,12 +20,7 @@ from .elastic import MemberProperties
 from .errors import StructureError
 from .materials import Material
 from .sections import Sections
-from .validation import (
-    check_extent,
-    check_magnitudes,
-    check_member_values,
-    check_prestress_level,
-)
+from .validation import check_extent, check_magnitudes, check_member_values, check_prestress_level
 
 __all__ = ["MEMBER_FIELDS", "by_group", "check_affine_map", "check_derived", "check_materials",
            "check_member_field", "check_nodes", "check_sections", "check_zero_lengths",

@@ -5,10 +5,9 @@ What the analyses need from it is then a handful of arrays: the incidence
 (connectivity) matrix, the member vectors and lengths, the split of the node
 coordinates into free and fixed ones, and the member data completed by the
 elastic law.  :class:`ResolvedStructure` holds them, built once per structure
-by :meth:`Structure.resolved() <tenseg.structure.Structure.resolved>` (or
-:func:`tenseg.structure.resolve`), so that a public analysis function checks
-its argument once, at its edge, and hands these arrays to its stages, as
-compas_fd's numerical data object does.
+by :meth:`Structure.resolved() <tenseg.structure.Structure.resolved>`, so that
+a public analysis function checks its argument once, at its edge, and hands
+these arrays to its stages, as compas_fd's numerical data object does.
 
 The quantities, in the book's notation (Chapter 2), with members ordered bars
 first, then strings:
@@ -43,11 +42,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
 from .elastic import MemberProperties
+from .errors import StructureError
 from .topology import Topology
 
 if TYPE_CHECKING:
@@ -65,6 +65,10 @@ class ResolvedStructure:
 
     Attributes
     ----------
+    dim, n_nodes : int
+        Spatial dimension d (2 or 3) and number of nodes n.
+    n_bars, n_strings, n_members : int
+        :math:`m_b`, :math:`m_s` and :math:`m = m_b + m_s`.
     nodes : numpy.ndarray, shape (d, n)
         Node matrix :math:`\mathbf N` (2.2), one node per column, m.
     members : numpy.ndarray of int, shape (m, 2)
@@ -72,6 +76,10 @@ class ResolvedStructure:
         - \mathbf n_i`.
     is_bar : numpy.ndarray of bool, shape (m,)
         True for the first ``n_bars`` members.
+    C : scipy.sparse.csr_matrix, shape (m, n)
+        Connectivity :math:`\mathbf C = [\mathbf C_B; \mathbf C_S]` (Sec. 2.1): row k
+        holds -1 at the start node and +1 at the end node of member k.  Built once
+        per topology and shared with every copy of the structure.
     M : numpy.ndarray, shape (d, m)
         Member vectors :math:`\mathbf M = \mathbf N\mathbf C^T` (2.3), m.
     lengths : numpy.ndarray, shape (m,)
@@ -80,11 +88,15 @@ class ResolvedStructure:
         Unit member vectors :math:`\mathbf m_k/\|\mathbf m_k\|`.
     topology : Topology
         Members, supports and names (:class:`~tenseg.topology.Topology`): the maps
-        of the free coordinates and the stiffness patterns live there.
-    free_dofs : numpy.ndarray of int or None, shape (n_free,)
-        Indices into :math:`\operatorname{vec}(\mathbf N)` (node-major) of the free
-        coordinates; ``None`` when rollers make some free coordinates oblique (then
-        use :meth:`restrict`, :meth:`expand` and :attr:`free_basis`).
+        of the free coordinates (``restrict``: nodal vectors (d, n) to the free
+        coordinates, :math:`\mathbf T^T\mathbf v`; ``expand``: back, 0 where fixed;
+        ``fixed_part``: the component along the fixed directions; ``free_basis``:
+        :math:`\mathbf T`, sparse (d n, n_f)) and the stiffness patterns live there.
+    supports : numpy.ndarray of bool, shape (d, n)
+        The coordinates fixed along an axis.
+    has_rollers : bool
+        Whether some node is held along an oblique direction (a roller): then
+        some free coordinates are oblique and :attr:`free_dofs` is not defined.
     n_free : int
         Number of free coordinates :math:`n_f`.
     loads : numpy.ndarray or None, shape (d, n)
@@ -92,12 +104,16 @@ class ResolvedStructure:
         structure has none.
     force_density, stiffness, rest_length, mass : numpy.ndarray, shape (m,)
         :math:`\sigma` (N/m, tension positive), :math:`\kappa` (N/m), :math:`l^0` (m)
-        and the member masses (kg) by the elastic law, ``nan`` where unknown: the
-        arrays of :attr:`properties`.
+        and the member masses (kg: given, or :math:`\rho A \ell`) by the elastic law,
+        ``nan`` where unknown: the arrays of :attr:`properties`, given values as
+        given.
     properties : MemberProperties
         The whole outcome of the elastic law: also the areas, Young's moduli,
         densities and yield strengths of the members, and how each quantity was
         obtained (``sources``).
+    member_label, node_label : callable
+        ``member_label(k)`` names member k in messages (``"bar 2"``, ``"string 5
+        ('s5')"``), ``node_label(i)`` node i (``"node 3 ('top')"``).
     cache : dict
         The structure's cache of geometry-derived quantities (use :meth:`derived`).
 
@@ -109,112 +125,57 @@ class ResolvedStructure:
     ((6, 4), 8, [-1.0, -1.0, 1.0, 1.0, 1.0, 1.0])
     """
 
+    dim: int
+    n_nodes: int
+    n_bars: int
+    n_strings: int
+    n_members: int
     nodes: np.ndarray
     members: np.ndarray
     is_bar: np.ndarray
+    C: sp.csr_matrix = field(repr=False)
     M: np.ndarray
     lengths: np.ndarray
     directions: np.ndarray
     topology: Topology = field(repr=False)
-    free_dofs: np.ndarray | None
+    supports: np.ndarray = field(repr=False)
+    has_rollers: bool
     n_free: int
     loads: np.ndarray | None
+    force_density: np.ndarray = field(repr=False)
+    stiffness: np.ndarray = field(repr=False)
+    rest_length: np.ndarray = field(repr=False)
+    mass: np.ndarray = field(repr=False)
     properties: MemberProperties = field(repr=False)
+    member_label: Callable[[int], str] = field(repr=False)
+    node_label: Callable[[int], str] = field(repr=False)
     cache: dict[str, Any] = field(repr=False)
 
-    # ------------------------------------------------------------ sizes
-    @property
-    def dim(self) -> int:
-        """Spatial dimension d (2 or 3)."""
-        return int(self.nodes.shape[0])
+    @classmethod
+    def of(cls, obj: Any) -> ResolvedStructure:
+        """``obj`` if it is resolved data, else ``obj.resolved()`` (a Structure's).
 
-    @property
-    def n_nodes(self) -> int:
-        """Number of nodes n."""
-        return int(self.nodes.shape[1])
-
-    @property
-    def n_bars(self) -> int:
-        """Number of bars m_b."""
-        return self.topology.n_bars
-
-    @property
-    def n_strings(self) -> int:
-        """Number of strings m_s."""
-        return self.topology.n_strings
-
-    @property
-    def n_members(self) -> int:
-        """Number of members m = m_b + m_s."""
-        return self.topology.n_members
-
-    # ----------------------------------------------------- incidence
-    @property
-    def C(self) -> sp.csr_matrix:
-        r"""Connectivity :math:`\mathbf C = [\mathbf C_B; \mathbf C_S]`, sparse (m, n).
-
-        Row k: -1 at the start node, +1 at the end node of member k (Sec. 2.1).
-        Built once per topology and shared with every copy of the structure.
+        For the stages of an analysis that accept either; the public functions
+        check their structure with :func:`tenseg.structure.as_structure` first.
         """
-        return self.topology.C
-
-    # ----------------------------------------------------- member data
-    @property
-    def force_density(self) -> np.ndarray:
-        """Force densities sigma by the elastic law, N/m, bars first; ``nan`` where unknown."""
-        return self.properties.force_density
-
-    @property
-    def stiffness(self) -> np.ndarray:
-        """Axial stiffnesses kappa by the elastic law, N/m; ``nan`` where unknown."""
-        return self.properties.stiffness
+        if isinstance(obj, cls):
+            return obj
+        resolved = getattr(obj, "resolved", None)
+        if resolved is None:
+            raise StructureError(f"expected a tenseg Structure or its resolved data, got "
+                                 f"{type(obj).__name__}")
+        return cast(ResolvedStructure, resolved())
 
     @property
-    def rest_length(self) -> np.ndarray:
-        """Rest lengths l0 by the elastic law, m; ``nan`` where unknown."""
-        return self.properties.rest_length
+    def free_dofs(self) -> np.ndarray:
+        r"""Indices into :math:`\operatorname{vec}(\mathbf N)` (node-major) of the free coordinates.
 
-    @property
-    def mass(self) -> np.ndarray:
-        """Member masses (given, or rho A l), kg; ``nan`` where unknown."""
-        return self.properties.mass
-
-    # ------------------------------------------------- free coordinates
-    @property
-    def supports(self) -> np.ndarray:
-        """Boolean mask (d, n) of the coordinates fixed along an axis."""
-        return self.topology.supports
-
-    @property
-    def has_rollers(self) -> bool:
-        """True when some node is held along an oblique direction (a roller)."""
-        return self.topology.has_rollers
-
-    @property
-    def free_basis(self) -> sp.csr_matrix:
-        r"""The free basis :math:`\mathbf T`, sparse ``(d n, n_f)``, orthonormal columns."""
-        return self.topology.free_basis
-
-    def restrict(self, V: Any) -> np.ndarray:
-        r"""Nodal vectors (d, n) to the free coordinates, :math:`\mathbf T^T\mathbf v`."""
-        return self.topology.restrict(V)
-
-    def expand(self, z: Any) -> np.ndarray:
-        r"""Free coordinates to nodal vectors (d, n), :math:`\mathbf T\mathbf z`, 0 where fixed."""
-        return self.topology.expand(z)
-
-    def fixed_part(self, V: Any) -> np.ndarray:
-        """The component of nodal vectors (d, n) along the fixed directions."""
-        return self.topology.fixed_part(V)
-
-    # ------------------------------------------------------------ labels
-    def member_label(self, k: int) -> str:
-        """``"bar 2"``, ``"string 5 ('s5')"``: member k (bars first) in messages."""
-        return self.topology.member_label(k)
-
-    def node_label(self, i: int) -> str:
-        """``"node 3"`` or ``"node 3 ('top')"``."""
-        return self.topology.node_label(i)
+        Defined for axis supports only: with rollers some free coordinates are
+        oblique (use ``topology.restrict``, ``topology.expand`` and
+        ``topology.free_basis``), and this raises
+        :class:`~tenseg.errors.StructureError`.
+        """
+        return self.topology.free_dofs
 
     # -------------------------------------------------------------- cache
     def derived(self, key: str, factory: Callable[[], Any]) -> Any:

@@ -70,7 +70,7 @@ from .validation import check_loads, check_magnitudes
 if TYPE_CHECKING:
     import scipy.sparse as sp  # the connectivity matrices; imported where they are built
 
-__all__ = ["Structure", "as_structure", "derived", "parse_supports", "resolve"]
+__all__ = ["Structure", "as_structure", "derived", "parse_supports"]
 
 _AXES = "xyz"
 _TOPOLOGY_FIELDS = frozenset({"bars", "strings", "supports", "rollers", "node_names",
@@ -108,18 +108,6 @@ def as_structure(obj: Any) -> Structure:
             "generator from tenseg.topologies"
         )
     return obj
-
-
-def resolve(obj: Structure | ResolvedStructure) -> ResolvedStructure:
-    """The resolved data of a structure (:meth:`Structure.resolved`); resolved data pass through.
-
-    For the stages of an analysis that accept either: a :class:`Structure` is
-    checked (:func:`as_structure`) and resolved once, a
-    :class:`~tenseg.resolved.ResolvedStructure` is returned as it is.
-    """
-    if isinstance(obj, ResolvedStructure):
-        return obj
-    return as_structure(obj).resolved()
 
 
 @dataclass(frozen=True, eq=False)
@@ -602,12 +590,17 @@ class Structure:
             return cast(ResolvedStructure, self.__dict__["_resolved"])
         except KeyError:
             pass
-        topo = self._topology
+        topo, props = self._topology, self.member_properties
         value = ResolvedStructure(
-            nodes=self.nodes, members=self.members, is_bar=self.is_bar, M=self.M,
-            lengths=self.lengths, directions=self.directions, topology=topo,
-            free_dofs=None if topo.has_rollers else topo.free_dofs, n_free=topo.n_free,
-            loads=self.loads, properties=self.member_properties, cache=self._geometry_cache)
+            dim=self.dim, n_nodes=self.n_nodes, n_bars=topo.n_bars, n_strings=topo.n_strings,
+            n_members=topo.n_members, nodes=self.nodes, members=self.members,
+            is_bar=self.is_bar, C=topo.C, M=self.M, lengths=self.lengths,
+            directions=self.directions, topology=topo, supports=topo.supports,
+            has_rollers=topo.has_rollers, n_free=topo.n_free, loads=self.loads,
+            force_density=props.force_density, stiffness=props.stiffness,
+            rest_length=props.rest_length, mass=props.mass, properties=props,
+            member_label=topo.member_label, node_label=topo.node_label,
+            cache=self._geometry_cache)
         self.__dict__["_resolved"] = value
         return value
 

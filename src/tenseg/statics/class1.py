@@ -36,7 +36,7 @@ from ..errors import StructureError
 from ..members import member_force_densities
 from ..results import Result
 from ..structure import Structure, as_structure
-from .equilibrium import resolve_loads
+from .equilibrium import loads_of
 
 __all__ = ["Class1Partition", "Class1Residuals", "class1_partition", "class1_residuals"]
 
@@ -101,7 +101,10 @@ def class1_partition(structure: Structure) -> Class1Partition:
         If the structure is not class 1: the message names a node that is in
         no bar or in more than one.
     """
-    as_structure(structure)
+    return _partition(as_structure(structure))
+
+
+def _partition(structure: Structure) -> Class1Partition:
     if structure.n_bars == 0:
         raise StructureError("a class-1 structure needs bars; this structure has none")
     count = structure.bars_per_node
@@ -142,14 +145,16 @@ def class1_residuals(structure: Structure, force_density: Any = None, *,
     loads : array_like, shape (d, n), optional
         Default ``structure.loads``, else zero.
     """
-    part = class1_partition(structure)
-    sigma = member_force_densities(structure, force_density)
-    W = resolve_loads(structure, loads)
-    mb = structure.n_bars
+    s = as_structure(structure)
+    part = _partition(s)
+    r = s.resolved()
+    sigma = member_force_densities(s, force_density)
+    W = loads_of(r, loads)
+    mb = r.n_bars
     lam = -sigma[:mb]
     gam = sigma[mb:]
-    BL = structure.B * lam
-    SG = structure.S * gam
+    BL = r.M[:, :mb] * lam  # B = N C_B^T
+    SG = r.M[:, mb:] * gam  # S = N C_S^T
     # (S Gamma C_S1) = (C_S1^T (S Gamma)^T)^T keeps the product sparse-times-dense
     SGC1 = (part.C_s1.T @ SG.T).T
     SGC2 = (part.C_s2.T @ SG.T).T

@@ -44,10 +44,10 @@ import scipy.sparse as sp
 
 from ..errors import StructureError
 from ..results import Result
-from ..structure import Structure
+from ..structure import Structure, as_structure
 from ..validation import check_rtol
 from .modal import norm_inf
-from .stiffness import stiffness_matrix
+from .stiffness import stiffness_data, stiffness_matrix_of
 
 __all__ = ["CondensationResult", "condense"]
 
@@ -172,44 +172,73 @@ def condense(K_or_structure: Structure | Any, internal_nodes: Any, *, dim: int |
     """
     rtol = check_rtol(rtol)
     if isinstance(K_or_structure, Structure):
-        s = K_or_structure
-        K = stiffness_matrix(s, force_density=force_density, stiffness=stiffness)
-        nodes = _node_list(internal_nodes, s.n_nodes)
-        # Coordinates of the internal nodes, mapped to rows of the free-coordinate matrix.
-        if s.topology.has_rollers:
-            raise StructureError(
-                "condensation of a structure with oblique supports (rollers) is not supported: "
-                "the internal nodes' coordinates must be node coordinates; condense the "
-                "matrix stiffness_matrix(s) with the coordinates you choose")
-        pos = np.full(s.dim * s.n_nodes, -1)
-        pos[s.free_dofs] = np.arange(len(s.free_dofs))
-        cand = (s.dim * nodes[:, None] + np.arange(s.dim)).ravel()
-        internal = pos[cand]
-        internal = internal[internal >= 0]
+        K, internal, nodes = _structure_dofs(K_or_structure, internal_nodes, force_density,
+                                             stiffness)
     else:
-        if dim not in (2, 3):
-            raise StructureError(f"condensing a bare matrix needs dim=2 or dim=3; got {dim!r}")
-        K = K_or_structure
-        if not sp.issparse(K):
-            K = np.asarray(K, dtype=float)
-        if K.ndim != 2 or K.shape[0] != K.shape[1] or K.shape[0] % dim:
-            raise StructureError(
-                f"K has shape {K.shape}; expected a square (d n, d n) matrix with d = {dim}"
-            )
-        data = K.data if sp.issparse(K) else K
-        if not np.all(np.isfinite(data)):
-            raise StructureError("K has non-finite entries")
-        # K_e uses only K_ee, K_ei (internal rows) and K_ii: for a non-symmetric K the
-        # upper block K_ie would be ignored silently.
-        asym = abs(K - K.T).max() if sp.issparse(K) else float(np.abs(K - K.T).max(initial=0))
-        if asym > 1e-10 * max(norm_inf(K), 1e-300):
-            raise StructureError(
-                f"K is not symmetric (largest |K - K^T| = {asym:.3g}); a stiffness matrix is "
-                "(Sec. 2.5)"
-            )
-        nodes = _node_list(internal_nodes, K.shape[0] // dim)
-        internal = (dim * nodes[:, None] + np.arange(dim)).ravel()
+        K, internal, nodes = _matrix_dofs(K_or_structure, internal_nodes, dim)
     n = K.shape[0]
+    external = _external(n, internal)
+    Kd = K.tocsr() if sp.issparse(K) else K
+    K_ee = _block(Kd, external, external)
+    K_ei = _block(Kd, internal, external)  # internal rows, external columns (book's K_ei)
+    K_ii = _block(Kd, internal, internal)
+    K_ii = 0.5 * (K_ii + K_ii.T)
+    X, method, null, K_z, consistent = _eliminate(K, K_ei, K_ii, internal, external,
+                                                  len(nodes), rtol)
+    K_e = K_ee - K_ei.T @ X
+    return CondensationResult(
+        K_e=0.5 * (K_e + K_e.T), external_dofs=external, internal_dofs=internal, method=method,
+        recovery=-X, null_space=null, K_z=K_z, pinv_consistent=consistent,
+    )
+
+
+def _structure_dofs(s: Structure, internal_nodes: Any, force_density: Any, stiffness: Any
+                    ) -> tuple[Any, np.ndarray, np.ndarray]:
+    """K on the free coordinates, the rows of the internal nodes' coordinates, the nodes."""
+    r, sigma, kappa = stiffness_data(as_structure(s), force_density, stiffness)
+    K = stiffness_matrix_of(r, sigma, kappa)
+    nodes = _node_list(internal_nodes, r.n_nodes)
+    # Coordinates of the internal nodes, mapped to rows of the free-coordinate matrix.
+    if r.has_rollers:
+        raise StructureError(
+            "condensation of a structure with oblique supports (rollers) is not supported: "
+            "the internal nodes' coordinates must be node coordinates; condense the "
+            "matrix stiffness_matrix(s) with the coordinates you choose")
+    pos = np.full(r.dim * r.n_nodes, -1)
+    pos[r.free_dofs] = np.arange(len(r.free_dofs))
+    cand = (r.dim * nodes[:, None] + np.arange(r.dim)).ravel()
+    internal = pos[cand]
+    return K, internal[internal >= 0], nodes
+
+
+def _matrix_dofs(K: Any, internal_nodes: Any, dim: int | None
+                 ) -> tuple[Any, np.ndarray, np.ndarray]:
+    """A bare stiffness matrix, checked, the internal nodes' coordinates and the nodes."""
+    if dim not in (2, 3):
+        raise StructureError(f"condensing a bare matrix needs dim=2 or dim=3; got {dim!r}")
+    if not sp.issparse(K):
+        K = np.asarray(K, dtype=float)
+    if K.ndim != 2 or K.shape[0] != K.shape[1] or K.shape[0] % dim:
+        raise StructureError(
+            f"K has shape {K.shape}; expected a square (d n, d n) matrix with d = {dim}"
+        )
+    data = K.data if sp.issparse(K) else K
+    if not np.all(np.isfinite(data)):
+        raise StructureError("K has non-finite entries")
+    # K_e uses only K_ee, K_ei (internal rows) and K_ii: for a non-symmetric K the
+    # upper block K_ie would be ignored silently.
+    asym = abs(K - K.T).max() if sp.issparse(K) else float(np.abs(K - K.T).max(initial=0))
+    if asym > 1e-10 * max(norm_inf(K), 1e-300):
+        raise StructureError(
+            f"K is not symmetric (largest |K - K^T| = {asym:.3g}); a stiffness matrix is "
+            "(Sec. 2.5)"
+        )
+    nodes = _node_list(internal_nodes, K.shape[0] // dim)
+    return K, (dim * nodes[:, None] + np.arange(dim)).ravel(), nodes
+
+
+def _external(n: int, internal: np.ndarray) -> np.ndarray:
+    """The external coordinates: all the others; both sets must be non-empty."""
     mask = np.zeros(n, dtype=bool)
     mask[internal] = True
     external = np.flatnonzero(~mask)
@@ -222,50 +251,47 @@ def condense(K_or_structure: Structure | Any, internal_nodes: Any, *, dim: int |
             f"{len(internal)} internal coordinates: condensation is dense (K^e is full); "
             f"condense at most {_DENSE_MAX_INTERNAL}"
         )
-    Kd = K.tocsr() if sp.issparse(K) else K
-    K_ee = _block(Kd, external, external)
-    K_ei = _block(Kd, internal, external)  # internal rows, external columns (book's K_ei)
-    K_ii = _block(Kd, internal, internal)
-    K_ii = 0.5 * (K_ii + K_ii.T)
-    null = K_z = None
-    consistent = True
+    return external
+
+
+def _eliminate(K: Any, K_ei: np.ndarray, K_ii: np.ndarray, internal: np.ndarray,
+               external: np.ndarray, n_nodes: int, rtol: float
+               ) -> tuple[np.ndarray, str, np.ndarray | None, np.ndarray | None, bool]:
+    r"""X = K_ii^{-1} K_ei by Cholesky, LU or (singular K_ii) the pseudo-inverse.
+
+    Returns X, the method, and with the pseudo-inverse the null-space basis Z of
+    (2.9), :math:`\mathbf Z^T\mathbf K\mathbf Z` and whether K_ei lies in the range of
+    K_ii (else None, None, True).
+    """
     try:
         cho = sla.cho_factor(K_ii)
         piv = np.abs(np.diag(cho[0]))
         if piv.min() ** 2 <= rtol * piv.max() ** 2:  # numerically singular though "PD"
             raise sla.LinAlgError("K_ii is numerically singular")
-        X = sla.cho_solve(cho, K_ei)
-        method = "cholesky"
+        return sla.cho_solve(cho, K_ei), "cholesky", None, None, True
     except sla.LinAlgError:
         sv = sla.svdvals(K_ii)
         if sv[-1] > rtol * sv[0]:
-            X = sla.solve(K_ii, K_ei, assume_a="sym")
-            method = "lu"
-        else:
-            pinv = sla.pinvh(K_ii, rtol=rtol)
-            X = pinv @ K_ei
-            method = "pinv"
-            consistent = bool(np.linalg.norm(K_ii @ X - K_ei)
-                              <= 1e-8 * max(float(np.linalg.norm(K_ei)), 1e-300) + 1e-300)
-            A = np.zeros((len(internal), n))
-            A[:, external] = K_ei
-            A[:, internal] = K_ii
-            null = sla.null_space(A, rcond=rtol)
-            Kfull = K.toarray() if sp.issparse(K) else K
-            K_z = null.T @ Kfull @ null
-            warnings.warn(
-                f"K_ii of the {len(nodes)} internal node(s) is singular (smallest singular value "
-                f"{sv[-1]:.3g}, largest {sv[0]:.3g}); K_e uses the pseudo-inverse"
-                + ("" if consistent else " and is only a least-squares approximation: the "
-                   "internal forces constrain h_e; use result.null_space / result.K_z")
-                + " (footnote 1 of Sec. 2.5.4)",
-                UserWarning, stacklevel=2,
-            )
-    K_e = K_ee - K_ei.T @ X
-    return CondensationResult(
-        K_e=0.5 * (K_e + K_e.T), external_dofs=external, internal_dofs=internal, method=method,
-        recovery=-X, null_space=null, K_z=K_z, pinv_consistent=consistent,
+            return sla.solve(K_ii, K_ei, assume_a="sym"), "lu", None, None, True
+    pinv = sla.pinvh(K_ii, rtol=rtol)
+    X = pinv @ K_ei
+    consistent = bool(np.linalg.norm(K_ii @ X - K_ei)
+                      <= 1e-8 * max(float(np.linalg.norm(K_ei)), 1e-300) + 1e-300)
+    A = np.zeros((len(internal), K.shape[0]))
+    A[:, external] = K_ei
+    A[:, internal] = K_ii
+    null = sla.null_space(A, rcond=rtol)
+    Kfull = K.toarray() if sp.issparse(K) else K
+    K_z = null.T @ Kfull @ null
+    warnings.warn(
+        f"K_ii of the {n_nodes} internal node(s) is singular (smallest singular value "
+        f"{sv[-1]:.3g}, largest {sv[0]:.3g}); K_e uses the pseudo-inverse"
+        + ("" if consistent else " and is only a least-squares approximation: the "
+           "internal forces constrain h_e; use result.null_space / result.K_z")
+        + " (footnote 1 of Sec. 2.5.4)",
+        UserWarning, stacklevel=3,  # the caller of condense
     )
+    return X, "pinv", null, K_z, consistent
 
 
 def _block(K: Any, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:

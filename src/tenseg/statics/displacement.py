@@ -39,11 +39,12 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..errors import SolverError, StructureError
+from ..resolved import ResolvedStructure
 from ..results import Result
 from ..structure import Structure, as_structure
 from .modal import norm_inf
-from .rigid import rigid_body_motions
-from .stiffness import _resolve, stiffness_matrix
+from .rigid import rigid_motions
+from .stiffness import stiffness_data, stiffness_matrix_of
 
 __all__ = ["DisplacementResult", "static_displacements"]
 
@@ -102,8 +103,8 @@ class DisplacementResult(Result):
         }
 
 
-def _loads(structure: Structure, loads: Any) -> np.ndarray:
-    W = structure.loads if loads is None else loads
+def _loads(r: ResolvedStructure, loads: Any) -> np.ndarray:
+    W = r.loads if loads is None else loads
     if W is None:
         raise StructureError(
             "no loads: pass loads=... (shape (d, n), N) or store them with with_loads"
@@ -112,7 +113,7 @@ def _loads(structure: Structure, loads: Any) -> np.ndarray:
         W = np.asarray(W, dtype=float)
     except (TypeError, ValueError):
         raise StructureError("loads must be a numeric (d, n) array") from None
-    d, n = structure.dim, structure.n_nodes
+    d, n = r.dim, r.n_nodes
     if W.shape != (d, n):
         raise StructureError(f"loads has shape {W.shape}; expected ({d}, {n}), one column per node")
     bad = np.argwhere(~np.isfinite(W))
@@ -121,9 +122,9 @@ def _loads(structure: Structure, loads: Any) -> np.ndarray:
     return W
 
 
-def _resultant_message(structure: Structure, W_free: np.ndarray, r: int) -> str:
-    d = structure.dim
-    X = structure.nodes - structure.nodes.mean(axis=1, keepdims=True)
+def _resultant_message(nodes: np.ndarray, W_free: np.ndarray, r: int) -> str:
+    d = nodes.shape[0]
+    X = nodes - nodes.mean(axis=1, keepdims=True)
     F = W_free.sum(axis=1)
     if d == 2:
         moment = [float(np.sum(X[0] * W_free[1] - X[1] * W_free[0]))]
@@ -182,23 +183,22 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
     SolverError
         The elastic stiffness is singular (a mechanism, named in the message).
     """
-    as_structure(structure)
-    sigma, kappa = _resolve(structure, force_density, stiffness)
-    W = _loads(structure, loads)
-    d, n = structure.dim, structure.n_nodes
-    topo = structure.topology
+    s = as_structure(structure)
+    data, sigma, kappa = stiffness_data(s, force_density, stiffness)
+    W = _loads(data, loads)
+    d, n = data.dim, data.n_nodes
+    topo = data.topology
     n_free = topo.n_free
-    K_full = stiffness_matrix(structure, force_density=sigma, stiffness=kappa,
-                              keep_supports=True)
+    K_full = stiffness_matrix_of(data, sigma, kappa, keep_supports=True)
     K = topo.restrict_matrix(K_full).tocsc()
     w_all = W.T.ravel()
     w = topo.restrict(W)
-    BR = rigid_body_motions(structure)
+    BR = rigid_motions(data)  # shared: read only
     r = BR.shape[1]
     w_norm = float(np.linalg.norm(w))
     if r and float(np.linalg.norm(BR.T @ w)) > 1e-10 * max(w_norm, 1e-300):
         W_free = topo.expand(w)
-        raise StructureError(_resultant_message(structure, W_free, r))
+        raise StructureError(_resultant_message(data.nodes, W_free, r))
     if w_norm == 0.0 or n_free == 0:
         h = np.zeros(n_free)
     else:
@@ -208,11 +208,11 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
         try:
             sol = spla.splu(A).solve(rhs)
         except RuntimeError:  # SuperLU: "Factor is exactly singular"
-            raise SolverError(_mechanism_message(structure, sigma, kappa)) from None
+            raise SolverError(_mechanism_message(s, sigma, kappa)) from None
         h = sol[:n_free]
         scale = norm_inf(K)
         if not np.all(np.isfinite(h)) or scale * np.linalg.norm(h) > _MAX_AMPLIFICATION * w_norm:
-            raise SolverError(_mechanism_message(structure, sigma, kappa))
+            raise SolverError(_mechanism_message(s, sigma, kappa))
     Kh = K @ h
     resid = Kh - w
     if r:
@@ -222,10 +222,10 @@ def static_displacements(structure: Structure, *, loads: Any = None, force_densi
     h_all = H.T.ravel()
     # reactions: the part of K h - w along the fixed directions
     reac = topo.fixed_part((K_full @ h_all - w_all).reshape(n, d).T).T.ravel()
-    mem = structure.members
-    elong = np.einsum("ij,ij->j", structure.directions, H[:, mem[:, 1]] - H[:, mem[:, 0]])
+    mem = data.members
+    elong = np.einsum("ij,ij->j", data.directions, H[:, mem[:, 1]] - H[:, mem[:, 0]])
     return DisplacementResult(
         displacements=H, reactions=reac.reshape(n, d).T, elongations=elong,
         member_force_changes=kappa * elong, loads=W, n_rigid_modes=r, residual=residual,
-        structure=structure,
+        structure=s,
     )

@@ -45,13 +45,17 @@ import scipy.sparse as sp
 from ..errors import StaticsError
 from ..kernels import equilibrium_columns, scatter_member_vectors
 from ..members import member_force_densities
-from ..structure import Structure, as_structure, derived
+from ..resolved import ResolvedStructure
+from ..structure import Structure, as_structure
 from ..validation import check_loads
 
 __all__ = [
+    "balance",
     "equilibrium_matrix",
     "equilibrium_residual",
     "free_dof_residual",
+    "loads_of",
+    "reactions_of",
     "resolve_loads",
     "shared_equilibrium_matrix",
     "support_reactions",
@@ -79,11 +83,15 @@ def resolve_loads(structure: Structure, loads: Any = None) -> np.ndarray:
     StructureError
         If the shape is wrong or an entry is not finite (naming the node).
     """
-    as_structure(structure)
-    d, n = structure.dim, structure.n_nodes
+    return loads_of(as_structure(structure).resolved(), loads)
+
+
+def loads_of(r: ResolvedStructure, loads: Any = None) -> np.ndarray:
+    """:func:`resolve_loads` on the resolved data: ``loads`` checked, else ``r.loads``, else 0."""
+    d, n = r.dim, r.n_nodes
     if loads is None:
-        return np.zeros((d, n)) if structure.loads is None else np.array(structure.loads)
-    return check_loads(loads, d, n, structure.topology.node_label)
+        return np.zeros((d, n)) if r.loads is None else np.array(r.loads)
+    return check_loads(loads, d, n, r.node_label)
 
 
 def equilibrium_matrix(structure: Structure, *, normalized: bool = False) -> sp.csr_matrix:
@@ -123,34 +131,44 @@ def equilibrium_matrix(structure: Structure, *, normalized: bool = False) -> sp.
     >>> bool(abs(A @ s.force_density).max() < 1e-15)
     True
     """
-    as_structure(structure)
-    A = shared_equilibrium_matrix(structure, normalized=normalized)
+    A = shared_equilibrium_matrix(as_structure(structure).resolved(), normalized=normalized)
     # the cached matrix is shared by every analysis of this geometry: callers get a copy
     return A.copy()
 
 
-def shared_equilibrium_matrix(structure: Structure, *, normalized: bool = False
-                              ) -> sp.csr_matrix:
+def shared_equilibrium_matrix(structure: Structure | ResolvedStructure, *,
+                              normalized: bool = False) -> sp.csr_matrix:
     """The equilibrium matrix built once per geometry and shared by the analyses.
 
     The same object for every copy of the structure that keeps its nodes,
-    members and supports (:func:`tenseg.structure.derived`): read it, do not
-    modify it (:func:`equilibrium_matrix` returns a copy).
+    members and supports (:meth:`tenseg.resolved.ResolvedStructure.derived`):
+    read it, do not modify it (:func:`equilibrium_matrix` returns a copy).
     """
+    r = ResolvedStructure.of(structure)
+
     def build() -> sp.csr_matrix:
-        vecs = structure.directions if normalized else structure.M
-        full = equilibrium_columns(vecs, structure.members, structure.n_nodes)
-        return structure.topology.restrict_rows(full)
+        vecs = r.directions if normalized else r.M
+        full = equilibrium_columns(vecs, r.members, r.n_nodes)
+        return r.topology.restrict_rows(full)
 
     key = "equilibrium_matrix_normalized" if normalized else "equilibrium_matrix"
-    return derived(structure, key, build)
+    return r.derived(key, build)
 
 
-def _balance(structure: Structure, force_density: Any, loads: Any) -> np.ndarray:
-    r""":math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W` at every coordinate."""
-    sigma = member_force_densities(structure, force_density)
-    W = resolve_loads(structure, loads)
-    return scatter_member_vectors(structure.M * sigma, structure.members, structure.n_nodes) - W
+def balance(r: ResolvedStructure, sigma: np.ndarray, W: np.ndarray) -> np.ndarray:
+    r""":math:`\mathbf N\mathbf C^T\boldsymbol\Sigma\mathbf C - \mathbf W` at every coordinate.
+
+    ``sigma`` (m,) and ``W`` (d, n) are checked arrays (:func:`loads_of`).
+    """
+    return scatter_member_vectors(r.M * sigma, r.members, r.n_nodes) - W
+
+
+def _edge(structure: Structure, force_density: Any, loads: Any
+          ) -> tuple[ResolvedStructure, np.ndarray, np.ndarray]:
+    """The checks of the public functions: the resolved data, sigma and W."""
+    s = as_structure(structure)
+    r = s.resolved()
+    return r, member_force_densities(s, force_density), loads_of(r, loads)
 
 
 def equilibrium_residual(
@@ -184,9 +202,9 @@ def equilibrium_residual(
     StructureError
         For missing or wrong-length force densities, or bad loads.
     """
-    as_structure(structure)
-    R = _balance(structure, force_density, loads)
-    return R - structure.topology.fixed_part(R)
+    r, sigma, W = _edge(structure, force_density, loads)
+    R = balance(r, sigma, W)
+    return R - r.topology.fixed_part(R)
 
 
 def free_dof_residual(
@@ -199,8 +217,8 @@ def free_dof_residual(
     numpy.ndarray, shape (number of free coordinates,)
         Ordered like :attr:`Structure.free_dofs`; zero exactly at equilibrium.
     """
-    as_structure(structure)
-    return structure.restrict(_balance(structure, force_density, loads))
+    r, sigma, W = _edge(structure, force_density, loads)
+    return r.topology.restrict(balance(r, sigma, W))
 
 
 def support_reactions(
@@ -259,21 +277,25 @@ def support_reactions(
     >>> support_reactions(s, [0.0], loads=W)[0].tolist()
     [0.0, -1.0]
     """
-    as_structure(structure)
-    R = _balance(structure, force_density, loads)
-    rho = structure.topology.fixed_part(R)
+    r, sigma, W = _edge(structure, force_density, loads)
+    return reactions_of(r, sigma, W, rtol)
+
+
+def reactions_of(r: ResolvedStructure, sigma: np.ndarray, W: np.ndarray,
+                 rtol: float | None = 1e-8) -> np.ndarray:
+    """:func:`support_reactions` of checked force densities (m,) and loads (d, n)."""
+    R = balance(r, sigma, W)
+    rho = r.topology.fixed_part(R)
     if rtol is not None:
         free = R - rho
-        sigma = member_force_densities(structure, force_density)
-        W = resolve_loads(structure, loads)
-        scale = max(float(np.abs(sigma * structure.lengths).max(initial=0.0)),
+        scale = max(float(np.abs(sigma * r.lengths).max(initial=0.0)),
                     float(np.abs(W).max(initial=0.0)))
         worst = float(np.abs(free).max(initial=0.0))
         if worst > rtol * scale:
             c, i = np.unravel_index(int(np.argmax(np.abs(free))), free.shape)
             raise StaticsError(
                 f"the force densities do not carry the loads: "
-                f"{structure.topology.node_label(int(i))} is out of balance by "
+                f"{r.node_label(int(i))} is out of balance by "
                 f"{worst:.3g} N along {_AXES[int(c)]} (more than rtol = {rtol:g} of the largest "
                 "force); the reactions of a prestressed structure under loads come from its "
                 "displacements: tenseg.static_displacements(structure).reactions")

@@ -53,16 +53,13 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import InfeasibleError, StructureError
+from ..resolved import ResolvedStructure
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure
-from .equilibrium import (
-    free_dof_residual,
-    resolve_loads,
-    support_reactions,
-)
-from .selfstress import normalized_equilibrium_matrix, self_stress
+from .equilibrium import balance, loads_of, reactions_of
+from .selfstress import normalized_equilibrium_matrix, self_stress_of
 
-__all__ = ["MARGIN_TOL", "PrestressResult", "prestress"]
+__all__ = ["MARGIN_TOL", "PrestressResult", "prestress", "prestress_of"]
 
 #: Relative margin below which a prestress does not count as strictly feasible.
 MARGIN_TOL = 1e-6
@@ -157,10 +154,10 @@ def _lp(c: np.ndarray, A_ub: sp.csr_matrix, b_ub: np.ndarray, A_eq: sp.csr_matri
                    b_eq=b_eq if eq else None, bounds=bounds, method="highs-ds")
 
 
-def _binding(structure: Structure, x: np.ndarray, margin: float, tol: float) -> str:
-    signed = np.where(structure.is_bar, -x, x)
+def _binding(r: ResolvedStructure, x: np.ndarray, margin: float, tol: float) -> str:
+    signed = np.where(r.is_bar, -x, x)
     worst = np.flatnonzero(signed <= margin + tol)
-    names = ", ".join(structure.member_label(int(k)) for k in worst[:6])
+    names = ", ".join(r.member_label(int(k)) for k in worst[:6])
     more = f" and {worst.size - 6} more" if worst.size > 6 else ""
     return f"{names}{more}"
 
@@ -200,9 +197,8 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     >>> r.feasible, r.force_density.round(6).tolist()
     (True, [-1.0, -1.0, 1.0, 1.0, 1.0, 1.0])
     """
-    as_structure(structure)
-    m = structure.n_members
-    if m == 0:
+    s = as_structure(structure)
+    if s.n_members == 0:
         raise StructureError("the structure has no members: add bars and strings first")
     try:
         pf = float(peak_factor)
@@ -210,87 +206,130 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
         raise StructureError(f"peak_factor must be a number >= 1; got {peak_factor!r}") from None
     if not (math.isfinite(pf) and pf >= 1.0):
         raise StructureError(f"peak_factor must be a finite number >= 1; got {peak_factor!r}")
-    W = resolve_loads(structure, loads)
-    w = structure.restrict(W)
-    w_scale = float(np.abs(w).max()) if w.size else 0.0
-    loaded = w_scale > 0.0
+    r = s.resolved()
+    return prestress_of(r, loads_of(r, loads), pf, require)
 
-    L = structure.lengths
-    L_ref = float(np.median(L))
-    ell = L / L_ref
-    Abar = normalized_equilibrium_matrix(structure)  # shared with self_stress: not modified
-    # Scaled unknowns: y = x * ell / c with c = w_scale / L_ref (loaded) or 1, so
-    # that A x = w becomes Abar y = w / w_scale (loaded) or Abar y = 0.  Signed:
-    # y = sgn * v with sgn = +1 for strings, -1 for bars, and v >= 0 wanted.
-    c = w_scale / L_ref if loaded else 1.0
-    b_eq = w / w_scale if loaded else np.zeros(Abar.shape[0])
-    sgn = np.where(structure.is_bar, -1.0, 1.0)
-    A_signed = (Abar @ sp.diags(sgn)).tocsr()
-    eye = sp.identity(m, format="csr")
 
+@dataclass(frozen=True, eq=False)
+class _Scaled:
+    """The LPs' data in O(1) units (module notes): unknowns ``y = x * ell / c``."""
+
+    ell: np.ndarray  # (m,) lengths over their median
+    c: float  # w_scale / L_ref (loaded) or 1
+    b_eq: np.ndarray  # right-hand side: w / w_scale, or 0
+    sgn: np.ndarray  # (m,) -1 for bars, +1 for strings
+    A_signed: sp.csr_matrix  # Abar diag(sgn)
+    loaded: bool
+
+
+def prestress_of(r: ResolvedStructure, W: np.ndarray, pf: float = 2.0,
+                 require: bool = False) -> PrestressResult:
+    """:func:`prestress` of resolved data with checked loads W (d, n) and peak factor."""
+    lp = _scaled(r, W)
+    m = r.n_members
     peak = 1.0
-    if loaded:
-        # phase 1: min p  s.t.  Abar sgn v = b, 0 <= v_k <= ell_k p
-        A_eq = sp.hstack([A_signed, sp.csr_matrix((A_signed.shape[0], 1))], format="csr")
-        A_ub = sp.hstack([eye, sp.csr_matrix(-ell[:, None])], format="csr")
-        obj = np.zeros(m + 1)
-        obj[-1] = 1.0
-        bounds = np.column_stack([np.zeros(m + 1), np.full(m + 1, np.inf)])
-        res1 = _lp(obj, A_ub, np.zeros(m), A_eq, b_eq, bounds)
+    if lp.loaded:
+        res1 = _least_peak(lp)
         if res1.status != 0:
             status = "infeasible" if res1.status == 2 else "solver_failed"
             msg = ("no force densities with every string in tension and every bar in "
                    "compression balance the loads (phase 1 LP infeasible); move the loads, "
                    "add members or supports" if res1.status == 2 else
                    f"phase 1 LP failed: {res1.message}")
-            return _finish(structure, np.full(m, np.nan), -math.inf, W, status, msg,
-                           math.nan, loaded, require, "")
+            return _finish(r, np.full(m, np.nan), -math.inf, W, status, msg, math.nan,
+                           lp.loaded, require, "")
         peak = float(res1.x[-1])
         bound = pf * peak
         normalisation = (f"force densities carry the loads; |sigma| <= peak_factor * p* = "
-                         f"{pf:g} * {peak * c:.6g} N/m (p* is the least possible peak)")
+                         f"{pf:g} * {peak * lp.c:.6g} N/m (p* is the least possible peak)")
     else:
         bound = 1.0
         normalisation = ("self-stress scaled so that max |sigma_k| = 1 N/m (the LP bound); "
                          "any positive multiple is also a prestress")
-        x = _single_state_optimum(structure)
+        x = _single_state_optimum(r)
         if x is not None:
-            margin = float(np.min(np.where(structure.is_bar, -x, x)))
-            return _finish(structure, x, margin, W, "feasible",
+            margin = float(np.min(np.where(r.is_bar, -x, x)))
+            return _finish(r, x, margin, W, "feasible",
                            "every string in tension and every bar in compression",
-                           1.0, loaded, require, normalisation)
-    # margin LP: v = ell t + u, u >= 0, so every signed force density is >= t;
-    # max t  s.t.  Abar sgn (ell t + u) = b,  ell t + u <= ell * bound,  |t| <= bound.
-    # (Substituting v keeps the margin out of m inequality rows: several times faster.)
+                           1.0, lp.loaded, require, normalisation)
+    res = _largest_margin(lp, bound)
+    if res.status != 0:
+        return _finish(r, np.full(m, np.nan), -math.inf, W, "solver_failed",
+                       f"margin LP failed: {res.message}", peak * lp.c, lp.loaded, require, "")
+    v = lp.ell * res.x[-1] + res.x[:m]
+    x = lp.sgn * v / lp.ell * lp.c
+    return _verdict(r, lp, x, W, peak, require, normalisation)
+
+
+def _scaled(r: ResolvedStructure, W: np.ndarray) -> _Scaled:
+    """Scale the unknowns and the loads so that the LP's coefficients are O(1)."""
+    w = r.topology.restrict(W)
+    w_scale = float(np.abs(w).max()) if w.size else 0.0
+    loaded = w_scale > 0.0
+    L = r.lengths
+    L_ref = float(np.median(L))
+    ell = L / L_ref
+    Abar = normalized_equilibrium_matrix(r)  # shared with self_stress: not modified
+    # Scaled unknowns: y = x * ell / c with c = w_scale / L_ref (loaded) or 1, so
+    # that A x = w becomes Abar y = w / w_scale (loaded) or Abar y = 0.  Signed:
+    # y = sgn * v with sgn = +1 for strings, -1 for bars, and v >= 0 wanted.
+    c = w_scale / L_ref if loaded else 1.0
+    b_eq = w / w_scale if loaded else np.zeros(Abar.shape[0])
+    sgn = np.where(r.is_bar, -1.0, 1.0)
+    A_signed = (Abar @ sp.diags(sgn)).tocsr()
+    return _Scaled(ell=ell, c=c, b_eq=b_eq, sgn=sgn, A_signed=A_signed, loaded=loaded)
+
+
+def _least_peak(lp: _Scaled) -> Any:
+    """Phase 1 (loaded): min p  s.t.  Abar sgn v = b, 0 <= v_k <= ell_k p."""
+    m = lp.ell.size
+    A_signed, ell = lp.A_signed, lp.ell
+    A_eq = sp.hstack([A_signed, sp.csr_matrix((A_signed.shape[0], 1))], format="csr")
+    A_ub = sp.hstack([sp.identity(m, format="csr"), sp.csr_matrix(-ell[:, None])],
+                     format="csr")
+    obj = np.zeros(m + 1)
+    obj[-1] = 1.0
+    bounds = np.column_stack([np.zeros(m + 1), np.full(m + 1, np.inf)])
+    return _lp(obj, A_ub, np.zeros(m), A_eq, lp.b_eq, bounds)
+
+
+def _largest_margin(lp: _Scaled, bound: float) -> Any:
+    """The margin LP: v = ell t + u, u >= 0, so every signed force density is >= t.
+
+    max t  s.t.  Abar sgn (ell t + u) = b,  ell t + u <= ell * bound,  |t| <= bound.
+    (Substituting v keeps the margin out of m inequality rows: several times faster.)
+    """
+    m = lp.ell.size
+    A_signed, ell = lp.A_signed, lp.ell
     A_eq = sp.hstack([A_signed, sp.csr_matrix((A_signed @ ell)[:, None])], format="csr")
-    A_ub = sp.hstack([eye, sp.csr_matrix(ell[:, None])], format="csr")
+    A_ub = sp.hstack([sp.identity(m, format="csr"), sp.csr_matrix(ell[:, None])], format="csr")
     obj = np.zeros(m + 1)
     obj[-1] = -1.0
     bounds = np.column_stack([np.append(np.zeros(m), -bound), np.append(np.full(m, np.inf),
                                                                        bound)])
-    res = _lp(obj, A_ub, ell * bound, A_eq, b_eq, bounds)
-    if res.status != 0:
-        return _finish(structure, np.full(m, np.nan), -math.inf, W, "solver_failed",
-                       f"margin LP failed: {res.message}", peak * c, loaded, require, "")
-    v = ell * res.x[-1] + res.x[:m]
-    x = sgn * v / ell * c
-    margin = float(np.min(np.where(structure.is_bar, -x, x)))
-    t_tol = MARGIN_TOL * (peak * c if loaded else 1.0)
+    return _lp(obj, A_ub, ell * bound, A_eq, lp.b_eq, bounds)
+
+
+def _verdict(r: ResolvedStructure, lp: _Scaled, x: np.ndarray, W: np.ndarray, peak: float,
+             require: bool, normalisation: str) -> PrestressResult:
+    """Strictly feasible or not, and why not: the constraints that block the margin."""
+    margin = float(np.min(np.where(r.is_bar, -x, x)))
+    t_tol = MARGIN_TOL * (peak * lp.c if lp.loaded else 1.0)
     if margin > t_tol:
         status, msg = "feasible", "every string in tension and every bar in compression"
     else:
         status = "not_strictly_feasible"
-        blocked = _binding(structure, x, margin, max(t_tol, 1e-9 * float(np.abs(x).max(initial=0))))
-        if loaded:
+        blocked = _binding(r, x, margin, max(t_tol, 1e-9 * float(np.abs(x).max(initial=0))))
+        if lp.loaded:
             msg = (f"the loads can be carried only with margin {margin:.3g} <= {t_tol:.3g}: "
                    f"members at the limit: {blocked}")
         else:
-            msg = _no_prestress_reason(structure, A_signed, margin, blocked)
-    return _finish(structure, x, margin, W, status, msg, peak * c, loaded, require,
+            msg = _no_prestress_reason(r, lp.A_signed, margin, blocked)
+    return _finish(r, x, margin, W, status, msg, peak * lp.c, lp.loaded, require,
                    normalisation)
 
 
-def _single_state_optimum(structure: Structure) -> np.ndarray | None:
+def _single_state_optimum(r: ResolvedStructure) -> np.ndarray | None:
     r"""The margin LP's optimum in closed form, for one self-stress state (or None).
 
     With a single state :math:`\mathbf z` (s = 1) every self-stress is
@@ -303,13 +342,13 @@ def _single_state_optimum(structure: Structure) -> np.ndarray | None:
     (the dense SVD of :func:`self_stress`) and strictly feasible states take this
     path; the others, and every diagnosis of infeasibility, go to the LP.
     """
-    if structure.n_members > _CLOSED_FORM_MEMBERS or structure.n_free > _CLOSED_FORM_MEMBERS:
+    if r.n_members > _CLOSED_FORM_MEMBERS or r.n_free > _CLOSED_FORM_MEMBERS:
         return None
-    ss = self_stress(structure)
+    ss = self_stress_of(r)
     if ss.n_self_stress != 1 or ss.self_stress is None:
         return None
     z = np.asarray(ss.self_stress[:, 0], dtype=float)
-    q = np.where(structure.is_bar, -z, z)
+    q = np.where(r.is_bar, -z, z)
     if q.sum() < 0:
         z, q = -z, -q
     peak = float(q.max(initial=0.0))
@@ -318,7 +357,7 @@ def _single_state_optimum(structure: Structure) -> np.ndarray | None:
     return z / peak
 
 
-def _unstressable(structure: Structure, A_signed: sp.csr_matrix) -> np.ndarray | None:
+def _unstressable(r: ResolvedStructure, A_signed: sp.csr_matrix) -> np.ndarray | None:
     """Members that no sign-respecting self-stress can load.
 
     LP: max sum(u) s.t. Abar sgn v = 0, v >= u, 0 <= u <= 1, v >= 0.  The
@@ -326,7 +365,7 @@ def _unstressable(structure: Structure, A_signed: sp.csr_matrix) -> np.ndarray |
     member that any of them stresses, and scaling it puts u_k = 1 there; the
     members left at u_k = 0 can never be stressed.
     """
-    m = structure.n_members
+    m = r.n_members
     eye = sp.identity(m, format="csr")
     A_eq = sp.hstack([A_signed, sp.csr_matrix(A_signed.shape)], format="csr")
     A_ub = sp.hstack([-eye, eye], format="csr")
@@ -338,15 +377,15 @@ def _unstressable(structure: Structure, A_signed: sp.csr_matrix) -> np.ndarray |
     return np.flatnonzero(res.x[m:] < 0.5)
 
 
-def _no_prestress_reason(structure: Structure, A_signed: sp.csr_matrix, margin: float,
+def _no_prestress_reason(r: ResolvedStructure, A_signed: sp.csr_matrix, margin: float,
                          blocked: str) -> str:
-    s = self_stress(structure, bases=False).n_self_stress  # the count, not the basis
+    s = self_stress_of(r, bases=False).n_self_stress  # the count, not the basis
     if s == 0:
         return ("no self-stress puts every string in tension: the structure has s = 0 "
                 "self-stress states")
-    never = _unstressable(structure, A_signed)
+    never = _unstressable(r, A_signed)
     if never is not None and never.size:
-        names = ", ".join(structure.member_label(int(k)) for k in never[:8])
+        names = ", ".join(r.member_label(int(k)) for k in never[:8])
         more = f" and {never.size - 8} more" if never.size > 8 else ""
         what = (f"no admissible self-stress (strings pulling, bars pushing) loads "
                 f"{names}{more}")
@@ -356,15 +395,15 @@ def _no_prestress_reason(structure: Structure, A_signed: sp.csr_matrix, margin: 
             f"the best of the s = {s} self-stress states has margin {margin:.3g}; {what}")
 
 
-def _finish(structure: Structure, x: np.ndarray, margin: float, W: np.ndarray, status: str,
+def _finish(r: ResolvedStructure, x: np.ndarray, margin: float, W: np.ndarray, status: str,
             message: str, peak: float, loaded: bool, require: bool,
             normalisation: str) -> PrestressResult:
     if require and status != "feasible":
         raise InfeasibleError(f"no strictly feasible prestress ({status}): {message}")
     if np.all(np.isfinite(x)):
-        reactions = support_reactions(structure, x, loads=W, rtol=None)
-        r = free_dof_residual(structure, x, loads=W)
-        residual = float(np.abs(r).max()) if r.size else 0.0
+        reactions = reactions_of(r, x, W, rtol=None)
+        res = r.topology.restrict(balance(r, x, W))
+        residual = float(np.abs(res).max()) if res.size else 0.0
     else:
         reactions = np.full_like(W, np.nan)
         residual = math.nan
@@ -372,4 +411,4 @@ def _finish(structure: Structure, x: np.ndarray, margin: float, W: np.ndarray, s
     return PrestressResult(feasible=status == "feasible", force_density=x, margin=margin,
                            normalisation=normalisation, reactions=reactions,
                            residual=residual, status=status, message=message, peak=peak,
-                           loaded=loaded, is_bar=structure.is_bar)
+                           loaded=loaded, is_bar=r.is_bar)

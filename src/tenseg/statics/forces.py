@@ -31,11 +31,12 @@ import scipy.sparse.linalg as spla
 
 from .._progress import stage
 from ..errors import StaticsError, StructureError
+from ..resolved import ResolvedStructure
 from ..resources import check_memory, normal_matrix_bytes
 from ..results import Result
 from ..structure import Structure, as_structure
 from ..validation import check_rtol
-from .equilibrium import resolve_loads, shared_equilibrium_matrix
+from .equilibrium import loads_of, shared_equilibrium_matrix
 
 __all__ = ["MemberForces", "solve_member_forces"]
 
@@ -78,8 +79,8 @@ class MemberForces(Result):
     is_bar: np.ndarray
 
 
-def _member_mask(structure: Structure, value: Any, what: str) -> np.ndarray:
-    m = structure.n_members
+def _member_mask(data: ResolvedStructure, value: Any, what: str) -> np.ndarray:
+    m = data.n_members
     if value is None:
         return np.zeros(m, dtype=bool)
     arr = np.asarray(value)
@@ -100,8 +101,8 @@ def _member_mask(structure: Structure, value: Any, what: str) -> np.ndarray:
     return mask
 
 
-def _given(structure: Structure, given: Any) -> tuple[np.ndarray, np.ndarray]:
-    m = structure.n_members
+def _given(data: ResolvedStructure, given: Any) -> tuple[np.ndarray, np.ndarray]:
+    m = data.n_members
     if given is None:
         return np.zeros(0, dtype=np.int64), np.zeros(0)
     if not hasattr(given, "items"):
@@ -116,17 +117,17 @@ def _given(structure: Structure, given: Any) -> tuple[np.ndarray, np.ndarray]:
     nonfinite = np.flatnonzero(~np.isfinite(vals))
     if nonfinite.size:
         k = int(idx[nonfinite[0]])
-        raise StructureError(f"given force of {structure.member_label(k)} is "
+        raise StructureError(f"given force of {data.member_label(k)} is "
                              f"{vals[nonfinite[0]]!r}; it must be finite (N)")
     return idx, vals
 
 
-def _names(structure: Structure, members: np.ndarray, limit: int = 6) -> str:
-    shown = ", ".join(structure.member_label(int(k)) for k in members[:limit])
+def _names(data: ResolvedStructure, members: np.ndarray, limit: int = 6) -> str:
+    shown = ", ".join(data.member_label(int(k)) for k in members[:limit])
     return shown + (f" and {members.size - limit} more" if members.size > limit else "")
 
 
-def _solve(A: Any, b: np.ndarray, structure: Structure, unknown: np.ndarray
+def _solve(A: Any, b: np.ndarray, data: ResolvedStructure, unknown: np.ndarray
            ) -> tuple[np.ndarray, float]:
     """Least squares with a rank check: dense SVD for moderate sizes, sparse LU beyond."""
     rows, cols = A.shape
@@ -145,7 +146,7 @@ def _solve(A: Any, b: np.ndarray, structure: Structure, unknown: np.ndarray
             v = np.abs(Vt[-1])
             worst = unknown[np.argsort(-v)[: max(1, int((v > 0.1 * v.max()).sum()))]]
             raise StaticsError(
-                f"equilibrium does not determine the forces of {_names(structure, worst)}: they "
+                f"equilibrium does not determine the forces of {_names(data, worst)}: they "
                 f"hold a self-stress or an undetermined force (smallest singular value "
                 f"{s[-1]:.3g} of {s[0]:.3g}); give one of their forces (given=) or make one slack "
                 "(zero=)")
@@ -222,27 +223,28 @@ def solve_member_forces(structure: Structure, *, loads: Any = None, given: Any =
     [-2.0, -2.0]
     """
     stage("solve")  # for the progress bar of tenseg design
-    as_structure(structure)
+    s = as_structure(structure)
     rtol = check_rtol(rtol)
+    data = s.resolved()
     if isinstance(loads, int | float) and not isinstance(loads, bool) and loads == 0:
-        W = np.zeros((structure.dim, structure.n_nodes))
+        W = np.zeros((data.dim, data.n_nodes))
     else:
-        W = resolve_loads(structure, loads)
-    Z = _member_mask(structure, zero, "zero")
-    gi, gv = _given(structure, given)
+        W = loads_of(data, loads)
+    Z = _member_mask(data, zero, "zero")
+    gi, gv = _given(data, given)
     both = gi[Z[gi]]
     if both.size:
-        raise StructureError(f"{structure.member_label(int(both[0]))} is both given a force and "
+        raise StructureError(f"{data.member_label(int(both[0]))} is both given a force and "
                              "slack (zero); choose one")
-    G = np.zeros(structure.n_members, dtype=bool)
+    G = np.zeros(data.n_members, dtype=bool)
     G[gi] = True
     unknown = np.flatnonzero(~(Z | G))
-    A = shared_equilibrium_matrix(structure, normalized=True).tocsc()
-    w = structure.restrict(W)
-    x = np.zeros(structure.n_members)
+    A = shared_equilibrium_matrix(data, normalized=True).tocsc()
+    w = data.topology.restrict(W)
+    x = np.zeros(data.n_members)
     x[gi] = gv
     b = w - A[:, gi] @ gv if gi.size else w.copy()
-    xu, cond = _solve(A[:, unknown], b, structure, unknown)
+    xu, cond = _solve(A[:, unknown], b, data, unknown)
     x[unknown] = xu
     r = A @ x - w
     scale = max(float(np.abs(w).max(initial=0.0)), float(np.abs(x).max(initial=0.0)))
@@ -252,16 +254,16 @@ def solve_member_forces(structure: Structure, *, loads: Any = None, given: Any =
     residual = float(np.abs(r).max(initial=0.0)) / scale
     if not residual <= rtol:
         k = int(np.argmax(np.abs(r)))
-        if structure.rollers:
+        if data.has_rollers:
             where = f"free coordinate {k} is"
         else:
-            node, axis = divmod(int(structure.free_dofs[k]), structure.dim)
-            where = f"{structure.topology.node_label(node)} is along {'xyz'[axis]}"
+            node, axis = divmod(int(data.free_dofs[k]), data.dim)
+            where = f"{data.node_label(node)} is along {'xyz'[axis]}"
         raise StaticsError(
             f"the members left free cannot carry these loads: {where} out of balance by "
             f"{abs(r[k]):.3g} N (relative residual {residual:.3g} > rtol = {rtol:g}); leave fewer "
             "members slack (zero=) or change the loads")
-    pushed = np.flatnonzero((~structure.is_bar) & (x < -rtol * scale))
-    return MemberForces(force=x, force_density=x / structure.lengths, residual=residual,
+    pushed = np.flatnonzero((~data.is_bar) & (x < -rtol * scale))
+    return MemberForces(force=x, force_density=x / data.lengths, residual=residual,
                         n_unknown=int(unknown.size), condition=cond, compressed_strings=pushed,
-                        is_bar=structure.is_bar)
+                        is_bar=data.is_bar)

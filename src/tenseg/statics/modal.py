@@ -33,7 +33,7 @@ from .._threads import blas_threads, sparse_blas_threads
 from ..errors import ConvergenceError, SolverError, StructureError
 from ..results import Result, strict_data
 from ..structure import Structure
-from .stiffness import stiffness_matrix
+from .stiffness import stiffness_data, stiffness_matrix_of
 
 __all__ = ["DENSE_MAX_DOFS", "ModesResult", "modes"]
 
@@ -370,33 +370,15 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
         raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
     structure = structure_or_K if isinstance(structure_or_K, Structure) else None
     if mass is not None:
-        if structure is None:
-            raise StructureError("natural modes (mass=...) need a Structure, not a matrix")
-        if which != "lowest":
-            raise StructureError("natural modes (mass=...) are computed lowest first; "
-                                 "leave which='lowest'")
-        from .vibration import natural_frequencies
-
-        vib = natural_frequencies(structure, mass=mass, k=k, method=method,
-                                  force_density=force_density, stiffness=stiffness)
-        return ModesResult(
-            eigenvalues=vib.eigenvalues, vectors=vib.vectors, method=vib.method,
-            dim=structure.dim, n_nodes=structure.n_nodes,
-            free_dofs=None if structure.topology.has_rollers else structure.free_dofs,
-            structure=structure, mass=mass, frequencies=vib.frequencies)
+        return _natural_modes(structure, mass, which, k, method, force_density, stiffness)
+    n_nodes: int | None
     if structure is not None:
-        K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
-        dim, n_nodes = structure.dim, structure.n_nodes
-        free = None if structure.topology.has_rollers else structure.free_dofs
+        r, sigma, kappa = stiffness_data(structure, force_density, stiffness)
+        K = stiffness_matrix_of(r, sigma, kappa)
+        dim, n_nodes = r.dim, r.n_nodes
+        free = None if r.has_rollers else r.free_dofs
     else:
-        K = _as_matrix(structure_or_K)
-        n_nodes, free = None, None
-        if dim is not None:
-            if dim not in (2, 3) or K.shape[0] % dim:
-                raise StructureError(
-                    f"dim = {dim!r} does not divide the matrix size {K.shape[0]}; use 2 or 3"
-                )
-            n_nodes, free = K.shape[0] // dim, np.arange(K.shape[0])
+        K, n_nodes, free = _bare_matrix(structure_or_K, dim)
     n = K.shape[0]
     if n == 0:
         raise StructureError("every coordinate is fixed by the supports: there are no modes")
@@ -409,27 +391,66 @@ def modes(structure_or_K: Structure | Any, *, k: int | None = None, which: str =
             f"the sparse solver needs k < {n - 1}; give a smaller k or use method='dense'"
         )
     if use_dense:
-        A = K.toarray() if sp.issparse(K) else K
-        lo, hi = (0, n - 1) if k is None else ((0, k - 1) if which == "lowest" else (n - k, n - 1))
-        with blas_threads(n):
-            vals, vecs = sla.eigh(A, subset_by_index=[lo, hi])
-        used = "dense"
+        vals, vecs = _dense_modes(K, k, which)
     else:
         assert k is not None  # the sparse solver needs k (checked above)
-        Ks = sp.csr_matrix(K)
-        if which == "lowest":
-            vals, vecs = lowest_eigenpairs(Ks, int(k), scale=norm_inf(Ks))
-        else:
-            try:
-                with sparse_blas_threads():  # ARPACK's n x ncv basis: a tall, narrow block
-                    vals, vecs = spla.eigsh(Ks, k=int(k), which="LA")
-            except spla.ArpackNoConvergence:
-                raise ConvergenceError(
-                    f"ARPACK did not find the {k} highest modes; ask for fewer or use "
-                    "method='dense'"
-                ) from None
-            order = np.argsort(vals)
-            vals, vecs = vals[order], vecs[:, order]
-        used = "sparse"
-    return ModesResult(eigenvalues=vals, vectors=vecs, method=used, dim=dim, n_nodes=n_nodes,
-                       free_dofs=free, structure=structure)
+        vals, vecs = _sparse_modes(sp.csr_matrix(K), int(k), which)
+    return ModesResult(eigenvalues=vals, vectors=vecs, method="dense" if use_dense else "sparse",
+                       dim=dim, n_nodes=n_nodes, free_dofs=free, structure=structure)
+
+
+def _natural_modes(structure: Structure | None, mass: str, which: str, k: int | None,
+                   method: str, force_density: Any, stiffness: Any) -> ModesResult:
+    """``modes(..., mass=...)``: the natural modes of :mod:`tenseg.statics.vibration`."""
+    if structure is None:
+        raise StructureError("natural modes (mass=...) need a Structure, not a matrix")
+    if which != "lowest":
+        raise StructureError("natural modes (mass=...) are computed lowest first; "
+                             "leave which='lowest'")
+    from .vibration import natural_frequencies
+
+    vib = natural_frequencies(structure, mass=mass, k=k, method=method,
+                              force_density=force_density, stiffness=stiffness)
+    return ModesResult(
+        eigenvalues=vib.eigenvalues, vectors=vib.vectors, method=vib.method,
+        dim=structure.dim, n_nodes=structure.n_nodes,
+        free_dofs=None if structure.topology.has_rollers else structure.free_dofs,
+        structure=structure, mass=mass, frequencies=vib.frequencies)
+
+
+def _bare_matrix(K: Any, dim: int | None) -> tuple[Any, int | None, np.ndarray | None]:
+    """A stiffness matrix given as such, checked, and the node layout ``dim`` gives it."""
+    K = _as_matrix(K)
+    n_nodes, free = None, None
+    if dim is not None:
+        if dim not in (2, 3) or K.shape[0] % dim:
+            raise StructureError(
+                f"dim = {dim!r} does not divide the matrix size {K.shape[0]}; use 2 or 3"
+            )
+        n_nodes, free = K.shape[0] // dim, np.arange(K.shape[0])
+    return K, n_nodes, free
+
+
+def _dense_modes(K: Any, k: int | None, which: str) -> tuple[np.ndarray, np.ndarray]:
+    """The k lowest or highest (all when k is None) eigenpairs by the dense ``eigh``."""
+    n = K.shape[0]
+    A = K.toarray() if sp.issparse(K) else K
+    lo, hi = (0, n - 1) if k is None else ((0, k - 1) if which == "lowest" else (n - k, n - 1))
+    with blas_threads(n):
+        return sla.eigh(A, subset_by_index=[lo, hi])
+
+
+def _sparse_modes(Ks: sp.csr_matrix, k: int, which: str) -> tuple[np.ndarray, np.ndarray]:
+    """The k lowest (shift-invert, :func:`lowest_eigenpairs`) or highest eigenpairs, ARPACK."""
+    if which == "lowest":
+        return lowest_eigenpairs(Ks, k, scale=norm_inf(Ks))
+    try:
+        with sparse_blas_threads():  # ARPACK's n x ncv basis: a tall, narrow block
+            vals, vecs = spla.eigsh(Ks, k=k, which="LA")
+    except spla.ArpackNoConvergence:
+        raise ConvergenceError(
+            f"ARPACK did not find the {k} highest modes; ask for fewer or use "
+            "method='dense'"
+        ) from None
+    order = np.argsort(vals)
+    return vals[order], vecs[:, order]

@@ -26,7 +26,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
-from ..structure import Structure, as_structure, derived
+from ..resolved import ResolvedStructure
+from ..structure import Structure, as_structure
 
 __all__ = ["rigid_body_basis", "rigid_body_motions", "rigid_motions"]
 
@@ -49,7 +50,11 @@ def rigid_body_basis(structure: Structure, *, orthonormal: bool = True) -> np.nd
         degenerate (all nodes on one line in 3-D leaves 5; a single node
         leaves only the translations).
     """
-    N = as_structure(structure).nodes
+    return _basis(as_structure(structure).nodes, orthonormal)
+
+
+def _basis(N: np.ndarray, orthonormal: bool = True) -> np.ndarray:
+    """:func:`rigid_body_basis` of the node matrix N (d, n)."""
     d, n = N.shape
     X = N - N.mean(axis=1, keepdims=True)
     cols = []
@@ -83,27 +88,28 @@ def rigid_body_motions(structure: Structure) -> np.ndarray:
     free structure with non-degenerate geometry.  A fresh array: the basis is
     computed once per geometry and shared (:func:`rigid_motions`).
     """
-    return np.array(rigid_motions(as_structure(structure)))
+    return np.array(rigid_motions(as_structure(structure).resolved()))
 
 
-def rigid_motions(structure: Structure) -> np.ndarray:
+def rigid_motions(structure: Structure | ResolvedStructure) -> np.ndarray:
     """:func:`rigid_body_motions`, computed once per geometry; read-only and shared."""
-    return derived(structure, "rigid_body_motions", lambda: _rigid_motions(structure))
+    r = ResolvedStructure.of(structure)
+    return r.derived("rigid_body_motions", lambda: _rigid_motions(r))
 
 
-def _rigid_motions(structure: Structure) -> np.ndarray:
-    BR = rigid_body_basis(structure)
-    topo = structure.topology
+def _rigid_motions(r: ResolvedStructure) -> np.ndarray:
+    BR = _basis(r.nodes)
+    topo = r.topology
     if topo.has_rollers:
         # the part of each motion along the fixed (oblique) directions must vanish
         T = topo.free_basis
         Z = sla.null_space(BR - T @ (T.T @ BR), rcond=1e-10)
         return _orth_or_empty(T.T @ (BR @ Z))
-    fixed = structure.supports.T.ravel()
+    fixed = r.supports.T.ravel()
     if fixed.any():
         Z = sla.null_space(BR[fixed], rcond=1e-10)
         BR = BR @ Z
-    free = BR[structure.free_dofs]
+    free = BR[r.free_dofs]
     if free.shape[1]:
         free = sla.orth(free, rcond=1e-10)
     free.flags.writeable = False

@@ -73,14 +73,16 @@ from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from .._threads import blas_threads, sparse_blas_threads
 from ..errors import SolverError, StructureError
+from ..resolved import ResolvedStructure
 from ..resources import check_memory, normal_matrix_bytes
 from ..results import Result, finite_or_null, strict_data
-from ..structure import Structure, as_structure, derived
+from ..structure import Structure, as_structure
 from ..validation import check_rtol
 from .equilibrium import shared_equilibrium_matrix
 from .rigid import rigid_motions
 
-__all__ = ["AUTO_SPARSE_SIZE", "SelfStressResult", "rank_tolerance", "self_stress"]
+__all__ = ["AUTO_SPARSE_SIZE", "SelfStressResult", "rank_tolerance", "self_stress",
+           "self_stress_of"]
 
 #: ``method="auto"`` uses the sparse method when ``m * n_free`` exceeds this.
 AUTO_SPARSE_SIZE = 2_000_000
@@ -100,7 +102,7 @@ LU_MIN_GAP = 1e6
 _METHODS = ("auto", "dense", "sparse", "lu")
 
 
-def normalized_equilibrium_matrix(structure: Structure) -> sp.csr_matrix:
+def normalized_equilibrium_matrix(structure: Structure | ResolvedStructure) -> sp.csr_matrix:
     """The normalised equilibrium matrix, built once per geometry (shared: do not modify)."""
     return shared_equilibrium_matrix(structure, normalized=True)
 
@@ -513,32 +515,42 @@ def self_stress(structure: Structure, *, method: str = "auto",
     >>> r.n_self_stress, r.n_mechanisms, r.n_rigid_modes
     (1, 3, 3)
     """
-    as_structure(structure)
+    s = as_structure(structure)
     if method not in _METHODS:
         raise StructureError(f"method must be one of {', '.join(map(repr, _METHODS))}; "
                              f"got {method!r}")
     if method == "lu" and bases:
         raise StructureError("method='lu' computes the counts only; pass bases=False, or "
                              "method='auto' for the bases")
-    rt = _as_rtol(rtol)
+    return self_stress_of(s.resolved(), method, _as_rtol(rtol), bool(bases))
+
+
+def self_stress_of(r: ResolvedStructure, method: str = "auto", rt: float | None = None,
+                   bases: bool = True) -> SelfStressResult:
+    """:func:`self_stress` of resolved data, with checked options; once per geometry.
+
+    The result is kept in the geometry cache (:meth:`ResolvedStructure.derived`),
+    shared by every copy of the structure with the same nodes, members and
+    supports, and by every caller asking with the same options.
+    """
     key = f"self_stress:{method}:{rt!r}:{bool(bases)}"
-    return derived(structure, key, lambda: _self_stress(structure, method, rt, bool(bases)))
+    return r.derived(key, lambda: _self_stress(r, method, rt, bool(bases)))
 
 
-def _self_stress(structure: Structure, method: str, rt: float | None,
+def _self_stress(r: ResolvedStructure, method: str, rt: float | None,
                  bases: bool) -> SelfStressResult:
     # The LU count, the power iteration, the block iterations and the rigid motions work on
     # sparse matrices and narrow blocks: one BLAS thread (tenseg._threads).  The dense SVD
     # sets its own limit by its size.
-    rows, cols = normalized_equilibrium_matrix(structure).shape
+    rows, cols = normalized_equilibrium_matrix(r).shape
     dense = method == "dense" or (method == "auto" and bases and rows * cols <= AUTO_SPARSE_SIZE)
     with nullcontext() if dense else sparse_blas_threads():
-        return _self_stress_counted(structure, method, rt, bases)
+        return _self_stress_counted(r, method, rt, bases)
 
 
-def _self_stress_counted(structure: Structure, method: str, rt: float | None,
+def _self_stress_counted(r: ResolvedStructure, method: str, rt: float | None,
                          bases: bool) -> SelfStressResult:
-    Abar = normalized_equilibrium_matrix(structure)
+    Abar = normalized_equilibrium_matrix(r)
     rows, cols = Abar.shape
     notes = []
     out: dict[str, Any] | None = None
@@ -572,15 +584,15 @@ def _self_stress_counted(structure: Structure, method: str, rt: float | None,
     k = rows - rank
     if bases:
         # null(A) = D^{-1} null(A D^{-1}): back to force densities, unit columns.
-        X = out["null"] / structure.lengths[:, None]
+        X = out["null"] / r.lengths[:, None]
         X = X / np.linalg.norm(X, axis=0) if X.size else X
-        X = _sign_fix(X, structure.is_bar) if X.size else np.zeros((cols, 0))
+        X = _sign_fix(X, r.is_bar) if X.size else np.zeros((cols, 0))
         mech = out["left"].reshape(rows, k)
         X.flags.writeable = False
         mech.flags.writeable = False
     else:
         X = mech = None
-    n_rigid = int(rigid_motions(structure).shape[1])
+    n_rigid = int(rigid_motions(r).shape[1])
     if np.isfinite(out["lo"]) and np.isfinite(out["hi"]) and out["hi"] < 100 * out["tol"]:
         notes.append(f"small gap: smallest nonzero singular value {out['hi']:.3g} is within "
                      f"a factor 100 of the tolerance {out['tol']:.3g}; the counts are fragile")

@@ -175,14 +175,14 @@ import scipy.sparse as sp
 
 from .._threads import blas_threads, sparse_blas_threads
 from ..errors import ConvergenceError, StructureError
-from ..members import member_force_densities, member_stiffness
+from ..resolved import ResolvedStructure
 from ..results import Result, finite_or_null
 from ..structure import Structure, as_structure
 from ..validation import check_rtol
-from .equilibrium import free_dof_residual, resolve_loads
+from .equilibrium import balance, loads_of
 from .modal import DENSE_MAX_DOFS, SHIFT_RTOL, norm_inf, shifted_lowest_eigenpairs
 from .rigid import rigid_motions
-from .stiffness import stiffness_matrix
+from .stiffness import stiffness_data, stiffness_matrix_of
 
 __all__ = [
     "EQUILIBRIUM_RTOL",
@@ -230,14 +230,17 @@ def elastic_basis(structure: Structure) -> np.ndarray:
     -------
     numpy.ndarray, shape (n_free, n_free - r)
     """
-    structure = as_structure(structure)
-    n = structure.n_free
+    return _elastic_basis(as_structure(structure).resolved())
+
+
+def _elastic_basis(r: ResolvedStructure) -> np.ndarray:
+    n = r.n_free
     if n > _DENSE_BASIS_MAX_DOFS:
         raise StructureError(
             f"the elastic basis is a dense {n} x {n} matrix; for a structure this large use "
             "stability(...) (which never forms it) or modes(..., k=...)"
         )
-    BR = rigid_motions(structure)
+    BR = rigid_motions(r)
     if BR.shape[1] == 0:
         return np.eye(n)
     return sla.null_space(BR.T, rcond=1e-10)
@@ -255,8 +258,9 @@ def elastic_stiffness(structure: Structure, *, force_density: Any = None,
     -------
     numpy.ndarray, shape (n_free - r, n_free - r)
     """
-    BE = elastic_basis(structure)
-    K = stiffness_matrix(structure, force_density=force_density, stiffness=stiffness)
+    s = as_structure(structure)
+    BE = _elastic_basis(s.resolved())
+    K = stiffness_matrix_of(*stiffness_data(s, force_density, stiffness))
     KE = BE.T @ (K @ BE)
     return 0.5 * (KE + KE.T)
 
@@ -465,18 +469,18 @@ class _MemberStiffness:
     :math:`\mathbf K\mathbf y`.
     """
 
-    def __init__(self, structure: Structure, sigma: np.ndarray, kappa: np.ndarray) -> None:
-        topo = structure.topology
-        self.d, self.n = structure.dim, structure.n_nodes
-        self.u = np.ascontiguousarray(structure.directions.T)  # (m, d)
+    def __init__(self, r: ResolvedStructure, sigma: np.ndarray, kappa: np.ndarray) -> None:
+        topo = r.topology
+        self.d, self.n = r.dim, r.n_nodes
+        self.u = np.ascontiguousarray(r.directions.T)  # (m, d)
         self.sigma = sigma
         self.axial = kappa - sigma
         self.weight = np.abs(sigma) + np.abs(self.axial)
-        self.C = sp.csr_matrix(structure.C, dtype=float)
+        self.C = sp.csr_matrix(r.C, dtype=float)
         self.CT = self.C.T.tocsr()
         self.absCT = abs(self.CT)
         self.T = topo.free_basis if topo.has_rollers else None
-        self.free = None if topo.has_rollers else structure.free_dofs
+        self.free = None if topo.has_rollers else r.free_dofs
         m = len(sigma)
         #: c_d of the rounding level (module notes)
         self.ulps = 3 * self.d + 10 + math.ceil(math.log2(max(m, 2)))
@@ -680,33 +684,35 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
     if method not in ("auto", "dense", "sparse"):
         raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
     rt = None if rtol is None else check_rtol(rtol, allow_zero=True)
+    r, sigma, kappa = stiffness_data(structure, force_density, stiffness)
+    W = loads_of(r, loads)
     # every step runs under the BLAS limit of tenseg._threads: the rigid motions (an n x 6
     # SVD), the sparse factorisation and ARPACK (one thread), the narrow blocks of the
     # Rayleigh-Ritz step, and the dense K_E by its order
     with sparse_blas_threads():
-        return _stability(structure, k, sigma=member_force_densities(structure, force_density),
-                          kappa=member_stiffness(structure, stiffness), method=method, rt=rt,
-                          loads=loads)
+        return _stability(structure, r, k, sigma=sigma, kappa=kappa, method=method, rt=rt,
+                          W=W)
 
 
-def _stability(structure: Structure, k: int, *, sigma: np.ndarray, kappa: np.ndarray,
-               method: str, rt: float | None, loads: Any) -> StabilityResult:
-    K = stiffness_matrix(structure, force_density=sigma, stiffness=kappa)
-    BR = rigid_motions(structure)
-    n, r = K.shape[0], BR.shape[1]
-    if n - r <= 0:
+def _stability(structure: Structure, r: ResolvedStructure, k: int, *, sigma: np.ndarray,
+               kappa: np.ndarray, method: str, rt: float | None, W: np.ndarray
+               ) -> StabilityResult:
+    K = stiffness_matrix_of(r, sigma, kappa)
+    BR = rigid_motions(r)
+    n, nr = K.shape[0], BR.shape[1]
+    if n - nr <= 0:
         raise StructureError(
             "the structure has no elastic coordinates (all are rigid motions or fixed by "
             "supports): there is nothing to test"
         )
-    k = min(int(k), n - r)
-    p = min(k + _GUARD, n - r)
+    k = min(int(k), n - nr)
+    p = min(k + _GUARD, n - nr)
     dense = method == "dense" or (method == "auto" and n <= DENSE_MAX_DOFS) or \
-        min(k + _GUARD, n - r - 1) < k
+        min(k + _GUARD, n - nr - 1) < k
     with blas_threads(n if dense else p):  # dense: the order of K_E; sparse: block width
         scale = norm_inf(K)
-        rigid_residual = float(np.linalg.norm(K @ BR)) / max(scale, 1e-300) if r else 0.0
-        op = _MemberStiffness(structure, sigma, kappa)
+        rigid_residual = float(np.linalg.norm(K @ BR)) / max(scale, 1e-300) if nr else 0.0
+        op = _MemberStiffness(r, sigma, kappa)
         shift = math.nan
         if dense:
             rz = _rayleigh_ritz(op, BR, _dense_elastic(K, BR, p))
@@ -731,7 +737,7 @@ def _stability(structure: Structure, k: int, *, sigma: np.ndarray, kappa: np.nda
                 used, shift = "dense", math.nan
         b, gap, cluster = _error_bounds(rz, shift if used == "sparse" else -math.inf)
     theta = rz.theta
-    eq_res = _equilibrium_residual(structure, sigma, loads)
+    eq_res = _equilibrium_residual(r, sigma, W)
     rho = ROUNDING_CONFIDENCE * math.sqrt(op.ulps) * _EPS * rz.omega \
         + math.ceil(math.log2(max(n, 2))) * _EPS * np.abs(theta)
     if eq_res <= EQUILIBRIUM_RTOL:
@@ -761,7 +767,7 @@ def _stability(structure: Structure, k: int, *, sigma: np.ndarray, kappa: np.nda
         )
     return StabilityResult(
         verdict=verdict, lowest_elastic_eigenvalues=theta[:k].copy(),
-        vectors=rz.Y[:, :k].copy(), n_rigid_modes=r, tolerance=tol, rtol=rt, scale=scale,
+        vectors=rz.Y[:, :k].copy(), n_rigid_modes=nr, tolerance=tol, rtol=rt, scale=scale,
         n_zero_modes=sum(v == "infinitesimal mechanism" for v in verdicts[:k]), method=used,
         rigid_residual=rigid_residual, structure=structure, equilibrium_residual=eq_res,
         notes=tuple(notes), margin=float(margin), error_bounds=b[:k].copy(),
@@ -771,12 +777,11 @@ def _stability(structure: Structure, k: int, *, sigma: np.ndarray, kappa: np.nda
     )
 
 
-def _equilibrium_residual(structure: Structure, force_density: Any, loads: Any) -> float:
+def _equilibrium_residual(r: ResolvedStructure, sigma: np.ndarray, W: np.ndarray) -> float:
     """Largest free-coordinate residual of A sigma = w over the force scale (0 if both are 0)."""
-    sigma = member_force_densities(structure, force_density)
-    r = free_dof_residual(structure, sigma, loads=loads)
-    w = structure.restrict(resolve_loads(structure, loads))
-    scale = max(float(np.abs(sigma * structure.lengths).max(initial=0.0)),
+    res = r.topology.restrict(balance(r, sigma, W))
+    w = r.topology.restrict(W)
+    scale = max(float(np.abs(sigma * r.lengths).max(initial=0.0)),
                 float(np.abs(w).max(initial=0.0)))
-    worst = float(np.abs(r).max(initial=0.0))
+    worst = float(np.abs(res).max(initial=0.0))
     return worst / scale if scale > 0.0 else 0.0

@@ -44,29 +44,37 @@ import scipy.sparse as sp
 from ..kernels import StiffnessPattern, assemble_blocks, stiffness_pattern
 from ..kernels import stiffness_blocks as kernel_blocks
 from ..members import member_force_densities, member_stiffness
+from ..resolved import ResolvedStructure
 from ..structure import Structure, as_structure
 
-__all__ = ["stiffness_blocks", "stiffness_matrix", "stiffness_split"]
+__all__ = ["stiffness_blocks", "stiffness_data", "stiffness_matrix", "stiffness_matrix_of",
+           "stiffness_split"]
 
 
-def _pattern(structure: Structure, keep_supports: bool) -> StiffnessPattern:
+def _pattern(r: ResolvedStructure, keep_supports: bool) -> StiffnessPattern:
     # Cached on the topology: every copy of the structure that keeps its members and
     # supports (moved nodes, new force densities) shares it.
-    patterns = structure.topology.patterns
+    patterns = r.topology.patterns
     cache_key = ("stiffness", keep_supports)
     if cache_key not in patterns:
         free = None
-        if not keep_supports and structure.supports.any():
-            free = structure.free_dofs  # axis supports only here (rollers: T^T K T)
-        patterns[cache_key] = stiffness_pattern(structure.members, structure.n_nodes,
-                                                structure.dim, free)
+        if not keep_supports and r.supports.any():
+            free = r.free_dofs  # axis supports only here (rollers: T^T K T)
+        patterns[cache_key] = stiffness_pattern(r.members, r.n_nodes, r.dim, free)
     return patterns[cache_key]
 
 
-def _resolve(structure: Structure, force_density: Any, stiffness: Any
-             ) -> tuple[np.ndarray, np.ndarray]:
-    as_structure(structure)
-    return (member_force_densities(structure, force_density),
+def stiffness_data(structure: Structure, force_density: Any = None, stiffness: Any = None
+                   ) -> tuple[ResolvedStructure, np.ndarray, np.ndarray]:
+    """The checks at the edge of a stiffness analysis: the resolved data, sigma and kappa.
+
+    ``structure`` has passed :func:`~tenseg.structure.as_structure`.
+    ``force_density`` and ``stiffness`` are checked when given (one finite value
+    per member, kappa >= 0), else the structure's own (given, or by the elastic
+    law) are used (:func:`tenseg.members.member_force_densities`,
+    :func:`~tenseg.members.member_stiffness`).
+    """
+    return (structure.resolved(), member_force_densities(structure, force_density),
             member_stiffness(structure, stiffness))
 
 
@@ -92,20 +100,26 @@ def stiffness_blocks(structure: Structure, *, force_density: Any = None,
     -------
     numpy.ndarray, shape (m, d, d)
     """
-    sigma, kappa = _resolve(structure, force_density, stiffness)
-    return _blocks(structure, sigma, kappa - sigma)
+    r, sigma, kappa = stiffness_data(as_structure(structure), force_density, stiffness)
+    return _blocks(r, sigma, kappa - sigma)
 
 
-def _blocks(structure: Structure, iso: np.ndarray, axial: np.ndarray) -> np.ndarray:
+def _blocks(r: ResolvedStructure, iso: np.ndarray, axial: np.ndarray) -> np.ndarray:
     """Blocks ``iso_k I + axial_k u_k u_k^T``."""
-    return kernel_blocks(structure.directions, iso, axial)
+    return kernel_blocks(r.directions, iso, axial)
 
 
-def _assemble(structure: Structure, L: np.ndarray, keep_supports: bool) -> sp.csr_matrix:
-    if not keep_supports and structure.topology.has_rollers:
+def _assemble(r: ResolvedStructure, L: np.ndarray, keep_supports: bool) -> sp.csr_matrix:
+    if not keep_supports and r.has_rollers:
         # oblique supports: K_f = T^T K T with the free basis T (tenseg.supports)
-        return structure.topology.restrict_matrix(_assemble(structure, L, True))
-    return assemble_blocks(_pattern(structure, keep_supports), L)
+        return r.topology.restrict_matrix(_assemble(r, L, True))
+    return assemble_blocks(_pattern(r, keep_supports), L)
+
+
+def stiffness_matrix_of(r: ResolvedStructure, sigma: np.ndarray, kappa: np.ndarray,
+                        keep_supports: bool = False) -> sp.csr_matrix:
+    """:func:`stiffness_matrix` of resolved data with checked sigma and kappa (m,)."""
+    return _assemble(r, _blocks(r, sigma, kappa - sigma), keep_supports)
 
 
 def stiffness_matrix(structure: Structure, *, force_density: Any = None, stiffness: Any = None,
@@ -150,8 +164,8 @@ def stiffness_matrix(structure: Structure, *, force_density: Any = None, stiffne
     >>> K.shape
     (8, 8)
     """
-    sigma, kappa = _resolve(structure, force_density, stiffness)
-    return _assemble(structure, _blocks(structure, sigma, kappa - sigma), keep_supports)
+    r, sigma, kappa = stiffness_data(as_structure(structure), force_density, stiffness)
+    return stiffness_matrix_of(r, sigma, kappa, keep_supports)
 
 
 def stiffness_split(structure: Structure, *, force_density: Any = None, stiffness: Any = None,
@@ -175,8 +189,8 @@ def stiffness_split(structure: Structure, *, force_density: Any = None, stiffnes
         On the same coordinates (and with the same pattern) as
         :func:`stiffness_matrix`.
     """
-    sigma, kappa = _resolve(structure, force_density, stiffness)
+    r, sigma, kappa = stiffness_data(as_structure(structure), force_density, stiffness)
     zero = np.zeros_like(sigma)
-    K_sigma = _assemble(structure, _blocks(structure, sigma, zero), keep_supports)
-    K_phi = _assemble(structure, _blocks(structure, zero, kappa - sigma), keep_supports)
+    K_sigma = _assemble(r, _blocks(r, sigma, zero), keep_supports)
+    K_phi = _assemble(r, _blocks(r, zero, kappa - sigma), keep_supports)
     return K_sigma, K_phi

@@ -35,9 +35,10 @@ import scipy.sparse.linalg as spla
 
 from ..errors import ConvergenceError, SolverError, StructureError
 from ..members import lumped_node_masses, mass_matrix
+from ..resolved import ResolvedStructure
 from ..results import Result, strict_data
 from ..structure import Structure, as_structure
-from .stiffness import stiffness_matrix
+from .stiffness import stiffness_data, stiffness_matrix_of
 
 __all__ = ["VibrationResult", "natural_frequencies"]
 
@@ -150,20 +151,14 @@ def natural_frequencies(structure: Structure, *, mass: str = "lumped", k: int | 
     s = as_structure(structure)
     if method not in ("auto", "dense", "sparse"):
         raise StructureError(f"method must be 'auto', 'dense' or 'sparse'; got {method!r}")
-    K = stiffness_matrix(s, force_density=force_density, stiffness=stiffness)
+    r, sigma, kappa = stiffness_data(s, force_density, stiffness)
+    K = stiffness_matrix_of(r, sigma, kappa)
     M = mass_matrix(s, mass, mass=member_mass)
     n = K.shape[0]
     if n == 0:
         raise StructureError("every coordinate is fixed by the supports: there are no modes")
     diag = M.diagonal()
-    empty = np.flatnonzero(diag <= 0)
-    if empty.size:
-        e = np.zeros(n)
-        e[empty[0]] = 1.0
-        node = int(np.flatnonzero(np.abs(s.expand(e)).sum(axis=0))[0])
-        raise StructureError(
-            f"{s.topology.node_label(node)} has no mass (no member with mass meets it): the "
-            "mass matrix is singular; give its members a mass or fix the node")
+    _check_masses(r, diag)
     if k is not None and (isinstance(k, bool) or not isinstance(k, int | np.integer)
                           or not 1 <= k <= n):
         raise StructureError(f"k = {k!r} must be an integer between 1 and {n}")
@@ -172,30 +167,64 @@ def natural_frequencies(structure: Structure, *, mass: str = "lumped", k: int | 
         raise StructureError(f"the sparse solver needs k < {n - 1}; give a smaller k or use "
                              "method='dense'")
     if dense:
-        lo, hi = (0, n - 1) if k is None else (0, int(k) - 1)
-        try:
-            vals, vecs = sla.eigh(K.toarray(), M.toarray(), subset_by_index=[lo, hi])
-        except np.linalg.LinAlgError as exc:
-            raise SolverError(f"the generalized eigenproblem failed: {exc}") from None
-        used = "dense"
+        vals, vecs = _dense_pairs(K, M, k)
     else:
-        scale = float(abs(K).sum(axis=1).max()) / float(diag.max())
-        shift = -1e-9 * scale
-        try:
-            lu = spla.splu(sp.csc_matrix(K - shift * M))
-        except RuntimeError as exc:
-            raise SolverError(f"factorising K - s M failed ({exc})") from None
-        op = spla.LinearOperator((n, n), matvec=lu.solve, dtype=float)
         assert k is not None  # the sparse solver needs k (checked above)
-        try:
-            vals, vecs = spla.eigsh(K, k=int(k), M=M, sigma=shift, OPinv=op, which="LM")
-        except spla.ArpackNoConvergence as exc:
-            raise ConvergenceError(
-                f"ARPACK found only {len(exc.eigenvalues)} of {k} natural frequencies; ask "
-                "for fewer or use method='dense'") from None
-        order = np.argsort(vals)
-        vals, vecs = vals[order], vecs[:, order]
-        used = "sparse"
+        vals, vecs = _sparse_pairs(K, M, diag, int(k))
+    vals, freq, notes = _frequencies(vals, K, diag)
+    total = float(lumped_node_masses(s, member_mass).sum())
+    return VibrationResult(eigenvalues=vals, frequencies=freq, vectors=vecs, mass=mass,
+                           total_mass=total, method="dense" if dense else "sparse",
+                           structure=s, notes=notes)
+
+
+def _check_masses(r: ResolvedStructure, diag: np.ndarray) -> None:
+    """Every free coordinate has mass (else M is singular): the message names the node."""
+    empty = np.flatnonzero(diag <= 0)
+    if empty.size:
+        e = np.zeros(diag.size)
+        e[empty[0]] = 1.0
+        node = int(np.flatnonzero(np.abs(r.topology.expand(e)).sum(axis=0))[0])
+        raise StructureError(
+            f"{r.node_label(node)} has no mass (no member with mass meets it): the "
+            "mass matrix is singular; give its members a mass or fix the node")
+
+
+def _dense_pairs(K: sp.csr_matrix, M: sp.csr_matrix, k: int | None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """The k lowest (all when k is None) pairs of K h = omega^2 M h by the dense ``eigh``."""
+    n = K.shape[0]
+    lo, hi = (0, n - 1) if k is None else (0, int(k) - 1)
+    try:
+        return sla.eigh(K.toarray(), M.toarray(), subset_by_index=[lo, hi])
+    except np.linalg.LinAlgError as exc:
+        raise SolverError(f"the generalized eigenproblem failed: {exc}") from None
+
+
+def _sparse_pairs(K: sp.csr_matrix, M: sp.csr_matrix, diag: np.ndarray, k: int
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    """The k lowest pairs by shift-invert ARPACK about a shift just below zero."""
+    n = K.shape[0]
+    scale = float(abs(K).sum(axis=1).max()) / float(diag.max())
+    shift = -1e-9 * scale
+    try:
+        lu = spla.splu(sp.csc_matrix(K - shift * M))
+    except RuntimeError as exc:
+        raise SolverError(f"factorising K - s M failed ({exc})") from None
+    op = spla.LinearOperator((n, n), matvec=lu.solve, dtype=float)
+    try:
+        vals, vecs = spla.eigsh(K, k=k, M=M, sigma=shift, OPinv=op, which="LM")
+    except spla.ArpackNoConvergence as exc:
+        raise ConvergenceError(
+            f"ARPACK found only {len(exc.eigenvalues)} of {k} natural frequencies; ask "
+            "for fewer or use method='dense'") from None
+    order = np.argsort(vals)
+    return vals[order], vecs[:, order]
+
+
+def _frequencies(vals: np.ndarray, K: sp.csr_matrix, diag: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """omega^2 with rounding set to 0, the frequencies f (Hz, signed) and the notes."""
     # Rounding level of omega^2 = h'Kh / h'Mh: eps ||K|| / min M, with the margin of the
     # stability verdict (1000 eps); rigid motions fall below it and are reported as 0.
     tol = ZERO_RTOL * float(abs(K).sum(axis=1).max()) / float(diag.min())
@@ -206,6 +235,4 @@ def natural_frequencies(structure: Structure, *, mass: str = "lumped", k: int | 
                      "are reported as negative")
     vals = np.where(np.abs(vals) <= tol, 0.0, vals)
     freq = np.sign(vals) * np.sqrt(np.abs(vals)) / (2.0 * np.pi)
-    total = float(lumped_node_masses(s, member_mass).sum())
-    return VibrationResult(eigenvalues=vals, frequencies=freq, vectors=vecs, mass=mass,
-                           total_mass=total, method=used, structure=s, notes=tuple(notes))
+    return vals, freq, tuple(notes)

@@ -45,10 +45,11 @@ import numpy as np
 
 from ..errors import StructureError
 from ..members import member_force_densities
+from ..resolved import ResolvedStructure
 from ..results import Result, finite_or_null
 from ..structure import Structure, as_structure
 from ..validation import check_member_values
-from .equilibrium import resolve_loads, support_reactions
+from .equilibrium import loads_of, reactions_of
 
 __all__ = ["VolumeResult", "member_volumes", "structure_volume"]
 
@@ -141,16 +142,22 @@ def member_volumes(structure: Structure, force_density: Any = None, *,
         For a string in compression (strings cannot push), bad yield stresses
         or force densities.
     """
-    as_structure(structure)
-    sigma = member_force_densities(structure, force_density)
-    push = np.flatnonzero(~structure.is_bar & (sigma < 0))
+    s = as_structure(structure)
+    return _volumes(s.resolved(), member_force_densities(s, force_density), yield_bars,
+                    yield_strings)
+
+
+def _volumes(r: ResolvedStructure, sigma: np.ndarray, yield_bars: Any, yield_strings: Any
+             ) -> np.ndarray:
+    """:func:`member_volumes` of resolved data and checked force densities."""
+    push = np.flatnonzero(~r.is_bar & (sigma < 0))
     if push.size:
         k = int(push[0])
-        raise StructureError(f"force density of {structure.member_label(k)} is "
+        raise StructureError(f"force density of {r.member_label(k)} is "
                              f"{sigma[k]:.6g}: strings cannot push")
-    yb = _yield(yield_bars, structure.n_bars, "yield_bars")
-    ys = _yield(yield_strings, structure.n_strings, "yield_strings")
-    return np.abs(sigma) * structure.lengths**2 / np.concatenate([yb, ys])
+    yb = _yield(yield_bars, r.n_bars, "yield_bars")
+    ys = _yield(yield_strings, r.n_strings, "yield_strings")
+    return np.abs(sigma) * r.lengths**2 / np.concatenate([yb, ys])
 
 
 def structure_volume(structure: Structure, force_density: Any = None, *, yield_bars: Any,
@@ -170,15 +177,17 @@ def structure_volume(structure: Structure, force_density: Any = None, *, yield_b
     -------
     VolumeResult
     """
-    Vk = member_volumes(structure, force_density, yield_bars=yield_bars,
-                        yield_strings=yield_strings)
-    sigma = member_force_densities(structure, force_density)
-    mb = structure.n_bars
-    L2 = structure.lengths**2
+    s = as_structure(structure)
+    r = s.resolved()
+    sigma = member_force_densities(s, force_density)
+    Vk = _volumes(r, sigma, yield_bars, yield_strings)
+    mb = r.n_bars
+    L2 = r.lengths**2
     tr_blb = float(np.sum(-sigma[:mb] * L2[:mb]))  # tr(B Lambda B^T) = sum lambda_k ||b_k||^2
     tr_sgs = float(np.sum(sigma[mb:] * L2[mb:]))
-    W = resolve_loads(structure, loads) + support_reactions(structure, sigma, loads=loads)
-    tr_wn = float(np.sum(W * structure.nodes))
+    W = loads_of(r, loads)
+    W = W + reactions_of(r, sigma, W)
+    tr_wn = float(np.sum(W * r.nodes))
     Vb, Vs = float(Vk[:mb].sum()), float(Vk[mb:].sum())
     lb, gb = np.atleast_1d(np.asarray(yield_bars, float)), np.atleast_1d(
         np.asarray(yield_strings, float))
@@ -190,4 +199,4 @@ def structure_volume(structure: Structure, force_density: Any = None, *, yield_b
         J = J_tr = float("nan")
     return VolumeResult(bar_volume=Vb, string_volume=Vs, volume=Vb + Vs, trace_SGS=tr_sgs,
                         trace_BLB=tr_blb, trace_WN=tr_wn, J=J, J_trace_form=J_tr,
-                        member_volumes=Vk, is_bar=structure.is_bar)
+                        member_volumes=Vk, is_bar=r.is_bar)
