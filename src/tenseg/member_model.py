@@ -51,6 +51,7 @@ import numpy as np
 
 from .errors import StructureError
 from .materials import STEEL, Material, check_constant, check_material, material_named
+from .sections import Sections
 from .structure import Structure, as_structure
 
 __all__ = ["DEFAULT_BAR_RADIUS", "DEFAULT_MEMBERS", "DEFAULT_PRESTRESS_LEVEL",
@@ -218,40 +219,32 @@ class MemberModel:
         """
         s = as_structure(structure)
         notes: list[str] = []
-        m, k = s.n_members, s.n_bars
-        on_strings = slice(k, m)
-
-        def own(name: str) -> np.ndarray:
-            """Which members give ``name`` themselves."""
-            v = getattr(s, name)
-            if v is None:
-                return np.zeros(m, dtype=bool)
-            if name == "materials":
-                return np.array([x is not None for x in v], dtype=bool)
-            if name == "sections":
-                return np.ones(m, dtype=bool)
-            return np.isfinite(np.asarray(v, dtype=float))
-
-        given = {name: own(name) for name in ("stiffness", "rest_length", "materials",
-                                               "sections")}
-        tied = any(bool(g[on_strings].any()) for g in given.values())
-        changes: dict[str, object] = {}
-
+        # rule 3 needs to know whether the strings' own data fix the level
+        given = _own_data(s)
+        tied = any(bool(g[s.n_bars:].any()) for g in given.values())
         sigma = None if force_density is None else np.asarray(force_density, dtype=float)
         if sigma is None and s.force_density is None and s.rest_length is None and s.n_strings \
                 and lp_when_missing:
-            from .statics.feasibility import prestress as lp
+            sigma = _lp_pattern(s, notes)
+        changes: dict[str, object] = {}
+        materials = self._materials(s, ~given["materials"], changes, notes)
+        sections = self._sections(s, changes, notes)
+        self._stiffness_option(s, ~given["stiffness"], changes, notes)
+        pattern = sigma if sigma is not None else (
+            None if s.force_density is None else np.asarray(s.force_density, dtype=float))
+        scale = 1.0
+        if pattern is not None and self.prestress_level is not None:
+            scale, sigma = self._prestress_level(s, pattern, sigma, tied, materials, sections,
+                                                 notes)
+        if sigma is not None and s.rest_length is None:
+            changes["force_density"] = sigma
+        done = s.replace(**changes) if changes else s
+        return AssumedMembers(done, tuple(notes), scale, sigma if sigma is not None else pattern)
 
-            result = lp(s)
-            if result.feasible:
-                sigma = np.asarray(result.force_density, dtype=float)
-                notes.append("no force densities or rest lengths given: the prestress of the "
-                             "LP (tenseg.prestress, Sec. 2.6) is the pattern")
-            else:
-                notes.append(f"no force densities or rest lengths given, and the prestress LP "
-                             f"finds none ({result.status}): the strings are unstressed")
-        # rule 1: materials and sections
-        filled = ~given["materials"]
+    def _materials(self, s: Structure, filled: np.ndarray, changes: dict[str, object],
+                   notes: list[str]) -> tuple[Material | None, ...]:
+        """Rule 1: the model's material for the members without one (``filled``)."""
+        m = s.n_members
         materials: tuple[Material | None, ...] = (
             s.materials if s.materials is not None else (None,) * m)
         if filled.any():
@@ -261,59 +254,102 @@ class MemberModel:
                          f"{self.material.name} (rho {self.material.density:g} kg/m^3, "
                          f"E {self.material.youngs_modulus:g} Pa, yield "
                          f"{self.material.yield_strength:g} Pa)")
-        from .sections import Sections
+        return materials
 
-        sections = s.sections
-        if sections is None:
-            radius = np.where(np.arange(m) < k, self.bar_radius, self.string_radius)
-            sections = Sections(radius, np.zeros(m))
-            changes["sections"] = sections
-            notes.append(f"no sections given: solid bars of radius {1e3 * self.bar_radius:g} "
-                         f"mm, strings of radius {1e3 * self.string_radius:g} mm")
-        # rule 2: the stiffness option
-        if self.stiffness is not None:
-            missing = ~given["stiffness"]
-            if missing.any():
-                kappa = (np.full(m, np.nan) if s.stiffness is None
-                         else np.asarray(s.stiffness, dtype=float).copy())
-                kappa[missing] = self.stiffness
-                changes["stiffness"] = kappa
-                notes.append(f"stiffness {self.stiffness:g} N/m for "
-                             f"{_count(int(missing.sum()), 'member')} without one")
-        # rule 3: the prestress level
-        scale = 1.0
-        pattern = sigma if sigma is not None else (
-            None if s.force_density is None else np.asarray(s.force_density, dtype=float))
+    def _sections(self, s: Structure, changes: dict[str, object], notes: list[str]
+                  ) -> Sections:
+        """Rule 1: solid sections of the model's radii when the structure has none."""
+        if s.sections is not None:
+            return s.sections
+        m, k = s.n_members, s.n_bars
+        radius = np.where(np.arange(m) < k, self.bar_radius, self.string_radius)
+        sections = Sections(radius, np.zeros(m))
+        changes["sections"] = sections
+        notes.append(f"no sections given: solid bars of radius {1e3 * self.bar_radius:g} "
+                     f"mm, strings of radius {1e3 * self.string_radius:g} mm")
+        return sections
+
+    def _stiffness_option(self, s: Structure, missing: np.ndarray, changes: dict[str, object],
+                          notes: list[str]) -> None:
+        """Rule 2: the ``stiffness`` option for the members without a stiffness (``missing``)."""
+        if self.stiffness is None:
+            return
+        if missing.any():
+            kappa = (np.full(s.n_members, np.nan) if s.stiffness is None
+                     else np.asarray(s.stiffness, dtype=float).copy())
+            kappa[missing] = self.stiffness
+            changes["stiffness"] = kappa
+            notes.append(f"stiffness {self.stiffness:g} N/m for "
+                         f"{_count(int(missing.sum()), 'member')} without one")
+
+    def _prestress_level(self, s: Structure, pattern: np.ndarray, sigma: np.ndarray | None,
+                         tied: bool, materials: tuple[Material | None, ...],
+                         sections: Sections, notes: list[str]
+                         ) -> tuple[float, np.ndarray | None]:
+        """Rule 3: the force densities scaled to the prestress level, where nothing fixes it.
+
+        Returns the scale and the force densities (``sigma`` when not scaled).
+        """
+        assert self.prestress_level is not None  # the caller applies the level only then
         loaded = s.loads is not None and bool(np.any(np.asarray(s.loads)))
-        if pattern is not None and self.prestress_level is not None:
-            if tied:
-                pass  # the strings' own data fix the level: nothing is assumed
-            elif self.stiffness is not None:
-                notes.append("force densities as given: the stiffness option fixes their level "
-                             "(the prestress level applies to E A / l0 of the material)")
-            elif loaded:
-                notes.append("force densities as given: the structure is loaded, and a scaled "
-                             "state would no longer carry its loads")
-            else:
-                a = sections.area
-                # every member has a material now (rule 1)
-                fy = np.array([x.yield_strength if x is not None else np.nan
-                               for x in materials], dtype=float)
-                stress = pattern * s.lengths / a
-                ratio = stress[on_strings] / fy[on_strings]
-                peak = float(np.max(ratio, initial=0.0))
-                if peak > 0:
-                    j = k + int(np.argmax(ratio))
-                    scale = self.prestress_level / peak
-                    sigma = pattern * scale
-                    notes.append(f"force densities scaled by {scale:.6g} (prestress level): "
-                                 f"the most stressed string, {s.member_label(j)}, at "
-                                 f"{100 * self.prestress_level:g} % of its yield strength "
-                                 f"({self.prestress_level * float(fy[j]):.4g} Pa)")
-        if sigma is not None and s.rest_length is None:
-            changes["force_density"] = sigma
-        done = s.replace(**changes) if changes else s
-        return AssumedMembers(done, tuple(notes), scale, sigma if sigma is not None else pattern)
+        if tied:
+            return 1.0, sigma  # the strings' own data fix the level: nothing is assumed
+        if self.stiffness is not None:
+            notes.append("force densities as given: the stiffness option fixes their level "
+                         "(the prestress level applies to E A / l0 of the material)")
+            return 1.0, sigma
+        if loaded:
+            notes.append("force densities as given: the structure is loaded, and a scaled "
+                         "state would no longer carry its loads")
+            return 1.0, sigma
+        k, on_strings = s.n_bars, slice(s.n_bars, s.n_members)
+        a = sections.area
+        # every member has a material now (rule 1)
+        fy = np.array([x.yield_strength if x is not None else np.nan
+                       for x in materials], dtype=float)
+        stress = pattern * s.lengths / a
+        ratio = stress[on_strings] / fy[on_strings]
+        peak = float(np.max(ratio, initial=0.0))
+        if not peak > 0:
+            return 1.0, sigma
+        j = k + int(np.argmax(ratio))
+        scale = self.prestress_level / peak
+        notes.append(f"force densities scaled by {scale:.6g} (prestress level): "
+                     f"the most stressed string, {s.member_label(j)}, at "
+                     f"{100 * self.prestress_level:g} % of its yield strength "
+                     f"({self.prestress_level * float(fy[j]):.4g} Pa)")
+        return scale, pattern * scale
+
+
+def _own_data(s: Structure) -> dict[str, np.ndarray]:
+    """Which members give their stiffness, rest length, material and section themselves."""
+    m = s.n_members
+
+    def own(name: str) -> np.ndarray:
+        v = getattr(s, name)
+        if v is None:
+            return np.zeros(m, dtype=bool)
+        if name == "materials":
+            return np.array([x is not None for x in v], dtype=bool)
+        if name == "sections":
+            return np.ones(m, dtype=bool)
+        return np.isfinite(np.asarray(v, dtype=float))
+
+    return {name: own(name) for name in ("stiffness", "rest_length", "materials", "sections")}
+
+
+def _lp_pattern(s: Structure, notes: list[str]) -> np.ndarray | None:
+    """Rule 4: the prestress LP's force densities (:func:`tenseg.prestress`), when feasible."""
+    from .statics.feasibility import prestress as lp
+
+    result = lp(s)
+    if result.feasible:
+        notes.append("no force densities or rest lengths given: the prestress of the "
+                     "LP (tenseg.prestress, Sec. 2.6) is the pattern")
+        return np.asarray(result.force_density, dtype=float)
+    notes.append(f"no force densities or rest lengths given, and the prestress LP "
+                 f"finds none ({result.status}): the strings are unstressed")
+    return None
 
 
 def _count(n: int, what: str) -> str:
