@@ -16,6 +16,10 @@ Internally it is three layers, each validated once and shared by copies:
 * the member data and loads, tied by one elastic law
   (:mod:`tenseg.elastic`, :attr:`Structure.member_properties`).
 
+What the analyses compute with is :meth:`Structure.resolved`, the arrays of all
+three layers checked and completed once (:mod:`tenseg.resolved`); the field
+checks are :mod:`tenseg._field_checks`.
+
 ``with_nodes`` re-checks only the nodes, ``with_force_density`` only the
 force densities, and so on.
 
