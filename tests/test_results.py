@@ -179,7 +179,8 @@ _geometry_results()
 
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
-NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
+NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material", "Null",
+               "StiffnessPattern",
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive",

@@ -47,7 +47,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -210,8 +210,7 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     return prestress_of(r, loads_of(r, loads), pf, require)
 
 
-@dataclass(frozen=True, eq=False)
-class _Scaled:
+class _Scaled(NamedTuple):
     """The LPs' data in O(1) units (module notes): unknowns ``y = x * ell / c``."""
 
     ell: np.ndarray  # (m,) lengths over their median
