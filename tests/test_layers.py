@@ -36,21 +36,29 @@ KNOWN_LIBRARY_CLI_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
 LONG_MODULES = frozenset({
-    "tenseg.design.dbar", "tenseg.design.michell", "tenseg.design.tbar",
-    "tenseg.dynamics.model", "tenseg.report", "tenseg.structure"})
+    "tenseg.design.dbar",
+    "tenseg.design.michell",
+    "tenseg.design.tbar",
+    "tenseg.dynamics.model",
+    "tenseg.report",
+})
 LONG_FUNCTIONS = frozenset({
     "tenseg.design.dbar.dbar_design",
-    "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
-    "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
+    "tenseg.design.michell.michell_design",
+    "tenseg.design.sizing.size_members",
+    "tenseg.design.tbar.check_tbar",
+    "tenseg.design.tbar.tbar_design",
     "tenseg.dynamics.integrate.simulate",
-    "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
-    "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
-    "tenseg.member_model.apply",
-    "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
-    "tenseg.plot.structure.draw", "tenseg.report.analyze",
-    "tenseg.statics.condensation.condense", "tenseg.statics.feasibility.prestress",
-    "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
-    "tenseg.view.interactive.structure_figure", "tenseg.view.page.report_html"})
+    "tenseg.dynamics.model._member_data",
+    "tenseg.dynamics.model.rod_model",
+    "tenseg.export.mjcf.to_mjcf",
+    "tenseg.plot.figures.plot_curves_over",
+    "tenseg.plot.figures.plot_mass_ratio_curves",
+    "tenseg.plot.structure.draw",
+    "tenseg.report.analyze",
+    "tenseg.view.interactive.structure_figure",
+    "tenseg.view.page.report_html",
+})
 
 
 @pytest.fixture(scope="module")
