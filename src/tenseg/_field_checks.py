@@ -20,7 +20,13 @@ from .elastic import MemberProperties
 from .errors import StructureError
 from .materials import Material
 from .sections import Sections
-from .validation import check_extent, check_magnitudes, check_member_values, check_prestress_level
+from .validation import (
+    check_extent,
+    check_magnitudes,
+    check_member_signs,
+    check_member_values,
+    check_prestress_level,
+)
 
 __all__ = ["MEMBER_FIELDS", "by_group", "check_affine_map", "check_derived", "check_materials",
            "check_member_field", "check_nodes", "check_sections", "check_zero_lengths",
@@ -92,18 +98,8 @@ def check_member_field(name: str, value: Any, n_members: int, label: Label
         arr = check_member_values(value, n_members, what, label)
     except StructureError as exc:
         raise StructureError(str(exc), path=(name,)) from None
-    if name in ("stiffness", "rest_length"):
-        bad = np.flatnonzero(arr <= 0)
-        if bad.size:
-            k = int(bad[0])
-            raise StructureError(
-                f"{what} of {label(k)} is {arr[k]}; it must be positive", path=(name, k))
-    elif name == "mass":
-        bad = np.flatnonzero(arr < 0)
-        if bad.size:
-            k = int(bad[0])
-            raise StructureError(
-                f"mass of {label(k)} is {arr[k]}; it cannot be negative", path=(name, k))
+    if name != "force_density":
+        check_member_signs(arr, what, label, allow_zero=name == "mass", path=name)
     check_magnitudes(arr, what, label, tiny=name != "force_density", path=name)
     if name == "force_density":
         check_prestress_level(arr, label)
