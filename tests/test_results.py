@@ -189,7 +189,9 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",
                # what one entry of a saved run must be (tenseg.io.npz)
-               "Entry"}
+               "Entry",
+               # the record of a design family (tenseg.design.family), like Generator
+               "Family"}
 
 
 def _all_subclasses(cls: type) -> set[type]:

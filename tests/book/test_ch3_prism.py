@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 
 from tenseg import STEEL
+from tenseg.design.families import FAMILIES
 from tenseg.design.prism import (
     check_prism,
     prism_design_force_densities,
     prism_lengths,
     prism_mass_ratio,
 )
-from tenseg.design.verification import CHECKS
 from tenseg.errors import StaticsError
 from tenseg.materials import load_for_epsilon
 from tenseg.statics.forces import solve_member_forces
@@ -83,7 +83,7 @@ def test_mass_3_51_equals_the_generated_prism(p):
     # acceptance: generate, solve the prestress with the general solver, size, sum
     c = check_prism(p=p, eps=0.001, aspect=2.0)
     assert c.agrees and c.relative_difference < 1e-12  # rounding only
-    assert c is not None and CHECKS["prism"] is check_prism
+    assert c is not None and FAMILIES["prism"].check is check_prism
 
 
 @pytest.mark.parametrize("p", [3, 5, 8])

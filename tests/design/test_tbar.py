@@ -156,10 +156,11 @@ def test_check_constant_width_column(aspect, n):
 
 
 def test_verify_design_finds_the_tbar_check():
+    from tenseg.design.families import FAMILIES
     from tenseg.design.tbar import check_tbar
-    from tenseg.design.verification import CHECKS, verify_design
+    from tenseg.design.verification import verify_design
 
-    assert CHECKS["tbar"] is check_tbar
+    assert FAMILIES["tbar"].check is check_tbar
     c = verify_design("tbar", n=2, alpha_deg=15.0)
     assert c.family == "tbar" and c.agrees
 

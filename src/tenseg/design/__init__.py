@@ -166,8 +166,10 @@ from .tbar import tbar_unit_lengths as tbar_unit_lengths
 from .tbar import tbar_unit_mass_ratio as tbar_unit_mass_ratio
 from .tbar import tbar_yield_limit as tbar_yield_limit
 from .tbar import tbar_yield_volume as tbar_yield_volume
+from .families import FAMILIES as FAMILIES
+from .families import design as design
+from .family import Family as Family
 from .verification import DesignCheck as DesignCheck
-from .verification import register_check as register_check
 from .verification import verify_design as verify_design
 
 __all__ = [
@@ -182,6 +184,8 @@ __all__ = [
     "DBarUnitLengths",
     "DesignCheck",
     "DesignResult",
+    "FAMILIES",
+    "Family",
     "MemberGroup",
     "MichellForces",
     "MichellGeometry",
@@ -238,6 +242,7 @@ __all__ = [
     "dbar_unit_mass_ratio",
     "dbar_yield_limit",
     "dbar_yield_volume",
+    "design",
     "hexagonal_plate_mass_ratio",
     "hexagonal_plate_units",
     "hollow_bar_mass",
@@ -284,7 +289,6 @@ __all__ = [
     "prism_loaded_twist_range",
     "prism_mass_ratio",
     "prism_twist",
-    "register_check",
     "size_members",
     "string_mass",
     "tbar_angle_limit",

@@ -55,14 +55,16 @@ from ..formulas.clothesline import (
     clothesline_pole_angle,
 )
 from ..materials import STEEL, Material, check_constant
+from ..topologies.small import clothesline as _generator
 from ..validation import check_choice, check_positive, check_real
 from ._checks import check_materials
 from ._common import bar_group, string_group
+from .family import Family
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
-__all__ = ["MODES", "ClotheslineForces", "ClotheslineMass", "check_clothesline",
+__all__ = ["FAMILY", "MODES", "ClotheslineForces", "ClotheslineMass", "check_clothesline",
            "clothesline_design", "clothesline_forces", "clothesline_mass",
            "clothesline_optimal_angle", "clothesline_pole_angle", "clothesline_yield_angle",
            "clothesline_yield_angles"]
@@ -346,7 +348,6 @@ def clothesline_design(*, alpha_deg: float = 45.0, mode: str = "buckling",
                         structure=structure, notes=tuple(notes))
 
 
-@register_check("clothesline")
 def check_clothesline(*, alpha_deg: float = 45.0, beta_deg: float | None = None,
                       mode: str = "buckling", h: float = 1.0, t: float = 1.0,
                       material: Material = STEEL, strings: Material | None = None,
@@ -380,3 +381,9 @@ def check_clothesline(*, alpha_deg: float = 45.0, beta_deg: float | None = None,
                                numerical=float(sizing.mass[:2].sum()),
                                residuals=[case.residual], members=s.n_members, cases=1,
                                rtol=rtol)
+
+
+#: The clothesline family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="clothesline", summary="the clothesline of Fig. 1.7 (Chapter 1)",
+                design=clothesline_design, check=check_clothesline, generator=_generator,
+                work_bytes_per_member=3000.0)

@@ -19,6 +19,7 @@ from ..formulas.column import (
     column_optimal_units,
 )
 from ..materials import STEEL, Material
+from ..topologies.columns import column as _generator
 from ..validation import check_int
 from ._checks import check_counts, check_material, check_real_values
 from ._common import as_output as _out
@@ -31,6 +32,7 @@ from ._common import (
     member_group,
     reference_mass,
 )
+from .family import Family
 from .prism import (
     PrismMassRatio,
     check_aspect,
@@ -39,14 +41,23 @@ from .prism import (
     prism_design_force_densities,
     prism_lengths,
 )
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
 if TYPE_CHECKING:
     from .result import DesignResult
 
-__all__ = ["COLUMN_BUILD_LIMIT", "COLUMN_DEFAULTS", "check_prism_column", "column_bar_optimum",
-           "column_mass_ratio", "column_mass_ratios", "column_optimal_mass_ratio",
-           "column_optimal_units", "prism_column_design"]
+__all__ = [
+    "COLUMN_BUILD_LIMIT",
+    "COLUMN_DEFAULTS",
+    "FAMILY",
+    "check_prism_column",
+    "column_bar_optimum",
+    "column_mass_ratio",
+    "column_mass_ratios",
+    "column_optimal_mass_ratio",
+    "column_optimal_units",
+    "prism_column_design",
+]
 
 #: Defaults of :func:`prism_column_design`: Fig. 3.33's aspect ratio, Fig. 3.32's epsilon.
 COLUMN_DEFAULTS = {"aspect": 10.0, "eps": 0.001}
@@ -313,7 +324,6 @@ def prism_column_design(*, n: int | None = None, p: int = 3,
                         curve=curve, groups=tuple(groups), structure=structure, notes=notes)
 
 
-@register_check("prism-column")
 def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULTS["aspect"],
                        eps: float = COLUMN_DEFAULTS["eps"], material: Material = STEEL,
                        length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
@@ -353,3 +363,9 @@ def check_prism_column(*, n: int = 4, p: int = 3, aspect: float = COLUMN_DEFAULT
         closed_form=column_mass_ratio(nn, z2, e, p=pp).total, numerical=numerical,
         residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol,
         quantity="mass ratio")
+
+
+#: The prism-column family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="prism-column", summary="unit-self-similar prism columns (Sec. 3.7)",
+                design=prism_column_design, check=check_prism_column, generator=_generator,
+                work_bytes_per_member=1200.0)

@@ -32,6 +32,7 @@ from ..formulas.dbar import (
     dbar_unit_lengths,
 )
 from ..materials import STEEL, Material
+from ..topologies.dbars import dbar as _generator
 from ..validation import check_int, check_real
 from ._checks import (
     DEG,
@@ -54,13 +55,15 @@ from ._common import (
     yield_cap,
 )
 from .complexity import ComplexityCurve, optimal_complexity
+from .family import Family
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
 __all__ = [
     "DEFAULT_ALPHA_DEG",
     "DEFAULT_EPS",
+    "FAMILY",
     "MAX_BUILD_BARS",
     "MAX_DESIGN_ORDER",
     "DBarComplexity",
@@ -778,7 +781,6 @@ def dbar_design(*, n: int | None = None, alpha_deg: float | None = None,
                         curve=curve, groups=groups, structure=structure, notes=tuple(notes))
 
 
-@register_check("dbar")
 def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N: int = 2,
                material: Material = STEEL, strings: Material | None = None,
                length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
@@ -834,3 +836,11 @@ def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N
     return DesignCheck.compare("dbar", params, closed_form=closed, numerical=sizing.total_mass,
                                residuals=[c.residual for c in cases], members=s.n_members,
                                cases=len(cases), rtol=rtol)
+
+
+# with many bars at a node (large N) the dense blocks of the factorisation dominate: the
+# solve's own estimate (tenseg.resources.normal_matrix_bytes) sees them
+#: The dbar family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="dbar", summary="D-Bar columns, planar or 3-D (Sec. 3.3)",
+                design=dbar_design, check=check_dbar, generator=_generator,
+                work_bytes_per_member=1500.0)

@@ -75,13 +75,16 @@ from ..formulas.michell import (
 )
 from ..materials import STEEL, Material
 from ..results import Result
+from ..topologies.michell import michell_topology as _generator
 from ..validation import check_int, check_positive, check_real
 from ._checks import check_counts, check_material, check_real_values
 from .complexity import ComplexityCurve, optimal_complexity
+from .family import Family
 from .result import DesignResult, MemberGroup
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
 __all__ = [
+    "FAMILY",
     "MAX_BUILD_ORDER",
     "MichellForces",
     "MichellGeometry",
@@ -924,7 +927,6 @@ def michell_design(*, rho: float | None = None, q: int | None = None,
                                   else "normalised volume J'_q*"))
 
 
-@register_check("michell")
 def check_michell(rho: float | None = None, q: int | None = None, *,
                   joint_mass: float | None = None, r0: float = 1.0, rq: float | None = None,
                   w: float = 1.0, theta_deg: float = 90.0, material: Material = STEEL,
@@ -975,3 +977,9 @@ def check_michell(rho: float | None = None, q: int | None = None, *,
     return DesignCheck.compare("michell", params, closed_form=d.values["mass"],
                                numerical=sized.total_mass, residuals=[case.residual],
                                members=s.n_members, cases=1, rtol=rtol)
+
+
+#: The michell family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="michell", summary="Michell topologies under a bending load (Chapter 4)",
+                design=michell_design, check=check_michell, generator=_generator,
+                work_bytes_per_member=2200.0)

@@ -16,6 +16,7 @@ from ..formulas.plate import (
     plate_offset,
 )
 from ..materials import STEEL, Material
+from ..topologies.plates import plate as _generator
 from ..validation import check_choice, check_int, check_positive, check_real
 from ._checks import check_counts, check_material, check_real_values
 from ._common import as_output as _out
@@ -28,19 +29,21 @@ from ._common import (
     member_group,
     reference_mass,
 )
+from .family import Family
 from .prism import (
     PrismMassRatio,
     check_eps,
     prism_design_force_densities,
     prism_lengths,
 )
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
 if TYPE_CHECKING:
     from .result import DesignResult
 
-__all__ = ["PLATE_AREA_FACTOR_LIMIT", "PLATE_BUILD_LIMIT", "PLATE_DEFAULTS", "PLATE_UNIT_SPACING",
-           "PlateOffset", "check_area_ratio", "check_plate", "hexagonal_plate_mass_ratio",
+__all__ = ["FAMILY", "PLATE_AREA_FACTOR_LIMIT", "PLATE_BUILD_LIMIT", "PLATE_DEFAULTS",
+           "PLATE_UNIT_SPACING", "PlateOffset", "check_area_ratio", "check_plate",
+           "hexagonal_plate_mass_ratio",
            "hexagonal_plate_units", "plate_area_factor", "plate_design", "plate_mass_ratio",
            "plate_mass_ratios", "plate_offset", "plate_unit_radius"]
 
@@ -372,7 +375,6 @@ def plate_design(*, rings: int | None = None, area_ratio: float = PLATE_DEFAULTS
                         curve=curve, groups=groups, structure=structure, notes=notes)
 
 
-@register_check("plate")
 def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_ratio"],
                 eps: float = PLATE_DEFAULTS["eps"], material: Material = STEEL,
                 length: float = 1.0, topology: str = "A", rtol: float = 1e-9) -> DesignCheck:
@@ -412,3 +414,10 @@ def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_rati
         closed_form=hexagonal_plate_mass_ratio(nr, z4, e).total, numerical=numerical,
         residuals=[c.residual for c in cases], members=s.n_members, cases=len(cases), rtol=rtol,
         quantity="mass ratio")
+
+
+# the plate's hexagonal grid fills the factorisation most
+#: The plate family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="plate", summary="three-bar tensegrity plates (Sec. 3.8)",
+                design=plate_design, check=check_plate, generator=_generator,
+                work_bytes_per_member=5500.0)

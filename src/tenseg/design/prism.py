@@ -39,16 +39,19 @@ from ..formulas.prism import (
     prism_twist,
 )
 from ..materials import STEEL, Material
+from ..topologies.prism import regular_prism as _generator
 from ..validation import check_positive, check_real
 from ._checks import check_material, check_real_values
 from ._common import as_output as _out
 from ._common import building, check_magnitude, design_load, member_group, reference_mass
-from .verification import DesignCheck, register_check
+from .family import Family
+from .verification import DesignCheck
 
 if TYPE_CHECKING:
     from .result import DesignResult
 
 __all__ = [
+    "FAMILY",
     "PRISM_DEFAULTS",
     "TWIST_TOL",
     "PrismForceDensities",
@@ -458,7 +461,6 @@ def prism_design(*, p: int = 3, alpha_deg: float | None = None,
                         curve=None, groups=groups, structure=structure, notes=notes)
 
 
-@register_check("prism")
 def check_prism(*, p: int = 3, alpha_deg: float | None = None,
                 eps: float = PRISM_DEFAULTS["eps"], aspect: float = PRISM_DEFAULTS["aspect"],
                 material: Material = STEEL, length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
@@ -500,3 +502,9 @@ def check_prism(*, p: int = 3, alpha_deg: float | None = None,
         closed_form=closed, numerical=numerical, residuals=[c.residual for c in cases],
         members=s.n_members, cases=len(cases), rtol=rtol, note=note,
         quantity="mass ratio")
+
+
+#: The prism family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="prism", summary="regular minimal prism under compression (Sec. 3.6.2)",
+                design=prism_design, check=check_prism, generator=_generator,
+                work_bytes_per_member=2000.0)

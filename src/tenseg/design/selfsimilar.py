@@ -25,6 +25,7 @@ from ..formulas.selfsimilar import (
     uss_unit_angle,
 )
 from ..materials import STEEL, Material
+from ..topologies.selfsimilar import uss_box as _generator
 from ..validation import check_choice, check_int
 from ._checks import check_counts, check_epsilon, check_materials, check_positive
 from ._common import (
@@ -38,15 +39,32 @@ from ._common import (
     string_group,
 )
 from .complexity import ComplexityCurve, optimal_complexity
+from .family import Family
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
-__all__ = ["DEFAULT_ASPECT", "USS_UNITS", "BoxUnitForces", "C4T16Forces", "USSMassRatio",
-           "box_column_bar_mass", "box_design", "box_optimal_units", "box_unit_forces",
-           "c4t16_forces", "check_box", "two_bar_column_units", "uss_complexity",
-           "uss_mass_parts", "uss_mass_ratio", "uss_member_groups", "uss_stationary_units",
-           "uss_unit_angle"]
+__all__ = [
+    "DEFAULT_ASPECT",
+    "FAMILY",
+    "USS_UNITS",
+    "BoxUnitForces",
+    "C4T16Forces",
+    "USSMassRatio",
+    "box_column_bar_mass",
+    "box_design",
+    "box_optimal_units",
+    "box_unit_forces",
+    "c4t16_forces",
+    "check_box",
+    "two_bar_column_units",
+    "uss_complexity",
+    "uss_mass_parts",
+    "uss_mass_ratio",
+    "uss_member_groups",
+    "uss_stationary_units",
+    "uss_unit_angle",
+]
 
 
 # --------------------------------------------------------------------------------------
@@ -463,7 +481,6 @@ def box_design(*, n: int | None = None, aspect: float = DEFAULT_ASPECT, eps: flo
                         curve=curve, groups=groups, structure=structure, notes=tuple(notes))
 
 
-@register_check("box")
 def check_box(*, n: int = 3, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
               unit: str = "box", material: Material = STEEL, strings: Material | None = None,
               length: float = 1.0, rtol: float = 1e-9) -> DesignCheck:
@@ -497,3 +514,9 @@ def check_box(*, n: int = 3, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
     return DesignCheck.compare("box", params, closed_form=closed, numerical=sizing.total_mass,
                                residuals=[c.residual for c in cases], members=s.n_members,
                                cases=len(cases), rtol=rtol)
+
+
+#: The box family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="box", summary="unit-self-similar Box columns (Sec. 3.4.1, (3.48))",
+                design=box_design, check=check_box, generator=_generator,
+                work_bytes_per_member=1000.0)

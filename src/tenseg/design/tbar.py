@@ -47,6 +47,7 @@ from ..formulas.tbar import (
     tbar_unit_lengths,
 )
 from ..materials import STEEL, Material
+from ..topologies.tbars import tbar as _generator
 from ..validation import check_int, check_real
 from ._checks import (
     DEG,
@@ -68,12 +69,14 @@ from ._common import (
     yield_cap,
 )
 from .complexity import ComplexityCurve, optimal_complexity
+from .family import Family
 from .result import DesignResult, MemberGroup
-from .verification import DesignCheck, register_check
+from .verification import DesignCheck
 
 __all__ = [
     "DEFAULT_ALPHA_DEG",
     "DEFAULT_EPS",
+    "FAMILY",
     "MAX_BUILD_MEMBERS",
     "MAX_DESIGN_ORDER",
     "PLANAR_ANGLE_LIMIT",
@@ -819,7 +822,6 @@ def _case_forces(n: int, alphas: np.ndarray, N: int, f: float) -> np.ndarray:
 # Cross-validation against the general machinery
 # ---------------------------------------------------------------------------
 
-@register_check("tbar")
 def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int = 2,
                eps: float = DEFAULT_EPS,
                aspect: float | None = None, length: float = 1.0, material: Material = STEEL,
@@ -1136,3 +1138,8 @@ def _largest_buildable(N: int) -> int:
         n += 1
     return n
 
+
+#: The tbar family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+FAMILY = Family(name="tbar", summary="T-Bar columns, planar or 3-D (Sec. 3.2)",
+                design=tbar_design, check=check_tbar, generator=_generator,
+                work_bytes_per_member=1200.0)

@@ -4,9 +4,9 @@ Every closed-form mass of Chapter 3 is a claim about a structure: build it with
 the generator, solve each design load case with the general equilibrium solver
 (:func:`~tenseg.statics.solve_member_forces`), size every member for its largest
 force over the cases (:func:`~tenseg.design.sizing.size_members`), sum the
-masses, and the total must equal the formula.  Each family registers its check
-with :func:`register_check`; :func:`verify_design` runs one by name (the CLI's
-``tenseg design FAMILY --verify``).
+masses, and the total must equal the formula.  Each family's record
+(:class:`~tenseg.design.family.Family`) names its check; :func:`verify_design`
+runs one by name (the CLI's ``tenseg design FAMILY --verify``).
 """
 
 from __future__ import annotations
@@ -16,11 +16,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from .._progress import reporting, stage
+from .._progress import stage
 from ..errors import StructureError
 from ..results import Result
 
-__all__ = ["CHECKS", "DesignCheck", "check_options", "register_check", "verify_design"]
+__all__ = ["DesignCheck", "check_options", "verify_design"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,43 +95,11 @@ class DesignCheck(Result):
         return line + (f" -- {self.note}" if self.note else "")
 
 
-#: family name -> its check
-CHECKS: dict[str, Callable[..., DesignCheck]] = {}
-
-
-def register_check(name: str) -> Callable[[Callable[..., DesignCheck]],
-                                          Callable[..., DesignCheck]]:
-    """Decorator recording the cross-validation of family ``name`` for :func:`verify_design`."""
-
-    def deco(func: Callable[..., DesignCheck]) -> Callable[..., DesignCheck]:
-        old = CHECKS.get(name)
-        # a module imported twice (doctest collection) registers its own function again
-        if old is not None and (old.__module__, old.__qualname__) != (func.__module__,
-                                                                     func.__qualname__):
-            raise RuntimeError(f"design check {name!r} registered twice")
-        CHECKS[name] = func
-        return func
-
-    return deco
-
-
-def _load_family(name: str) -> None:
-    """Import the module of family ``name`` (:data:`~tenseg.design.families.FAMILIES`),
-    which registers its check; every family's module when the name is unknown."""
-    import importlib
-
-    from .families import FAMILIES
-
-    modules = [FAMILIES[name][0]] if name in FAMILIES else sorted(
-        {module for module, _, _ in FAMILIES.values()})
-    for module in modules:
-        importlib.import_module(f"{__package__}.{module}")
-
-
 def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
                   **parameters: Any) -> DesignCheck:
     """Run the cross-validation of family ``name`` with the given design parameters.
 
+    The check of the family's record (:data:`~tenseg.design.families.FAMILIES`).
     ``progress``, when given, is called with the name of each stage as it
     starts: ``"build"``, ``"solve"`` (each load case), ``"size"`` and
     ``"compare"`` (the command line shows them as a progress bar).
@@ -141,26 +109,18 @@ def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
     StructureError
         For an unknown family (listing the known ones) or bad parameters.
     """
-    _load_family(name)
-    try:
-        check = CHECKS[name]
-    except KeyError:
-        raise StructureError(f"no design check {name!r}; known: "
-                             f"{', '.join(sorted(CHECKS))}") from None
-    from .families import work_cost
+    from .families import FAMILIES
 
-    with reporting(progress), work_cost(name):
-        stage("build")
-        return check(**parameters)
+    record = FAMILIES.get(name)
+    if record is None or record.check is None:
+        known = sorted(k for k, f in FAMILIES.items() if f.check is not None)
+        raise StructureError(f"no design check {name!r}; known: {', '.join(known)}")
+    return record.verify(progress=progress, **parameters)
 
 
 def check_options(name: str) -> list[str]:
     """The keyword options the check of family ``name`` takes ([] when it has no check)."""
-    import inspect
+    from .families import FAMILIES
 
-    _load_family(name)
-    check = CHECKS.get(name)
-    if check is None:
-        return []
-    return [p.name for p in inspect.signature(check).parameters.values()
-            if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    record = FAMILIES.get(name)
+    return [] if record is None else list(record.check_options)
