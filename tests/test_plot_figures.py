@@ -13,7 +13,7 @@ import pytest
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-from tenseg.design.complexity import optimal_complexity
+from tenseg.design import optimal_complexity
 from tenseg.errors import StructureError
 from tenseg.plot import (
     MU_LABEL,

@@ -2,7 +2,7 @@
 
 (3.54)'s n* is the floor of the real minimiser of the bar mass (3.52); the
 true integer optimum of the whole mass (3.52)-(3.53) is found by
-tenseg.design.complexity.optimal_complexity.  The string mass (3.53) grows
+tenseg.formulas.complexity.optimal_complexity.  The string mass (3.53) grows
 with n (ERRATA 15: the book says it decreases).
 """
 

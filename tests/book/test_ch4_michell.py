@@ -50,7 +50,7 @@ def test_spiral_relations_4_2_to_4_4():
 
 
 def test_g_plus_h_is_2_line_2722():
-    from tenseg.design.michell import _omega
+    from tenseg.formulas.michell import _omega
 
     for phi, beta in [(math.pi / 16, math.pi / 6), (0.7, 0.2), (0.01, 1.5)]:
         Om = _omega(phi, beta)

@@ -1,4 +1,4 @@
-"""The integer search of optimal complexity (tenseg.design.complexity)."""
+"""The integer search of optimal complexity (tenseg.formulas.complexity)."""
 
 from __future__ import annotations
 

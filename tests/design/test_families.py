@@ -86,3 +86,45 @@ def test_the_figure_is_the_designs():
     ax = FAMILIES["dbar"].plot(n=2, build=False)
     assert ax.get_title().startswith("dbar: mu_n")
     plt.close(ax.figure)
+
+
+#: The formula modules whose every name each family module exports.
+CLOSED_FORMS = {"tbar": ("tbar", "tbar_complexity"), "dbar": ("dbar",),
+                "selfsimilar": ("selfsimilar",), "prism": ("prism",), "column": ("column",),
+                "plate": ("plate",), "clothesline": ("clothesline",),
+                "michell": ("michell", "michell_volume")}
+
+
+def test_every_family_module_exports_the_closed_forms_of_its_family():
+    import importlib
+
+    import tenseg.design
+
+    for family, homes in CLOSED_FORMS.items():
+        module = getattr(tenseg.design, family)
+        assert inspect.ismodule(module) and module.FAMILY in FAMILIES.values()
+        for home in homes:
+            formulas = importlib.import_module(f"tenseg.formulas.{home}")
+            missing = [name for name in formulas.__all__ if name not in module.__all__
+                       or getattr(module, name) is not getattr(formulas, name)]
+            assert missing == [], f"tenseg.design.{family} lacks {missing}"
+
+
+def test_the_formulas_import_neither_the_designs_nor_the_generators():
+    import layers
+
+    wrong = [f"{i.module}:{i.line} imports {i.target}" for i in layers.imports()
+             if i.source_unit == "tenseg.formulas"
+             and i.target_unit in ("tenseg.design", "tenseg.topologies")]
+    assert wrong == []
+
+
+def test_importing_the_design_package_loads_no_scipy():
+    # the designs import the statics (SciPy) only when they solve a structure
+    import subprocess
+    import sys
+
+    code = "import sys, tenseg.design; print(sorted({m.split('.')[0] for m in sys.modules}))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, timeout=120).stdout
+    assert "'scipy'" not in out and "'tenseg'" in out

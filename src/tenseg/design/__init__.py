@@ -20,7 +20,7 @@ And the general machinery they are checked against:
 
 - :mod:`~tenseg.design.sizing`: members sized for yield and buckling over load
   cases (:func:`size_members`, (3.1)-(3.9));
-- :mod:`~tenseg.design.complexity`: optimal complexity as an integer search;
+- :mod:`tenseg.formulas.complexity`: optimal complexity as an integer search;
 - :mod:`~tenseg.design.result`: :class:`DesignResult`, what ``tenseg design`` prints;
 - :mod:`~tenseg.design.verification`: closed form against the built, solved and
   sized structure (:func:`verify_design`);
@@ -30,6 +30,8 @@ Every family has ``<family>_design(...) -> DesignResult`` and a registered
 check (``verify_design("tbar", n=4)``).
 """
 
+from ..formulas.complexity import ComplexityCurve as ComplexityCurve
+from ..formulas.complexity import optimal_complexity as optimal_complexity
 from .clothesline import ClotheslineForces as ClotheslineForces
 from .clothesline import ClotheslineMass as ClotheslineMass
 from .clothesline import clothesline_design as clothesline_design
@@ -45,8 +47,6 @@ from .column import column_mass_ratios as column_mass_ratios
 from .column import column_optimal_mass_ratio as column_optimal_mass_ratio
 from .column import column_optimal_units as column_optimal_units
 from .column import prism_column_design as prism_column_design
-from .complexity import ComplexityCurve as ComplexityCurve
-from .complexity import optimal_complexity as optimal_complexity
 from .dbar import DBarComplexity as DBarComplexity
 from .dbar import DBarMassRatio as DBarMassRatio
 from .dbar import DBarUnitForces as DBarUnitForces
@@ -65,6 +65,9 @@ from .dbar import dbar_unit_lengths as dbar_unit_lengths
 from .dbar import dbar_unit_mass_ratio as dbar_unit_mass_ratio
 from .dbar import dbar_yield_limit as dbar_yield_limit
 from .dbar import dbar_yield_volume as dbar_yield_volume
+from .families import FAMILIES as FAMILIES
+from .families import design as design
+from .family import Family as Family
 from .michell import MichellForces as MichellForces
 from .michell import MichellGeometry as MichellGeometry
 from .michell import MichellOptimum as MichellOptimum
@@ -166,13 +169,11 @@ from .tbar import tbar_unit_lengths as tbar_unit_lengths
 from .tbar import tbar_unit_mass_ratio as tbar_unit_mass_ratio
 from .tbar import tbar_yield_limit as tbar_yield_limit
 from .tbar import tbar_yield_volume as tbar_yield_volume
-from .families import FAMILIES as FAMILIES
-from .families import design as design
-from .family import Family as Family
 from .verification import DesignCheck as DesignCheck
 from .verification import verify_design as verify_design
 
 __all__ = [
+    "FAMILIES",
     "BoxUnitForces",
     "C4T16Forces",
     "ClotheslineForces",
@@ -184,7 +185,6 @@ __all__ = [
     "DBarUnitLengths",
     "DesignCheck",
     "DesignResult",
-    "FAMILIES",
     "Family",
     "MemberGroup",
     "MichellForces",

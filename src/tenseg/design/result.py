@@ -3,7 +3,7 @@ r"""The result of a closed-form design: what ``tenseg design FAMILY`` prints.
 A :class:`DesignResult` gathers, for one family of Chapter 3 (T-Bar, D-Bar,
 Box, prism, prism column, plate, clothesline): the parameters used, the mass
 ratio :math:`\mu_n` at the chosen complexity and over a range of complexities
-(:class:`~tenseg.design.complexity.ComplexityCurve`), the member groups of the
+(:class:`~tenseg.formulas.complexity.ComplexityCurve`), the member groups of the
 design (length, force, radius and mass of each kind of member, from the closed
 forms), and, when it is small enough to build, the designed structure itself
 with materials and sections (sized by :func:`~tenseg.design.sizing.size_members`).
@@ -14,10 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..formulas.complexity import ComplexityCurve
 from ..materials import Material
 from ..results import Result
 from ..structure import Structure
-from .complexity import ComplexityCurve
 
 __all__ = ["DesignResult", "MemberGroup"]
 

@@ -1,44 +1,48 @@
-r"""Unit-self-similar columns and the Box and C4T16 units (Secs. 3.1, 3.4; Chapter 1).
+r"""The Box design family (Sec. 3.4): unit-self-similar columns, ``tenseg design box``.
 
 A unit-self-similar (USS) column fills an :math:`\ell_0\times w` space with
-n units of length :math:`\ell_0/n` whose members reach the boundary, so every
-unit has the angle :math:`\tan\alpha_n = n w/\ell_0` (book line 2090).
-Box units (Fig. 3.24), D-Bar units (Fig. 3.25) and T-Bar units (Fig. 3.26):
-forces, mass ratios with and without strings, the optimal number of units
-(3.48) and the same result for the two-bar-unit column of Chapter 1 (book
-line 474), :func:`box_design` (``tenseg design box``) and :func:`check_box`.
+n Box, D-Bar or T-Bar units whose members reach the boundary.  The closed
+forms (unit angles and forces, the C4T16 unit, mass ratios, the optimal
+number of units (3.48), the two-bar-unit column of Chapter 1) are in
+:mod:`tenseg.formulas.selfsimilar`, and this module exports every one of their
+names.  Its own are :func:`box_design` (``tenseg design box``), the member
+groups of a column (:func:`uss_member_groups`), :func:`check_box`, the
+cross-validation against the built column, and the family's record
+:data:`FAMILY`.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any, NamedTuple
+from typing import Any
 
 import numpy as np
 
 from ..formulas.selfsimilar import (
+    _UNITS,
+    USS_UNITS,
     BoxUnitForces,
     C4T16Forces,
+    USSMassRatio,
+    _aspect,
+    _unit,
+    box_column_bar_mass,
     box_optimal_units,
     box_unit_forces,
     c4t16_forces,
+    two_bar_column_units,
+    uss_complexity,
+    uss_mass_parts,
+    uss_mass_ratio,
+    uss_stationary_units,
     uss_unit_angle,
 )
 from ..materials import STEEL, Material
-from ..topologies.selfsimilar import uss_box as _generator
-from ..validation import check_choice, check_int
-from ._checks import check_counts, check_epsilon, check_materials, check_positive
-from ._common import (
-    bar_group,
-    building,
-    check_curve_points,
-    check_magnitude,
-    design_curve,
-    design_load,
-    reference_mass,
-    string_group,
-)
-from .complexity import ComplexityCurve, optimal_complexity
+from ..structure import Structure
+from ..topologies.selfsimilar import uss_box, uss_dbar, uss_tbar
+from ..validation import check_int
+from ._checks import check_materials, check_positive
+from ._common import bar_group, building, design_curve, design_load, reference_mass, string_group
 from .family import Family
 from .result import DesignResult, MemberGroup
 from .sizing import size_members
@@ -71,228 +75,8 @@ __all__ = [
 # Mass of unit-self-similar columns (Sec. 3.4) and the two-bar-unit column (Ch. 1)
 # --------------------------------------------------------------------------------------
 
-#: The units of a unit-self-similar column: Box (Fig. 3.24), D-Bar (Fig. 3.25), T-Bar (Fig. 3.26).
-USS_UNITS = ("box", "dbar", "tbar")
 #: Default aspect ratio l0 / w of :func:`box_design` (the generators' l0 = 1, w = 0.25).
 DEFAULT_ASPECT = 4.0
-
-
-class USSMassRatio(NamedTuple):
-    """The mass ratio of a unit-self-similar column split into bars and strings."""
-
-    bars: Any
-    strings: Any
-    total: Any
-
-
-#: What the n of a unit-self-similar column counts (messages).
-_UNITS = "units of the column"
-
-
-def _aspect(aspect: Any) -> float:
-    # any l0/w > 0: a column of n units reaches its boundary at every n (tan alpha_n = n w/l0);
-    # the constant-width T-Bar column needs l0/w >= 1 instead (tbar._aspect); within
-    # 1e-50..1e50 so that (n w/l0)^2.5 stays finite
-    return float(check_magnitude("aspect", aspect, "the column's aspect ratio l0 / w"))
-
-
-def _unit(unit: Any) -> str:
-    return check_choice("unit", unit, USS_UNITS)
-
-
-def uss_mass_parts(n: Any, aspect: float, eps: float = 0.0, *,
-                   unit: str = "box") -> USSMassRatio:
-    r"""Bar and string mass of a column of n units filling :math:`\ell_0\times w` (Sec. 3.4).
-
-    Every unit spans :math:`\ell_0/n` and reaches the boundary, so its angle
-    is :math:`\tan\alpha_n = x = n w/\ell_0` (book line 2090).  With bars
-    sized by buckling (3.7) and strings by yield (3.2), in the loaded case
-    and the unloaded (prestressed) case of every unit:
-
-    * Box units (Fig. 3.24, book lines 2090-2100), loads :math:`f(\ell_0)`
-      on each of the four corners: 2n bars :math:`\sqrt{w^2 + (\ell_0/n)^2}`
-      carrying :math:`f/\cos\alpha_n`, verticals :math:`f\tan\alpha_n` (twice
-      that inside), sides :math:`f` (unloaded).  Over the mass of the two
-      bars of length :math:`\ell_0` carrying :math:`f(\ell_0)` each,
-      :math:`2c_b\ell_0^2\sqrt{f}`:
-
-      .. math:: \mu_n = \frac{(1 + x^2)^{5/4}}{n} + \epsilon(1 + x^2);
-
-    * D-Bar units (Fig. 3.25): n units (3.37) of length :math:`\ell_0/n`;
-      over :math:`c_b\ell_0^2\sqrt f`,
-
-      .. math:: \mu_n = \frac{(1 + x^2)^{5/4}}{\sqrt2\,n} + \epsilon(1 + x^2);
-
-    * T-Bar units (Fig. 3.26): n units (3.10),
-
-      .. math:: \mu_n = \frac{1 + x^{5/2}}{2n} + \epsilon(1 + x^2).
-
-    The stabilising boundary strings carry nothing in either case.  The bar
-    part of the Box column is the book's
-    :math:`m = 2nc_b[w^2 + (\ell_0/n)^2]\{f^2[1 + (nw/\ell_0)^2]\}^{1/4}`
-    (book line 2099, :func:`box_column_bar_mass`); the book drops the string
-    part, whose :math:`\epsilon x^2` grows with n and moves the optimum below
-    (3.48).
-
-    Parameters
-    ----------
-    n : int or array_like of int
-        Units, n >= 1.
-    aspect : float
-        :math:`\ell_0/w > 0`.
-    eps : float
-        :math:`\epsilon \ge 0` of (3.11) with :math:`f(\ell_0)` the load of one
-        loaded node (0 drops the strings).
-    unit : {"box", "dbar", "tbar"}
-
-    Returns
-    -------
-    USSMassRatio
-    """
-    n = check_counts("n", n, 1, _UNITS)
-    aspect = _aspect(aspect)
-    eps = check_epsilon(eps)
-    unit = _unit(unit)
-    nn = np.asarray(n, dtype=float)
-    x = nn / aspect
-    if unit == "box":
-        bars = (1.0 + x**2) ** 1.25 / nn
-    elif unit == "dbar":
-        bars = (1.0 + x**2) ** 1.25 / (math.sqrt(2.0) * nn)
-    else:
-        bars = (1.0 + x**2.5) / (2.0 * nn)
-    strings = eps * (1.0 + x**2)
-    total = bars + strings
-    if np.ndim(total) == 0:
-        return USSMassRatio(float(bars), float(strings), float(total))
-    return USSMassRatio(bars, strings, total)
-
-
-def uss_mass_ratio(n: Any, aspect: float, eps: float = 0.0, *, unit: str = "box") -> Any:
-    r"""Mass ratio of a column of n Box, D-Bar or T-Bar units (Sec. 3.4), :func:`uss_mass_parts`.
-
-    .. math:: \mu_n^{Box} = \frac{(1 + x^2)^{5/4}}{n} + \epsilon(1 + x^2),\quad
-              x = \frac{n w}{\ell_0}.
-    """
-    return uss_mass_parts(n, aspect, eps, unit=unit).total
-
-
-def box_column_bar_mass(n: Any, length: float, width: float, f: float = 1.0,
-                        material: Material = STEEL) -> Any:
-    r"""Bar mass (kg) of a column of n Box units, as printed on book line 2099.
-
-    .. math:: m = 2 n c_b\,[w^2 + (\ell_0/n)^2]\,\{f(\ell_0)^2[1 + (nw/\ell_0)^2]\}^{1/4}
-
-    (2n bars of length :math:`\sqrt{w^2 + (\ell_0/n)^2}` carrying
-    :math:`f/\cos\alpha_n`).
-
-    Parameters
-    ----------
-    n : int or array_like of int
-        Units, >= 1.
-    length, width : float
-        :math:`\ell_0` and w (m).
-    f : float
-        Load on each corner node (N).
-    material : Material
-
-    Returns
-    -------
-    float or numpy.ndarray
-    """
-    n = check_counts("n", n, 1, _UNITS)
-    length = check_positive("length", length, "the column length l0, m")
-    width = check_positive("width", width, "the column width w, m")
-    f = check_positive("f", f, "the load on each corner, N")
-    mat, _ = check_materials(material)
-    nn = np.asarray(n, dtype=float)
-    m = 2 * nn * mat.c_bar * (width**2 + (length / nn) ** 2) \
-        * (f**2 * (1 + (nn * width / length) ** 2)) ** 0.25
-    return float(m) if np.ndim(m) == 0 else m
-
-
-def uss_stationary_units(aspect: float, *, unit: str = "box") -> float:
-    r"""The n at which the bar mass of a USS column is stationary: (3.48) and its T-Bar analogue.
-
-    Box and D-Bar units, bar mass :math:`\propto (1 + x^2)^{5/4}/x`,
-    :math:`x = nw/\ell_0`: zero slope at :math:`x^2 = 2/3`,
-
-    .. math:: n = \frac{\ell_0}{w}\sqrt{2/3}\qquad (3.48),
-
-    (book line 2103; Chapter 1, book line 474: :math:`p = (L/D)\sqrt{2/3}`).
-    T-Bar units, bar mass :math:`\propto 1/n + (w/\ell_0)^{5/2}n^{3/2}`:
-    :math:`n = (2/3)^{2/5}\,\ell_0/w`.  Strings are left out, as in the book.
-
-    Parameters
-    ----------
-    aspect : float
-        :math:`\ell_0/w`.
-    unit : {"box", "dbar", "tbar"}
-
-    Returns
-    -------
-    float
-    """
-    aspect = _aspect(aspect)
-    return aspect * ((2.0 / 3.0) ** 0.4 if _unit(unit) == "tbar" else math.sqrt(2.0 / 3.0))
-
-
-def two_bar_column_units(length: float, width: float) -> int:
-    r"""Optimal number p of two-bar units in a column L x D (Chapter 1, Fig. 1.38, book line 474).
-
-    "Subject to buckling constraints the optimal number is the closest
-    integer to the value :math:`p = L/D\sqrt{2/3}`": the two-bar unit of
-    Fig. 1.18 is the Box unit, and this is (3.48) (book line 2103) with
-    :math:`\ell_0 = L`, :math:`w = D`, rounded to the nearest integer (at
-    least 1).  The bar mass :math:`\propto(1 + x^2)^{5/4}/x` is not symmetric
-    about its minimum, so the closest integer can miss the integer optimum:
-    :func:`uss_complexity` finds the true one.
-
-    Parameters
-    ----------
-    length, width : float
-        L and D (m).
-
-    Returns
-    -------
-    int
-    """
-    return box_optimal_units(length, width)
-
-
-def uss_complexity(aspect: float, eps: float = 0.0, *, unit: str = "box",
-                   n_max: int | None = None) -> ComplexityCurve:
-    r"""The mass ratio of a USS column over n = 1..n_max and its integer optimum (Sec. 3.4).
-
-    :func:`uss_mass_ratio` on every integer n; with eps = 0 (bars only) the
-    optimum is the floor or the ceiling of (3.48) (:func:`uss_stationary_units`);
-    the strings (:math:`\epsilon(1 + x^2)`) move it lower.
-
-    Parameters
-    ----------
-    aspect : float
-        :math:`\ell_0/w`.
-    eps : float
-        :math:`\epsilon \ge 0`.
-    unit : {"box", "dbar", "tbar"}
-    n_max : int, optional
-        Default: twice the stationary n, at least 8.
-
-    Returns
-    -------
-    ComplexityCurve
-    """
-    aspect = _aspect(aspect)
-    unit = _unit(unit)
-    star = uss_stationary_units(aspect, unit=unit)
-    if n_max is None:
-        n_max = max(8, math.ceil(2 * star) + 2)
-    n_max = check_int("n_max", n_max, 1, "the largest number of units searched")
-    eps = check_epsilon(eps)
-    check_curve_points(n_max, f"the {unit} column's mass-ratio curve (aspect = {aspect:g})",
-                       "give a smaller aspect or n")
-    return optimal_complexity(lambda k: uss_mass_ratio(k, aspect, eps, unit=unit), n_max=n_max,
-                              formula="(3.48)" if unit == "box" else "Sec. 3.4.2")
 
 
 def uss_member_groups(n: int, aspect: float, f: float, length: float = 1.0, *,
@@ -358,7 +142,7 @@ def _uss_cases(structure: Any, unit: str, f: float, width: float, alpha: float) 
     strings; D-Bar axial strings lie on the axis (y = 0), boundary strings on
     y = +-w/2; T-Bar radial bars are vertical, unit strings touch the axis.
     """
-    from ..statics.forces import solve_member_forces
+    from ..statics.forces import solve_member_forces  # SciPy: imported when it is solved
 
     X = structure.nodes
     ij = structure.members
@@ -388,9 +172,7 @@ def _uss_cases(structure: Any, unit: str, f: float, width: float, alpha: float) 
                                 zero=idle)]
 
 
-def _uss_build(n: int, unit: str, length: float, width: float, f: float) -> Any:
-    from ..topologies.selfsimilar import uss_box, uss_dbar, uss_tbar
-
+def _uss_build(n: int, unit: str, length: float, width: float, f: float) -> Structure:
     gen = {"box": uss_box, "dbar": uss_dbar, "tbar": uss_tbar}[unit]
     return gen(n, length=length, width=width, f=f)
 
@@ -516,7 +298,7 @@ def check_box(*, n: int = 3, aspect: float = DEFAULT_ASPECT, eps: float = 0.05,
                                cases=len(cases), rtol=rtol)
 
 
-#: The box family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
+#: The Box family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
 FAMILY = Family(name="box", summary="unit-self-similar Box columns (Sec. 3.4.1, (3.48))",
-                design=box_design, check=check_box, generator=_generator,
+                design=box_design, check=check_box, generator=uss_box,
                 work_bytes_per_member=1000.0)

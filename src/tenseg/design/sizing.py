@@ -336,6 +336,29 @@ def size_members(structure: Structure, material: Material = STEEL, *,
     xi = _inner_ratio(inner_ratio)
     F = _case_forces(structure, cases)
     is_bar = structure.is_bar
+    _refuse_pushed_strings(structure, F, is_bar)
+    ell = structure.lengths
+    mag = np.abs(F)
+    design = mag.max(axis=0)
+    governing = mag.argmax(axis=0)
+    area, mode = _areas(F, is_bar, ell, rule, xi, bar_mat, str_mat)
+    ratio = np.where(is_bar, 1.0 - xi**2, 1.0)
+    radius = np.sqrt(area / (math.pi * ratio))
+    inner = np.where(is_bar, xi * radius, 0.0)
+    density = np.where(is_bar, bar_mat.density, str_mat.density)
+    mass = density * area * ell
+    for arr in (radius, inner, area, mass, design, governing, F):
+        arr.flags.writeable = False
+    return SizingResult(
+        forces=F, design_force=design, governing_case=governing, mode=tuple(mode.tolist()),
+        radius=radius, inner_radius=inner, area=area, mass=mass,
+        bar_mass=float(mass[is_bar].sum()), string_mass=float(mass[~is_bar].sum()),
+        total_mass=float(mass.sum()), bars=bar_mat, strings=str_mat, bar_rule=rule,
+        is_bar=is_bar)
+
+
+def _refuse_pushed_strings(structure: Structure, F: np.ndarray, is_bar: np.ndarray) -> None:
+    """A string pushed in some case (beyond rounding) is an error naming string and case."""
     scale = float(np.abs(F).max(initial=0.0))
     pushed = np.argwhere((F < -1e-12 * scale) & ~is_bar)
     if pushed.size:
@@ -343,13 +366,19 @@ def size_members(structure: Structure, material: Material = STEEL, *,
         raise StructureError(
             f"{structure.member_label(k)} is pushed ({F[case, k]:.4g} N) in case {case}: strings "
             "cannot carry compression; that case is not a tensegrity design case")
-    ell = structure.lengths
-    mag = np.abs(F)
-    design = mag.max(axis=0)
-    governing = mag.argmax(axis=0)
+
+
+def _areas(F: np.ndarray, is_bar: np.ndarray, ell: np.ndarray, rule: str, xi: float,
+           bar_mat: Material, str_mat: Material) -> tuple[np.ndarray, np.ndarray]:
+    r"""The area of every member (m^2) and what sized it: ``"yield"``, ``"buckling"``, ``"none"``.
+
+    Each member takes the largest area its criteria ask for over the cases:
+    bars in compression by ``rule`` (Euler buckling of a tube with
+    :math:`r_i = \xi r`, (3.6)/(3.8), whose area is :math:`\pi r^2(1 - \xi^2)`;
+    yield; or the larger), tension by yield, bars and strings alike.
+    """
     compression = np.where(is_bar, np.maximum(-F, 0.0).max(axis=0), 0.0)
     tension = np.maximum(F, 0.0).max(axis=0)
-    # areas needed by each criterion (m^2); a tube's area is pi r^2 (1 - xi^2)
     E = bar_mat.youngs_modulus
     r_buckle = (4.0 * compression * ell**2 / (E * math.pi**3 * (1.0 - xi**4))) ** 0.25
     a_buckle = math.pi * r_buckle**2 * (1.0 - xi**2)
@@ -365,16 +394,4 @@ def size_members(structure: Structure, material: Material = STEEL, *,
     area = np.maximum(np.where(is_bar, a_comp, 0.0), a_tension)
     buckles = is_bar & (area > 0) & (area == a_buckle) & (rule != "yield") & (a_comp >= a_tension)
     mode = np.where(area == 0, "none", np.where(buckles, "buckling", "yield"))
-    ratio = np.where(is_bar, 1.0 - xi**2, 1.0)
-    radius = np.sqrt(area / (math.pi * ratio))
-    inner = np.where(is_bar, xi * radius, 0.0)
-    density = np.where(is_bar, bar_mat.density, str_mat.density)
-    mass = density * area * ell
-    for arr in (radius, inner, area, mass, design, governing, F):
-        arr.flags.writeable = False
-    return SizingResult(
-        forces=F, design_force=design, governing_case=governing, mode=tuple(mode.tolist()),
-        radius=radius, inner_radius=inner, area=area, mass=mass,
-        bar_mass=float(mass[is_bar].sum()), string_mass=float(mass[~is_bar].sum()),
-        total_mass=float(mass.sum()), bars=bar_mat, strings=str_mat, bar_rule=rule,
-        is_bar=is_bar)
+    return area, mode

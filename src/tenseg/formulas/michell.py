@@ -1,11 +1,37 @@
-r"""Closed forms of Michell topologies (Chapter 4, Secs. 4.1-4.3, book lines 2597-2820).
+r"""Closed forms of Michell topologies (Chapter 4, Secs. 4.1-4.3, book lines 2591-2820).
 
-:func:`michell_parameters` (4.2) and its inverse :func:`michell_angles`
-((4.3)-(4.4)); :func:`michell_geometry`, the topology of order q: nodes
-(4.5)-(4.8), members (4.7), conjugates (4.9), lengths (4.10), with the node
-numbers in closed form (:func:`michell_node_number`, :func:`michell_node_index`);
-:func:`michell_load_forces`, every member force for loads at any nodes by the
-node recursion (4.14)-(4.17); :func:`michell_forces`, a single load at the tip.
+Geometry (Sec. 4.1, lines 2597-2680)
+    :func:`michell_parameters` (4.2) and its inverse :func:`michell_angles`
+    ((4.3)-(4.4)); :func:`michell_geometry`, the topology of order q: nodes
+    (4.5)-(4.8), members :math:`\mathbf m_{ik}` (4.7), conjugates (4.9),
+    lengths (4.10), with the node numbers in closed form
+    (:func:`michell_node_number`, :func:`michell_node_index`);
+    :func:`michell_spiral`, one discrete spiral (Definition 4.1);
+    :func:`michell_continuous_spiral`, the logarithmic spiral of Sec. 4.7.5.
+Statics (Secs. 4.2-4.3, lines 2682-2820)
+    :func:`michell_load_forces`, every member force for loads at any nodes by
+    the node recursion (4.14)-(4.17), vectorised band by band;
+    :func:`michell_band_matrices`, the banded linear recursion
+    :math:`\mathbf x_{\alpha+1} = \mathbf A_\alpha\mathbf x_\alpha
+    + \mathbf B_\alpha\mathbf u_\alpha` (4.18)-(4.23); :func:`michell_forces`, a
+    single load at :math:`\mathbf n_{00}`.
+
+The sign pattern of Theorem 4.2, the volume (4.25) and its optimum are in
+:mod:`tenseg.formulas.michell_volume`.
+
+Conventions: complex (phasor) node coordinates as in the book; member forces
+:math:`f_{ik}` (spiral :math:`\mathbf m_{ik}`) and :math:`t_{ik}` (conjugate
+:math:`\bar{\mathbf m}_{ik}`) positive in *compression* (Example 4.1); the
+tension-positive member forces of tenseg are their negatives.  Angles in
+radians; ``*_deg`` parameters in degrees.
+
+Misprints met on the way (besides ERRATA 18-20): the last block row of
+:math:`\mathbf A_\alpha` in (4.22) reads "J 1" where it is
+:math:`[\,0\ \cdots\ 0\ \mathbf J_1]`; the double sums of Sec. 4.4.2 and the
+index ranges of Theorem 4.2 ("i <= q, k <= i") stand for :math:`i + k \le q - 1`;
+Theorem 4.1 says :math:`\mathbf u_\alpha` holds the loads at radius
+:math:`r_\alpha`, (4.21) puts those at :math:`r_{\alpha+1}`; after (4.33)
+"which yields (4.29)" means :math:`\beta^* = \arctan\rho^{1/q}`.
 
 Pure functions of numbers, below :mod:`tenseg.topologies` and
 :mod:`tenseg.design`; :mod:`tenseg.design.michell` exports every name.
@@ -26,9 +52,10 @@ from ..results import Result
 from ..validation import check_int, check_positive, check_real
 from ._checks import check_real_values
 
-__all__ = ["MichellForces", "MichellGeometry", "michell_angles", "michell_forces",
-           "michell_geometry", "michell_load_forces", "michell_node_index", "michell_node_number",
-           "michell_parameters"]
+__all__ = ["MichellForces", "MichellGeometry", "michell_angles", "michell_band_matrices",
+           "michell_continuous_spiral", "michell_forces", "michell_geometry",
+           "michell_load_forces", "michell_node_index", "michell_node_number",
+           "michell_parameters", "michell_spiral"]
 
 
 _DEG = 180.0 / math.pi
@@ -605,3 +632,154 @@ def michell_forces(q: int, phi: float, beta: float, theta: float = math.pi / 2,
     r = michell_load_forces(q, phi, beta, {(0, 0): w * complex(math.cos(theta),
                                                                  math.sin(theta))})
     return r.spiral, r.conjugate
+
+
+def michell_spiral(q: int, phi: float, beta: float, r0: float = 1.0, *, i: int = 0,
+                   conjugate: bool = False) -> np.ndarray:
+    r"""The nodes of one discrete Michell spiral (Definition 4.1, Fig. 4.1-4.2, line 2609).
+
+    The spiral starting at :math:`\mathbf n_{i0}` runs through
+    :math:`\mathbf n_{i0}, \mathbf n_{i1}, \dots, \mathbf n_{i,q-i}`: a Michell
+    spiral of order :math:`q - i` whose lines
+    :math:`\mathbf m_{ik} = \mathbf n_{ik} - \mathbf n_{i,k+1}` have length
+    :math:`p_{i+k}` (4.1); ``conjugate=True`` gives its mirror image
+    :math:`\mathbf n_{0i}, \mathbf n_{1i}, \dots` (4.9).
+
+    Parameters
+    ----------
+    q : int
+        Order of the topology, q >= 1.
+    phi, beta, r0 : float
+        As :func:`michell_geometry`.
+    i : int
+        Which spiral, 0 <= i <= q (i = q is the single node of order 0).
+    conjugate : bool
+        The conjugate spiral.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, q - i + 1)
+        Node coordinates (m) from the start node outwards.
+    """
+    q = _order(q)
+    i = check_int("i", i, 0, f"which spiral, 0 <= i <= q = {q}", maximum=q)
+    phi, beta = _check_angles(phi, beta)
+    r0 = check_positive("r0", r0, "radius of the tip node n_00, m")
+    a, _ = michell_parameters(phi, beta)
+    k = np.arange(q - i + 1)
+    phase = (i - k) * phi * (-1.0 if conjugate else 1.0)
+    z = r0 * a ** (i + k) * np.exp(1j * phase)
+    return np.vstack([z.real, z.imag])
+
+
+def michell_continuous_spiral(beta: float, r0: float = 1.0, *, angle: float,
+                              num: int = 200, family: str = "spiral") -> np.ndarray:
+    r"""The logarithmic spiral, the limit :math:`q\to\infty` of the discrete ones (Sec. 4.7.5).
+
+    Book lines 3168-3225: the normalised secants of a discrete spiral are
+    :math:`(a e^{j\phi} - 1)/c = -e^{-j\beta}`, independent of :math:`\phi`, so
+    the continuum curve solves :math:`\dot{\mathbf x} = -e^{-j\beta}\mathbf x/\|\mathbf x\|`,
+    :math:`r(s) = r(0) - s\cos\beta`, i.e.
+
+    .. math:: \mathbf x(\psi) = r(0)\, e^{-\psi\cot\beta} e^{j\psi},\qquad
+              \bar{\mathbf x}(\eta) = r(0)\, e^{-\eta\cot\beta} e^{-j\eta}.
+
+    The spirals :math:`\mathbf m_{ik}` (phase :math:`(i-k)\phi` falling along
+    a spiral, :func:`michell_spiral`) tend to the book's conjugate curve
+    :math:`\bar{\mathbf x}(\eta)`; the conjugates :math:`\bar{\mathbf m}_{ik}` to
+    :math:`\mathbf x(\psi)`.  A discrete spiral of order q with
+    :math:`q\phi` = ``angle`` is compared with this curve on
+    :math:`0 \le \eta \le` ``angle``.
+
+    Parameters
+    ----------
+    beta : float
+        Angle between the curve and the radial line (rad), in (0, pi/2).
+    r0 : float
+        Radius at the start, :math:`r(0)` (m).
+    angle : float
+        Total angle swept (rad), > 0 (the discrete spiral's :math:`q\phi`).
+    num : int
+        Number of points, >= 2.
+    family : {"spiral", "conjugate"}
+        Which family: ``"spiral"`` (:math:`\bar{\mathbf x}`, clockwise like
+        :math:`\mathbf n_{00}, \mathbf n_{01}, \dots`) or ``"conjugate"``
+        (:math:`\mathbf x`).
+
+    Returns
+    -------
+    numpy.ndarray, shape (2, num)
+        Points (m) from radius r0 inwards.
+    """
+    beta = check_real("beta", beta, low=0.0, high=math.pi / 2, low_open=True, high_open=True,
+                      hint="rad, the angle between the spiral and the radius")
+    r0 = check_positive("r0", r0, "radius at the start, m")
+    angle = check_positive("angle", angle, "total angle swept, rad")
+    num = check_int("num", num, 2, "number of points")
+    if family not in ("spiral", "conjugate"):
+        raise StructureError(f"family must be 'spiral' or 'conjugate'; got {family!r}")
+    psi = np.linspace(0.0, angle, num)
+    sign = -1.0 if family == "spiral" else 1.0
+    z = r0 * np.exp(-psi / math.tan(beta)) * np.exp(1j * sign * psi)
+    return np.vstack([z.real, z.imag])
+
+
+def michell_band_matrices(alpha: int, phi: float, beta: float,
+                          theta: Any = math.pi / 2) -> tuple[np.ndarray, np.ndarray]:
+    r"""The matrices of the linear force propagation (4.20)-(4.23), band alpha to alpha + 1.
+
+    Book lines 2760-2786:
+    :math:`\mathbf x_{\alpha+1} = \mathbf A_\alpha\mathbf x_\alpha
+    + \mathbf B_\alpha\mathbf u_\alpha` with :math:`\mathbf x_\alpha` ordered as (4.18)
+    (:meth:`MichellForces.band`), :math:`\mathbf u_\alpha = [w_{\alpha+1,0},
+    w_{\alpha,1}, \dots, w_{0,\alpha+1}]^T` the load magnitudes at radius
+    :math:`r_{\alpha+1}` (4.21), and with
+    :math:`\mathbf J = \boldsymbol\Omega\left[\begin{smallmatrix}0&1\\1&0\end{smallmatrix}\right]
+    = [\mathbf J_1\ \mathbf J_2]` (4.23)
+
+    .. math:: \mathbf A_\alpha = \begin{bmatrix}\mathbf J_2 & & & \\ & \mathbf J & & \\
+              & & \ddots & \\ & & & \mathbf J\\ & & & \mathbf J_1\end{bmatrix},\qquad
+              \mathbf B_\alpha = \operatorname{diag}(\boldsymbol\Phi_{\alpha+1,0},
+              \boldsymbol\Phi_{\alpha,1}, \dots, \boldsymbol\Phi_{0,\alpha+1}),
+
+    where each :math:`\mathbf J` spans the columns of :math:`f` of one node and
+    :math:`t` of the next (block row k takes :math:`f_{\alpha-k+1,k-1}` and
+    :math:`t_{k,\alpha-k}`), and the last block row is :math:`\mathbf J_1`
+    (printed "J 1" in (4.22)).
+
+    Parameters
+    ----------
+    alpha : int
+        Band, >= 0.
+    phi, beta : float
+        Angles (rad), (4.24).
+    theta : float or array_like, shape (alpha + 2,)
+        Directions :math:`\theta_{ik}` of the loads at the nodes of band
+        alpha + 1 from their radial lines (rad), in the order of
+        :math:`\mathbf u_\alpha`.
+
+    Returns
+    -------
+    A : numpy.ndarray, shape (2 (alpha + 2), 2 (alpha + 1))
+    B : numpy.ndarray, shape (2 (alpha + 2), alpha + 2)
+        For the normalisation :math:`p_{\alpha+1} = 1` of :math:`\boldsymbol\Phi`
+        (scale B by :math:`p_{\alpha+1}`).
+    """
+    alpha = check_int("alpha", alpha, 0, "band index")
+    phi, beta = _check_angles(phi, beta)
+    th = check_real_values("theta", np.broadcast_to(np.asarray(theta, dtype=float)
+                                                    if _plain(theta) else np.nan,
+                                                    (alpha + 2,)),
+                           hint="load directions of band alpha + 1, rad")
+    J = _omega(phi, beta)[:, ::-1]
+    A = np.zeros((2 * (alpha + 2), 2 * (alpha + 1)))
+    A[0:2, 0] = J[:, 1]                                     # J_2 on t of node 0
+    k = np.arange(1, alpha + 1)[:, None, None]              # J on (f of node k-1, t of node k)
+    r, c = np.meshgrid(np.arange(2), np.arange(2), indexing="ij")
+    A[2 * k + r, 2 * k - 1 + c] = J
+    A[2 * alpha + 2:, 2 * alpha + 1] = J[:, 0]              # J_1 on f of the last node
+    B = np.zeros((2 * (alpha + 2), alpha + 2))
+    node = np.arange(alpha + 2)
+    B[2 * node, node] = np.sin(th - beta) / math.sin(2 * beta)
+    B[2 * node + 1, node] = -np.sin(th + beta) / math.sin(2 * beta)
+    return A, B

@@ -52,11 +52,11 @@ from .modes import draw_mode
 from .structure import draw, draw_displacement
 
 if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
-    from ..design.complexity import ComplexityCurve
     from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, MichellSigns
     from ..design.result import DesignResult
     from ..design.sizing import SizingResult
     from ..design.verification import DesignCheck
+    from ..formulas.complexity import ComplexityCurve
     from ..report import AnalysisReport
     from ..statics.class1 import Class1Partition, Class1Residuals
     from ..statics.condensation import CondensationResult

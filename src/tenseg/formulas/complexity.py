@@ -11,6 +11,10 @@ evaluates :math:`\mu_n` on every integer of a range and returns the whole curve,
 the true integer optimum and every local minimum, subject to an upper limit
 (the yield limit :math:`n^{**}` of Sec. 3.2.4, or the buckling limit) that the
 caller states with its reason.
+
+Part of the formula layer: the complexity curves of every family
+(``tenseg.formulas.tbar_complexity``, ...) are such searches;
+:mod:`tenseg.design` exports both names.
 """
 
 from __future__ import annotations
