@@ -8,10 +8,13 @@ every public name of the modules below.
 without Sphinx).  ``docs/reference/<module>.md`` holds the full docstrings: autodoc
 fills them when ``make docs`` builds the site.  Every object is documented once,
 under ``tenseg`` when the package exports it (``tenseg.self_stress``, not
-``tenseg.statics.self_stress``), otherwise under its own package of ``MODULES``
-(``tenseg.design.tbar_unit_forces``, which ``tenseg.topologies`` re-exports too),
-grouped by the module that defines it, whose docstring (the "module notes" that
-the function docstrings point to) comes first.
+``tenseg.statics.self_stress``), otherwise under its own package or module of
+``MODULES`` (``tenseg.design.tbar.tbar_design``); the closed forms of
+``tenseg.formulas`` under the design family module that exports them
+(``tenseg.design.tbar.tbar_unit_forces``, which ``tenseg.topologies`` re-exports
+too).  Each page groups its objects by the module that defines them, whose
+docstring (the "module notes" that the function docstrings point to) comes
+first.
 """
 
 from __future__ import annotations
@@ -25,18 +28,24 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+#: The design family modules: each has a page of its own (its design, its check and the
+#: closed forms of tenseg.formulas it exports).
+DESIGN_FAMILIES = ["tenseg.design.tbar", "tenseg.design.dbar", "tenseg.design.selfsimilar",
+                   "tenseg.design.prism", "tenseg.design.column", "tenseg.design.plate",
+                   "tenseg.design.clothesline", "tenseg.design.michell"]
+
 MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
            "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
-           "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
+           "tenseg.design", *DESIGN_FAMILIES, "tenseg.dynamics", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",
            "tenseg.export", "tenseg.report", "tenseg.errors"]
 
 #: Modules of the package left out of the reference, and where they are described.
 NOT_IN_REFERENCE = {"tenseg.cli": "the command line, docs/cli.md",
-                    "tenseg.formulas": "the closed forms, documented where tenseg.design "
-                                       "and tenseg.topologies export them"}
+                    "tenseg.formulas": "the closed forms, documented under the design family "
+                                       "modules that export them (tenseg.design.tbar, ...)"}
 
 DOCS = Path(__file__).resolve().parent
 REFERENCE = DOCS / "reference"
@@ -99,8 +108,9 @@ def _data_home(module: ModuleType, name: str, obj: Any) -> tuple[str, str]:
     return module.__name__, ""
 
 
-#: Packages whose objects are documented under another that exports them all: the closed
-#: forms of tenseg.formulas under tenseg.design, where they were documented before.
+#: Packages whose objects are documented under another that exports them: the closed forms
+#: of tenseg.formulas under the design family module that exports them
+#: (tenseg.design.tbar), or else under tenseg.design itself (optimal_complexity).
 DOCUMENTED_UNDER = {"tenseg.formulas": "tenseg.design"}
 
 
@@ -109,8 +119,10 @@ def _owner(exporters: list[str], home: str) -> str:
     if "tenseg" in exporters:
         return "tenseg"
     for package, page in DOCUMENTED_UNDER.items():
-        if (home == package or home.startswith(package + ".")) and page in exporters:
-            return page
+        pages = [m for m in exporters if m == page or m.startswith(page + ".")]
+        if (home == package or home.startswith(package + ".")) and pages:
+            # a family module before the package, then in the order of MODULES
+            return min(pages, key=lambda m: (m == page, MODULES.index(m)))
     own = [m for m in exporters if home == m or home.startswith(m + ".")]
     return max(own, key=len) if own else exporters[0]
 

@@ -117,9 +117,9 @@ def _design_results() -> None:
         SizingResult,
         optimal_complexity,
         size_members,
-        tbar_design,
         verify_design,
     )
+    from tenseg.design.tbar import tbar_design
     from tenseg.statics import MemberForces, solve_member_forces
 
     BUILDERS[MemberForces] = lambda: solve_member_forces(planar_cross(), loads=0,

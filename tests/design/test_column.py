@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tenseg import StructureError
-from tenseg.design import column_optimal_units
+from tenseg.design.column import column_optimal_units
 from tenseg.topologies import column
 
 

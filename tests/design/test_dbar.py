@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from tenseg import STEEL, Material, StructureError
-from tenseg.design import dbar_bar_force_ratio, dbar_unit_forces, dbar_unit_lengths
 from tenseg.design.dbar import (
     _dbar_axial_strings,
     _dbar_cases,
     check_dbar,
     dbar_angle_limit,
+    dbar_bar_force_ratio,
     dbar_complexity,
     dbar_design,
     dbar_mass_parts,
@@ -21,6 +21,8 @@ from tenseg.design.dbar import (
     dbar_mass_ratio_levels,
     dbar_member_groups,
     dbar_optimal_complexity,
+    dbar_unit_forces,
+    dbar_unit_lengths,
     dbar_yield_limit,
     dbar_yield_volume,
 )

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tenseg import StructureError
-from tenseg.design import hexagonal_plate_units, plate_offset
+from tenseg.design.plate import hexagonal_plate_units, plate_offset
 from tenseg.topologies import hexagonal_lattice, plate, regular_prism
 
 S3 = np.sqrt(3.0)

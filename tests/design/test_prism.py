@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tenseg import StructureError, nodal_forces
-from tenseg.design import prism_admissible_twist, prism_force_densities, prism_twist
+from tenseg.design.prism import prism_admissible_twist, prism_force_densities, prism_twist
 from tenseg.topologies import regular_prism
 
 

@@ -8,16 +8,19 @@ import numpy as np
 import pytest
 
 from tenseg import STEEL, StructureError
-from tenseg.design import box_optimal_units, box_unit_forces, c4t16_forces, uss_unit_angle
 from tenseg.design.selfsimilar import (
     box_column_bar_mass,
     box_design,
+    box_optimal_units,
+    box_unit_forces,
+    c4t16_forces,
     check_box,
     uss_complexity,
     uss_mass_parts,
     uss_mass_ratio,
     uss_member_groups,
     uss_stationary_units,
+    uss_unit_angle,
 )
 from tenseg.design.verification import verify_design
 from tenseg.materials import load_for_epsilon

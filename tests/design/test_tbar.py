@@ -9,7 +9,7 @@ import pytest
 
 import tenseg
 from tenseg import StructureError
-from tenseg.design import constant_width_angles, tbar_unit_forces, tbar_unit_lengths
+from tenseg.design.tbar import constant_width_angles, tbar_unit_forces, tbar_unit_lengths
 from tenseg.topologies import tbar, tbar_constant_width
 
 
