@@ -375,9 +375,9 @@ def check_dbar(*, n: int = 3, alpha_deg: Any = 15.0, eps: float = DEFAULT_EPS, N
                                cases=len(cases), rtol=rtol)
 
 
-# with many bars at a node (large N) the dense blocks of the factorisation dominate: the
-# solve's own estimate (tenseg.resources.normal_matrix_bytes) sees them
 #: The D-Bar family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
 FAMILY = Family(name="dbar", summary="D-Bar columns, planar or 3-D (Sec. 3.3)",
                 design=dbar_design, check=check_dbar, generator=dbar,
+                # with many bars at a node (large N) the dense blocks of the factorisation
+                # dominate: the solve's own estimate (resources.normal_matrix_bytes) sees them
                 work_bytes_per_member=1500.0)

@@ -27,7 +27,7 @@ FAMILIES: Mapping[str, Family] = MappingProxyType({record.name: record for recor
     tbar.FAMILY, dbar.FAMILY, selfsimilar.FAMILY, prism.FAMILY, column.FAMILY, plate.FAMILY,
     clothesline.FAMILY, michell.FAMILY)})
 
-#: The work per member assumed for a name that is no family (bytes): the largest measured.
+#: The work per member charged for a name that is not a family (bytes).
 DEFAULT_WORK_BYTES_PER_MEMBER = 5000.0
 
 

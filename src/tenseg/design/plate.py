@@ -196,8 +196,8 @@ def check_plate(*, rings: int = 3, area_ratio: float = PLATE_DEFAULTS["area_rati
         quantity="mass ratio")
 
 
-# the plate's hexagonal grid fills the factorisation most
 #: The plate family of ``tenseg design`` (:data:`tenseg.design.families.FAMILIES`).
 FAMILY = Family(name="plate", summary="three-bar tensegrity plates (Sec. 3.8)",
                 design=plate_design, check=check_plate, generator=plate,
+                # the most of any family: the hexagonal grid fills the factorisation most
                 work_bytes_per_member=5500.0)

@@ -255,8 +255,8 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
     eps, length, f = design_load(eps, length, material)
     params: dict[str, Any] = {"n": n, "N": N, "eps": eps, "length": length,
                               "material": material.name}
-    alphas, mu = _checked_angles(n, alpha_deg, N, eps, aspect, length, printed, params)
-    params["printed"] = bool(printed)
+    alphas, mu, angle = _checked_angles(n, alpha_deg, N, eps, aspect, length, printed)
+    params |= angle | {"printed": bool(printed)}
     s = tbar(n, alphas, N=N, length=length, f=f)
     cases = _solved_cases(s, n, alphas, N, f)
     sized = size_members(s, material, cases=cases, bars="buckling")
@@ -268,21 +268,20 @@ def check_tbar(n: int | None = None, alpha_deg: float | None = None, *, N: int =
 
 
 def _checked_angles(n: int, alpha_deg: Any, N: int, eps: float, aspect: Any, length: float,
-                    printed: bool, params: dict[str, Any]) -> tuple[np.ndarray, float]:
-    """The angles of the checked T-Bar and its closed-form mass ratio; ``params`` gets the
-    angle (``aspect`` or ``alpha_deg``)."""
+                    printed: bool) -> tuple[np.ndarray, float, dict[str, float]]:
+    """The angles of the checked T-Bar, its closed-form mass ratio and the angle parameter
+    (``aspect`` or ``alpha_deg``)."""
     if aspect is not None:
         if alpha_deg is not None or N != 2:
             raise StructureError("aspect (the constant-width column, (3.22)) fixes the angles "
                                  "of a planar T-Bar: give neither alpha_deg nor N != 2 with it")
         aspect = _aspect(aspect)
         alphas, _ = constant_width_angles(n, length, length / aspect)
-        params["aspect"] = aspect
-        return alphas, constant_width_mass_ratio(n, aspect, eps)
+        return alphas, constant_width_mass_ratio(n, aspect, eps), {"aspect": aspect}
     alpha = _angles("alpha_deg", math.radians(DEFAULT_ALPHA_DEG if alpha_deg is None
                                               else check_real("alpha_deg", alpha_deg)))
-    params["alpha_deg"] = math.degrees(alpha)
-    return np.full(n, alpha), tbar_mass_ratio(n, alpha, eps, N=N, printed=printed)
+    return (np.full(n, alpha), tbar_mass_ratio(n, alpha, eps, N=N, printed=printed),
+            {"alpha_deg": math.degrees(alpha)})
 
 
 # ---------------------------------------------------------------------------

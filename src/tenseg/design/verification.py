@@ -109,7 +109,7 @@ def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
     StructureError
         For an unknown family (listing the known ones) or bad parameters.
     """
-    from .families import FAMILIES
+    from .families import FAMILIES  # the registry imports the families, which import this
 
     record = FAMILIES.get(name)
     if record is None or record.check is None:
@@ -120,7 +120,7 @@ def verify_design(name: str, *, progress: Callable[[str], None] | None = None,
 
 def check_options(name: str) -> list[str]:
     """The keyword options the check of family ``name`` takes ([] when it has no check)."""
-    from .families import FAMILIES
+    from .families import FAMILIES  # the registry imports the families, which import this
 
     record = FAMILIES.get(name)
     return [] if record is None else list(record.check_options)
