@@ -36,18 +36,10 @@ KNOWN_LIBRARY_CLI_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
 LONG_MODULES = frozenset({
-    "tenseg.design.dbar",
-    "tenseg.design.michell",
-    "tenseg.design.tbar",
     "tenseg.dynamics.model",
     "tenseg.report",
 })
 LONG_FUNCTIONS = frozenset({
-    "tenseg.design.dbar.dbar_design",
-    "tenseg.design.michell.michell_design",
-    "tenseg.design.sizing.size_members",
-    "tenseg.design.tbar.check_tbar",
-    "tenseg.design.tbar.tbar_design",
     "tenseg.dynamics.integrate.simulate",
     "tenseg.dynamics.model._member_data",
     "tenseg.dynamics.model.rod_model",

@@ -117,9 +117,9 @@ def _design_results() -> None:
         SizingResult,
         optimal_complexity,
         size_members,
-        tbar_design,
         verify_design,
     )
+    from tenseg.design.tbar import tbar_design
     from tenseg.statics import MemberForces, solve_member_forces
 
     BUILDERS[MemberForces] = lambda: solve_member_forces(planar_cross(), loads=0,
@@ -190,7 +190,9 @@ NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",
                # what one entry of a saved run must be (tenseg.io.npz)
-               "Entry"}
+               "Entry",
+               # the record of a design family (tenseg.design.family), like Generator
+               "Family"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
