@@ -37,13 +37,12 @@ MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
 LONG_MODULES = frozenset({
     "tenseg.cli", "tenseg.design.dbar", "tenseg.design.michell", "tenseg.design.tbar",
-    "tenseg.dynamics.model", "tenseg.report", "tenseg.structure"})
+    "tenseg.report", "tenseg.structure"})
 LONG_FUNCTIONS = frozenset({
     "tenseg.cli.design", "tenseg.design.dbar.dbar_design",
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
     "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
     "tenseg.cli.simulate.run_simulate", "tenseg.dynamics.integrate.simulate",
-    "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
     "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",

@@ -344,9 +344,12 @@ def test_maps_states_and_diagnostics_with_point_masses():
     V[2, 6] = 1.0
     with pytest.raises(StructureError, match=r"velocity of point mass node 6 violates"):
         model.initial_state(velocities=V)
-    # last_slack after a right-hand side
-    model.rhs(0.0, x)
-    np.testing.assert_array_equal(model.last_slack(), model.slack(x))
+    # the slack flags of a run's last evaluation (the model itself keeps nothing)
+    run = model.evaluation()
+    assert run.model is model and run.last_slack() is None
+    np.testing.assert_array_equal(run.rhs(0.0, x), model.rhs(0.0, x))
+    np.testing.assert_array_equal(run.last_slack(), model.slack(x))
+    assert not hasattr(model, "last_slack")
 
 
 def test_point_mass_from_default_steel_strings():

@@ -527,8 +527,9 @@ def test_property_energy_and_unit_length_kept(seed, eps, structure, formulation)
 
 
 def test_slack_events_from_the_first_stage_equal_a_separate_count():
-    # RK4 reads the slack flags of a step's start state from the model's first stage
-    # (last_slack) instead of evaluating the strings again: the same count, the same motion
+    # RK4 reads the slack flags of a step's start state from the first stage of its run's
+    # evaluation (model.evaluation().last_slack) instead of evaluating the strings again:
+    # the same count, the same motion
     from tenseg.dynamics import RK4, rod_model, simulate
     from tenseg.topologies import class1_prism
 
@@ -541,7 +542,7 @@ def test_slack_events_from_the_first_stage_equal_a_separate_count():
             self.model = model
 
         def __getattr__(self, name):
-            if name == "last_slack":
+            if name == "evaluation":
                 raise AttributeError(name)
             return getattr(self.model, name)
 

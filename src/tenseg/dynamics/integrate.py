@@ -401,16 +401,19 @@ def _run_rk4(model: SimulationModel, integrator: RK4, x: np.ndarray, t0: float, 
     exact = n >= 1 and abs(n * dt - span) <= 1e-9 * span
     if not exact:
         n = math.ceil(span / dt)
-    rhs = model.rhs
     # Work arrays made once: the stage input and the weighted sum of the stages.  Each
     # stage k is consumed before the next rhs call, so a model that returns a reused
     # buffer is integrated correctly.
     stage = np.empty_like(x)
     acc = np.empty_like(x)
     start = (t0, x.copy())
-    # a model that remembers the slack flags of its last evaluation saves one string
-    # evaluation per step: the first stage of step k sees the state after step k - 1
-    last_slack = getattr(model, "last_slack", None)
+    # a model whose evaluation for a run remembers the slack flags of its last evaluation
+    # saves one string evaluation per step: the first stage of step k sees the state after
+    # step k - 1
+    make = getattr(model, "evaluation", None)
+    run = make() if make is not None else None
+    rhs = model.rhs if run is None else run.rhs
+    last_slack = None if run is None else run.last_slack
     started = time.perf_counter()
     deadline = started + integrator.max_wall_s
     for k in range(1, n + 1):

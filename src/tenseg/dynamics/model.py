@@ -105,6 +105,15 @@ vectors are one sparse product :math:`\mathbf S^T = (\mathbf C_S\boldsymbol\Psi)
 \mathbf Q^T + \mathbf C_S\mathbf Y^T`, generalized forces one more,
 :math:`\mathbf F_{\mathbf Q}^T = \boldsymbol\Psi^T\mathbf W^T - (\mathbf C_S\boldsymbol\Psi)^T
 \boldsymbol\Gamma\mathbf S^T`, with every index array and sparse matrix built once.
+
+The model is built in named stages, each a module of its own:
+:mod:`~tenseg.dynamics.classify` (rod ends, point masses and fixed nodes; the
+class-1 check), :mod:`~tenseg.dynamics.constraints` (the fixed directions,
+:math:`\mathbf D`, :math:`\mathbf E` and :math:`\mathbf H` of (5.45)-(5.48)),
+:mod:`~tenseg.dynamics.maps` (:math:`\boldsymbol\Psi`, :math:`\mathbf Y` of (5.17)
+and the string map of (5.18)), :mod:`~tenseg.dynamics.forces` (stiffness, rest
+length and mass of the members, prestress, gravity, the constant part of (5.21));
+:mod:`~tenseg.dynamics.equations` evaluates the right-hand side.
 """
 
 from __future__ import annotations
@@ -116,11 +125,23 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..errors import StructureError
-from ..io.problems import counted
-from ..materials import STEEL
-from ..members import lumped_node_masses
 from ..structure import Structure, as_structure
 from ..validation import check_choice, check_int, check_real
+from .classify import NodeRoles, check_class_1, classify, held_still
+from .constraints import Constraints, RodConstraint, constrain, coordinate_map, fixed_directions
+from .equations import Equations, Evaluation
+from .forces import DEFAULT_BAR_RADIUS as DEFAULT_BAR_RADIUS
+from .forces import DEFAULT_STRING_RADIUS as DEFAULT_STRING_RADIUS
+from .forces import STANDARD_GRAVITY as STANDARD_GRAVITY
+from .forces import (
+    MemberData,
+    constant_forces,
+    force_notes,
+    gravity_vector,
+    member_data,
+    with_statics_prestress,
+)
+from .maps import node_map, point_scale, string_map
 from .rod import RodInertia
 
 __all__ = [
@@ -133,18 +154,9 @@ __all__ = [
     "rod_model",
 ]
 
-#: Radius (m) of the solid steel bars that ``defaults="steel"`` gives bars without a mass.
-DEFAULT_BAR_RADIUS = 0.01
-#: Radius (m) of the solid steel strings that ``defaults="steel"`` gives strings without
-#: a stiffness.
-DEFAULT_STRING_RADIUS = 0.001
-#: Standard gravity (m/s^2) used by ``gravity=True``.
-STANDARD_GRAVITY = 9.80665
-
 _FORMULATIONS = ("auto", "free", "constrained")
 _DEFAULTS = ("steel", "unit", "none")
 _PRESTRESS = ("auto", "none")
-_AXES = "xyz"
 
 
 class Energy(NamedTuple):
@@ -173,76 +185,6 @@ class Energy(NamedTuple):
     total: float
 
 
-@dataclass(frozen=True, eq=False)
-class RodConstraint:
-    r"""The linear constraint :math:`\mathbf D\mathbf r = \bar{\mathbf r}` of one rod (5.45)-(5.48).
-
-    Attributes
-    ----------
-    rod : int
-        The rod (bar index).
-    node : int or None
-        The supported node at which :math:`\mathbf r` sits; ``None`` for a free rod.
-    D : numpy.ndarray, shape (c, d)
-        Orthonormal rows: the fixed directions (c = 0 for a free rod).
-    r_bar : numpy.ndarray, shape (c,)
-    D_pinv : numpy.ndarray, shape (d, c)
-        :math:`\mathbf D^\dagger` (:math:`\mathbf D^T`, the rows being orthonormal).
-    E : numpy.ndarray, shape (d, d - c)
-        Orthonormal basis of the free directions, :math:`\mathbf D\mathbf E = \mathbf 0`.
-    """
-
-    rod: int
-    node: int | None
-    D: np.ndarray
-    r_bar: np.ndarray
-    D_pinv: np.ndarray
-    E: np.ndarray
-
-    @property
-    def rank(self) -> int:
-        """r = rank(D): the number of fixed directions."""
-        return int(self.D.shape[0])
-
-
-@dataclass(frozen=True, eq=False)
-class _Core:
-    """Arrays precomputed once per model for the right-hand side (not part of the API)."""
-
-    d: int
-    k: int
-    p: int                         # point masses
-    nc: int                        # columns of Q = [R B P]: 2 k + p
-    nq: int
-    H: sp.csr_matrix | None        # vec(Q^T) = H q + q0 (None: the free formulation, H = I)
-    HT: sp.csr_matrix | None
-    q0: np.ndarray                 # ((2 k + p) d,)
-    b_idx: np.ndarray              # (k, d) positions of b_j in q
-    m_s: int
-    K: sp.csr_matrix               # q -> vec of S (d, m_s) row-major: (C_S Psi) on every axis
-    KT: sp.csr_matrix              # vec of Gamma S (d, m_s) -> F_Q^T (2k + p, d) row-major
-    s0: np.ndarray | None          # the constant part of S (fixed nodes, q0), (d m_s,)
-    kappa: np.ndarray              # (m_s,)
-    l0: np.ndarray                 # (m_s,)
-    FQ0: np.ndarray                # constant generalized forces F_Q^T (2k d,): loads, gravity
-    m: np.ndarray
-    f: np.ndarray
-    J: np.ndarray
-    inv_m: np.ndarray              # (k, 1)
-    inv_J: np.ndarray              # (k, 1)
-    f_over_J: np.ndarray           # (k, 1)
-    alpha: np.ndarray              # m - f^2/J, (k,)
-    beta: np.ndarray               # f^2/J, (k,)
-    mp: np.ndarray                 # point masses (p,)
-    inv_mp: np.ndarray             # (p, 1)
-    p_scale: np.ndarray            # (p,) mean length of the strings at each point mass
-    Pi: np.ndarray | None          # E E^T per rod, (k, d, d); None when every rod is free
-    Pi_diag: np.ndarray | None     # its diagonal (k, d) when every E E^T is diagonal (axes)
-    W: np.ndarray                  # loads (d, n)
-    gravity: np.ndarray
-    # the stretches of the most recent string evaluation, for last_slack() (integrators
-    # read it after the first stage of a step instead of evaluating the strings again)
-    last: dict[str, np.ndarray] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -300,7 +242,7 @@ class RodModel:
     constraints: tuple[RodConstraint, ...] = field(repr=False)
     Psi: sp.csr_matrix = field(repr=False)
     Y: np.ndarray = field(repr=False)
-    _core: _Core = field(repr=False)
+    _core: Equations = field(repr=False)
 
     # ------------------------------------------------------------------ data
     @property
@@ -366,11 +308,7 @@ class RodModel:
 
     # ----------------------------------------------------------- state maps
     def _check_state(self, x: Any) -> np.ndarray:
-        a = np.asarray(x, dtype=float)
-        if a.shape != (self.n_state,):
-            raise StructureError(f"state x has shape {a.shape}; expected ({self.n_state},): "
-                                 "x = (q, qdot) of this model (model.initial_state())")
-        return a
+        return self._core.check_state(x)
 
     def _Q(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(Q^T, Qdot^T), each (2k + p, d): rows r_1..r_k, b_1..b_k, p_1..p_p."""
@@ -411,54 +349,33 @@ class RodModel:
         _, Qd = self._Q(self._check_state(x))
         return np.asarray((self.Psi @ Qd).T)
 
-    def _strings(self, x: np.ndarray, rates: bool
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(S (d, m_s), lengths, stretches, tensions >= 0) of the state x (validated)."""
-        c = self._core
-        nq = c.nq
-        s = c.K @ x[:nq]
-        if c.s0 is not None:
-            s += c.s0
-        S = s.reshape(c.d, c.m_s)
-        length = np.sqrt(np.einsum("ij,ij->j", S, S))
-        stretch = length - c.l0
-        c.last["stretch"] = stretch
-        tension = c.kappa * stretch
-        if rates and self.damping:
-            # c ldot, ldot = s . sdot / ||s||; the damper acts only on a taut string
-            Sd = (c.K @ x[nq:]).reshape(c.d, c.m_s)
-            tension += self.damping * np.einsum("ij,ij->j", S, Sd) / length
-            tension *= stretch > 0
-        np.maximum(tension, 0.0, out=tension)
-        return S, length, stretch, tension
-
     def string_tensions(self, x: Any) -> np.ndarray:
         r"""String forces :math:`\gamma_i\|\mathbf s_i\|` (N), >= 0, 0 when slack (5.18)-(5.20)."""
-        return self._strings(self._check_state(x), True)[3]
+        return self._core.strings(self._check_state(x), True)[3]
 
     def string_lengths(self, x: Any) -> np.ndarray:
         r""":math:`\|\mathbf s_i\|` (m), shape (m_s,)."""
-        return self._strings(self._check_state(x), False)[1]
+        return self._core.strings(self._check_state(x), False)[1]
 
     def slack(self, x: Any) -> np.ndarray:
         r"""True for the strings shorter than their rest length, :math:`\|\mathbf s_i\| < l^0_i`."""
-        return np.asarray(self._strings(self._check_state(x), False)[2] < 0.0)
+        return np.asarray(self._core.strings(self._check_state(x), False)[2] < 0.0)
 
-    def last_slack(self) -> np.ndarray | None:
-        """Slack flags of the state of the most recent :meth:`rhs` (or string) evaluation.
+    def evaluation(self) -> Evaluation:
+        """A right-hand side for one run, which keeps what its last evaluation found.
 
-        For integrators: after the first stage of a step this is :meth:`slack` of
-        the step's start state, without evaluating the strings again.  None before
-        the first evaluation.
+        Integrators step its ``rhs`` (the same numbers as :meth:`rhs`) and read its
+        ``last_slack()``, the slack flags of the state of the last evaluation: after
+        the first stage of a step, those of the step's start state, without
+        evaluating the strings again.  The model itself keeps nothing of an evaluation.
         """
-        stretch = self._core.last.get("stretch")
-        return None if stretch is None else stretch < 0.0
+        return Evaluation(self, self._core)
 
     def generalized_forces(self, x: Any) -> np.ndarray:
         r""":math:`\mathbf F_{\mathbf Q} = [\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}\
         \mathbf F_{\mathbf P}]` (5.21), (5.35) with loads, gravity and damping, shape
         (d, 2k + p); :math:`\mathbf F_{\mathbf P}` are the forces on the point masses."""
-        FQ = self._forces(self._check_state(x))
+        FQ = self._core.forces(self._check_state(x))
         return FQ.reshape(self._core.nc, self.dim).T.copy()
 
     def coordinate_forces(self, x: Any) -> np.ndarray:
@@ -469,16 +386,9 @@ class RodModel:
         formulation, :math:`(\mathbf E_j^T\mathbf f_{\mathbf r_j}, \mathbf f_{\mathbf b_j})`
         per rod for the constrained one (gravity included).
         """
-        FQ = self._forces(self._check_state(x))
+        FQ = self._core.forces(self._check_state(x))
         c = self._core
         return FQ if c.HT is None else np.asarray(c.HT @ FQ)
-
-    def _forces(self, x: np.ndarray) -> np.ndarray:
-        """F_Q^T (2k + p, d) row-major, flat."""
-        c = self._core
-        S, length, _, tension = self._strings(x, True)
-        S *= tension / length  # S is a fresh array: Gamma S in place
-        return c.FQ0 - c.KT @ S.ravel()
 
     # ----------------------------------------------------------------- rhs
     def rhs(self, t: float, x: np.ndarray) -> np.ndarray:
@@ -490,58 +400,7 @@ class RodModel:
         has :math:`\ddot{\mathbf p} = \mathbf f_{\mathbf p}/m_p` (restricted to its free
         directions).
         """
-        c = self._core
-        if x.shape != (self.n_state,):
-            x = self._check_state(x)
-        nq = c.nq
-        k = c.k
-        FQ = self._forces(x).reshape(c.nc, c.d)
-        FR, FB = FQ[:k], FQ[k:2 * k]
-        B, Bd = x[c.b_idx], x[c.b_idx + nq]
-        bb = np.einsum("ij,ij->i", B, B)
-        w2 = np.einsum("ij,ij->i", Bd, Bd) / bb
-        out = np.empty(self.n_state)
-        out[:nq] = x[nq:]
-        if c.H is None:
-            # Theorem 5.1: R'' = F_R / m, B'' = F_B / J - B Xi
-            xi = w2 + np.einsum("ij,ij->i", B, FB) * c.inv_J[:, 0] / bb
-            acc = out[nq:].reshape(c.nc, c.d)
-            np.multiply(FR, c.inv_m, out=acc[:k])
-            np.multiply(FB, c.inv_J, out=acc[k:2 * k])
-            acc[k:2 * k] -= xi[:, None] * B
-            if c.p:  # point masses: the columns of P with Xi = 0
-                np.multiply(FQ[2 * k:], c.inv_mp, out=acc[2 * k:])
-            return out
-        acc = self._constrained_acc(B, bb, w2, FR, FB)
-        if c.p:  # H^T keeps the free directions: z'' = E^T f_p / m_p
-            np.multiply(FQ[2 * k:], c.inv_mp, out=acc[2 * k:])
-        out[nq:] = c.HT @ acc.ravel()  # type: ignore[operator]  # HT is set with H
-        return out
-
-    def _constrained_acc(self, B: np.ndarray, bb: np.ndarray, w2: np.ndarray,
-                         FR: np.ndarray, FB: np.ndarray) -> np.ndarray:
-        c = self._core
-        k = c.k
-        u = B / np.sqrt(bb)[:, None]
-        Pfb = FB - u * np.einsum("ij,ij->i", u, FB)[:, None]
-        rho = FR - c.f_over_J * Pfb + (w2 * c.f)[:, None] * B
-        if c.Pi is None:
-            Pr, Pu = rho, u
-        elif c.Pi_diag is not None:  # axis supports: E E^T keeps the free axes
-            Pr, Pu = rho * c.Pi_diag, u * c.Pi_diag
-        else:
-            Pr = np.einsum("kij,kj->ki", c.Pi, rho)
-            Pu = np.einsum("kij,kj->ki", c.Pi, u)
-        coef = c.beta * np.einsum("ij,ij->i", Pu, rho) / (
-            c.alpha + c.beta * np.einsum("ij,ij->i", Pu, Pu))
-        acc = np.empty((c.nc, c.d))
-        r2 = acc[:k]
-        np.subtract(Pr, coef[:, None] * Pu, out=r2)
-        r2 /= c.alpha[:, None]
-        g = FB - c.f[:, None] * r2
-        g -= u * np.einsum("ij,ij->i", u, g)[:, None]
-        acc[k:2 * k] = g * c.inv_J - w2[:, None] * B
-        return acc
+        return self._core.rhs(x)
 
     # -------------------------------------------------------------- energy
     def energy(self, x: Any) -> Energy:
@@ -555,7 +414,7 @@ class RodModel:
                           + 2.0 * c.f @ np.einsum("ij,ij->i", Rd, Bd)
                           + c.J @ np.einsum("ij,ij->i", Bd, Bd)
                           + c.mp @ np.einsum("ij,ij->i", Pd, Pd))
-        stretch = np.maximum(self._strings(x, False)[2], 0.0)
+        stretch = np.maximum(self._core.strings(x, False)[2], 0.0)
         pot = 0.5 * float(c.kappa @ stretch ** 2)
         grav = -float(c.gravity @ (c.m @ Qt[:k] + c.f @ Qt[k:2 * k] + c.mp @ Qt[2 * k:]))
         if c.W.any():
@@ -743,237 +602,51 @@ class RodModel:
 
 
 # ======================================================================== building
-def _label(structure: Structure, j: int) -> str:
-    return structure.member_label(j)
+def _assemble(s: Structure, used: Structure, roles: NodeRoles, con: Constraints,
+              data: MemberData, grav: np.ndarray, damping: float,
+              notes: list[str]) -> RodModel:
+    r"""The map and forces stages, and the model: :math:`\boldsymbol\Psi`, :math:`\mathbf Y`
+    (5.17), :math:`\mathbf H` (5.42), the string map (5.18), the mass moments of the
+    uniform rods (Example 5.1) and the constant generalized forces (5.21).
 
-
-def _gravity_vector(gravity: Any, d: int) -> np.ndarray:
-    if gravity is None or gravity is False:
-        return np.zeros(d)
-    if gravity is True:
-        gravity = STANDARD_GRAVITY
-    if np.ndim(gravity) == 0:
-        g = check_real("gravity", gravity, low=0.0,
-                       hint="magnitude in m/s^2, pointing along -z (-y in the plane)")
-        v = np.zeros(d)
-        v[-1] = -g
-        return v
-    try:
-        v = np.array(gravity, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise StructureError(f"gravity must be None, a magnitude or a vector of {d} numbers; "
-                             f"got {gravity!r}") from None
-    if v.shape != (d,) or not np.all(np.isfinite(v)):
-        raise StructureError(f"gravity = {gravity!r} must be a finite vector of {d} numbers "
-                             f"(m/s^2) in this {d}-D structure")
-    return v
-
-
-def _member_data(s: Structure, defaults: str, notes: list[str], still: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, Structure]:
-    """(bar masses (k,), string stiffness, string rest lengths, string masses, structure).
-
-    ``still`` marks the bars fixed at both ends (no rods: their mass is never used).  The
-    string masses are the given ones (or rho A l), else the defaults (steel wires of
-    DEFAULT_STRING_RADIUS, or 1 kg), NaN under ``defaults="none"``: only point masses use
-    them.
+    Raises
+    ------
+    StructureError
+        A rod whose kinetic matrix is singular (Lemma 5.1; not for uniform rods).
     """
-    k, m = s.n_bars, s.n_members
-    props = s.member_properties
-    length = s.lengths
-    sigma = props.force_density
-    kappa = props.stiffness.copy()
-    l0 = props.rest_length.copy()
-    mass = props.mass.copy()
-    E = np.where(np.isfinite(props.youngs_modulus), props.youngs_modulus, STEEL.youngs_modulus)
-    rho = np.where(np.isfinite(props.density), props.density, STEEL.density)
-    radius = np.where(np.arange(m) < k, DEFAULT_BAR_RADIUS, DEFAULT_STRING_RADIUS)
-    area = np.where(np.isfinite(props.area), props.area, np.pi * radius ** 2)
-    bar = np.arange(m) < k
-
-    def fail(name: str, j: int, how: str) -> StructureError:
-        return StructureError(f"{name} of {_label(s, j)} is unknown; {how}, or build the model "
-                              "with defaults='steel' or 'unit'")
-
-    # bar masses: the rods' masses
-    miss = bar & ~np.isfinite(mass)
-    if miss.any():
-        if defaults == "none":
-            raise fail("mass", int(np.flatnonzero(miss)[0]), "give masses (with_mass)")
-        if defaults == "steel":
-            mass[miss] = (rho * area * length)[miss]
-            notes.append(f"{int(miss.sum())} of {k} bars had no mass: steel rods (rho = "
-                         f"{STEEL.density:g} kg/m^3) of radius {DEFAULT_BAR_RADIUS * 1e3:g} mm "
-                         "where no section was given, mass rho A l")
-        else:
-            mass[miss] = 1.0
-            notes.append(f"{int(miss.sum())} of {k} bars had no mass: 1 kg each")
-    zero = np.flatnonzero(bar & ~(mass > 0) & ~np.r_[still, np.zeros(m - k, dtype=bool)])
-    if zero.size:
-        j = int(zero[0])
-        raise StructureError(f"mass of {_label(s, j)} is {mass[j]:g} kg: a rod needs a mass > 0 "
-                             "(its kinetic matrix (5.11) must be positive definite)")
-    # string stiffness and rest length
-    miss = ~bar & ~np.isfinite(kappa)
-    if miss.any():
-        if defaults == "none":
-            raise fail("stiffness", int(np.flatnonzero(miss)[0]),
-                       "give stiffnesses (with_stiffness)")
-        if defaults == "steel":
-            EA = E * area
-            with np.errstate(invalid="ignore", divide="ignore"):
-                guess = np.where(np.isfinite(l0), EA / l0,
-                                 np.where(np.isfinite(sigma), EA / length + sigma, EA / length))
-            kappa[miss] = guess[miss]
-            notes.append(f"{int(miss.sum())} of {m - k} strings had no stiffness: steel "
-                         f"(E = {STEEL.youngs_modulus:g} Pa) of radius "
-                         f"{DEFAULT_STRING_RADIUS * 1e3:g} mm where no section was given, "
-                         "kappa = E A / l0")
-        else:
-            kappa[miss] = 1.0
-            notes.append(f"{int(miss.sum())} of {m - k} strings had no stiffness: 1 N/m each")
-    miss = ~bar & ~np.isfinite(l0)
-    if miss.any():
-        with_sigma = miss & np.isfinite(sigma)
-        l0[with_sigma] = (length * (1.0 - sigma / kappa))[with_sigma]
-        l0[miss & ~with_sigma] = length[miss & ~with_sigma]
-        if with_sigma.any():
-            notes.append(f"{int(with_sigma.sum())} strings: rest length l0 = l (1 - gamma/kappa) "
-                         "(2.7) from the structure's force densities")
-        if (miss & ~with_sigma).any():
-            notes.append(f"{int((miss & ~with_sigma).sum())} strings without force density or "
-                         "rest length: unstressed, l0 = l")
-    bad = np.flatnonzero(~bar & ~(l0 > 0))
-    if bad.size:
-        j = int(bad[0])
-        raise StructureError(
-            f"rest length of {_label(s, j)} would be {l0[j]:.6g} m: its stiffness "
-            f"{kappa[j]:.6g} N/m does not exceed its force density {sigma[j]:.6g} N/m (2.7); "
-            "give a stiffer string (with_stiffness) or less prestress")
-    bad = np.flatnonzero(~bar & ~(kappa > 0))
-    if bad.size:
-        j = int(bad[0])
-        raise StructureError(f"stiffness of {_label(s, j)} is {kappa[j]:.6g} N/m; strings need "
-                             "a positive stiffness")
-    strings_mass = np.where(np.isfinite(mass[k:]), mass[k:], 0.0)
-    if np.any(strings_mass > 0):
-        notes.append(f"string masses ({float(strings_mass.sum()):.6g} kg) ignored except at "
-                     "point masses: strings are massless (assumption b of Chapter 5)")
-    # what a point mass would get from each string (used only at nodes on no rod)
-    point_share = mass[k:].copy()
-    if defaults == "steel":
-        point_share = np.where(np.isfinite(point_share), point_share, (rho * area * length)[k:])
-    elif defaults == "unit":
-        point_share = np.where(np.isfinite(point_share), point_share, 1.0)
-    # bars are rigid: keep what the structure says where known, else unstressed at l
-    with np.errstate(invalid="ignore", divide="ignore"):
-        kb = np.where(np.isfinite(kappa[:k]) & (kappa[:k] > 0), kappa[:k],
-                      (E * area / length)[:k])
-        lb = np.where(np.isfinite(l0[:k]) & (l0[:k] > 0), l0[:k],
-                      np.where(np.isfinite(sigma[:k]), length[:k] * (1.0 - sigma[:k] / kb),
-                               length[:k]))
-    lb = np.where(lb > 0, lb, length[:k])
-    used = s.replace(stiffness=np.concatenate([kb, kappa[k:]]),
-                     rest_length=np.concatenate([lb, l0[k:]]),
-                     mass=np.concatenate([mass[:k], strings_mass]), force_density=None)
-    return mass[:k].copy(), kappa[k:].copy(), l0[k:].copy(), point_share, used
-
-
-def _fixed_directions(s: Structure) -> dict[int, np.ndarray]:
-    """Orthonormal fixed directions (rows) of every supported node."""
-    d = s.dim
-    out: dict[int, list[np.ndarray]] = {}
-    mask = s.supports
-    for node in np.flatnonzero(mask.any(axis=0)):
-        out.setdefault(int(node), []).append(np.eye(d)[mask[:, node]])
-    for roller in s.rollers:
-        out.setdefault(roller.node, []).append(roller.fixed)
-    result: dict[int, np.ndarray] = {}
-    for i, parts in out.items():
-        F = np.vstack(parts)
-        if all(np.count_nonzero(row) == 1 for row in F):
-            # axis supports: keep the axes themselves (D and E as in Example 5.8)
-            axes = sorted({int(np.flatnonzero(row)[0]) for row in F})
-            result[i] = np.eye(d)[axes]
-            continue
-        _, sv, Vt = np.linalg.svd(F)
-        result[i] = Vt[: int(np.count_nonzero(sv > 1e-12 * sv[0]))]
-    return result
-
-
-def _complement(D: np.ndarray, d: int) -> np.ndarray:
-    """Orthonormal basis E (d, d - c) of the null space of D; free axes for axis supports."""
-    if D.shape[0] == 0:
-        return np.eye(d)
-    if all(np.count_nonzero(row) == 1 for row in D):
-        fixed = {int(np.flatnonzero(row)[0]) for row in D}
-        return np.eye(d)[:, [c for c in range(d) if c not in fixed]]
-    _, _, Vt = np.linalg.svd(D)
-    return np.ascontiguousarray(Vt[D.shape[0]:].T)
-
-
-def _reference(reference: Any, k: int) -> np.ndarray | None:
-    """Per-rod sigma of the free rods (None: the centre of mass)."""
-    if isinstance(reference, str):
-        choice = check_choice("reference", reference, ("center", "start", "end"))
-        if choice == "center":
-            return None
-        return np.full(k, 0.0 if choice == "start" else 1.0)
-    if np.ndim(reference) == 0:
-        return np.full(k, check_real("reference", reference, low=0.0, high=1.0,
-                                     hint="sigma of the reference point r = v(sigma)"))
-    try:
-        a = np.array(reference, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise StructureError(f"reference must be 'center', 'start', 'end', a sigma in [0, 1] or "
-                             f"one sigma per rod; got {reference!r}") from None
-    if a.shape != (k,) or not np.all((a >= 0) & (a <= 1)):
-        raise StructureError(f"reference has {counted(a.size, 'values')}; expected {k} (one "
-                             "sigma in [0, 1] per rod)")
-    return a
-
-
-def _with_statics_prestress(s: Structure, notes: list[str]) -> Structure:
-    """The structure with the LP prestress of the statics, or unchanged with a note why not."""
-    from ..statics.feasibility import prestress as lp
-
-    result = lp(s)
-    if not result.feasible:
-        notes.append("no force densities or rest lengths given, and the statics finds no "
-                     f"admissible prestress ({result.status}): strings unstressed, l0 = l")
-        return s
-    notes.append("no force densities or rest lengths given: the prestress of tenseg.prestress "
-                 "(LP, largest |force density| 1 N/m, with the structure's loads and "
-                 "supports) sets the rest lengths, (2.7)")
-    return s.with_force_density(result.force_density)
-
-
-def _class_k_message(s: Structure, per_node: np.ndarray) -> str:
-    """Why the rod model refuses a class-k structure (k > 1), naming where the bars meet.
-
-    The class-1 snelson-tower is suggested only for what it replaces: a 3-D
-    class-2 tower of stacked prisms, whose bars join end to end in chains of
-    equal length (no bar loops).
-    """
-    i = int(np.argmax(per_node))
-    k = int(per_node[i])
-    text = (f"the structure is class {k}: {k} bars meet at {s.topology.node_label(i)}, but the "
-            "rod model of Chapter 5 takes class-1 structures only (no two bars at a node)")
-    if s.dim == 3 and k == 2:
-        from scipy.sparse.csgraph import connected_components
-
-        used = np.unique(s.bars)
-        index = np.full(s.n_nodes, -1, dtype=np.intp)
-        index[used] = np.arange(used.size)
-        pairs = index[s.bars]
-        graph = sp.coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
-                              shape=(used.size, used.size))
-        count, labels = connected_components(graph, directed=False)
-        sizes = np.bincount(labels)
-        if s.n_bars == used.size - count and np.all(sizes == sizes[0]):  # equal chains
-            text += ("; for a tower of stacked prisms, simulate the class-1 snelson-tower "
-                     "instead (tenseg simulate snelson-tower)")
-    return text
+    d, rod_bars, pts, mp = s.dim, roles.rod_bars, roles.points, roles.point_masses
+    k, p = int(rod_bars.size), int(pts.size)
+    masses = data.bar_mass[rod_bars]
+    lengths = s.bar_lengths[rod_bars].copy()
+    sigma = con.sigma
+    # mass moments of the uniform rods (Example 5.1)
+    m = masses
+    f = 0.5 * m * lengths * (1.0 - 2.0 * sigma)
+    J = m * lengths ** 2 * (1.0 - 3.0 * sigma + 3.0 * sigma ** 2) / 3.0
+    Psi, Y = node_map(s, roles, sigma, lengths)
+    coords = coordinate_map(con, pts, s.nodes, d)
+    smap = string_map(s.C_s, Psi, Y, coords)
+    W = np.zeros((d, s.n_nodes)) if s.loads is None else np.array(s.loads, dtype=float)
+    FQ0 = constant_forces(Psi, W, m, f, mp, grav)
+    force_notes(W, roles.fixed_nodes, damping, grav, p, notes)
+    core = Equations(
+        d=d, k=k, p=p, nc=2 * k + p, nq=coords.nq, H=coords.H, HT=coords.HT, q0=coords.q0,
+        b_idx=coords.b_idx, m_s=s.C_s.shape[0], K=smap.K, KT=smap.KT, s0=smap.s0,
+        kappa=data.kappa, l0=data.l0, damping=damping, FQ0=FQ0, m=m, f=f, J=J,
+        inv_m=(1.0 / m)[:, None], inv_J=(1.0 / J)[:, None], f_over_J=(f / J)[:, None],
+        alpha=m - f * f / J, beta=f * f / J, mp=mp, inv_mp=(1.0 / mp)[:, None],
+        p_scale=point_scale(s, pts), Pi=coords.Pi, Pi_diag=coords.Pi_diag, W=W, gravity=grav)
+    if np.any(core.alpha <= 1e-12 * m):  # cannot happen for uniform rods (Example 5.1)
+        j = int(rod_bars[np.flatnonzero(core.alpha <= 1e-12 * m)[0]])
+        raise StructureError(f"the kinetic matrix of {s.member_label(j)} is singular "
+                             "(Lemma 5.1)")
+    for arr in (masses, lengths, sigma, grav, rod_bars, pts, mp):
+        arr.flags.writeable = False
+    return RodModel(
+        structure=used, formulation=con.formulation, dim=d, n_rods=k, n_state=2 * coords.nq,
+        masses=masses, lengths=lengths, sigma=sigma, gravity=grav, damping=damping,
+        notes=tuple(notes), rod_bars=rod_bars, point_nodes=pts, point_masses=mp,
+        constraints=con.rods, Psi=Psi, Y=Y, _core=core)
 
 
 def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any = None,
@@ -1042,235 +715,24 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     formulation = check_choice("formulation", formulation, _FORMULATIONS)
     defaults = check_choice("defaults", defaults, _DEFAULTS)
     prestress = check_choice("prestress", prestress, _PRESTRESS)
-    early_notes: list[str] = []
-    if (prestress == "auto" and s.n_strings and s.force_density is None
-            and s.rest_length is None and s.class_k == 1):
-        s = _with_statics_prestress(s, early_notes)
+    notes: list[str] = []
+    if prestress == "auto":
+        s = with_statics_prestress(s, notes)
     damping = check_real("damping", damping, low=0.0, hint="string damping, N s/m")
-    d, n, nb = s.dim, s.n_nodes, s.n_bars
-    per_node = s.bars_per_node
-    if s.class_k > 1:
-        raise StructureError(_class_k_message(s, per_node))
-    grav = _gravity_vector(gravity, d)
-    notes: list[str] = early_notes
-    fixed = _fixed_directions(s)
-    all_bars = s.bars
-    full = np.array([i in fixed and fixed[i].shape[0] == d for i in range(n)], dtype=bool)
-    # a bar fixed at both ends cannot move: its nodes join Y and it is no rod
-    still = full[all_bars[:, 0]] & full[all_bars[:, 1]]
-    masses_all, kappa, l0, share, used = _member_data(s, defaults, notes, still)
-    rod_bars = np.flatnonzero(~still)
-    k = int(rod_bars.size)
-    if still.any():
-        notes.append(f"{int(still.sum())} bars fixed at both ends (e.g. "
-                     f"{_label(s, int(np.flatnonzero(still)[0]))}) are held still: their nodes "
-                     "are fixed (in Y) and they are no rods")
-    bars = all_bars[rod_bars]
-    masses = masses_all[rod_bars]
-    lengths = s.bar_lengths[rod_bars].copy()
-    rod_of = np.full(n, -1, dtype=np.intp)
-    rod_of[bars[:, 0]] = np.arange(k)
-    rod_of[bars[:, 1]] = np.arange(k)
-    # nodes on no rod: fixed (Y), or point masses of half the mass of their strings
-    str_ = s.strings
-    known = np.isfinite(share)
-    node_mass = lumped_node_masses(s, np.r_[np.zeros(nb), np.where(known, share, 0.0)])
-    unknown = np.zeros(n, dtype=bool)
-    unknown[str_[~known].ravel()] = True
-    supported = np.zeros(n, dtype=bool)
-    supported[list(fixed)] = True
-    off = (rod_of < 0) & ~full                     # on no rod, not fixed in every direction
-    massive = (node_mass > 0) & ~unknown
-    loose = np.flatnonzero(off & ~supported & ~massive)
-    if loose.size:
-        i = int(loose[0])
-        if unknown[i]:
-            j = nb + int(np.flatnonzero(~known & (str_ == i).any(axis=1))[0])
-            raise StructureError(
-                f"mass of {_label(s, j)} is unknown, and {s.topology.node_label(i)} is on no "
-                "rod and has no support, so it is a point mass of half the mass of its strings: "
-                "give masses (with_mass), or build the model with defaults='steel' or 'unit'")
-        raise StructureError(
-            f"{s.topology.node_label(i)} is on no rod and has no support, and it carries no "
-            f"mass (point mass m_p = {node_mass[i]:g} kg: half the mass of each string that "
-            "meets it, and these are massless): give it a support (it is then fixed), give its "
-            f"strings a mass (with_mass), or put it on a bar ({loose.size} such nodes)")
-    held = np.flatnonzero(off & ~massive)
-    if held.size:
-        notes.append(f"{held.size} nodes on no rod are only partly supported and carry no mass "
-                     f"(e.g. {s.topology.node_label(int(held[0]))}): they are held fixed")
-    pts = np.flatnonzero(off & massive)
-    p = int(pts.size)
-    mp = node_mass[pts].copy()
-    if p:
-        at = np.isin(str_, pts).any(axis=1)
-        own = at & np.isfinite(s.member_properties.mass[nb:])
-        what = ("" if own.all() or not at.any() else
-                f"; {int((at & ~own).sum())} of their strings had no mass: " +
-                ("steel wires of radius "
-                 f"{DEFAULT_STRING_RADIUS * 1e3:g} mm, rho A l" if defaults == "steel"
-                 else "1 kg each"))
-        notes.append(f"{p} nodes on no rod are point masses (e.g. "
-                     f"{s.topology.node_label(int(pts[0]))}, {mp[0]:.6g} kg): half the mass "
-                     f"of each string that meets them, {float(mp.sum()):.6g} kg in all{what}")
-        if (at & ~own).any():
-            sm = used.member_properties.mass.copy()
-            sm[nb:][at & ~own] = share[at & ~own]
-            used = used.replace(mass=sm)
-    if k == 0 and p == 0:
-        raise StructureError(
-            "the structure has no bars (or only bars fixed at both ends) and no point masses: "
-            "nothing moves; the rod model needs a bar that is free to move (each bar is a rigid "
-            "rod, Chapter 5) or an unsupported node with a mass")
-    p_fixed = [fixed.get(int(i), np.zeros((0, d))) for i in pts]
-    p_E = [_complement(D, d) for D in p_fixed]
-    p_free = np.array([E.shape[1] for E in p_E], dtype=np.intp)
-    ynodes = np.flatnonzero((rod_of < 0) & ~np.isin(np.arange(n), pts))
-    # constrained rods
-    sup_s = np.array([int(i) in fixed for i in bars[:, 0]], dtype=bool)
-    sup_e = np.array([int(i) in fixed for i in bars[:, 1]], dtype=bool)
-    both = np.flatnonzero(sup_s & sup_e)
-    if both.size:
-        j = int(rod_bars[both[0]])
-        raise StructureError(
-            f"{_label(s, j)} has supports at both nodes {all_bars[j].tolist()}: a rod may be "
-            "constrained at one node only (Sec. 5.4.1); fix both nodes in every direction (the "
-            "bar is then held still), or support one end and hold the other with strings")
-    sigma_free = _reference(reference, nb)
-    if sigma_free is not None:
-        sigma_free = sigma_free[rod_bars]
-    constrained = sup_s | sup_e
-    if formulation == "auto":
-        formulation = ("free" if not constrained.any() and np.all(p_free == d)
-                       and sigma_free is None else "constrained")
-    if formulation == "free":
-        if constrained.any():
-            j = int(rod_bars[np.flatnonzero(constrained)[0]])
-            raise StructureError(
-                f"formulation='free' (Theorem 5.1) needs free rods, but {_label(s, j)} has a "
-                "supported node; use formulation='constrained' or 'auto'")
-        if np.any(p_free < d):
-            i = int(pts[np.flatnonzero(p_free < d)[0]])
-            raise StructureError(
-                f"formulation='free' (Theorem 5.1) needs free point masses, but "
-                f"{s.topology.node_label(i)} (a point mass) is partly supported; use "
-                "formulation='constrained' or 'auto'")
-        if sigma_free is not None and not np.all(sigma_free == 0.5):
-            raise StructureError("formulation='free' (Theorem 5.1) puts r at the centre of mass: "
-                                 "reference must be 'center'")
-    sigma = np.full(k, 0.5) if sigma_free is None else sigma_free.copy()
-    sigma[sup_s] = 0.0
-    sigma[sup_e] = 1.0
-    # mass moments of the uniform rods (Example 5.1)
-    m = masses
-    f = 0.5 * m * lengths * (1.0 - 2.0 * sigma)
-    J = m * lengths ** 2 * (1.0 - 3.0 * sigma + 3.0 * sigma ** 2) / 3.0
-    # configuration map (5.17), Q = [R B P]: eta of the start and end nodes, 1 at a point mass
-    nc = 2 * k + p
-    eta_s = -sigma * lengths
-    eta_e = (1.0 - sigma) * lengths
-    rows = np.concatenate([bars[:, 0], bars[:, 1], bars[:, 0], bars[:, 1], pts])
-    cols = np.concatenate([np.arange(k), np.arange(k), k + np.arange(k), k + np.arange(k),
-                           2 * k + np.arange(p)])
-    vals = np.concatenate([np.ones(2 * k), eta_s, eta_e, np.ones(p)])
-    Psi = sp.csr_matrix((vals, (rows, cols)), shape=(n, nc))
-    Y = np.zeros((d, n))
-    Y[:, ynodes] = s.nodes[:, ynodes]
-    # constraints (5.45)-(5.48)
-    cons: list[RodConstraint] = []
-    for j in range(k):
-        node = int(bars[j, 0]) if sup_s[j] else int(bars[j, 1]) if sup_e[j] else None
-        D = fixed[node] if node is not None else np.zeros((0, d))
-        rbar = D @ s.nodes[:, node] if node is not None else np.zeros(0)
-        cons.append(RodConstraint(int(rod_bars[j]), node, D, rbar, D.T.copy(),
-                                  _complement(D, d)))
-    if formulation == "free":
-        H = HT = None
-        q0 = np.zeros(nc * d)
-        nq = nc * d
-        b_idx = (k * d + np.arange(k * d)).reshape(k, d)
-        Pi = None
-    else:
-        pr = np.array([c.E.shape[1] for c in cons], dtype=np.intp)
-        start = np.concatenate([[0], np.cumsum(pr + d)])[:k].astype(np.intp)
-        nq_rods = int((pr + d).sum())
-        p_start = nq_rods + np.concatenate([[0], np.cumsum(p_free)])[:p].astype(np.intp)
-        nq = nq_rods + int(p_free.sum())
-        # H: vec(Q^T) rows (r_j: j d + c, b_j: k d + j d + c, p_i: 2 k d + i d + c) from q
-        # (z_j then b_j per rod, then z_i per point mass)
-        hr, hc, hv = [], [], []
-        blocks = [(j * d, int(start[j]), con.E) for j, con in enumerate(cons)]
-        blocks += [((2 * k + i) * d, int(p_start[i]), p_E[i]) for i in range(p)]
-        for row0, col0, E in blocks:  # once per model build, not in the rhs
-            if E.shape[1]:
-                rr, cc = np.meshgrid(np.arange(d), np.arange(E.shape[1]), indexing="ij")
-                hr.append((row0 + rr).ravel())
-                hc.append((col0 + cc).ravel())
-                hv.append(E.ravel())
-        b_idx = (start[:, None] + pr[:, None] + np.arange(d)).astype(np.intp).reshape(k, d)
-        hr.append(k * d + np.arange(k * d))
-        hc.append(b_idx.ravel())
-        hv.append(np.ones(k * d))
-        H = sp.csr_matrix((np.concatenate(hv), (np.concatenate(hr), np.concatenate(hc))),
-                          shape=(nc * d, nq))
-        HT = H.T.tocsr()
-        q0 = np.zeros(nc * d)
-        if k:
-            q0[: k * d] = np.concatenate([con.D_pinv @ con.r_bar for con in cons])
-        for i, D in enumerate(p_fixed):  # D^+ r_bar of a partly supported point mass
-            q0[(2 * k + i) * d:(2 * k + i + 1) * d] = D.T @ (D @ s.nodes[:, pts[i]])
-        Pi = np.stack([con.E @ con.E.T for con in cons]) if k else None
-        if np.all(pr == d):
-            Pi = None
-    Pi_diag = None
-    if Pi is not None:
-        diag = np.einsum("kii->ki", Pi)
-        if np.array_equal(Pi, diag[:, :, None] * np.eye(d)):
-            Pi_diag = diag.copy()
-    # string maps and constant forces
-    Cs = s.C_s
-    A1 = (Cs @ Psi).tocoo()
-    m_s = Cs.shape[0]
-    # K_full: vec(Q^T) (row-major (2k + p, d)) -> S (d, m_s) row-major, C_S Psi on every axis
-    ax = np.arange(d)[:, None]
-    K_full = sp.csr_matrix(
-        (np.tile(A1.data, d), ((ax * m_s + A1.row).ravel(), (A1.col * d + ax).ravel())),
-        shape=(d * m_s, nc * d))
-    K_full.eliminate_zeros()
-    s0 = np.asarray(Cs @ Y.T).T.ravel() + K_full @ q0
-    K = K_full if H is None else (K_full @ H).tocsr()
-    W = np.zeros((d, n)) if s.loads is None else np.array(s.loads, dtype=float)
-    FQ0m = np.asarray(Psi.T @ W.T)
-    FQ0m[:k] += m[:, None] * grav
-    FQ0m[k:2 * k] += f[:, None] * grav
-    FQ0m[2 * k:] += mp[:, None] * grav
-    FQ0 = FQ0m.ravel()
-    if (W[:, ynodes] != 0).any():
-        notes.append("loads on fixed nodes (on no rod) are carried by their supports")
-    if damping:
-        notes.append(f"linear string damping c = {damping:g} N s/m on taut strings (beyond the "
-                     "book)")
-    if grav.any():
-        notes.append(f"gravity {grav.tolist()} m/s^2 on the rods"
-                     + (" and point masses" if p else "") + " (beyond the book)")
-    # the size of a point mass's neighbourhood: the mean length of its strings
-    at_node = np.bincount(str_.ravel(), weights=np.repeat(s.lengths[nb:], 2), minlength=n)
-    count = np.bincount(str_.ravel(), minlength=n)
-    p_scale = at_node[pts] / np.maximum(count[pts], 1)
-    core = _Core(
-        d=d, k=k, p=p, nc=nc, nq=nq, H=H, HT=HT, q0=q0, b_idx=b_idx, m_s=m_s, K=K,
-        KT=K_full.T.tocsr(), s0=s0 if s0.any() else None, kappa=kappa, l0=l0, FQ0=FQ0, m=m,
-        f=f, J=J, inv_m=(1.0 / m)[:, None], inv_J=(1.0 / J)[:, None],
-        f_over_J=(f / J)[:, None], alpha=m - f * f / J, beta=f * f / J, mp=mp,
-        inv_mp=(1.0 / mp)[:, None], p_scale=p_scale, Pi=Pi, Pi_diag=Pi_diag, W=W,
-        gravity=grav)
-    if np.any(core.alpha <= 1e-12 * m):  # cannot happen for uniform rods (Example 5.1)
-        j = int(rod_bars[np.flatnonzero(core.alpha <= 1e-12 * m)[0]])
-        raise StructureError(f"the kinetic matrix of {_label(s, j)} is singular (Lemma 5.1)")
-    for arr in (masses, lengths, sigma, grav, rod_bars, pts, mp):
-        arr.flags.writeable = False
-    return RodModel(
-        structure=used, formulation=formulation, dim=d, n_rods=k, n_state=2 * nq,
-        masses=masses, lengths=lengths, sigma=sigma, gravity=grav, damping=damping,
-        notes=tuple(notes), rod_bars=rod_bars, point_nodes=pts, point_masses=mp,
-        constraints=tuple(cons), Psi=Psi, Y=Y, _core=core)
+    check_class_1(s)
+    grav = gravity_vector(gravity, s.dim)
+    # forces and classify: the member data, then the rods, point masses and fixed nodes
+    fixed = fixed_directions(s)
+    full, still = held_still(s, fixed)
+    props = s.member_properties
+    data = member_data(props, s.lengths, s.n_bars, still, defaults, s.member_label, notes)
+    used = s.replace(stiffness=data.stiffness, rest_length=data.rest_length, mass=data.mass,
+                     force_density=None)
+    roles = classify(s, fixed, full, still, data, props.mass, defaults, notes)
+    if roles.defaulted.any():  # the point masses' strings take the default masses
+        sm = used.member_properties.mass.copy()
+        sm[s.n_bars:][roles.defaulted] = data.point_share[roles.defaulted]
+        used = used.replace(mass=sm)
+    # constrain: the supports of the rods and point masses, (5.45)-(5.48)
+    con = constrain(s, roles, fixed, formulation, reference)
+    return _assemble(s, used, roles, con, data, grav, damping, notes)
