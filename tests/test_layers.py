@@ -42,7 +42,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.cli.design", "tenseg.design.dbar.dbar_design",
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
     "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
-    "tenseg.cli.simulate.run_simulate", "tenseg.dynamics.integrate.simulate",
+    "tenseg.cli.simulate.run_simulate",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
     "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",

@@ -85,10 +85,10 @@ def test_adaptive_refuses_a_span_its_steps_cannot_cover(prism):
 
 
 def test_adaptive_projects_the_steps_it_still_needs(prism, monkeypatch):
-    import tenseg.dynamics.integrate as integrate
+    import tenseg.dynamics.integrators as integrators
 
     model, x0 = prism
-    monkeypatch.setattr(integrate, "_PROJECT_EVERY", 10)
+    monkeypatch.setattr(integrators, "_PROJECT_EVERY", 10)
     # about 1200 steps for 0.1 s: more than max_steps = 100 at the first projection (step 10)
     with pytest.raises(SolverError, match=r"would need about .* steps, more than max_steps = 100"):
         simulate(model, 0.1, x0, integrator=Adaptive(max_steps=100))
@@ -98,10 +98,10 @@ def test_adaptive_projects_the_steps_it_still_needs(prism, monkeypatch):
                                                   (RK4(1e-4, max_wall_s=60.0), 1e4)])
 def test_a_run_whose_pace_projects_past_the_wall_guard_stops_at_once(prism, monkeypatch,
                                                                      integrator, span):
-    import tenseg.dynamics.integrate as integrate
+    import tenseg.dynamics.integrators as integrators
 
     model, x0 = prism
-    monkeypatch.setattr(integrate, "_PROJECT_EVERY", 10)
+    monkeypatch.setattr(integrators, "_PROJECT_EVERY", 10)
     with pytest.raises(SolverError, match=r"\(step 10\): at its pace so far the run would take "
                                           r"about .* more than the wall-clock guard"):
         simulate(model, span, x0, integrator=integrator)
