@@ -43,7 +43,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
     "tenseg.design.tbar.check_tbar", "tenseg.design.tbar.tbar_design",
     "tenseg.cli.simulate.run_simulate",
-    "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
+    "tenseg.elastic.resolve_members",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
     "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
     "tenseg.plot.structure.draw", "tenseg.report.analyze",

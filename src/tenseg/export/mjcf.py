@@ -64,7 +64,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NamedTuple
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
@@ -392,25 +392,101 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
         raise StructureError(f"actuated must be True or False; got {actuated!r}")
     if not isinstance(model_name, str):
         raise StructureError(f"model_name must be text; got {model_name!r}")
-    d, n, kb, ns = s.dim, s.n_nodes, s.n_bars, s.n_strings
-    grav = _gravity(gravity, d)
-    kappa, l0 = _string_law(s, stiffness) if ns else (np.zeros(0), np.zeros(0))
-    c = (_per_item(damping, ns, "damping", "string",
-                   lambda j: s.member_label(kb + j), allow_zero=True)
-         if ns else np.zeros(0))
+    grav = _gravity(gravity, s.dim)
+    kappa, l0, c = _string_data(s, stiffness, damping)
+    nodes = _node_roles(s)
+    mass = _rod_masses(s, rod_mass, ~nodes.still)
+    pm = _point_masses(s, point_mass, nodes.loose)
+    rods = _rod_bodies(s, mass, nodes.still, radius, rod_mass is not None)
+    omega, rate = _rates(s, kappa, c, rods.mass, nodes.still, nodes.loose, pm)
+    # MuJoCo's implicit integrators take a passive tendon's damping implicitly (not an
+    # actuator's, whose force is clamped to pull only: measured, it diverges as RK4 does);
+    # every integrator takes the springs explicitly
+    explicit = integrator in ("RK4", "Euler") or bool(actuated)
+    dt = _time_step(timestep, omega, rate, explicit, integrator)
+    out = _preamble(model_name, dt, integrator, grav, rods)
+    equality: list[str] = []
+    out += _worldbody(s, nodes, rods, pm, equality)
+    out += _equalities(equality, dt)
+    out += _tendons(s, kappa, l0, c, bool(actuated), rods.site_size)
+    loaded = _loaded_nodes(s, ~nodes.full)
+    out += _actuators(s, kappa, c, bool(actuated), loaded)
+    out += _keyframe(l0, loaded, bool(actuated))
+    return "\n".join(out) + "\n"
+
+
+def _keyframe(l0: np.ndarray, loaded: np.ndarray, actuated: bool) -> list[str]:
+    """The keyframe ``equilibrium`` (with the rest lengths as controls when actuated) and the
+    end of the document."""
+    ctrl = np.r_[l0, np.zeros(loaded.size)] if actuated else np.zeros(0)
+    key = f' ctrl="{_f(ctrl)}"' if ctrl.size else ""
+    return ["  <keyframe>", f'    <key name="equilibrium"{key}/>', "  </keyframe>", "</mujoco>"]
+
+
+def _string_data(s: Structure, stiffness: Any, damping: Any
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(kappa, l0, damping c) of every string (see :func:`_string_law`)."""
+    kb, ns = s.n_bars, s.n_strings
+    if not ns:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    kappa, l0 = _string_law(s, stiffness)
+    c = _per_item(damping, ns, "damping", "string", lambda j: s.member_label(kb + j),
+                  allow_zero=True)
+    return kappa, l0, c
+
+
+class _Nodes(NamedTuple):
+    """What the supports make of the nodes and bars."""
+
+    fixed: dict[int, np.ndarray]   # the fixed directions of every supported node
+    full: np.ndarray               # (n,) fixed in every direction
+    still: np.ndarray              # (bars,) both ends fixed in every direction
+    owner: np.ndarray              # (n,) the lowest-numbered bar at the node (bars: none)
+    loose: np.ndarray              # the nodes on no bar that may move (point masses)
+
+
+class _Rods(NamedTuple):
+    """The bodies of the rods, padded to 3-D: geometry, inertia, capsule radii."""
+
+    P: np.ndarray                  # (3, n) the nodes
+    centre: np.ndarray             # (3, bars)
+    u: np.ndarray                  # (3, bars) unit rod vectors
+    length: np.ndarray
+    mass: np.ndarray               # 0 for a rod held still with an inertia below MuJoCo's
+    J: np.ndarray                  # m l^2 / 12
+    Ja: np.ndarray                 # axial inertia, at most J
+    radius: np.ndarray             # capsule radius
+    site_size: float
+
+
+def _node_roles(s: Structure) -> _Nodes:
+    """Fixed directions, nodes fixed in every direction, bars held still, the bar that holds
+    each node's site, and the nodes on no bar that may move."""
+    n, kb = s.n_nodes, s.n_bars
     fixed = _fixed_directions(s)
-    full = np.array([i in fixed and fixed[i].shape[0] == d for i in range(n)], dtype=bool)
+    full = np.array([i in fixed and fixed[i].shape[0] == s.dim for i in range(n)], dtype=bool)
     bars = s.bars
     still = full[bars[:, 0]] & full[bars[:, 1]] if kb else np.zeros(0, dtype=bool)
-    mass = _rod_masses(s, rod_mass, ~still)
     # the node's site is on its lowest-numbered bar; other bars connect to it
     owner = np.full(n, kb, dtype=np.intp)
     np.minimum.at(owner, bars.ravel(), np.repeat(np.arange(kb), 2))
-    on_bar = owner < kb
-    loose = np.flatnonzero(~on_bar & ~full)
-    pm = _point_masses(s, point_mass, loose)
+    loose = np.flatnonzero(~(owner < kb) & ~full)
+    return _Nodes(fixed, full, still, owner, loose)
 
-    P = np.zeros((3, n))
+
+def _rod_bodies(s: Structure, mass: np.ndarray, still: np.ndarray, radius: float | None,
+                given: bool) -> _Rods:
+    """The rods as thin uniform bodies (5.11): centre, axis, inertia J = m l^2/12 and an axial
+    inertia kept below J, capsule radii.
+
+    Raises
+    ------
+    StructureError
+        A bad ``radius``; a moving rod whose mass or inertia is below :data:`MIN_INERTIA`.
+    """
+    d, kb = s.dim, s.n_bars
+    bars = s.bars
+    P = np.zeros((3, s.n_nodes))
     P[:d] = s.nodes
     vec = P[:, bars[:, 1]] - P[:, bars[:, 0]] if kb else np.zeros((3, 0))
     length = np.linalg.norm(vec, axis=0)
@@ -425,7 +501,7 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
     r_in = sections.inner_radius[:kb] if sections is not None else np.zeros(kb)
     r_axial = sections.radius[:kb] if sections is not None else r_show
     J = mass * length**2 / 12.0
-    _check_rod_inertia(s, mass, J, length, ~still, rod_mass is not None)
+    _check_rod_inertia(s, mass, J, length, ~still, given)
     # a fixed rod's inertia plays no part: none is written where it would be below MuJoCo's
     mass = np.where(still & (J < MIN_INERTIA), 0.0, mass)
     J = np.where(mass > 0, J, 0.0)
@@ -438,12 +514,19 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
                                np.maximum(1e-6 * J, MIN_INERTIA)), J)
     u = vec / np.where(length > 0, length, 1.0)
     site_size = float(np.median(r_show)) if kb else 0.02 * float(np.ptp(P, axis=1).max() or 1.0)
+    return _Rods(P, centre, u, length, mass, J, Ja, r_show, site_size)
 
-    omega, rate = _rates(s, kappa, c, mass, still, loose, pm)
-    # MuJoCo's implicit integrators take a passive tendon's damping implicitly (not an
-    # actuator's, whose force is clamped to pull only: measured, it diverges as RK4 does);
-    # every integrator takes the springs explicitly
-    explicit = integrator in ("RK4", "Euler") or bool(actuated)
+
+def _time_step(timestep: float | None, omega: float, rate: float, explicit: bool,
+               integrator: str) -> float:
+    """The given time step, checked for stability, or the automatic one (see :func:`to_mjcf`).
+
+    Raises
+    ------
+    StructureError
+        A step below :data:`MIN_TIMESTEP` (automatic: the members are too stiff for
+        the rods), or a given step on which the strings diverge.
+    """
     if timestep is None:
         dt = _auto_timestep(omega, rate if explicit else 0.0)
         if not dt >= MIN_TIMESTEP:
@@ -453,36 +536,50 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
                 f"period) is {shown}, below {MIN_TIMESTEP:g} s, the smallest MuJoCo steps "
                 "meaningfully; soften the strings (stiffness=..., tenseg export --stiffness) "
                 "or make the rods heavier (rod_mass=..., tenseg export --rod-mass)")
-    else:
-        dt = check_real("timestep", timestep, low=MIN_TIMESTEP, high=1.0,
-                        hint="MuJoCo's time step in s, from 1e-15, MuJoCo's smallest, to 1")
-        _check_stable_step(dt, omega, rate, explicit, integrator)
+        return dt
+    dt = check_real("timestep", timestep, low=MIN_TIMESTEP, high=1.0,
+                    hint="MuJoCo's time step in s, from 1e-15, MuJoCo's smallest, to 1")
+    _check_stable_step(dt, omega, rate, explicit, integrator)
+    return dt
 
+
+# ------------------------------------------------------------------ the XML
+def _preamble(model_name: str, dt: float, integrator: str, grav: np.ndarray,
+              rods: _Rods) -> list[str]:
+    """The lines up to the world body's own sites: compiler, options, visual, defaults, light."""
+    P, site_size = rods.P, rods.site_size
     top = 0.5 * (P.min(axis=1) + P.max(axis=1))
     top[2] = P[2].max() + float(np.ptp(P, axis=1).max() or 1.0)
-    out = [f"<mujoco model={quoteattr(model_name)}>",
-           '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
-           f'  <option timestep="{_f(dt)}" integrator="{integrator}" gravity="{_f(grav)}"/>',
-           "  <visual>",
-           f'    <scale forcewidth="{_f(site_size)}" contactwidth="{_f(site_size)}"/>',
-           "  </visual>",
-           "  <default>",
-           f'    <site size="{_f(site_size)}" rgba="0.2 0.2 0.2 1"/>',
-           "  </default>",
-           "  <worldbody>",
-           # a sun above the structure, for MuJoCo's viewer and renderer (no effect on motion)
-           f'    <light name="sun" directional="true" castshadow="false" pos="{_f(top)}" '
-           'dir="0 0 -1"/>',
-           '    <site name="world" pos="0 0 0" size="1e-9" rgba="0 0 0 0"/>']
-    for i in np.flatnonzero(~on_bar & full).tolist():
-        out.append(f'    <site name="n{i}" pos="{_f(P[:, i])}"/>')
-    equality: list[str] = []
-    for r in range(kb):
-        out += _rod_body(r, bars[r], owner, fixed, full, d, P, centre[:, r], u[:, r],
-                         length[r], mass[r], J[r], Ja[r], r_show[r], bool(still[r]), s,
+    return [f"<mujoco model={quoteattr(model_name)}>",
+            '  <compiler angle="radian" inertiafromgeom="false" autolimits="true"/>',
+            f'  <option timestep="{_f(dt)}" integrator="{integrator}" gravity="{_f(grav)}"/>',
+            "  <visual>",
+            f'    <scale forcewidth="{_f(site_size)}" contactwidth="{_f(site_size)}"/>',
+            "  </visual>",
+            "  <default>",
+            f'    <site size="{_f(site_size)}" rgba="0.2 0.2 0.2 1"/>',
+            "  </default>",
+            "  <worldbody>",
+            # a sun above the structure, for MuJoCo's viewer and renderer (no effect on motion)
+            f'    <light name="sun" directional="true" castshadow="false" pos="{_f(top)}" '
+            'dir="0 0 -1"/>',
+            '    <site name="world" pos="0 0 0" size="1e-9" rgba="0 0 0 0"/>']
+
+
+def _worldbody(s: Structure, nodes: _Nodes, rods: _Rods, pm: np.ndarray,
+               equality: list[str]) -> list[str]:
+    """The world's node sites, the rod bodies and the point-mass bodies, to ``</worldbody>``;
+    ``equality`` gains the ``connect`` constraints of shared nodes."""
+    d, P, site_size = s.dim, rods.P, rods.site_size
+    out = [f'    <site name="n{i}" pos="{_f(P[:, i])}"/>'
+           for i in np.flatnonzero(~(nodes.owner < s.n_bars) & nodes.full).tolist()]
+    for r in range(s.n_bars):
+        out += _rod_body(r, s.bars[r], nodes.owner, nodes.fixed, nodes.full, d, P,
+                         rods.centre[:, r], rods.u[:, r], rods.length[r], rods.mass[r],
+                         rods.J[r], rods.Ja[r], rods.radius[r], bool(nodes.still[r]), s,
                          equality)
-    for i, m_i in zip(loose.tolist(), pm.tolist(), strict=True):
-        E = _free_directions(fixed.get(i), d)
+    for i, m_i in zip(nodes.loose.tolist(), pm.tolist(), strict=True):
+        E = _free_directions(nodes.fixed.get(i), d)
         # the body only slides: its inertia plays no part, but MuJoCo checks it
         inertia = max(0.4 * m_i * site_size**2, MIN_INERTIA)
         out += [f'    <body name="p{i}" pos="{_f(P[:, i])}">',
@@ -495,46 +592,62 @@ def to_mjcf(structure: Structure, *, stiffness: Any = None, rod_mass: Any = None
                 f'      <site name="n{i}"/>',
                 "    </body>"]
     out.append("  </worldbody>")
-    if equality:
-        # the stiffest time constant MuJoCo's solver takes at this step (2 dt): joints that
-        # give a hundred times less than with the default 0.02 s
-        out += ["  <equality>",
-                *(e.replace("<connect ", f'<connect solref="{_f(2 * dt)} 1" ') for e in equality),
-                "  </equality>"]
-    if ns:
-        width = (float(np.median(sections.radius[kb:])) if sections is not None
-                 else 0.3 * site_size)
-        out.append("  <tendon>")
-        for j, (a, b) in enumerate(s.strings.tolist()):
-            law = ("" if actuated else
-                   f' stiffness="{_f(kappa[j])}" damping="{_f(c[j])}" springlength="0 {_f(l0[j])}"')
-            out += [f'    <spatial name="s{j}"{law} width="{_f(width)}" rgba="{_STRING_RGBA}">',
-                    f'      <site site="n{a}"/>', f'      <site site="n{b}"/>', "    </spatial>"]
-        out.append("  </tendon>")
-    loaded = _loaded_nodes(s, ~full)
-    if (actuated and ns) or loaded.size:
-        out.append("  <actuator>")
-        if actuated:
-            for j in range(ns):
-                # force = kappa (u - l) - c ldot: the string of (5.18) with rest length
-                # u = ctrl; the force range keeps it pulling only
-                out.append(f'    <general name="a{j}" tendon="s{j}" gainprm="{_f(kappa[j])}" '
-                           f'biastype="affine" biasprm="0 {_f(-kappa[j])} {_f(-c[j])}" '
-                           'forcelimited="true" forcerange="-inf 0"/>')
-        W = np.zeros((3, n))
-        W[:d] = s.loads if s.loads is not None else 0.0
-        for i in loaded.tolist():
-            # a constant force: no gain, a bias of 1 times the gear, the load in the frame of
-            # the world site (refsite), whatever the control
-            out.append(f'    <general name="load{i}" site="n{i}" refsite="world" '
-                       f'gear="{_f(W[:, i])} 0 0 0" gainprm="0" biastype="affine" '
-                       'biasprm="1 0 0"/>')
-        out.append("  </actuator>")
-    ctrl = np.r_[l0, np.zeros(loaded.size)] if actuated else np.zeros(0)
-    key = f' ctrl="{_f(ctrl)}"' if ctrl.size else ""
-    out += ["  <keyframe>", f'    <key name="equilibrium"{key}/>', "  </keyframe>",
-            "</mujoco>"]
-    return "\n".join(out) + "\n"
+    return out
+
+
+def _equalities(equality: list[str], dt: float) -> list[str]:
+    """The ``connect`` constraints of the nodes that bars share, as stiff as the step allows."""
+    if not equality:
+        return []
+    # the stiffest time constant MuJoCo's solver takes at this step (2 dt): joints that
+    # give a hundred times less than with the default 0.02 s
+    return ["  <equality>",
+            *(e.replace("<connect ", f'<connect solref="{_f(2 * dt)} 1" ') for e in equality),
+            "  </equality>"]
+
+
+def _tendons(s: Structure, kappa: np.ndarray, l0: np.ndarray, c: np.ndarray, actuated: bool,
+             site_size: float) -> list[str]:
+    """The strings as spatial tendons: dead-band springs (5.18), or bare when actuated."""
+    if not s.n_strings:
+        return []
+    sections = s.sections
+    width = (float(np.median(sections.radius[s.n_bars:])) if sections is not None
+             else 0.3 * site_size)
+    out = ["  <tendon>"]
+    for j, (a, b) in enumerate(s.strings.tolist()):
+        law = ("" if actuated else
+               f' stiffness="{_f(kappa[j])}" damping="{_f(c[j])}" springlength="0 {_f(l0[j])}"')
+        out += [f'    <spatial name="s{j}"{law} width="{_f(width)}" rgba="{_STRING_RGBA}">',
+                f'      <site site="n{a}"/>', f'      <site site="n{b}"/>', "    </spatial>"]
+    out.append("  </tendon>")
+    return out
+
+
+def _actuators(s: Structure, kappa: np.ndarray, c: np.ndarray, actuated: bool,
+               loaded: np.ndarray) -> list[str]:
+    """The string actuators (controls = rest lengths) and the constant loads."""
+    ns = s.n_strings
+    if not ((actuated and ns) or loaded.size):
+        return []
+    out = ["  <actuator>"]
+    if actuated:
+        for j in range(ns):
+            # force = kappa (u - l) - c ldot: the string of (5.18) with rest length
+            # u = ctrl; the force range keeps it pulling only
+            out.append(f'    <general name="a{j}" tendon="s{j}" gainprm="{_f(kappa[j])}" '
+                       f'biastype="affine" biasprm="0 {_f(-kappa[j])} {_f(-c[j])}" '
+                       'forcelimited="true" forcerange="-inf 0"/>')
+    W = np.zeros((3, s.n_nodes))
+    W[:s.dim] = s.loads if s.loads is not None else 0.0
+    for i in loaded.tolist():
+        # a constant force: no gain, a bias of 1 times the gear, the load in the frame of
+        # the world site (refsite), whatever the control
+        out.append(f'    <general name="load{i}" site="n{i}" refsite="world" '
+                   f'gear="{_f(W[:, i])} 0 0 0" gainprm="0" biastype="affine" '
+                   'biasprm="1 0 0"/>')
+    out.append("  </actuator>")
+    return out
 
 
 def _rod_body(r: int, ends: np.ndarray, owner: np.ndarray, fixed: dict[int, np.ndarray],
