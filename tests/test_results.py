@@ -182,7 +182,7 @@ _geometry_results()
 NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "StiffnessPattern",
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
-               "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive",
+               "RodModel", "RodConstraint", "RodMass", "Equations", "RK4", "Adaptive",
                # the interactive view's internal frame data
                "_Members", "_Mode",
                # the member model of the commands (a value, like Material) and the structure

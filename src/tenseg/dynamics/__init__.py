@@ -9,10 +9,15 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 - :mod:`~tenseg.dynamics.rod`: rod mass distributions and the single-rod
   equations (Examples 5.1-5.2, (5.10)-(5.11), (5.26)-(5.32), (5.50), Lemma 5.1);
 - :mod:`~tenseg.dynamics.model`: :func:`rod_model` builds a :class:`RodModel`
-  from a :class:`~tenseg.Structure` (configuration maps (5.17), (5.42),
-  (5.45)-(5.48), generalized forces (5.21), (5.43), the right-hand side);
+  from a :class:`~tenseg.Structure` in named stages:
+  :mod:`~tenseg.dynamics.classify` (rod ends, point masses, fixed nodes),
+  :mod:`~tenseg.dynamics.constraints` ((5.45)-(5.48)), :mod:`~tenseg.dynamics.maps`
+  ((5.17), (5.42), the strings (5.18)) and :mod:`~tenseg.dynamics.forces` (member
+  data, prestress, gravity, (5.21)); :mod:`~tenseg.dynamics.equations` evaluates
+  the right-hand side (5.37), (5.49)-(5.51);
 - :mod:`~tenseg.dynamics.integrate`: :func:`simulate` with :class:`RK4` or
-  :class:`Adaptive` (SciPy's solve_ivp);
+  :class:`Adaptive` (SciPy's solve_ivp), or any integrator of the ``step``/``run``
+  protocol of :mod:`~tenseg.dynamics.integrators`;
 - :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
   energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
   :func:`load_simulation`;

@@ -14,7 +14,7 @@ model.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -27,8 +27,7 @@ from .forces import DEFAULT_STRING_RADIUS, MemberData
 __all__ = ["NodeRoles", "check_class_1", "classify", "held_still"]
 
 
-@dataclass(frozen=True, eq=False)
-class NodeRoles:
+class NodeRoles(NamedTuple):
     """The rods, point masses and fixed nodes of a structure.
 
     Attributes

@@ -18,7 +18,7 @@ partly supported point mass keeps its free directions the same way.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -65,8 +65,7 @@ class RodConstraint:
         return int(self.D.shape[0])
 
 
-@dataclass(frozen=True, eq=False)
-class Constraints:
+class Constraints(NamedTuple):
     r"""What the supports make of the rods and point masses (5.45)-(5.48).
 
     Attributes
@@ -91,8 +90,7 @@ class Constraints:
     point_free: np.ndarray
 
 
-@dataclass(frozen=True, eq=False)
-class CoordinateMap:
+class CoordinateMap(NamedTuple):
     r""":math:`\operatorname{vec}\mathbf Q^T = \mathbf H\mathbf q + \mathbf q_0` (row-major
     :math:`\mathbf Q^T`, (2k + p) x d) and the per-rod projections onto the free directions.
 
