@@ -36,14 +36,9 @@ KNOWN_LIBRARY_CLI_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
 LONG_MODULES = frozenset({
-    "tenseg.dynamics.model",
     "tenseg.report",
 })
 LONG_FUNCTIONS = frozenset({
-    "tenseg.dynamics.integrate.simulate",
-    "tenseg.dynamics.model._member_data",
-    "tenseg.dynamics.model.rod_model",
-    "tenseg.export.mjcf.to_mjcf",
     "tenseg.plot.figures.plot_curves_over",
     "tenseg.plot.figures.plot_mass_ratio_curves",
     "tenseg.plot.structure.draw",
