@@ -27,8 +27,7 @@ from typing import Any
 from ..errors import StructureError
 from ..formulas.complexity import ComplexityCurve
 from ..materials import Material, load_for_epsilon
-from ..validation import check_positive
-from ._checks import check_epsilon
+from ..validation import check_epsilon, check_positive
 from .result import MemberGroup
 from .sizing import bar_mass_buckling, bar_radius_buckling, string_mass
 

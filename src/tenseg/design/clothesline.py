@@ -26,10 +26,9 @@ from ..formulas.clothesline import (
     clothesline_yield_angle,
     clothesline_yield_angles,
 )
-from ..materials import STEEL, Material, check_constant
+from ..materials import STEEL, Material, check_constant, check_materials
 from ..topologies.small import clothesline
 from ..validation import check_choice, check_real
-from ._checks import check_materials
 from ._common import bar_group, string_group
 from .family import Family
 from .result import DesignResult, MemberGroup

@@ -25,11 +25,10 @@ from ..formulas.column import (
     column_optimal_units,
 )
 from ..formulas.prism import prism_design_force_densities, prism_lengths
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_material
 from ..structure import Structure
 from ..topologies.columns import column
 from ..validation import check_int
-from ._checks import check_material
 from ._common import building, design_curve, design_load, member_group, reference_mass
 from .family import Family
 from .result import DesignResult

@@ -43,10 +43,9 @@ from ..formulas.dbar import (
     dbar_yield_limit,
     dbar_yield_volume,
 )
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_materials
 from ..topologies.dbars import dbar
-from ..validation import check_int, check_real
-from ._checks import DEG, check_materials, check_positive, check_radial_count
+from ..validation import DEG, check_int, check_positive, check_radial_count, check_real
 from ._common import bar_group, design_curve, design_load, reference_mass, string_group
 from .family import Family
 from .result import DesignResult, MemberGroup

@@ -54,11 +54,10 @@ from ..formulas.michell_volume import (
     michell_total_angle_limit,
     michell_volume,
 )
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_material
 from ..structure import Structure
 from ..topologies.michell import michell_topology
 from ..validation import check_int, check_positive, check_real
-from ._checks import check_material
 from .family import Family
 from .result import DesignResult, MemberGroup
 from .sizing import size_members

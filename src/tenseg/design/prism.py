@@ -38,11 +38,10 @@ from ..formulas.prism import (
     prism_mass_ratio,
     prism_twist,
 )
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_material
 from ..structure import Structure
 from ..topologies.prism import loaded_prism, regular_prism
 from ..validation import check_real
-from ._checks import check_material
 from ._common import building, design_load, member_group, reference_mass
 from .family import Family
 from .result import DesignResult

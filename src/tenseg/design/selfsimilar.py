@@ -37,11 +37,10 @@ from ..formulas.selfsimilar import (
     uss_stationary_units,
     uss_unit_angle,
 )
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_materials
 from ..structure import Structure
 from ..topologies.selfsimilar import uss_box, uss_dbar, uss_tbar
-from ..validation import check_int
-from ._checks import check_materials, check_positive
+from ..validation import check_int, check_positive
 from ._common import bar_group, building, design_curve, design_load, reference_mass, string_group
 from .family import Family
 from .result import DesignResult, MemberGroup

@@ -37,10 +37,10 @@ import numpy as np
 from .._progress import stage
 from ..errors import StructureError
 from ..materials import STEEL, Material
+from ..materials import check_material as _material
 from ..results import Result
 from ..structure import Structure, as_structure
 from ..validation import MAX_MAGNITUDE, check_choice, check_real
-from ._checks import check_material as _material
 
 __all__ = ["SizingResult", "bar_mass_buckling", "bar_mass_yield", "bar_radius_buckling",
            "hollow_bar_mass", "size_members", "string_mass"]

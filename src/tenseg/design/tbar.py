@@ -54,11 +54,10 @@ from ..formulas.tbar_complexity import (
     tbar_complexity,
     tbar_yield_limit,
 )
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_material, check_materials
 from ..structure import Structure
 from ..topologies.tbars import tbar
-from ..validation import check_int, check_real
-from ._checks import DEG, check_material, check_materials, check_positive, check_radial_count
+from ..validation import DEG, check_int, check_positive, check_radial_count, check_real
 from ._common import building, design_curve, design_load, member_group, reference_mass
 from .family import Family
 from .result import DesignResult, MemberGroup

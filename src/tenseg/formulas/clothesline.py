@@ -55,9 +55,8 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
-from ..validation import check_choice, check_positive, check_real
-from ._checks import DEG, check_materials
+from ..materials import STEEL, Material, check_materials
+from ..validation import DEG, check_choice, check_positive, check_real
 
 __all__ = ["MODES", "ClotheslineForces", "ClotheslineMass", "clothesline_forces",
            "clothesline_mass", "clothesline_optimal_angle", "clothesline_pole_angle",
@@ -71,7 +70,7 @@ class ClotheslineForces(NamedTuple):
     guy: Any
 
 
-# The clothesline's own angle checks, not _checks.check_angles: both angles are measured from
+# The clothesline's own angle checks, not validation.check_angles: both angles are measured from
 # the vertical (ERRATA 1), alpha is one number and the pole may stand upright (beta = 0).
 def _alpha(alpha: Any) -> float:
     a = check_real("alpha", alpha, hint="the guy wire angle from the vertical, rad")

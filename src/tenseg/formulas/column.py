@@ -22,8 +22,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
-from ..validation import check_int, check_positive
-from ._checks import check_counts, check_real_values
+from ..validation import check_counts, check_int, check_positive, check_real_values
 from ._common import as_output as _out
 from ._common import check_curve_points, check_magnitude
 from .complexity import ComplexityCurve

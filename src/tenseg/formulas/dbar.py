@@ -26,18 +26,18 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
-from ..validation import check_int, check_real
-from ._checks import (
+from ..materials import STEEL, Material, check_material
+from ..validation import (
     check_angle,
     check_angles,
     check_case,
     check_counts,
     check_epsilon,
-    check_material,
+    check_int,
     check_positive,
     check_positive_values,
     check_radial_count,
+    check_real,
 )
 from ._common import as_output, yield_cap
 from .complexity import ComplexityCurve, optimal_complexity
@@ -177,7 +177,7 @@ def dbar_bar_force_ratio(alphas: Any, *, N: int = 2) -> float:
 
 
 def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
-    """Angles (rad) in (0, high), a float or an array: :func:`._checks.check_angles`."""
+    """Angles (rad) in (0, high), a float or an array: :func:`tenseg.validation.check_angles`."""
     return check_angles(name, value, high, why or "bar angle to the axis")
 
 

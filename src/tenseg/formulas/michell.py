@@ -49,8 +49,7 @@ import numpy as np
 from ..errors import StructureError
 from ..resources import check_memory
 from ..results import Result
-from ..validation import check_int, check_positive, check_real
-from ._checks import check_real_values
+from ..validation import check_int, check_positive, check_real, check_real_values
 
 __all__ = ["MichellForces", "MichellGeometry", "michell_angles", "michell_band_matrices",
            "michell_continuous_spiral", "michell_forces", "michell_geometry",

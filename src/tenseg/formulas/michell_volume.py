@@ -28,10 +28,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
+from ..materials import STEEL, Material, check_material
 from ..results import Result
-from ..validation import check_int, check_positive, check_real
-from ._checks import check_counts, check_material, check_real_values
+from ..validation import check_counts, check_int, check_positive, check_real, check_real_values
 from .complexity import ComplexityCurve, optimal_complexity
 from .michell import (
     _DEG,

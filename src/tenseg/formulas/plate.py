@@ -19,8 +19,14 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ..validation import check_choice, check_int, check_positive, check_real
-from ._checks import check_counts, check_real_values
+from ..validation import (
+    check_choice,
+    check_counts,
+    check_int,
+    check_positive,
+    check_real,
+    check_real_values,
+)
 from ._common import as_output as _out
 from ._common import check_curve_points, check_magnitude
 from .complexity import ComplexityCurve

@@ -30,8 +30,7 @@ import numpy as np
 
 from ..errors import StructureError
 from ..materials import STEEL, Material
-from ..validation import check_int, check_positive, check_real
-from ._checks import check_real_values
+from ..validation import check_epsilon, check_int, check_positive, check_real, check_real_values
 from ._common import as_output as _out
 from ._common import check_magnitude
 
@@ -345,8 +344,7 @@ def check_aspect(aspect: Any) -> Any:
 
 def check_eps(eps: Any) -> Any:
     r"""The string/bar parameter :math:`\epsilon \ge 0` of (3.11) (a number or an array)."""
-    return check_real_values("eps", eps, low=0.0,
-                             hint="the string parameter epsilon of (3.11), >= 0")
+    return check_epsilon(eps, arrays=True)
 
 
 def prism_lengths(p: int, alpha: Any = None, *, radius: float = 1.0,

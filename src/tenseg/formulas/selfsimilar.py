@@ -25,9 +25,15 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..materials import STEEL, Material
-from ..validation import check_choice, check_int
-from ._checks import check_angle, check_counts, check_epsilon, check_materials, check_positive
+from ..materials import STEEL, Material, check_materials
+from ..validation import (
+    check_angle,
+    check_choice,
+    check_counts,
+    check_epsilon,
+    check_int,
+    check_positive,
+)
 from ._common import check_curve_points, check_magnitude
 from .complexity import ComplexityCurve, optimal_complexity
 

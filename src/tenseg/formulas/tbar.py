@@ -35,16 +35,18 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..errors import StructureError
-from ..validation import MAX_MAGNITUDE, check_int, check_real
-from ._checks import (
+from ..validation import (
+    MAX_MAGNITUDE,
     check_angle,
     check_angles,
     check_case,
     check_counts,
     check_epsilon,
+    check_int,
     check_positive,
     check_positive_values,
     check_radial_count,
+    check_real,
 )
 from ._common import as_output
 
@@ -213,7 +215,7 @@ _ORDER = "order: number of T-Bar self-similar levels"
 
 
 def _angles(name: str, value: Any, high: float = math.pi / 2, why: str = "") -> Any:
-    """Angles (rad) in (0, high), a float or an array: :func:`._checks.check_angles`."""
+    """Angles (rad) in (0, high), a float or an array: :func:`tenseg.validation.check_angles`."""
     return check_angles(name, value, high, why or "string angle to the axis")
 
 

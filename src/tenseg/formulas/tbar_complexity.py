@@ -18,9 +18,8 @@ from typing import Any
 
 import numpy as np
 
-from ..materials import STEEL, Material
-from ..validation import check_int
-from ._checks import check_epsilon, check_material, check_positive
+from ..materials import STEEL, Material, check_material
+from ..validation import check_epsilon, check_int, check_positive
 from ._common import as_output, yield_cap
 from .complexity import ComplexityCurve, optimal_complexity
 from .tbar import (
