@@ -724,13 +724,15 @@ def rod_model(structure: Structure, *, formulation: str = "auto", gravity: Any =
     # forces and classify: the member data, then the rods, point masses and fixed nodes
     fixed = fixed_directions(s)
     full, still = held_still(s, fixed)
-    props = s.member_properties
-    data = member_data(props, s.lengths, s.n_bars, still, defaults, s.member_label, notes)
+    # the member data from the structure's resolved arrays (built once, shared with statics)
+    res = s.resolved()
+    props = res.properties
+    data = member_data(props, res.lengths, res.n_bars, still, defaults, res.member_label, notes)
     used = s.replace(stiffness=data.stiffness, rest_length=data.rest_length, mass=data.mass,
                      force_density=None)
     roles = classify(s, fixed, full, still, data, props.mass, defaults, notes)
     if roles.defaulted.any():  # the point masses' strings take the default masses
-        sm = used.member_properties.mass.copy()
+        sm = used.resolved().mass.copy()
         sm[s.n_bars:][roles.defaulted] = data.point_share[roles.defaulted]
         used = used.replace(mass=sm)
     # constrain: the supports of the rods and point masses, (5.45)-(5.48)
