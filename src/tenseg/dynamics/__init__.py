@@ -21,7 +21,9 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 - :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
   energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
   :func:`load_simulation`;
-- the ``tenseg simulate`` command is :mod:`tenseg.cli.simulate`.
+- :mod:`~tenseg.dynamics.run`: :func:`simulation_run`, the run the ``tenseg
+  simulate`` command prints (model, integration, energies) as a
+  :class:`SimulationRun`; the command itself is :mod:`tenseg.cli.simulate`.
 
 >>> from tenseg.topologies import class1_prism
 >>> m = rod_model(class1_prism())
@@ -50,6 +52,8 @@ from .rod import lumped_rod as lumped_rod
 from .rod import projection as projection
 from .rod import skew as skew
 from .rod import uniform_rod as uniform_rod
+from .run import SimulationRun as SimulationRun
+from .run import simulation_run as simulation_run
 
 __all__ = [
     "DEFAULT_BAR_RADIUS",
@@ -64,12 +68,14 @@ __all__ = [
     "RodMass",
     "RodModel",
     "SimulationResult",
+    "SimulationRun",
     "kinetic_matrix",
     "load_simulation",
     "lumped_rod",
     "projection",
     "rod_model",
     "simulate",
+    "simulation_run",
     "skew",
     "uniform_rod",
 ]
