@@ -17,7 +17,8 @@ import tenseg
 from tenseg.cli import main
 from tenseg.errors import StaticsError, StructureError
 from tenseg.geometry import geometry_warnings, segment_distances
-from tenseg.report import DEFAULT_STIFFNESS_RATIO, _fmt, analyze
+from tenseg.report import DEFAULT_STIFFNESS_RATIO, analyze
+from tenseg.results import format_number as _fmt
 from tenseg.statics import static_displacements, support_reactions
 from tenseg.topologies import GENERATORS, planar_cross, regular_prism, tbar
 

@@ -37,7 +37,7 @@ MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
 LONG_MODULES = frozenset({
     "tenseg.cli", "tenseg.design.dbar", "tenseg.design.michell", "tenseg.design.tbar",
-    "tenseg.dynamics.model", "tenseg.report", "tenseg.structure"})
+    "tenseg.dynamics.model", "tenseg.structure"})
 LONG_FUNCTIONS = frozenset({
     "tenseg.cli.design", "tenseg.design.dbar.dbar_design",
     "tenseg.design.michell.michell_design", "tenseg.design.sizing.size_members",
@@ -47,7 +47,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
     "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
-    "tenseg.plot.structure.draw", "tenseg.report.analyze",
+    "tenseg.plot.structure.draw",
     "tenseg.statics.condensation.condense", "tenseg.statics.feasibility.prestress",
     "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
     "tenseg.topologies.geometry.merge_coincident_nodes",

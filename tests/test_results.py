@@ -189,7 +189,11 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",
                # what one entry of a saved run must be (tenseg.io.npz)
-               "Entry"}
+               "Entry",
+               # the results an analysis report is made of (each a Result of its own), and
+               # the facts tenseg.report.text words (tenseg.report.choice, .state)
+               "AnalysisResults", "ForceDensityChoice", "MemberData", "StiffnessChoice",
+               "SignCheck", "LoadCase", "LoadedResponse"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
