@@ -52,8 +52,7 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
     "tenseg.topologies.geometry.merge_coincident_nodes",
     "tenseg.topologies.geometry.split_string_at_node",
-    "tenseg.topologies.prism.regular_prism", "tenseg.cli.view.run_view",
-    "tenseg.view.interactive.structure_figure", "tenseg.view.page.report_html"})
+    "tenseg.topologies.prism.regular_prism", "tenseg.cli.view.run_view"})
 
 
 @pytest.fixture(scope="module")

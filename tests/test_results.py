@@ -183,8 +183,9 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "_Core", "RK4", "Adaptive",
-               # the interactive view's internal frame data
-               "_Members", "_Mode",
+               # the interactive view's data (tenseg.view.hover, .modes, .interactive) and the
+               # report page's pictures
+               "MemberNumbers", "AnimatedMode", "_Look", "_Simulation", "_Pictures",
                # the member model of the commands (a value, like Material) and the structure
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",

@@ -137,6 +137,29 @@ def test_modes_from_a_result(prism):
         structure_figure(GENERATORS["prism"](p=4), modes=st)
 
 
+def test_a_report_gives_its_own_modes(prism, monkeypatch):
+    """With an analysis report the view animates the modes of its stability test, and tests
+    again (with the report's numbers) only for more modes than the report holds."""
+    import importlib
+
+    report = analyze(prism)
+    held = report.results.stability
+    module = importlib.import_module("tenseg.statics.stability_check")
+    calls = []
+    original = module._stability
+    monkeypatch.setattr(module, "_stability", lambda *a, **k: calls.append(1) or original(*a, **k))
+    fig = structure_figure(prism, modes=2, report=report)
+    assert calls == [] and len(fig.frames) == 2 * MODE_FRAMES
+    quarter = fig.frames[MODE_FRAMES // 4]  # sin = 1: the mode at its full amplitude
+    H = _xyz(quarter.data[3]) - prism.nodes
+    h = held.mode_shape(0)
+    np.testing.assert_allclose(H, h * MODE_AMPLITUDE * np.ptp(prism.nodes, axis=1).max()
+                               / np.abs(h).max(), atol=1e-6)
+    more = held.lowest_elastic_eigenvalues.size + 1
+    fig = structure_figure(prism, modes=more, report=report)
+    assert calls == [1] and len(fig.frames) == more * MODE_FRAMES
+
+
 @pytest.fixture(scope="module")
 def run():
     from tenseg.dynamics import RK4, rod_model, simulate

@@ -5,7 +5,8 @@ null vectors whose residual is below the rank tolerance); these tests check the
 counts it then reports against ``scipy.linalg.svdvals`` of the same normalised
 matrix with the same tolerance, on every registered generator at its default
 parameters and on prism towers, and that a geometry is factored once per
-analysis (``tenseg.report.analyze``).
+analysis (``tenseg.report.analyze``), and not again by the report page and the view
+that draw it.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from tenseg.topologies import GENERATORS, build, prism_tower
 # the modules (the package re-exports functions of the same names)
 prestress_mod = importlib.import_module("tenseg.statics.feasibility")
 rigid_mod = importlib.import_module("tenseg.statics.rigid")
+stability_mod = importlib.import_module("tenseg.statics.stability_check")
 ss_mod = importlib.import_module("tenseg.statics.selfstress")
 eq_mod = importlib.import_module("tenseg.statics.equilibrium")
 
@@ -97,24 +99,66 @@ def _count_calls(monkeypatch, module, name):
     return calls
 
 
+def _counters(monkeypatch) -> dict[str, list[dict[str, int]]]:
+    """Counters of the builders of each derived quantity and of the stability test."""
+    return {
+        "matrix": [_count_calls(monkeypatch, eq_mod, "equilibrium_columns")],  # the builder
+        "rigid": [_count_calls(monkeypatch, rigid_mod, "_rigid_motions")],
+        "rank": [_count_calls(monkeypatch, ss_mod, name) for name in ("_lu", "_dense", "_sparse")],
+        "stability": [_count_calls(monkeypatch, stability_mod, "_stability")],
+    }
+
+
+def _built(counters) -> dict[str, int]:
+    return {what: sum(c["n"] for c in calls) for what, calls in counters.items()}
+
+
+ONCE = {"matrix": 1, "rigid": 1, "rank": 1, "stability": 1}
+
+
 def test_analyze_builds_each_derived_quantity_once(monkeypatch):
-    """The equilibrium matrix, the rigid motions and the rank are computed once per analysis."""
-    matrix = _count_calls(monkeypatch, eq_mod, "equilibrium_columns")  # the builder
-    rigid = _count_calls(monkeypatch, rigid_mod, "_rigid_motions")
-    lu = _count_calls(monkeypatch, ss_mod, "_lu")
-    dense = _count_calls(monkeypatch, ss_mod, "_dense")
-    sparse = _count_calls(monkeypatch, ss_mod, "_sparse")
+    """The equilibrium matrix, the rigid motions, the rank and the stability test are computed
+    once per analysis, and the report page draws the report's results without computing any
+    of them again."""
+    pytest.importorskip("matplotlib")
+    from tenseg.view.page import report_html
+
+    counters = _counters(monkeypatch)
     t = prism_tower(n=50)
     report = analyze(t)
     counts = (report.self_stress_count, report.mechanism_count, report.rigid_mode_count)
     assert counts == (50, 56, 6)
     assert report.verdict == "stable"
-    assert matrix["n"] == 1
-    assert rigid["n"] == 1
-    assert lu["n"] + dense["n"] + sparse["n"] == 1
+    assert _built(counters) == ONCE
     # prestress uses the same normalised matrix object as self_stress
     assert prestress_mod.normalized_equilibrium_matrix(t) is \
         ss_mod.normalized_equilibrium_matrix(t)
+    page = report_html(t, report)
+    assert 'alt="lowest mode"' in page  # the lowest mode is drawn: the report's own
+    assert _built(counters) == ONCE
+
+
+def test_the_view_analyses_once(monkeypatch, tmp_path):
+    """The page of tenseg view --modes and structure_figure(modes=k) analyse the structure
+    once: its lowest modes are those of the analysis."""
+    pytest.importorskip("plotly")
+    from click.testing import CliRunner
+
+    from tenseg.cli import main
+    from tenseg.view import structure_figure
+
+    counters = _counters(monkeypatch)
+    out = tmp_path / "tower.html"
+    # large enough for the prestress LP (a small structure's closed form takes the dense
+    # self-stress basis: a second factorisation, of the statics)
+    res = CliRunner().invoke(main, ["view", "prism-tower", "--n", "50", "--modes", "3",
+                                    "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    assert out.stat().st_size > 0
+    assert _built(counters) == ONCE
+    fig = structure_figure(prism_tower(n=40), modes=2)
+    assert len({f.name.split("-")[0] for f in fig.frames}) == 2
+    assert _built(counters) == {what: 2 for what in ONCE}
 
 
 def test_public_matrices_are_copies():

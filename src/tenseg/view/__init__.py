@@ -9,10 +9,10 @@
 """
 
 from .interactive import figure_html as figure_html
-from .interactive import modal_inputs as modal_inputs
 from .interactive import structure_figure as structure_figure
 from .interactive import view_html as view_html
 from .interactive import write_view as write_view
+from .modes import modal_inputs as modal_inputs
 from .page import report_html as report_html
 from .page import write_report as write_report
 

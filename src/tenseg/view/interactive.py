@@ -6,16 +6,18 @@ lines, strings as thin ones, both coloured by the member force
 and tension blue) with a colour bar, nodes and supports as markers.  Hovering
 a member shows its label, end nodes, force, force density, length, rest
 length and stiffness; hovering a node shows its index, name, position and
-supports.  Axes have one scale (a prism looks like a prism); a planar
-structure is drawn in the plane z = 0, seen from above.
+supports (the numbers and texts of :mod:`tenseg.view.hover`).  Axes have one
+scale (a prism looks like a prism); a planar structure is drawn in the plane
+z = 0, seen from above.
 
 Animations are plotly frames:
 
 - *modes*: :math:`\mathbf N + a\sin(\omega t)\,\mathbf H_i` for the lowest
-  elastic modes :math:`\mathbf H_i` of :math:`\mathbf K_E` (Sec. 2.5.2,
-  :func:`tenseg.stability`), or of a given :class:`~tenseg.statics.modal.ModesResult`,
-  with the amplitude :math:`a` chosen so that the largest nodal displacement is
-  15 % of the structure's size; a menu picks the mode and plays it;
+  elastic modes :math:`\mathbf H_i` of :math:`\mathbf K_E` (Sec. 2.5.2: those of
+  the stability test of an analysis report, :mod:`tenseg.view.modes`), or of a
+  given :class:`~tenseg.statics.modal.ModesResult`, with the amplitude :math:`a`
+  chosen so that the largest nodal displacement is 15 % of the structure's
+  size; a menu picks the mode and plays it;
 - *simulations*: the node histories :math:`\mathbf N(t)` (5.17) of a
   :class:`~tenseg.dynamics.SimulationResult`, subsampled to at most
   :data:`MAX_FRAMES` frames, with the strings coloured by their tension
@@ -29,23 +31,31 @@ is imported only here (the ``view`` extra, ``pip install tenseg[view]``).
 from __future__ import annotations
 
 import html
-import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .._colors import BAR_COLOR, STRING_COLOR, SUPPORT_COLOR
 from ..errors import StructureError
-from ..results import format_number
 from ..structure import Structure
-from ..validation import check_member_values, check_real
+from ..validation import check_real
+from .hover import (
+    MemberNumbers,
+    member_numbers,
+    member_texts,
+    node_texts,
+    simulation_texts,
+)
+from .modes import MODE_AMPLITUDE, AnimatedMode, animated_modes, extent
+
+if TYPE_CHECKING:
+    from ..report import AnalysisReport
 
 __all__ = ["COLOR_BY", "MAX_FRAMES", "MAX_MODE_FRAMES", "figure_html", "frame_points",
-           "modal_inputs", "mode_frame_count",
-           "structure_figure", "view_html", "write_view"]
+           "mode_frame_count", "structure_figure", "view_html", "write_view"]
 
 #: Accepted values of ``color_by``.
 COLOR_BY = ("force", "force_density", None)
@@ -67,10 +77,6 @@ MODE_PERIODS = 3
 #: stays small.
 MAX_MODE_FRAMES = 480
 
-#: Largest nodal displacement of an animated mode, as a fraction of the structure's size
-#: (the same as :func:`tenseg.plot.draw_displacement`).
-MODE_AMPLITUDE = 0.15
-
 BAR_WIDTH = 10
 STRING_WIDTH = 3
 # Compression (negative) red, tension (positive) blue: the colours of bars and strings
@@ -83,172 +89,6 @@ def _plotly() -> Any:
     from .._optional import require
 
     return require("plotly.graph_objects", "view", "the interactive view")
-
-
-# --------------------------------------------------------------------------- data
-@dataclass(frozen=True)
-class _Members:
-    """Per-member numbers shown by the view (nan where unknown)."""
-
-    sigma: np.ndarray
-    force: np.ndarray
-    stiffness: np.ndarray
-    rest_length: np.ndarray
-    source: str
-
-
-def _members(structure: Structure, force_density: Any) -> _Members:
-    props = structure.member_properties
-    m = structure.n_members
-    if force_density is not None:
-        sigma = check_member_values(force_density, m, "force_density", structure.member_label)
-        source = "as given to the view"
-    else:
-        sigma = np.array(props.force_density, dtype=float)
-        source = "" if np.isnan(sigma).all() else "of the structure"
-    lengths = structure.lengths
-    return _Members(sigma=sigma, force=sigma * lengths, stiffness=np.asarray(props.stiffness),
-                    rest_length=np.asarray(props.rest_length), source=source)
-
-
-def _node_names(structure: Structure) -> list[str]:
-    names = structure.node_names
-    if names is not None:
-        # plotly reads hover and title text as (a subset of) HTML: names are shown as typed
-        return [html.escape(str(v), quote=False) for v in names]
-    return [f"n{i}" for i in range(structure.n_nodes)]
-
-
-def _fmt(value: float, unit: str) -> str:
-    if not math.isfinite(value):
-        return "not known"
-    return f"{format_number(value)} {unit}"
-
-
-def _member_texts(structure: Structure, data: _Members) -> list[str]:
-    """Hover text of every member: label, nodes, force, sigma, length, rest length, kappa."""
-    names = _node_names(structure)
-    pairs = structure.members
-    lengths = structure.lengths
-    texts = []
-    for k in range(structure.n_members):  # text formatting, not arithmetic
-        f = float(data.force[k])
-        kind = "" if not math.isfinite(f) or f == 0 else (" tension" if f > 0 else " compression")
-        texts.append(
-            f"<b>{html.escape(structure.member_label(k), quote=False)}</b> "
-            f"({names[pairs[k, 0]]}–{names[pairs[k, 1]]}): "
-            f"force {_fmt(f, 'N')}{kind}<br>"
-            f"force density σ {_fmt(float(data.sigma[k]), 'N/m')}<br>"
-            f"length {lengths[k]:.4g} m, rest length {_fmt(float(data.rest_length[k]), 'm')}<br>"
-            f"stiffness κ {_fmt(float(data.stiffness[k]), 'N/m')}")
-    return texts
-
-
-def _support_texts(structure: Structure) -> list[str]:
-    axes = "xyz"
-    out = ["free"] * structure.n_nodes
-    sup = structure.topology.supports
-    for i in np.flatnonzero(sup.any(axis=0)):
-        fixed = ", ".join(axes[c] for c in np.flatnonzero(sup[:, i]))
-        out[int(i)] = f"fixed in {fixed}"
-    for r in structure.rollers:
-        k = r.fixed.shape[0]
-        what = "slides on a plane" if k == structure.dim - 1 else "slides along a line" \
-            if k == 1 else f"held along {k} directions"
-        out[r.node] = f"roller: {what}"
-    return out
-
-
-def _node_texts(structure: Structure, N: np.ndarray) -> list[str]:
-    names = _node_names(structure)
-    support = _support_texts(structure)
-    return [f"<b>node {i}</b> '{names[i]}'<br>"
-            f"({', '.join(f'{v:.4g}' for v in N[:, i])}) m<br>supports: {support[i]}"
-            for i in range(structure.n_nodes)]
-
-
-def modal_inputs(structure: Structure) -> tuple[np.ndarray, np.ndarray, np.ndarray, str]:
-    """Force densities, stiffnesses and loads for the modes of a structure, and their source.
-
-    The numbers :func:`tenseg.report.analyze` (``tenseg analyze``) uses: the
-    structure's own force densities (given, or by the elastic law (2.6) from
-    its rest lengths), else those of the prestress LP (Sec. 2.6); its
-    stiffnesses (given, or E A / l0), else a default well above the
-    prestress so that every rest length stays positive (2.7).  The loads are
-    those the force densities balance (zero for a self-stress).
-
-    Returns
-    -------
-    sigma, kappa : numpy.ndarray, shape (m,)
-    loads : numpy.ndarray, shape (d, n)
-    description : str
-    """
-    from ..report import analyze
-
-    report = analyze(structure, n_modes=1)
-    m = structure.n_members
-    sigma = np.zeros(m) if report.force_density is None else \
-        np.asarray(report.force_density, dtype=float)
-    kappa = np.asarray(report.stiffness, dtype=float)
-    carried = report.load_case == "carried" and structure.loads is not None
-    loads = np.array(structure.loads) if carried else np.zeros_like(structure.nodes)
-    what = (f"force densities: {report.prestress_used}, stiffness: {report.stiffness_used}, "
-            "as tenseg analyze")
-    return sigma, kappa, loads, what
-
-
-@dataclass(frozen=True)
-class _Mode:
-    label: str
-    shape: np.ndarray  # (d, n), scaled to its displayed amplitude
-
-
-def _modes(structure: Structure, modes: Any) -> tuple[list[_Mode], str]:
-    """The modes to animate: (label, scaled displacement) and a line saying where they came from."""
-    from ..statics.modal import ModesResult
-    from ..statics.stability_check import StabilityResult, stability
-
-    if isinstance(modes, bool) or not isinstance(modes, int | np.integer | ModesResult
-                                                 | StabilityResult):
-        raise StructureError(f"modes must be a number of modes, a ModesResult or a "
-                             f"StabilityResult; got {type(modes).__name__}")
-    if isinstance(modes, int | np.integer):
-        if modes < 1:
-            raise StructureError(f"modes = {modes} must be at least 1 (the number of lowest "
-                                 "elastic modes to animate)")
-        sigma, kappa, loads, what = modal_inputs(structure)
-        modes = stability(structure, k=int(modes), force_density=sigma, stiffness=kappa,
-                          loads=loads)
-        where = f"lowest elastic modes of K_E ({what})"
-    else:
-        where = "given modes"
-    if isinstance(modes, StabilityResult):
-        values = np.asarray(modes.lowest_elastic_eigenvalues)
-        shapes = [modes.mode_shape(i) for i in range(values.size)]
-        labels = [f"mode {i + 1}: ξ = {v:.4g} N/m" for i, v in enumerate(values)]
-    else:
-        values = np.asarray(modes.eigenvalues)
-        shapes = [modes.shape(i) for i in range(values.size)]
-        if modes.frequencies is not None:
-            labels = [f"mode {i + 1}: f = {v:.4g} Hz" for i, v in enumerate(modes.frequencies)]
-        else:
-            labels = [f"mode {i + 1}: ξ = {v:.4g} N/m" for i, v in enumerate(values)]
-    span = _span(structure.nodes)
-    out = []
-    for label, H in zip(labels, shapes, strict=True):
-        H = np.asarray(H, dtype=float)
-        if H.shape != structure.nodes.shape:
-            raise StructureError(f"the modes have node shape {H.shape}, the structure "
-                                 f"{structure.nodes.shape}: give modes of this structure")
-        peak = float(np.abs(H).max())
-        out.append(_Mode(label, H * (MODE_AMPLITUDE * span / peak if peak > 0 else 0.0)))
-    if not out:
-        raise StructureError("there are no modes to animate")
-    return out, where
-
-
-def _span(N: np.ndarray) -> float:
-    return float(np.ptp(N, axis=1).max()) or 1.0
 
 
 def _xyz(N: np.ndarray) -> np.ndarray:
@@ -280,8 +120,7 @@ def _geometry(structure: Structure, N: np.ndarray) -> dict[str, np.ndarray]:
 
 
 # --------------------------------------------------------------------------- figure
-def _colouring(structure: Structure, data: _Members, color_by: str | None
-               ) -> tuple[np.ndarray | None, str]:
+def _colouring(data: MemberNumbers, color_by: str | None) -> tuple[np.ndarray | None, str]:
     if color_by not in COLOR_BY:
         raise StructureError(f"color_by must be 'force', 'force_density' or None; got "
                              f"{color_by!r}")
@@ -294,13 +133,32 @@ def _colouring(structure: Structure, data: _Members, color_by: str | None
     return values, title
 
 
-def _traces(go: Any, structure: Structure, geo: dict[str, np.ndarray],
-            values: np.ndarray | None, bar_values: np.ndarray | None,
-            member_text: list[str], node_text: list[str], cbar_title: str,
-            scale: Any, crange: tuple[float, float]) -> list[Any]:
+@dataclass(frozen=True)
+class _Look:
+    """How members are coloured: values (bars first; None: by kind), colour bar, notes."""
+
+    values: np.ndarray | None
+    title: str
+    scale: Any = FORCE_SCALE
+    crange: tuple[float, float] = (0.0, 1.0)
+    notes: tuple[str, ...] = ()
+
+
+def _static_look(data: MemberNumbers, color_by: str | None) -> _Look:
+    """Members coloured by force or force density on a range symmetric about zero."""
+    values, title = _colouring(data, color_by)
+    if values is None:
+        # the title then says why the members are coloured by kind (or is empty)
+        return _Look(None, title, notes=(title,) if title else ())
+    peak = float(np.abs(values).max()) or 1.0
+    return _Look(values, title, crange=(-peak, peak))
+
+
+def _traces(go: Any, structure: Structure, geo: dict[str, np.ndarray], look: _Look,
+            member_text: list[str], node_text: list[str]) -> list[Any]:
     """The five traces, in a fixed order that the frames follow."""
     nb = structure.n_bars
-    lo, hi = crange
+    values, scale, (lo, hi) = look.values, look.scale, look.crange
     cmid = 0.0 if scale == FORCE_SCALE else None
 
     def line(name: str, pts: np.ndarray, v: np.ndarray | None, plain: str, width: int,
@@ -314,16 +172,13 @@ def _traces(go: Any, structure: Structure, geo: dict[str, np.ndarray],
         return go.Scatter3d(x=pts[0], y=pts[1], z=pts[2], mode="lines", name=name, line=spec,
                             hovertext=[t for t in texts for _ in range(3)], hoverinfo="text")
 
-    bar_v = bar_values if bar_values is not None else (None if values is None else values[:nb])
+    bar_v = None if values is None else values[:nb]
     string_v = None if values is None else values[nb:]
     marker: dict[str, Any] = {"size": 4, "symbol": "diamond", "opacity": 0.9}
-    mid_values = None
     if values is not None:
-        mid_values = values if bar_values is None else np.concatenate([bar_values, values[nb:]])
-    if mid_values is not None:
-        marker |= {"color": mid_values, "colorscale": scale, "cmin": lo, "cmax": hi,
+        marker |= {"color": values, "colorscale": scale, "cmin": lo, "cmax": hi,
                    "showscale": True,
-                   "colorbar": {"title": {"text": cbar_title, "side": "right"}, "len": 0.6,
+                   "colorbar": {"title": {"text": look.title, "side": "right"}, "len": 0.6,
                                 "thickness": 16}}
         if cmid is not None:
             marker["cmid"] = cmid
@@ -366,7 +221,7 @@ def _scene(structure: Structure, clouds: list[np.ndarray]) -> dict[str, Any]:
     """Fixed axis ranges over every frame, one scale on all axes."""
     P = np.hstack([_xyz(c) for c in clouds])
     lo, hi = P.min(axis=1), P.max(axis=1)
-    span = _span(P)
+    span = extent(P)
     pad = 0.06 * span
     lo, hi = lo - pad, hi + pad
     ext = hi - lo
@@ -390,7 +245,7 @@ def _scene(structure: Structure, clouds: list[np.ndarray]) -> dict[str, Any]:
 def structure_figure(structure: Structure, *, color_by: str | None = "force",
                      force_density: Any = None, modes: Any = None, simulation: Any = None,
                      title: str | None = None, max_frames: int = MAX_FRAMES,
-                     magnify: float | None = None) -> Any:
+                     magnify: float | None = None, report: AnalysisReport | None = None) -> Any:
     r"""A plotly figure of a structure, optionally with animated modes and a simulation.
 
     Parameters
@@ -406,8 +261,9 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         Force densities to show instead of the structure's (bars first).
     modes : int, ModesResult or StabilityResult, optional
         Animate modes: a count animates the lowest elastic modes of
-        :math:`\mathbf K_E` (:func:`tenseg.stability`, with the force densities and
-        stiffnesses of :func:`modal_inputs`); a result animates its modes.
+        :math:`\mathbf K_E` (those of the stability test of ``report``, with the
+        force densities and stiffnesses of :func:`modal_inputs`); a result
+        animates its modes.
     simulation : SimulationResult, optional
         Animate a run of :func:`tenseg.dynamics.simulate` of this structure
         (at most ``max_frames`` frames; strings coloured by their tension).
@@ -421,6 +277,11 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         (:func:`tenseg.dynamics.result.motion_magnification`: the largest
         motion shows as a tenth of the structure's size, never smaller than it
         is); the title says the factor.
+    report : AnalysisReport, optional
+        The analysis of this structure (:func:`tenseg.report.analyze`), whose
+        stability test gives the modes of a count (it is tested again, with
+        the report's numbers, only for more modes than it has).  Without it a
+        count of modes analyses the structure once, for that many modes.
 
     Returns
     -------
@@ -434,56 +295,60 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         plotly is not installed (a :class:`~tenseg.errors.TensegError`).
     """
     go = _plotly()
+    _check_figure(structure, max_frames)
+    data = member_numbers(structure, force_density)
+    look = _static_look(data, color_by)
+    member_text = member_texts(structure, data)
+    node_text = node_texts(structure, structure.nodes)
+    clouds = [structure.nodes]
+    sim: _Simulation | None = None
+    if simulation is not None:
+        sim = _simulation(structure, simulation, max_frames, magnify)
+        clouds.append(np.hstack([f[2] for f in sim.frames]))
+        look = _Look(values=np.concatenate([np.zeros(structure.n_bars), sim.frames[0][3]]),
+                     title="string tension (N)", scale=TENSION_SCALE, crange=(0.0, sim.peak),
+                     notes=(*look.notes, sim.note))
+    mode_list: list[AnimatedMode] = []
+    if modes is not None:
+        mode_list, where = animated_modes(structure, modes, report)
+        clouds += [structure.nodes + s * m.shape for m in mode_list for s in (-1.0, 1.0)]
+        look = replace(look, notes=(
+            *look.notes, f"{len(mode_list)} {where}; amplitude {MODE_AMPLITUDE:.0%} of the size"))
+    traces = _figure_traces(go, structure, look, sim, member_text, node_text)
+    fig = go.Figure(data=traces + _legend(go, traces))
+    head = html.escape(title, quote=False) if title else "tenseg structure"
+    _lay_out(fig, structure, head, look.notes, clouds)
+    _animate(go, fig, structure, head, mode_list, sim)
+    return fig
+
+
+def _check_figure(structure: Any, max_frames: Any) -> None:
     if not isinstance(structure, Structure):
         raise StructureError(f"structure_figure needs a Structure; got {type(structure).__name__}")
     if isinstance(max_frames, bool) or not isinstance(max_frames, int | np.integer) \
             or max_frames < 2:
         raise StructureError(f"max_frames = {max_frames!r} must be an integer >= 2")
-    data = _members(structure, force_density)
-    values, cbar_title = _colouring(structure, data, color_by)
-    member_text = _member_texts(structure, data)
-    node_text = _node_texts(structure, structure.nodes)
-    notes = [] if not cbar_title or values is not None else [cbar_title]
-    clouds = [structure.nodes]
-    scale: Any = FORCE_SCALE
-    bar_values = None
-    crange = (0.0, 1.0)
-    sim_frames: list[tuple[str, float, np.ndarray, np.ndarray]] = []
-    if simulation is not None:
-        sim_frames, tension_peak, mag = _simulation_frames(structure, simulation, max_frames,
-                                                           magnify)
-        clouds.append(np.hstack([f[2] for f in sim_frames]))
-        # the dynamics records string tensions only; the rods keep the bar colour
-        scale, cbar_title = TENSION_SCALE, "string tension (N)"
-        values = np.concatenate([np.zeros(structure.n_bars), sim_frames[0][3]])
-        bar_values = None
-        crange = (0.0, tension_peak)
-        notes.append(f"simulation: {simulation.integrator}, {simulation.n_saved} saved states, "
-                     f"{len(sim_frames)} frames"
-                     + ("" if mag == 1.0 else f"; motion drawn {mag:.3g} times larger"))
-    elif values is not None:
-        peak = float(np.abs(values).max()) or 1.0
-        crange = (-peak, peak)
-    mode_list: list[_Mode] = []
-    if modes is not None:
-        mode_list, where = _modes(structure, modes)
-        clouds += [structure.nodes + s * m.shape for m in mode_list for s in (-1.0, 1.0)]
-        notes.append(f"{len(mode_list)} {where}; amplitude {MODE_AMPLITUDE:.0%} of the size")
-    first = sim_frames[0][2] if sim_frames else structure.nodes
-    geo = _geometry(structure, first)
-    if simulation is not None:
-        traces = _traces(go, structure, geo, values, None,
-                         _sim_texts(structure, sim_frames[0], sim_frames[0][2], mag),
-                         node_text, cbar_title, scale, crange)
-        traces[0].line = {"color": BAR_COLOR, "width": BAR_WIDTH}
-        # the time-varying hover texts ride on the midpoints only: a third of the page size
-        for line in traces[:2]:
-            line.hoverinfo, line.hovertext = "skip", None
-    else:
-        traces = _traces(go, structure, geo, values, bar_values, member_text, node_text,
-                         cbar_title, scale, crange)
-    fig = go.Figure(data=traces + _legend(go, traces))
-    head = html.escape(title, quote=False) if title else "tenseg structure"
+
+
+def _figure_traces(go: Any, structure: Structure, look: _Look, sim: _Simulation | None,
+                   member_text: list[str], node_text: list[str]) -> list[Any]:
+    """The five traces at the first frame (the structure, or the simulation's start)."""
+    if sim is None:
+        return _traces(go, structure, _geometry(structure, structure.nodes), look, member_text,
+                       node_text)
+    start = sim.frames[0]
+    traces = _traces(go, structure, _geometry(structure, start[2]), look,
+                     simulation_texts(structure, start, start[2], sim.magnify), node_text)
+    traces[0].line = {"color": BAR_COLOR, "width": BAR_WIDTH}
+    # the time-varying hover texts ride on the midpoints only: a third of the page size
+    for line in traces[:2]:
+        line.hoverinfo, line.hovertext = "skip", None
+    return traces
+
+
+def _lay_out(fig: Any, structure: Structure, head: str, notes: tuple[str, ...],
+             clouds: list[np.ndarray]) -> None:
+    """Title with the counts and notes, the scene over every frame, the legend."""
     counts = (f"{structure.n_nodes} nodes, {structure.n_bars} bars, {structure.n_strings} "
               f"strings; hover a member or node for its numbers")
     sub = "<br>".join([counts, *notes])
@@ -492,6 +357,11 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         scene=_scene(structure, clouds), margin={"l": 0, "r": 0, "t": 90, "b": 0},
         legend={"x": 0.01, "y": 0.86, "bgcolor": "rgba(255,255,255,0.7)"},
         paper_bgcolor="white", hoverlabel={"align": "left"}, uirevision="keep")
+
+
+def _animate(go: Any, fig: Any, structure: Structure, head: str, mode_list: list[AnimatedMode],
+             sim: _Simulation | None) -> None:
+    """The frames of the modes and of the simulation, with their menus and slider."""
     frames: list[Any] = []
     menus: list[dict[str, Any]] = []
     sliders: list[dict[str, Any]] = []
@@ -499,10 +369,9 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         f, menu = _mode_animation(go, structure, mode_list, head)
         frames += f
         menus += menu
-    if sim_frames:
-        f, menu, slider = _simulation_animation(go, structure, sim_frames, mag, head,
-                                                float(simulation.times[-1]
-                                                      - simulation.times[0]))
+    if sim is not None:
+        f, menu, slider = _simulation_animation(go, structure, sim.frames, sim.magnify, head,
+                                                sim.duration)
         frames += f
         menus += menu
         sliders.append(slider)
@@ -510,7 +379,6 @@ def structure_figure(structure: Structure, *, color_by: str | None = "force",
         fig.frames = frames
         # the controls sit below the scene, not over it
         fig.update_layout(updatemenus=menus, sliders=sliders, scene_domain={"y": [0.1, 1.0]})
-    return fig
 
 
 # --------------------------------------------------------------------------- animations
@@ -566,7 +434,7 @@ def mode_frame_count(structure: Structure, modes: int) -> int:
     return int(max(8, min(MODE_FRAMES, 4 * (budget // 4))))
 
 
-def _mode_animation(go: Any, structure: Structure, mode_list: list[_Mode], head: str
+def _mode_animation(go: Any, structure: Structure, mode_list: list[AnimatedMode], head: str
                     ) -> tuple[list[Any], list[dict[str, Any]]]:
     """Frames N + sin(phase) H for each mode; a menu that plays one mode, play-all and stop."""
     # large structures and many modes get fewer frames per period (a multiple of 4, at
@@ -643,26 +511,25 @@ def _simulation_frames(structure: Structure, simulation: Any, max_frames: int,
             for j, i in enumerate(picks)], peak, mag
 
 
-def _sim_texts(structure: Structure, frame: tuple[str, float, np.ndarray, np.ndarray],
-               base: np.ndarray, magnify: float) -> list[str]:
-    _, t, shown, tension = frame
-    N = base + (shown - base) / magnify  # the true nodes: lengths as simulated
-    names = _node_names(structure)
-    pairs = structure.members
-    lengths = np.linalg.norm(N[:, pairs[:, 1]] - N[:, pairs[:, 0]], axis=0)
-    nb = structure.n_bars
-    texts = []
-    for k in range(structure.n_members):
-        head = (f"<b>{html.escape(structure.member_label(k), quote=False)}</b> "
-                f"({names[pairs[k, 0]]}–{names[pairs[k, 1]]})"
-                f" at t = {t:.4g} s<br>length {lengths[k]:.4g} m")
-        if k >= nb:
-            v = float(tension[k - nb])
-            head += f"<br>tension {v:.4g} N" + (" (slack)" if v == 0 else "")
-        else:
-            head += "<br>rigid rod"
-        texts.append(head)
-    return texts
+@dataclass(frozen=True)
+class _Simulation:
+    """The frames of a simulation as drawn, their peak tension, magnification and note."""
+
+    frames: list[tuple[str, float, np.ndarray, np.ndarray]]
+    peak: float
+    magnify: float
+    duration: float
+    note: str
+
+
+def _simulation(structure: Structure, simulation: Any, max_frames: int,
+                magnify: float | None) -> _Simulation:
+    frames, peak, mag = _simulation_frames(structure, simulation, max_frames, magnify)
+    note = (f"simulation: {simulation.integrator}, {simulation.n_saved} saved states, "
+            f"{len(frames)} frames" + ("" if mag == 1.0 else
+                                       f"; motion drawn {mag:.3g} times larger"))
+    return _Simulation(frames, peak, mag, float(simulation.times[-1] - simulation.times[0]),
+                       note)
 
 
 def _simulation_animation(go: Any, structure: Structure,
@@ -672,7 +539,7 @@ def _simulation_animation(go: Any, structure: Structure,
                                                       dict[str, Any]]:
     frames = [go.Frame(name=name, traces=_TRACES,
                        data=_frame_data(go, structure, N, tension,
-                                        _sim_texts(structure, (name, t, N, tension),
+                                        simulation_texts(structure, (name, t, N, tension),
                                                    sim[0][2], magnify)),
                        layout={"title": {"text": f"{head} — t = {t:.4g} s"
                                          + ("" if magnify == 1.0 else
@@ -703,14 +570,14 @@ def _simulation_animation(go: Any, structure: Structure,
 def view_html(structure: Structure, *, modes: Any = None, simulation: Any = None,
               title: str | None = None, color_by: str | None = "force",
               force_density: Any = None, max_frames: int = MAX_FRAMES,
-              magnify: float | None = None) -> str:
+              magnify: float | None = None, report: AnalysisReport | None = None) -> str:
     """The view as one self-contained HTML page (plotly.js embedded; no network needed).
 
     Parameters as for :func:`structure_figure`.
     """
     fig = structure_figure(structure, color_by=color_by, force_density=force_density,
                            modes=modes, simulation=simulation, title=title,
-                           max_frames=max_frames, magnify=magnify)
+                           max_frames=max_frames, magnify=magnify, report=report)
     return figure_html(fig)
 
 
@@ -739,13 +606,15 @@ def figure_html(fig: Any) -> str:
 def write_view(structure: Structure, path: str | os.PathLike[str], *, modes: Any = None,
                simulation: Any = None, title: str | None = None,
                color_by: str | None = "force", force_density: Any = None,
-               max_frames: int = MAX_FRAMES, magnify: float | None = None) -> Path:
+               max_frames: int = MAX_FRAMES, magnify: float | None = None,
+               report: AnalysisReport | None = None) -> Path:
     """Write the interactive view to ``path`` (HTML) atomically and return the path.
 
     Parameters as for :func:`structure_figure`; ``modes`` is a count, a
     :class:`~tenseg.statics.modal.ModesResult` or a
     :class:`~tenseg.statics.stability_check.StabilityResult`, ``simulation`` a
-    :class:`~tenseg.dynamics.SimulationResult`.
+    :class:`~tenseg.dynamics.SimulationResult`, ``report`` the
+    :class:`~tenseg.report.AnalysisReport` of the structure whose modes to show.
 
     Raises
     ------
@@ -756,6 +625,6 @@ def write_view(structure: Structure, path: str | os.PathLike[str], *, modes: Any
 
     html = view_html(structure, modes=modes, simulation=simulation, title=title,
                      color_by=color_by, force_density=force_density, max_frames=max_frames,
-                     magnify=magnify)
+                     magnify=magnify, report=report)
     atomic_write(path, html.encode("utf-8"))
     return Path(path)

@@ -38,6 +38,7 @@ import math
 import os
 import shlex
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -46,6 +47,8 @@ from .._optional import install_hint, require
 from ..errors import MissingDependencyError, StructureError, TensegError
 from ..results import format_number
 from ..structure import Structure
+from .modes import MODE_AMPLITUDE
+from .page_text import CSS, GLOSSARY, LOAD_CASES, USED, VERDICTS
 
 __all__ = ["MAX_MEMBER_ROWS", "NO_PLOTLY", "VIEW_HEIGHT", "report_html", "view_target",
            "write_report"]
@@ -68,101 +71,6 @@ _PRESENTED = frozenset({
     "member_labels", "node_labels", "member_lengths", "null_reasons", "assumed",
     "stiffness_margin", "stiffness_error_bound", "stiffness_rounding_level",
     "stiffness_explanation"})
-
-_CSS = """
-body { font: 15px/1.5 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif;
-       color: #1d2330; margin: 0; background: #f5f6f8; }
-main { max-width: 1000px; margin: 0 auto; padding: 24px 32px 48px; background: white; }
-h1 { font-size: 26px; margin: 8px 0 4px; }
-h2 { font-size: 19px; margin: 32px 0 8px; border-bottom: 2px solid #e3e6ec;
-     padding-bottom: 4px; }
-p.lead { color: #4a5366; margin-top: 0; }
-p.contents a { color: #1f5fbf; text-decoration: none; }
-.verdict { border-radius: 8px; padding: 12px 16px; margin: 16px 0; font-size: 16px; }
-.verdict.good { background: #e7f5ea; border-left: 6px solid #1a8f3a; }
-.verdict.bad { background: #fdecea; border-left: 6px solid #c0392b; }
-.verdict.warn { background: #fff6e0; border-left: 6px solid #d68910; }
-table { border-collapse: collapse; margin: 8px 0; font-size: 14px; }
-th, td { padding: 4px 10px; border-bottom: 1px solid #e3e6ec; text-align: left;
-         vertical-align: top; }
-th { background: #f0f2f6; }
-td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
-td.explain { color: #4a5366; }
-.figures { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
-figure { margin: 0; }
-figure img { max-width: 460px; border: 1px solid #e3e6ec; border-radius: 4px; }
-figcaption { font-size: 13px; color: #4a5366; max-width: 460px; }
-.bar { color: #8b1a1a; font-weight: 600; }
-.string { color: #1f5fbf; font-weight: 600; }
-.bad { color: #c0392b; }
-ul.notes li { margin-bottom: 4px; }
-dl.glossary dt { font-weight: 600; margin-top: 8px; }
-dl.glossary dd { margin-left: 16px; color: #33394a; }
-pre { background: #f5f6f8; padding: 8px; overflow-x: auto; font-size: 13px; }
-.scroll { max-height: 520px; overflow-y: auto; border: 1px solid #e3e6ec; }
-.interactive { border: 1px solid #e3e6ec; border-radius: 4px; margin: 8px 0; }
-p.caption { font-size: 13px; color: #4a5366; margin: 4px 0 8px; }
-p.note { background: #fff6e0; border-left: 6px solid #d68910; padding: 6px 12px; }
-/* on screen the interactive view, on paper its still picture (WebGL does not print) */
-@media screen { .interactive ~ .figures.still { display: none; } }
-@media print { .interactive { display: none; } }
-"""
-
-_VERDICTS = {
-    "stable": ("good", "Stable.", "Every small displacement that is not a rigid motion of the "
-               "whole structure stores energy: all elastic eigenvalues of the stiffness matrix "
-               "are positive, so after a small push the structure springs back."),
-    "infinitesimal mechanism": ("warn", "Not stiff in every direction (an infinitesimal "
-                                "mechanism).", "At least one elastic eigenvalue of the stiffness "
-                                "matrix is zero: the structure can move a little without "
-                                "stretching or compressing any member, so it gives way under "
-                                "some loads. More prestress, more strings or supports stiffen "
-                                "it."),
-    "unresolved": ("warn", "Not resolved.", "The smallest elastic eigenvalue is so close to "
-                   "zero that the error of its computation covers the difference: the "
-                   "computation cannot tell whether the structure is stable or gives way in "
-                   "some direction, so it is not called stable. The verdict gives the numbers."),
-    "unstable": ("bad", "Unstable.", "At least one elastic eigenvalue of the stiffness matrix "
-                 "is negative: some small displacement releases energy, so the structure "
-                 "would not stay in this shape. Compression in the bars is too high for "
-                 "the string stiffness, or the members are arranged so that they cannot "
-                 "hold the shape."),
-}
-
-_GLOSSARY = (
-    ("Node", "A joint where members meet. Its position is a point in space."),
-    ("Bar", "A stiff member that pushes (carries compression). Drawn thick and dark red."),
-    ("String", "A cable that can only pull (carries tension); a string asked to push goes "
-               "slack. Drawn thin and blue."),
-    ("Class k", "The largest number of bars meeting at one node. Class 1: no two bars "
-                "touch (bars 'float' in a net of strings)."),
-    ("Force density σ", "Member force divided by member length (N/m); positive in tension. "
-                        "A string needs σ ≥ 0, a bar normally σ ≤ 0."),
-    ("Equilibrium matrix", "The matrix that turns member force densities into the forces "
-                           "they exert on the nodes. Its rank counts the independent ways "
-                           "members can push and pull the nodes."),
-    ("Self-stress state", "A way the members can hold forces with no load applied: the "
-                          "forces cancel at every node. A tensegrity needs at least one, "
-                          "because this is its prestress."),
-    ("Mechanism", "A motion of the nodes that, to first order, changes no member length. "
-                  "Rigid motions (moving or turning the whole structure) are mechanisms; "
-                  "the others are internal mechanisms, which prestress can stiffen."),
-    ("Prestress", "Tension in the strings and compression in the bars that exists before "
-                  "any load, locked in by the self-stress."),
-    ("Margin", "How far the prestress is from violating a sign condition: the smallest "
-               "force density of any member (strings pulling, bars pushing) when the largest "
-               "is 1 N/m (larger is safer; 0 means some member carries nothing)."),
-    ("Stiffness matrix K", "The matrix relating small node displacements to the restoring "
-                           "forces; it combines the members' axial stiffness with the "
-                           "prestress."),
-    ("Elastic eigenvalue", "An eigenvalue of K on the displacements that are not rigid "
-                           "motions (N/m). Each is the stiffness of the structure along one "
-                           "displacement pattern (a mode); the lowest is the weakest way to "
-                           "deform it."),
-    ("Residual", "What is left unbalanced at the nodes by the member forces (N); zero up to "
-                 "rounding at an equilibrium."),
-)
-
 
 def _esc(value: Any) -> str:
     return html.escape(str(value), quote=True)
@@ -207,9 +115,15 @@ def _sigma(report: Any, m: int) -> np.ndarray | None:
 
 
 def _lowest_mode(structure: Structure, report: Any) -> tuple[Any, str]:
-    """The stability result of the lowest elastic mode (a StabilityResult), or why there is none."""
+    """The stability result of the lowest elastic mode (a StabilityResult), or why there is none.
+
+    The report's own stability test, which holds its lowest modes; for a
+    report without its results, the lowest mode is computed with its numbers.
+    """
     if not report.lowest_elastic_eigenvalues:
         return None, "no elastic eigenvalues were computed"
+    if report.results is not None:
+        return report.results.stability, ""
     from ..statics.stability_check import stability
 
     sigma = _sigma(report, structure.n_members)
@@ -286,7 +200,8 @@ def _interactive(structure: Structure, report: Any, lowest: Any) -> str | None:
 
     None where plotly is not installed.  The force densities and stiffnesses
     are those of the report (nothing is analysed again); the lowest mode, when
-    there is one, is animated.
+    there is one (``lowest``: the report's stability test, or the one computed
+    for a report without it), is animated.
     """
     try:
         require("plotly.graph_objects", "view", "the interactive view")
@@ -303,9 +218,11 @@ def _interactive(structure: Structure, report: Any, lowest: Any) -> str | None:
     except TensegError:
         pass
     colour = None if sigma is None else "force"
+    # the first mode of the report's own test; a test computed here has that one alone
+    modes = None if lowest is None else 1 if report.results is not None else lowest
     try:
-        fig = iv.structure_figure(shown, color_by=colour, force_density=sigma, modes=lowest,
-                                  title=str(report.name))
+        fig = iv.structure_figure(shown, color_by=colour, force_density=sigma, modes=modes,
+                                  title=str(report.name), report=report)
     except TensegError:  # a mode the view cannot draw: the structure still is
         fig = iv.structure_figure(shown, color_by=colour, force_density=sigma,
                                   title=str(report.name))
@@ -313,7 +230,7 @@ def _interactive(structure: Structure, report: Any, lowest: Any) -> str | None:
         counts = str(fig.layout.title.subtitle.text).split("<br>")[0]
         fig.update_layout(title_subtitle_text=(
             f"{counts}<br>the lowest elastic mode plays from the menu below; amplitude "
-            f"{iv.MODE_AMPLITUDE:.0%} of the size"))
+            f"{MODE_AMPLITUDE:.0%} of the size"))
     # the page's own scripts: plotly.js and the figure, inline (no network)
     div: str = fig.to_html(full_html=False, include_plotlyjs=True, auto_play=False,
                            div_id="structure-view", default_width="100%",
@@ -416,11 +333,6 @@ def _signs(report: Any) -> str:
             f"{f'<ul>{items}</ul>' if items else ''}</div>")
 
 
-_USED = {"given": "the structure's own force densities",
-         "lp": "force densities computed by the prestress linear program",
-         "none": "no prestress (the structure is analysed unstressed)"}
-
-
 def _prestress(report: Any) -> str:
     if report.prestress_feasible:
         lp = ("A prestress exists in which every string pulls and every bar pushes: the "
@@ -431,7 +343,7 @@ def _prestress(report: Any) -> str:
         lp = (f'<span class="bad">No prestress exists in which every string pulls and every '
               f"bar pushes</span> ({_esc(report.prestress_status)}: "
               f"{_esc(report.prestress_message)}).")
-    used = _USED.get(str(report.prestress_used), str(report.prestress_used))
+    used = USED.get(str(report.prestress_used), str(report.prestress_used))
     rows = [("Force densities used", f"{_esc(used)}: {_esc(report.force_density_source)}"),
             ("Stiffness used", _esc(report.stiffness_source)),
             ("Equilibrium residual", f"{_num(report.equilibrium_residual, 3)} N (the largest "
@@ -496,17 +408,6 @@ def _members(structure: Structure, report: Any) -> str:
             "in compression (pushing).</p>")
 
 
-_LOAD_CASES = {
-    "carried": "The force densities already balance the loads: the drawing shows the loaded "
-               "equilibrium. The displacements are the response to the same load applied "
-               "once more (linearised).",
-    "increment": "The loads come on top of the prestress: the displacements and member forces "
-                 "are the linearised response to them.",
-    "unbalanced": "The force densities balance neither the loads nor zero: this state is not "
-                  "an equilibrium under these loads.",
-}
-
-
 def _node_table(structure: Structure, report: Any, V: np.ndarray, nodes: np.ndarray,
                 unit: str) -> str:
     labels = list(report.node_labels) or [f"node {i}" for i in range(structure.n_nodes)]
@@ -526,7 +427,7 @@ def _loads(structure: Structure, report: Any, picture: str | None) -> str:
     W = np.asarray(report.loads, dtype=float)
     loaded = np.flatnonzero(np.linalg.norm(W, axis=0) > 0)
     parts = ['<h2 id="loads">Loads</h2>',
-             f"<p>{_esc(_LOAD_CASES.get(str(report.load_case), str(report.load_case)))}</p>",
+             f"<p>{_esc(LOAD_CASES.get(str(report.load_case), str(report.load_case)))}</p>",
              "<h3>Applied loads</h3>", _node_table(structure, report, W, loaded, "N")]
     if report.displacements is not None:
         H = np.asarray(report.displacements, dtype=float)
@@ -534,7 +435,7 @@ def _loads(structure: Structure, report: Any, picture: str | None) -> str:
         moved = [int(i) for i in np.argsort(-size)[:12] if size[i] > 0]
         how = str(report.displacement_message)
         # the load case above already says how the displacements were obtained
-        how = "" if report.load_case in _LOAD_CASES else f" {how[:1].upper() + how[1:]}."
+        how = "" if report.load_case in LOAD_CASES else f" {how[:1].upper() + how[1:]}."
         parts += [f"<h3>Displacements</h3><p>Largest: {_num(report.max_displacement)} m at "
                   f"{_esc(report.max_displacement_node)}.{_esc(how)} The nodes that move "
                   "most:</p>", _node_table(structure, report, H, np.array(moved, dtype=int),
@@ -631,6 +532,10 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None,
                 target: str | None = None) -> str:
     """The analysis report of ``structure`` as one self-contained HTML page.
 
+    The page draws the results the report holds (:class:`~tenseg.report.AnalysisResults`:
+    the lowest mode is that of its stability test); a report without them has
+    its lowest mode computed once, with its numbers.
+
     Parameters
     ----------
     structure : Structure
@@ -654,6 +559,51 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None,
     StructureError
         ``report`` is not an analysis report of this structure.
     """
+    _check_report(structure, report)
+    heading = title or f"Analysis of {report.name}"
+    kind, short, long = _verdict(report)
+    lowest, why = _lowest_mode(structure, report)
+    pictures = _pictures(structure, report, lowest)
+    view = _interactive(structure, report, lowest)
+    warnings = "".join(f"<li><b>{_esc(w.kind)}</b>: {_esc(w.message)}</li>"
+                       for w in report.warnings)
+    notes = "".join(f"<li>{_esc(n)}</li>" for n in report.notes)
+    gloss = "".join(f"<dt>{_esc(a)}</dt><dd>{_esc(b)}</dd>" for a, b in GLOSSARY)
+    parts = [
+        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+        '<meta name="viewport" content="width=device-width, initial-scale=1">',
+        f"<title>{_esc(heading)}</title><style>{CSS}</style></head><body><main>",
+        f"<h1>{_esc(heading)}</h1>",
+        f'<p class="lead">A tensegrity structure of {report.nodes} nodes, {report.bars} bars '
+        f"(push) and {report.strings} strings (pull), in {report.dim} dimensions, "
+        "analysed with tenseg. Terms are explained in the glossary at the end.</p>",
+        f'<div class="verdict {kind}"><b>{_esc(short)}</b> {_esc(long)}</div>',
+        _contents(report),
+    ]
+    if warnings:
+        parts.append(f'<div class="verdict warn"><b>Geometry warnings</b><ul>{warnings}</ul>'
+                     "</div>")
+    parts += [
+        _structure_section(report, pictures.structure, view, target, lowest is not None),
+        '<h2 id="counts">Counts</h2>', _counts(report),
+        '<h2 id="prestress">Prestress</h2>', _prestress(report),
+        '<h2 id="members">Members</h2>', _members(structure, report),
+        _loads(structure, report, pictures.displaced),
+        '<h2 id="modes">Stiffness and the lowest modes</h2>',
+        _modes(structure, report, pictures.mode, why),
+        f'<div class="verdict {kind}"><b>Verdict: {_esc(report.verdict)}.</b> '
+        f"{_esc(long)}</div>",
+    ]
+    if notes:
+        parts.append(f'<h2 id="notes">Notes</h2><ul class="notes">{notes}</ul>')
+    parts += [_extra(report), f'<h2 id="glossary">Glossary</h2><dl class="glossary">{gloss}</dl>',
+              "<p class=\"lead\">Method: R. E. Skelton and M. C. de Oliveira, <i>Tensegrity "
+              "Systems</i> (Springer 2009), Chapter 2.</p>", "</main></body></html>"]
+    return "\n".join(parts)
+
+
+def _check_report(structure: Any, report: Any) -> None:
+    """Refuse anything but an analysis report of this structure."""
     from ..report import AnalysisReport
 
     if not isinstance(structure, Structure):
@@ -667,69 +617,48 @@ def report_html(structure: Structure, report: Any, *, title: str | None = None,
                              f"{report.bars} bars and {report.strings} strings; this one has "
                              f"{structure.n_nodes}, {structure.n_bars} and {structure.n_strings}"
                              ": analyse this structure")
+
+
+def _verdict(report: Any) -> tuple[str, str, str]:
+    """The verdict box: its kind (good, warn, bad), the verdict in short and explained."""
+    explain = VERDICTS.get(str(report.stiffness_verdict), ("warn", "", ""))
+    if report.stable:
+        return explain
+    kind = "bad" if report.stiffness_verdict == "unstable" \
+        or report.sign_status == "violated" else "warn"
+    short = str(report.verdict)[:1].upper() + str(report.verdict)[1:] + "."
+    said = str(report.stiffness_verdict) in str(report.verdict)
+    long = "" if said else f"The stiffness test alone says: {report.stiffness_verdict}. "
+    return kind, short, long + explain[2]
+
+
+@dataclass(frozen=True)
+class _Pictures:
+    """The still pictures of the page (``data:`` URIs): the structure, its lowest mode, its
+    displaced shape (None where there is none)."""
+
+    structure: str
+    mode: str | None
+    displaced: str | None
+
+
+def _pictures(structure: Structure, report: Any, lowest: Any) -> _Pictures:
     from .. import plot
 
-    heading = title or f"Analysis of {report.name}"
-    explain = _VERDICTS.get(str(report.stiffness_verdict), ("warn", "", ""))
-    if report.stable:
-        kind, short, long = explain
-    else:
-        kind = "bad" if report.stiffness_verdict == "unstable" \
-            or report.sign_status == "violated" else "warn"
-        short = str(report.verdict)[:1].upper() + str(report.verdict)[1:] + "."
-        said = str(report.stiffness_verdict) in str(report.verdict)
-        long = "" if said else f"The stiffness test alone says: {report.stiffness_verdict}. "
-        long += explain[2]
     picture = _figure(lambda ax: plot.draw(structure, ax, title=str(report.name)),
                       structure.dim)
-    lowest, why = _lowest_mode(structure, report)
     mode_img = None
     if lowest is not None:
         H = lowest.mode_shape(0)
         mode_img = _figure(lambda ax: _draw_mode(structure, H, ax, "lowest mode"),
                            structure.dim)
-    view = _interactive(structure, report, lowest)
     moved = None
     if report.displacements is not None and np.any(report.displacements):
         D = np.asarray(report.displacements, dtype=float)
         moved = _figure(lambda ax: plot.draw_displacement(structure, D, ax,
                                                           title="under the loads"),
                         structure.dim)
-    warnings = "".join(f"<li><b>{_esc(w.kind)}</b>: {_esc(w.message)}</li>"
-                       for w in report.warnings)
-    notes = "".join(f"<li>{_esc(n)}</li>" for n in report.notes)
-    gloss = "".join(f"<dt>{_esc(a)}</dt><dd>{_esc(b)}</dd>" for a, b in _GLOSSARY)
-    parts = [
-        "<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
-        '<meta name="viewport" content="width=device-width, initial-scale=1">',
-        f"<title>{_esc(heading)}</title><style>{_CSS}</style></head><body><main>",
-        f"<h1>{_esc(heading)}</h1>",
-        f'<p class="lead">A tensegrity structure of {report.nodes} nodes, {report.bars} bars '
-        f"(push) and {report.strings} strings (pull), in {report.dim} dimensions, "
-        "analysed with tenseg. Terms are explained in the glossary at the end.</p>",
-        f'<div class="verdict {kind}"><b>{_esc(short)}</b> {_esc(long)}</div>',
-        _contents(report),
-    ]
-    if warnings:
-        parts.append(f'<div class="verdict warn"><b>Geometry warnings</b><ul>{warnings}</ul>'
-                     "</div>")
-    parts += [
-        _structure_section(report, picture, view, target, lowest is not None),
-        '<h2 id="counts">Counts</h2>', _counts(report),
-        '<h2 id="prestress">Prestress</h2>', _prestress(report),
-        '<h2 id="members">Members</h2>', _members(structure, report),
-        _loads(structure, report, moved),
-        '<h2 id="modes">Stiffness and the lowest modes</h2>',
-        _modes(structure, report, mode_img, why),
-        f'<div class="verdict {kind}"><b>Verdict: {_esc(report.verdict)}.</b> '
-        f"{_esc(long)}</div>",
-    ]
-    if notes:
-        parts.append(f'<h2 id="notes">Notes</h2><ul class="notes">{notes}</ul>')
-    parts += [_extra(report), f'<h2 id="glossary">Glossary</h2><dl class="glossary">{gloss}</dl>',
-              "<p class=\"lead\">Method: R. E. Skelton and M. C. de Oliveira, <i>Tensegrity "
-              "Systems</i> (Springer 2009), Chapter 2.</p>", "</main></body></html>"]
-    return "\n".join(parts)
+    return _Pictures(picture, mode_img, moved)
 
 
 def write_report(structure: Structure, report: Any, path: str | os.PathLike[str], *,
