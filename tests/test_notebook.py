@@ -95,7 +95,10 @@ def test_a_result_without_a_figure_gets_the_table(monkeypatch):
     from tenseg.plot import results
 
     md = modes(planar_cross(gamma=0.5).with_stiffness(bars=5.0, strings=2.0))
-    monkeypatch.delitem(results._PLOTTERS, "ModesResult")
+    drawn = results.has_plot
+    # as if ModesResult had no figure registered (tenseg.plot.results dispatches by type)
+    monkeypatch.setattr(results, "has_plot",
+                        lambda r: not isinstance(r, type(md)) and drawn(r))
     html = notebook.result_html(md)
     assert IMG.search(html) is None and _row(html, "method") == "dense"
 

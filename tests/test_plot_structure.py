@@ -389,6 +389,21 @@ def test_every_result_class_has_a_figure():
     assert missing == [], "result classes without a plotter in tenseg.plot.results"
 
 
+def test_figures_are_found_by_the_result_classes_themselves():
+    # type dispatch: a renamed or moved class fails at import, it cannot lose its figure
+    from tenseg.plot import results
+
+    classes = _result_classes()
+    registered = set(results.plot_result.registry) - {object}
+    assert registered <= classes
+    # a name only for a class of the command line, which no library module imports
+    by_name = {c.__name__: c for c in classes}
+    for name in results._BY_NAME:
+        assert by_name[name].__module__.startswith("tenseg.cli."), name
+        assert by_name[name] not in registered
+    assert has_plot(object.__new__(by_name["SimulationRun"]))
+
+
 def test_every_result_plots_on_axes_of_the_projection_it_asks_for():
     from test_results import BUILDERS
 

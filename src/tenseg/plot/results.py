@@ -34,40 +34,45 @@ result                        figure
 
 Mode and displacement figures (:func:`tenseg.plot.modes.draw_mode`) draw the
 undeformed structure faintly, the displaced one on top, and state the
-magnification in the legend.  The dispatch goes by class name, so this module
-imports no result module.
+magnification in the legend.  The dispatch goes by type
+(:func:`functools.singledispatch`, as scikit-fem draws its meshes): this module
+imports the result classes, below it in the layers, so that a renamed class
+fails at import; the one exception, found by its name, is ``SimulationRun`` of
+the command line, which no library module imports.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any
+from functools import singledispatch
+from typing import Any
 
 import numpy as np
 
 from .._colors import BAR_COLOR, STRING_COLOR
+from ..design.complexity import ComplexityCurve
+from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, MichellSigns
+from ..design.result import DesignResult
+from ..design.sizing import SizingResult
+from ..design.verification import DesignCheck
+from ..dynamics.result import SimulationResult
 from ..errors import StructureError
+from ..geometry import GeometryWarning
+from ..report import AnalysisReport
+from ..statics.class1 import Class1Partition, Class1Residuals
+from ..statics.condensation import CondensationResult
+from ..statics.displacement import DisplacementResult
+from ..statics.feasibility import PrestressResult
+from ..statics.forces import MemberForces
+from ..statics.modal import ModesResult
+from ..statics.selfstress import SelfStressResult
+from ..statics.stability_check import StabilityResult
+from ..statics.vibration import VibrationResult
+from ..statics.volume import VolumeResult
+from ..structure import Structure
 from .dynamics import plot_simulation
 from .modes import draw_mode
 from .structure import draw, draw_displacement
-
-if TYPE_CHECKING:  # the result modules are imported when a plot is asked for
-    from ..design.complexity import ComplexityCurve
-    from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, MichellSigns
-    from ..design.result import DesignResult
-    from ..design.sizing import SizingResult
-    from ..design.verification import DesignCheck
-    from ..report import AnalysisReport
-    from ..statics.class1 import Class1Partition, Class1Residuals
-    from ..statics.condensation import CondensationResult
-    from ..statics.displacement import DisplacementResult
-    from ..statics.feasibility import PrestressResult
-    from ..statics.forces import MemberForces
-    from ..statics.modal import ModesResult
-    from ..statics.selfstress import SelfStressResult
-    from ..statics.stability_check import StabilityResult
-    from ..statics.volume import VolumeResult
-    from ..structure import Structure
 
 __all__ = [
     "has_plot",
@@ -325,7 +330,7 @@ def plot_class1_residuals(result: Class1Residuals, ax: Any = None) -> Any:
     return ax
 
 
-def plot_vibration(result: Any, i: int | None = None, *, ax: Any = None,
+def plot_vibration(result: VibrationResult, i: int | None = None, *, ax: Any = None,
                    scale: float | None = None) -> Any:
     """Natural frequencies (``i=None``, Hz, negative for negative omega^2) or mode ``i``'s shape.
 
@@ -518,48 +523,80 @@ def plot_simulation_run(run: Any, ax: Any = None) -> Any:
     return ax
 
 
-# Class name -> figure; names, not classes, so that drawing imports no result module.
-_PLOTTERS: dict[str, Callable[..., Any]] = {
-    "SelfStressResult": plot_self_stress,
-    "PrestressResult": plot_prestress,
-    "StabilityResult": plot_stability,
-    "ModesResult": plot_modes,
-    "DisplacementResult": plot_displacements,
-    "CondensationResult": plot_condensation,
-    "VolumeResult": plot_volume,
-    "Class1Partition": plot_class1_partition,
-    "Class1Residuals": plot_class1_residuals,
-    "VibrationResult": plot_vibration,
-    "AnalysisReport": plot_report,
-    "ComplexityCurve": plot_complexity,
-    "DesignResult": plot_design,
-    "SizingResult": plot_sizing,
-    "MemberForces": plot_member_forces,
-    "DesignCheck": plot_design_check,
-    "MichellGeometry": plot_michell_geometry,
-    "MichellForces": plot_michell_forces,
-    "MichellSigns": plot_michell_signs,
-    "MichellOptimum": plot_michell_optimum,
-    "SimulationRun": plot_simulation_run,
-    "SimulationResult": plot_simulation,
-    "GeometryWarning": plot_geometry_warning,
-}
+@singledispatch
+def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
+    """Draw any tenseg result with the function for its class; returns the axes.
+
+    The function is found by the result's type (:func:`functools.singledispatch`,
+    the classes registered below; a subclass gets its base's figure).
+
+    Raises
+    ------
+    TypeError
+        For an object that is not a tenseg result with a figure.
+    """
+    plotter = _by_name(result)
+    if plotter is not None:
+        return plotter(result, *args, **kwargs)
+    raise TypeError(f"no figure for {type(result).__name__}; tenseg draws "
+                    f"{', '.join(sorted(_drawn()))}")
 
 
-def _plotter(result: Any) -> Callable[..., Any] | None:
+#: Result class -> figure.  The classes themselves, imported above: a class renamed or
+#: moved fails at the import of tenseg.plot, not by losing its figure.
+_FIGURES: tuple[tuple[type, Callable[..., Any]], ...] = (
+    (SelfStressResult, plot_self_stress),
+    (PrestressResult, plot_prestress),
+    (StabilityResult, plot_stability),
+    (ModesResult, plot_modes),
+    (DisplacementResult, plot_displacements),
+    (CondensationResult, plot_condensation),
+    (VolumeResult, plot_volume),
+    (Class1Partition, plot_class1_partition),
+    (Class1Residuals, plot_class1_residuals),
+    (VibrationResult, plot_vibration),
+    (AnalysisReport, plot_report),
+    (ComplexityCurve, plot_complexity),
+    (DesignResult, plot_design),
+    (SizingResult, plot_sizing),
+    (MemberForces, plot_member_forces),
+    (DesignCheck, plot_design_check),
+    (MichellGeometry, plot_michell_geometry),
+    (MichellForces, plot_michell_forces),
+    (MichellSigns, plot_michell_signs),
+    (MichellOptimum, plot_michell_optimum),
+    (SimulationResult, plot_simulation),
+    (GeometryWarning, plot_geometry_warning),
+)
+for _cls, _plotter in _FIGURES:
+    plot_result.register(_cls, _plotter)
+
+#: Figures found by class name, for result classes of the command line, which the library
+#: does not import: SimulationRun (tenseg.cli.simulate; to be tenseg.dynamics.run, then
+#: registered by type above).
+_BY_NAME: dict[str, Callable[..., Any]] = {"SimulationRun": plot_simulation_run}
+
+
+def _by_name(result: Any) -> Callable[..., Any] | None:
     for cls in type(result).__mro__:
-        if cls.__module__.startswith("tenseg.") and cls.__name__ in _PLOTTERS:
-            return _PLOTTERS[cls.__name__]
+        if cls.__module__.startswith("tenseg.") and cls.__name__ in _BY_NAME:
+            return _BY_NAME[cls.__name__]
     return None
+
+
+def _drawn() -> list[str]:
+    """The names of the classes with a figure."""
+    return [c.__name__ for c in plot_result.registry if c is not object] + list(_BY_NAME)
 
 
 def has_plot(result: Any) -> bool:
     """Whether :func:`plot_result` has a figure for ``result``."""
-    return _plotter(result) is not None
+    return plot_result.dispatch(type(result)) is not plot_result.registry[object] \
+        or _by_name(result) is not None
 
 
 # Results whose default figure (no arguments) draws their structure.
-_DRAWS_STRUCTURE = frozenset({"StabilityResult", "DisplacementResult", "GeometryWarning"})
+_DRAWS_STRUCTURE = (StabilityResult, DisplacementResult, GeometryWarning)
 
 
 def result_projection(result: Any) -> str | None:
@@ -569,22 +606,7 @@ def result_projection(result: Any) -> str | None:
     (plain 2-D axes), so a caller can make the axes itself (as the notebook
     view does, without pyplot).
     """
-    names = {cls.__name__ for cls in type(result).__mro__}
-    if names & _DRAWS_STRUCTURE and getattr(result, "structure", None) is not None:
-        return "3d" if result.structure.dim == 3 else None
+    structure = getattr(result, "structure", None) if isinstance(result, _DRAWS_STRUCTURE) else None
+    if structure is not None:
+        return "3d" if structure.dim == 3 else None
     return None
-
-
-def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
-    """Draw any tenseg result with the function for its class; returns the axes.
-
-    Raises
-    ------
-    TypeError
-        For an object that is not a tenseg result with a figure.
-    """
-    plotter = _plotter(result)
-    if plotter is not None:
-        return plotter(result, *args, **kwargs)
-    raise TypeError(f"no figure for {type(result).__name__}; tenseg draws "
-                    f"{', '.join(sorted(_PLOTTERS))}")
