@@ -46,8 +46,6 @@ LONG_FUNCTIONS = frozenset({
     "tenseg.dynamics.model._member_data", "tenseg.dynamics.model.rod_model",
     "tenseg.elastic.resolve_members", "tenseg.export.mjcf.to_mjcf",
     "tenseg.io.atomic.atomic_write", "tenseg.member_model.apply",
-    "tenseg.plot.figures.plot_mass_ratio_curves", "tenseg.plot.figures.plot_curves_over",
-    "tenseg.plot.structure.draw",
     "tenseg.statics.condensation.condense", "tenseg.statics.feasibility.prestress",
     "tenseg.statics.modal.modes", "tenseg.statics.vibration.natural_frequencies",
     "tenseg.topologies.geometry.merge_coincident_nodes",

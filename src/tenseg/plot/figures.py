@@ -275,47 +275,29 @@ def _points(x: ArrayLike | None, y: ArrayLike | None, n: np.ndarray,
 
 
 def plot_mass_ratio_curves(
-    ax: Any,
-    curves: Sequence[Any],
-    *,
-    labels: Sequence[str],
-    colors: Sequence[Any] | None = None,
-    styles: str | Sequence[str] = "-",
-    linewidths: float | Sequence[float] = 1.5,
-    marker: str | None = ".",
-    marker_size: float | None = None,
-    optimum: bool | Sequence[bool] = True,
+    ax: Any, curves: Sequence[Any], *, labels: Sequence[str],
+    colors: Sequence[Any] | None = None, styles: str | Sequence[str] = "-",
+    linewidths: float | Sequence[float] = 1.5, marker: str | None = ".",
+    marker_size: float | None = None, optimum: bool | Sequence[bool] = True,
     optimum_label: str | Sequence[str] | None = "integer optimum $n^*$",
-    optimum_size: float = 8.0,
-    companions: Sequence[Any] | None = None,
-    companion_labels: str | Sequence[str] | None = None,
-    companion_style: str = "--",
-    companion_width: float = 1.0,
-    marks: Sequence[MarkedPoints] = (),
-    figsize: tuple[float, float] = (7.0, 4.8),
-    reference: float | None = 1.0,
-    reference_style: str = "--",
-    reference_label: str | None = None,
-    xlabel: str = ORDER_LABEL,
-    ylabel: str = MU_LABEL,
-    title: str | None = None,
-    title_size: float = 11.0,
-    xscale: str = "linear",
-    yscale: str = "linear",
-    xticks: str | Sequence[float] | None = "auto",
-    xlim: tuple[float, float] | None = None,
-    ylim: tuple[float, float] | None = None,
-    legend: Mapping[str, Any] | None = None,
+    optimum_size: float = 8.0, companions: Sequence[Any] | None = None,
+    companion_labels: str | Sequence[str] | None = None, companion_style: str = "--",
+    companion_width: float = 1.0, marks: Sequence[MarkedPoints] = (),
+    figsize: tuple[float, float] = (7.0, 4.8), reference: float | None = 1.0,
+    reference_style: str = "--", reference_label: str | None = None,
+    xlabel: str = ORDER_LABEL, ylabel: str = MU_LABEL, title: str | None = None,
+    title_size: float = 11.0, xscale: str = "linear", yscale: str = "linear",
+    xticks: str | Sequence[float] | None = "auto", xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None, legend: Mapping[str, Any] | None = None,
 ) -> Any:
     r"""Draw several mass-ratio curves :math:`\mu_n` with their optima, as in Figs. 3.6-3.42.
 
-    Each curve is drawn in its colour, then its companion (a second curve of
-    the same colour, e.g. the dashed :math:`\phi(n, n)` of Fig. 3.11 or the
-    T-Bar of Fig. 3.20), then its :class:`MarkedPoints`, then its optimum as an
-    open square.  Markers that mean the same on every curve get one legend
-    entry in black (a proxy that is not an artist of ``ax``), after the labelled
-    artists already on ``ax`` (draw a labelled guide line or area first to list
-    it first).
+    Each curve is drawn in its colour, then its companion (a second curve of the same
+    colour, e.g. the dashed :math:`\phi(n, n)` of Fig. 3.11 or the T-Bar of Fig. 3.20),
+    its :class:`MarkedPoints` and its optimum as an open square.  Markers that mean the
+    same on every curve get one legend entry in black (a proxy that is not an artist of
+    ``ax``), after the labelled artists already on ``ax`` (draw a labelled guide first
+    to list it first).
 
     Parameters
     ----------
@@ -323,47 +305,35 @@ def plot_mass_ratio_curves(
         Where to draw; None draws on a new figure of size ``figsize`` (inches)
         and lays it out (``tight_layout``) at the end.
     curves : sequence
-        Each a :class:`~tenseg.design.complexity.ComplexityCurve` (its
-        ``n``, ``mass_ratio``, ``optimal_n``, ``optimal_mass_ratio``), a tuple
-        ``(n, mu, optimal_n, optimal_mu)``, or ``(n, mu)`` (no optimum).  The
-        abscissa need not be an integer (an angle, an aspect ratio).
-    labels : sequence of str
-        One legend label per curve.
-    colors : sequence, optional
-        One matplotlib colour per curve; default ``"C0"``, ``"C1"``, ...
-    styles, linewidths : str or float, or one per curve
-        Line style and width of the curves.
-    marker, marker_size : optional
-        Marker on every point of the curves (None: a plain line).
-    optimum : bool or one per curve
-        Whether to mark the optimum (where the curve has one).
-    optimum_label : str, sequence of str, or None
-        A str: one legend entry for all squares; a sequence: a label per
-        square (one per curve); None: no legend entry.
-    optimum_size : float
-        Size of the squares in points.
-    companions : sequence, optional
-        One per curve (or None for none): a second curve in the same colour,
-        drawn with ``companion_style`` and ``companion_width``, without optimum.
-    companion_labels : str, sequence of str, or None
-        As ``optimum_label``, for the companions.
+        Each a :class:`~tenseg.design.complexity.ComplexityCurve` (its ``n``,
+        ``mass_ratio``, ``optimal_n``, ``optimal_mass_ratio``), a tuple ``(n, mu,
+        optimal_n, optimal_mu)``, or ``(n, mu)`` (no optimum).  The abscissa need not
+        be an integer (an angle, an aspect ratio).
+    labels, colors : sequence
+        One legend label and one matplotlib colour per curve (default colours
+        ``"C0"``, ``"C1"``, ...).
+    styles, linewidths, marker, marker_size : optional
+        Line style and width of the curves (one, or one per curve); the marker
+        on every point of the curves (None: a plain line) and its size.
+    optimum, optimum_label, optimum_size : optional
+        Whether to mark the optimum (where the curve has one; one, or one per
+        curve); its legend entry: a str for all squares, a sequence one per
+        square, None none; the size of the squares in points.
+    companions, companion_labels, companion_style, companion_width : optional
+        One per curve (or None): a second curve in the same colour, in this
+        style and width, without optimum; its labels as ``optimum_label``.
     marks : sequence of MarkedPoints
         Further points on the curves (stationary points, limits, local minima).
-    reference : float or None
-        A horizontal guide (grey, ``reference_style``) at this mass ratio; the
-        default 1 is "as heavy as the reference bar".  None: no guide.
-    reference_label : str, optional
-        Legend entry of the guide.
-    xlabel, ylabel, title, title_size : optional
-        Axis labels and title (the title should cite the book's figure).
-    xscale, yscale : str
-        ``"linear"`` or ``"log"``.
+    reference, reference_style, reference_label : optional
+        A horizontal guide (grey, in this style, with this legend entry) at this
+        mass ratio; the default 1 is "as heavy as the reference bar".  None: none.
+    xlabel, ylabel, title, title_size, xscale, yscale, xlim, ylim : optional
+        Axis labels and title (the title should cite the book's figure); the
+        scales (``"linear"`` or ``"log"``) and limits ((float, float)).
     xticks : "auto", None or a sequence
         ``"auto"``: every integer of the first curve when it has at most 16
         integer abscissae, else matplotlib's integer locator (linear axes only);
         None: matplotlib's default; a sequence: those ticks.
-    xlim, ylim : (float, float), optional
-        Axis limits.
     legend : mapping, optional
         Keyword arguments of :meth:`~matplotlib.axes.Axes.legend`
         (``fontsize`` defaults to 8).  ``{"show": False}`` draws no legend;
@@ -372,98 +342,173 @@ def plot_mass_ratio_curves(
     Returns
     -------
     matplotlib.axes.Axes
-        The axes drawn on (``ax.figure`` is the figure).  Each curve's lines
-        follow one another in ``ax.lines`` (curve, companion, marks, square),
-        so find the curves by label (:func:`labelled_lines`).
+        The axes drawn on (``ax.figure`` is the figure).  Each curve's lines follow one
+        another in ``ax.lines`` (curve, companion, marks, square): find the curves by
+        label (:func:`labelled_lines`).
 
     Raises
     ------
     StructureError
-        If a curve is not one of the forms above, or a per-curve option does not
-        have one entry per curve.
+        If a curve is not one of the forms above, or a per-curve option does not have one
+        entry per curve.
     """
     from .._optional import require
 
     require("matplotlib", "plot", "tenseg.plot")
-    from matplotlib.lines import Line2D
-    from matplotlib.ticker import MaxNLocator
+    family = _curve_family(curves, labels, colors, styles, linewidths, optimum, optimum_label,
+                           companions, companion_labels, marks)
+    _check_xticks(xticks)
+    ax, fresh = _axes_or_new(ax, figsize)
+    _draw_family(ax, family, marker, marker_size, optimum_size, companion_style,
+                 companion_width)
+    if reference is not None:  # after the curves: ax.lines[0] is the first curve
+        ax.axhline(reference, color="0.4", lw=0.8, ls=reference_style,
+                   label=reference_label or "_nolegend_")
+    proxies = _proxies(family, companion_style, companion_width)
+    _scales_and_ticks(ax, family.data[0][0], xscale, yscale, xticks)
+    _limits(ax, xlim, ylim)  # after the ticks, which may widen the axis
+    _label_axes(ax, xlabel, ylabel, title, {"fontsize": title_size})
+    ax.grid(alpha=0.3, which="both" if "log" in (xscale, yscale) else "major")
+    _legend(ax, legend, proxies)
+    if fresh:
+        ax.figure.tight_layout()
+    return ax
 
+
+class _Family(NamedTuple):
+    """The curves of :func:`plot_mass_ratio_curves` and their per-curve options, checked."""
+
+    data: list[_Curve]
+    names: list[Any]
+    colors: list[Any]
+    styles: list[Any]
+    widths: list[Any]
+    show_optimum: list[Any]
+    optimum_labels: list[Any] | None
+    optimum_label: Any
+    partners: list[_Curve | None]
+    partner_labels: list[Any] | None
+    partner_label: Any
+    marks: Sequence[MarkedPoints]
+
+
+def _curve_family(curves: Sequence[Any], labels: Any, colors: Any, styles: Any,
+                  linewidths: Any, optimum: Any, optimum_label: Any, companions: Any,
+                  companion_labels: Any, marks: Sequence[MarkedPoints]) -> _Family:
+    """The curves and one of each option per curve; refused unless one per curve."""
     count = len(curves)
     if count == 0:
         raise StructureError("curves = [] is not admissible: at least one curve is needed")
     data = [_curve_data(c, f"curves[{j}]") for j, c in enumerate(curves)]
-    names = _per_curve([labels] if isinstance(labels, str) else labels, count, "labels")
-    cols = _per_curve(colors, count, "colors") if colors is not None else [
-        f"C{j % 10}" for j in range(count)]
+    names, cols = _labels(labels, count), _colors(colors, count)
     line_styles = _per_curve(styles, count, "styles")
     widths = _per_curve(linewidths, count, "linewidths")
     show_opt = _per_curve(optimum, count, "optimum")
-    opt_labels = (_per_curve(optimum_label, count, "optimum_label")
-                  if optimum_label is not None and not isinstance(optimum_label, str)
-                  else None)
+    opt_labels = _each(optimum_label, count, "optimum_label")
     partners = [None] * count if companions is None else _per_curve(
         companions, count, "companions")
     partner_data = [None if p is None else _curve_data(p, f"companions[{j}]")
                     for j, p in enumerate(partners)]
-    partner_labels = (_per_curve(companion_labels, count, "companion_labels")
-                      if companion_labels is not None and not isinstance(companion_labels, str)
-                      else None)
+    partner_labels = _each(companion_labels, count, "companion_labels")
     for k, mk in enumerate(marks):
         _per_curve(mk.x, count, f"marks[{k}].x")
         if mk.y is not None:
             _per_curve(mk.y, count, f"marks[{k}].y")
+    return _Family(data, names, cols, line_styles, widths, show_opt, opt_labels, optimum_label,
+                   partner_data, partner_labels, companion_labels, marks)
 
+
+def _labels(labels: Any, count: int) -> list[Any]:
+    return _per_curve([labels] if isinstance(labels, str) else labels, count, "labels")
+
+
+def _colors(colors: Any, count: int) -> list[Any]:
+    """One colour per curve: those given, else ``C0``, ``C1``, ..."""
+    if colors is not None:
+        return _per_curve(colors, count, "colors")
+    return [f"C{j % 10}" for j in range(count)]
+
+
+def _each(labels: Any, count: int, name: str) -> list[Any] | None:
+    """One legend label per curve where a sequence gives them (a str is one entry for all)."""
+    if labels is None or isinstance(labels, str):
+        return None
+    return _per_curve(labels, count, name)
+
+
+def _check_xticks(xticks: Any) -> None:
     if isinstance(xticks, str) and xticks != "auto":
         raise StructureError(f"xticks = {xticks!r} is not admissible: 'auto', None or a "
                              "sequence of ticks is needed")
 
-    fresh = ax is None
-    if fresh:
-        from .._optional import require
 
-        plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
+def _axes_or_new(ax: Any, figsize: tuple[float, float]) -> tuple[Any, bool]:
+    """``ax``, or the axes of a new figure of ``figsize``; whether it is new."""
+    if ax is not None:
+        return ax, False
+    from .._optional import require
 
-        _, ax = plt.subplots(figsize=figsize)
-    for j, (n, mu, opt_n, opt_mu) in enumerate(data):
-        color = cols[j]
+    plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
+    return plt.subplots(figsize=figsize)[1], True
+
+
+def _draw_family(ax: Any, family: _Family, marker: str | None, marker_size: float | None,
+                 optimum_size: float, companion_style: str, companion_width: float) -> None:
+    """Each curve, its companion, its marked points and its optimum, in its colour."""
+    for j, (n, mu, opt_n, opt_mu) in enumerate(family.data):
+        color = family.colors[j]
         style: dict[str, Any] = {} if marker is None else {"marker": marker}
         if marker_size is not None:
             style["ms"] = marker_size
-        ax.plot(n, mu, line_styles[j], color=color, lw=widths[j], label=names[j], **style)
-        partner = partner_data[j]
+        ax.plot(n, mu, family.styles[j], color=color, lw=family.widths[j],
+                label=family.names[j], **style)
+        partner = family.partners[j]
         if partner is not None:
             ax.plot(partner[0], partner[1], companion_style, color=color, lw=companion_width,
-                    label=partner_labels[j] if partner_labels else "_nolegend_")
-        for mk in marks:
+                    label=family.partner_labels[j] if family.partner_labels else "_nolegend_")
+        for mk in family.marks:
             xs, ys = _points(mk.x[j], None if mk.y is None else mk.y[j], n, mu)
             if xs.size:
                 ax.plot(xs, ys, mk.marker, ms=mk.size, color=color, ls="none",
                         mfc=color if mk.filled else "none", mew=1.5, label="_nolegend_")
-        if show_opt[j] and opt_n is not None:
+        if family.show_optimum[j] and opt_n is not None:
             ax.plot([opt_n], [opt_mu], "s", ms=optimum_size, mfc="none", mew=1.5, color=color,
-                    label=opt_labels[j] if opt_labels else "_nolegend_")
+                    label=family.optimum_labels[j] if family.optimum_labels else "_nolegend_")
 
-    # after the curves: ax.lines[0] is the first curve
-    if reference is not None:
-        ax.axhline(reference, color="0.4", lw=0.8, ls=reference_style,
-                   label=reference_label or "_nolegend_")
 
-    # One black proxy per kind of marker: the legend explains the symbol once.
-    proxies = []
-    if isinstance(companion_labels, str) and any(p is not None for p in partner_data):
-        proxies.append(Line2D([], [], color="k", ls=companion_style, lw=companion_width,
-                              label=companion_labels))
-    if isinstance(optimum_label, str) and any(show_opt):
-        proxies.append(Line2D([], [], color="k", marker="s", ls="none", mfc="none", mew=1.5,
-                              label=optimum_label))
-    for mk in marks:
-        proxies.append(Line2D([], [], color="k", marker=mk.marker, ls="none",
-                              mfc="k" if mk.filled else "none", label=mk.label))
+def _proxies(family: _Family, companion_style: str, companion_width: float) -> list[Any]:
+    """One black legend proxy per kind of marker: the legend explains each symbol once."""
+    from matplotlib.lines import Line2D
 
+    out = []
+    if isinstance(family.partner_label, str) and any(p is not None for p in family.partners):
+        out.append(Line2D([], [], color="k", ls=companion_style, lw=companion_width,
+                          label=family.partner_label))
+    if isinstance(family.optimum_label, str) and any(family.show_optimum):
+        out.append(Line2D([], [], color="k", marker="s", ls="none", mfc="none", mew=1.5,
+                          label=family.optimum_label))
+    for mk in family.marks:
+        out.append(Line2D([], [], color="k", marker=mk.marker, ls="none",
+                          mfc="k" if mk.filled else "none", label=mk.label))
+    return out
+
+
+def _limits(ax: Any, xlim: tuple[float, float] | None,
+            ylim: tuple[float, float] | None) -> None:
+    if xlim is not None:
+        ax.set_xlim(*xlim)
+    if ylim is not None:
+        ax.set_ylim(*ylim)
+
+
+def _scales_and_ticks(ax: Any, n0: np.ndarray, xscale: str, yscale: str, xticks: Any) -> None:
+    """The scales and x ticks: ``"auto"`` gives an integer abscissa on a linear axis integer
+    ticks."""
     ax.set_xscale(xscale)
     ax.set_yscale(yscale)
     if isinstance(xticks, str):
-        n0 = data[0][0]
+        from matplotlib.ticker import MaxNLocator
+
         if xscale == "linear" and np.all(n0 == np.round(n0)):
             if n0.size <= _MAX_INTEGER_TICKS:
                 ax.set_xticks(n0)
@@ -472,15 +517,22 @@ def plot_mass_ratio_curves(
                 ax.xaxis.set_major_locator(MaxNLocator(integer=True, steps=[1, 2, 5, 10]))
     elif xticks is not None:
         ax.set_xticks(list(xticks))
-    if xlim is not None:
-        ax.set_xlim(*xlim)
-    if ylim is not None:
-        ax.set_ylim(*ylim)
+
+
+def _label_axes(ax: Any, xlabel: str, ylabel: str, title: str | None,
+                title_style: Mapping[str, Any]) -> None:
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     if title is not None:
-        ax.set_title(title, fontsize=title_size)
-    ax.grid(alpha=0.3, which="both" if "log" in (xscale, yscale) else "major")
+        ax.set_title(title, **title_style)
+
+
+def _legend(ax: Any, legend: Mapping[str, Any] | None, proxies: Sequence[Any]) -> None:
+    """The legend of the labelled artists and ``proxies``, as ``legend`` asks.
+
+    ``{"show": False}`` draws none, ``{"below": k}`` puts it under the axes in
+    k columns; other keys go to :meth:`~matplotlib.axes.Axes.legend`.
+    """
     options = {"fontsize": 8, **(legend or {})}
     below = options.pop("below", None)
     if below is not None:   # under the axes, in columns: room for long labels
@@ -488,10 +540,7 @@ def plot_mass_ratio_curves(
                    **options}
     if options.pop("show", True):
         handles, texts = ax.get_legend_handles_labels()
-        ax.legend(handles + proxies, texts + [p.get_label() for p in proxies], **options)
-    if fresh:
-        ax.figure.tight_layout()
-    return ax
+        ax.legend(handles + list(proxies), texts + [p.get_label() for p in proxies], **options)
 
 
 def evaluate_curves(func: Callable[[Any, Any], Any], x: ArrayLike, params: Sequence[Any], *,
@@ -562,26 +611,15 @@ def _guides(lines: Sequence[float] | Mapping[float, Mapping[str, Any]],
 
 
 def plot_curves_over(
-    ax: Any,
-    x: ArrayLike,
-    curves: Sequence[ArrayLike],
-    *,
-    labels: Sequence[str],
-    colors: Sequence[Any] | None = None,
-    limit: tuple[ArrayLike, str] | None = None,
-    points: tuple[ArrayLike, ArrayLike, str] | None = None,
-    point_size: float = 6.0,
+    ax: Any, x: ArrayLike, curves: Sequence[ArrayLike], *, labels: Sequence[str],
+    colors: Sequence[Any] | None = None, limit: tuple[ArrayLike, str] | None = None,
+    points: tuple[ArrayLike, ArrayLike, str] | None = None, point_size: float = 6.0,
     shade: tuple[float, float, str] | None = None,
     hlines: Sequence[float] | Mapping[float, Mapping[str, Any]] = (),
     vlines: Sequence[float] | Mapping[float, Mapping[str, Any]] = (),
-    xscale: str = "log",
-    yscale: str = "linear",
-    xlim: tuple[float, float] | None = None,
-    ylim: tuple[float, float] | None = None,
-    xlabel: str = "",
-    ylabel: str = "",
-    title: str | None = None,
-    legend: Mapping[str, Any] | None = None,
+    xscale: str = "log", yscale: str = "linear", xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None, xlabel: str = "", ylabel: str = "",
+    title: str | None = None, legend: Mapping[str, Any] | None = None,
     figsize: tuple[float, float] = (7.0, 4.8),
 ) -> Any:
     r"""Draw one curve per parameter over a common abscissa, as in Figs. 4.7-4.12.
@@ -641,55 +679,22 @@ def plot_curves_over(
         per curve, a curve does not have the shape of ``x``, ``shade`` is not
         ``lo < hi``, or a guide position is not finite.
     """
-    xs = np.asarray(x, dtype=float)
-    ys = [np.asarray(y, dtype=float) for y in curves]
-    count = len(ys)
-    if count == 0:
-        raise StructureError("curves = [] is not admissible: at least one curve is needed")
-    names = _per_curve([labels] if isinstance(labels, str) else labels, count, "labels")
-    cols = _per_curve(colors, count, "colors") if colors is not None else [
-        f"C{j % 10}" for j in range(count)]
-    for j, y in enumerate(ys):
-        if y.shape != xs.shape:
-            raise StructureError(f"curves[{j}] has shape {y.shape}: the shape of x, "
-                                 f"{xs.shape}, is needed")
-    if shade is not None and not float(shade[0]) < float(shade[1]):
-        raise StructureError(f"shade = ({shade[0]!r}, {shade[1]!r}, ...) is not admissible: "
-                             "lo < hi is needed")
-    rows = _guides(hlines, "hlines")
-    columns = _guides(vlines, "vlines")
-
-    fresh = ax is None
-    if fresh:
-        from .._optional import require
-
-        plt = require("matplotlib.pyplot", "plot", "tenseg.plot")
-
-        _, ax = plt.subplots(figsize=figsize)
+    xs, ys, names, cols = _curves_over(x, curves, labels, colors, shade)
+    rows, columns = _guides(hlines, "hlines"), _guides(vlines, "vlines")
+    ax, fresh = _axes_or_new(ax, figsize)
     if shade is not None:
         ax.axvspan(shade[0], shade[1], color="0.88", label=shade[2])
     for y, color, name in zip(ys, cols, names, strict=True):
         ax.plot(xs, y, color=color, label=name)
-    if limit is not None:
-        ax.plot(xs, np.asarray(limit[0], dtype=float), "k--", label=limit[1])
-    if points is not None:
-        px, py = np.broadcast_arrays(np.asarray(points[0], dtype=float),
-                                     np.asarray(points[1], dtype=float))
-        ax.plot(px, py, "o", mfc="none", mec="k", ms=point_size, label=points[2])
+    _limit_and_points(ax, xs, limit, points, point_size)
     for value, style in rows:
         ax.axhline(value, **style)
     for value, style in columns:
         ax.axvline(value, **style)
     ax.set_xscale(xscale)
     ax.set_yscale(yscale)
-    if xlim is not None:
-        ax.set_xlim(*xlim)
-    if ylim is not None:
-        ax.set_ylim(*ylim)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    if title is not None:
-        ax.set_title(title)
+    _limits(ax, xlim, ylim)
+    _label_axes(ax, xlabel, ylabel, title, {})
     options = {"fontsize": 9, **(legend or {})}
     if options.pop("show", True):
         ax.legend(**options)
@@ -697,3 +702,35 @@ def plot_curves_over(
     if fresh:
         ax.figure.tight_layout()
     return ax
+
+
+def _curves_over(x: ArrayLike, curves: Sequence[ArrayLike], labels: Any, colors: Any,
+                 shade: tuple[float, float, str] | None
+                 ) -> tuple[np.ndarray, list[np.ndarray], list[Any], list[Any]]:
+    """The abscissa, the curves, their labels and colours; refused unless one of each."""
+    xs = np.asarray(x, dtype=float)
+    ys = [np.asarray(y, dtype=float) for y in curves]
+    count = len(ys)
+    if count == 0:
+        raise StructureError("curves = [] is not admissible: at least one curve is needed")
+    names, cols = _labels(labels, count), _colors(colors, count)
+    for j, y in enumerate(ys):
+        if y.shape != xs.shape:
+            raise StructureError(f"curves[{j}] has shape {y.shape}: the shape of x, "
+                                 f"{xs.shape}, is needed")
+    if shade is not None and not float(shade[0]) < float(shade[1]):
+        raise StructureError(f"shade = ({shade[0]!r}, {shade[1]!r}, ...) is not admissible: "
+                             "lo < hi is needed")
+    return xs, ys, names, cols
+
+
+def _limit_and_points(ax: Any, xs: np.ndarray, limit: tuple[ArrayLike, str] | None,
+                      points: tuple[ArrayLike, ArrayLike, str] | None,
+                      point_size: float) -> None:
+    """The limit curve (black, dashed) and the marked points (open black circles)."""
+    if limit is not None:
+        ax.plot(xs, np.asarray(limit[0], dtype=float), "k--", label=limit[1])
+    if points is not None:
+        px, py = np.broadcast_arrays(np.asarray(points[0], dtype=float),
+                                     np.asarray(points[1], dtype=float))
+        ax.plot(px, py, "o", mfc="none", mec="k", ms=point_size, label=points[2])

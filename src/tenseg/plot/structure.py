@@ -13,7 +13,7 @@ carry only a few ticks.
 from __future__ import annotations
 
 import os
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -273,21 +273,89 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
         structure.
     """
     show_node_labels, show_member_labels = _check_labels(labels)
+    N = _drawn_nodes(structure, nodes)
+    values, label = (None, "") if color_by is None else color_values(structure, color_by)
+    ax = _structure_axes(structure, ax)
+    bar_width, string_width = _line_widths(structure, N, bar_width, string_width)
+    paint = None if values is None else _Paint.of(values, cmap)
+    slack = _draw_members(ax, structure, N, values, paint, bar_width, string_width, alpha)
+    if show_nodes:
+        _draw_nodes(ax, N, bar_width, alpha)
+    held = _draw_supports(ax, structure, N, alpha) if show_supports else None
+    framed = [N]
+    loaded = show_loads and structure.loads is not None and bool(np.any(structure.loads))
+    if loaded:
+        framed.append(_draw_loads(ax, N, np.asarray(structure.loads, dtype=float),
+                                  _span(N) or 1.0))
+    _draw_labels(ax, structure, N, nodes=show_node_labels, members=show_member_labels)
+    frame(ax, np.hstack(framed))
+    renderer = _renderer(ax.figure)
+    right = 1.0  # in 3-D, where the z axis and its labels end (axes fraction)
+    if structure.dim == 3 and renderer is not None:
+        right = _clear_axis_labels(ax, renderer)
+    if paint is not None and colorbar:
+        _colour_bar(ax, paint, label, structure.dim, right)
+    if legend:
+        handles = _legend_handles(
+            bars=structure.n_bars > 0, strings=int(np.count_nonzero(~slack)),
+            slack=int(slack.sum()), coloured=values is not None, bar_width=bar_width,
+            string_width=string_width, held=held, loads=loaded, alpha=alpha)
+        _draw_legend(ax, structure, N, framed, renderer, handles)
+    if title:
+        ax.set_title(title)
+    return ax
+
+
+def _drawn_nodes(structure: Structure, nodes: np.ndarray | None) -> np.ndarray:
+    """The node positions to draw: the structure's, or ``nodes`` of the same shape."""
     N = structure.nodes if nodes is None else np.asarray(nodes, dtype=float)
     if N.shape != structure.nodes.shape:
         raise StructureError(f"nodes has shape {N.shape}; expected {structure.nodes.shape} "
                              "(one column per node)")
+    return N
+
+
+def _line_widths(structure: Structure, N: np.ndarray, bar_width: float | None,
+                 string_width: float | None) -> tuple[float, float]:
+    """Bar and string widths (points): those given, else for how crowded the drawing is."""
+    if bar_width is None:
+        bar_width = _bar_line_width(structure, N)
+    if string_width is None:
+        string_width = min(_STRING_WIDTH, bar_width / 1.5)
+    return bar_width, string_width
+
+
+def _structure_axes(structure: Structure, ax: Any) -> Any:
+    """``ax``, or a new axes shaped like the structure; a 2-D axes refused for a 3-D one."""
     d = structure.dim
-    values = label = None
-    if color_by is not None:
-        values, label = color_values(structure, color_by)
     if ax is None:
-        ax = _new_axes(structure)
-    elif (getattr(ax, "name", "") == "3d") != (d == 3):
+        return _new_axes(structure)
+    if (getattr(ax, "name", "") == "3d") != (d == 3):
         want = "'3d'" if d == 3 else "None"
         raise StructureError(f"a {d}-D structure needs a {'3-D' if d == 3 else '2-D'} axes; "
                              f"make it with fig.add_subplot(projection={want})")
-    if d == 3:
+    return ax
+
+
+class _Paint(NamedTuple):
+    """The colour map and the norm (symmetric about zero) of members coloured by value."""
+
+    cmap: Any
+    norm: Any
+
+    @classmethod
+    def of(cls, values: np.ndarray, cmap: str) -> _Paint:
+        from matplotlib.colors import Normalize
+
+        peak = float(np.abs(values).max(initial=0.0)) or 1.0
+        return cls(member_cmap(cmap), Normalize(-peak, peak))
+
+
+def _draw_members(ax: Any, structure: Structure, N: np.ndarray, values: np.ndarray | None,
+                  paint: _Paint | None, bar_width: float, string_width: float,
+                  alpha: float) -> np.ndarray:
+    """Strings, then bars, as line collections; returns which strings are slack."""
+    if structure.dim == 3:
         from mpl_toolkits.mplot3d.art3d import Line3DCollection as LC
 
         # the zorders below decide, not the depth of whole collections
@@ -295,85 +363,72 @@ def draw(structure: Structure, ax: Any = None, *, nodes: np.ndarray | None = Non
     else:
         from matplotlib.collections import LineCollection as LC
     nb = structure.n_bars
-    if bar_width is None:
-        bar_width = _bar_line_width(structure, N)
-    if string_width is None:
-        string_width = min(_STRING_WIDTH, bar_width / 1.5)
-    # in a crowded drawing the node dots shrink with the bars
-    dot = bar_width / _BAR_WIDTH
-    norm = colors = None
-    if values is not None:
-        from matplotlib.colors import Normalize
-
-        colors = member_cmap(cmap)
-        peak = float(np.abs(values).max(initial=0.0)) or 1.0
-        norm = Normalize(-peak, peak)
     slack = np.zeros(structure.n_strings, dtype=bool)
     if values is None and structure.force_density is not None:
         slack = structure.force_density[nb:] <= 0
     if structure.n_strings:
-        on_top = d == 3 and bar_width < _STRINGS_ON_TOP and _bars_outweigh_strings(structure, N)
+        on_top = structure.dim == 3 and bar_width < _STRINGS_ON_TOP \
+            and _bars_outweigh_strings(structure, N)
         kw: dict[str, Any] = {"linewidths": string_width, "alpha": alpha,
                               "zorder": 2.5 if on_top else 1}
-        if values is not None:
-            kw.update(array=values[nb:], cmap=colors, norm=norm)
+        if values is not None and paint is not None:
+            kw.update(array=values[nb:], cmap=paint.cmap, norm=paint.norm)
         else:
             kw["colors"] = list(np.where(slack, SLACK_COLOR, STRING_COLOR))
         ax.add_collection(LC(_segments(N, structure.strings), **kw))
     if nb:
         kw = {"linewidths": bar_width, "alpha": alpha, "capstyle": "round", "zorder": 2}
-        if values is not None:
-            kw.update(array=values[:nb], cmap=colors, norm=norm)
+        if values is not None and paint is not None:
+            kw.update(array=values[:nb], cmap=paint.cmap, norm=paint.norm)
         else:
             kw["colors"] = BAR_COLOR
         ax.add_collection(LC(_segments(N, structure.bars), **kw))
-    if show_nodes:
-        if d == 3:
-            ax.scatter(*N, s=6 * dot, color="black", alpha=alpha, zorder=3, depthshade=False)
-        else:
-            ax.scatter(*N, s=10 * dot, color="black", alpha=alpha, zorder=3)
-    held = _draw_supports(ax, structure, N, alpha) if show_supports else None
-    span = _span(N) or 1.0
-    framed = [N]
-    loaded = show_loads and structure.loads is not None and bool(np.any(structure.loads))
-    if loaded:
-        framed.append(_draw_loads(ax, N, np.asarray(structure.loads, dtype=float), span))
-    if show_node_labels:
+    return slack
+
+
+def _draw_nodes(ax: Any, N: np.ndarray, bar_width: float, alpha: float) -> None:
+    """Black dots, smaller in a crowded drawing (they shrink with the bars)."""
+    dot = bar_width / _BAR_WIDTH
+    if N.shape[0] == 3:
+        ax.scatter(*N, s=6 * dot, color="black", alpha=alpha, zorder=3, depthshade=False)
+    else:
+        ax.scatter(*N, s=10 * dot, color="black", alpha=alpha, zorder=3)
+
+
+def _draw_labels(ax: Any, structure: Structure, N: np.ndarray, *, nodes: bool,
+                 members: bool) -> None:
+    if nodes:
         for i in range(structure.n_nodes):  # text, one per node: only asked for small figures
             ax.text(*N[:, i], f" {i}", fontsize=8)
-    if show_member_labels:
+    if members:
         mid = (N[:, structure.members[:, 0]] + N[:, structure.members[:, 1]]) / 2
         for k in range(structure.n_members):
             ax.text(*mid[:, k], structure.member_label(k), fontsize=7, color="dimgray",
                     ha="center", va="center")
-    frame(ax, np.hstack(framed))
-    renderer = _renderer(ax.figure)
-    right = 1.0  # in 3-D, where the z axis and its labels end (axes fraction)
-    if d == 3 and renderer is not None:
-        right = _clear_axis_labels(ax, renderer)
-    if values is not None and colorbar:
-        from matplotlib.cm import ScalarMappable
 
-        # An inset in axes coordinates follows the axes as equal aspect shrinks them,
-        # so the colour bar is as tall as the drawing, not as the figure.
-        where = [1.02, 0.0, 0.03, 1.0] if d == 2 else [right + 0.03, 0.15, 0.03, 0.7]
-        cax = ax.inset_axes(where)
-        bar = ax.figure.colorbar(ScalarMappable(norm=norm, cmap=colors), cax=cax)
-        bar.set_label(label, fontsize=8)
-        bar.ax.tick_params(labelsize=7)
-    if legend:
-        handles = _legend_handles(
-            bars=nb > 0, strings=int(np.count_nonzero(~slack)), slack=int(slack.sum()),
-            coloured=values is not None, bar_width=bar_width, string_width=string_width,
-            held=held, loads=loaded, alpha=alpha)
-        if handles:
-            leg = ax.legend(handles=handles, fontsize=7 if d == 3 else 8, framealpha=0.85,
-                            loc="upper right")
-            if renderer is not None:
-                _emptiest_corner(ax, leg, renderer, _member_points(structure, N, framed))
-    if title:
-        ax.set_title(title)
-    return ax
+
+def _colour_bar(ax: Any, paint: _Paint, label: str, d: int, right: float) -> None:
+    """The colour bar beside the drawing; in 3-D right of the z axis's labels."""
+    from matplotlib.cm import ScalarMappable
+
+    # An inset in axes coordinates follows the axes as equal aspect shrinks them,
+    # so the colour bar is as tall as the drawing, not as the figure.
+    where = [1.02, 0.0, 0.03, 1.0] if d == 2 else [right + 0.03, 0.15, 0.03, 0.7]
+    cax = ax.inset_axes(where)
+    bar = ax.figure.colorbar(ScalarMappable(norm=paint.norm, cmap=paint.cmap), cax=cax)
+    bar.set_label(label, fontsize=8)
+    bar.ax.tick_params(labelsize=7)
+
+
+def _draw_legend(ax: Any, structure: Structure, N: np.ndarray, framed: list[np.ndarray],
+                 renderer: Any, handles: list[Any]) -> None:
+    """The legend, in the corner over the fewest members (where the canvas can measure)."""
+    if not handles:
+        return
+    leg = ax.legend(handles=handles, fontsize=7 if structure.dim == 3 else 8, framealpha=0.85,
+                    loc="upper right")
+    if renderer is not None:
+        _emptiest_corner(ax, leg, renderer, _member_points(structure, N, framed))
 
 
 #: Bar line width (points) of a drawing with few bars for its size, the thinnest
