@@ -570,6 +570,7 @@ _FIGURES: tuple[tuple[type, Callable[..., Any]], ...] = (
 )
 for _cls, _plotter in _FIGURES:
     plot_result.register(_cls, _plotter)
+del _cls, _plotter
 
 #: Figures found by class name, for result classes of the command line, which the library
 #: does not import: SimulationRun (tenseg.cli.simulate; to be tenseg.dynamics.run, then
