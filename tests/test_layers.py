@@ -35,17 +35,8 @@ KNOWN_LIBRARY_CLI_IMPORTS: frozenset[tuple[str, str]] = frozenset()
 #: Modules over 800 lines and functions over 100 lines today (issue 19 splits them).
 MAX_MODULE_LINES = 800
 MAX_FUNCTION_LINES = 100
-LONG_MODULES = frozenset({
-    "tenseg.report",
-})
-LONG_FUNCTIONS = frozenset({
-    "tenseg.plot.figures.plot_curves_over",
-    "tenseg.plot.figures.plot_mass_ratio_curves",
-    "tenseg.plot.structure.draw",
-    "tenseg.report.analyze",
-    "tenseg.view.interactive.structure_figure",
-    "tenseg.view.page.report_html",
-})
+LONG_MODULES: frozenset[str] = frozenset()
+LONG_FUNCTIONS: frozenset[str] = frozenset()
 
 
 @pytest.fixture(scope="module")

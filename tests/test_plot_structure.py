@@ -389,6 +389,21 @@ def test_every_result_class_has_a_figure():
     assert missing == [], "result classes without a plotter in tenseg.plot.results"
 
 
+def test_figures_are_found_by_the_result_classes_themselves():
+    # type dispatch: a renamed or moved class fails at import, it cannot lose its figure
+    from tenseg.plot import results
+
+    classes = _result_classes()
+    registered = set(results.plot_result.registry) - {object}
+    assert registered <= classes
+    # every class with a figure is registered by type, none by name (the simulate
+    # command's SimulationRun is the library's tenseg.dynamics.run.SimulationRun)
+    from tenseg.dynamics.run import SimulationRun
+
+    assert SimulationRun in registered
+    assert not hasattr(results, "_BY_NAME")
+
+
 def test_every_result_plots_on_axes_of_the_projection_it_asks_for():
     from test_results import BUILDERS
 

@@ -184,15 +184,20 @@ NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "Equations", "RK4", "Adaptive",
-               # the interactive view's internal frame data
-               "_Members", "_Mode",
+               # the interactive view's data (tenseg.view.hover, .modes, .interactive) and the
+               # report page's pictures
+               "MemberNumbers", "AnimatedMode", "_Look", "_Simulation", "_Pictures",
                # the member model of the commands (a value, like Material) and the structure
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",
                # what one entry of a saved run must be (tenseg.io.npz)
                "Entry",
                # the record of a design family (tenseg.design.family), like Generator
-               "Family"}
+               "Family",
+               # the results an analysis report is made of (each a Result of its own), and
+               # the facts tenseg.report.text words (tenseg.report.choice, .state)
+               "AnalysisResults", "ForceDensityChoice", "MemberData", "StiffnessChoice",
+               "SignCheck", "LoadCase", "LoadedResponse"}
 
 
 def _all_subclasses(cls: type) -> set[type]:
