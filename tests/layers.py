@@ -106,6 +106,39 @@ class _Visitor(ast.NodeVisitor):
             self._add(node.module, node.lineno)
 
 
+#: The layers of docs/architecture.md, lowest first: a unit imports only units of its own
+#: layer or below (presentation imports aside).  A new unit must be placed here.
+LAYERS: tuple[tuple[str, frozenset[str]], ...] = tuple(
+    (name, frozenset(f"tenseg.{u}" for u in units.split())) for name, units in (
+        ("foundation", "errors validation resources _progress _threads _optional _colors"),
+        ("model", "structure topology members elastic sections supports transforms kernels "
+                  "materials io results resolved _fields _field_checks"),
+        ("analysis", "statics dynamics member_model export geometry"),
+        ("formulas", "formulas"),
+        ("generators", "topologies"),
+        ("design", "design"),
+        ("presentation", "report plot view"),
+        ("command line", "cli"),
+    ))
+
+
+def layer_of(unit_name: str) -> int | None:
+    """The index in :data:`LAYERS` of a unit, None for one not placed (``tenseg`` itself,
+    the package namespace, imports everything lazily and is no layer)."""
+    for k, (_, units) in enumerate(LAYERS):
+        if unit_name in units:
+            return k
+    return None
+
+
+def upward_edges(edges: dict[tuple[str, str], list[Import]]
+                 ) -> dict[tuple[str, str], list[Import]]:
+    """The edges of :func:`unit_edges` from a unit to one of a higher layer (the package
+    namespace ``tenseg``, which re-exports every layer lazily, left out)."""
+    return {(a, b): imps for (a, b), imps in edges.items() if a != "tenseg"
+            and (layer_of(b) or 0) > (layer_of(a) or 0)}
+
+
 def imports(source: Path = SOURCE) -> Iterator[Import]:
     """Every import of a tenseg module in tenseg's source."""
     for path in sorted(source.rglob("*.py")):

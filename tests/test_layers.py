@@ -63,6 +63,27 @@ def test_no_new_cycle_between_units(found):
              lambda e: f"({_where(edges[e])})")
 
 
+def test_every_unit_has_a_layer(found):
+    units = {i.source_unit for i in found} - {"tenseg"}
+    assert sorted(u for u in units if layers.layer_of(u) is None) == [], \
+        "place the new unit in tests/layers.py LAYERS and the table of docs/architecture.md"
+
+
+def test_imports_go_down_the_layers(found):
+    # unit_edges leaves out the presentation imports (a .plot() importing tenseg.plot)
+    up = layers.upward_edges(layers.unit_edges(found))
+    assert not up, "imports of a higher layer: " + "; ".join(
+        f"{a} -> {b} ({_where(imps)})" for (a, b), imps in sorted(up.items()))
+
+
+def test_the_layer_test_sees_an_upward_import():
+    statics_to_design = layers.Import("tenseg.statics.x", "tenseg.design.y", 1, "f")
+    lazy_plot = layers.Import("tenseg.statics.x", "tenseg.plot.y", 2, "plot")
+    down = layers.Import("tenseg.design.y", "tenseg.statics.x", 3, None)
+    edges = layers.unit_edges([statics_to_design, lazy_plot, down])
+    assert set(layers.upward_edges(edges)) == {("tenseg.statics", "tenseg.design")}
+
+
 def test_no_library_module_imports_the_command_line(found):
     now = {(i.module, layers.unit(i.target) if i.target.startswith("tenseg.cli") else i.target)
            for i in found if layers.is_cli(i.target) and not layers.is_cli(i.module)}
