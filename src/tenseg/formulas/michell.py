@@ -341,6 +341,14 @@ def _triangle_rows(x: np.ndarray) -> list[list[float]]:
     return [[float(v) for v in x[i, : q - i]] for i in range(q)]
 
 
+def _ragged_spirals(data: dict[str, Any], result: Any) -> dict[str, Any]:
+    """``data`` with the (q, q) ``spiral`` and ``conjugate`` arrays of ``result`` (defined
+    on i + k < q) as ragged rows: JSON has no NaN to pad them with."""
+    data["spiral"] = _triangle_rows(result.spiral)
+    data["conjugate"] = _triangle_rows(result.conjugate)
+    return data
+
+
 @dataclass(frozen=True, eq=False)
 class MichellForces(Result):
     r"""Member forces of a loaded Michell topology (Theorem 4.1, (4.14)-(4.23)).
@@ -393,11 +401,7 @@ class MichellForces(Result):
     lengths: np.ndarray
 
     def _export(self) -> dict[str, Any]:
-        # the triangular arrays as ragged rows: JSON has no NaN to pad them with
-        data = super()._export()
-        data["spiral"] = _triangle_rows(self.spiral)
-        data["conjugate"] = _triangle_rows(self.conjugate)
-        return data
+        return _ragged_spirals(super()._export(), self)
 
     @property
     def bar_names(self) -> tuple[str, ...]:

@@ -37,7 +37,7 @@ from .michell import (
     _angle_arrays,
     _check_angles,
     _order,
-    _triangle_rows,
+    _ragged_spirals,
     michell_forces,
 )
 
@@ -114,11 +114,7 @@ class MichellSigns(Result):
     conjugate: np.ndarray
 
     def _export(self) -> dict[str, Any]:
-        # the triangular arrays as ragged rows: JSON has no NaN to pad them with
-        data = super()._export()
-        data["spiral"] = _triangle_rows(self.spiral)
-        data["conjugate"] = _triangle_rows(self.conjugate)
-        return data
+        return _ragged_spirals(super()._export(), self)
 
 
 def michell_sign_pattern(q: int, phi: float, beta: float, theta: float,
