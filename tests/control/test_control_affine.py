@@ -129,3 +129,21 @@ def test_models_the_law_cannot_take():
         AffineDynamics(rod_model(bare.with_mass(1.0)))
     with pytest.raises(ControlError, match="n_q"):
         AffineDynamics(rod_model(s.with_supports(SUPPORTS_5_8))).B(np.zeros(3))
+
+
+def test_rod_forces_are_the_bar_force_densities_at_an_equilibrium():
+    # the prism of Example 5.4 with its prestress (3.66): under u = the string force densities
+    # it is at rest, and lambda_j / l_j^2 is the bar's force density (negative: compression)
+    s = class1_prism()
+    model = rod_model(soft(s))
+    dyn = AffineDynamics(model)
+    x = model.initial_state()
+    sigma = s.force_density
+    u = sigma[3:]
+    assert np.abs(dyn.accelerations(x, u)).max() < 1e-12
+    lam = dyn.rod_forces(x, u)
+    np.testing.assert_allclose(lam / model.lengths ** 2, sigma[:3], rtol=1e-12)
+    # the pinned rod with equal force densities 1/3: a compression of 1 N in the 1 m rod
+    pin = rod_model(soft(pinned_rod()))
+    assert AffineDynamics(pin).rod_forces(pin.initial_state(), np.full(3, 1 / 3))[0] == \
+        pytest.approx(-1.0)

@@ -10,6 +10,7 @@
     tenseg draw TARGET -o FILE.png [--PARAM VALUE ...]
     tenseg design FAMILY [--n N] [--eps E] [--alpha-deg A] ... [--json] [--verify] [-o FILE]
     tenseg simulate TARGET [--t T] [--dt DT] [--gravity] [--damping C] [--perturb EPS] [--json]
+    tenseg control TARGET --to FILE [--delta D] [--norm 1|2|inf] [--t T] [--json]
 
 TARGET is a structure file (JSON, YAML, or the MATLAB tools' .mat / JSON) or
 the name of a built-in generator (``tenseg generate --list``).  A built-in's
@@ -356,6 +357,7 @@ class _Commands(click.Group):
 
     LAZY: ClassVar[dict[str, tuple[str, str]]] = {
         "simulate": ("tenseg.cli.simulate", "simulate_command"),
+        "control": ("tenseg.cli.control", "control_command"),
         "view": ("tenseg.cli.view", "view_command"),
         "export": ("tenseg.cli.export", "export_command")}
 
@@ -377,6 +379,8 @@ class _Commands(click.Group):
     LAZY_HELP: ClassVar[dict[str, str]] = {
         "simulate": "Simulate the motion of TARGET (a file or a built-in name): Chapter 5 "
                     "dynamics.",
+        "control": "Drive TARGET to an equilibrium with string inputs: Chapter 6 Lyapunov "
+                   "control.",
         "view": "Write an interactive 3-D view of TARGET (a file or a built-in name) as one "
                 "HTML file.",
         "export": "Export TARGET (a file or a built-in name) as CSV tables, VTK PolyData or "

@@ -34,6 +34,7 @@ from .affine import AffineDynamics as AffineDynamics
 from .allocation import NORMS as NORMS
 from .allocation import Allocation as Allocation
 from .allocation import minimal_inputs as minimal_inputs
+from .book import B_D_6_1 as B_D_6_1
 from .book import ControlProblem as ControlProblem
 from .book import example as example
 from .book import example_6_1 as example_6_1
@@ -56,6 +57,7 @@ from .run import control as control
 from .target import equilibrium_inputs as equilibrium_inputs
 
 __all__ = [
+    "B_D_6_1",
     "CONTROL_PLOTS",
     "NORMS",
     "ON_INFEASIBLE",

@@ -227,6 +227,31 @@ class AffineDynamics:
             - kin.w2[:, None] * B
         return np.asarray(self._LT @ np.concatenate([r2.ravel(), b2.ravel()]))
 
+    def rod_forces(self, x: np.ndarray, u: np.ndarray, kin: Kinematics | None = None
+                   ) -> np.ndarray:
+        r"""The rod forces: the multipliers :math:`\lambda_j` of :math:`\|\mathbf b_j\| = 1`, (k,).
+
+        The constraint (5.6) that (6.4) eliminates acts on :math:`\mathbf b` as
+        :math:`-\lambda\mathbf b` in :math:`f\ddot{\mathbf r} + J\ddot{\mathbf b} =
+        \mathbf f_{\mathbf b} - \lambda\mathbf b`, so (with
+        :math:`\mathbf b^T\ddot{\mathbf b} = -\|\dot{\mathbf b}\|^2` for a unit b)
+
+        .. math:: \lambda = \frac{\mathbf b^T(\mathbf f_{\mathbf b} - f\ddot{\mathbf r})
+                  + J\|\dot{\mathbf b}\|^2}{\|\mathbf b\|^2}
+
+        (N m): :math:`\lambda/\ell` is the rod's axial force, tension positive
+        (negative in compression): the "rod force (Lagrange multiplier)" of
+        Figs. 6.4-6.6.
+        """
+        kin = self.kinematics(x) if kin is None else kin
+        k = self.n_rods
+        FQt = self.generalized_forces(kin, u)
+        qdd = self._accelerations(kin, FQt)
+        r2 = np.asarray(self._L @ qdd).reshape(2, k, self.dim)[0]
+        B, Bd = kin.Qt[k:], kin.Qdt[k:]
+        work = np.einsum("ij,ij->i", B, FQt[k:] - self._f[:, None] * r2)
+        return (work + self._J * np.einsum("ij,ij->i", Bd, Bd)) / kin.bb
+
     def rhs(self, x: np.ndarray, u: np.ndarray, kin: Kinematics | None = None) -> np.ndarray:
         r"""The state derivative :math:`(\dot{\mathbf q}, \ddot{\mathbf q})` of (6.10) under u."""
         nq = self.n_coordinates

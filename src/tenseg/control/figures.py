@@ -15,6 +15,7 @@ r"""Figures of a closed-loop run (:class:`~tenseg.control.result.ControlResult`)
 
 from __future__ import annotations
 
+import re
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -71,9 +72,11 @@ def _lyapunov(r: ControlResult, ax: Any) -> None:
 def _inputs(r: ControlResult, ax: Any) -> None:
     m = r.inputs.shape[1]
     for i in range(m):
-        label = r.string_labels[i] if i < len(r.string_labels) else f"u{i + 1}"
+        label = r.string_labels[i] if i < len(r.string_labels) else ""
+        name = re.search(r"'(.+)'", label)  # "string 0 ('s1')": the name
         ax.plot(r.times, r.inputs[:, i], lw=1.0, color=f"C{i % 7}",
-                ls="-" if i < 7 else "--", label=f"$u_{{{i + 1}}}$ {label}")
+                ls="-" if i < 7 else "--",
+                label=f"$u_{{{i + 1}}}$" + (f" ({name.group(1)})" if name else ""))
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("force density u (N/m)")
     ax.set_title(rf"inputs of least $\|u\|_{{{_NORM_TEXT.get(r.norm, r.norm)}}}$ "

@@ -35,8 +35,8 @@ _VERSION = 1
 #: name -> (kind, ndim, finite) of the arrays; the first axis of the time series is T
 _SERIES = {"times": ("f", 1), "states": ("f", 2), "nodes": ("f", 3), "rod_vectors": ("f", 3),
            "rod_points": ("f", 3), "V": ("f", 1), "inputs": ("f", 2), "forces": ("f", 2),
-           "string_lengths": ("f", 2), "margin": ("f", 1), "feasible": ("b", 1),
-           "input_norm": ("f", 1), "error": ("f", 1), "unit_error": ("f", 1)}
+           "string_lengths": ("f", 2), "rod_forces": ("f", 2), "margin": ("f", 1),
+           "feasible": ("b", 1), "input_norm": ("f", 1), "error": ("f", 1), "unit_error": ("f", 1)}
 _ARRAYS = {"target": ("f", 1), "target_inputs": ("f", 1), "target_rod_vectors": ("f", 2),
            "target_rod_points": ("f", 2), "u_min": ("f", 1),
            "stiffness": ("f", 1), "event_times": ("f", 1), "event_margins": ("f", 1)}
@@ -67,6 +67,10 @@ class ControlResult(Result):
         The string forces :math:`u_i\|\mathbf s_i\|` (N).
     string_lengths : numpy.ndarray, shape (T, M)
         :math:`\|\mathbf s_i\|` (m).
+    rod_forces : numpy.ndarray, shape (T, k)
+        The multipliers :math:`\lambda_j` of the rod constraint (N m;
+        :meth:`AffineDynamics.rod_forces`): :math:`\lambda_j/\ell_j` is the axial force,
+        negative in compression.
     margin : numpy.ndarray, shape (T,)
         :math:`\gamma` of (6.25) (inf where :math:`\alpha' = 0`).
     feasible : numpy.ndarray of bool, shape (T,)
@@ -111,6 +115,7 @@ class ControlResult(Result):
     inputs: np.ndarray
     forces: np.ndarray
     string_lengths: np.ndarray
+    rod_forces: np.ndarray
     margin: np.ndarray
     feasible: np.ndarray
     input_norm: np.ndarray

@@ -134,6 +134,7 @@ def _record(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> Con
     V, margin, norms, err = (np.empty(T) for _ in range(4))
     feasible = np.empty(T, dtype=bool)
     U, lengths = np.empty((T, m)), np.empty((T, m))
+    rods = np.empty((T, dyn.n_rods))
     held = law.u_min.copy()
     order = {"1": 1, "2": 2, "inf": np.inf}[law.norm]
     for i, (t, x) in enumerate(zip(sim.times, sim.states, strict=True)):
@@ -147,6 +148,7 @@ def _record(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> Con
         V[i], margin[i], feasible[i], U[i] = step.V, step.margin, step.feasible, u
         norms[i] = float(np.linalg.norm(u, ord=order))
         lengths[i] = np.linalg.norm(kin.St, axis=1)
+        rods[i] = dyn.rod_forces(x, u, kin)
         err[i] = float(np.linalg.norm(x[:nq] - x_d[:nq]))
     s = loop.model.structure
     log = law.log
@@ -155,7 +157,7 @@ def _record(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> Con
     return ControlResult(
         times=sim.times, states=sim.states, nodes=sim.nodes, rod_vectors=sim.rod_vectors,
         rod_points=sim.rod_points, V=V, inputs=U, forces=U * lengths, string_lengths=lengths,
-        margin=margin, feasible=feasible, input_norm=norms, error=err,
+        rod_forces=rods, margin=margin, feasible=feasible, input_norm=norms, error=err,
         unit_error=sim.unit_error, target=x_d[:nq].copy(), target_inputs=u_d,
         target_rod_vectors=B_d, target_rod_points=R_d,
         u_min=law.u_min.copy(), stiffness=stiffness,
