@@ -29,7 +29,7 @@ MODULES = ["tenseg", "tenseg.structure", "tenseg.topology", "tenseg.supports",
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
            "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
-           "tenseg.design", "tenseg.dynamics", "tenseg.io", "tenseg.results",
+           "tenseg.design", "tenseg.dynamics", "tenseg.control", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",
            "tenseg.export", "tenseg.report", "tenseg.errors"]
 

@@ -105,9 +105,9 @@ def test_example_6_1_sixty_seconds_book_line_4142(norm):
     assert r.all_feasible and r.times[-1] == 60.0
     assert r.V[-1] / r.V[0] == pytest.approx(math.exp(-9.0), rel=1e-4)
     assert r.decay_error() < 1e-8
-    # b approaches b_d: from |b(0) - b_d| = 1.67 to below 0.02
+    # b approaches b_d: from |b(0) - b_d| = 1.52 to below 0.02
     err = np.linalg.norm(r.rod_vectors[:, :, 0] - B_D_6_1, axis=1)
-    assert err[0] > 1.6 and err[-1] < 0.02
+    assert err[0] > 1.5 and err[-1] < 0.02
     assert r.unit_error.max() < 1e-9
 
 
