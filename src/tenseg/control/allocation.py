@@ -46,7 +46,7 @@ import numpy as np
 
 from .errors import ControlError
 
-__all__ = ["NORMS", "Allocation", "check_norm", "minimal_inputs"]
+__all__ = ["NORMS", "Allocation", "allocate", "check_norm", "minimal_inputs"]
 
 #: The norms of Lemma 6.2, by name.
 NORMS = ("1", "2", "inf")
@@ -121,17 +121,22 @@ def minimal_inputs(v: Any, alpha: float, norm: Any = 2, u_min: Any = 0.0, *,
     False
     """
     v = np.asarray(v, dtype=float).reshape(-1)
-    floor = np.broadcast_to(np.asarray(u_min, dtype=float), v.shape)
-    p = check_norm(norm)
-    alpha = float(alpha)
-    if not (math.isfinite(alpha) and np.all(np.isfinite(v))):  # no usable direction
+    floor = np.array(np.broadcast_to(np.asarray(u_min, dtype=float), v.shape))
+    return allocate(v, float(alpha), check_norm(norm), floor, float(band))
+
+
+def allocate(v: np.ndarray, alpha: float, p: str, floor: np.ndarray, band: float
+             ) -> Allocation:
+    """:func:`minimal_inputs` for arguments already checked: v and the floor (M,) floats,
+    ``p`` one of :data:`NORMS` (the law calls it at every right-hand side)."""
+    if not (math.isfinite(alpha) and np.isfinite(v).all()):  # no usable direction
         return Allocation(floor.copy(), -math.inf, False)
     rest = alpha - float(v @ floor)
     if rest == 0.0:
         return Allocation(floor.copy(), math.inf, True)
     with np.errstate(over="ignore"):
         c = v / rest
-    if not np.all(np.isfinite(c)):  # a ratio beyond the floats: no usable input either
+    if not np.isfinite(c).all():  # a ratio beyond the floats: no usable input either
         return Allocation(floor.copy(), -math.inf, False)
     margin = float(c.max(initial=-math.inf))
     if not margin > 0:
@@ -150,6 +155,6 @@ def minimal_inputs(v: Any, alpha: float, norm: Any = 2, u_min: Any = 0.0, *,
     else:
         pos = c > 0
         w[pos] = 1.0 / float(c[pos].sum())
-    if not np.all(np.isfinite(w)):  # a margin so small that 1/margin overflows: none usable
+    if not np.isfinite(w).all():  # a margin so small that 1/margin overflows: none usable
         return Allocation(floor.copy(), 0.0, False)
     return Allocation(floor + w, margin, True)

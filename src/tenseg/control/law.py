@@ -37,7 +37,7 @@ import numpy as np
 from ..errors import StructureError
 from ..validation import check_choice, check_real
 from .affine import Kinematics
-from .allocation import check_norm, minimal_inputs
+from .allocation import allocate, check_norm
 from .errors import ControlError, InfeasibleControlError
 from .lyapunov import LyapunovDesign
 
@@ -151,7 +151,7 @@ class LyapunovController:
         """The inputs at (t, x); ``record=False`` evaluates without logging or holding."""
         terms = self.design.terms(x, kin)
         alpha = terms.beta + self.delta * terms.V
-        alloc = minimal_inputs(terms.f, alpha, self.norm, self.u_min, band=self.band)
+        alloc = allocate(terms.f, alpha, self.norm, self.u_min, self.band)
         if record:
             self.log.record(t, alloc.margin, alloc.feasible)
         if alloc.feasible:

@@ -139,8 +139,9 @@ class LyapunovDesign:
         nq = dyn.n_coordinates
         kin = dyn.kinematics(x) if kin is None else kin
         e, qd = x[:nq] - self.target, x[nq:]
-        Xe, YTe = np.split(self._on_e @ e, 2)
-        Yqd, Zqd, YTqd = np.split(self._on_qd @ qd, 3)
+        on_e, on_qd = self._on_e @ e, self._on_qd @ qd
+        Xe, YTe = on_e[:nq], on_e[nq:]
+        Yqd, Zqd, YTqd = on_qd[:nq], on_qd[nq:2 * nq], on_qd[2 * nq:]
         V = float(0.5 * e @ Xe + e @ Yqd + 0.5 * qd @ Zqd)
         gamma = float((Xe + YTqd) @ qd)
         a, Ea_z, a_b = dyn.mass_transpose_solve(kin, Zqd + YTe)
