@@ -96,21 +96,26 @@ def test_infeasible_step_is_reported_with_t_and_the_margin(tmp_path):
     assert res.exit_code == 0 and json.loads(res.output)["feasible"] is False
 
 
-@pytest.mark.parametrize("args, pattern", [
-    (["ex6.1", "--norm", "3"], r"norm = '3' is not one of 1, 2, inf"),
-    (["ex6.1", "--delta", "0"], r"delta = 0 must be > 0"),
-    (["ex6.1", "--delta", "-0.5"], r"delta = -0.5 must be > 0"),
-    (["ex6.1", "--weights", "1,2,1"], r"Q_b .* not positive definite"),
-    (["ex6.1", "--weights", "1,1"], r"--weights '1,1': give X_b,Y_b,Z_b"),
-    (["ex6.1", "--u-min", "-1"], r"u_min must be"),
-    (["ex6.1", "--on-infeasible", "wait"], r"on_infeasible"),
-    (["ex6.1", "--t", "0"], r"--t must be positive"),
-    (["ex6.1", "--strings", "9"], r"--strings is for ex6.2"),
-    (["ex6.2", "--strings", "10"], r"strings = 10: Example 6.2 has the 12 strings"),
-    (["ex6.2", "--to", "x.json"], r"--to: ex6.2 has its own target"),
-    (["ex6.2", "--u-min", "0.2"], r"no equilibrium for any string force densities u >= u_min"),
-    (["prism"], r"--to FILE is needed"),
-    (["ex6.1", "--delta", "abc"], r"--delta"),
-])
-def test_bad_input_is_one_line_exit_2(args, pattern):
+#: argv after "tenseg control", then the pattern of the one error line
+BAD = """
+ex6.1 --norm 3                  norm = '3' is not one of 1, 2, inf
+ex6.1 --delta 0                 delta = 0 must be > 0
+ex6.1 --delta -0.5              delta = -0.5 must be > 0
+ex6.1 --weights 1,2,1           Q_b .* not positive definite
+ex6.1 --weights 1,1             --weights '1,1': give X_b,Y_b,Z_b
+ex6.1 --u-min -1                u_min must be
+ex6.1 --on-infeasible wait      on_infeasible
+ex6.1 --t 0                     --t must be positive
+ex6.1 --strings 9               --strings is for ex6.2
+ex6.2 --strings 10              strings = 10: Example 6.2 has the 12 strings
+ex6.2 --to x.json               --to: ex6.2 has its own target
+ex6.2 --u-min 0.2               no equilibrium for any string force densities u >= u_min
+prism                           --to FILE is needed
+ex6.1 --delta abc               --delta
+"""
+
+
+@pytest.mark.parametrize("line", BAD.strip().splitlines())
+def test_bad_input_is_one_line_exit_2(line):
+    args, pattern = line[:32].split(), line[32:]
     _one_line_error(_run(*args), pattern)

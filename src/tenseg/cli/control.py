@@ -41,7 +41,7 @@ from ..cli import OneLineCommand, fail, parse_number
 from ..errors import StructureError, TensegError
 from ..validation import check_int, check_real
 
-__all__ = ["CONTROL_OPTIONS", "DEFAULT_DT", "control_command", "run_control"]
+__all__ = ["CONTROL_OPTIONS", "DEFAULT_DT", "OPTION_TABLE", "control_command", "run_control"]
 
 #: RK4 step (s) of ``tenseg control`` without ``--dt``.
 DEFAULT_DT = 1e-3
@@ -50,30 +50,51 @@ MAX_WALL_S = 3600.0
 #: Most RK4 steps one command runs (``--t`` / ``--dt``).
 MAX_STEPS = 10_000_000
 
-#: The valued options: (flag, keyword of run_control, kind, help).
-CONTROL_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
-    ("--to", "to", str, "the target: the structure (a file) with its nodes where the run "
-                        "ends; same bars, strings and supports"),
-    ("--delta", "delta", float, "decay rate of V, Vdot = -delta V (1/s), > 0 [default 1; "
-                                "ex6.1: 0.15]"),
-    ("--norm", "norm", str, "the norm the inputs minimise (Lemma 6.2): 1, 2 or inf "
-                            "[default 2]"),
-    ("--t", "t", float, "end time (s), > 0 [default 10; ex6.1: 60]"),
-    ("--u-min", "u_min", float, "floor of every input (N/m), >= 0 [default 0]"),
-    ("--dt", "dt", float, f"RK4 step (s) [default {DEFAULT_DT:g}]; with --adaptive the "
-                          "largest step"),
-    ("--band", "band", float, "relative band in [0, 0.5] that makes the 1- and inf-norm "
-                              "inputs continuous [default 0: the book's law]"),
-    ("--on-infeasible", "on_infeasible", str, "raise, hold or passive: what an instant "
-                                              "without admissible input does "
-                                              "[default raise]"),
-    ("--weights", "weights", str, "X_b,Y_b,Z_b[,X_z,Y_z,Z_z]: the weights of V (6.13), "
-                                  "numbers times the identity [default 1,1,1.5 for both]"),
-    ("--strings", "strings", int, "ex6.2: the 12 strings of Example 5.4 or the 9 of its "
-                                  "printed connectivity [default 12]"),
-    ("--save-every", "save_every", int, "keep every K-th step [default: about 1000 states]"),
-    ("--max-wall", "max_wall", float, "wall-clock guard (s) [default 3600]"),
-)
+#: The options of ``tenseg control``: flag, metavar (FLAG: no value), help; an indented
+#: line continues the help above it.  Values arrive as text and are converted in
+#: run_control, so that a bad one is one line.
+OPTION_TABLE = """
+--to TEXT              the target: the structure (a file) with its nodes where the run
+                       ends; same bars, strings and supports
+--delta FLOAT          decay rate of V, Vdot = -delta V (1/s), > 0 [default 1; ex6.1: 0.15]
+--norm TEXT            the norm the inputs minimise (Lemma 6.2): 1, 2 or inf [default 2]
+--t FLOAT              end time (s), > 0 [default 10; ex6.1: 60]
+--u-min FLOAT          floor of every input (N/m), >= 0 [default 0]
+--dt FLOAT             RK4 step (s) [default 1e-3]; with --adaptive the largest step
+--band FLOAT           relative band in [0, 0.5] that makes the 1- and inf-norm inputs
+                       continuous [default 0: the book's law]
+--on-infeasible TEXT   raise, hold or passive: what an instant without admissible input
+                       does [default raise]
+--weights TEXT         X_b,Y_b,Z_b[,X_z,Y_z,Z_z]: the weights of V (6.13), numbers times
+                       the identity [default 1,1,1.5 for both]
+--strings INT          ex6.2: the 12 strings of Example 5.4 or the 9 of its printed
+                       connectivity [default 12]
+--save-every INT       keep every K-th step [default: about 1000 states]
+--max-wall FLOAT       wall-clock guard (s) [default 3600]
+--adaptive FLAG        adaptive DOP853 (rtol 1e-9) instead of RK4
+--json FLAG            print one JSON object
+-o/--output PATH       write the whole run to this .npz file
+--progress/--no-progress FLAG  progress bar on stderr [default: on a terminal, runs > 1 s]
+"""
+
+
+def _options(table: str) -> list[tuple[str, str, str]]:
+    """(flag, metavar, help) of every option of a table like :data:`OPTION_TABLE`."""
+    rows: list[tuple[str, str, str]] = []
+    for line in table.strip("\n").splitlines():
+        if line.startswith(" "):
+            flag, meta, text = rows.pop()
+            rows.append((flag, meta, f"{text} {line.strip()}"))
+        else:
+            flag, meta, text = line.split(maxsplit=2)
+            rows.append((flag, meta, text))
+    return rows
+
+
+#: The valued options: (flag, keyword of run_control, metavar, help).
+CONTROL_OPTIONS: tuple[tuple[str, str, str, str], ...] = tuple(
+    (flag, flag[2:].replace("-", "_"), meta, text)
+    for flag, meta, text in _options(OPTION_TABLE) if meta not in ("FLAG", "PATH"))
 
 
 def _problem(target: str, args: Sequence[str], to: str | None, strings: int | None
@@ -255,25 +276,27 @@ def _control(ctx: click.Context, /, target: str, adaptive: bool, as_json: bool,
         fail(exc)
 
 
-_callback: Any = click.pass_context(_control)
-for _flag, _dest, _kind, _help in reversed(CONTROL_OPTIONS):
-    # values arrive as text and are converted in run_control, so a bad one is one line
-    _callback = click.option(_flag, _dest, type=str, default=None,
-                             metavar={int: "INT", float: "FLOAT"}.get(_kind, "TEXT"),
-                             help=_help)(_callback)
-_callback = click.option("--adaptive", is_flag=True,
-                         help="adaptive DOP853 (rtol 1e-9) instead of RK4")(_callback)
-_callback = click.option("--json", "as_json", is_flag=True,
-                         help="print one JSON object")(_callback)
-_callback = click.option("-o", "--output", type=click.Path(), default=None,
-                         help="write the whole run to this .npz file")(_callback)
-_callback = click.option("--progress/--no-progress", default=None,
-                         help="progress bar on stderr [default: on a terminal, runs > 1 s]"
-                         )(_callback)
-_callback = click.argument("target")(_callback)
+def _decorated(callback: Any) -> Any:
+    """``callback`` with every option of :data:`OPTION_TABLE` and the TARGET argument."""
+    for flag, meta, text in reversed(_options(OPTION_TABLE)):
+        if meta == "FLAG" and "/" in flag:        # --x/--no-x: True, False or unset
+            callback = click.option(flag, default=None, help=text)(callback)
+        elif meta == "FLAG":
+            dest = "as_json" if flag == "--json" else flag[2:]
+            callback = click.option(flag, dest, is_flag=True, help=text)(callback)
+        elif meta == "PATH":                      # the atomic writer refuses a folder
+            short, long = flag.split("/")
+            callback = click.option(short, long, type=click.Path(), default=None,
+                                    help=text)(callback)
+        else:
+            callback = click.option(flag, flag[2:].replace("-", "_"), type=str,
+                                    default=None, metavar=meta, help=text)(callback)
+    return click.argument("target")(callback)
+
 
 #: ``tenseg control``: registered lazily by :mod:`tenseg.cli`.
 control_command: click.Command = click.command(
     "control", cls=OneLineCommand,
     context_settings={"ignore_unknown_options": True, "allow_extra_args": True,
-                      "help_option_names": ["-h", "--help"]})(_callback)
+                      "help_option_names": ["-h", "--help"]})(
+    _decorated(click.pass_context(_control)))

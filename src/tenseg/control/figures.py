@@ -57,16 +57,21 @@ def plot_control(result: ControlResult, kind: str = "lyapunov", ax: Any = None,
     return ax
 
 
+def _label(ax: Any, ylabel: str, title: str, **legend: Any) -> None:
+    """Axis labels over time, the title, the legend and a light grid (minor on log axes)."""
+    ax.set_xlabel("time t (s)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(**legend)
+    ax.grid(alpha=0.3, which="both" if ax.get_yscale() == "log" else "major")
+
+
 def _lyapunov(r: ControlResult, ax: Any) -> None:
     ax.semilogy(r.times, r.V, color="k", lw=1.8, label="V(t)")
     ax.semilogy(r.times, r.V_expected, "--", color="tab:orange",
                 label=rf"$V(0)e^{{-\delta t}}$, $\delta$ = {r.delta:g}")
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel("V")
-    ax.set_title(f"Lyapunov function (6.12): max |V / V(0)e^(-delta t) - 1| = "
-                 f"{r.decay_error():.2g}")
-    ax.legend()
-    ax.grid(alpha=0.3, which="both")
+    _label(ax, "V", f"Lyapunov function (6.12): max |V / V(0)e^(-delta t) - 1| = "
+                    f"{r.decay_error():.2g}")
 
 
 def _inputs(r: ControlResult, ax: Any) -> None:
@@ -77,12 +82,10 @@ def _inputs(r: ControlResult, ax: Any) -> None:
         ax.plot(r.times, r.inputs[:, i], lw=1.0, color=f"C{i % 7}",
                 ls="-" if i < 7 else "--",
                 label=f"$u_{{{i + 1}}}$" + (f" ({name.group(1)})" if name else ""))
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel("force density u (N/m)")
-    ax.set_title(rf"inputs of least $\|u\|_{{{_NORM_TEXT.get(r.norm, r.norm)}}}$ "
-                 f"(Lemma 6.2), largest {r.inputs.max(initial=0.0):.3g} N/m")
-    ax.legend(fontsize=7, ncol=2 if m > 6 else 1, loc="upper right")
-    ax.grid(alpha=0.3)
+    _label(ax, "force density u (N/m)",
+           rf"inputs of least $\|u\|_{{{_NORM_TEXT.get(r.norm, r.norm)}}}$ (Lemma 6.2), "
+           f"largest {r.inputs.max(initial=0.0):.3g} N/m",
+           fontsize=7, ncol=2 if m > 6 else 1, loc="upper right")
 
 
 def _margin(r: ControlResult, ax: Any) -> None:
@@ -97,12 +100,8 @@ def _margin(r: ControlResult, ax: Any) -> None:
         ys = np.full(r.event_times.size, np.nanmin(gamma) if positive else 0.0)
         ax.plot(r.event_times, ys, "x", color="tab:red",
                 label=f"infeasible evaluations ({r.infeasible_evaluations})")
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel(r"$\gamma = \max_i f_i/\alpha'$ (m/N)")
-    ax.set_title(f"feasibility margin: smallest {r.min_margin:.3g} over "
-                 f"{r.evaluations} evaluations")
-    ax.legend()
-    ax.grid(alpha=0.3, which="both")
+    _label(ax, r"$\gamma = \max_i f_i/\alpha'$ (m/N)",
+           f"feasibility margin: smallest {r.min_margin:.3g} over {r.evaluations} evaluations")
 
 
 def _coordinates(r: ControlResult, ax: Any) -> None:
@@ -116,11 +115,8 @@ def _coordinates(r: ControlResult, ax: Any) -> None:
             ax.axhline(r.target_rod_vectors[c, j], color=AXIS_COLORS[c % 3], ls=":", lw=0.8)
         ax.plot(r.times, np.linalg.norm(r.rod_vectors[:, :, j], axis=1), "--", color="k",
                 lw=0.8, label=f"||b{j + 1}||")
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel("rod vector components")
-    ax.set_title("rod vectors b(t) (dotted: the target)")
-    ax.legend(fontsize=7, ncol=k, loc="lower right")
-    ax.grid(alpha=0.3)
+    _label(ax, "rod vector components", "rod vectors b(t) (dotted: the target)",
+           fontsize=7, ncol=k, loc="lower right")
 
 
 def _error(r: ControlResult, ax: Any) -> None:
@@ -133,8 +129,4 @@ def _error(r: ControlResult, ax: Any) -> None:
         if np.any(er > 0):
             ax.semilogy(r.times, np.maximum(er, 1e-16), "--", color=AXIS_COLORS[j % 3],
                         label=f"||e_r{j + 1}||")
-    ax.set_xlabel("time t (s)")
-    ax.set_ylabel("error norm (m)")
-    ax.set_title("errors from the target")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3, which="both")
+    _label(ax, "error norm (m)", "errors from the target", fontsize=8)

@@ -182,13 +182,10 @@ def _setting(check: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
 def floor_inputs(u_min: Any, m: int) -> np.ndarray:
     """The floor as M finite numbers >= 0 (one number is every string's)."""
     try:
-        a = np.array(u_min, dtype=float)
-    except (TypeError, ValueError):
-        raise ControlError(f"u_min must be a number or {m} numbers >= 0 (N/m); got "
-                           f"{u_min!r}") from None
-    if a.ndim == 0:
-        a = np.full(m, float(a))
-    if a.shape != (m,) or not np.all(np.isfinite(a)) or np.any(a < 0):
-        raise ControlError(f"u_min must be one number or {m} numbers, finite and >= 0 (N/m, "
-                           f"the floor of the string force densities); got {u_min!r}")
-    return a
+        a = np.array(np.broadcast_to(np.asarray(u_min, dtype=float), (m,)))
+    except (TypeError, ValueError):  # not numbers, or not one per string
+        a = np.full(m, np.nan)
+    if np.isfinite(a).all() and (a >= 0).all():
+        return a
+    raise ControlError(f"u_min must be one number or {m} numbers, finite and >= 0 (N/m, the "
+                       f"floor of the string force densities); got {u_min!r}")

@@ -281,16 +281,18 @@ def load_control(path: str | Path) -> ControlResult:
         naming the file and the entry).
     """
     target = Path(path)
+    where = printable(target)
     if not target.exists():
-        raise MissingFileError(f"no control run {printable(target)}", path=str(target))
+        raise MissingFileError(f"no control run {where}", path=str(target))
     spec = _entries()
     head = read_npz(target, {k: spec[k] for k in ("format", "version")}, required=())
-    if "format" not in head or str(head["format"]) != _FORMAT:
-        raise FileFormatError(f"{printable(target)} is a .npz file but not a tenseg control run "
-                              "(its 'format' entry is missing or different)")
-    if int(head.get("version", -1)) != _VERSION:
-        raise FileFormatError(f"{printable(target)}: control file version "
-                              f"{int(head.get('version', -1))}; this tenseg reads {_VERSION}")
+    tag, version = str(head.get("format", "")), int(head.get("version", -1))
+    problem = (f"{where} is a .npz file but not a tenseg control run (its 'format' entry is "
+               "missing or different)" if tag != _FORMAT else
+               f"{where}: control file version {version}; this tenseg reads {_VERSION}"
+               if version != _VERSION else None)
+    if problem is not None:
+        raise FileFormatError(problem)
     files = read_npz(target, spec, check_shapes=lambda s: _check_shapes(s, target))
     fields: dict[str, Any] = {name: files[name] for name in (*_SERIES, *_ARRAYS)}
     for name, kind in _SCALARS.items():
