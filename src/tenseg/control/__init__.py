@@ -21,6 +21,8 @@ or infinity-norm in closed form (Lemma 6.2).
 - :mod:`~tenseg.control.run`: :func:`control`, the entry point;
 - :mod:`~tenseg.control.result`: :class:`ControlResult` (V(t), u(t), gamma(t), ...,
   ``.plot()``, ``.save()``) and :func:`load_control`;
+- :mod:`~tenseg.control.sequence`: :func:`follow`, a sequence of targets in turn
+  (shape trajectories, beyond the book);
 - :mod:`~tenseg.control.book`: Examples 6.1 and 6.2;
 - the ``tenseg control`` command is :mod:`tenseg.cli.control`.
 
@@ -54,6 +56,8 @@ from .result import CONTROL_PLOTS as CONTROL_PLOTS
 from .result import ControlResult as ControlResult
 from .result import load_control as load_control
 from .run import control as control
+from .sequence import ControlSequence as ControlSequence
+from .sequence import follow as follow
 from .target import equilibrium_inputs as equilibrium_inputs
 
 __all__ = [
@@ -67,6 +71,7 @@ __all__ = [
     "ControlError",
     "ControlProblem",
     "ControlResult",
+    "ControlSequence",
     "ControlStep",
     "InfeasibleControlError",
     "LyapunovController",
@@ -79,6 +84,7 @@ __all__ = [
     "example",
     "example_6_1",
     "example_6_2",
+    "follow",
     "load_control",
     "minimal_inputs",
     "rest_lengths",

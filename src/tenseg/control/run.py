@@ -30,7 +30,8 @@ from .target import equilibrium_inputs, resolve_state
 __all__ = ["control"]
 
 
-def control(model: RodModel | Structure, target: Any, *, x0: Any = None, t: float = 10.0,
+def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
+            t: float | tuple[float, float] = 10.0,
             delta: float = 1.0, norm: Any = 2, weights: LyapunovWeights | None = None,
             u_min: Any = 0.0, on_infeasible: str = "raise", band: float = 0.0,
             integrator: RK4 | Adaptive | None = None, save_every: int = 1,
@@ -49,8 +50,8 @@ def control(model: RodModel | Structure, target: Any, *, x0: Any = None, t: floa
         node array (d, n), a configuration q or a state.
     x0 : optional
         The initial state, in the same forms (default: the model's structure at rest).
-    t : float
-        The end time (s).
+    t : float or (float, float)
+        The end time (s), or the span (t0, t1).
     delta : float
         The decay rate of :math:`\dot V = -\delta V` (1/s), > 0.
     norm : {1, 2, "inf"}
