@@ -167,6 +167,26 @@ def _dynamics_results() -> None:
 _dynamics_results()
 
 
+def _control_results() -> None:
+    from tenseg.control import (
+        ControlResult,
+        ControlSequence,
+        RestLengths,
+        example_6_1,
+        follow,
+        rest_lengths,
+    )
+
+    BUILDERS[ControlResult] = lambda: example_6_1().run(t=0.2)
+    BUILDERS[RestLengths] = lambda: rest_lengths([0.5, 2.0], [1.0, 1.0], 1.0,
+                                                 l0_range=(0.1, 2.0))
+    BUILDERS[ControlSequence] = lambda: follow(
+        example_6_1().model, [example_6_1().target], 0.2)
+
+
+_control_results()
+
+
 def _geometry_results() -> None:
     from tenseg import GeometryWarning, geometry_warnings
     from tenseg.topologies import regular_prism
@@ -189,7 +209,9 @@ NOT_RESULTS = {"Structure", "Param", "Generator", "Material", "Null", "Stiffness
                # it completes with its notes (tenseg.member_model)
                "MemberModel", "AssumedMembers",
                # what one entry of a saved run must be (tenseg.io.npz)
-               "Entry"}
+               "Entry",
+               # control: the weights of V and a problem to run (tenseg.control)
+               "LyapunovWeights", "ControlProblem"}
 
 
 def _all_subclasses(cls: type) -> set[type]:

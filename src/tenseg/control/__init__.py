@@ -23,6 +23,8 @@ or infinity-norm in closed form (Lemma 6.2).
   ``.plot()``, ``.save()``) and :func:`load_control`;
 - :mod:`~tenseg.control.sequence`: :func:`follow`, a sequence of targets in turn
   (shape trajectories, beyond the book);
+- :mod:`~tenseg.control.mujoco_plant`: :func:`run_mujoco`, the same law on the
+  structure's MuJoCo model (beyond the book);
 - :mod:`~tenseg.control.book`: Examples 6.1 and 6.2;
 - the ``tenseg control`` command is :mod:`tenseg.cli.control`.
 
@@ -50,6 +52,7 @@ from .law import LyapunovController as LyapunovController
 from .lyapunov import LyapunovDesign as LyapunovDesign
 from .lyapunov import LyapunovTerms as LyapunovTerms
 from .lyapunov import LyapunovWeights as LyapunovWeights
+from .mujoco_plant import run_mujoco as run_mujoco
 from .rest_length import RestLengths as RestLengths
 from .rest_length import rest_lengths as rest_lengths
 from .result import CONTROL_PLOTS as CONTROL_PLOTS
@@ -88,4 +91,5 @@ __all__ = [
     "load_control",
     "minimal_inputs",
     "rest_lengths",
+    "run_mujoco",
 ]

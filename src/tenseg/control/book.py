@@ -69,6 +69,15 @@ class ControlProblem:
         settings.update(overrides)
         return control(self.model, self.target, **settings)
 
+    def run_mujoco(self, **overrides: Any) -> ControlResult:
+        """The same problem on the MuJoCo model (:func:`~tenseg.control.run_mujoco`)."""
+        from .mujoco_plant import run_mujoco
+
+        settings: dict[str, Any] = {"x0": self.x0, "t": self.t, "delta": self.delta,
+                                    "norm": self.norm, "weights": self.weights}
+        settings.update(overrides)
+        return run_mujoco(self.model, self.target, **settings)
+
     def with_settings(self, **changes: Any) -> ControlProblem:
         """A copy with other settings (delta, t, norm, weights)."""
         return replace(self, **changes)

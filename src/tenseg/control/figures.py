@@ -11,6 +11,8 @@ r"""Figures of a closed-loop run (:class:`~tenseg.control.result.ControlResult`)
   dashed;
 * ``"error"``: :math:`\|\mathbf e_{\mathbf b_j}\|` solid and :math:`\|\mathbf e_{\mathbf r_j}\|`
   dashed per rod (Fig. 6.8).
+
+:func:`tenseg.plot.plot_result` (``result.plot()``) draws with :func:`plot_control`.
 """
 
 from __future__ import annotations
@@ -23,9 +25,11 @@ import numpy as np
 from .errors import ControlError
 
 if TYPE_CHECKING:
+    from .rest_length import RestLengths
     from .result import ControlResult
+    from .sequence import ControlSequence
 
-__all__ = ["AXIS_COLORS", "plot_control"]
+__all__ = ["AXIS_COLORS", "plot_control", "plot_control_result", "plot_rest_lengths"]
 
 #: x, y, z in the book's figures: blue, green, red.
 AXIS_COLORS = ("tab:blue", "tab:green", "tab:red")
@@ -42,16 +46,58 @@ def _axes(ax: Any) -> Any:
     return ax
 
 
-def plot_control(result: ControlResult, kind: str = "lyapunov", ax: Any = None,
-                 **kwargs: Any) -> Any:
-    """Draw ``kind`` (see the module notes) of a control run on ``ax``; returns the axes."""
+def plot_control_result(result: Any, *args: Any, **kwargs: Any) -> Any:
+    """The figure of any result of this package (what :func:`tenseg.plot.plot_result` calls)."""
+    from .rest_length import RestLengths
+
+    if isinstance(result, RestLengths):
+        return plot_rest_lengths(result, *args, **kwargs)
+    return plot_control(result, *args, **kwargs)
+
+
+def plot_rest_lengths(result: RestLengths, ax: Any = None) -> Any:
+    """The shortest and longest rest length of every string, the range and 0 marked."""
+    ax = _axes(ax)
+    rows = np.atleast_2d(result.rest_length)
+    x = np.arange(rows.shape[1])
+    bad = np.zeros(x.size, dtype=bool)
+    bad[np.r_[result.nonpositive, result.out_of_range].astype(int)] = True
+    ax.vlines(x, rows.min(axis=0), rows.max(axis=0), color="tab:blue", lw=4,
+              label="rest lengths over the run")
+    ax.plot(x[bad], rows.min(axis=0)[bad], "x", color="tab:red", ms=9,
+            label="not realisable")
+    ax.axhline(0.0, color="k", lw=0.8)
+    for edge in (result.low, result.high):
+        if np.isfinite(edge):
+            ax.axhline(edge, color="tab:orange", ls="--", lw=1.0)
+    ax.set_xlabel("string")
+    ax.set_ylabel("rest length l0 = ||s|| (1 - u/kappa) (m)")
+    ax.set_title(result.message()[:90])
+    ax.legend(fontsize=8)
+    return ax
+
+
+def plot_control(result: ControlResult | ControlSequence, kind: str = "lyapunov",
+                 ax: Any = None, **kwargs: Any) -> Any:
+    """Draw ``kind`` (see the module notes) of a control run on ``ax``; returns the axes.
+
+    A :class:`~tenseg.control.sequence.ControlSequence` draws V of every segment,
+    the switches marked (``kind="lyapunov"`` only).
+    """
     from .result import CONTROL_PLOTS
+    from .sequence import ControlSequence
 
     if kind not in CONTROL_PLOTS:
         raise ControlError(f"kind = {kind!r} is not one of {', '.join(CONTROL_PLOTS)}")
     if kwargs:
         raise TypeError(f"plot() got unexpected keywords {sorted(kwargs)}")
     ax = _axes(ax)
+    if isinstance(result, ControlSequence):
+        if kind != "lyapunov":
+            raise ControlError("a sequence draws kind='lyapunov'; draw a segment's other "
+                               "figures with sequence.segments[i].plot(kind=...)")
+        _sequence(result, ax)
+        return ax
     {"lyapunov": _lyapunov, "inputs": _inputs, "margin": _margin,
      "coordinates": _coordinates, "error": _error}[kind](result, ax)
     return ax
@@ -72,6 +118,16 @@ def _lyapunov(r: ControlResult, ax: Any) -> None:
                 label=rf"$V(0)e^{{-\delta t}}$, $\delta$ = {r.delta:g}")
     _label(ax, "V", f"Lyapunov function (6.12): max |V / V(0)e^(-delta t) - 1| = "
                     f"{r.decay_error():.2g}")
+
+
+def _sequence(seq: ControlSequence, ax: Any) -> None:
+    for i, r in enumerate(seq.segments):
+        ax.semilogy(r.times, r.V, color=f"C{i}", lw=1.6, label=f"V, target {i}")
+        ax.semilogy(r.times, r.V_expected, ":", color="k", lw=0.8)
+    for t in seq.switch_times:
+        ax.axvline(t, color="0.5", ls="--", lw=0.8)
+    _label(ax, "V", f"{len(seq.segments)} targets in turn (dotted: V(0) e^(-delta t) of each; "
+                    "dashed: switches)")
 
 
 def _inputs(r: ControlResult, ax: Any) -> None:

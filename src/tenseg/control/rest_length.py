@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ..results import Result
+from ..results import Null, Result
 from .errors import ControlError
 
 __all__ = ["RestLengths", "rest_lengths"]
@@ -61,6 +61,13 @@ class RestLengths(Result):
     def ok(self) -> bool:
         """Whether every rest length is positive and within the range."""
         return self.nonpositive.size == 0 and self.out_of_range.size == 0
+
+    def _export(self) -> dict[str, Any]:
+        data = super()._export()
+        for key in ("low", "high"):
+            if not np.isfinite(data[key]):
+                data[key] = Null("no actuator range was given")
+        return data
 
     def message(self) -> str:
         """One line: all realisable, or which strings are not and why."""

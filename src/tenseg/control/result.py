@@ -218,12 +218,6 @@ class ControlResult(Result):
         return rest_lengths(self.inputs, self.string_lengths, kappa, l0_range=l0_range,
                             times=self.times, labels=self.string_labels)
 
-    def plot(self, kind: str = "lyapunov", ax: Any = None, **kwargs: Any) -> Any:
-        """Draw one figure of the run (see :data:`CONTROL_PLOTS`); returns the axes."""
-        from .figures import plot_control
-
-        return plot_control(self, kind, ax, **kwargs)
-
     def save(self, path: str | Path) -> Path:
         """Write the run to ``path`` as an uncompressed ``.npz`` file, atomically.
 

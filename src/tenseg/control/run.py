@@ -27,7 +27,7 @@ from .lyapunov import LyapunovDesign, LyapunovWeights
 from .result import ControlResult
 from .target import equilibrium_inputs, resolve_state
 
-__all__ = ["control"]
+__all__ = ["control", "record_run"]
 
 
 def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
@@ -112,7 +112,7 @@ def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
                        project=project, max_unit_error=max_unit_error, progress=progress)
     except SolverError as exc:
         raise _explained(exc, law, integrator) from None
-    return _record(loop, sim, x_d, u_d)
+    return record_run(loop, sim, x_d, u_d)
 
 
 def _explained(exc: SolverError, law: LyapunovController, integrator: Any) -> SolverError:
@@ -127,8 +127,9 @@ def _explained(exc: SolverError, law: LyapunovController, integrator: Any) -> So
     return exc
 
 
-def _record(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> ControlResult:
-    """The ControlResult of a finished run: the law re-evaluated at every saved state."""
+def record_run(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> ControlResult:
+    """The ControlResult of a finished run (``sim``: a SimulationResult or its fields):
+    the law re-evaluated at every saved state."""
     law, dyn = loop.controller, loop.dynamics
     nq = dyn.n_coordinates
     T, m = sim.times.size, dyn.n_strings

@@ -518,6 +518,13 @@ def plot_simulation_run(run: Any, ax: Any = None) -> Any:
     return ax
 
 
+def plot_control_run(result: Any, *args: Any, **kwargs: Any) -> Any:
+    """A result of tenseg.control: :func:`tenseg.control.figures.plot_control_result`."""
+    from ..control.figures import plot_control_result
+
+    return plot_control_result(result, *args, **kwargs)
+
+
 # Class name -> figure; names, not classes, so that drawing imports no result module.
 _PLOTTERS: dict[str, Callable[..., Any]] = {
     "SelfStressResult": plot_self_stress,
@@ -542,6 +549,9 @@ _PLOTTERS: dict[str, Callable[..., Any]] = {
     "MichellOptimum": plot_michell_optimum,
     "SimulationRun": plot_simulation_run,
     "SimulationResult": plot_simulation,
+    "ControlResult": plot_control_run,
+    "ControlSequence": plot_control_run,
+    "RestLengths": plot_control_run,
     "GeometryWarning": plot_geometry_warning,
 }
 
