@@ -119,3 +119,10 @@ ex6.1 --delta abc               --delta
 def test_bad_input_is_one_line_exit_2(line):
     args, pattern = line[:32].split(), line[32:]
     _one_line_error(_run(*args), pattern)
+
+
+def test_a_coarse_integration_is_noted():
+    # RK4 at dt = 0.05 s cannot follow Example 6.2's closed loop: the summary says so
+    res = _run("ex6.2", "--t", "2", "--dt", "0.05")
+    assert res.exit_code == 0, res.output
+    assert "Note: V left V(0) e^(-delta t) by" in res.output and "--adaptive" in res.output

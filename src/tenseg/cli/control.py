@@ -47,6 +47,9 @@ __all__ = ["CONTROL_OPTIONS", "DEFAULT_DT", "OPTION_TABLE", "control_command", "
 DEFAULT_DT = 1e-3
 #: Wall-clock guard of one command (s); ``--max-wall`` changes it.
 MAX_WALL_S = 3600.0
+#: A relative deviation of V from V(0) e^(-delta t) above which the summary says the
+#: integration is too coarse (the law itself keeps Vdot = -delta V exactly).
+DECAY_WARNING = 1e-3
 #: Most RK4 steps one command runs (``--t`` / ``--dt``).
 MAX_STEPS = 10_000_000
 
@@ -248,6 +251,10 @@ def _text(label: str, r: Any, s: dict[str, Any]) -> str:
              f"  feasible            {feasible}",
              f"  smallest margin     gamma = {margin} (Lemma 6.2, (6.25))",
              f"  max | ||b|| - 1 |   {s['max_unit_error']:.3g}"]
+    if s["decay_error"] > DECAY_WARNING:
+        lines += ["", f"Note: V left V(0) e^(-delta t) by {s['decay_error']:.2g} (relative): the "
+                      "integration is too coarse for this closed loop (a stiff transient?); run "
+                      "it with --adaptive or a smaller --dt"]
     return "\n".join(lines)
 
 
