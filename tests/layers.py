@@ -117,6 +117,7 @@ LAYERS: tuple[tuple[str, frozenset[str]], ...] = tuple(
         ("formulas", "formulas"),
         ("generators", "topologies"),
         ("design", "design"),
+        ("control", "control"),
         ("presentation", "report plot view"),
         ("command line", "cli"),
     ))

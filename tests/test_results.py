@@ -167,6 +167,26 @@ def _dynamics_results() -> None:
 _dynamics_results()
 
 
+def _control_results() -> None:
+    from tenseg.control import (
+        ControlResult,
+        ControlSequence,
+        RestLengths,
+        example_6_1,
+        follow,
+        rest_lengths,
+    )
+
+    BUILDERS[ControlResult] = lambda: example_6_1().run(t=0.2)
+    BUILDERS[RestLengths] = lambda: rest_lengths([0.5, 2.0], [1.0, 1.0], 1.0,
+                                                 l0_range=(0.1, 2.0))
+    BUILDERS[ControlSequence] = lambda: follow(
+        example_6_1().model, [example_6_1().target], 0.2)
+
+
+_control_results()
+
+
 def _geometry_results() -> None:
     from tenseg import GeometryWarning, geometry_warnings
     from tenseg.topologies import regular_prism
@@ -197,7 +217,9 @@ NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material
                # the results an analysis report is made of (each a Result of its own), and
                # the facts tenseg.report.text words (tenseg.report.choice, .state)
                "AnalysisResults", "ForceDensityChoice", "MemberData", "StiffnessChoice",
-               "SignCheck", "LoadCase", "LoadedResponse"}
+               "SignCheck", "LoadCase", "LoadedResponse",
+               # control: the weights of V and a problem to run (tenseg.control)
+               "LyapunovWeights", "ControlProblem"}
 
 
 def _all_subclasses(cls: type) -> set[type]:

@@ -49,6 +49,9 @@ from typing import Any
 import numpy as np
 
 from .._colors import BAR_COLOR, STRING_COLOR
+from ..control.rest_length import RestLengths
+from ..control.result import ControlResult
+from ..control.sequence import ControlSequence
 from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, MichellSigns
 from ..design.result import DesignResult
 from ..design.sizing import SizingResult
@@ -70,6 +73,7 @@ from ..statics.stability_check import StabilityResult
 from ..statics.vibration import VibrationResult
 from ..statics.volume import VolumeResult
 from ..structure import Structure
+from .control import plot_control_result
 from .dynamics import plot_simulation
 from .modes import draw_mode
 from .structure import draw, draw_displacement
@@ -564,6 +568,9 @@ _FIGURES: tuple[tuple[type, Callable[..., Any]], ...] = (
     (MichellOptimum, plot_michell_optimum),
     (SimulationResult, plot_simulation),
     (SimulationRun, plot_simulation_run),
+    (ControlResult, plot_control_result),
+    (ControlSequence, plot_control_result),
+    (RestLengths, plot_control_result),
     (GeometryWarning, plot_geometry_warning),
 )
 for _cls, _plotter in _FIGURES:
