@@ -54,7 +54,7 @@ import scipy.sparse as sp
 from ..dynamics import RodModel
 from .errors import ControlError
 
-__all__ = ["AffineDynamics", "Kinematics", "operator"]
+__all__ = ["AffineArrays", "AffineDynamics", "Kinematics", "operator"]
 
 #: Matrices with at most this many entries are kept dense: a small dense product costs
 #: about a microsecond, a sparse one ten (the book's structures have n_q = 3 to 12).
@@ -94,6 +94,40 @@ class Kinematics(NamedTuple):
     St: np.ndarray
 
 
+class AffineArrays(NamedTuple):
+    r"""The constant arrays of (6.10) for a model, in full coordinates (rows r_1..r_k, b_1..b_k).
+
+    Attributes
+    ----------
+    L : scipy.sparse.csr_matrix, shape (2 k d, n_q)
+        The configuration map :math:`\operatorname{vec}([\mathbf R\ \mathbf B]^T) = \mathbf L
+        \mathbf q + \mathbf q_0` (the rows of :math:`\mathbf r_j` hold :math:`\mathbf E_j`,
+        those of :math:`\mathbf b_j` the identity).
+    q0 : numpy.ndarray, shape (k, d)
+        The constant part of the :math:`\mathbf r_j` (:math:`\mathbf D_j^\dagger
+        \bar{\mathbf r}_j`).
+    CP, CY : scipy.sparse.csr_matrix (m_s, 2k) and numpy.ndarray (m_s, d)
+        :math:`\mathbf S^T = \mathbf C_S\boldsymbol\Psi\,[\mathbf R\ \mathbf B]^T +
+        \mathbf C_S\mathbf Y^T`.
+    Pi : numpy.ndarray, shape (k, d, d)
+        :math:`\boldsymbol\Pi_j = \mathbf E_j\mathbf E_j^T`.
+    m, f, J : numpy.ndarray, shape (k,)
+        The mass moments of the rods.
+    external : numpy.ndarray, shape (2k, d)
+        :attr:`AffineDynamics.external`.
+    """
+
+    L: sp.csr_matrix
+    q0: np.ndarray
+    CP: sp.csr_matrix
+    CY: np.ndarray
+    Pi: np.ndarray
+    m: np.ndarray
+    f: np.ndarray
+    J: np.ndarray
+    external: np.ndarray
+
+
 class AffineDynamics:
     r"""The dynamics (6.10) of a rod model, affine in the string force densities u.
 
@@ -117,6 +151,8 @@ class AffineDynamics:
     external : numpy.ndarray, shape (2k, d)
         The constant generalized forces of the loads and gravity,
         :math:`[\mathbf F_{\mathbf R}\ \mathbf F_{\mathbf B}]^T` in full coordinates.
+    arrays : AffineArrays
+        The constant arrays above and the maps, for :mod:`~tenseg.control.fused`.
     """
 
     def __init__(self, model: RodModel) -> None:
@@ -162,6 +198,8 @@ class AffineDynamics:
         self._CP, self._CPT = operator(CP), operator(CP.T)
         self._CY = np.asarray(Cs @ np.asarray(model.Y).T)  # (m_s, d)
         self.external = self._external_forces()
+        self.arrays = AffineArrays(sp.csr_matrix(L), self._q0, CP, self._CY, self._Pi, self._m,
+                                   self._f, self._J, self.external)
 
     # ----------------------------------------------------------------- states
     def kinematics(self, x: np.ndarray) -> Kinematics:

@@ -128,33 +128,62 @@ def minimal_inputs(v: Any, alpha: float, norm: Any = 2, u_min: Any = 0.0, *,
 def allocate(v: np.ndarray, alpha: float, p: str, floor: np.ndarray, band: float
              ) -> Allocation:
     """:func:`minimal_inputs` for arguments already checked: v and the floor (M,) floats,
-    ``p`` one of :data:`NORMS` (the law calls it at every right-hand side)."""
-    if not (math.isfinite(alpha) and np.isfinite(v).all()):  # no usable direction
+    ``p`` one of :data:`NORMS` (the law calls it at every right-hand side, so the checks
+    for numbers beyond the floats run only where such numbers can arise)."""
+    if not np.isfinite(v).all():  # no usable direction
         return Allocation(floor.copy(), -math.inf, False)
     rest = alpha - float(v @ floor)
-    if rest == 0.0:
-        return Allocation(floor.copy(), math.inf, True)
-    with np.errstate(over="ignore"):
+    if rest == 0.0 or not math.isfinite(rest):
+        return _degenerate(v, alpha, floor, rest)
+    if abs(rest) >= 1.0:  # |v_i / rest| <= |v_i|: finite
         c = v / rest
-    if not np.isfinite(c).all():  # a ratio beyond the floats: no usable input either
-        return Allocation(floor.copy(), -math.inf, False)
+    else:
+        with np.errstate(over="ignore"):
+            c = v / rest
+        if not np.isfinite(c).all():  # a ratio beyond the floats: no usable input either
+            return Allocation(floor.copy(), -math.inf, False)
     margin = float(c.max(initial=-math.inf))
     if not margin > 0:
         return Allocation(floor.copy(), margin, False)
-    w = np.zeros_like(c)
+    if margin >= _SMALL_MARGIN:  # every weight is at most 1/margin: finite
+        w = _weights(c, margin, p, band)
+    else:
+        with np.errstate(all="ignore"):
+            w = _weights(c, margin, p, band)
+        if not np.isfinite(w).all():  # a margin so small that 1/margin overflows: none usable
+            return Allocation(floor.copy(), 0.0, False)
+    return Allocation(floor + w, margin, True)
+
+
+#: Above this margin the weights of Lemma 6.2 (each at most 1/margin) cannot overflow.
+_SMALL_MARGIN = 1e-150
+
+
+def _degenerate(v: np.ndarray, alpha: float, floor: np.ndarray, rest: float) -> Allocation:
+    """The floor when alpha' = alpha - v^T u_min is 0 (feasible, margin +inf) or not finite
+    (v finite)."""
+    if not math.isfinite(alpha):  # no usable direction
+        return Allocation(floor.copy(), -math.inf, False)
+    if rest == 0.0:
+        return Allocation(floor.copy(), math.inf, True)
+    # v^T u_min beyond the floats: every ratio v_i / alpha' is 0
+    return Allocation(floor.copy(), float((v / rest).max(initial=-math.inf)), False)
+
+
+def _weights(c: np.ndarray, margin: float, p: str, band: float) -> np.ndarray:
+    """w = u - u_min of Lemma 6.2 for c = v / alpha' with the margin max c > 0 (module notes)."""
     if p == "2":
         cp = np.maximum(c, 0.0)
-        w = cp / float(cp @ cp)
-    elif band > 0:
+        return cp / float(cp @ cp)
+    if band > 0:
         # weights continuous in c: 1 at the lemma's strings, down to 0 across the band
         theta = (np.clip(1.0 - (margin - c) / (band * margin), 0.0, 1.0) if p == "1"
                  else np.clip(c / (band * margin), 0.0, 1.0))
-        w = theta / float(theta @ c)
-    elif p == "1":
+        return theta / float(theta @ c)
+    w = np.zeros_like(c)
+    if p == "1":
         w[int(np.argmax(c))] = 1.0 / margin
     else:
         pos = c > 0
         w[pos] = 1.0 / float(c[pos].sum())
-    if not np.isfinite(w).all():  # a margin so small that 1/margin overflows: none usable
-        return Allocation(floor.copy(), 0.0, False)
-    return Allocation(floor + w, margin, True)
+    return w

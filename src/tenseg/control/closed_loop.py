@@ -62,10 +62,14 @@ class ClosedLoop:
         return self.controller.step(t, x, record=record)
 
     def rhs(self, t: float, x: np.ndarray) -> np.ndarray:
-        kin = self.dynamics.kinematics(x)
-        step = self.controller.step(t, x, kin)
+        step, terms = self.controller.evaluate(t, x)
         self._last_u = step.u
-        return self.dynamics.rhs(x, step.u, kin)
+        return self.controller.fused.rhs(x, terms, step.u)
+
+    def evaluation(self) -> _LoopRun:
+        """The right-hand side a run steps: RK4 takes the slack flags of a step's start from
+        its first stage instead of evaluating the law once more at every step."""
+        return _LoopRun(self)
 
     def last_slack(self) -> np.ndarray | None:
         """Strings without input at the most recent :meth:`rhs` call (for RK4's bookkeeping)."""
@@ -93,3 +97,15 @@ class ClosedLoop:
 
     def project(self, x: np.ndarray) -> np.ndarray:
         return self.model.project(x)
+
+
+class _LoopRun:
+    """The evaluation of one run of a closed loop (:func:`tenseg.dynamics.simulate` asks a
+    model for one): its ``rhs`` and the slack flags of the inputs of the last call."""
+
+    __slots__ = ("last_slack", "model", "rhs")
+
+    def __init__(self, loop: ClosedLoop) -> None:
+        self.model = loop
+        self.rhs = loop.rhs
+        self.last_slack = loop.last_slack

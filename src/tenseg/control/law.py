@@ -22,7 +22,10 @@ waiting for solvability to be regained"); here the behaviour is chosen by
 Every infeasible evaluation is counted and logged (time, margin); no input
 is ever NaN.  The law is evaluated at every right-hand-side call, so with
 ``"hold"`` the held input is the one of the most recent feasible evaluation,
-stages and rejected trial steps of the integrator included.
+stages and rejected trial steps of the integrator included.  V, beta and f
+come from one pass of :class:`~tenseg.control.fused.FusedLaw` (the numbers of
+:meth:`LyapunovDesign.terms <tenseg.control.lyapunov.LyapunovDesign.terms>` to
+1e-12 at a fraction of the cost), which the closed loop reuses for (6.10).
 """
 
 from __future__ import annotations
@@ -36,9 +39,9 @@ import numpy as np
 
 from ..errors import StructureError
 from ..validation import check_choice, check_real
-from .affine import Kinematics
-from .allocation import allocate, check_norm
+from .allocation import Allocation, allocate, check_norm
 from .errors import ControlError, InfeasibleControlError
+from .fused import FusedLaw, FusedTerms
 from .lyapunov import LyapunovDesign
 
 __all__ = ["ON_INFEASIBLE", "ControlStep", "InfeasibleLog", "LyapunovController", "floor_inputs"]
@@ -138,6 +141,7 @@ class LyapunovController:
         self.band = _setting(check_real, "band", band, low=0.0, high=0.5,
                              hint="the relative width of the band that makes the 1- and "
                              "inf-norm inputs continuous")
+        self.fused = FusedLaw(design)
         self.log = InfeasibleLog()
         self._held = self.u_min.copy()
 
@@ -146,29 +150,38 @@ class LyapunovController:
         self.log = InfeasibleLog()
         self._held = self.u_min.copy()
 
-    def step(self, t: float, x: np.ndarray, kin: Kinematics | None = None, *,
-             record: bool = True) -> ControlStep:
+    def step(self, t: float, x: np.ndarray, *, record: bool = True) -> ControlStep:
         """The inputs at (t, x); ``record=False`` evaluates without logging or holding."""
-        terms = self.design.terms(x, kin)
+        return self.evaluate(t, x, record=record)[0]
+
+    def evaluate(self, t: float, x: np.ndarray, *, record: bool = True
+                 ) -> tuple[ControlStep, FusedTerms]:
+        """:meth:`step` and the pass of :attr:`fused` it came from (for (6.10) at x)."""
+        terms = self.fused.terms(x)
         alpha = terms.beta + self.delta * terms.V
         alloc = allocate(terms.f, alpha, self.norm, self.u_min, self.band)
+        return self._decide(t, alloc, terms.V, alpha, record), terms
+
+    def _decide(self, t: float, alloc: Allocation, V: float, alpha: float,
+                record: bool) -> ControlStep:
+        """The input applied: the law's when feasible, else what ``on_infeasible`` says."""
         if record:
             self.log.record(t, alloc.margin, alloc.feasible)
         if alloc.feasible:
             if record:
                 self._held = alloc.u
-            return ControlStep(alloc.u, alloc.margin, True, terms.V, alpha, "law")
+            return ControlStep(alloc.u, alloc.margin, True, V, alpha, "law")
         if self.on_infeasible == "raise" and record:
             raise InfeasibleControlError(
                 f"no string input meets Vdot = -delta V at t = {t:.6g} s: the margin gamma = "
                 f"max_i f_i / alpha' = {alloc.margin:.3g} <= 0 (Lemma 6.2, (6.25); V = "
-                f"{terms.V:.3g}, alpha = beta + delta V = {alpha:.3g}); lower delta, choose "
+                f"{V:.3g}, alpha = beta + delta V = {alpha:.3g}); lower delta, choose "
                 "other weights or a nearer target, or use on_infeasible='hold' or 'passive' "
                 "(--on-infeasible)", t=float(t), margin=float(alloc.margin))
         if self.on_infeasible == "passive":
             assert self.u_passive is not None
-            return ControlStep(self.u_passive, alloc.margin, False, terms.V, alpha, "passive")
-        return ControlStep(self._held, alloc.margin, False, terms.V, alpha, "hold")
+            return ControlStep(self.u_passive, alloc.margin, False, V, alpha, "passive")
+        return ControlStep(self._held, alloc.margin, False, V, alpha, "hold")
 
 
 def _setting(check: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:

@@ -141,7 +141,7 @@ def record_run(loop: ClosedLoop, sim: Any, x_d: np.ndarray, u_d: np.ndarray) -> 
     order = {"1": 1, "2": 2, "inf": np.inf}[law.norm]
     for i, (t, x) in enumerate(zip(sim.times, sim.states, strict=True)):
         kin = dyn.kinematics(x)
-        step = law.step(float(t), x, kin, record=False)
+        step = law.step(float(t), x, record=False)
         u = step.u
         if step.feasible:
             held = u
