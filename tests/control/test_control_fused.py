@@ -12,6 +12,7 @@ out entry by entry.
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -29,13 +30,16 @@ from tenseg.control import (
     minimal_inputs,
 )
 from tenseg.control.allocation import allocate
-from tenseg.control.fused import FusedLaw
+from tenseg.control.fused import FusedLaw, compiled_available
 from tenseg.control.target import resolve_state
 from tenseg.dynamics import RK4, rod_model, simulate
+from tenseg.errors import MissingDependencyError
 from tenseg.supports import Roller
 from tenseg.topologies import class1_prism
 
 RTOL = 1e-12
+#: The implementations of the pass on this machine: numpy always, numba with the fast extra.
+BACKENDS = ["numpy", *(["numba"] if compiled_available() else [])]
 
 
 def _models():
@@ -63,13 +67,15 @@ def _close(got, want, what):
     np.testing.assert_allclose(got, want, rtol=RTOL, atol=RTOL * scale, err_msg=what)
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize("weights", list(WEIGHTS))
 @pytest.mark.parametrize("name", list(MODELS))
-def test_one_pass_gives_v_beta_f_of_theorem_6_1_and_6_10(name, weights):
+def test_one_pass_gives_v_beta_f_of_theorem_6_1_and_6_10(name, weights, backend):
     model = MODELS[name]
     dyn = AffineDynamics(model)
     design = LyapunovDesign(dyn, moving_state(model, 99)[:dyn.n_coordinates], WEIGHTS[weights])
-    fused = FusedLaw(design)
+    fused = FusedLaw(design, backend=backend)
+    assert fused.backend == backend
     rng = np.random.default_rng(5)
     for seed in range(3):
         x = moving_state(model, seed)
@@ -89,11 +95,13 @@ def _book_law(law, x):
     return terms, alpha, minimal_inputs(terms.f, alpha, law.norm, law.u_min, band=law.band)
 
 
+@pytest.mark.parametrize("backend", BACKENDS)
 @pytest.mark.parametrize(("u_min", "band"), [(0.0, 0.0), (0.3, 0.0), ("per string", 0.0),
                                              (0.0, 1e-3), (0.2, 0.05)])
 @pytest.mark.parametrize("norm", ["1", "2", "inf"])
 @pytest.mark.parametrize("problem", ["6.1", "6.2-12", "6.2-9"])
-def test_the_law_and_the_closed_loop_give_the_book_path_numbers(problem, norm, u_min, band):
+def test_the_law_and_the_closed_loop_give_the_book_path_numbers(problem, norm, u_min, band,
+                                                                 backend):
     p = {"6.1": example_6_1, "6.2-12": lambda: example_6_2(12),
          "6.2-9": lambda: example_6_2(9)}[problem]()
     dyn = AffineDynamics(p.model)
@@ -101,6 +109,7 @@ def test_the_law_and_the_closed_loop_give_the_book_path_numbers(problem, norm, u
     law = LyapunovController(LyapunovDesign(dyn, p.target[:dyn.n_coordinates], p.weights),
                              delta=p.delta, norm=norm, u_min=floor, band=band,
                              on_infeasible="hold")
+    law.fused = FusedLaw(law.design, backend=backend)
     loop = ClosedLoop(p.model, law)
     feasible = 0
     for seed in range(4):
@@ -181,6 +190,30 @@ def test_rk4_runs_of_the_closed_loop_follow_the_book_path(problem, norm):
     fast, book = runs
     _close(fast.states, book.states, "the states")
     assert fast.slack_events == book.slack_events
+
+
+def test_without_numba_the_numpy_pass_runs_with_the_same_numbers(monkeypatch):
+    p = example_6_2(12)
+    dyn = AffineDynamics(p.model)
+    design = LyapunovDesign(dyn, p.target[:dyn.n_coordinates], p.weights)
+    x = moving_state(p.model, 3)
+    before = FusedLaw(design)
+    want = before.terms(x)
+    monkeypatch.setitem(sys.modules, "numba", None)  # import numba fails
+    monkeypatch.delitem(sys.modules, "tenseg.control.compiled", raising=False)
+    assert not compiled_available()
+    fused = FusedLaw(design)
+    assert fused.backend == "numpy"
+    got = fused.terms(x)
+    for name in ("V", "beta", "f", "T", "k0", "St"):
+        _close(getattr(got, name), getattr(want, name), name)
+    u = np.linspace(0.0, 1.0, dyn.n_strings)
+    _close(fused.rhs(x, got, u), before.rhs(x, want, u), "(6.10)")
+    with pytest.raises(MissingDependencyError, match=r'backend=.numba. needs numba: pip '
+                       r'install "tenseg\[fast\]"'):
+        FusedLaw(design, backend="numba")
+    law = LyapunovController(design, delta=p.delta)  # the law runs on numpy
+    assert law.fused.backend == "numpy" and law.step(0.0, x, record=False).feasible
 
 
 def _lemma_6_2(v, alpha, p, floor, band):

@@ -50,21 +50,33 @@ The rows are ordered rod by rod, :math:`(\mathbf r_j, \mathbf b_j)` together, so
 :math:`\mathbf T` acts on contiguous blocks; the constant matrices are dense when small
 (:func:`~tenseg.control.affine.operator`).
 
+**Two implementations.**  Where numba is installed (the ``fast`` extra) the pass
+runs as the compiled loops of :mod:`tenseg.control.compiled` (``backend="numba"``,
+the default ``"auto"`` takes it); otherwise, or with ``backend="numpy"``, as the
+numpy operations above.  Both give the numbers of the book path to 1e-12.
 """
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, NamedTuple
+import importlib
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
 
+from .._optional import install_hint
+from ..errors import MissingDependencyError
 from .affine import operator
+from .errors import ControlError
 
 if TYPE_CHECKING:
     from .lyapunov import LyapunovDesign
 
-__all__ = ["FusedLaw", "FusedTerms"]
+__all__ = ["BACKENDS", "FusedLaw", "FusedTerms", "compiled_available"]
+
+#: The implementations of the pass: ``"numba"`` (:mod:`tenseg.control.compiled`, the
+#: ``fast`` extra) and ``"numpy"``; ``"auto"`` takes numba where it imports.
+BACKENDS = ("auto", "numba", "numpy")
 
 
 class FusedTerms(NamedTuple):
@@ -99,9 +111,17 @@ class FusedLaw:
     ----------
     design : LyapunovDesign
         The weights and target (and through them the :class:`AffineDynamics`).
+    backend : {"auto", "numba", "numpy"}
+        Which implementation runs the pass (:data:`BACKENDS`); ``"numba"`` raises
+        :class:`~tenseg.errors.MissingDependencyError` without numba.
+
+    Attributes
+    ----------
+    backend : {"numba", "numpy"}
+        The implementation chosen.
     """
 
-    def __init__(self, design: LyapunovDesign) -> None:
+    def __init__(self, design: LyapunovDesign, *, backend: str = "auto") -> None:
         dyn = design.dynamics
         arr = dyn.arrays
         self.n_rods = k = dyn.n_rods
@@ -145,6 +165,13 @@ class FusedLaw:
         self._D0[:, d:, d:] = eye * self._inv_J
         self._T0 = self._D0.copy()
         self._T0[:, :d, :d] = self._Pi_alpha
+        self.backend, self._kernels = _backend(backend)
+        if self._kernels is not None:
+            dims = np.array([nq, k, d, dyn.n_strings, *self._at], dtype=np.int64)
+            rod = np.column_stack([beta, alpha * alpha, alpha * beta, f / J, 1.0 / J, f])
+            self._pass_args = (*_csr_arrays(A), self._c, dims, rod,
+                               np.stack([Pi, self._Pi_alpha]), *_csr_arrays(CP))
+            self._rhs_args = (*_csr_arrays(CP.T), *_csr_arrays(Lrm.T))
 
     def rod_operator(self, unit: np.ndarray) -> np.ndarray:
         r"""The rods' :math:`\mathbf T` (k, 2d, 2d) for the unit rod vectors (k, d).
@@ -179,6 +206,9 @@ class FusedLaw:
 
     def terms(self, x: np.ndarray) -> FusedTerms:
         """V, beta, f at the state ``x`` (n_state,) and what (6.10) needs of the pass."""
+        if self._kernels is not None:
+            x = np.ascontiguousarray(x, dtype=np.float64)
+            return FusedTerms(*self._kernels.law_pass(x, self._x_d, *self._pass_args))
         k, d, nq = self.n_rods, self.dim, self.n_coordinates
         xe = x - self._x_d
         z = self._A @ xe
@@ -204,6 +234,10 @@ class FusedLaw:
 
     def accelerations(self, terms: FusedTerms, u: np.ndarray) -> np.ndarray:
         r""":math:`\ddot{\mathbf q}` of (6.10) under the inputs u at the pass's state (n_q,)."""
+        if self._kernels is not None:
+            return np.asarray(self._kernels.accelerations(
+                np.ascontiguousarray(u, dtype=np.float64), terms.T, terms.k0, terms.St,
+                *self._rhs_args))
         k, d = self.n_rods, self.dim
         F = (self._CPT @ (u.reshape(-1, 1) * terms.St)).reshape(k, 1, 2 * d)
         acc = (terms.k0 - (F @ terms.T).reshape(k, 2 * d)).ravel()
@@ -214,6 +248,38 @@ class FusedLaw:
     def rhs(self, x: np.ndarray, terms: FusedTerms, u: np.ndarray) -> np.ndarray:
         r"""The state derivative :math:`(\dot{\mathbf q}, \ddot{\mathbf q})` of (6.10) under u."""
         return np.concatenate((x[self.n_coordinates:], self.accelerations(terms, u)))
+
+
+def compiled_available() -> bool:
+    """Whether the compiled pass (numba, the ``fast`` extra) imports."""
+    return _compiled() is not None
+
+
+def _compiled() -> Any:
+    """:mod:`tenseg.control.compiled`, or None where numba does not import."""
+    try:
+        return importlib.import_module(f"{__package__}.compiled")
+    except ImportError:
+        return None
+
+
+def _backend(name: str) -> tuple[str, Any]:
+    """The backend chosen for ``name`` and its kernels (None for numpy)."""
+    if name not in BACKENDS:
+        raise ControlError(f"backend = {name!r} is not one of {', '.join(BACKENDS)}")
+    if name == "numpy":
+        return "numpy", None
+    kernels = _compiled()
+    if kernels is None and name == "numba":
+        raise MissingDependencyError(f"backend='numba' needs numba: {install_hint('fast')}")
+    return ("numpy", None) if kernels is None else ("numba", kernels)
+
+
+def _csr_arrays(A: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(indptr, indices, data) of ``A`` in CSR as int64, int64, float64 (one kernel type)."""
+    C = sp.csr_matrix(A)
+    return (C.indptr.astype(np.int64), C.indices.astype(np.int64),
+            C.data.astype(np.float64))
 
 
 #: Matrices times a thin (n, d) array are dense up to this many entries (beyond, numpy's
