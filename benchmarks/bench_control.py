@@ -9,14 +9,18 @@ on the same model in the same run:
   own right-hand side, strings with fixed rest lengths);
 - the closed loop: ``simulate(ClosedLoop(model, law), ...)`` at the same dt
   (every right-hand side evaluates the law of Theorem 6.1, the inputs of
-  Lemma 6.2 and (6.10));
+  Lemma 6.2 and (6.10)), with the law's pass compiled (numba, where installed)
+  and on numpy (:class:`tenseg.control.fused.FusedLaw` with ``backend="numpy"``,
+  what runs without numba);
 
-and the cost of one right-hand side of each, so that the law's own cost (V,
-beta, f, the allocation: a few vectorised products) stands beside the
-dynamics'.  Usage::
+and the cost of one right-hand side of each, of the law alone, and of the
+closed loop's right-hand side on the book path (``LyapunovDesign.terms``,
+Lemma 6.2 and ``AffineDynamics.rhs`` term by term, what the closed loop
+evaluated before the fused pass).  Every time is the median of ``--repeat``
+runs.  Usage::
 
     OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/bench_control.py [--steps 2000]
-        [--only rod prism12 prism9 tower10] [--json out.json]
+        [--repeat 5] [--only rod prism12 prism9 tower10] [--json out.json]
 """
 
 from __future__ import annotations
@@ -70,49 +74,83 @@ def _law(model: Any, target: Any) -> Any:
     return LyapunovController(design, delta=1.0, on_infeasible="hold")
 
 
-def bench(name: str, steps: int) -> dict[str, Any]:
+def _book_rhs(loop: Any) -> Any:
+    """The closed loop's right-hand side on the book path (term by term)."""
+    from tenseg.control.allocation import allocate
+
+    law, dyn = loop.controller, loop.dynamics
+
+    def rhs(t: float, x: Any) -> Any:
+        kin = dyn.kinematics(x)
+        terms = law.design.terms(x, kin)
+        alpha = terms.beta + law.delta * terms.V
+        return dyn.rhs(x, allocate(terms.f, alpha, law.norm, law.u_min, law.band).u, kin)
+
+    return rhs
+
+
+def bench(name: str, steps: int, repeat: int) -> dict[str, Any]:
     from tenseg.control import ClosedLoop
+    from tenseg.control.fused import FusedLaw
     from tenseg.dynamics import RK4, simulate
 
     label, model, x0, target = _case(name)
     loop = ClosedLoop(model, _law(model, target))
+    numpy_law = _law(model, target)
+    numpy_law.fused = FusedLaw(numpy_law.design, backend="numpy")
+    numpy_loop = ClosedLoop(model, numpy_law)
+    book = _book_rhs(loop)
     dt = DT[name]
     span = steps * dt
-    open_s, _ = timed(lambda: simulate(model, span, x0, integrator=RK4(dt),
-                                       save_every=steps), repeat=3)
-    closed_s, run = timed(lambda: simulate(loop, span, x0, integrator=RK4(dt),
-                                           save_every=steps), repeat=3)
+
+    def run(m: Any) -> Any:
+        return simulate(m, span, x0, integrator=RK4(dt), save_every=steps)
+
+    run(loop)  # the compiled kernels load (or compile, once per machine) here
+    open_s, _ = timed(lambda: run(model), repeat=repeat)
+    closed_s, sim = timed(lambda: run(loop), repeat=repeat)
+    numpy_s, _ = timed(lambda: run(numpy_loop), repeat=repeat)
     calls = 2000
-    rhs_open, _ = timed(lambda: [model.rhs(0.0, x0) for _ in range(calls)], repeat=3)
-    rhs_closed, _ = timed(lambda: [loop.rhs(0.0, x0) for _ in range(calls)], repeat=3)
-    law_s, _ = timed(lambda: [loop.controller.step(0.0, x0, record=False)
-                              for _ in range(calls)], repeat=3)
+    ev = model.evaluation()
+
+    def per_call(f: Any) -> float:
+        return 1e6 * timed(lambda: [f() for _ in range(calls)], repeat=repeat)[0] / calls
+
     return {"case": name, "label": label, "n_state": int(model.n_state), "steps": steps,
-            "dt": dt, "open_steps_per_s": steps / open_s,
-            "closed_steps_per_s": steps / closed_s, "slowdown": closed_s / open_s,
-            "rhs_open_us": 1e6 * rhs_open / calls, "rhs_closed_us": 1e6 * rhs_closed / calls,
-            "law_us": 1e6 * law_s / calls, "steps_run": int(run.steps)}
+            "dt": dt, "backend": loop.controller.fused.backend,
+            "open_steps_per_s": steps / open_s, "closed_steps_per_s": steps / closed_s,
+            "slowdown": closed_s / open_s, "numpy_steps_per_s": steps / numpy_s,
+            "numpy_slowdown": numpy_s / open_s,
+            "rhs_open_us": per_call(lambda: ev.rhs(0.0, x0)),
+            "rhs_closed_us": per_call(lambda: loop.rhs(0.0, x0)),
+            "law_us": per_call(lambda: loop.controller.step(0.0, x0, record=False)),
+            "rhs_numpy_us": per_call(lambda: numpy_loop.rhs(0.0, x0)),
+            "law_numpy_us": per_call(lambda: numpy_law.step(0.0, x0, record=False)),
+            "rhs_book_us": per_call(lambda: book(0.0, x0)), "steps_run": int(sim.steps)}
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--only", nargs="*", default=list(CASES), choices=CASES)
     ap.add_argument("--json", default=None)
     args = ap.parse_args(argv)
     rows = []
     started = time.perf_counter()
-    print(f"RK4, {args.steps} steps; OPENBLAS_NUM_THREADS = "
+    print(f"RK4, {args.steps} steps, medians of {args.repeat}; OPENBLAS_NUM_THREADS = "
           f"{os.environ.get('OPENBLAS_NUM_THREADS', 'default')}")
-    print(f"{'case':<48} {'open steps/s':>12} {'closed':>9} {'x':>5} "
-          f"{'rhs open us':>11} {'closed us':>9} {'law us':>7}")
+    print(f"{'case':<44} {'open/s':>7} {'closed':>7} {'x':>5} {'numpy':>7} {'x':>5} "
+          f"{'rhs open':>8} {'closed':>6} {'law':>5} {'numpy':>6} {'law':>5} {'book':>6} (us)")
     for name in args.only:
-        r = bench(name, args.steps)
+        r = bench(name, args.steps, args.repeat)
         rows.append(r)
-        print(f"{r['label']:<48} {r['open_steps_per_s']:>12,.0f} "
-              f"{r['closed_steps_per_s']:>9,.0f} {r['slowdown']:>5.2f} "
-              f"{r['rhs_open_us']:>11.1f} {r['rhs_closed_us']:>9.1f} {r['law_us']:>7.1f}")
-    print(f"({time.perf_counter() - started:.1f} s)")
+        print(f"{r['label']:<44} {r['open_steps_per_s']:>7,.0f} {r['closed_steps_per_s']:>7,.0f} "
+              f"{r['slowdown']:>5.2f} {r['numpy_steps_per_s']:>7,.0f} {r['numpy_slowdown']:>5.2f} "
+              f"{r['rhs_open_us']:>8.1f} {r['rhs_closed_us']:>6.1f} {r['law_us']:>5.1f} "
+              f"{r['rhs_numpy_us']:>6.1f} {r['law_numpy_us']:>5.1f} {r['rhs_book_us']:>6.1f}")
+    print(f"(closed: the law's pass on {rows[0]['backend'] if rows else '-'}; "
+          f"{time.perf_counter() - started:.1f} s)")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=2, allow_nan=False)

@@ -2,11 +2,11 @@
 
 The book path is V, beta, f term by term (LyapunovDesign.terms, (6.19)-(6.21), book
 lines 4051-4083), Lemma 6.2 (book line 4106) and (6.10) (AffineDynamics.rhs); the fused
-pass computes the same from one kinematics and one matrix per rod.  Equal to 1e-12
-(relative to the largest entry) on the models of control_cases, an oblique roller, and
-the book's Examples 6.1 and 6.2 (9 and 12 strings), for the three norms, the floor
-u_min, the band and the infeasible policies; the allocation against Lemma 6.2 written
-out entry by entry.
+pass computes the same from one kinematics and one matrix per rod, on numpy and compiled
+(numba, where installed).  Equal to 1e-12 (relative to the largest entry) on the models
+of control_cases, oblique rollers, a planar cross (free and on a roller) and the book's
+Examples 6.1 and 6.2 (9 and 12 strings), for the three norms, the floor u_min, the band
+and the infeasible policies; the allocation against Lemma 6.2 written out entry by entry.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from control.control_cases import models, moving_state, one_string_rod, soft
+from tenseg import Structure
 from tenseg.control import (
     AffineDynamics,
     ClosedLoop,
@@ -47,6 +48,10 @@ def _models():
     oblique = soft(class1_prism()).with_supports(
         [(0, "xyz"), Roller.plane(2, [0.0, 1.0, 1.0]), Roller.line(4, [1.0, 1.0, 0.0])])
     out["oblique rollers"] = rod_model(oblique)
+    cross = soft(Structure(np.array([[0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0]]),
+                           bars=[[0, 2], [1, 3]], strings=[[0, 1], [1, 2], [2, 3], [3, 0]]))
+    out["planar, free"] = rod_model(cross, prestress="none")
+    out["planar, on a roller"] = rod_model(cross.with_supports([(0, "y")]), prestress="none")
     out["Example 6.1"] = example_6_1().model
     out["Example 6.2, 12 strings"] = example_6_2(12).model
     out["Example 6.2, 9 strings"] = example_6_2(9).model
@@ -60,6 +65,9 @@ WEIGHTS = {"book": None,
                                                                       [0.0, 0.4, 0.2],
                                                                       [0.1, 0.0, 0.6]],
                                       Z_z=2.0)}
+#: The general weights in the plane.
+PLANAR = LyapunovWeights(X_b=[[2.0, 0.3], [0.3, 1.0]], Y_b=0.7, Z_b=1.3, X_z=1.2,
+                         Y_z=[[0.5, 0.1], [0.0, 0.4]], Z_z=2.0)
 
 
 def _close(got, want, what):
@@ -73,7 +81,8 @@ def _close(got, want, what):
 def test_one_pass_gives_v_beta_f_of_theorem_6_1_and_6_10(name, weights, backend):
     model = MODELS[name]
     dyn = AffineDynamics(model)
-    design = LyapunovDesign(dyn, moving_state(model, 99)[:dyn.n_coordinates], WEIGHTS[weights])
+    chosen = PLANAR if weights == "general" and dyn.dim == 2 else WEIGHTS[weights]
+    design = LyapunovDesign(dyn, moving_state(model, 99)[:dyn.n_coordinates], chosen)
     fused = FusedLaw(design, backend=backend)
     assert fused.backend == backend
     rng = np.random.default_rng(5)
