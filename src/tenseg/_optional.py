@@ -11,6 +11,8 @@ module          extra       used by
                             the report page (``tenseg analyze --report``)
 ``plotly``      ``view``    :mod:`tenseg.view` (``tenseg view``)
 ``mujoco``      ``mujoco``  loading the MJCF export into MuJoCo
+``clarabel``    ``lp``      the interior point method of the large prestress LPs
+                            (:mod:`tenseg.statics.lp_solvers`; without it, HiGHS)
 ``sphinx``      ``docs``    the documentation build
 ==============  ==========  ============================================
 

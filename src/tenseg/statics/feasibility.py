@@ -9,8 +9,9 @@ A tensegrity prestress is a force-density vector :math:`\boldsymbol\sigma`
 
 with :math:`\mathbf A` the equilibrium matrix of the free coordinates
 (:func:`~tenseg.statics.equilibrium.equilibrium_matrix`).  It is found by
-linear programming (``scipy.optimize.linprog``, HiGHS, sparse constraints); a
-small unloaded structure with one self-stress state gets the LP's optimum in
+linear programming on sparse constraints (:mod:`tenseg.statics.lp_solvers`: HiGHS's
+dual simplex, or beyond 5,000 members Clarabel's interior point method when it is
+installed, whose time grows about linearly with the members); a small unloaded structure with one self-stress state gets the LP's optimum in
 closed form (the state scaled to :math:`\max_k|\sigma_k| = 1`, margin
 :math:`\min_k|\sigma_k|`), which HiGHS would return too.
 
@@ -57,6 +58,7 @@ from ..resolved import ResolvedStructure
 from ..results import Result, finite_or_null, strict_data
 from ..structure import Structure, as_structure
 from .equilibrium import balance, loads_of, reactions_of
+from .lp_solvers import LPSolution, check_lp_method, solve_lp
 from .selfstress import normalized_equilibrium_matrix, self_stress_of
 
 __all__ = ["MARGIN_TOL", "PrestressResult", "prestress", "prestress_of"]
@@ -101,6 +103,10 @@ class PrestressResult(Result):
         Whether loads at free coordinates were present.
     is_bar : numpy.ndarray of bool, shape (m,)
         Which members are bars (for :func:`tenseg.plot.plot_prestress`).
+    solver : str
+        Which solver gave the force densities: ``"closed form"`` (one
+        self-stress state), ``"highs-ds"``, ``"highs-ds tuned"`` or ``"clarabel"``
+        (:mod:`tenseg.statics.lp_solvers`); ``""`` when none did.
 
     ``.plot(ax=None)`` draws the force densities
     (:func:`tenseg.plot.plot_prestress`).
@@ -117,6 +123,7 @@ class PrestressResult(Result):
     peak: float
     loaded: bool
     is_bar: np.ndarray = field(repr=False)
+    solver: str = ""
 
     def _export(self) -> dict[str, Any]:
         # Without an LP solution there is nothing to report: say why instead of NaN.
@@ -132,6 +139,7 @@ class PrestressResult(Result):
             "residual": finite_or_null(self.residual, why),
             "force_density": finite_or_null(self.force_density, why),
             "reactions": finite_or_null(self.reactions, why),
+            "solver": self.solver,
         }
 
     def to_dict(self) -> dict[str, Any]:
@@ -145,13 +153,11 @@ class PrestressResult(Result):
 
 
 def _lp(c: np.ndarray, A_ub: sp.csr_matrix, b_ub: np.ndarray, A_eq: sp.csr_matrix,
-        b_eq: np.ndarray, bounds: np.ndarray) -> Any:
+        b_eq: np.ndarray, bounds: np.ndarray, method: str = "auto") -> LPSolution:
     eq = A_eq.shape[0] > 0  # none when every coordinate is fixed: no equilibrium rows
-    # dual simplex: measured fastest on these sparse problems (500-stage tower)
-    from scipy.optimize import linprog  # lazily: `import tenseg` stays fast
-
-    return linprog(c, A_ub=A_ub, b_ub=b_ub, A_eq=A_eq if eq else None,
-                   b_eq=b_eq if eq else None, bounds=bounds, method="highs-ds")
+    # the solver by size (lp_solvers: HiGHS dual simplex, or Clarabel's interior point)
+    return solve_lp(c, A_ub, b_ub, A_eq if eq else None, b_eq if eq else None, bounds,
+                    members=A_ub.shape[0], method=method)
 
 
 def _binding(r: ResolvedStructure, x: np.ndarray, margin: float, tol: float) -> str:
@@ -163,7 +169,7 @@ def _binding(r: ResolvedStructure, x: np.ndarray, margin: float, tol: float) -> 
 
 
 def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2.0,
-              require: bool = False) -> PrestressResult:
+              require: bool = False, lp_method: str = "auto") -> PrestressResult:
     r"""A strictly feasible prestress, by linear programming (see the module notes).
 
     Parameters
@@ -178,6 +184,11 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     require : bool
         Raise :class:`InfeasibleError` instead of returning a result that is
         not strictly feasible.
+    lp_method : {"auto", "simplex", "ipm"}
+        The solver of the linear programs (:mod:`tenseg.statics.lp_solvers`):
+        HiGHS's dual simplex, Clarabel's interior point method (when installed,
+        else the simplex), or by size (the default: the interior point beyond
+        5,000 members).
 
     Returns
     -------
@@ -207,7 +218,7 @@ def prestress(structure: Structure, *, loads: Any = None, peak_factor: float = 2
     if not (math.isfinite(pf) and pf >= 1.0):
         raise StructureError(f"peak_factor must be a finite number >= 1; got {peak_factor!r}")
     r = s.resolved()
-    return prestress_of(r, loads_of(r, loads), pf, require)
+    return prestress_of(r, loads_of(r, loads), pf, require, check_lp_method(lp_method))
 
 
 class _Scaled(NamedTuple):
@@ -219,12 +230,13 @@ class _Scaled(NamedTuple):
     sgn: np.ndarray  # (m,) -1 for bars, +1 for strings
     A_signed: sp.csr_matrix  # Abar diag(sgn)
     loaded: bool
+    method: str = "auto"  # the solver (lp_solvers.LP_METHODS)
 
 
 def prestress_of(r: ResolvedStructure, W: np.ndarray, pf: float = 2.0,
-                 require: bool = False) -> PrestressResult:
-    """:func:`prestress` of resolved data with checked loads W (d, n) and peak factor."""
-    lp = _scaled(r, W)
+                 require: bool = False, method: str = "auto") -> PrestressResult:
+    """:func:`prestress` of resolved data with checked loads W (d, n), peak factor and solver."""
+    lp = _scaled(r, W)._replace(method=method)
     m = r.n_members
     peak = 1.0
     if lp.loaded:
@@ -250,14 +262,14 @@ def prestress_of(r: ResolvedStructure, W: np.ndarray, pf: float = 2.0,
             margin = float(np.min(np.where(r.is_bar, -x, x)))
             return _finish(r, x, margin, W, "feasible",
                            "every string in tension and every bar in compression",
-                           1.0, lp.loaded, require, normalisation)
+                           1.0, lp.loaded, require, normalisation, solver="closed form")
     res = _largest_margin(lp, bound)
     if res.status != 0:
         return _finish(r, np.full(m, np.nan), -math.inf, W, "solver_failed",
                        f"margin LP failed: {res.message}", peak * lp.c, lp.loaded, require, "")
     v = lp.ell * res.x[-1] + res.x[:m]
     x = lp.sgn * v / lp.ell * lp.c
-    return _verdict(r, lp, x, W, peak, require, normalisation)
+    return _verdict(r, lp, x, W, peak, require, normalisation, res.solver)
 
 
 def _scaled(r: ResolvedStructure, W: np.ndarray) -> _Scaled:
@@ -289,7 +301,7 @@ def _least_peak(lp: _Scaled) -> Any:
     obj = np.zeros(m + 1)
     obj[-1] = 1.0
     bounds = np.column_stack([np.zeros(m + 1), np.full(m + 1, np.inf)])
-    return _lp(obj, A_ub, np.zeros(m), A_eq, lp.b_eq, bounds)
+    return _lp(obj, A_ub, np.zeros(m), A_eq, lp.b_eq, bounds, lp.method)
 
 
 def _largest_margin(lp: _Scaled, bound: float) -> Any:
@@ -306,11 +318,11 @@ def _largest_margin(lp: _Scaled, bound: float) -> Any:
     obj[-1] = -1.0
     bounds = np.column_stack([np.append(np.zeros(m), -bound), np.append(np.full(m, np.inf),
                                                                        bound)])
-    return _lp(obj, A_ub, ell * bound, A_eq, lp.b_eq, bounds)
+    return _lp(obj, A_ub, ell * bound, A_eq, lp.b_eq, bounds, lp.method)
 
 
 def _verdict(r: ResolvedStructure, lp: _Scaled, x: np.ndarray, W: np.ndarray, peak: float,
-             require: bool, normalisation: str) -> PrestressResult:
+             require: bool, normalisation: str, solver: str) -> PrestressResult:
     """Strictly feasible or not, and why not: the constraints that block the margin."""
     margin = float(np.min(np.where(r.is_bar, -x, x)))
     t_tol = MARGIN_TOL * (peak * lp.c if lp.loaded else 1.0)
@@ -323,9 +335,9 @@ def _verdict(r: ResolvedStructure, lp: _Scaled, x: np.ndarray, W: np.ndarray, pe
             msg = (f"the loads can be carried only with margin {margin:.3g} <= {t_tol:.3g}: "
                    f"members at the limit: {blocked}")
         else:
-            msg = _no_prestress_reason(r, lp.A_signed, margin, blocked)
+            msg = _no_prestress_reason(r, lp, margin, blocked)
     return _finish(r, x, margin, W, status, msg, peak * lp.c, lp.loaded, require,
-                   normalisation)
+                   normalisation, solver=solver)
 
 
 def _single_state_optimum(r: ResolvedStructure) -> np.ndarray | None:
@@ -356,7 +368,8 @@ def _single_state_optimum(r: ResolvedStructure) -> np.ndarray | None:
     return z / peak
 
 
-def _unstressable(r: ResolvedStructure, A_signed: sp.csr_matrix) -> np.ndarray | None:
+def _unstressable(r: ResolvedStructure, A_signed: sp.csr_matrix,
+                  method: str = "auto") -> np.ndarray | None:
     """Members that no sign-respecting self-stress can load.
 
     LP: max sum(u) s.t. Abar sgn v = 0, v >= u, 0 <= u <= 1, v >= 0.  The
@@ -370,19 +383,19 @@ def _unstressable(r: ResolvedStructure, A_signed: sp.csr_matrix) -> np.ndarray |
     A_ub = sp.hstack([-eye, eye], format="csr")
     obj = np.concatenate([np.zeros(m), -np.ones(m)])
     bounds = np.column_stack([np.zeros(2 * m), np.append(np.full(m, np.inf), np.ones(m))])
-    res = _lp(obj, A_ub, np.zeros(m), A_eq, np.zeros(A_signed.shape[0]), bounds)
-    if res.status != 0:
+    res = _lp(obj, A_ub, np.zeros(m), A_eq, np.zeros(A_signed.shape[0]), bounds, method)
+    if res.status != 0 or res.x is None:
         return None
     return np.flatnonzero(res.x[m:] < 0.5)
 
 
-def _no_prestress_reason(r: ResolvedStructure, A_signed: sp.csr_matrix, margin: float,
+def _no_prestress_reason(r: ResolvedStructure, lp: _Scaled, margin: float,
                          blocked: str) -> str:
     s = self_stress_of(r, bases=False).n_self_stress  # the count, not the basis
     if s == 0:
         return ("no self-stress puts every string in tension: the structure has s = 0 "
                 "self-stress states")
-    never = _unstressable(r, A_signed)
+    never = _unstressable(r, lp.A_signed, lp.method)
     if never is not None and never.size:
         names = ", ".join(r.member_label(int(k)) for k in never[:8])
         more = f" and {never.size - 8} more" if never.size > 8 else ""
@@ -396,7 +409,7 @@ def _no_prestress_reason(r: ResolvedStructure, A_signed: sp.csr_matrix, margin: 
 
 def _finish(r: ResolvedStructure, x: np.ndarray, margin: float, W: np.ndarray, status: str,
             message: str, peak: float, loaded: bool, require: bool,
-            normalisation: str) -> PrestressResult:
+            normalisation: str, *, solver: str = "") -> PrestressResult:
     if require and status != "feasible":
         raise InfeasibleError(f"no strictly feasible prestress ({status}): {message}")
     if np.all(np.isfinite(x)):
@@ -410,4 +423,4 @@ def _finish(r: ResolvedStructure, x: np.ndarray, margin: float, W: np.ndarray, s
     return PrestressResult(feasible=status == "feasible", force_density=x, margin=margin,
                            normalisation=normalisation, reactions=reactions,
                            residual=residual, status=status, message=message, peak=peak,
-                           loaded=loaded, is_bar=r.is_bar)
+                           loaded=loaded, is_bar=r.is_bar, solver=solver)
