@@ -60,7 +60,8 @@ def test_strings_that_push_are_named_and_not_stable():
     s = regular_prism()
     flipped = s.with_force_density(-np.asarray(s.force_density))
     r = analyze(flipped, name="flipped")
-    assert r.prestress_feasible  # the LP still finds the right prestress ...
+    assert r.prestress_status == "not_run"  # the given ones are analysed, without the LP
+    assert analyze(flipped, prestress="lp").prestress_feasible  # it finds the right one
     assert r.prestress_used == "given"  # ... but the verdict is about the given one
     assert r.sign_status == "violated"
     assert r.compressed_strings == tuple(s.member_label(k) for k in range(3, 12))
@@ -312,8 +313,12 @@ def test_debug_shows_the_traceback(runner):
 
 def test_progress_stages_in_order():
     seen = []
-    analyze(regular_prism(), progress=seen.append)
-    assert seen == ["geometry", "self-stress", "prestress", "stability", "loads"]
+    analyze(regular_prism(), progress=seen.append, prestress="lp")
+    assert seen == ["geometry", "self-stress", "prestress", "stiffness", "modes", "stability",
+                    "loads"]
+    seen.clear()
+    analyze(regular_prism(), progress=seen.append)  # its own force densities: no LP
+    assert seen == ["geometry", "self-stress", "stiffness", "modes", "stability", "loads"]
 
 
 def test_report_page_and_its_errors(runner, tmp_path):
@@ -343,3 +348,31 @@ def test_geometry_warning_plot_marks_its_members_and_nodes():
     marked = [ln for ln in ax.get_lines() if ln.get_color() == "#d62728"]
     assert len(marked) == 2  # bars 0 and 1
     plt.close(ax.figure)
+
+
+# --------------------------------------------------------------------------- the LP's turn
+@pytest.mark.parametrize("name", ["prism", "tower", "tbar", "plate"])
+def test_the_lp_runs_only_when_asked_for_or_without_force_densities(name, monkeypatch):
+    """Issue 21: the structure's own force densities are analysed without the prestress LP
+    (its fields say "not_run", no verdict and no margin); without any, or asked for, the LP
+    runs and its report is the one it always was."""
+    from tenseg.report import analysis
+
+    s = GENERATORS[name]()
+    calls = []
+    real = analysis.run_prestress
+    monkeypatch.setattr(analysis, "run_prestress",
+                        lambda *a, **k: calls.append(1) or real(*a, **k))
+    given = analyze(s)
+    assert not calls and given.results.prestress is None
+    assert (given.prestress_status, given.prestress_feasible, given.prestress_margin) == \
+        ("not_run", None, None)
+    d = json.loads(given.to_json())
+    assert d["prestress_feasible"] is None and d["prestress_margin"] is None
+    assert d["null_reasons"]["prestress_feasible"].startswith("not run: the structure's own")
+    asked = analyze(s, prestress="lp")
+    assert calls and asked.prestress_status in ("feasible", "not_strictly_feasible")
+    # without force densities the LP runs by itself: the same report as asking for it
+    bare = s.replace(force_density=None)
+    assert analyze(bare).to_json() == analyze(bare, prestress="lp").to_json()
+    assert analyze(bare).prestress_used in ("lp", "none")

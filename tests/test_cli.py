@@ -33,8 +33,15 @@ def test_analyze_builtin_json(runner):
     # Example 2.1: one self-stress state, three rigid mechanisms (Maxwell-Calladine 8 - 5)
     assert (out["rank"], out["self_stress_count"], out["mechanism_count"],
             out["rigid_mode_count"]) == (5, 1, 3, 3)
-    assert out["prestress_feasible"] is True
+    # the generator's own force densities are analysed: the prestress LP is not run
+    assert out["prestress_feasible"] is None and out["prestress_margin"] is None
+    assert out["prestress_status"] == "not_run" and "--prestress lp" in out["prestress_message"]
+    assert out["null_reasons"]["prestress_feasible"] == out["prestress_message"]
     assert (out["prestress_used"], out["sign_status"]) == ("given", "strict")
+    lp = json.loads(runner.invoke(main, ["analyze", "cross", "--json", "--prestress",
+                                         "lp"]).output)
+    assert lp["prestress_feasible"] is True and lp["prestress_status"] == "feasible"
+    assert lp["prestress_margin"] == pytest.approx(1.0)  # gamma = lambda: every |sigma| = 1
     # the member model of every command (issue 16): steel, bars of 10 mm, strings of 1 mm,
     # the generator's self-stress (gamma = 1, lambda = 1) scaled so that the most stressed
     # string is at 30 % of yield; kappa = E A / l0 from the material, said so

@@ -55,13 +55,17 @@ def _square_mechanism() -> tenseg.Structure:
 def test_analyze_json_of_every_generator_is_strict(name):
     out = analyze_json(name)
     assert out["nodes"] == GENERATORS[name]().n_nodes
+    # every generator gives its force densities: the prestress LP is not run (issue 21)
+    assert out["prestress_status"] == "not_run"
+    assert set(out["null_reasons"]) == {"prestress_feasible", "prestress_margin"}
+    out = analyze_json(name, "--prestress", "lp")
     assert set(out["null_reasons"]) <= {"prestress_margin"}
 
 
 def test_analyze_json_of_an_infeasible_loaded_structure(tmp_path: Path):
     path = tmp_path / "loaded.json"
     tenseg.save(_infeasible_loaded(), path)
-    out = analyze_json(str(path))
+    out = analyze_json(str(path), "--prestress", "lp")
     assert out["prestress_feasible"] is False and out["prestress_status"] == "infeasible"
     assert out["prestress_margin"] is None
     reason = out["null_reasons"]["prestress_margin"]

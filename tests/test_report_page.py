@@ -29,7 +29,7 @@ SCRIPT = re.compile(r"<script\b[^>]*>.*?</script>", re.S | re.I)
 @pytest.fixture(scope="module")
 def prism_page():
     s = GENERATORS["prism"]()
-    report = analyze(s, name="prism")
+    report = analyze(s, name="prism", prestress="lp")  # the LP, its margin on the page
     return s, report, report_html(s, report)
 
 

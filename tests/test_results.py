@@ -95,7 +95,7 @@ BUILDERS: dict[type, Callable[[], Result]] = {
     VolumeResult: lambda: structure_volume(planar_cross(), yield_bars=2e8, yield_strings=1e9),
     Class1Partition: lambda: class1_partition(prism()),
     Class1Residuals: lambda: class1_residuals(prism()),
-    AnalysisReport: lambda: analyze(planar_cross(), name="cross"),
+    AnalysisReport: lambda: analyze(planar_cross(), name="cross", prestress="lp"),
 }
 
 def vibration() -> Result:
@@ -328,7 +328,7 @@ def test_analysis_report_of_an_infeasible_load_has_a_null_margin_with_its_reason
     s = prism_tower(1)
     W = np.zeros((3, s.n_nodes))
     W[2, 0] = 1.0
-    report = analyze(s.with_loads(W), name="loaded prism")
+    report = analyze(s.with_loads(W), name="loaded prism", prestress="lp")
     assert report.prestress_margin == -math.inf and report.prestress_status == "infeasible"
     d = strict_loads(report.to_json())
     assert d["prestress_margin"] is None and d["prestress_feasible"] is False

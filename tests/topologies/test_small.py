@@ -133,7 +133,8 @@ def test_six_bar_ball_against_the_literature():
     np.testing.assert_allclose(s.lengths[s.n_bars:], math.sqrt(6) / 4 * length, rtol=1e-14)
     f = np.abs(s.force_density) * s.lengths
     np.testing.assert_allclose(f[: s.n_bars] / f[s.n_bars:].mean(), math.sqrt(6), rtol=1e-13)
-    res = CliRunner().invoke(main, ["analyze", "ball", "--length", "3", "--json"])
+    res = CliRunner().invoke(main, ["analyze", "ball", "--length", "3", "--json",
+                                    "--prestress", "lp"])
     out = json.loads(res.output)
     assert (out["self_stress_count"], out["stable"], out["prestress_feasible"]) == (1, True, True)
     sigma = np.array(out["force_density"])

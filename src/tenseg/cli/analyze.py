@@ -38,7 +38,8 @@ if TYPE_CHECKING:
 __all__ = ["ANALYZE_STAGES", "analyze_command"]
 
 #: The stages of the analysis that its progress bar shows.
-ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stability", "loads")
+ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stiffness", "modes", "stability",
+                  "loads")
 
 
 @click.command("analyze", cls=OneLineCommand, context_settings=EXTRA)

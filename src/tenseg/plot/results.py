@@ -359,8 +359,9 @@ def plot_report(report: AnalysisReport, ax: Any = None) -> Any:
     else:
         _no_data(ax, "no force densities: analysed without prestress")
     # The LP's margin belongs to its own normalisation, not to the (scaled) densities drawn.
-    prestress = "feasible prestress" if report.prestress_feasible else \
-        "no strictly feasible prestress"
+    prestress = ("prestress LP not run" if report.prestress_feasible is None else
+                 "feasible prestress" if report.prestress_feasible else
+                 "no strictly feasible prestress")
     ax.set_title(f"{report.name}: {report.verdict}, {prestress}")
     return ax
 

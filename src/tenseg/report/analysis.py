@@ -29,6 +29,7 @@ from .choice import (
     check_stiffness_option,
     choose_force_density,
     choose_stiffness,
+    lp_wanted,
     model_stiffness,
 )
 from .result import AnalysisReport, AnalysisResults
@@ -65,7 +66,9 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
     prestress : {"given", "lp"}, optional
         Whose force densities to analyse: the structure's own (``"given"``,
         the default when it has some) or the prestress LP's (``"lp"``, the
-        default otherwise).
+        default otherwise).  The LP runs only for ``"lp"``: with the
+        structure's own force densities the report's prestress fields say it
+        was not run (``prestress_status == "not_run"``, no verdict, no margin).
     stiffness : float, optional
         Axial stiffness :math:`\kappa` (N/m, (2.6)) for every member without
         one.
@@ -79,7 +82,9 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
         above.
     progress : callable, optional
         Called with the name of each stage as it starts (the command line
-        shows them as a progress bar).
+        shows them as a progress bar): ``"geometry"``, ``"self-stress"``,
+        ``"prestress"`` (when the LP runs), ``"stiffness"``, ``"modes"``,
+        ``"stability"`` and ``"loads"``.
 
     Returns
     -------
@@ -99,8 +104,10 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
     stage("self-stress")
     ss = self_stress(structure, bases=False)
     W, loaded = applied_loads(structure)
-    stage("prestress")
-    ps = run_prestress(structure, loads=W)
+    ps = None
+    if lp_wanted(structure, prestress):  # asked for, or no force densities of its own
+        stage("prestress")
+        ps = run_prestress(structure, loads=W)
     fd = choose_force_density(structure, prestress, ps)
     model = apply_members(structure, members, fd.sigma)
     analysed, sigma = model.structure, model.force_density
@@ -108,9 +115,8 @@ def analyze(structure: Structure, *, name: str = "structure", n_modes: int = 6,
                             model.own_stiffness)
     sigma_eval = np.zeros(analysed.n_members) if sigma is None else sigma
     case = load_case(analysed, sigma_eval, W, loaded)
-    stage("stability")
     st = stability(analysed, k=n_modes, force_density=sigma_eval, stiffness=kappa.kappa,
-                   loads=case.balanced_loads)
+                   loads=case.balanced_loads, progress=stage)
     stage("loads")
     response = loaded_response(analysed, sigma_eval, kappa.kappa, case)
     results = AnalysisResults(analysed, ss, ps, st, response.displacement)
@@ -149,9 +155,10 @@ def _report(name: str, results: AnalysisResults, fd: ForceDensityChoice, model: 
         rank=int(ss.rank), self_stress_count=int(ss.n_self_stress),
         mechanism_count=int(ss.n_mechanisms), rigid_mode_count=int(ss.n_rigid_modes),
         internal_mechanism_count=internal, isolated_node_count=lonely,
-        prestress_feasible=bool(ps.feasible),
-        prestress_margin=None if ps.margin is None else float(ps.margin),
-        prestress_message=str(ps.message), prestress_status=str(ps.status),
+        prestress_feasible=None if ps is None else bool(ps.feasible),
+        prestress_margin=None if ps is None else float(ps.margin),
+        prestress_message=text.LP_NOT_RUN if ps is None else str(ps.message),
+        prestress_status="not_run" if ps is None else str(ps.status),
         prestress_used=fd.used,
         force_density=None if sigma is None else tuple(float(v) for v in sigma),
         force_density_source=text.force_density_source(fd, case.loaded, model.scale),

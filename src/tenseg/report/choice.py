@@ -27,7 +27,7 @@ if TYPE_CHECKING:
 
 __all__ = ["DEFAULT_STIFFNESS_RATIO", "ForceDensityChoice", "MemberData", "StiffnessChoice",
            "apply_members", "check_stiffness_option", "choose_force_density", "choose_stiffness",
-           "model_stiffness"]
+           "has_own_force_density", "lp_wanted", "model_stiffness"]
 
 #: Without any stiffness, every member gets kappa = this times the largest ``|sigma|`` (1 N/m
 #: without prestress): every rest length stays positive (kappa > sigma, 2.7), and the
@@ -65,11 +65,31 @@ class ForceDensityChoice:
     ignored_given: bool = False
 
 
+def has_own_force_density(structure: Structure) -> bool:
+    """Whether the structure gives force densities (or rest lengths with stiffnesses, (2.6))."""
+    return structure.force_density is not None or \
+        structure.member_properties.known("force_density")
+
+
+def lp_wanted(structure: Structure, choice: str | None) -> bool:
+    """Whether the analysis needs the prestress LP: asked for, or no force densities given.
+
+    Raises
+    ------
+    StructureError
+        An unknown ``choice``.
+    """
+    if choice is not None and choice not in _PRESTRESS_CHOICES:
+        raise StructureError(f"prestress must be 'given' or 'lp'; got {choice!r}")
+    return choice == "lp" or (choice is None and not has_own_force_density(structure))
+
+
 def choose_force_density(structure: Structure, choice: str | None,
-                         ps: PrestressResult) -> ForceDensityChoice:
+                         ps: PrestressResult | None) -> ForceDensityChoice:
     """The structure's own force densities (``"given"``) or the prestress LP's (``"lp"``).
 
-    ``choice=None`` takes the structure's own where it has any.
+    ``choice=None`` takes the structure's own where it has any; ``ps`` is the
+    prestress LP's result, needed (and computed, :func:`lp_wanted`) only for ``"lp"``.
 
     Raises
     ------
@@ -77,7 +97,7 @@ def choose_force_density(structure: Structure, choice: str | None,
         An unknown ``choice``, or ``"given"`` for a structure without force densities.
     """
     props = structure.member_properties
-    has_given = structure.force_density is not None or props.known("force_density")
+    has_given = has_own_force_density(structure)
     if choice is None:
         choice = "given" if has_given else "lp"
     if choice not in _PRESTRESS_CHOICES:
@@ -93,6 +113,9 @@ def choose_force_density(structure: Structure, choice: str | None,
                                       "given", "structure")
         return ForceDensityChoice(props.force_density.copy(), "given", "elastic law",
                                   law=props.sources["force_density"])
+    if ps is None:
+        raise StructureError("the prestress LP's force densities were asked for without its "
+                             "result")
     if ps.feasible:
         return ForceDensityChoice(np.asarray(ps.force_density, dtype=float).copy(), "lp", "lp",
                                   ignored_given=has_given)

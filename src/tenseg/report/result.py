@@ -44,8 +44,9 @@ class AnalysisResults:
     self_stress : SelfStressResult
         Rank, self-stress states and mechanisms of the equilibrium matrix
         (Sec. 2.4; counts only, ``bases=False``).
-    prestress : PrestressResult
-        The prestress LP for the loads (Secs. 2.4 and 2.6).
+    prestress : PrestressResult or None
+        The prestress LP for the loads (Secs. 2.4 and 2.6); ``None`` when it
+        was not run (the structure's own force densities are analysed).
     stability : StabilityResult
         The stability test of the state analysed with its lowest elastic modes
         (Sec. 2.5.3): ``stability.mode_shape(0)`` is the lowest mode.
@@ -56,7 +57,7 @@ class AnalysisResults:
 
     structure: Structure = field(repr=False)
     self_stress: SelfStressResult
-    prestress: PrestressResult
+    prestress: PrestressResult | None
     stability: StabilityResult
     displacements: DisplacementResult | None = None
 
@@ -87,7 +88,11 @@ class AnalysisReport(Result):
         number of such nodes.
     prestress_feasible, prestress_margin, prestress_message, prestress_status
         The prestress LP (is there a strictly feasible prestress?), whether or
-        not its force densities are used.
+        not its force densities are used.  The LP runs when its force densities
+        are asked for (``prestress="lp"``) or the structure has none of its own;
+        otherwise ``prestress_status`` is ``"not_run"``, ``prestress_feasible``
+        and ``prestress_margin`` are ``None`` (JSON ``null``, the reason under
+        ``null_reasons``) and the message says how to run it.
     prestress_used : str
         ``"given"`` (the structure's own), ``"lp"`` or ``"none"`` (no
         prestress: analysed unstressed).
@@ -188,7 +193,7 @@ class AnalysisReport(Result):
     rigid_mode_count: int
     internal_mechanism_count: int
     isolated_node_count: int
-    prestress_feasible: bool
+    prestress_feasible: bool | None
     prestress_margin: float | None
     prestress_message: str
     prestress_status: str
@@ -234,9 +239,13 @@ class AnalysisReport(Result):
         data = {name: getattr(self, name) for name in self.__dataclass_fields__
                 if name != "results"}
         margin = self.prestress_margin
+        why = Null(self.prestress_message if self.prestress_status == "not_run" else
+                   f"{self.prestress_status}: {self.prestress_message}")
         if margin is not None and not math.isfinite(margin):
             # -inf is the LP's way of saying that no force densities carry the loads
-            data["prestress_margin"] = Null(f"{self.prestress_status}: {self.prestress_message}")
+            data["prestress_margin"] = why
+        if self.prestress_feasible is None:  # the LP was not run: no verdict, no margin
+            data["prestress_feasible"] = data["prestress_margin"] = why
         return data
 
     def to_text(self, *, max_members: int = 24, max_nodes: int = 24) -> str:

@@ -219,7 +219,9 @@ def _matrix(r: AnalysisReport, fancy: bool) -> list[Any]:
 
 def _prestress(r: AnalysisReport, fancy: bool) -> list[Any]:
     """The prestress LP, the force densities used, their sign check and residual."""
-    if r.prestress_feasible:
+    if r.prestress_feasible is None:
+        lp = r.prestress_message
+    elif r.prestress_feasible:
         lp = f"feasible (margin {_fmt(r.prestress_margin or 0.0)})"
     else:
         lp = f"no strictly feasible prestress: {r.prestress_message}"

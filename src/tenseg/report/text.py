@@ -19,14 +19,19 @@ if TYPE_CHECKING:
     from ..statics.selfstress import SelfStressResult
     from ..statics.stability_check import StabilityResult
 
-__all__ = ["displacement_message", "force_density_source", "names", "notes", "sign_message",
-           "stiffness_source", "verdict"]
+__all__ = ["LP_NOT_RUN", "displacement_message", "force_density_source", "names", "notes",
+           "sign_message", "stiffness_source", "verdict"]
 
 
 def names(labels: tuple[str, ...] | list[str], limit: int = 6) -> str:
     """The first ``limit`` labels, and how many more."""
     shown = ", ".join(labels[:limit])
     return shown + (f" and {len(labels) - limit} more" if len(labels) > limit else "")
+
+
+#: The prestress message of an analysis of the structure's own force densities.
+LP_NOT_RUN = ("not run: the structure's own force densities are analysed (the prestress LP "
+              "runs with --prestress lp, or analyze(prestress='lp'))")
 
 
 def force_density_source(fd: ForceDensityChoice, loaded: bool, scale: float = 1.0) -> str:

@@ -11,9 +11,10 @@ with :math:`\mathbf A` the equilibrium matrix of the free coordinates
 (:func:`~tenseg.statics.equilibrium.equilibrium_matrix`).  It is found by
 linear programming on sparse constraints (:mod:`tenseg.statics.lp_solvers`: HiGHS's
 dual simplex, or beyond 5,000 members Clarabel's interior point method when it is
-installed, whose time grows about linearly with the members); a small unloaded structure with one self-stress state gets the LP's optimum in
-closed form (the state scaled to :math:`\max_k|\sigma_k| = 1`, margin
-:math:`\min_k|\sigma_k|`), which HiGHS would return too.
+installed, whose time grows about linearly with the members); a small unloaded
+structure with one self-stress state gets the LP's optimum in closed form (the state
+scaled to :math:`\max_k|\sigma_k| = 1`, margin :math:`\min_k|\sigma_k|`), which HiGHS
+would return too.
 
 Without loads the *margin* t is maximised,
 

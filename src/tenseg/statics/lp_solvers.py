@@ -39,7 +39,7 @@ measurement (``benchmarks/bench_scale.py``, ``benchmarks/README.md``):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import scipy.sparse as sp
@@ -59,8 +59,7 @@ IPM_MEMBERS = 5_000
 IPM_TOL = 1e-9
 
 
-@dataclass(frozen=True)
-class LPSolution:
+class LPSolution(NamedTuple):
     """What :func:`solve_lp` found: ``status`` 0 (optimal), 2 (infeasible) or another failure.
 
     ``x`` is ``None`` without a solution; ``solver`` names the one that gave it

@@ -166,6 +166,7 @@ a note when it exceeds :data:`EQUILIBRIUM_RTOL`.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -635,7 +636,8 @@ def _sparse_elastic(K: sp.csr_matrix, BR: np.ndarray, k: int, scale: float
 
 def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
               stiffness: Any = None, method: str = "auto", rtol: float | None = None,
-              loads: Any = None) -> StabilityResult:
+              loads: Any = None, progress: Callable[[str], None] | None = None
+              ) -> StabilityResult:
     r"""Stability of an equilibrium: is :math:`\mathbf K_E \succ 0`? (Sec. 2.5.3).
 
     The verdict compares an enclosure of the smallest elastic eigenvalue with
@@ -665,6 +667,9 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
         The external loads the force densities balance (default the
         structure's own); used only to check that the state is an
         equilibrium (``equilibrium_residual`` and ``notes``).
+    progress : callable, optional
+        Called with ``"stiffness"``, ``"modes"`` and ``"stability"`` as the assembly
+        of K, the eigensolver and the enclosure start (a progress bar's stages).
 
     Returns
     -------
@@ -691,12 +696,13 @@ def stability(structure: Structure, *, k: int = 20, force_density: Any = None,
     # Rayleigh-Ritz step, and the dense K_E by its order
     with sparse_blas_threads():
         return _stability(structure, r, k, sigma=sigma, kappa=kappa, method=method, rt=rt,
-                          W=W)
+                          W=W, stage=progress or (lambda name: None))
 
 
 def _stability(structure: Structure, r: ResolvedStructure, k: int, *, sigma: np.ndarray,
-               kappa: np.ndarray, method: str, rt: float | None, W: np.ndarray
-               ) -> StabilityResult:
+               kappa: np.ndarray, method: str, rt: float | None, W: np.ndarray,
+               stage: Callable[[str], None]) -> StabilityResult:
+    stage("stiffness")
     K = stiffness_matrix_of(r, sigma, kappa)
     BR = rigid_motions(r)
     n, nr = K.shape[0], BR.shape[1]
@@ -714,6 +720,7 @@ def _stability(structure: Structure, r: ResolvedStructure, k: int, *, sigma: np.
         rigid_residual = float(np.linalg.norm(K @ BR)) / max(scale, 1e-300) if nr else 0.0
         op = _MemberStiffness(r, sigma, kappa)
         shift = math.nan
+        stage("modes")
         if dense:
             rz = _rayleigh_ritz(op, BR, _dense_elastic(K, BR, p))
             used = "dense"
@@ -735,6 +742,7 @@ def _stability(structure: Structure, r: ResolvedStructure, k: int, *, sigma: np.
                 with blas_threads(n):
                     rz = _rayleigh_ritz(op, BR, _dense_elastic(K, BR, p))
                 used, shift = "dense", math.nan
+        stage("stability")
         b, gap, cluster = _error_bounds(rz, shift if used == "sparse" else -math.inf)
     theta = rz.theta
     eq_res = _equilibrium_residual(r, sigma, W)

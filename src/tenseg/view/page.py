@@ -334,7 +334,9 @@ def _signs(report: Any) -> str:
 
 
 def _prestress(report: Any) -> str:
-    if report.prestress_feasible:
+    if report.prestress_feasible is None:  # not run: the structure's own force densities
+        lp = f"The prestress linear program was {_esc(report.prestress_message)}."  # "not run: ..."
+    elif report.prestress_feasible:
         lp = ("A prestress exists in which every string pulls and every bar pushes: the "
               f"linear program found one with margin {_num(report.prestress_margin)} (the "
               "smallest |σ| of any member when the largest is 1 N/m, strings pulling and "
