@@ -1,8 +1,9 @@
 """Time the peer package tnsgrt on a structure saved by bench_tower.py.
 
 Run under the peer's own virtualenv (it needs numpy<2):
-``.venv-tnsgrt/bin/python benchmarks/peer_tnsgrt.py tower.npz``.  Prints one
-JSON object with the timings (seconds) and what each step returned.
+``.venv-tnsgrt/bin/python benchmarks/peer_tnsgrt.py tower.npz [--no-modes]``.  Prints one
+JSON object with the timings (seconds) and what each step returned; ``--no-modes`` skips
+the eigensolver (which does not converge on towers of 500 stages and more).
 """
 
 import json
@@ -14,7 +15,7 @@ import numpy as np
 from tnsgrt.structure import Structure
 
 
-def main(path: str) -> None:
+def main(path: str, modes: bool = True) -> None:
     data = np.load(path)
     nodes, bars, strings = data["nodes"], data["bars"], data["strings"]
     members = np.vstack([strings, bars]).T  # tnsgrt: strings first, members as columns
@@ -39,6 +40,9 @@ def main(path: str) -> None:
         t = time.perf_counter()
         S, _F, _normal = s.stiffness()
         out["stiffness_s"] = time.perf_counter() - t
+    if not modes:
+        print(json.dumps(out))
+        return
     t = time.perf_counter()
     try:
         d, _ = S.eigs(k=26)
@@ -51,4 +55,4 @@ def main(path: str) -> None:
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], modes="--no-modes" not in sys.argv[2:])

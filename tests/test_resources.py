@@ -95,7 +95,14 @@ def test_check_memory_message(monkeypatch):
 
 
 def test_lp_member_limit(monkeypatch):
+    import tenseg.resources as resources
+
     monkeypatch.delenv("TENSEG_MAX_LP_MEMBERS", raising=False)
+    monkeypatch.setattr(resources, "_interior_point", lambda: True)  # Clarabel: ~linear
+    check_lp_members(200_000, "the prestress", "give a smaller n")
+    with pytest.raises(ResourceLimitError, match=r"limit of 200,000 \(about linear time"):
+        check_lp_members(200_001, "the prestress", "give a smaller n")
+    monkeypatch.setattr(resources, "_interior_point", lambda: False)  # HiGHS alone
     check_lp_members(10_000, "the prestress", "give a smaller n")
     with pytest.raises(ResourceLimitError, match=r"linear program over 10,001 members, more "
                        r"than the limit of 10,000 .*TENSEG_MAX_LP_MEMBERS=10001"):

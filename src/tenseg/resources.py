@@ -13,11 +13,14 @@ environment variable       default    bounds
 ``TENSEG_MAX_MEMORY``      1 GiB      the estimated peak memory of one build, design,
                                       analysis, export or view (``4G``, ``512M``,
                                       ``2.5GiB``, ``3e9`` bytes, or ``unlimited``)
-``TENSEG_MAX_LP_MEMBERS``  10,000     the members of the linear program a generator
-                                      solves for its prestress (the Snelson tower,
+``TENSEG_MAX_LP_MEMBERS``  10,000 or  the members of the linear program a generator
+                           200,000    solves for its prestress (the Snelson tower,
                                       :func:`~tenseg.topologies.snelson_tower`): HiGHS
                                       takes about quadratic time in them on that
-                                      structure (some 10 s at 10^4 members here)
+                                      structure (some 5-10 s at 10^4 members here);
+                                      Clarabel's interior point method, when installed
+                                      (:mod:`tenseg.statics.lp_solvers`), about linear
+                                      time (some 2.5 s at 10^5), hence the larger default
 =========================  =========  ================================================
 
 The memory model is linear in the counts: a structure of ``m`` members costs
@@ -47,6 +50,7 @@ from typing import Any, NamedTuple
 from .errors import ResourceLimitError, StructureError
 
 __all__ = [
+    "DEFAULT_IPM_LP_MEMBERS",
     "DEFAULT_LP_MEMBERS",
     "DEFAULT_MEMORY_LIMIT",
     "DENSE_FACTOR",
@@ -73,8 +77,11 @@ MEMORY_ENV = "TENSEG_MAX_MEMORY"
 DEFAULT_MEMORY_LIMIT = float(1 << 30)
 #: The environment variable holding the largest linear program (members).
 LP_MEMBERS_ENV = "TENSEG_MAX_LP_MEMBERS"
-#: The members of the largest linear program when :data:`LP_MEMBERS_ENV` is not set.
+#: The members of the largest linear program when :data:`LP_MEMBERS_ENV` is not set and
+#: only HiGHS's simplex is there (about quadratic time).
 DEFAULT_LP_MEMBERS = 10_000
+#: The same with Clarabel's interior point method installed (about linear time).
+DEFAULT_IPM_LP_MEMBERS = 200_000
 
 _UNITS = {"": 1, "b": 1, "k": 1 << 10, "m": 1 << 20, "g": 1 << 30, "t": 1 << 40}
 _SIZE = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:e[+-]?[0-9]+)?)\s*([kmgt]?)(?:i?b)?\s*$", re.I)
@@ -191,22 +198,31 @@ def recorded_estimates() -> Iterator[list[Estimate]]:
 
 
 def lp_member_limit() -> int:
-    """The members of the largest linear program: :data:`LP_MEMBERS_ENV`, else 10,000."""
+    """The members of the largest linear program: :data:`LP_MEMBERS_ENV`, else the default
+    (:data:`DEFAULT_IPM_LP_MEMBERS` with Clarabel installed, :data:`DEFAULT_LP_MEMBERS`)."""
     text = os.environ.get(LP_MEMBERS_ENV, "").strip()
     if not text:
-        return DEFAULT_LP_MEMBERS
+        return DEFAULT_IPM_LP_MEMBERS if _interior_point() else DEFAULT_LP_MEMBERS
     if not text.isdigit() or int(text) < 1 or len(text) > 12:
         raise StructureError(f"{LP_MEMBERS_ENV}={text[:40]!r} is not a number of members; "
                              "give a positive integer such as 20000")
     return int(text)
 
 
+def _interior_point() -> bool:
+    """Whether the large LPs get Clarabel's interior point method (it is installed)."""
+    from ._optional import available
+
+    return available("clarabel")
+
+
 def check_lp_members(members: float, what: str, fix: str) -> None:
     """Refuse a generator's linear program over more members than :func:`lp_member_limit`.
 
     HiGHS's time grows about quadratically with the members of the Snelson
-    tower's prestress program (7,200 members: 6 s; 21,000: 2 min, on this
-    project's two-core machine), so the limit bounds the work, not the memory.
+    tower's prestress program (10,500 members: 5-8 s; 31,000: 36-44 s, on this
+    project's two-core machine); Clarabel's about linearly (0.2 s and 0.6 s), so
+    the limit, which bounds the work, not the memory, depends on which is installed.
 
     Raises
     ------
@@ -214,9 +230,12 @@ def check_lp_members(members: float, what: str, fix: str) -> None:
     """
     limit = lp_member_limit()
     if members > limit:
+        cost = ("about linear time: some 2.5 s at 100,000" if _interior_point() else
+                "about quadratic time: some 10 s at 10,000; pip install \"tenseg[lp]\" for "
+                "the interior point method, about linear")
         raise ResourceLimitError(
             f"{what} is found by a linear program over {members:,.0f} members, more than the "
-            f"limit of {limit:,} (about quadratic time: some 10 s at 10,000); {fix}, or raise "
+            f"limit of {limit:,} ({cost}); {fix}, or raise "
             f"the limit with {LP_MEMBERS_ENV}={int(min(members, 1e12)):d}",
             estimate=members, limit=limit)
 
