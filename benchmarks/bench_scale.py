@@ -162,8 +162,10 @@ def _snelson(stages: list[int], baseline_max: int) -> list[dict]:
 
 
 def _machine() -> dict:
-    """Measured memory bandwidth (a 400 MB triad) and one-thread dgemm flop rate."""
-    a, b = np.random.rand(50_000_000), np.random.rand(50_000_000)
+    """Measured memory bandwidth (a 400 MB triad, best of 3) and dgemm flop rate (best of
+    3; one thread under OPENBLAS_NUM_THREADS=1)."""
+    rng = np.random.default_rng(0)
+    a, b = rng.random(50_000_000), rng.random(50_000_000)
     c = np.empty_like(a)
     best = math.inf
     for _ in range(3):
@@ -172,10 +174,13 @@ def _machine() -> dict:
         np.add(c, a, out=c)
         best = min(best, time.perf_counter() - t)
     bandwidth = 5 * 8 * a.size / best  # read b, write c, read c and a, write c
-    M = np.random.rand(2000, 2000)
-    t = time.perf_counter()
-    M @ M
-    flops = 2 * 2000**3 / (time.perf_counter() - t)
+    M = rng.random((2000, 2000))
+    fastest = math.inf
+    for _ in range(3):
+        t = time.perf_counter()
+        M @ M
+        fastest = min(fastest, time.perf_counter() - t)
+    flops = 2 * 2000**3 / fastest
     return {"bandwidth_GBs": bandwidth / 1e9, "dgemm_GFLOPs": flops / 1e9}
 
 
