@@ -113,7 +113,7 @@ LAYERS: tuple[tuple[str, frozenset[str]], ...] = tuple(
         ("foundation", "errors validation resources _progress _threads _optional _colors"),
         ("model", "structure topology members elastic sections supports transforms kernels "
                   "materials io results resolved _fields _field_checks"),
-        ("analysis", "statics dynamics member_model export geometry"),
+        ("analysis", "statics dynamics formfind member_model export geometry"),
         ("formulas", "formulas"),
         ("generators", "topologies"),
         ("design", "design"),

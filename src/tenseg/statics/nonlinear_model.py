@@ -236,7 +236,7 @@ class ElasticModel:
 
     @staticmethod
     def determinant_sign(lu: Any) -> int:
-        """The sign of the determinant of the factored Newton matrix (+1 or -1).
+        r"""The sign of the determinant of the factored Newton matrix (+1 or -1).
 
         From SuperLU's :math:`\mathbf P_r\mathbf A\mathbf P_c = \mathbf L\mathbf U` (L with
         a unit diagonal): the signs of U's diagonal and the parities of the two

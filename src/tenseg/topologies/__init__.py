@@ -51,6 +51,8 @@ from .selfsimilar import deployable_column as deployable_column
 from .selfsimilar import uss_box as uss_box
 from .selfsimilar import uss_dbar as uss_dbar
 from .selfsimilar import uss_tbar as uss_tbar
+from .formfound import geiger_dome as geiger_dome
+from .formfound import tensegrity_grid as tensegrity_grid
 from .small import class1_prism as class1_prism
 from .small import clothesline as clothesline
 from .small import clothesline_pole_angle as clothesline_pole_angle
@@ -59,6 +61,8 @@ from .small import six_bar_ball as six_bar_ball
 from .small import two_bar_unit as two_bar_unit
 from .snelson import snelson_tower as snelson_tower
 from .snelson import snelson_tower_geometry as snelson_tower_geometry
+from .spheres import sphere_parameters as sphere_parameters
+from .spheres import tensegrity_sphere as tensegrity_sphere
 from .tbars import DEFAULT_ALPHA as DEFAULT_ALPHA
 from .tbars import TBarUnitForces as TBarUnitForces
 from .tbars import constant_width_angles as constant_width_angles
