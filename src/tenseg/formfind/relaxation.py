@@ -1,0 +1,174 @@
+r"""Dynamic relaxation with kinetic damping: the elastic equilibrium by pseudo-dynamics.
+
+The structure of :mod:`tenseg.statics.nonlinear_model` (rest lengths, EA, slack
+strings, elastic or rigid bars, loads, actuated rest lengths, supports) is moved by
+the out-of-balance force :math:`\mathbf g` with fictitious masses, by the leapfrog
+scheme with unit time step (A. S. Day, "An introduction to dynamic relaxation",
+The Engineer 219 (1965); M. R. Barnes, "Form finding and analysis of tension
+structures by dynamic relaxation", Int. J. Space Struct. 14 (1999) 89-104):
+
+.. math:: \mathbf v \leftarrow \mathbf v + \mathbf M^{-1}\mathbf g(\mathbf z), \qquad
+          \mathbf z \leftarrow \mathbf z + \mathbf v,
+
+with the mass of each node half the largest absolute row sum of the tangent
+stiffness over its coordinates (then :math:`\lambda_{\max}(\mathbf M^{-1}\mathbf K) \le 2 < 4` by
+Gershgorin's theorem, the stability limit of the scheme).  *Kinetic damping*:
+when the kinetic energy :math:`\sum m v^2` falls, its peak has just been passed;
+the coordinates go back to the estimate of the peak,
+:math:`\mathbf z - \tfrac32\mathbf v + \tfrac12\mathbf M^{-1}\mathbf g`, the velocities
+are zeroed and the masses recomputed there.  It stops when the relative
+residual is below ``tol``.
+
+*Rigid bars* (class 1 only, each bar's nodes free or held in every direction)
+are kept at their lengths by projection after every step (SHAKE): the two ends
+move along the bar, inversely to their masses, and the relative velocity along it
+is removed; the bar force densities are then those that balance the rest,
+:math:`\sigma_k = \mathbf a_k^T\mathbf g_0/\mathbf a_k^T\mathbf a_k` (the columns
+:math:`\mathbf a_k` of distinct bars do not overlap).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .._progress import stage
+from ..errors import StructureError
+from ..statics.nonlinear_model import ElasticModel, Evaluation, elastic_model
+from ..structure import Structure, as_structure
+from ..validation import check_int
+from .result import FormFindingResult
+
+__all__ = ["dynamic_relaxation"]
+
+
+class _Rigid:
+    """The projection of class-1 rigid bars onto their lengths (module notes)."""
+
+    def __init__(self, model: ElasticModel, mass: np.ndarray) -> None:
+        r = model.r
+        if r.has_rollers:
+            raise StructureError("dynamic relaxation with rigid bars takes axis supports only")
+        if int(r.topology.bars_per_node.max(initial=0)) > 1:
+            raise StructureError("dynamic relaxation keeps rigid bars by projection, which "
+                                 "needs a class-1 structure (no two bars at a node)")
+        mem = r.members[model.rigid_index]
+        sup = r.supports
+        for end in (0, 1):
+            part = sup[:, mem[:, end]]
+            if np.any(part.any(axis=0) & ~part.all(axis=0)):
+                raise StructureError("a rigid bar's node must be free or held in every "
+                                     "direction for dynamic relaxation")
+        self.model, self.mem = model, mem
+        self.fixed = sup[:, mem].all(axis=0)  # (m_b, 2)
+        self.L = model.l0_end[model.rigid_index]
+        self.update(mass)
+
+    def update(self, mass: np.ndarray) -> None:
+        """Node masses (n,) from the coordinate masses (free coordinates)."""
+        full = self.model.topology.expand(mass)
+        m = full.max(axis=0)
+        m = np.where(m > 0, m, 1.0)
+        wi = np.where(self.fixed[:, 0], 0.0, 1.0 / m[self.mem[:, 0]])
+        wj = np.where(self.fixed[:, 1], 0.0, 1.0 / m[self.mem[:, 1]])
+        tot = wi + wj
+        self.wi, self.wj = wi / tot, wj / tot
+
+    def project(self, z: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        topo, r = self.model.topology, self.model.r
+        N = r.nodes + topo.expand(z)
+        V = topo.expand(v)
+        i, j = self.mem[:, 0], self.mem[:, 1]
+        b = N[:, j] - N[:, i]
+        ell = np.sqrt(np.einsum("ij,ij->j", b, b))
+        u = b / ell
+        corr = (ell - self.L) * u
+        N[:, i] += self.wi * corr
+        N[:, j] -= self.wj * corr
+        rel = np.einsum("ij,ij->j", V[:, j] - V[:, i], u) * u
+        V[:, i] += self.wi * rel
+        V[:, j] -= self.wj * rel
+        return topo.restrict(N - r.nodes), topo.restrict(V)
+
+    def fit(self, z: np.ndarray, t: float) -> Evaluation:
+        """The evaluation with the bar force densities that balance the rest."""
+        ev0 = self.model.evaluate(z, t, np.zeros(self.mem.shape[0]))
+        A = self.model.constraint_columns(ev0)[:, :self.mem.shape[0]]
+        sig = (A.T @ ev0.g) / np.asarray(A.multiply(A).sum(axis=0)).ravel()
+        return self.model.evaluate(z, t, sig)
+
+
+def _masses(model: ElasticModel, ev: Evaluation) -> np.ndarray:
+    """Half the largest absolute row sum of K over each node's coordinates: one mass per
+    node, the same in every direction (a rigid bar's projection needs isotropic masses)."""
+    K = model.tangent(ev)
+    row = 0.5 * np.asarray(abs(K).sum(axis=1)).ravel()
+    topo = model.topology
+    node = topo.expand(row).max(axis=0)
+    m = topo.restrict(np.broadcast_to(node, (model.r.dim, node.size)))
+    return np.where(m > 0, m, max(float(m.max(initial=0.0)), 1e-300))
+
+
+def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: Any = None,
+                       rigid_bars: bool = False, tol: float = 1e-10,
+                       max_iterations: int = 200_000) -> FormFindingResult:
+    """The elastic equilibrium under the full loads and rest lengths by dynamic relaxation.
+
+    Parameters as for :func:`tenseg.statics.nonlinear_statics` (the state at load
+    factor 1 is sought directly, with no load steps).
+
+    Returns
+    -------
+    FormFindingResult
+        ``method="dr"``; ``iterations`` the time steps; ``history`` the relative
+        residual at every kinetic-energy peak; ``structure`` the equilibrium (nodes,
+        force densities, the loads).
+    """
+    s = as_structure(structure)
+    max_iterations = check_int("max_iterations", max_iterations, 1, "time steps")
+    model = elastic_model(s, loads=loads, rest_length=rest_length, rigid_bars=rigid_bars)
+    z, v = np.zeros(model.n_free), np.zeros(model.n_free)
+    sr = np.zeros(model.rigid_index.size)
+    ev = model.evaluate(z, 1.0, sr)
+    mass = _masses(model, ev)
+    rigid = _Rigid(model, mass) if model.rigid_index.size else None
+    if rigid is not None:
+        z, v = rigid.project(z, v)
+        ev = model.evaluate(z, 1.0, sr)
+    check = rigid.fit(z, 1.0) if rigid is not None else ev
+    history, ke_prev, converged, reason, it = [check.residual], 0.0, False, "", 0
+    for it in range(1, max_iterations + 1):
+        a = ev.g / mass
+        v = v + a
+        z = z + v
+        if rigid is not None:
+            z, v = rigid.project(z, v)
+        ev = model.evaluate(z, 1.0, sr)
+        ke = float(mass @ (v * v))
+        if ke < ke_prev:  # the peak has been passed: back to it, at rest
+            z = z - 1.5 * v + 0.5 * ev.g / mass
+            v[:] = 0.0
+            if rigid is not None:
+                z, v = rigid.project(z, v)
+            ev = model.evaluate(z, 1.0, sr)
+            mass = _masses(model, ev)
+            if rigid is not None:
+                rigid.update(mass)
+            ke = 0.0
+            check = rigid.fit(z, 1.0) if rigid is not None else ev
+            history.append(check.residual)
+            stage(f"{min(100, int(100 * np.log(history[0] / max(check.residual, tol)) / max(np.log(history[0] / tol), 1e-300)))}%")
+            if check.residual <= tol:
+                converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g}"
+                break
+        ke_prev = ke
+    else:
+        reason = (f"did not reach the tolerance {tol:.3g} in {max_iterations} time steps "
+                  f"(relative residual {history[-1]:.3g})")
+    final = rigid.fit(z, 1.0) if rigid is not None else ev
+    st = s.replace(nodes=final.nodes, force_density=final.sigma, rest_length=None,
+                   stiffness=None, loads=model.W if np.abs(model.W).max(initial=0) else None)
+    return FormFindingResult(structure=st, method="dr", converged=converged, iterations=it,
+                             residual=float(final.residual), reason=reason,
+                             history=np.array(history), force_density=final.sigma)
