@@ -177,6 +177,26 @@ def _geometry_results() -> None:
 
 _geometry_results()
 
+
+def _formfind_results() -> None:
+    from tenseg.formfind import FormFindingResult, force_density_method
+    from tenseg.statics.nonlinear import nonlinear_statics
+    from tenseg.statics.nonlinear_result import NonlinearPath, NonlinearState
+
+    def path() -> NonlinearPath:
+        s = prism_tower(1).with_stiffness(bars=100.0, strings=10.0).with_supports(
+            [(i, "xyz") for i in range(3)])
+        W = np.zeros((3, 6))
+        W[2, 3:] = -0.01
+        return nonlinear_statics(s, loads=W, steps=2)
+
+    BUILDERS[FormFindingResult] = lambda: force_density_method(prism_tower(1))
+    BUILDERS[NonlinearPath] = path
+    BUILDERS[NonlinearState] = lambda: path().final
+
+
+_formfind_results()
+
 # Frozen dataclasses of tenseg that are model data or values, not results of a computation.
 # A new frozen dataclass must go either here or, as a Result with a builder, into BUILDERS.
 NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material", "Null",

@@ -30,6 +30,9 @@ result                        figure
 ``MichellOptimum``            :func:`plot_michell_optimum`: J'_q* over q and its limit
 ``SimulationRun``             :func:`plot_simulation_run`: energies at the start and the end
 ``SimulationResult``          :func:`tenseg.plot.dynamics.plot_simulation`: energy, nodes, ...
+``FormFindingResult``         :func:`tenseg.plot.formfind.plot_form_finding`: the found shape
+``NonlinearState``            :func:`tenseg.plot.formfind.plot_nonlinear_state`: one state
+``NonlinearPath``             :func:`tenseg.plot.formfind.plot_nonlinear_path`: load-displacement
 ============================  ====================================================
 
 Mode and displacement figures (:func:`tenseg.plot.modes.draw_mode`) draw the
@@ -56,6 +59,7 @@ from ..design.verification import DesignCheck
 from ..dynamics.result import SimulationResult
 from ..dynamics.run import SimulationRun
 from ..errors import StructureError
+from ..formfind.result import FormFindingResult
 from ..formulas.complexity import ComplexityCurve
 from ..geometry import GeometryWarning
 from ..report import AnalysisReport
@@ -65,12 +69,14 @@ from ..statics.displacement import DisplacementResult
 from ..statics.feasibility import PrestressResult
 from ..statics.forces import MemberForces
 from ..statics.modal import ModesResult
+from ..statics.nonlinear_result import NonlinearPath, NonlinearState
 from ..statics.selfstress import SelfStressResult
 from ..statics.stability_check import StabilityResult
 from ..statics.vibration import VibrationResult
 from ..statics.volume import VolumeResult
 from ..structure import Structure
 from .dynamics import plot_simulation
+from .formfind import plot_form_finding, plot_nonlinear_path, plot_nonlinear_state
 from .modes import draw_mode
 from .structure import draw, draw_displacement
 
@@ -565,6 +571,9 @@ _FIGURES: tuple[tuple[type, Callable[..., Any]], ...] = (
     (SimulationResult, plot_simulation),
     (SimulationRun, plot_simulation_run),
     (GeometryWarning, plot_geometry_warning),
+    (FormFindingResult, plot_form_finding),
+    (NonlinearState, plot_nonlinear_state),
+    (NonlinearPath, plot_nonlinear_path),
 )
 for _cls, _plotter in _FIGURES:
     plot_result.register(_cls, _plotter)
@@ -581,7 +590,8 @@ def has_plot(result: Any) -> bool:
 
 
 # Results whose default figure (no arguments) draws their structure.
-_DRAWS_STRUCTURE = (StabilityResult, DisplacementResult, GeometryWarning)
+_DRAWS_STRUCTURE = (StabilityResult, DisplacementResult, GeometryWarning, FormFindingResult,
+                    NonlinearState)
 
 
 def result_projection(result: Any) -> str | None:

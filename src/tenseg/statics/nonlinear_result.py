@@ -151,7 +151,8 @@ class NonlinearPath(Result):
             "converged": self.converged, "reason": self.reason, "method": self.method,
             "iterations": self.iterations, "residual": f.residual,
             "load_factor": f.load_factor, "limit_point": self.limit_point,
-            "limit_load_factor": finite_or_null(self.limit_load_factor, "no limit point"),
+            # None without a limit point (no number is missing: there is none)
+            "limit_load_factor": self.limit_load_factor if self.limit_point else None,
             "max_displacement": f.max_displacement,
             "slack_members": f.slack_members, "verdict": f.verdict,
             "lowest_eigenvalue": finite_or_null(f.lowest_eigenvalue, "not computed"),
