@@ -19,7 +19,9 @@ ties them):
    :math:`\mathbf A(\mathbf X)\mathbf G\mathbf t = \mathbf 0` at the current norm: the
    right singular vector of :math:`\mathbf A\mathbf G` of the smallest singular value,
    with the sign making the bars' sum negative;
-3. repeat until the relative equilibrium residual of the shape is below ``tol``.
+3. repeat until the relative equilibrium residual of the shape is below ``tol``,
+   then on while it still falls (to rounding: the rank tests of the statics count
+   a self-stress only to about 1e-14).
 
 From far starts the iteration can stagnate near a degenerate shape (one group's
 force density growing until its members shrink to points: the eigenvalues of
@@ -246,10 +248,28 @@ def _iterate(s: Structure, G: np.ndarray, q: np.ndarray, tol: float, budget: int
         history.append(res)
         stage(_percent(history[0], res, tol))
         if res <= tol:
-            return q, X, True, it
+            return (*_polish(s, G, q, X, res, norm, history), True, it)
         if it >= _STAGNATION and history[-1] > 0.1 * history[-_STAGNATION]:
             return q, X, False, it
     return q, X, False, max(budget, 0)
+
+
+def _polish(s: Structure, G: np.ndarray, q: np.ndarray, X: np.ndarray, res: float,
+            norm: float, history: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    """Iterate on past the tolerance while the residual still falls (at most 300 more, to
+    1e-15): the shape then balances to rounding, as the rank tests of the statics expect."""
+    W0 = np.zeros(X.shape)
+    for _ in range(300):
+        if res <= 1e-15:
+            break
+        X1 = _shape(force_density_matrix(s.members, s.n_nodes, q), s.dim)
+        q1, _ = _least_squares_q(X1, s.members, G, s.is_bar, norm)
+        r1 = _residual(s, X1, q1, W0)
+        if not r1 < res:
+            break
+        q, X, res = q1, X1, r1
+        history.append(res)
+    return q, X
 
 
 def _percent(first: float, now: float, tol: float) -> str:
