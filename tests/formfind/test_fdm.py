@@ -56,7 +56,8 @@ def test_fdm_reaches_every_prism_from_20_random_starts(p):
     check_analyze(r.structure, 1)
 
 
-@pytest.mark.parametrize("p", range(3, 11))
+@pytest.mark.parametrize("p", [3, 4] + [pytest.param(p, marks=pytest.mark.slow)
+                                      for p in range(5, 11)])
 def test_afdm_reaches_the_prisms_from_20_random_starts(p):
     """Zhang and Ohsaki's AFDM with the groups bars / rings / verticals from random
     coordinates (their force densities are the start): every seed for p = 3..10."""

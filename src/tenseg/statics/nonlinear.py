@@ -199,6 +199,10 @@ def _start(model: ElasticModel, tol: float, max_iterations: int) -> NewtonOutcom
     if not out.converged:
         raise SolverError(f"no equilibrium at the start (load factor 0): {out.reason}; the "
                           "rest lengths and stiffnesses do not hold the given shape")
+    # a mechanism at the start: the tangent cannot carry the load (or the actuation)
+    lu, G, scale = model.factor(out.ev)
+    dg, dc = model.load_derivative(out.ev)
+    model.solve(lu, G, scale, dg, dc, out.ev)
     return out
 
 
