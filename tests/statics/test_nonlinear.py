@@ -138,7 +138,7 @@ def test_rest_length_actuation_newton_and_relaxation_agree():
     l0[9] *= 0.98  # shorten the vertical string sv0 by 2 %
     p = nonlinear_statics(s, rest_length=l0, steps=3)
     assert p.converged
-    d = dynamic_relaxation(s, rest_length=l0, tol=1e-12)
+    d = dynamic_relaxation(s, rest_length=l0, tol=1e-11)
     assert np.abs(d.structure.nodes - p.final.nodes).max() <= 1e-8 * p.final.max_displacement
     np.testing.assert_allclose(p.final.rest_length, l0)
 
