@@ -76,7 +76,9 @@ class _Commands(click.Group):
     LAZY: ClassVar[dict[str, tuple[str, str]]] = {
         "simulate": ("tenseg.cli.simulate", "simulate_command"),
         "view": ("tenseg.cli.view", "view_command"),
-        "export": ("tenseg.cli.export", "export_command")}
+        "export": ("tenseg.cli.export", "export_command"),
+        "formfind": ("tenseg.cli.formfind", "formfind_command"),
+        "solve": ("tenseg.cli.solve", "solve_command")}
 
     def list_commands(self, ctx: click.Context) -> list[str]:
         return sorted(set(super().list_commands(ctx)) | set(self.LAZY))
@@ -99,7 +101,9 @@ class _Commands(click.Group):
         "view": "Write an interactive 3-D view of TARGET (a file or a built-in name) as one "
                 "HTML file.",
         "export": "Export TARGET (a file or a built-in name) as CSV tables, VTK PolyData or "
-                  "MuJoCo MJCF."}
+                  "MuJoCo MJCF.",
+        "formfind": "Find the equilibrium shape of TARGET (a file or a built-in name).",
+        "solve": "Solve the nonlinear statics of TARGET (a file or a built-in name)."}
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         """click's list of the commands, with the lazy ones' help from :attr:`LAZY_HELP`."""

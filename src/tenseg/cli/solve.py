@@ -1,0 +1,146 @@
+"""``tenseg solve``: nonlinear statics under loads and actuated rest lengths.
+
+::
+
+    tenseg solve TARGET [--load NODE:FX,FY[,FZ] ...] [--rest-length MEMBER:L0 ...]
+                        [--fix NODE ...] [--steps K] [--method newton|arc-length] [--rigid-bars] [--json]
+
+By default the loads and rest lengths stored in the file; ``--load`` adds a load
+(N) on a node (0-based index), ``--rest-length`` sets the rest length (m) that a
+member (0-based, bars first) reaches at the end of the path.  Missing member data
+come from the member model of ``tenseg analyze``.  Prints the residual, the
+iterations, the largest displacement, the slack members and the verdict;
+``--json`` prints one strict-JSON object with ``converged``, ``iterations``,
+``residual``, ``self_stress_count``, ``verdict``, ``load_factor``,
+``max_displacement``, ``slack_members``, ``limit_point`` (and ``reason``,
+``limit_load_factor``, ``lowest_eigenvalue``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import click
+import numpy as np
+
+from ..errors import StructureError, TensegError
+from .options import (
+    EXTRA,
+    OneLineCommand,
+    echo_json,
+    fail,
+    member_model,
+    member_options,
+    progress_stages,
+    resolve_target,
+)
+
+__all__ = ["solve_command"]
+
+_PERCENT = [f"{k}%" for k in range(101)]
+
+
+def _loads(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
+    W = None if structure.loads is None else np.array(structure.loads, dtype=float)
+    for spec in specs:
+        try:
+            node, comps = spec.split(":")
+            i = int(node)
+            f = [float(c) for c in comps.split(",")]
+        except ValueError:
+            raise StructureError(f"--load {spec!r}: write NODE:FX,FY[,FZ] (a 0-based node "
+                                 "index, the force in N)") from None
+        if not 0 <= i < structure.n_nodes or len(f) != structure.dim:
+            raise StructureError(f"--load {spec!r}: node must be 0..{structure.n_nodes - 1} "
+                                 f"and the force have {structure.dim} components")
+        W = np.zeros(structure.nodes.shape) if W is None else W
+        W[:, i] += f
+    return W
+
+
+def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
+    if not specs:
+        return None
+    l0 = np.array(structure.resolved().rest_length, dtype=float)
+    for spec in specs:
+        try:
+            k, value = spec.split(":")
+            k, v = int(k), float(value)
+        except ValueError:
+            raise StructureError(f"--rest-length {spec!r}: write MEMBER:L0 (a 0-based member "
+                                 "index, bars first, the rest length in m)") from None
+        if not 0 <= k < structure.n_members or not v > 0:
+            raise StructureError(f"--rest-length {spec!r}: member must be "
+                                 f"0..{structure.n_members - 1} and L0 positive")
+        l0[k] = v
+    return l0
+
+
+@click.command("solve", cls=OneLineCommand, context_settings=EXTRA)
+@click.argument("target")
+@click.option("--load", "load_specs", multiple=True, metavar="NODE:FX,FY,FZ",
+              help="Add a load (N) on a node (0-based); repeat for more.")
+@click.option("--rest-length", "rest_specs", multiple=True, metavar="MEMBER:L0",
+              help="The rest length (m) a member (0-based, bars first) reaches; repeat.")
+@click.option("--fix", "fix", multiple=True, type=int, metavar="NODE",
+              help="Hold a node (0-based) in every direction; repeat for more.")
+@click.option("--steps", type=click.IntRange(1, 10000), default=10, show_default=True,
+              help="Load steps (or the first arc length as 1/steps of the path).")
+@click.option("--method", type=click.Choice(["newton", "arc-length"]), default="newton",
+              show_default=True, help="Load control, or arc length through limit points.")
+@click.option("--rigid-bars", is_flag=True, help="Bars keep their lengths (rigid rods).")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@member_options
+@click.pass_context
+def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...],
+                  rest_specs: tuple[str, ...], fix: tuple[int, ...], steps: int, method: str, rigid_bars: bool,
+                  as_json: bool, **values: Any) -> None:
+    """Solve the nonlinear statics of TARGET (a file or a built-in name).
+
+    \b
+    Examples:
+      tenseg solve prism --fix 0 --fix 1 --fix 2 --load 3:0,0,-10 --json
+      tenseg solve structure.json --steps 20 --method arc-length
+      tenseg solve prism --fix 0 --fix 1 --fix 2 --rest-length 9:1.1
+    """
+    from ..statics import self_stress
+    from ..statics.nonlinear import nonlinear_statics
+
+    try:
+        members = member_model(values)
+        structure, label = resolve_target(target, ctx.args)
+        if fix:
+            bad = [i for i in fix if not 0 <= i < structure.n_nodes]
+            if bad:
+                raise StructureError(f"--fix {bad[0]}: nodes are 0..{structure.n_nodes - 1}")
+            mask = np.array(structure.supports, dtype=bool)
+            mask[:, list(fix)] = True
+            structure = structure.with_supports(mask)
+        s = members.apply(structure).structure
+        W = _loads(s, load_specs)
+        l0 = _rest(s, rest_specs)
+        with progress_stages(f"solve {label}", _PERCENT,
+                             enabled=False if as_json else None) as stage:
+            from .._progress import reporting
+
+            with reporting(stage):
+                path = nonlinear_statics(s, loads=W, rest_length=l0, steps=steps,
+                                         method=method, rigid_bars=rigid_bars)
+        count = self_stress(path.final.structure).n_self_stress
+    except TensegError as exc:
+        fail(exc)
+    d = path.to_dict()
+    data = {k: d[k] for k in ("converged", "iterations", "residual", "verdict", "load_factor",
+                              "max_displacement", "slack_members", "limit_point",
+                              "limit_load_factor", "lowest_eigenvalue", "reason")}
+    data["self_stress_count"] = int(count)
+    if as_json:
+        echo_json(data)
+        return
+    f = path.final
+    click.echo(f"solve {label} ({method}): {path.reason}; load factor {f.load_factor:.6g}, "
+               f"{path.iterations} Newton iterations")
+    click.echo(f"relative residual {f.residual:.3g}; largest displacement "
+               f"{f.max_displacement:.6g} m; slack members {f.slack_members.tolist() or 'none'}")
+    click.echo(f"lowest tangent eigenvalue {f.lowest_eigenvalue:.6g} N/m: {f.verdict}"
+               + ("; a limit point on the path" if path.limit_point else ""))
