@@ -88,7 +88,7 @@ def test_octahedron_from_20_random_starts_fdm_and_afdm():
 
 def test_thirty_strut_sphere_from_20_random_starts():
     known = tensegrity_sphere(30)
-    tau, theta, ratio = sphere_parameters(30)
+    _, theta, ratio = sphere_parameters(30)
     assert theta == pytest.approx(np.pi / 10, abs=1e-12)  # 18 deg
     assert ratio == pytest.approx(1 / ((1 + 5 ** 0.5) / 2) ** 2, rel=1e-12)
     for seed in SEEDS:

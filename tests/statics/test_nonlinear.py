@@ -148,7 +148,7 @@ def test_bad_input_one_clear_message_each_and_no_nan():
     W = top_load(s)
     # a mechanism under load: the prism without prestress (rest lengths = lengths)
     bare = s.replace(force_density=None, rest_length=s.lengths.copy())
-    with pytest.raises(SolverError, match="mechanism|singular"):
+    with pytest.raises(SolverError, match=r"mechanism|singular"):
         nonlinear_statics(bare, loads=W)
     # non-convergence: one Newton iteration allowed
     p = nonlinear_statics(s, loads=100 * W, steps=1, max_iterations=1)
@@ -160,5 +160,5 @@ def test_bad_input_one_clear_message_each_and_no_nan():
     l0[3:] = 1.1 * s.lengths[3:]
     with pytest.raises(SolverError, match="every string is slack"):
         nonlinear_statics(s.replace(force_density=None, rest_length=l0), loads=W)
-    with pytest.raises(StructureError, match="no stiffness|has no"):
+    with pytest.raises(StructureError, match=r"no stiffness|has no"):
         nonlinear_statics(regular_prism(3), loads=W)

@@ -3,7 +3,8 @@
 ::
 
     tenseg solve TARGET [--load NODE:FX,FY[,FZ] ...] [--rest-length MEMBER:L0 ...]
-                        [--fix NODE ...] [--steps K] [--method newton|arc-length] [--rigid-bars] [--json]
+                        [--fix NODE ...] [--steps K] [--method newton|arc-length]
+                        [--rigid-bars] [--json]
 
 By default the loads and rest lengths stored in the file; ``--load`` adds a load
 (N) on a node (0-based index), ``--rest-length`` sets the rest length (m) that a
@@ -93,7 +94,8 @@ def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
 @member_options
 @click.pass_context
 def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...],
-                  rest_specs: tuple[str, ...], fix: tuple[int, ...], steps: int, method: str, rigid_bars: bool,
+                  rest_specs: tuple[str, ...], fix: tuple[int, ...], steps: int, method: str,
+                  rigid_bars: bool,
                   as_json: bool, **values: Any) -> None:
     """Solve the nonlinear statics of TARGET (a file or a built-in name).
 

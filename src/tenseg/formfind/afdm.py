@@ -239,7 +239,7 @@ def _iterate(s: Structure, G: np.ndarray, q: np.ndarray, tol: float, budget: int
     norm = float(np.linalg.norm(q))
     d, n, members = s.dim, s.n_nodes, s.members
     W0 = np.zeros((d, n))
-    X, start = s.nodes, len(history)
+    X = s.nodes
     for it in range(1, max(budget, 0) + 1):
         D = force_density_matrix(members, n, q)
         X = _shape(D, d)
@@ -343,7 +343,8 @@ def target_length_fdm(structure: Structure, target_lengths: Any, *, force_densit
     on = np.isfinite(L)
     history, converged, reason = [], False, ""
     res = force_density_method(s, q)
-    for it in range(1, max_iterations + 1):
+    it = 0
+    for it in range(1, max_iterations + 1):  # noqa: B007 (the count is reported)
         ell = member_lengths(member_vectors(res.structure.nodes, s.members))
         err = float(np.abs(ell[on] / L[on] - 1.0).max(initial=0.0))
         history.append(err)

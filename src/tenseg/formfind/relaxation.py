@@ -138,7 +138,7 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
         ev = model.evaluate(z, 1.0, sr)
     check = rigid.fit(z, 1.0) if rigid is not None else ev
     history, ke_prev, converged, reason, it = [check.residual], 0.0, False, "", 0
-    for it in range(1, max_iterations + 1):
+    for it in range(1, max_iterations + 1):  # noqa: B007 (the count is reported)
         a = ev.g / mass
         v = v + a
         z = z + v
@@ -158,7 +158,8 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
             ke = 0.0
             check = rigid.fit(z, 1.0) if rigid is not None else ev
             history.append(check.residual)
-            stage(f"{min(100, int(100 * np.log(history[0] / max(check.residual, tol)) / max(np.log(history[0] / tol), 1e-300)))}%")
+            gained = np.log(history[0] / max(check.residual, tol))
+            stage(f"{min(100, int(100 * gained / max(np.log(history[0] / tol), 1e-300)))}%")
             if check.residual <= tol:
                 converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g}"
                 break

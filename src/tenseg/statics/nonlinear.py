@@ -215,6 +215,8 @@ def _load_control(model: ElasticModel, steps: int, tol: float, max_iterations: i
     sign, crossings = model.determinant_sign(model.factor(out.ev)[0]), 0
     while t < 1.0 - 1e-15:
         t_new = min(1.0, t + dt)
+        if 1.0 - t_new < 1e-12:  # the sum of the steps lands on 1 exactly
+            t_new = 1.0
         trial = newton(model, out.ev.z, t_new, out.sigma_rigid, tol=tol,
                        max_iterations=max_iterations, sign=sign)
         iterations += trial.iterations

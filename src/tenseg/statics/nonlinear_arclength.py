@@ -19,7 +19,8 @@ The arc length grows (up to twice) after quick steps and is halved after a
 failed one.  A *limit point* is passed when the load factor, having risen,
 falls: the path keeps the state before it, and the largest load factor is
 refined by restarting from that state with arc lengths cut by 8 until they are
-:math:`10^{-8}` of the first, each state converged to :math:`10^{-4}` of the tolerance (the error of the limit load is then of the order of
+:math:`10^{-8}` of the first, each state converged to :math:`10^{-4}` of the
+tolerance (the error of the limit load is then of the order of
 the square of that arc length).  The path ends at t = 1 (the last step is cut
 to land on it, then corrected by load control) or after ``max_steps`` steps.
 """

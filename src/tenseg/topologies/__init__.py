@@ -14,6 +14,8 @@ function and ``import tenseg.topologies.tbars`` gives the module and its notes.
 from .columns import column as column
 from .columns import column_optimal_units as column_optimal_units
 from .dbars import dbar as dbar
+from .formfound import geiger_dome as geiger_dome
+from .formfound import tensegrity_grid as tensegrity_grid
 from .geometry import find_nodes_on_strings as find_nodes_on_strings
 from .geometry import merge as merge
 from .geometry import merge_coincident_nodes as merge_coincident_nodes
@@ -51,8 +53,6 @@ from .selfsimilar import deployable_column as deployable_column
 from .selfsimilar import uss_box as uss_box
 from .selfsimilar import uss_dbar as uss_dbar
 from .selfsimilar import uss_tbar as uss_tbar
-from .formfound import geiger_dome as geiger_dome
-from .formfound import tensegrity_grid as tensegrity_grid
 from .small import class1_prism as class1_prism
 from .small import clothesline as clothesline
 from .small import clothesline_pole_angle as clothesline_pole_angle

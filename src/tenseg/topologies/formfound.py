@@ -99,7 +99,7 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
     # the hub: every member there pulls outwards, so the ridges meet it level
     C = add(0.0, 0.0, nodes[T[-1][0]][2], "C")
     bars = [(T[j][i], U[j][i]) for j in range(k) for i in range(n)]
-    tops = [B] + T
+    tops = [B, *T]
     ridges = [(tops[j][i], tops[j + 1][i]) for j in range(k) for i in range(n)] + \
         [(T[-1][i], C) for i in range(n)]
     diags = [(U[j][i], tops[j][i]) for j in range(k) for i in range(n)]

@@ -7,7 +7,8 @@ regular polyhedron P (the octahedron for 12 struts, the icosahedron for 30) with
 unit circumradius, and at every vertex :math:`\mathbf v_a` put one node per edge
 :math:`(a, b)`,
 
-.. math:: \mathbf n_{ab} = \mathbf R(\mathbf v_a, \theta)\,[\mathbf v_a + \tau(\mathbf v_b - \mathbf v_a)],
+.. math:: \mathbf n_{ab} = \mathbf R(\mathbf v_a, \theta)\,
+          [\mathbf v_a + \tau(\mathbf v_b - \mathbf v_a)],
 
 the vertex of the truncated polyhedron turned by the twist :math:`\theta` about the
 axis through :math:`\mathbf v_a`.  With the neighbours of a in counter-clockwise
