@@ -65,8 +65,8 @@ def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
     l0 = np.array(structure.resolved().rest_length, dtype=float)
     for spec in specs:
         try:
-            k, value = spec.split(":")
-            k, v = int(k), float(value)
+            key, value = spec.split(":")
+            k, v = int(key), float(value)
         except ValueError:
             raise StructureError(f"--rest-length {spec!r}: write MEMBER:L0 (a 0-based member "
                                  "index, bars first, the rest length in m)") from None

@@ -73,7 +73,7 @@ def _fixed_nodes(s: Structure) -> np.ndarray:
             f"{s.resolved().node_label(i)} is held along some axes only: the force density "
             "method fixes whole nodes; fix it in every direction or solve the elastic problem "
             "(tenseg.statics.nonlinear_statics)")
-    return full
+    return np.asarray(full, dtype=bool)
 
 
 def _checked_q(s: Structure, force_density: Any) -> np.ndarray:
@@ -134,8 +134,9 @@ def force_density_method(structure: Structure, force_density: Any = None, *,
         raise StructureError(f"loads must be a finite {s.nodes.shape} array (one column per "
                              "node), N")
     D = force_density_matrix(s.members, s.n_nodes, q)
+    notes: list[str]
     if fixed.any():
-        N, notes, null = _fixed_shape(s, D, fixed, W), (), None
+        N, notes, null = _fixed_shape(s, D, fixed, W), [], None
     else:
         if np.abs(W).max(initial=0.0) > 0:
             raise StructureError("a free-standing structure (no node fixed) takes no loads in "
@@ -204,7 +205,7 @@ def free_standing_shape(D: Any, d: int, reference: np.ndarray, shape: str = "ref
             f"{max(k - 1, 0)}-dimensional subspace; the nearest non-zero eigenvalue is "
             f"{_nearest(null)} ||D||); adjust them to the rank condition with "
             "method='afdm' (adaptive_force_density)")
-    notes = []
+    notes: list[str] = []
     if k > d + 1:
         notes.append(f"rank deficiency {k} exceeds d + 1 = {d + 1}: the shape is not unique up "
                      "to an affine map; the one chosen is the " + shape + " shape")

@@ -61,7 +61,7 @@ class _Rigid:
                 raise StructureError("a rigid bar's node must be free or held in every "
                                      "direction for dynamic relaxation")
         self.model, self.mem = model, mem
-        self.fixed = sup[:, mem].all(axis=0)  # (m_b, 2)
+        self.fixed = np.asarray(sup[:, mem].all(axis=0), dtype=bool)  # (m_b, 2)
         self.L = model.l0_end[model.rigid_index]
         self.update(mass)
 

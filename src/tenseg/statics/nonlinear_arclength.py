@@ -85,7 +85,7 @@ def _step(model: ElasticModel, p: _Point, ds: float, U: float, tol: float,
             return _Point(out, dz, dtt), it
         try:
             fac, bz, bs = _tangent(model, ev)
-            az, as_ = model.solve(*fac, ev.g, ev.c, ev)
+            az, as_ = model.solve(fac[0], fac[1], fac[2], ev.g, ev.c, ev)
         except SolverError:
             return None, it
         den = float(dzp @ bz) / U ** 2 + dtp

@@ -63,6 +63,7 @@ import scipy.sparse.linalg as spla
 
 from ..errors import SolverError, StructureError
 from ..kernels import (
+    StiffnessPattern,
     assemble_blocks,
     internal_forces,
     member_lengths,
@@ -137,7 +138,7 @@ class ElasticModel:
         self.rigid_index = np.flatnonzero(rigid)
         self._pattern = None if r.has_rollers else stiffness_pattern(
             r.members, r.n_nodes, r.dim, r.free_dofs if r.supports.any() else None)
-        self._full = None
+        self._full: StiffnessPattern | None = None
         self.sigma_rigid0 = np.where(np.isfinite(r.force_density), r.force_density,
                                      0.0)[self.rigid_index]
 

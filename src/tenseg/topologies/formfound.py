@@ -148,8 +148,8 @@ def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, stru
     nx = check_int("nx", nx, 1, "cells along x")
     ny = nx if ny is None else check_int("ny", ny, 1, "cells along y")
     a = check_positive("a", a, "cell size, m")
-    I, J = np.meshgrid(np.arange(nx + 1), np.arange(ny + 1), indexing="ij")
-    I, J = I.ravel(), J.ravel()
+    grid = np.meshgrid(np.arange(nx + 1), np.arange(ny + 1), indexing="ij")
+    I, J = grid[0].reshape(-1), grid[1].reshape(-1)
     g = (nx + 1) * (ny + 1)
 
     def t(i: np.ndarray, j: np.ndarray) -> np.ndarray:
@@ -157,8 +157,8 @@ def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, stru
 
     nodes = np.vstack([np.concatenate([a * I, a * I]), np.concatenate([a * J, a * J]),
                        np.concatenate([np.full(g, a), np.zeros(g)])])
-    ci, cj = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-    ci, cj = ci.ravel(), cj.ravel()
+    cells = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    ci, cj = cells[0].reshape(-1), cells[1].reshape(-1)
     bars = np.column_stack([g + t(ci, cj), t(ci + 1, cj + 1)])
     hx = np.column_stack([t(I[I < nx], J[I < nx]), t(I[I < nx] + 1, J[I < nx])])
     hy = np.column_stack([t(I[J < ny], J[J < ny]), t(I[J < ny], J[J < ny] + 1)])
