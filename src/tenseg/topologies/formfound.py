@@ -33,8 +33,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..formfind import force_density_method
-from ..statics import prestress
 from ..structure import Structure
 from ..validation import check_int, check_positive
 from .registry import Param, register
@@ -110,6 +108,8 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
                   string_names=[f"ridge{m}" for m in range(len(ridges))]
                   + [f"diag{m}" for m in range(len(diags))]
                   + [f"hoop{m}" for m in range(len(hoops))])
+    from ..statics import prestress  # the LP, loaded only when a dome is built
+
     return s.with_force_density(prestress(s, require=True).force_density)
 
 
@@ -171,4 +171,6 @@ def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, stru
                         np.full(g, vertical)])
     s = Structure(nodes, bars=bars, strings=np.vstack([net_t, net_b, vert]),
                   supports=np.isin(np.arange(2 * g), fixed)[None, :].repeat(3, axis=0))
+    from ..formfind import force_density_method  # SciPy, loaded only when a grid is built
+
     return force_density_method(s, q).structure

@@ -46,7 +46,6 @@ positive length):
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import fsolve
 
 from ..errors import StructureError
 from ..structure import Structure
@@ -132,6 +131,8 @@ def sphere_parameters(struts: int = 30) -> tuple[float, float, float]:
     StructureError
         ``struts`` other than 12 or 30.
     """
+    from scipy.optimize import fsolve  # only here: importing the generators loads no SciPy
+
     if struts not in (12, 30):
         raise StructureError(f"a tensegrity sphere has 12 or 30 struts; got {struts!r}")
     V, nbs = _polyhedron(struts)
