@@ -14,6 +14,8 @@ function and ``import tenseg.topologies.tbars`` gives the module and its notes.
 from .columns import column as column
 from .columns import column_optimal_units as column_optimal_units
 from .dbars import dbar as dbar
+from .formfound import geiger_dome as geiger_dome
+from .formfound import tensegrity_grid as tensegrity_grid
 from .geometry import find_nodes_on_strings as find_nodes_on_strings
 from .geometry import merge as merge
 from .geometry import merge_coincident_nodes as merge_coincident_nodes
@@ -59,6 +61,8 @@ from .small import six_bar_ball as six_bar_ball
 from .small import two_bar_unit as two_bar_unit
 from .snelson import snelson_tower as snelson_tower
 from .snelson import snelson_tower_geometry as snelson_tower_geometry
+from .spheres import sphere_parameters as sphere_parameters
+from .spheres import tensegrity_sphere as tensegrity_sphere
 from .tbars import DEFAULT_ALPHA as DEFAULT_ALPHA
 from .tbars import TBarUnitForces as TBarUnitForces
 from .tbars import constant_width_angles as constant_width_angles
