@@ -184,6 +184,7 @@ NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "Equations", "RK4", "Adaptive",
+               "CompiledRK4",
                # the interactive view's data (tenseg.view.hover, .modes, .interactive) and the
                # report page's pictures
                "MemberNumbers", "AnimatedMode", "_Look", "_Simulation", "_Pictures",

@@ -229,7 +229,7 @@ def simulate(model: SimulationModel, t_span: Sequence[float] | float, x0: Any = 
     wall = time.perf_counter() - start
     states = np.array(rec.states)
     hist = _histories(model, states)
-    notes = tuple(str(s) for s in getattr(model, "notes", ()))
+    notes = tuple(str(s) for s in getattr(model, "notes", ())) + tuple(rec.notes)
     return SimulationResult(
         times=np.array(rec.times), states=states, **hist, steps=int(steps), rhs_calls=int(calls),
         wall_s=float(wall), integrator=str(integrator), slack_events=int(rec.slack_events),

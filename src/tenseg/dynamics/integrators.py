@@ -118,7 +118,10 @@ class Recorder:
 
     An integrator's ``run`` calls :meth:`step` after every step (and may count the
     slack switches itself with :meth:`slack_update`) and raises ``max_drift``
-    to the largest drift it projected away.
+    to the largest drift it projected away; a compiled loop that runs many steps at
+    once saves its states with :meth:`record` and reports with :meth:`report`.
+    ``notes`` gains what the run should tell (the result keeps them after the
+    model's notes).
     """
 
     def __init__(self, model: SimulationModel, x0: np.ndarray, t0: float, t1: float,
@@ -133,6 +136,7 @@ class Recorder:
         self.t0, self.span = t0, t1 - t0
         self.progress = progress
         self.next_mark = 1.0 / _PROGRESS_CALLS
+        self.notes: list[str] = []
 
     def slack_update(self, cur: np.ndarray) -> None:
         """Count the taut -> slack switches from the previous state's flags to ``cur``."""
@@ -146,8 +150,16 @@ class Recorder:
         if slack:
             self.slack_update(self.model.slack(x))
         if last or k % self.save_every == 0:
-            self.times.append(t)
-            self.states.append(x.copy())
+            self.record(t, x)
+        self.report(t, last)
+
+    def record(self, t: float, x: np.ndarray) -> None:
+        """Save the state x at t (a copy)."""
+        self.times.append(t)
+        self.states.append(x.copy())
+
+    def report(self, t: float, last: bool) -> None:
+        """Report progress at t (about 100 times over the span, and 1.0 at the end)."""
         if self.progress is not None:
             frac = min((t - self.t0) / self.span, 1.0)
             if frac >= self.next_mark and not last:

@@ -246,6 +246,13 @@ class RodModel:
 
     # ------------------------------------------------------------------ data
     @property
+    def equations(self) -> Equations:
+        """The precomputed arrays of the right-hand side (:class:`Equations`, frozen): what
+        the numpy reference evaluates and :mod:`tenseg.dynamics.packed` packs for the
+        compiled core."""
+        return self._core
+
+    @property
     def n_coordinates(self) -> int:
         """Length of q (the configuration): d (2 k + p) (free), or the sum over the rods of
         (d - c_j) + d plus the sum over the point masses of d - c_p (constrained)."""

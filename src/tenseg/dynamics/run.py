@@ -353,7 +353,7 @@ def _summary(structure: Structure, model: RodModel, result: SimulationResult,
         tension_final_min=float(tensions[-1].min()) if tensions.shape[1] else 0.0,
         tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
         max_motion=motion, max_motion_node=node, size=structure_size(structure),
-        assumed=tuple(assumed), notes=tuple(getattr(model, "notes", ())), output=output,
+        assumed=tuple(assumed), notes=tuple(result.notes), output=output,
         extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
 
 
