@@ -162,6 +162,10 @@ def _dynamics_results() -> None:
 
     BUILDERS[SimulationResult] = run
     BUILDERS[SimulationRun] = lambda: run_simulate("prism", t=0.002, echo=lambda *a, **k: None)
+    from tenseg.dynamics import BatchResult, simulate_batch
+
+    BUILDERS[BatchResult] = lambda: simulate_batch(rod_model(class1_prism()), 0.001,
+                                                   perturb=1e-3, prestress=[0.5, 1.0])
 
 
 _dynamics_results()

@@ -22,6 +22,7 @@ import pytest
 
 from tenseg import Structure
 from tenseg.dynamics import RK4, rod_model, simulate
+from tenseg.dynamics.batch import BatchResult, prestress_rest_lengths, simulate_batch, variant
 from tenseg.dynamics.fast import FALLBACK_NOTE, CompiledRHS, CompiledRK4
 from tenseg.dynamics.run import simulation_run
 from tenseg.errors import SolverError, StructureError
@@ -122,6 +123,8 @@ def test_without_numba_the_numpy_path_runs_and_the_notes_say_so_once(monkeypatch
     assert rhs.backend == "numpy"
     x = model.perturbed_state(1e-3)
     np.testing.assert_array_equal(rhs(0.0, x), model.rhs(0.0, x))
+    batch = simulate_batch(model, 0.001, perturb=1e-3, copies=2)
+    assert batch.threads == 0 and FALLBACK_NOTE in batch.notes
 
 
 def test_a_model_that_wraps_a_rod_model_runs_its_own_rhs():
@@ -168,8 +171,67 @@ def test_compiled_rhs_takes_the_rest_lengths_of_each_call():
         rhs(0.0, x, rest_lengths=l0[:3])
 
 
+# ------------------------------------------------------------------ batches
+def test_batch_copies_are_the_single_runs():
+    model = rod_model(regular_prism(3))
+    levels = [0.5, 1.0, 2.0]
+    batch = simulate_batch(model, 0.02, perturb=1e-3, prestress=levels, damping=[0.0, 30.0, 5.0],
+                           gravity=[0.0, 9.8, 3.0], save_every=20)
+    assert isinstance(batch, BatchResult) and batch.copies == 3 and batch.threads >= 1
+    for i, level in enumerate(levels):
+        single = variant(model, rest_lengths=prestress_rest_lengths(model, level),
+                         damping=[0.0, 30.0, 5.0][i], gravity=[0.0, 9.8, 3.0][i])
+        run = simulate(single, 0.02, single.perturbed_state(1e-3, seed=i), integrator=RK4(DT),
+                       save_every=20)
+        np.testing.assert_array_equal(batch.times, run.times)
+        assert np.abs(batch.states[i] - run.states).max() <= 1e-12 * np.abs(run.states).max()
+        assert batch.slack_events[i] == run.slack_events
+        assert batch.energy_drift[i] == pytest.approx(run.energy_drift(), rel=1e-6, abs=1e-12)
+        assert batch.max_unit_error[i] == pytest.approx(run.unit_error.max(), rel=1e-3,
+                                                        abs=1e-15)
+        np.testing.assert_allclose(batch.copy(i).energy, run.energy, rtol=1e-9, atol=1e-9)
+    rows = batch.table()
+    assert [r["prestress"] for r in rows] == levels and rows[0]["status"] == "ok"
+    data = batch.to_dict()
+    assert data["copies"] == 3 and len(data["table"]) == 3
+    assert "prestress" in batch.to_text()
+
+
+def test_a_copy_that_fails_stops_alone():
+    model = rod_model(regular_prism(3))
+    x0 = np.stack([model.perturbed_state(1e-3, seed=0)] * 5)
+    x0[3, model.n_coordinates:] = 1e3  # far too fast for dt: blows up
+    batch = simulate_batch(model, 0.01, x0, save_every=10)
+    assert np.count_nonzero(batch.failed_step) == 1 and batch.failed_step[3] > 0
+    assert "exceeds max_unit_error" in batch.failure[3] or "finite" in batch.failure[3]
+    assert np.all(np.isfinite(batch.states[[0, 1, 2, 4]]))
+    assert batch.table()[3]["status"] != "ok"
+    run = simulate(model, 0.01, x0[0], integrator=RK4(DT), save_every=10)
+    assert np.abs(batch.states[4] - run.states).max() <= 1e-12 * np.abs(run.states).max()
+    assert batch.to_json()  # strict JSON with a failed copy
+
+
+def test_batch_of_models_of_one_topology_and_its_errors():
+    a = rod_model(_example_5_8(), gravity=True)
+    b = rod_model(_soft(class1_prism(lambda_=5.0), mass=2.0).with_supports(
+        [(0, "xyz"), (2, "z"), (4, "xz")]), gravity=True)
+    batch = simulate_batch([a, b], 0.01, perturb=0.02, dt=1e-3, save_every=5)
+    for i, m in enumerate((a, b)):
+        run = simulate(m, 0.01, m.perturbed_state(0.02, seed=i), integrator=RK4(1e-3),
+                       save_every=5)
+        assert np.abs(batch.states[i] - run.states).max() <= 1e-12 * np.abs(run.states).max()
+    with pytest.raises(StructureError, match="another topology"):
+        simulate_batch([a, rod_model(regular_prism(3))], 0.001)
+    with pytest.raises(StructureError, match="prestress has shape"):
+        simulate_batch(a, 0.001, copies=3, prestress=[1.0, 2.0])
+
+
 @pytest.mark.slow
 def test_planar_models_compile_and_agree():
     model = rod_model(_soft(planar_cross(gamma=2.0)), gravity=2.0, damping=0.5)
     a, b = _compare(model, 0.02, 1e-3)
     assert np.abs(a.states - b.states).max() <= 1e-12 * np.abs(a.states).max()
+    batch = simulate_batch(model, 0.05, perturb=0.02, copies=3, dt=1e-3, save_every=10)
+    run = simulate(model, 0.05, model.perturbed_state(0.02, seed=1), integrator=RK4(1e-3),
+                   save_every=10)
+    assert np.abs(batch.states[1] - run.states).max() <= 1e-12 * np.abs(run.states).max()

@@ -18,6 +18,13 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 - :mod:`~tenseg.dynamics.integrate`: :func:`simulate` with :class:`RK4` or
   :class:`Adaptive` (SciPy's solve_ivp), or any integrator of the ``step``/``run``
   protocol of :mod:`~tenseg.dynamics.integrators`;
+- :mod:`~tenseg.dynamics.fast`: :class:`CompiledRK4`, RK4 whose loop and fused
+  right-hand side are compiled with numba (:mod:`~tenseg.dynamics.compiled`, on the
+  arrays of :mod:`~tenseg.dynamics.packed`; the ``fast`` extra, else the numpy path), and
+  :class:`CompiledRHS`, the compiled right-hand side with the rest lengths an argument;
+- :mod:`~tenseg.dynamics.batch`: :func:`simulate_batch`, many copies (initial states,
+  prestress levels, rest lengths, stiffness, damping, gravity, or models of one
+  topology) in one call, a :class:`BatchResult` with a summary per copy;
 - :mod:`~tenseg.dynamics.result`: :class:`SimulationResult` (histories,
   energies, slack events, ``.plot()``, ``.save()`` to ``.npz``) and
   :func:`load_simulation`;
@@ -32,6 +39,10 @@ loads, gravity and string damping; fixed-step RK4 and adaptive integrators.
 (10, True)
 """
 
+from .batch import BatchResult as BatchResult
+from .batch import simulate_batch as simulate_batch
+from .fast import CompiledRHS as CompiledRHS
+from .fast import CompiledRK4 as CompiledRK4
 from .integrate import RK4 as RK4
 from .integrate import Adaptive as Adaptive
 from .integrate import simulate as simulate
@@ -62,6 +73,9 @@ __all__ = [
     "RK4",
     "STANDARD_GRAVITY",
     "Adaptive",
+    "BatchResult",
+    "CompiledRHS",
+    "CompiledRK4",
     "Energy",
     "RodConstraint",
     "RodInertia",
@@ -75,6 +89,7 @@ __all__ = [
     "projection",
     "rod_model",
     "simulate",
+    "simulate_batch",
     "simulation_run",
     "skew",
     "uniform_rod",

@@ -30,6 +30,7 @@ result                        figure
 ``MichellOptimum``            :func:`plot_michell_optimum`: J'_q* over q and its limit
 ``SimulationRun``             :func:`plot_simulation_run`: energies at the start and the end
 ``SimulationResult``          :func:`tenseg.plot.dynamics.plot_simulation`: energy, nodes, ...
+``BatchResult``               :func:`plot_batch`: each copy's largest motion over its parameter
 ============================  ====================================================
 
 Mode and displacement figures (:func:`tenseg.plot.modes.draw_mode`) draw the
@@ -53,6 +54,7 @@ from ..design.michell import MichellForces, MichellGeometry, MichellOptimum, Mic
 from ..design.result import DesignResult
 from ..design.sizing import SizingResult
 from ..design.verification import DesignCheck
+from ..dynamics.batch import BatchResult
 from ..dynamics.result import SimulationResult
 from ..dynamics.run import SimulationRun
 from ..errors import StructureError
@@ -76,6 +78,7 @@ from .structure import draw, draw_displacement
 
 __all__ = [
     "has_plot",
+    "plot_batch",
     "plot_class1_partition",
     "plot_class1_residuals",
     "plot_complexity",
@@ -523,6 +526,24 @@ def plot_simulation_run(run: SimulationRun, ax: Any = None) -> Any:
     return ax
 
 
+def plot_batch(batch: BatchResult, ax: Any = None) -> Any:
+    """The largest node motion of every copy of a batch (m), over the first parameter that
+    varies (else the copy index); failed copies marked with a cross."""
+    ax = _axes(ax)
+    keys = [k for k, v in batch.parameters.items() if np.ndim(v) == 1 and k != "perturb_seed"]
+    x = np.asarray(batch.parameters[keys[0]]) if keys else np.arange(batch.copies)
+    ok = batch.failed_step == 0
+    ax.plot(x[ok], batch.max_motion[ok], "o", ms=4, label="copies")
+    if not ok.all():
+        ax.plot(x[~ok], batch.max_motion[~ok], "x", color="red", ms=7, label="failed")
+    ax.set_xlabel(keys[0] if keys else "copy")
+    ax.set_ylabel("largest node motion (m)")
+    ax.set_title(f"{batch.copies} copies, {batch.steps} steps: "
+                 f"{batch.rod_steps_per_s:.3g} rod-steps/s ({batch.integrator})")
+    ax.legend(fontsize=8)
+    return ax
+
+
 @singledispatch
 def plot_result(result: Any, *args: Any, **kwargs: Any) -> Any:
     """Draw any tenseg result with the function for its class; returns the axes.
@@ -564,6 +585,7 @@ _FIGURES: tuple[tuple[type, Callable[..., Any]], ...] = (
     (MichellOptimum, plot_michell_optimum),
     (SimulationResult, plot_simulation),
     (SimulationRun, plot_simulation_run),
+    (BatchResult, plot_batch),
     (GeometryWarning, plot_geometry_warning),
 )
 for _cls, _plotter in _FIGURES:
