@@ -53,8 +53,11 @@ __all__ = ["KERNEL_OPTIONS", "kernels"]
 
 #: numba options of every kernel: compiled once per machine and cached; division by
 #: zero gives inf/nan as in numpy (the state check stops such a run) instead of raising,
-#: which also lets LLVM vectorise the lane loops.
-KERNEL_OPTIONS: dict[str, Any] = {"cache": True, "error_model": "numpy", "nogil": True}
+#: which also lets LLVM vectorise the lane loops; no reference counting (``_nrt``): the
+#: kernels allocate nothing (the work arrays come from :func:`work_arrays`), and the
+#: counts of the arrays they pass on cost more than the arithmetic of a small structure.
+KERNEL_OPTIONS: dict[str, Any] = {"cache": True, "error_model": "numpy", "nogil": True,
+                                  "_nrt": False}
 
 _U0 = np.uint64(0)
 _U1 = np.uint64(1)
@@ -84,23 +87,38 @@ class _Kernels:
 
     def rhs(self, x: Any, out: Any, l0: Any, P: Any) -> None:
         """One right-hand side of every lane of x into out."""
-        _eval_rhs(x, out, l0, P, self.one if x.shape[1] == 1 else self.many)
+        buf = work_arrays(P, *x.shape)[0]
+        _eval_rhs(x, out, l0, P, buf, self.one if x.shape[1] == 1 else self.many)
 
     def stretch(self, x: Any, l0: Any, P: Any, out: Any) -> None:
         """||s_i|| - l0_i of every string and lane into out."""
-        _eval_stretch(x, l0, P, out, self.one if x.shape[1] == 1 else self.many)
+        buf, kk = work_arrays(P, *x.shape)[:2]
+        _eval_stretch(x, l0, P, out, buf, kk, self.one if x.shape[1] == 1 else self.many)
 
-    def run(self, *args: Any) -> int:
+    def run(self, x: Any, l0: Any, P: Any, *args: Any) -> int:
         """RK4 steps of one lane (:func:`_run_block`)."""
-        return int(_run_block(*args, self.one))
+        return int(_run_block(x, l0, P, work_arrays(P, *x.shape), *args, self.one))
 
-    def run_lanes(self, *args: Any) -> int:
+    def run_lanes(self, x: Any, l0: Any, P: Any, *args: Any) -> int:
         """RK4 steps of a block of lanes (:func:`_run_block`; it releases the GIL, so that
         blocks run in parallel on Python threads)."""
-        return int(_run_block(*args, self.many))
+        return int(_run_block(x, l0, P, work_arrays(P, *x.shape), *args, self.many))
 
 
-@njit(**KERNEL_OPTIONS)
+def work_arrays(P: Any, n_state: int, lanes: int) -> tuple[Any, ...]:
+    """The work arrays of the kernels for ``lanes`` lanes: (the right-hand side's (Q of
+    the constrained formulation, nodes, node velocities, node forces, F_Q, accelerations,
+    stretches), and RK4's stage, state, sum and the state sums)."""
+    dims = P.dims
+    n = P.Y.shape[-2]  # n d rows
+    ncd = int(dims[_NC]) * (n // int(dims[_N]))
+    e = np.empty
+    buf = (e((2 * ncd, lanes)), e((n, lanes)), e((n, lanes)), e((n, lanes)),
+           e((ncd, lanes)), e((ncd, lanes)), e((int(dims[_MS]), lanes)))
+    return buf, e((n_state, lanes)), e((n_state, lanes)), e((n_state, lanes)), e(lanes)
+
+
+@njit(inline="always", **KERNEL_OPTIONS)
 def _csr_lanes(indptr: Any, indices: Any, data: Any, src: Any, src0: Any, dst: Any,
                dst0: Any, spec: Any) -> None:
     """dst[dst0 + r] = sum_jj data[jj] src[src0 + indices[jj]], lanes wise."""
@@ -114,7 +132,7 @@ def _csr_lanes(indptr: Any, indices: Any, data: Any, src: Any, src0: Any, dst: A
                 dst[dst0 + r, ll] += data[jj, ll] * src[c, ll]
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _nodes(Z: Any, off: Any, c1: Any, c2: Any, psi1: Any, psi2: Any, Y: Any, N: Any,
           with_y: bool, spec: Any) -> None:
     """N = Q Psi^T (+ Y) from the rows off.. of Z (5.17)."""
@@ -130,7 +148,7 @@ def _nodes(Z: Any, off: Any, c1: Any, c2: Any, psi1: Any, psi2: Any, Y: Any, N: 
                 N[row, ll] = v + Y[row, ll] if with_y else v
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _strings(N: Any, Nd: Any, sa: Any, sb: Any, kappa: Any, l0: Any, damping: Any,
             damped: bool, F: Any, stretch: Any, spec: Any) -> None:
     """The string tensions (5.20) and the node forces F = -S Gamma C_S (5.19)."""
@@ -167,7 +185,7 @@ def _strings(N: Any, Nd: Any, sa: Any, sb: Any, kappa: Any, l0: Any, damping: An
                 F[ib + a, ll] -= g * sv
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _generalized(F: Any, c1: Any, c2: Any, psi1: Any, psi2: Any, FQ0: Any, FQ: Any,
                  spec: Any) -> None:
     """F_Q = F Psi + F_Q0 (5.21), row-major (2k + p, d)."""
@@ -186,7 +204,20 @@ def _generalized(F: Any, c1: Any, c2: Any, psi1: Any, psi2: Any, FQ0: Any, FQ: A
                 FQ[a2 + a, ll] += psi2[i, ll] * F[row, ll]
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
+def _squares(Z: Any, br: Any, vo: Any, ll: Any, D: Any) -> tuple[float, float]:
+    """(||b||^2, ||b'||^2) of the rod whose b is at rows br.. of Z (b' at vo + br..)."""
+    bb = 0.0
+    w2 = 0.0
+    for a in range(D):
+        b = Z[br + a, ll]
+        bd = Z[vo + br + a, ll]
+        bb += b * b
+        w2 += bd * bd
+    return bb, w2
+
+
+@njit(inline="always", **KERNEL_OPTIONS)
 def _free_rods(Z: Any, nq: Any, k: Any, FQ: Any, inv_m: Any, inv_J: Any, out: Any,
               o: Any, spec: Any) -> None:
     """Theorem 5.1: r'' = f_r / m, b'' = f_b / J - xi b with (5.40)."""
@@ -196,22 +227,17 @@ def _free_rods(Z: Any, nq: Any, k: Any, FQ: Any, inv_m: Any, inv_J: Any, out: An
         rr = j * D
         br = (k + j) * D
         for ll in range(W):
-            bb = 0.0
-            w2 = 0.0
+            bb, w2 = _squares(Z, br, nq, ll, D)
             bf = 0.0
             for a in range(D):
-                b = Z[br + a, ll]
-                bd = Z[nq + br + a, ll]
-                bb += b * b
-                w2 += bd * bd
-                bf += b * FQ[br + a, ll]
+                bf += Z[br + a, ll] * FQ[br + a, ll]
             xi = w2 / bb + bf * inv_J[j, ll] / bb
             for a in range(D):
                 out[o + rr + a, ll] = FQ[rr + a, ll] * inv_m[j, ll]
                 out[o + br + a, ll] = FQ[br + a, ll] * inv_J[j, ll] - xi * Z[br + a, ll]
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _constrained_rods(Z: Any, ncd: Any, k: Any, FQ: Any, rp: Any, out: Any,
                       spec: Any) -> None:
     """(5.49)-(5.51) per rod in closed form (module notes of tenseg.dynamics.model)."""
@@ -224,13 +250,7 @@ def _constrained_rods(Z: Any, ncd: Any, k: Any, FQ: Any, rp: Any, out: Any,
         br = (k + j) * D
         pj = j * DD
         for ll in range(W):
-            bb = 0.0
-            w2 = 0.0
-            for a in range(D):
-                b = Z[br + a, ll]
-                bd = Z[ncd + br + a, ll]
-                bb += b * b
-                w2 += bd * bd
+            bb, w2 = _squares(Z, br, ncd, ll, D)
             w2 /= bb
             nb = math.sqrt(bb)
             ufb = 0.0
@@ -271,7 +291,7 @@ def _constrained_rods(Z: Any, ncd: Any, k: Any, FQ: Any, rp: Any, out: Any,
                 out[br + a, ll] = g * inv_J[j, ll] - w2 * Z[br + a, ll]
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _rhs(x: Any, out: Any, l0: Any, P: Any, buf: Any, spec: Any) -> None:
     """The state derivative (q', q'') of every lane of x into out."""
     D = np.uint64(len(spec[0]))
@@ -315,17 +335,17 @@ def _rhs(x: Any, out: Any, l0: Any, P: Any, buf: Any, spec: Any) -> None:
         _csr_lanes(htp, hti, htd, acc, _U0, out, nq, spec)
 
 
-@njit(**KERNEL_OPTIONS)
-def _buffers(P: Any, W: int, spec: Any) -> Any:
-    d = len(spec[0])
-    dims = P[0]
-    ncd = int(dims[_NC]) * d
-    n = int(dims[_N]) * d
-    return (np.empty((2 * ncd, W)), np.empty((n, W)), np.empty((n, W)), np.empty((n, W)),
-            np.empty((ncd, W)), np.empty((ncd, W)), np.empty((int(dims[_MS]), W)))
+@njit(inline="always", **KERNEL_OPTIONS)
+def _norm_b(x: Any, bidx: Any, j: Any, ll: Any, D: Any) -> float:
+    """||b_j|| of lane ll, b_j at the rows bidx[j d ..] of x."""
+    bb = 0.0
+    for a in range(D):
+        b = x[bidx[j * D + a], ll]
+        bb += b * b
+    return math.sqrt(bb)
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _unit_error(x: Any, bidx: Any, k: Any, out: Any, spec: Any) -> None:
     """max_j | ||b_j|| - 1 | per lane (5.6)."""
     D = np.uint64(len(spec[0]))
@@ -334,27 +354,19 @@ def _unit_error(x: Any, bidx: Any, k: Any, out: Any, spec: Any) -> None:
         out[ll] = 0.0
     for j in range(k):
         for ll in range(W):
-            bb = 0.0
-            for a in range(D):
-                b = x[bidx[j * D + a], ll]
-                bb += b * b
-            e = abs(math.sqrt(bb) - 1.0)
+            e = abs(_norm_b(x, bidx, j, ll, D) - 1.0)
             if not e <= out[ll]:  # nan propagates
                 out[ll] = e
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _project(x: Any, bidx: Any, k: Any, nq: Any, spec: Any) -> None:
     """b <- b/||b||, b' <- P(b) b' (5.25), (5.27), as RodModel.project."""
     D = np.uint64(len(spec[0]))
     W = _U1 if len(spec[1]) else np.uint64(x.shape[1])
     for j in range(k):
         for ll in range(W):
-            bb = 0.0
-            for a in range(D):
-                b = x[bidx[j * D + a], ll]
-                bb += b * b
-            nb = math.sqrt(bb)
+            nb = _norm_b(x, bidx, j, ll, D)
             bbd = 0.0
             for a in range(D):
                 r = bidx[j * D + a]
@@ -365,7 +377,7 @@ def _project(x: Any, bidx: Any, k: Any, nq: Any, spec: Any) -> None:
                 x[nq + r, ll] -= x[r, ll] * bbd
 
 
-@njit(**KERNEL_OPTIONS)
+@njit(inline="always", **KERNEL_OPTIONS)
 def _combine(x: Any, kk: Any, acc: Any, st: Any, c: float, stage: int, total: Any,
              spec: Any) -> None:
     """One stage of RK4 in :meth:`RK4.step`'s order: stage 0 starts acc = k1 and
@@ -396,7 +408,7 @@ def _combine(x: Any, kk: Any, acc: Any, st: Any, c: float, stage: int, total: An
 
 
 @njit(**KERNEL_OPTIONS)
-def _run_block(x: Any, l0: Any, P: Any, h: float, nsteps: int, k0: int, n_total: int,
+def _run_block(x: Any, l0: Any, P: Any, work: Any, h: float, nsteps: int, k0: int, n_total: int,
               save_every: int, check_every: int, limit: float, proj: bool,
               prev: Any, events: Any, fail: Any, drift: Any, saved: Any, spec: Any) -> int:
     """RK4 steps k0 + 1 .. k0 + nsteps of every lane of x (in place), as
@@ -412,9 +424,8 @@ def _run_block(x: Any, l0: Any, P: Any, h: float, nsteps: int, k0: int, n_total:
     """
     W = _U1 if len(spec[1]) else np.uint64(x.shape[1])
     k, nq, ms = P[0][_K], P[0][_NQ], P[0][_MS]
-    buf = _buffers(P, x.shape[1], spec)
-    kk, st, acc = np.empty_like(x), np.empty_like(x), np.empty_like(x)
-    err = np.empty(x.shape[1])
+    buf, kk, st, acc, err = work
+    stretch = buf[6]
     n_saved = 0
     alive = 0
     for ll in range(W):
@@ -428,7 +439,7 @@ def _run_block(x: Any, l0: Any, P: Any, h: float, nsteps: int, k0: int, n_total:
             if stage == 0:
                 for j in range(ms):  # the slack switches of the step's start state
                     for ll in range(W):
-                        flag = buf[6][j, ll] < 0.0
+                        flag = stretch[j, ll] < 0.0
                         if flag and not prev[j, ll] and fail[1, ll] == 0:
                             events[ll] += 1
                         prev[j, ll] = flag
@@ -450,23 +461,27 @@ def _run_block(x: Any, l0: Any, P: Any, h: float, nsteps: int, k0: int, n_total:
         if proj:
             _project(x, P[9], k, nq, spec)
         if due:
-            saved[n_saved, :, :] = x
+            for r in range(np.uint64(x.shape[0])):
+                for ll in range(W):
+                    saved[n_saved, r, ll] = x[r, ll]
             n_saved += 1
     return n_saved
 
 
 @njit(**KERNEL_OPTIONS)
-def _eval_rhs(x: Any, out: Any, l0: Any, P: Any, spec: Any) -> None:
+def _eval_rhs(x: Any, out: Any, l0: Any, P: Any, buf: Any, spec: Any) -> None:
     """One right-hand side of every lane (the callable of tenseg.dynamics.fast.CompiledRHS)."""
-    _rhs(x, out, l0, P, _buffers(P, x.shape[1], spec), spec)
+    _rhs(x, out, l0, P, buf, spec)
 
 
 @njit(**KERNEL_OPTIONS)
-def _eval_stretch(x: Any, l0: Any, P: Any, out: Any, spec: Any) -> None:
+def _eval_stretch(x: Any, l0: Any, P: Any, out: Any, buf: Any, work: Any, spec: Any) -> None:
     """||s_i|| - l0_i of every string and lane."""
-    buf = _buffers(P, x.shape[1], spec)
-    _rhs(x, np.empty_like(x), l0, P, buf, spec)
-    out[:, :] = buf[6]
+    _rhs(x, work, l0, P, buf, spec)
+    stretch = buf[6]
+    for j in range(np.uint64(out.shape[0])):
+        for ll in range(np.uint64(out.shape[1])):
+            out[j, ll] = stretch[j, ll]
 
 
 NUMBA_VERSION = numba.__version__
