@@ -162,6 +162,10 @@ def _dynamics_results() -> None:
 
     BUILDERS[SimulationResult] = run
     BUILDERS[SimulationRun] = lambda: run_simulate("prism", t=0.002, echo=lambda *a, **k: None)
+    from tenseg.dynamics import BatchResult, simulate_batch
+
+    BUILDERS[BatchResult] = lambda: simulate_batch(rod_model(class1_prism()), 0.001,
+                                                   perturb=1e-3, prestress=[0.5, 1.0])
 
 
 _dynamics_results()
@@ -224,6 +228,7 @@ NOT_RESULTS = {"Structure", "ResolvedStructure", "Param", "Generator", "Material
                "MemberProperties", "CrossSection", "Sections", "Roller", "MemberGroup",
                # dynamics: the model and its parts, and the integrators' settings
                "RodModel", "RodConstraint", "RodMass", "Equations", "RK4", "Adaptive",
+               "CompiledRK4",
                # the interactive view's data (tenseg.view.hover, .modes, .interactive) and the
                # report page's pictures
                "MemberNumbers", "AnimatedMode", "_Look", "_Simulation", "_Pictures",
