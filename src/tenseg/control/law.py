@@ -115,6 +115,14 @@ class LyapunovController:
     u_passive : array_like (M,), optional
         The inputs of ``"passive"``: the target's equilibrium force densities
         (:func:`~tenseg.control.target.equilibrium_inputs`); required for it.
+
+    Attributes
+    ----------
+    fused : FusedLaw
+        The pass that gives V, beta, f at a state (compiled where numba is
+        installed, else numpy: :class:`~tenseg.control.fused.FusedLaw`).
+    log : InfeasibleLog
+        The evaluations so far.
     """
 
     def __init__(self, design: LyapunovDesign, *, delta: float, norm: Any = 2,
