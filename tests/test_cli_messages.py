@@ -19,7 +19,7 @@ from tenseg.cli import _Commands, main
 from tenseg.errors import FileFormatError, MissingFileError, OutputError, StructureError
 
 REPO = Path(__file__).resolve().parents[1]
-COMMANDS = "analyze, design, draw, export, generate, simulate, view"
+COMMANDS = "analyze, design, draw, export, formfind, generate, simulate, solve, view"
 
 
 @pytest.fixture

@@ -40,16 +40,11 @@ from .registry import Param, register
 __all__ = ["geiger_dome", "tensegrity_grid"]
 
 
-def _dome_size(n: float = 12, k: float = 2, **_: object) -> tuple[float, float]:
-    n, k = float(n), float(k)
-    return n * (2 * k + 1) + 1, n * (4 * k + 1)
-
-
 @register("dome",
           Param("n", int, 12, "radial sectors, n >= 3"),
           Param("k", int, 2, "hoops (struts per ridge), k >= 1"),
           Param("radius", float, 10.0, "radius of the compression ring (m)"),
-          size=_dome_size, summary="Geiger cable dome with its prestress (LP, ring fixed)")
+          summary="Geiger cable dome with its prestress (LP, ring fixed)")
 def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 0.15,
                 strut: float = 0.12) -> Structure:
     r"""A Geiger cable dome (module notes) with a strictly feasible prestress.
@@ -113,17 +108,11 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
     return s.with_force_density(prestress(s, require=True).force_density)
 
 
-def _grid_size(nx: float = 10, ny: float | None = None, **_: object) -> tuple[float, float]:
-    nx = float(nx)
-    ny = nx if ny is None else float(ny)
-    return 2 * (nx + 1) * (ny + 1), 4 * nx * ny + 2 * (nx + ny) + (nx + 1) * (ny + 1) + nx * ny
-
-
 @register("grid",
           Param("nx", int, 10, "cells along x"),
           Param("ny", int, None, "cells along y (default nx)"),
           Param("a", float, 1.0, "cell size (m)"),
-          size=_grid_size, summary="double-layer tensegrity grid form-found by the force "
+          summary="double-layer tensegrity grid form-found by the force "
                                    "density method (perimeter fixed)")
 def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, strut: float = 1.0,
                     net: float = 4.0, vertical: float = 2.0) -> Structure:

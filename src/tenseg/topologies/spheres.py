@@ -149,14 +149,10 @@ def sphere_parameters(struts: int = 30) -> tuple[float, float, float]:
     return float(x[0]), float(x[1]), float((S @ b) / (b @ b))
 
 
-def _size(struts: int = 30, **_: object) -> tuple[float, float]:
-    return 2.0 * struts, 4.0 * struts
-
-
 @register("sphere",
           Param("struts", int, 30, "12 (truncated octahedron) or 30 (truncated icosahedron)"),
           Param("radius", float, 1.0, "radius of the polyhedron (m)"),
-          size=_size, summary="tensegrity sphere of 12 or 30 struts (truncated regular "
+          summary="tensegrity sphere of 12 or 30 struts (truncated regular "
                               "polyhedral tensegrity, one force density per member type)")
 def tensegrity_sphere(struts: int = 30, *, radius: float = 1.0, gamma: float = 1.0
                       ) -> Structure:
