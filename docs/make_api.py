@@ -38,7 +38,7 @@ MODULES = ["tenseg", "tenseg.structure", "tenseg.resolved", "tenseg.topology", "
            "tenseg.sections", "tenseg.elastic", "tenseg.members", "tenseg.member_model",
            "tenseg.resources", "tenseg.materials",
            "tenseg.kernels", "tenseg.transforms", "tenseg.statics", "tenseg.topologies",
-           "tenseg.design", *DESIGN_FAMILIES, "tenseg.dynamics", "tenseg.io", "tenseg.results",
+           "tenseg.design", *DESIGN_FAMILIES, "tenseg.dynamics", "tenseg.formfind", "tenseg.io", "tenseg.results",
            "tenseg.validation", "tenseg.geometry", "tenseg.plot", "tenseg.view",
            "tenseg.export", "tenseg.report", "tenseg.errors"]
 

@@ -21,9 +21,9 @@ def test_two_records_agree_and_a_change_is_named(tmp_path, capsys):
     co = _script()
     assert co.record(tmp_path / "a") == 0 and co.record(tmp_path / "b") == 0
     files = sorted(p.name for p in (tmp_path / "a").glob("*.json"))
-    assert len(files) == 82 and "design-michell-verify.json" in files
+    assert len(files) == 91 and "design-michell-verify.json" in files
     assert co.compare(tmp_path / "a", tmp_path / "b") == 0
-    assert "82 of 82 outputs identical" in capsys.readouterr().out
+    assert "91 of 91 outputs identical" in capsys.readouterr().out
     # timings are nulled; a changed number is found and named by its key path
     sim = json.loads((tmp_path / "a" / "simulate-class1-prism.json").read_text())
     assert sim["wall_s"] is None and sim["steps"] > 0
