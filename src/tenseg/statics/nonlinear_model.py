@@ -75,7 +75,6 @@ from ..resolved import ResolvedStructure
 from ..structure import Structure, as_structure
 from .displacement import _loads as checked_loads
 from .displacement import _resultant_message
-from .equilibrium import balance
 from .rigid import rigid_motions
 
 __all__ = ["ElasticModel", "Evaluation", "elastic_model", "relative_residual"]
@@ -87,13 +86,10 @@ _MAX_AMPLIFICATION = 1e13
 def relative_residual(r: ResolvedStructure, sigma: np.ndarray, W: np.ndarray) -> float:
     """Largest out-of-balance force at a free coordinate over the largest member force or
     load (0 when both vanish): the relative equilibrium residual of the form-finding and
-    nonlinear results (the measure of :class:`~tenseg.statics.StabilityResult`)."""
-    res = r.topology.restrict(balance(r, sigma, W))
-    w = r.topology.restrict(W)
-    scale = max(float(np.abs(sigma * r.lengths).max(initial=0.0)),
-                float(np.abs(w).max(initial=0.0)))
-    worst = float(np.abs(res).max(initial=0.0))
-    return worst / scale if scale > 0.0 else 0.0
+    nonlinear results, the measure of :class:`~tenseg.statics.StabilityResult`."""
+    from .stability_check import _equilibrium_residual
+
+    return _equilibrium_residual(r, sigma, W)
 
 
 @dataclass(eq=False)
