@@ -159,7 +159,9 @@ class SelfStressResult(Result):
         Ascending.  All of them for the dense method; for the sparse method
         the Ritz values of the self-stress block.
     method : str
-        ``"dense"`` or ``"sparse"``.
+        ``"dense"``, ``"sparse"``, ``"lu"`` (the certified sparse LU count) or
+        ``"local"`` (the certified count by local states,
+        :mod:`tenseg.statics.localcount`, where the LU's is not certified).
     n_members, n_free_dofs : int
     shift : float
         delta of the sparse method (0 for dense).
@@ -451,6 +453,15 @@ def _lu(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, Any] 
                 gap=gap, probe=probe)
 
 
+def _local(r: ResolvedStructure, Abar: sp.csr_matrix, rtol: float | None,
+           smax: float) -> dict[str, Any] | None:
+    """The count by local null vectors (:mod:`~tenseg.statics.localcount`), or None."""
+    from .localcount import local_count
+
+    tol = rank_tolerance(Abar.shape, smax, rtol)
+    return local_count(Abar, r.members, r.n_nodes, tol, smax, LU_MIN_GAP)
+
+
 def _sparse(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, Any]:
     rows, cols = Abar.shape
     tol = rank_tolerance((rows, cols), smax, rtol)
@@ -560,6 +571,10 @@ def _self_stress_counted(r: ResolvedStructure, method: str, rt: float | None,
         lu = _lu(Abar, rt, smax)
         if lu is not None and lu["ok"]:
             out, method = lu, "lu"
+        elif (local := _local(r, Abar, rt, smax)) is not None:
+            out, method = local, "local"
+            notes.append("sparse LU count not certified; decided by the local states "
+                         "(tenseg.statics.localcount)")
         else:
             if lu is None:
                 why = "the LU could not be formed (exact zero pivot, or a very wide matrix)"
