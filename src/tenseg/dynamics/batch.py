@@ -365,8 +365,6 @@ class _Blocks:
     """The lanes of a batch in blocks, and their bookkeeping between chunks."""
 
     def __init__(self, models: list[Any], X0: np.ndarray, W: int) -> None:
-        from .compiled import kernels
-
         count = X0.shape[0]
         self.W, self.count = W, count
         base = packed(models[0])
@@ -376,12 +374,9 @@ class _Blocks:
         self.n = self.X.shape[0]
         self.P = [block(PB, b) for b in range(self.n)]
         self.L0 = in_blocks(np.stack([m.equations.l0 for m in models], axis=1), W)
-        kern = kernels(models[0].equations.d)
-        self.prev = np.empty(self.L0.shape, dtype=bool)
-        stretch = np.empty(self.L0.shape[1:])
-        for b in range(self.n):  # the slack flags of the start (RK4's Recorder does the same)
-            kern.stretch(self.X[b], self.L0[b], self.P[b], stretch)
-            self.prev[b] = stretch < 0.0
+        # the slack flags of the start, as RK4's Recorder takes them
+        flags = np.stack([m.slack(x) for m, x in zip(models, X0, strict=True)], axis=1)
+        self.prev = in_blocks(flags.astype(float), W) > 0.5
         self.events = np.zeros((self.n, W), dtype=np.int64)
         self.drift = np.zeros((self.n, W))
         self.fail = np.zeros((self.n, 3, W))

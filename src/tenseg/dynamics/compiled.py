@@ -90,11 +90,6 @@ class _Kernels:
         buf = work_arrays(P, *x.shape)[0]
         _eval_rhs(x, out, l0, P, buf, self.one if x.shape[1] == 1 else self.many)
 
-    def stretch(self, x: Any, l0: Any, P: Any, out: Any) -> None:
-        """||s_i|| - l0_i of every string and lane into out."""
-        buf, kk = work_arrays(P, *x.shape)[:2]
-        _eval_stretch(x, l0, P, out, buf, kk, self.one if x.shape[1] == 1 else self.many)
-
     def run(self, x: Any, l0: Any, P: Any, *args: Any) -> int:
         """RK4 steps of one lane (:func:`_run_block`)."""
         return int(_run_block(x, l0, P, work_arrays(P, *x.shape), *args, self.one))
@@ -472,16 +467,6 @@ def _run_block(x: Any, l0: Any, P: Any, work: Any, h: float, nsteps: int, k0: in
 def _eval_rhs(x: Any, out: Any, l0: Any, P: Any, buf: Any, spec: Any) -> None:
     """One right-hand side of every lane (the callable of tenseg.dynamics.fast.CompiledRHS)."""
     _rhs(x, out, l0, P, buf, spec)
-
-
-@njit(**KERNEL_OPTIONS)
-def _eval_stretch(x: Any, l0: Any, P: Any, out: Any, buf: Any, work: Any, spec: Any) -> None:
-    """||s_i|| - l0_i of every string and lane."""
-    _rhs(x, work, l0, P, buf, spec)
-    stretch = buf[6]
-    for j in range(np.uint64(out.shape[0])):
-        for ll in range(np.uint64(out.shape[1])):
-            out[j, ll] = stretch[j, ll]
 
 
 NUMBA_VERSION = numba.__version__
