@@ -162,8 +162,13 @@ def test_nodes_at_one_point(n, tmp_path):
     h = n // 2
     pairs = _structure_file(tmp_path / "pairs.json", [[0.0, 0.0, 0.0]] * h
                             + [[1.0, 0.0, 0.0]] * h, [[i, h + i] for i in range(h)], [])
-    refused(tenseg("analyze", pairs.name, cwd=tmp_path), "mechanisms of this structure",
-            "(estimated)", "TENSEG_MAX_MEMORY=")
+    # answered since issue 21 (the local count: no dense basis), within the bounds: every
+    # bar its own member, s = 0, 6 h - h mechanisms, no stable equilibrium
+    res = tenseg("analyze", pairs.name, "--json", cwd=tmp_path)
+    bounded(res)
+    assert res.status == 0, res.stderr
+    out = json.loads(res.stdout)
+    assert (out["self_stress_count"], out["mechanism_count"], out["stable"]) == (0, 5 * h, False)
     # N nodes at one point, each a string to one hub: a dense normal matrix at the hub
     star = _structure_file(tmp_path / "star.json", [[0.0, 0.0, 0.0]] * n + [[1.0, 0.0, 0.0]],
                            [], [[i, n] for i in range(n)])

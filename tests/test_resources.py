@@ -329,12 +329,13 @@ OTHER_CASES: dict[str, tuple[list[dict] | str, str]] = {
     "the JSON of the curve": (_design("plate", "--rings", (250000, 500000, 1000000)),
                               "the JSON of design plate"),
     "the dense SVD": ("pairs", "the dense SVD"),
-    "the mechanism basis": ("pairs", "mechanisms of this structure"),
+    # (the sparse block basis of the mechanisms: no longer built by analyze on these free
+    # bars, whose count the local count of issue 21 decides without a basis)
 }
 
 #: Sizes of the structures of free bars (h bars): a dense SVD below AUTO_SPARSE_SIZE, the
 #: sparse block basis above
-PAIRS = {"the dense SVD": (400, 450, 500), "the mechanism basis": (600, 700, 800)}
+PAIRS = {"the dense SVD": (400, 450, 500)}
 
 
 def test_every_capped_generator_parameter_has_a_case():

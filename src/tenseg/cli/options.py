@@ -126,7 +126,7 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
 #: solves, the figure or page it draws.  The generators' estimates use it before building.
 COMMAND_BYTES_PER_MEMBER: dict[str, tuple[float, str]] = {
     "generate": (600.0, "to build and write"),
-    "analyze": (8000.0, "to analyse"),
+    "analyze": (6000.0, "to analyse"),
     "draw": (2000.0, "to draw"),
     "export": (2500.0, "to export"),
     "view": (12000.0, "to view"),

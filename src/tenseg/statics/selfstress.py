@@ -571,7 +571,8 @@ def _self_stress_counted(r: ResolvedStructure, method: str, rt: float | None,
         lu = _lu(Abar, rt, smax)
         if lu is not None and lu["ok"]:
             out, method = lu, "lu"
-        elif (local := _local(r, Abar, rt, smax)) is not None:
+        elif rows * cols > AUTO_SPARSE_SIZE and (local := _local(r, Abar, rt, smax)) is not None:
+            # beyond the dense SVD's sizes, before the block method and its dense bases
             out, method = local, "local"
             notes.append("sparse LU count not certified; decided by the local states "
                          "(tenseg.statics.localcount)")

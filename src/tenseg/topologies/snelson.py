@@ -121,7 +121,7 @@ def _size(n: float, p: float = 3, **_: object) -> tuple[float, float]:
           Param("overlap", float, 0.3, "overlap of consecutive stages, fraction of h"),
           Param("alpha-deg", float, None, "twist of every stage (default a* + (90 - a*)/6)"),
           # the prestress LP (HiGHS) dominates: 5 to 9 kB a member, measured
-          size=_size, bytes_per_member=8000,
+          size=_size, bytes_per_member=6000,
           summary="Snelson-style class-1 tower of overlapping alternating prisms (Fig. 1.14)")
 def snelson_tower(n: int = 3, p: int = 3, *, r: float = 1.0, h: float = 1.0,
                   overlap: float = 0.3, alpha: float | None = None,
