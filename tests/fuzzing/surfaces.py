@@ -18,6 +18,8 @@ The surfaces (:data:`SURFACE_OF`):
   (``export-file``), with mutated export and member options;
 * ``view`` - ``tenseg view TARGET -o out.html`` with mutated options (``--color-by``,
   ``--modes``, ``--simulate`` with its options, ``--magnify``, member options);
+* ``control`` - ``tenseg control`` of the book's examples (and unknown targets) with
+  mutated options and runs of a few steps;
 * ``npz`` - saved runs (``tenseg simulate -o``) damaged: bit flips, truncation, renamed
   members, bad CRCs, ``.npy`` header edits, wrong dtypes, NaN and infinity, scalars and
   arrays swapped, missing and extra entries, zip bombs, empty files; read by
@@ -701,6 +703,33 @@ def gen_npz(rng: random.Random) -> Payload:
     return Payload(out, "npz", f"{target} run: {note}"[:200], words, "out.html", "html")
 
 
+#: short runs only: --t of a few steps, the hostile values refused before any step
+_CONTROL_T = ["0.002", "0.005", "0.01", "0", "-1", "nan", "inf", "1e308", "1e309", "abc", ""]
+_CONTROL_OPTIONS: dict[str, list[str]] = {
+    "--delta": ["0.15", "1", "0", "-1", "nan", "inf", "1e308", "abc"],
+    "--norm": ["1", "2", "inf", "3", "0", "", "x", "-inf"],
+    "--u-min": ["0", "0.01", "-1", "nan", "1e308", "abc"],
+    "--dt": ["1e-3", "5e-4", "0", "-1e-3", "1e-300", "nan", "abc"],
+    "--band": ["0", "1e-3", "0.5", "0.6", "-1", "nan"],
+    "--on-infeasible": ["raise", "hold", "passive", "x", ""],
+    "--weights": ["1,1,1.5", "1,0,1", "-1,1,1", "1,1", "a,b,c", "1,1,1.5,1,1,1.5", "nan,1,1"],
+    "--strings": ["9", "12", "10", "0", "-1", "abc"],
+    "--save-every": ["1", "10", "0", "-1", "1e9", "abc"],
+}
+
+
+def gen_control(rng: random.Random) -> Payload:
+    """``tenseg control ex6.1|ex6.2`` (Chapter 6) with mutated options and short runs."""
+    target = rng.choice(["ex6.1", "ex6.2", "ex6.2", "ex6.3", "prism"])
+    words = ["control", target, "--t", rng.choice(_CONTROL_T)]
+    for flag in rng.sample(sorted(_CONTROL_OPTIONS), rng.randint(0, 4)):
+        words += [flag, rng.choice(_CONTROL_OPTIONS[flag])]
+    if rng.random() < 0.2:
+        words.append("--adaptive")
+    words = _with_json(rng, words)
+    return Payload(b"", "none", " ".join(words[1:])[:200], tuple(words))
+
+
 # ------------------------------------------------------------------ the table
 
 #: name -> (generator, weight in a run); the weights follow the measured cost of a case
@@ -714,14 +743,16 @@ COMMANDS: dict[str, tuple[Callable[[random.Random], Payload], float]] = {
     "view": (gen_view, 0.3),
     "npz": (gen_npz, 0.8),
     "generate": (gen_generate, 0.5),
+    "control": (gen_control, 0.3),
 }
 
 #: generator -> surface of the summary table (the file generators: "api" or "analyze-file"
 #: by how the case reads the file)
 SURFACE_OF = {"simulate": "simulate", "simulate-file": "simulate", "design": "design",
               "export": "export", "export-file": "export", "view": "view", "npz": "npz",
-              "generate": "generate"}
-SURFACES = ("api", "analyze-file", "simulate", "design", "export", "view", "npz", "generate")
+              "generate": "generate", "control": "control"}
+SURFACES = ("api", "analyze-file", "simulate", "design", "export", "view", "npz", "generate",
+            "control")
 
 
 def make_command(generator: str, index: int, run_seed: int) -> Payload:
