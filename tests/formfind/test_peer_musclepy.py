@@ -11,7 +11,11 @@ JonasFeron/Muscle, commit 46d146a51fc5bbeadca41d6df340cdbf7c0e0563, files
   there to rtol 1e-2);
 * tests/MusclePyTests/solvers/dr/test_dr_2cables.py, test_dr_3simplecables.py,
   test_dr_3complexcables.py (cables loaded from the unstressed state, one going
-  slack; analytic values printed to 6 digits).
+  slack; analytic values printed to 6 digits);
+* tests/MusclePyTests/solvers/nonlinear_dm/test_nonlinear_dm_2bars_truss.py and
+  test_nonlinear_dm_prestressed_tight_rope.py (their Newton-Raphson: a two-bar truss
+  under load and through a snap-through, a prestressed rope under two loads; printed
+  values linear or approximate, asserted there to 2 %).
 
 The same structures are built here and solved by Newton's method
 (:func:`tenseg.statics.nonlinear.nonlinear_statics`) and by dynamic relaxation
@@ -29,10 +33,15 @@ with its tolerances tightened (``zero_residual_rtol=1e-12`` or 1e-13,
 ``max_ke_reset`` raised), run once in a separate environment; this suite does not
 import musclepy.
 
-What matches (measured): musclepy's own converged numbers to 1e-11 relative and
-1e-12 m; the printed analytic values of the cable tests to the digits printed
-(the last digit of 7037.17 and of the 3-complex tensions within the rounding of
-the printed load or the analytic approximation, as their atol allows); the
+What matches (measured): musclepy's own converged dynamic-relaxation numbers to
+1e-11 relative and 1e-12 m; the closed forms of the two-bar truss and of its
+snap-through to 1e-11 (musclepy's steps without iterations drift by 0.14 % and
+0.9 % there: a limitation of their method, which they state); the rope's
+spreadsheet to 1e-11 once its law is translated; the cable tests' printed
+coordinates to every printed digit (0.126554, 2 - 0.000476, 0.118795 truncated,
+2 - 0.004) and tensions to 5 digits (7037.17 from EA 0.002 with the printed load
+888.808 rounded: ours 7037.1757; 888.808 to all 6) or 4 (the 3-complex analytic
+1823.48, 5365.62, 7037.17: ours 1823.526, 5365.706, 7037.302), within their atol; the
 printed MATLAB simplex to 8.2e-3 with the test's loads (+z, as MusclePy itself:
 its assertion is rtol 1e-2), and to 9.0e-4 (forces) and 0.037 mm (coordinates)
 with the self-weight pointing down (-z), which is evidently what the MATLAB model
@@ -213,3 +222,83 @@ def test_loaded_unstressed_cables_are_a_mechanism_for_newton_with_a_clear_messag
     W[2, 1] = 888.808
     with pytest.raises(SolverError, match="mechanism"):
         nonlinear_statics(s, loads=W)
+
+
+# ------------------------------------------- the nonlinear displacement method
+# tests/MusclePyTests/solvers/nonlinear_dm/: MusclePy's incremental Newton-Raphson, load
+# steps without iterations ("is_in_equilibrium will most probably be false"); their printed
+# values are the linear or approximate analytic ones, asserted to 2 %.
+BAR_EA = 2500.0 * 10000.0  # N, test_nonlinear_dm_2bars_truss.py
+ROPE_EA = 50.0 * 100000.0  # N, test_nonlinear_dm_prestressed_tight_rope.py
+LINE_FREE = [HELD, [True, False, True], HELD]
+
+
+def two_bars(z: float, bars: bool = True, EA: float = BAR_EA, dl=(0.0, 0.0)):
+    n = 2 if bars else 0
+    return peer_structure([[0, 0, 0], [1, 0, z], [2, 0, 0]], [[0, 1], [1, 2]], EA, dl,
+                          LINE_FREE, n_bars=n)
+
+
+def down(fz: float) -> np.ndarray:
+    W = np.zeros((3, 3))
+    W[2, 1] = -fz
+    return W
+
+
+def test_two_bar_truss_under_load_is_the_closed_form():
+    """test_vertical_load: 100 kN down at the apex of the 45-degree two-bar truss."""
+    p = nonlinear_statics(two_bars(1.0), loads=down(1e5), steps=10)
+    v, T = p.final.displacements[2, 1], p.final.member_forces
+    # the closed form, 2 EA (L - sqrt2)/sqrt2 (1 - v)/L = -P, L = sqrt(1 + (1 - v)^2)
+    # (brentq, xtol 1e-16): v = -5.681129514794098e-3 m, N = -70912.97172257278 N
+    assert abs(v / -5.681129514794098e-3 - 1) <= 1e-10  # measured 8e-12
+    np.testing.assert_allclose(T, -70912.97172257278, rtol=1e-10)
+    # printed (linear, analytic) at their rtol 0.02: -5.6568e-3 m and P / sqrt2
+    np.testing.assert_allclose(v, -5.6568e-3, rtol=0.02)
+    np.testing.assert_allclose(T, -1e5 / np.sqrt(2), rtol=0.02)
+    # musclepy 1.1.0 (numpy 2.2), n_steps=100 as the test: -5.688925125438876e-3 m and
+    # -70911.21555433082 N, whose geometry gives -71014 N (0.14 % drift of the steps
+    # without iterations, 142 N out of balance); ours is the closed form
+    assert abs(v / -5.688925125438876e-3 - 1) <= 2e-3
+
+
+def test_two_bar_snap_through_reaches_one_state_from_both_sides():
+    """test_snap_through: 15 kN down on the apex at +0.1 m and at -0.1 m reach one state."""
+    up, below = two_bars(0.1), two_bars(-0.1)
+    stuck = nonlinear_statics(up, loads=down(15000.0), steps=10)
+    assert not stuck.converged and stuck.limit_point  # load control stops at the limit
+    a = nonlinear_statics(up, loads=down(15000.0), steps=10, method="arc-length").final
+    b = nonlinear_statics(below, loads=down(15000.0), steps=10).final
+    # closed form (brentq): z = -0.12244324434213295 m, N = 61710.32292173445 N
+    for s in (a, b):
+        assert abs(s.nodes[2, 1] / -0.12244324434213295 - 1) <= 1e-10
+        np.testing.assert_allclose(s.member_forces, 61710.32292173445, rtol=1e-10)
+    # musclepy 1.1.0, n_steps=100: z = -0.12346514311404 (up) and -0.122472121343043
+    # (down), tensions 61080.9 and 61809.8 N: one state to their rtol 2e-2, not better
+    np.testing.assert_allclose(a.nodes[2, 1], -0.12346514311404, rtol=2e-2)
+    np.testing.assert_allclose(b.nodes[2, 1], -0.122472121343043, rtol=2e-2)
+
+
+def test_prestressed_tight_rope_under_two_loads():
+    """test_3stage_loading: prestress by -3.984 mm of free length, then 5109 N and 9988 N;
+    the printed values come from the spreadsheet 'solution prestressed_tight_rope_3Load
+    Stages.xlsx' beside the test, whose law is N = P + EA (l - l_span)/l_span (P = 20 kN)
+    with the load approximated by 2 P u/l + EA (u/l)^3 (0.34 % above the exact 2 N u/l)."""
+    rope = two_bars(0.0, bars=False, EA=ROPE_EA, dl=(-3.984e-3, -3.984e-3))
+    for F, u, T in ((5109.0, -75.0e-3, 34043.0), (9988.0, -105.0e-3, 47487.0)):
+        p = nonlinear_statics(rope, loads=down(F), steps=10).final
+        np.testing.assert_allclose(p.nodes[2, 1], u, rtol=2e-2)  # their assertion
+        np.testing.assert_allclose(p.member_forces, T, rtol=2e-2)
+    # (measured, their free-length law: -75.0689 mm, 34124.50 N and -105.2328 mm,
+    # 47718.74 N; musclepy 1.1.0 with n_steps=100: -75.33 mm, 34136.1 N)
+    # the spreadsheet's law in tenseg terms: stiffness EA / l_span, rest length
+    # l_span - P / stiffness; given its exact load at u = 75 and 105 mm, Newton lands on
+    # u and on its column N (34042.780032894612, 47486.946775695522 N) to 1e-10
+    kappa = ROPE_EA / 1.0
+    sheet = Structure(np.array([[0.0, 1, 2], [0, 0, 0], [0, 0, 0]]), strings=[[0, 1], [1, 2]],
+                      supports=supports_of(np.array(LINE_FREE)), stiffness=[kappa, kappa],
+                      rest_length=[1 - 20000 / kappa] * 2)
+    for u, N in ((0.075, 34042.780032894612), (0.105, 47486.946775695522)):
+        p = nonlinear_statics(sheet, loads=down(2 * N * u / np.hypot(1, u)), steps=10).final
+        assert abs(-p.nodes[2, 1] / u - 1) <= 1e-10  # measured 8e-12
+        np.testing.assert_allclose(p.member_forces, N, rtol=1e-10)  # measured 7e-12
