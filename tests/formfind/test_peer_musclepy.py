@@ -36,7 +36,7 @@ import musclepy.
 What matches (measured): musclepy's own converged dynamic-relaxation numbers to
 1e-11 relative and 1e-12 m; the closed forms of the two-bar truss and of its
 snap-through to 1e-11 (musclepy's steps without iterations drift by 0.14 % and
-0.9 % there: a limitation of their method, which they state); the rope's
+0.83 % there: a limitation of their method, which they state); the rope's
 spreadsheet to 1e-11 once its law is translated; the cable tests' printed
 coordinates to every printed digit (0.126554, 2 - 0.000476, 0.118795 truncated,
 2 - 0.004) and tensions to 5 digits (7037.17 from EA 0.002 with the printed load

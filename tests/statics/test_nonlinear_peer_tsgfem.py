@@ -26,7 +26,8 @@ tenseg's, so the stiffness is E A / l0; Ib's columns are the held coordinates; a
 member that may take both signs (material{2} = 0, no slack) is a tenseg bar, a string
 that slackens (material{2} = 1) a tenseg string; the forced motion is the held nodes
 moved before the path starts (the state is path-independent here: the equilibrium
-is unique and stable).
+is unique and stable).  Solved by Newton (load steps) and by dynamic relaxation (the
+full load at once), which agree with each other and with TsgFEM alike.
 
 Measured (of the largest force; m): the tower's forces to 1.5e-12 (3.5e-12 member by
 member) and its nodes to 9.5e-13 m, 11 and 13 digits; the half T-bar's to 6.1e-10
@@ -42,6 +43,7 @@ import numpy as np
 import pytest
 
 from tenseg import Structure
+from tenseg.formfind.relaxation import dynamic_relaxation
 from tenseg.statics.nonlinear import nonlinear_statics
 
 CASES = {
@@ -177,16 +179,24 @@ def peer_structure(case: dict, slack: bool) -> tuple[Structure, np.ndarray]:
     return s, W.reshape(n, 3).T
 
 
+@pytest.mark.parametrize("method", ["newton", "dr"])
 @pytest.mark.parametrize("name", list(CASES))
-def test_tsgfem_static_examples_reproduced(name):
+def test_tsgfem_static_examples_reproduced(name, method):
     case = CASES[name]
     slack = name == "half_tbar"  # the one run with slack strings (material{2} = 1)
     s, W = peer_structure(case, slack)
-    p = nonlinear_statics(s, loads=W, rest_length=case["l0_end"], steps=10)
-    assert p.converged and p.final.verdict == "stable"
+    if method == "newton":
+        p = nonlinear_statics(s, loads=W, rest_length=case["l0_end"], steps=10)
+        assert p.converged and p.final.verdict == "stable"
+        assert p.final.slack_members.tolist() == ([2] if slack else [])
+        T, N = p.final.member_forces, p.final.nodes
+    else:  # dynamic relaxation (0.5, 0.1, 0.2 s; 1,486, 196, 557 steps)
+        d = dynamic_relaxation(s, loads=W, rest_length=case["l0_end"], tol=1e-12)
+        assert d.converged
+        T, N = d.force_density * d.structure.lengths, d.structure.nodes
     f_tol, x_tol = TOLERANCE[name]
     forces = np.array(case["final_forces"])
-    assert np.abs(p.final.member_forces - forces).max() <= f_tol * np.abs(forces).max()
-    assert np.abs(p.final.nodes - np.array(case["final_nodes"])).max() <= x_tol
+    assert np.abs(T - forces).max() <= f_tol * np.abs(forces).max()
+    assert np.abs(N - np.array(case["final_nodes"])).max() <= x_tol
     if slack:  # TsgFEM's slack string carries exactly nothing, ours too
-        assert p.final.slack_members.tolist() == [2] and p.final.member_forces[2] == 0.0
+        assert T[2] == 0.0
