@@ -131,7 +131,11 @@ def test_perturbed_state_refuses_an_overflowing_eps(prism):
     (["--adaptive", "--t", "1", "--max-steps", "30"], ["max_steps = 30", "--max-steps"]),
     (["--t", "1", "--max-steps", "30"], ["1e+04 steps", "--max-steps 30"]),
     (["--t", "1", "--max-wall", "1e-9"], ["wall-clock guard", "--max-wall"]),
-    (["--t", "1e4", "--max-wall", "100"], ["step 1000", "would take about", "--max-wall"]),
+    (["--t", "1e4", "--max-wall", "100", "--core", "numpy"],
+     ["step 1000", "would take about", "--max-wall"]),
+    # the compiled loop projects after its first chunk of steps
+    (["--t", "1e4", "--max-wall", "100", "--core", "compiled"],
+     ["(step ", "would take about", "--max-wall"]),
     (["--adaptive", "--t", "1", "--max-wall", "1e-9"], ["wall-clock guard", "--max-wall"]),
     (["--max-steps", "0"], ["--max-steps", ">= 1"]),
     (["--max-wall", "-1"], ["--max-wall", "positive"]),

@@ -6,6 +6,8 @@ r"""The logic of ``tenseg simulate`` (Chapter 5 dynamics from the command line).
                            [--seed S] [--adaptive] [--save-every K] [--json] [-o run.npz]
                            [--max-steps N] [--max-wall S] [--material M] [--bar-radius R]
                            [--string-radius R] [--prestress-level F] [--stiffness KAPPA]
+                           [--core auto|compiled|numpy] [--copies N]
+                           [--prestress-levels A,B,...] [--damping-levels C,D,...]
                            [--PARAM VALUE ...]
 
 TARGET is a structure file or a built-in generator (its parameters follow as
@@ -24,6 +26,16 @@ was assumed, the largest motion of a node, the energies (kinetic, string
 potential, gravity) at the start and the end and their drift, the largest
 :math:`|\|b_j\| - 1|`, and the number of times a string went slack.
 
+``--core`` picks the implementation of RK4: ``compiled`` the numba loop of
+:class:`~tenseg.dynamics.CompiledRK4` (the ``fast`` extra; the same trajectory to
+rounding), ``numpy`` the reference, ``auto`` (default) the compiled one for RK4 runs
+whose numpy work is estimated above a second
+(:func:`tenseg.dynamics.fast.choose_core`).  Where numba is missing the numpy path
+runs and the summary says so once.  ``--copies N`` (or a list of
+``--prestress-levels`` or ``--damping-levels``) runs a batch
+(:func:`tenseg.dynamics.simulate_batch`): copy k starts from the displacement of
+seed ``--seed`` + k, takes the k-th level, and the summary is a table of the copies.
+
 :func:`run_simulate` checks the options, builds the structure and its
 integrator, runs :func:`tenseg.dynamics.run.simulation_run` (the model, the
 integration and the summary, a :class:`~tenseg.dynamics.run.SimulationRun`) and
@@ -39,7 +51,8 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import IO, TYPE_CHECKING, Any, NamedTuple
 
 import click
@@ -60,13 +73,13 @@ from .options import (
 )
 
 if TYPE_CHECKING:
-    from ..dynamics import RK4, Adaptive
+    from ..dynamics import RK4, Adaptive, BatchResult
     from ..member_model import MemberModel
     from ..structure import Structure
 
 # SimulationRun is tenseg.dynamics.run's, named here too (what tenseg simulate returns);
 # STANDARD_GRAVITY is the rod model's, the gravity of --gravity.
-__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "SIMULATE_OPTIONS", "STANDARD_GRAVITY",
+__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "LEVEL_OPTIONS", "SIMULATE_OPTIONS", "STANDARD_GRAVITY",
            "SimulationRun", "run_simulate", "simulate_command"]
 
 #: The options of ``tenseg simulate``: (flag, keyword of run_simulate, kind, help).
@@ -87,6 +100,19 @@ SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
                                       "refused or stopped"),
     ("--max-wall", "max_wall", float, "wall-clock guard (s), > 0 [default 3600]: the run "
                                       "stops past it, or once its pace projects past it"),
+    ("--copies", "copies", int, "run a batch of N copies, >= 1 (copy k: seed --seed + k, "
+                                "the k-th of the levels); with a list of levels, its length"),
+)
+
+#: The batch options that take a comma-separated list of numbers: (flag, keyword, help).
+LEVEL_OPTIONS: tuple[tuple[str, str, str], ...] = (
+    ("--prestress-levels", "prestress_levels", "a batch whose copies scale the string "
+                                               "prestress by A, B, ... (>= 0; 1: the "
+                                               "structure's own), one value for every copy "
+                                               "or one per copy"),
+    ("--damping-levels", "damping_levels", "a batch whose copies have string damping C, D, "
+                                           "... (N s/m, >= 0), one value for every copy or "
+                                           "one per copy"),
 )
 
 #: Simulated time (s) of ``tenseg simulate`` without ``--t``.
@@ -190,6 +216,15 @@ class _Settings(NamedTuple):
     save_every: int | None
     max_steps: int | None
     max_wall: float
+    core: str = "auto"
+
+
+class _Batch(NamedTuple):
+    """The batch options, checked: the copies and the per-copy levels (None: not given)."""
+
+    copies: int
+    prestress: tuple[float, ...] | None
+    dampings: tuple[float, ...] | None
 
 
 def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFAULT_T,
@@ -199,8 +234,10 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
                  adaptive: bool = False, save_every: int | str | None = None,
                  max_steps: int | str | None = None, max_wall: float | str | None = None,
                  as_json: bool = False, output: str | None = None,
-                 progress: bool | None = None,
-                 echo: Callable[..., Any] = click.echo) -> SimulationRun:
+                 progress: bool | None = None, core: str = "auto",
+                 copies: int | str | None = None, prestress_levels: str | None = None,
+                 damping_levels: str | None = None,
+                 echo: Callable[..., Any] = click.echo) -> SimulationRun | BatchResult:
     r"""Simulate TARGET and print the summary: the work of ``tenseg simulate``.
 
     Parameters
@@ -248,14 +285,17 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
         Write the whole result (``.npz``, :meth:`SimulationResult.save`).
     progress : bool, optional
         Progress bar on stderr: None (default) on a terminal for runs longer
-        than about 1 s, True always, False never.
+        than about 1 s.
+    core, copies, prestress_levels, damping_levels : optional
+        ``--core`` (auto, compiled or numpy), ``--copies`` and the comma-separated
+        per-copy levels of a batch (:func:`tenseg.dynamics.simulate_batch`).
     echo : callable
         Prints a line (``click.echo``); ``echo(text, err=True)`` for messages.
 
     Returns
     -------
-    SimulationRun
-        What was printed.
+    SimulationRun or BatchResult
+        What was printed (a batch: its :class:`~tenseg.dynamics.BatchResult`).
 
     Raises
     ------
@@ -267,23 +307,36 @@ def run_simulate(target: str, args: Sequence[str] = (), *, t: float | str = DEFA
     SolverError
         When the integration blows up (e.g. "dt = 0.1 is too large").
     """
-    settings = _settings(t, dt, damping, perturb, seed, save_every, max_steps, max_wall)
+    settings = _settings(t, dt, damping, perturb, seed, save_every, max_steps,
+                         max_wall)._replace(core=_core(core, adaptive))
+    batch = _batch_settings(copies, prestress_levels, damping_levels, adaptive)
     _check_extra_args(target, args)
     structure, label, assumed = _structure(target, args, members)
     _check_perturb(settings.perturb, structure)
-    integrator, every = _integrator(settings, adaptive)
-    bar = _Progress(label, force=progress)
-    try:
+    if batch is not None:
+        return _run_batch(structure, label, settings, batch, gravity=gravity,
+                          as_json=as_json, output=output, progress=progress, echo=echo)
+    integrator, every = _integrator(settings, adaptive, structure)
+    _check_saved_memory(structure, label, integrator, settings.t, every)
+    with _progress(label, progress) as bar:
         run = simulation_run(structure, settings.t, integrator, label=label, gravity=gravity,
                              damping=settings.damping, perturb=settings.perturb,
                              seed=settings.seed, save_every=every, progress=bar,
                              assumed=assumed, output=output)
-    finally:
-        bar.close()
     echo(run.to_json() if as_json else run.to_text())
     if output is not None:
         echo(f"wrote {label}: {run.saved} states of {run.steps} steps to {output}", err=True)
     return run
+
+
+@contextmanager
+def _progress(label: str, force: bool | None) -> Iterator[_Progress]:
+    """The progress bar of a run, closed when it ends."""
+    bar = _Progress(label, force=force)
+    try:
+        yield bar
+    finally:
+        bar.close()
 
 
 def _settings(t: float | str, dt: float | str | None, damping: float | str,
@@ -312,12 +365,108 @@ def _settings(t: float | str, dt: float | str | None, damping: float | str,
     return _Settings(t, dt, damping, perturb, seed, save_every, max_steps, wall_guard)
 
 
+def _core(core: str, adaptive: bool) -> str:
+    """``--core`` checked: one of auto, compiled, numpy; compiled runs RK4 only."""
+    from ..dynamics.fast import CORES
+
+    if core not in CORES:
+        raise StructureError(f"--core {core!r} is not a core; give --core auto, compiled or "
+                             "numpy")
+    if core == "compiled" and adaptive:
+        raise StructureError("--core compiled runs fixed-step RK4 only, not --adaptive: drop "
+                             "--adaptive (and give --dt), or give --core auto or numpy")
+    return core
+
+
+def _levels(flag: str, text: str | None, hint: str) -> tuple[float, ...] | None:
+    """A comma-separated list of numbers >= 0 (None: not given)."""
+    if text is None:
+        return None
+    items = [item.strip() for item in str(text).split(",")]
+    if not items or any(not item for item in items):
+        raise StructureError(f"{flag} {text!r} must be numbers separated by commas, like "
+                             f"{flag} 0.5,1,2 ({hint})")
+    return tuple(check_real(flag, parse_number(flag, float, item), low=0.0, hint=hint)
+                 for item in items)
+
+
+def _batch_settings(copies: int | str | None, prestress_levels: str | None,
+                    damping_levels: str | None, adaptive: bool) -> _Batch | None:
+    """The batch asked for (None: a single run), its copies agreeing with the levels."""
+    pre = _levels("--prestress-levels", prestress_levels, "prestress levels, >= 0")
+    damp = _levels("--damping-levels", damping_levels, "string damping, N s/m, >= 0")
+    n = parse_number("--copies", int, copies)
+    if n is None and pre is None and damp is None:
+        return None
+    if adaptive:
+        raise StructureError("a batch (--copies, --prestress-levels, --damping-levels) runs "
+                             "fixed-step RK4: drop --adaptive (and give --dt)")
+    lengths = {len(v) for v in (pre, damp) if v is not None and len(v) > 1}
+    if n is not None:
+        n = check_int("--copies", n, 1, "copies in the batch")
+    if len(lengths) > 1:
+        raise StructureError(f"--prestress-levels gives {len(pre or ())} values and "
+                             f"--damping-levels {len(damp or ())}: give them one value each "
+                             "for every copy, or as many as the copies")
+    if n is None:
+        n = lengths.pop() if lengths else 1
+    elif lengths and lengths != {n}:
+        flag = "--prestress-levels" if pre is not None and len(pre) > 1 else "--damping-levels"
+        raise StructureError(f"{flag} gives {lengths.pop()} values for --copies {n}: give one "
+                             "value for every copy, or one per copy")
+    return _Batch(n, pre, damp)
+
+
+def _run_batch(structure: Structure, label: str, settings: _Settings, batch: _Batch, *,
+               gravity: bool, as_json: bool, output: str | None, progress: bool | None,
+               echo: Callable[..., Any]) -> BatchResult:
+    """The batch of copies: bounded in steps and memory, run, printed."""
+    from ..dynamics.run import simulation_batch
+
+    dt = 1e-4 if settings.dt is None else settings.dt
+    bound = MAX_STEPS if settings.max_steps is None else settings.max_steps
+    work = batch.copies * (settings.t / dt)
+    if not work <= bound:
+        raise StructureError(f"--copies {batch.copies:,} of --t {settings.t:g} with --dt {dt:g} "
+                             f"is {work:.3g} copy-steps, more than --max-steps {bound:,}: give "
+                             "fewer --copies, a larger --dt, a shorter --t or a larger "
+                             "--max-steps")
+    steps = math.ceil(settings.t / dt - 1e-9)
+    every = settings.save_every or max(1, steps // 1000)
+    with _progress(label, progress) as bar:
+        result = simulation_batch(
+            structure, settings.t, dt, copies=batch.copies, label=label, gravity=gravity,
+            damping=settings.damping, prestress=batch.prestress, dampings=batch.dampings,
+            perturb=settings.perturb, seed=settings.seed, save_every=every,
+            max_wall_s=settings.max_wall, core=settings.core, progress=bar, output=output)
+    echo(result.to_json() if as_json else result.to_text())
+    if output is not None:
+        echo(f"wrote {label}: a batch of {result.copies} copies, {result.times.size} states "
+             f"each, to {output}", err=True)
+    return result
+
+
+def _check_saved_memory(structure: Structure, label: str, integrator: RK4 | Adaptive,
+                        t: float, every: int) -> None:
+    """Refuse an RK4 run whose saved states would exceed the memory limit."""
+    from ..dynamics.run import saved_state_bytes
+    from ..resources import check_memory
+
+    dt = getattr(integrator, "dt", None)
+    if dt is None:
+        return  # adaptive: its steps are bounded by --max-steps, not known before
+    saved = math.ceil(t / dt - 1e-9) // every + 2
+    check_memory(saved * saved_state_bytes(structure),
+                 f"{label}: {saved:,} saved states (--save-every {every})",
+                 "give a larger --save-every or a shorter --t")
+
+
 def _check_extra_args(target: str, args: Sequence[str]) -> None:
     """Name the simulate options when an argument is neither theirs nor the generator's."""
     from ..topologies import GENERATORS as gens
 
-    known = ", ".join(flag for flag, *_ in SIMULATE_OPTIONS)
-    known += ", --gravity, --adaptive, --json, -o"
+    known = ", ".join([flag for flag, *_ in SIMULATE_OPTIONS] + [f for f, *_ in LEVEL_OPTIONS])
+    known += ", --core, --gravity, --adaptive, --json, -o"
     params = {p.cli for p in gens[target].params} if target in gens else set()
     for tok in args:
         if tok.startswith("-") and not tok.startswith("--") and not is_number(tok):
@@ -355,12 +504,16 @@ def _check_perturb(perturb: float, structure: Structure) -> None:
                              f"--perturb <= {MAX_DISPLACEMENT / max(size, 1.0):.3g}")
 
 
-def _integrator(settings: _Settings, adaptive: bool) -> tuple[RK4 | Adaptive, int]:
+def _integrator(settings: _Settings, adaptive: bool,
+                structure: Structure | None = None) -> tuple[RK4 | Adaptive, int]:
     """The integrator of the options and the steps kept (about 1000 states by default).
 
-    A run that needs more than ``--max-steps`` is refused before it starts.
+    A run that needs more than ``--max-steps`` is refused before it starts.  RK4 is
+    :class:`~tenseg.dynamics.CompiledRK4` where ``--core`` asks for it, or ``auto``
+    finds the run long enough (:func:`~tenseg.dynamics.fast.choose_core`).
     """
-    from ..dynamics import RK4, Adaptive
+    from ..dynamics import RK4, Adaptive, CompiledRK4
+    from ..dynamics.fast import choose_core
     from ..dynamics.integrate import ADAPTIVE_MAX_STEPS
 
     t, dt = settings.t, settings.dt
@@ -383,14 +536,17 @@ def _integrator(settings: _Settings, adaptive: bool) -> tuple[RK4 | Adaptive, in
                                  f"--max-steps {bound:,}: give a larger --dt, a shorter --t or "
                                  "a larger --max-steps")
         steps_estimate = math.ceil(ratio - 1e-9)
-        integrator = RK4(dt, max_wall_s=settings.max_wall)
+        members = 0 if structure is None else int(structure.n_members)
+        kind = CompiledRK4 if choose_core(settings.core, steps_estimate,
+                                          members) == "compiled" else RK4
+        integrator = kind(dt, max_wall_s=settings.max_wall)
     every = settings.save_every
     return integrator, max(1, (steps_estimate or 1000) // 1000) if every is None else every
 
 
 # --------------------------------------------------------------------------- the command
 def _simulate(ctx: click.Context, /, target: str, gravity: bool, adaptive: bool, as_json: bool,
-              output: str | None, progress: bool | None, **values: Any) -> None:
+              output: str | None, progress: bool | None, core: str, **values: Any) -> None:
     """Simulate the motion of TARGET (a file or a built-in name): Chapter 5 dynamics.
 
     Each bar is a rigid rod, each string a spring that cannot push (5.18).
@@ -403,12 +559,14 @@ def _simulate(ctx: click.Context, /, target: str, gravity: bool, adaptive: bool,
       tenseg simulate prism --t 1 --perturb 1e-3
       tenseg simulate ball --t 2 --damping 0.5 --perturb 0.01 --json
       tenseg simulate snelson-tower --n 10 --t 0.5 -o tower.npz
+      tenseg simulate prism --t 0.1 --copies 8 --perturb 1e-3
+      tenseg simulate prism --t 0.1 --prestress-levels 0.5,1,2 --json
     """
     given = {k: v for k, v in values.items() if v is not None}
     try:
         given["members"] = member_model(given)
         run_simulate(target, ctx.args, gravity=gravity, adaptive=adaptive, as_json=as_json,
-                     output=output, progress=progress, **given)
+                     output=output, progress=progress, core=core, **given)
     except TensegError as exc:
         fail(exc)
 
@@ -418,6 +576,14 @@ for _flag, _dest, _kind, _help in reversed(SIMULATE_OPTIONS):
     # values arrive as text and are converted in run_simulate, so a bad one is one line
     _callback = click.option(_flag, _dest, type=str, default=None,
                              metavar="INT" if _kind is int else "FLOAT", help=_help)(_callback)
+for _flag, _dest, _help in reversed(LEVEL_OPTIONS):
+    _callback = click.option(_flag, _dest, type=str, default=None, metavar="LIST",
+                             help=_help)(_callback)
+# text, checked in run_simulate: a bad value is one line naming the option and the fix
+_callback = click.option("--core", "core", type=str, default="auto", metavar="CORE",
+                         help="auto, compiled or numpy: the implementation of RK4 [default "
+                              "auto: compiled (numba, the fast extra) for RK4 runs of more "
+                              "than about a second of numpy work]")(_callback)
 _callback = click.option("--gravity", is_flag=True,
                          help="gravity 9.80665 m/s^2 down the last axis")(_callback)
 _callback = click.option("--adaptive", is_flag=True,

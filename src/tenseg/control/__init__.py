@@ -18,7 +18,9 @@ or infinity-norm in closed form (Lemma 6.2).
   infeasible;
 - :mod:`~tenseg.control.closed_loop`: :class:`ClosedLoop`, a model that
   :func:`tenseg.dynamics.simulate` integrates with RK4 or adaptively;
-- :mod:`~tenseg.control.run`: :func:`control`, the entry point;
+- :mod:`~tenseg.control.run`: :func:`control`, the entry point, and
+  :func:`batch_controllers`, laws with per-copy gains for
+  :func:`tenseg.dynamics.simulate_batch`;
 - :mod:`~tenseg.control.result`: :class:`ControlResult` (V(t), u(t), gamma(t), ...,
   ``.plot()``, ``.save()``) and :func:`load_control`;
 - :mod:`~tenseg.control.sequence`: :func:`follow`, a sequence of targets in turn
@@ -58,6 +60,7 @@ from .rest_length import rest_lengths as rest_lengths
 from .result import CONTROL_PLOTS as CONTROL_PLOTS
 from .result import ControlResult as ControlResult
 from .result import load_control as load_control
+from .run import batch_controllers as batch_controllers
 from .run import control as control
 from .sequence import ControlSequence as ControlSequence
 from .sequence import follow as follow
@@ -82,6 +85,7 @@ __all__ = [
     "LyapunovTerms",
     "LyapunovWeights",
     "RestLengths",
+    "batch_controllers",
     "control",
     "equilibrium_inputs",
     "example",

@@ -158,6 +158,24 @@ class LyapunovController:
         self.log = InfeasibleLog()
         self._held = self.u_min.copy()
 
+    @property
+    def backend(self) -> str:
+        """``"numba"`` or ``"numpy"``: the implementation of the law's pass (:attr:`fused`)."""
+        return str(self.fused.backend)
+
+    def gains(self) -> dict[str, float]:
+        """The law's numeric settings by name (a batch's table lists those that differ):
+        the decay rate delta, the largest floor u_min and the band."""
+        return {"delta": float(self.delta), "u_min": float(self.u_min.max()),
+                "band": float(self.band)}
+
+    def closed_loop(self, model: Any) -> Any:
+        """``model`` under this law: a :class:`~tenseg.control.closed_loop.ClosedLoop`
+        (what :func:`tenseg.dynamics.simulate_batch` runs for ``controller=``)."""
+        from .closed_loop import ClosedLoop
+
+        return ClosedLoop(model, self)
+
     def step(self, t: float, x: np.ndarray, *, record: bool = True) -> ControlStep:
         """The inputs at (t, x); ``record=False`` evaluates without logging or holding."""
         return self.evaluate(t, x, record=record)[0]

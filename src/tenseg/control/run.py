@@ -22,12 +22,13 @@ from ..structure import Structure
 from .affine import AffineDynamics
 from .allocation import check_norm
 from .closed_loop import ClosedLoop
+from .errors import ControlError
 from .law import LyapunovController, floor_inputs
 from .lyapunov import LyapunovDesign, LyapunovWeights
 from .result import ControlResult
 from .target import equilibrium_inputs, resolve_state
 
-__all__ = ["control", "record_run"]
+__all__ = ["batch_controllers", "control", "record_run"]
 
 
 def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
@@ -91,20 +92,8 @@ def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
     """
     if isinstance(model, Structure):
         model = rod_model(model)
-    dyn = AffineDynamics(model)
-    check_norm(norm)
-    floor = floor_inputs(u_min, dyn.n_strings)
-    x_d = resolve_state(model, target, "the target")
-    start = resolve_state(model, model.initial_state() if x0 is None else x0,
-                          "the initial state")
-    nq = dyn.n_coordinates
-    design = LyapunovDesign(dyn, x_d[:nq], weights)
-    # the law's own checks (delta, norm, policy) before the LP of the target
-    LyapunovController(design, delta=delta, norm=norm, u_min=floor, band=band,
-                       on_infeasible="raise")
-    u_d = equilibrium_inputs(dyn, x_d, floor)
-    law = LyapunovController(design, delta=delta, norm=norm, u_min=floor,
-                             on_infeasible=on_infeasible, u_passive=u_d, band=band)
+    (law,), x_d, u_d, start = _laws(model, target, [delta], norm, weights, u_min,
+                                    on_infeasible, band, x0)
     loop = ClosedLoop(model, law)
     integrator = Adaptive() if integrator is None else integrator
     try:
@@ -113,6 +102,71 @@ def control(model: RodModel | Structure, target: Any, *, x0: Any = None,
     except SolverError as exc:
         raise _explained(exc, law, integrator) from None
     return record_run(loop, sim, x_d, u_d)
+
+
+def _laws(model: RodModel, target: Any, deltas: list[Any], norm: Any,
+          weights: LyapunovWeights | None, u_min: Any, on_infeasible: str, band: float,
+          x0: Any = None) -> tuple[list[LyapunovController], np.ndarray, np.ndarray,
+                                   np.ndarray]:
+    """One law of the target per delta (one design, one LP for the target's inputs), the
+    target state, its equilibrium inputs and the initial state; every check before the
+    LP."""
+    dyn = AffineDynamics(model)
+    check_norm(norm)
+    floor = floor_inputs(u_min, dyn.n_strings)
+    x_d = resolve_state(model, target, "the target")
+    start = resolve_state(model, model.initial_state() if x0 is None else x0,
+                          "the initial state")
+    design = LyapunovDesign(dyn, x_d[:dyn.n_coordinates], weights)
+    # the law's own checks (delta, norm, policy) before the LP of the target
+    for delta in deltas:
+        LyapunovController(design, delta=delta, norm=norm, u_min=floor, band=band,
+                           on_infeasible="raise")
+    u_d = equilibrium_inputs(dyn, x_d, floor)
+    laws = [LyapunovController(design, delta=delta, norm=norm, u_min=floor,
+                               on_infeasible=on_infeasible, u_passive=u_d, band=band)
+            for delta in deltas]
+    return laws, x_d, u_d, start
+
+
+def batch_controllers(model: RodModel | Structure, target: Any, *, delta: Any,
+                      norm: Any = 2, weights: LyapunovWeights | None = None,
+                      u_min: Any = 0.0, on_infeasible: str = "raise",
+                      band: float = 0.0) -> list[LyapunovController]:
+    r"""The laws of Theorem 6.1 for one target with per-copy decay rates, for a batch.
+
+    ``simulate_batch(model, t, controller=batch_controllers(model, target, delta=[...]))``
+    runs copy k under the law of ``delta[k]``: the run of :func:`control` with that
+    delta and RK4 (``integrator=RK4(dt)``), from the batch's start of copy k.
+
+    Parameters
+    ----------
+    model : RodModel or Structure
+        The plant of every copy.
+    target : Structure, array_like
+        The target :math:`\mathbf q_d` (as for :func:`control`).
+    delta : float or array_like (B,)
+        The decay rate of every copy (1/s, > 0), or one per copy.
+    norm, weights, u_min, on_infeasible, band
+        As for :func:`control`, the same for every copy.
+
+    Returns
+    -------
+    list of LyapunovController
+        One per copy (one design and one target LP shared).
+
+    Raises
+    ------
+    ControlError
+        As :func:`control` (a delta <= 0 names its value).
+    """
+    if isinstance(model, Structure):
+        model = rod_model(model)
+    deltas = np.atleast_1d(np.asarray(delta, dtype=object))
+    if deltas.ndim != 1 or deltas.size == 0:
+        raise ControlError(f"delta must be one number or one per copy; got shape "
+                           f"{deltas.shape}")
+    return _laws(model, target, list(deltas), norm, weights, u_min, on_infeasible, band)[0]
 
 
 def _explained(exc: SolverError, law: LyapunovController, integrator: Any) -> SolverError:

@@ -23,23 +23,25 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..errors import SolverError, StructureError
 from ..results import Result
-from ..validation import check_int, check_real
-from .fast import FALLBACK_NOTE, _saves, compiled_available, packed
+from ..validation import check_choice, check_int, check_real
+from . import fast
+from .batch_numpy import BatchRun, closed_loops, run_in_turn, summary_of_states
+from .fast import CORES, FALLBACK_NOTE, _saves, packed
 from .integrators import _CHECK_EVERY, RK4
 from .packed import block, concat, in_blocks, stack
 from .result import SimulationResult
 
-__all__ = ["BatchResult", "simulate_batch", "variant"]
+__all__ = ["BATCH_FORMAT", "BatchResult", "batch_bytes", "simulate_batch", "variant"]
 
 # Lanes a block holds at most, and the state entries (rows x lanes) a block aims at: its
 # work arrays stay in the core's cache.
@@ -128,6 +130,13 @@ class BatchResult(Result):
     dt, wall_s : float
     integrator : str
     notes : tuple of str
+    models : tuple
+        The model of every copy (its closed loop under a controller).
+    core : str
+        ``"compiled"`` (the lanes of the compiled core; under a controller, the law's
+        compiled pass) or ``"numpy"`` (the reference path).
+    label : str
+        The structure's name (the command line's target).
     """
 
     times: np.ndarray
@@ -150,6 +159,8 @@ class BatchResult(Result):
     integrator: str
     notes: tuple[str, ...] = ()
     models: tuple[Any, ...] = field(default=(), repr=False)
+    core: str = ""
+    label: str = ""
 
     @property
     def copies(self) -> int:
@@ -196,7 +207,8 @@ class BatchResult(Result):
         return rows
 
     def _export(self) -> dict[str, Any]:
-        return {"copies": self.copies, "rods": self.rods, "steps": self.steps, "dt": self.dt,
+        return {"label": self.label, "core": self.core, "copies": self.copies,
+                "rods": self.rods, "steps": self.steps, "dt": self.dt,
                 "t_end": float(self.times[-1]), "saved": int(self.times.size),
                 "wall_s": self.wall_s, "steps_per_s": self.steps_per_s,
                 "rod_steps_per_s": self.rod_steps_per_s, "lanes": self.lanes,
@@ -207,9 +219,11 @@ class BatchResult(Result):
     def to_text(self) -> str:
         """The summary table."""
         keys = [k for k, v in self.parameters.items() if np.ndim(v) == 1]
-        lines = [f"batch of {self.copies} copies ({self.rods} rods each), {self.steps} steps of "
-                 f"{self.integrator}: {self.wall_s:.3g} s, {self.rod_steps_per_s:.3g} "
-                 f"rod-steps/s ({self.lanes} lanes a block, {self.threads} threads)", ""]
+        lines = [f"tenseg simulate: {self.label}"] if self.label else []
+        lines += [f"batch of {self.copies} copies ({self.rods} rods each), {self.steps} steps "
+                  f"of {self.integrator}: {self.wall_s:.3g} s, {self.rod_steps_per_s:.3g} "
+                  f"rod-steps/s ({self.lanes} lanes a block, {self.threads} threads)",
+                  f"core: {self.core or 'numpy'}", ""]
         head = ["copy", *keys, "slack events", "energy drift", "max |‖b‖-1|", "max motion (m)",
                 "status"]
         lines.append("  ".join(f"{h:>12}" for h in head))
@@ -221,6 +235,43 @@ class BatchResult(Result):
             lines.append("  ".join(cells))
         lines.extend(f"- {n}" for n in self.notes)
         return "\n".join(lines)
+
+
+    def save(self, path: str | Path) -> Path:
+        """Write the batch to ``path`` as an uncompressed ``.npz`` file, atomically
+        (:func:`tenseg.io.atomic.atomic_write`): the saved times and states, the per-copy
+        summary arrays, each varied parameter as ``parameter_NAME``, the failures, the
+        scalars and the notes, with a format tag.  Returns the path."""
+        from ..io.atomic import atomic_write
+
+        data: dict[str, np.ndarray] = {"format": np.array(BATCH_FORMAT),
+                                       "version": np.array(1)}
+        for name in ("times", "states", "failed_step", "slack_events", "max_unit_error",
+                     "energy_initial", "energy_final", "energy_drift", "max_motion"):
+            data[name] = np.asarray(getattr(self, name))
+        for key, values in self.parameters.items():
+            data[f"parameter_{key}"] = np.asarray(values)
+        for name in ("steps", "rods", "lanes", "threads", "dt", "wall_s", "integrator",
+                     "core", "label"):
+            data[name] = np.array(getattr(self, name))
+        data["failure"] = np.array(self.failure, dtype=str).reshape(-1)
+        data["notes"] = np.array(self.notes, dtype=str).reshape(-1)
+        target = Path(path)
+        # np.savez writes straight into the atomic writer's temporary file
+        atomic_write(target, lambda f: np.savez(f, **data))  # type: ignore[arg-type]
+        return target
+
+
+#: The format tag of a saved batch (:meth:`BatchResult.save`).
+BATCH_FORMAT = "tenseg-batch"
+
+
+def batch_bytes(n_state: int, copies: int, saved: int, in_turn: bool = False) -> float:
+    """The memory a batch's saved states take (bytes, estimated): the states of every copy
+    (B x T x n_state floats), with the numpy path (``in_turn``) each copy's whole result too
+    (its histories, about three times its states) until the summary."""
+    per_state = 8.0 * n_state * (4.0 if in_turn else 1.0) + (112.0 if in_turn else 0.0)
+    return float(copies) * float(saved) * per_state
 
 
 # --------------------------------------------------------------------------- the copies
@@ -312,13 +363,15 @@ def _gravities(base: Any, gravity: Any, count: int) -> np.ndarray | None:
     return np.stack([_gravity(base, g) for g in a])
 
 
-def _initial_states(models: list[Any], x0: Any, perturb: float, limit: float) -> np.ndarray:
+def _initial_states(models: list[Any], x0: Any, perturb: float, limit: float,
+                    seed: int = 0) -> np.ndarray:
     """(B, n_state): x0 for every copy, or x0 per copy, or the copies' own states displaced by
-    ``perturb`` with seed = copy index (0: at rest in the structure's configuration)."""
+    ``perturb`` with seed ``seed`` + copy index (0: at rest in the structure's
+    configuration)."""
     count, n = len(models), models[0].n_state
     if x0 is None:
         with np.errstate(over="ignore", invalid="ignore"):
-            X = np.stack([m.perturbed_state(perturb, seed=i) if perturb > 0 else
+            X = np.stack([m.perturbed_state(perturb, seed=seed + i) if perturb > 0 else
                           m.initial_state() for i, m in enumerate(models)])
     else:
         X = np.array(x0, dtype=float)
@@ -342,17 +395,6 @@ def _lanes_per_block(count: int, n_state: int) -> int:
     want = max(4, min(_MAX_LANES, 1 << max(0, int(math.log2(max(_BLOCK_ENTRIES // n_state,
                                                                  1))))))
     return int(min(want, 1 << max(0, math.ceil(math.log2(count)))))
-
-
-class _Run:
-    """What a batch run produced: saved states, failures, slack events, drift."""
-
-    def __init__(self, count: int, n_saved: int, n_state: int) -> None:
-        self.states = np.full((count, n_saved, n_state), np.nan)
-        self.failed_step = np.zeros(count, dtype=np.int64)
-        self.failure = [""] * count
-        self.events = np.zeros(count, dtype=np.int64)
-        self.drift = np.zeros(count)
 
 
 def _failure_text(code: int, value: float, limit: float) -> str:
@@ -388,7 +430,7 @@ class _Blocks:
 
 def _run_compiled(models: list[Any], X0: np.ndarray, grid: tuple[int, bool, float, float],
                   opts: dict[str, Any], progress: Callable[[float], Any] | None) -> tuple[
-                      _Run, int, int]:
+                      BatchRun, int, int]:
     """The copies in blocks of lanes on Python threads (the kernels release the GIL);
     (run, lanes a block, threads)."""
     from concurrent.futures import ThreadPoolExecutor
@@ -399,7 +441,7 @@ def _run_compiled(models: list[Any], X0: np.ndarray, grid: tuple[int, bool, floa
     count, ns = X0.shape
     bl = _Blocks(models, X0, _lanes_per_block(count, ns))
     kern = kernels(models[0].equations.d)
-    run = _Run(count, _saves(0, n, n, opts["save_every"]).size + 1, ns)
+    run = BatchRun(count, _saves(0, n, n, opts["save_every"]).size + 1, ns)
     run.states[:, 0] = X0
     threads = max(1, min(opts["threads"], bl.n))
     k, chunk, at = 0, 8, 1
@@ -439,7 +481,7 @@ def _run_compiled(models: list[Any], X0: np.ndarray, grid: tuple[int, bool, floa
     return run, bl.W, threads
 
 
-def _finish(run: _Run, bl: _Blocks, models: list[Any], limit: float) -> None:
+def _finish(run: BatchRun, bl: _Blocks, models: list[Any], limit: float) -> None:
     """Failures, slack events (with the switches into the final state) and drift per copy."""
     fail = bl.lanes(bl.fail)
     run.failed_step = fail[0].astype(np.int64)
@@ -452,35 +494,6 @@ def _finish(run: _Run, bl: _Blocks, models: list[Any], limit: float) -> None:
         if not run.failed_step[i]:
             final = np.asarray(model.slack(run.states[i, -1]), dtype=bool)
             run.events[i] += int(np.count_nonzero(final > last[:, i]))
-
-
-def _run_numpy(models: list[Any], X0: np.ndarray, t_span: tuple[float, float], dt: float,
-               opts: dict[str, Any]) -> _Run:
-    """Every copy through simulate with the numpy RK4, in turn (numba missing)."""
-    from .integrate import simulate
-
-    runs: list[SimulationResult | SolverError] = []
-    for model, x in zip(models, X0, strict=True):
-        try:
-            runs.append(simulate(model, t_span, x, integrator=RK4(dt, opts["max_wall_s"]),
-                                 save_every=opts["save_every"], project=opts["project"],
-                                 max_unit_error=opts["limit"]))
-        except SolverError as exc:
-            runs.append(exc)
-    size = max(r.states.shape[0] for r in runs if isinstance(r, SimulationResult)) if any(
-        isinstance(r, SimulationResult) for r in runs) else 1
-    out = _Run(len(models), size, X0.shape[1])
-    out.states[:, 0] = X0
-    for i, r in enumerate(runs):
-        if isinstance(r, SimulationResult):
-            out.states[i] = r.states
-            out.events[i] = r.slack_events
-            out.drift[i] = r.max_drift_corrected
-        else:
-            step = re.search(r"\(step (\d+)\)", str(r))
-            out.failed_step[i] = int(step.group(1)) if step else -1
-            out.failure[i] = str(r).split(": ", 1)[-1]
-    return out
 
 
 def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -528,7 +541,9 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
                    gravity: Any = None, dt: float = 1e-4, save_every: int = 1,
                    project: bool = False, max_unit_error: float = 1e-3,
                    max_wall_s: float = math.inf, threads: int | None = None,
-                   progress: Callable[[float], Any] | None = None) -> BatchResult:
+                   progress: Callable[[float], Any] | None = None, seed: int = 0,
+                   controller: Any = None, core: str = "auto",
+                   label: str = "") -> BatchResult:
     r"""Integrate many independent copies of a rod model with RK4 in one call.
 
     Parameters
@@ -540,7 +555,7 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
         As for :func:`~tenseg.dynamics.simulate`.
     x0 : array_like (n_state,) or (B, n_state), optional
         The start of every copy, or one per copy; default the copy's configuration at
-        rest, displaced by ``perturb`` with ``seed`` = copy index.
+        rest, displaced by ``perturb`` with seed ``seed + k`` for copy k.
     copies : int, optional
         B, where no per-copy argument says it.
     perturb : float
@@ -561,6 +576,20 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
         Threads that run the blocks of copies (default: the cores this process may use).
     progress : callable, optional
         Called with the fraction done after each chunk of steps.
+    seed : int
+        The seed of copy 0's displacement (copy k: ``seed + k``), >= 0.
+    controller : control law or sequence of them, optional
+        Copies under a controller: one law for every copy or one per copy (e.g.
+        :func:`tenseg.control.batch_controllers`, laws of one target with per-copy
+        gains); every copy then runs the single closed-loop run of its law (RK4, the
+        law's pass compiled where numba is installed), and the gains that differ are
+        columns of the table.  See :mod:`tenseg.dynamics.batch_numpy`.
+    core : {"auto", "compiled", "numpy"}
+        ``"auto"`` and ``"compiled"`` run the copies as lanes of the compiled core where
+        numba is installed (else the numpy path, and the notes say so once);
+        ``"numpy"`` runs the numpy reference, copy after copy.
+    label : str
+        The structure's name in the summary.
 
     Returns
     -------
@@ -576,10 +605,15 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
     from .integrate import _run_options, _time_span
 
     models_in = list(model) if isinstance(model, Sequence) else None
+    if models_in is not None and not models_in:
+        raise StructureError("model is an empty sequence: give a rod model, or one per copy")
     base = models_in[0] if models_in else model
+    core = check_choice("core", core, CORES)
     eq = base.equations
     per = {"x0": x0, "prestress": prestress, "rest_lengths": rest_lengths,
            "stiffness": stiffness, "damping": damping, "gravity": gravity}
+    if copies is None and isinstance(controller, Sequence):
+        copies = len(controller)  # one law per copy
     count = _count(models_in if models_in else model, copies, per, eq.m_s, eq.d)
     t0, t1 = _time_span(t_span)
     save_every, limit = _run_options(save_every, project, max_unit_error, progress)
@@ -592,45 +626,76 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
         models, params = _variants(base, count, prestress=prestress, rest_lengths=rest_lengths,
                                    stiffness=stiffness, damping=damping, gravity=gravity)
     perturb = check_real("perturb", perturb, low=0.0, hint="relative displacement")
+    seed = check_int("seed", seed, 0, "the seed of copy 0's displacement")
     if x0 is None and perturb > 0:
-        params["perturb_seed"] = np.arange(count, dtype=float)
-    X0 = _initial_states(models, x0, perturb, limit)
+        params["perturb_seed"] = np.arange(seed, seed + count, dtype=float)
+    X0 = _initial_states(models, x0, perturb, limit, seed)
     opts = {"save_every": save_every, "limit": limit, "project": bool(project),
-            "max_wall_s": integrator.max_wall_s, "threads": _threads(threads)}
-    return _batch(models, X0, (t0, t1), integrator.dt, opts, params, progress)
+            "max_wall_s": integrator.max_wall_s, "threads": _threads(threads), "core": core,
+            "label": str(label)}
+    return _batch(models, X0, (t0, t1), integrator.dt, opts, params, progress, controller)
 
 
 def _batch(models: list[Any], X0: np.ndarray, span: tuple[float, float], dt: float,
            opts: dict[str, Any], params: dict[str, np.ndarray],
-           progress: Callable[[float], Any] | None) -> BatchResult:
-    """Run the copies (compiled, or the numpy path) and sum every copy up."""
+           progress: Callable[[float], Any] | None, controller: Any) -> BatchResult:
+    """Run the copies (compiled, the numpy path, or under their laws) and sum every copy up."""
     t0, t1 = span
     n = round((t1 - t0) / dt)
     exact = n >= 1 and abs(n * dt - (t1 - t0)) <= 1e-9 * (t1 - t0)
     n = n if exact else math.ceil((t1 - t0) / dt)
     notes: list[str] = []
+    wanted = opts["core"] != "numpy"
+    if wanted and not fast.compiled_available():
+        notes.append(FALLBACK_NOTE)
+    laws, results, lanes, threads = None, None, 1, 0
+    if controller is not None:
+        laws, runs_of, gains = closed_loops(models, controller)
+        params.update(gains)
+        core = "compiled" if all(getattr(law, "backend", "") == "numba" for law in laws) \
+            else "numpy"
+        integrator = f"RK4(dt={dt:g}, closed loop, the law's pass {core})"
+    else:
+        runs_of = models
+        core = "compiled" if wanted and fast.compiled_available() else "numpy"
+        integrator = f"RK4(dt={dt:g}, {core})"
     started = time.perf_counter()
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        if compiled_available():
+        if controller is None and core == "compiled":
             grid = (n, exact, dt, t1 - (t0 + (n - 1) * dt))
             run, lanes, threads = _run_compiled(models, X0, grid, opts, progress)
         else:
-            notes.append(FALLBACK_NOTE)
-            run, lanes, threads = _run_numpy(models, X0, (t0, t1), dt, opts), 1, 0
+            run, results = run_in_turn(runs_of, X0, (t0, t1), dt, opts, laws)
     wall = time.perf_counter() - started
     steps = _saves(0, n, n, opts["save_every"])
     times = np.concatenate([[t0], np.where(steps == n, t1, t0 + steps * dt)])
     for i in np.flatnonzero(run.failed_step > 0):
         run.states[i, 1:][steps >= run.failed_step[i]] = np.nan
-    rows = np.array([_copy_summary(m, s) for m, s in zip(models, run.states, strict=True)])
+    if controller is None:
+        rows = np.array([_copy_summary(m, s) for m, s in zip(models, run.states, strict=True)])
+    else:
+        assert results is not None
+        rows = np.array([summary_of_states(m, s, r) for m, s, r in
+                         zip(runs_of, run.states, results, strict=True)])
     return BatchResult(
         times=times, states=run.states, parameters=params, failed_step=run.failed_step,
         failure=tuple(run.failure), slack_events=run.events, max_unit_error=rows[:, 0],
         energy_initial=rows[:, 1], energy_final=rows[:, 2], energy_drift=rows[:, 3],
         max_motion=rows[:, 4], steps=int(n), rods=int(models[0].n_rods), lanes=lanes,
-        threads=threads, dt=dt, wall_s=wall,
-        integrator=f"RK4(dt={dt:g}, {'compiled' if threads else 'numpy'})",
-        notes=tuple(models[0].notes) + tuple(notes), models=tuple(models))
+        threads=threads, dt=dt, wall_s=wall, integrator=integrator,
+        notes=_common_notes(runs_of) + tuple(notes), models=tuple(runs_of), core=core,
+        label=opts["label"])
+
+
+def _common_notes(models: list[Any]) -> tuple[str, ...]:
+    """The notes every copy's model has, and one line for those that differ (the laws of a
+    controlled batch: their gains are the table's columns)."""
+    first = tuple(str(n) for n in models[0].notes)
+    common = tuple(n for n in first if all(n in m.notes for m in models[1:]))
+    if len(common) < len(first):
+        common += ("the copies' models differ (each copy's law or model; what varies is "
+                   "in the table)",)
+    return common
 
 
 def _threads(threads: Any) -> int:

@@ -46,7 +46,25 @@ from .integrators import (
 )
 from .packed import Packed, pack
 
-__all__ = ["FALLBACK_NOTE", "CompiledRHS", "CompiledRK4", "compiled_available"]
+__all__ = ["AUTO_NUMPY_S", "CORES", "FALLBACK_NOTE", "NUMPY_MEMBER_S", "NUMPY_STEP_S",
+           "CompiledRHS", "CompiledRK4", "choose_core", "compiled_available",
+           "numpy_run_seconds"]
+
+#: The cores a run may ask for: ``"auto"`` (the rule of :func:`choose_core`), ``"compiled"``
+#: (:class:`CompiledRK4`) and ``"numpy"`` (:class:`~tenseg.dynamics.integrators.RK4`).
+CORES = ("auto", "compiled", "numpy")
+
+#: The numpy RK4 step of a rod model costs about NUMPY_STEP_S + NUMPY_MEMBER_S per member
+#: (s), measured on this machine with one BLAS thread: 210-230 us a step on the prism and
+#: the ball (12, 30 members), 300 us on the 10-stage Snelson tower (228), 870-930 us on the
+#: 100-stage one (2,388); the compiled step is 17-260 us on the same.
+NUMPY_STEP_S = 2e-4
+NUMPY_MEMBER_S = 3e-7
+
+#: ``"auto"`` takes the compiled core for runs the numpy path would spend longer on than this
+#: (s): loading the cached kernels costs 0.6-0.7 s once per process (measured), so below
+#: about a second of numpy work the compiled run is no faster.
+AUTO_NUMPY_S = 1.0
 
 #: The note of a run that wanted the compiled core but ran the numpy reference.
 FALLBACK_NOTE = ('numba is not installed, so the numpy right-hand side ran instead of the '
@@ -66,6 +84,31 @@ def compiled_available() -> bool:
     except ImportError:
         return False
     return True
+
+
+def numpy_run_seconds(steps: int, members: int) -> float:
+    """The estimated wall time (s) of ``steps`` numpy RK4 steps of a structure of ``members``
+    members (:data:`NUMPY_STEP_S`, :data:`NUMPY_MEMBER_S`)."""
+    return float(steps) * (NUMPY_STEP_S + NUMPY_MEMBER_S * float(members))
+
+
+def choose_core(core: str, steps: int | None, members: int) -> str:
+    """The core a fixed-step run takes: ``"compiled"`` or ``"numpy"``.
+
+    ``core``: one of :data:`CORES`; ``"auto"`` takes the compiled core where the numpy
+    run would last longer than :data:`AUTO_NUMPY_S` (``steps`` None: an adaptive run, the
+    numpy path).  A compiled core chosen where numba is missing still says
+    ``"compiled"``: :class:`CompiledRK4` then runs the numpy loop and its notes say so
+    once (:data:`FALLBACK_NOTE`).
+    """
+    from ..validation import check_choice
+
+    core = check_choice("core", core, CORES)
+    if core != "auto":
+        return core
+    if steps is None:
+        return "numpy"
+    return "compiled" if numpy_run_seconds(steps, members) > AUTO_NUMPY_S else "numpy"
 
 
 def packed(model: Any) -> Packed:

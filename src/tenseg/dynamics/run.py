@@ -37,7 +37,8 @@ if TYPE_CHECKING:
     from ..structure import Structure
     from . import RK4, Adaptive, RodModel, SimulationResult
 
-__all__ = ["SimulationRun", "energy_parts", "simulation_run", "structure_size"]
+__all__ = ["SimulationRun", "energy_parts", "saved_state_bytes", "simulation_batch",
+           "simulation_run", "structure_size"]
 
 
 # --------------------------------------------------------------------------- the summary
@@ -114,6 +115,10 @@ class SimulationRun(Result):
         remarks on the run.
     output : str or None
         The ``.npz`` file written, if any.
+    core : str
+        ``"compiled"`` (:class:`~tenseg.dynamics.CompiledRK4`, numba) or ``"numpy"``
+        (the reference path, also where the compiled core was asked for and numba is
+        missing: the notes then say so once).
     """
 
     label: str
@@ -153,6 +158,7 @@ class SimulationRun(Result):
     notes: tuple[str, ...] = ()
     output: str | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    core: str = "numpy"
 
     def _export(self) -> dict[str, Any]:
         data = super()._export()
@@ -178,6 +184,9 @@ class SimulationRun(Result):
                                                                     self.formulation)
         lines.append(f"  formulation         {form}; {self.n_state} state variables")
         lines.append(f"  integrator          {self.integrator}")
+        core = {"compiled": "compiled (numba)", "numpy": "numpy (the reference)"}.get(
+            self.core, self.core)
+        lines.append(f"  core                {core}")
         start = ("the structure's configuration, at rest" if self.perturb == 0 else
                  f"perturbed, eps = {self.perturb:g} (seed {self.seed}), at rest")
         lines.append(f"  initial state       {start}")
@@ -354,7 +363,82 @@ def _summary(structure: Structure, model: RodModel, result: SimulationResult,
         tension_final_max=float(tensions[-1].max()) if tensions.shape[1] else 0.0,
         max_motion=motion, max_motion_node=node, size=structure_size(structure),
         assumed=tuple(assumed), notes=tuple(result.notes), output=output,
-        extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)})
+        extra={k: v for k, v in dict(summary).items() if isinstance(v, int | float | str)},
+        core=_core_of(integrator, result))
+
+
+def _core_of(integrator: RK4 | Adaptive, result: SimulationResult) -> str:
+    """``"compiled"`` where the compiled loop ran, else ``"numpy"``."""
+    from .fast import FALLBACK_NOTE, CompiledRK4
+
+    ran = isinstance(integrator, CompiledRK4) and FALLBACK_NOTE not in result.notes
+    return "compiled" if ran else "numpy"
+
+
+def saved_state_bytes(structure: Structure) -> float:
+    """The memory one saved state of a run of ``structure`` takes (bytes, estimated): the
+    state (at most 2 d n numbers) twice (the recorder's list and the result's array) and
+    its histories (nodes, rod points and vectors, tensions, slack, energies)."""
+    d, n = int(structure.dim), int(structure.n_nodes)
+    k, m_s = int(structure.n_bars), int(structure.n_strings)
+    n_state = 2 * d * n
+    return 8.0 * (2 * n_state + d * n + 2 * d * k + m_s + 5) + m_s + 112.0
+
+
+def simulation_batch(structure: Structure, t: float, dt: float, *, copies: int,
+                     label: str = "", gravity: bool = False, damping: float = 0.0,
+                     prestress: Sequence[float] | None = None,
+                     dampings: Sequence[float] | None = None, perturb: float = 0.0,
+                     seed: int = 0, save_every: int = 1, max_wall_s: float = math.inf,
+                     core: str = "auto", progress: Callable[[float], None] | None = None,
+                     output: str | None = None) -> Any:
+    r"""Simulate ``copies`` copies of ``structure`` over ``[0, t]`` with RK4 in one batch.
+
+    Copy k starts displaced by ``perturb`` with seed ``seed + k`` and takes the k-th
+    prestress level and damping where they are given (one value: every copy's);
+    :func:`~tenseg.dynamics.simulate_batch` runs them (the compiled core's lanes, or
+    the numpy path).  Before anything runs, the memory of the saved states of every
+    copy is estimated and a batch over the limit (:mod:`tenseg.resources`) refused.
+
+    Returns
+    -------
+    BatchResult
+        With ``label``; written to ``output`` (``.npz``, :meth:`BatchResult.save`).
+
+    Raises
+    ------
+    ResourceLimitError
+        When the saved states would exceed the memory limit (naming the copies).
+    StructureError, SolverError
+        As :func:`~tenseg.dynamics.simulate_batch`.
+    """
+    from ..resources import check_memory, format_bytes
+    from . import fast, rod_model, simulate_batch
+    from .batch import batch_bytes
+
+    model = rod_model(structure, gravity=True if gravity else None, damping=damping)
+    steps = math.ceil(t / dt - 1e-9)
+    saved = steps // save_every + 2
+    in_turn = core == "numpy" or not fast.compiled_available()
+    need = batch_bytes(int(model.n_state), copies, saved, in_turn) + saved * \
+        saved_state_bytes(structure)
+    check_memory(need, f"a batch of {copies:,} copies of {label or 'the structure'} with "
+                 f"{saved:,} saved states each ({format_bytes(need / copies)} a copy)",
+                 "give fewer --copies, a larger --save-every or a shorter --t")
+    batch = simulate_batch(model, t, copies=copies, perturb=perturb, seed=seed,
+                           prestress=_per_copy(prestress), damping=_per_copy(dampings), dt=dt,
+                           save_every=save_every, max_wall_s=max_wall_s, core=core,
+                           progress=progress, label=label)
+    if output is not None:
+        batch.save(output)
+    return batch
+
+
+def _per_copy(values: Sequence[float] | None) -> Any:
+    """None, one value for every copy, or one per copy."""
+    if values is None:
+        return None
+    return float(values[0]) if len(values) == 1 else [float(v) for v in values]
 
 
 def _largest_motion(structure: Structure, nodes: np.ndarray) -> tuple[float, str]:
