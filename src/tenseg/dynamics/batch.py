@@ -268,9 +268,11 @@ BATCH_FORMAT = "tenseg-batch"
 
 def batch_bytes(n_state: int, copies: int, saved: int, in_turn: bool = False) -> float:
     """The memory a batch's saved states take (bytes, estimated): the states of every copy
-    (B x T x n_state floats), with the numpy path (``in_turn``) each copy's whole result too
-    (its histories, about three times its states) until the summary."""
-    per_state = 8.0 * n_state * (4.0 if in_turn else 1.0) + (112.0 if in_turn else 0.0)
+    (B x T x n_state floats, a quarter more for the chunks the lanes save into), with the
+    numpy path (``in_turn``) each copy's whole result too (its histories, about three
+    times its states) until the summary.  Measured on batches of 50 and 200 prisms of
+    5,001 saved states: 0.8-0.9 of the peak compiled, 1.3 on the numpy path."""
+    per_state = 8.0 * n_state * (4.0 if in_turn else 1.25) + (112.0 if in_turn else 0.0)
     return float(copies) * float(saved) * per_state
 
 
