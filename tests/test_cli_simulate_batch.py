@@ -19,8 +19,7 @@ from click.testing import CliRunner
 
 from tenseg.cli import main
 from tenseg.cli.simulate import run_simulate
-from tenseg.dynamics import BatchResult
-from tenseg.dynamics import fast
+from tenseg.dynamics import BatchResult, fast
 from tenseg.dynamics.batch import BATCH_FORMAT
 from tenseg.dynamics.fast import AUTO_NUMPY_S, FALLBACK_NOTE, choose_core, numpy_run_seconds
 
