@@ -173,6 +173,8 @@ def test_run_simulate_returns_the_batch():
     (["--prestress-levels", "1,2", "--damping-levels", "1,2,3"],
      ["--prestress-levels gives 2 values", "--damping-levels 3"]),
     (["--prestress-levels", "1e6"], ["prestress level 1e+06", "rest length <= 0"]),
+    # (found by the fuzz harness: an overflow warning on the way to this error)
+    (["--prestress-levels", "1e308"], ["prestress level 1e+308", "rest length <= 0"]),
     (["--copies", "100000", "--t", "1"], ["1e+09 copy-steps", "--max-steps", "fewer --copies"]),
     (["--copies", "10", "--t", "1", "--max-steps", "1000"],
      ["1e+05 copy-steps", "--max-steps 1,000"]),

@@ -160,6 +160,11 @@ def _warm_up(workdir: Path) -> None:
     CliRunner().invoke(main, ["analyze", str(path), "--json"])
     # the command surfaces: their imports, the run files and the zip bombs made once
     for argv in (["simulate", "prism", "--t", "0.001", "--json"],
+                 # the compiled core's kernels, 3-D and planar, one lane and lanes
+                 ["simulate", "prism", "--t", "0.001", "--core", "compiled", "--json"],
+                 ["simulate", "prism", "--t", "0.001", "--copies", "2", "--json"],
+                 ["simulate", "planar-cross", "--t", "0.001", "--core", "compiled"],
+                 ["simulate", "planar-cross", "--t", "0.001", "--copies", "2"],
                  ["design", "tbar", "--json"],
                  ["export", "prism", "-o", str(workdir / "warm.xml")],
                  ["export", "prism", "-o", str(workdir / "warm.vtp")],

@@ -10,7 +10,8 @@ The surfaces (:data:`SURFACE_OF`):
 
 * ``simulate`` - ``tenseg simulate`` of a built-in (``simulate``) or of a mutated structure
   file (``simulate-file``), short runs (``--t`` of 1 to 10 ms) with mutated numeric,
-  integrator and member options, sometimes ``-o RUN.npz``;
+  integrator (``--core`` too) and member options, sometimes ``-o RUN.npz``; batches
+  (``simulate-batch``: ``--copies``, ``--prestress-levels``, ``--damping-levels``);
 * ``design`` - ``tenseg design FAMILY`` of every family with every option of it mutated,
   ``--material`` strings included, now and then ``--verify`` or ``-o``;
 * ``export`` - ``tenseg export`` as CSV (two tables or ``--table``), VTK and MJCF of
@@ -194,6 +195,7 @@ def _simulate_options(rng: random.Random) -> list[str]:
         "--adaptive": lambda: None,
         "--gravity": lambda: None,
         "--json": lambda: None,
+        "--core": lambda: rng.choice(_CORES),
     }
     for _ in range(rng.choice([0, 1, 1, 2, 2, 3])):
         opt = rng.choice(list(opts))
@@ -228,6 +230,39 @@ def gen_simulate_file(rng: random.Random) -> Payload:
     data, fmt, note = mutated_file(rng)
     words = _with_json(rng, ["simulate", "{in}", *_simulate_options(rng)])
     return Payload(data, fmt, f"{note} | {' '.join(words[2:])}"[:240], tuple(words))
+
+
+#: values of --core: the three cores and what is none of them
+_CORES = ["auto", "compiled", "numpy", "numpy", "compiled", "fast", "", "COMPILED", "auto,numpy"]
+#: values of a batch's level lists (--prestress-levels, --damping-levels): ordinary ones
+#: and hostile ones
+_LEVELS = ["1", "0.5,1,2", "0,1", "1,1,1,1", "2", "0.5,2"]
+_BAD_LEVELS = ["0", "-1", "1,,2", "nan", "inf", "1e308", "a,b", ",", "1;2", "1e6",
+               "0.5," * 40 + "1", "9" * 400, "", " 1 , 2 ", "1,2,"]
+
+
+def gen_simulate_batch(rng: random.Random) -> Payload:
+    """``tenseg simulate BUILTIN`` as a batch: --copies, --prestress-levels and
+    --damping-levels mutated with the options of a single run, sometimes ``-o``."""
+    target, note = builtin(rng, mutate=0.2, names=_SIMULATED)
+    words = ["simulate", *target, *_simulate_options(rng)]
+    if rng.random() < 0.8:  # a batch is RK4: --adaptive is refused
+        words = [w for w in words if w != "--adaptive"]
+
+    def levels() -> str:
+        return rng.choice(_LEVELS if rng.random() < 0.6 else _BAD_LEVELS)
+
+    batch = {"--copies": lambda: _int(rng, ["1", "2", "3", "8"]),
+             "--prestress-levels": levels, "--damping-levels": levels}
+    for flag in rng.sample(sorted(batch), rng.randint(1, 3)):
+        words += [flag, batch[flag]()]
+    words = _with_json(rng, words)
+    out = ""
+    if rng.random() < 0.2:
+        out = rng.choice(["batch.npz", "batch", "batch.json"])
+        words += ["-o", "{out}"]
+    return Payload(b"", "none", f"{note}: {' '.join(words[len(target) + 1:])}"[:200],
+                   tuple(words), out, "", False)
 
 
 #: built-ins whose short simulations stay cheap (tens of ms for 100 steps)
@@ -737,6 +772,7 @@ def gen_control(rng: random.Random) -> Payload:
 COMMANDS: dict[str, tuple[Callable[[random.Random], Payload], float]] = {
     "simulate": (gen_simulate, 0.5),
     "simulate-file": (gen_simulate_file, 0.3),
+    "simulate-batch": (gen_simulate_batch, 0.3),
     "design": (gen_design, 0.8),
     "export": (gen_export, 0.5),
     "export-file": (gen_export_file, 0.3),
@@ -748,7 +784,8 @@ COMMANDS: dict[str, tuple[Callable[[random.Random], Payload], float]] = {
 
 #: generator -> surface of the summary table (the file generators: "api" or "analyze-file"
 #: by how the case reads the file)
-SURFACE_OF = {"simulate": "simulate", "simulate-file": "simulate", "design": "design",
+SURFACE_OF = {"simulate": "simulate", "simulate-file": "simulate",
+              "simulate-batch": "simulate", "design": "design",
               "export": "export", "export-file": "export", "view": "view", "npz": "npz",
               "generate": "generate", "control": "control"}
 SURFACES = ("api", "analyze-file", "simulate", "design", "export", "view", "npz", "generate",

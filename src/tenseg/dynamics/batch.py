@@ -93,10 +93,12 @@ def prestress_rest_lengths(model: Any, level: float) -> np.ndarray:
     :math:`\gamma_i = \kappa_i(1 - l^0_i/\ell_i)`; ``level`` a gives
     :math:`l^0_i = \ell_i(1 - a\gamma_i/\kappa_i)`.
     """
+    level = check_real("prestress level", level, hint="the factor of the string prestress")
     eq = model.equations
     length = model.string_lengths(model.initial_state())
     gamma = eq.kappa * (1.0 - eq.l0 / length)
-    l0 = length * (1.0 - level * gamma / eq.kappa)
+    with np.errstate(over="ignore", invalid="ignore"):  # a huge level: refused below
+        l0 = length * (1.0 - level * gamma / eq.kappa)
     if not np.all(l0 > 0):
         raise StructureError(f"prestress level {level:g} gives a rest length <= 0: the force "
                              "density would reach the string's stiffness (2.7)")
