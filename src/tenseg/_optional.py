@@ -11,8 +11,17 @@ module          extra       used by
                             the report page (``tenseg analyze --report``)
 ``plotly``      ``view``    :mod:`tenseg.view` (``tenseg view``)
 ``mujoco``      ``mujoco``  loading the MJCF export into MuJoCo
+``numba``       ``fast``    the compiled dynamics core: :class:`~tenseg.dynamics.CompiledRK4`,
+                            the lanes of :func:`~tenseg.dynamics.simulate_batch`,
+                            ``tenseg simulate --core``, and the closed loop's law in one
+                            pass (:mod:`tenseg.control.compiled`); 8-15x MuJoCo's steps/s
+                            on the book's structures (``benchmarks/README.md``);
+                            without it, the numpy path (the same trajectory, slower; the
+                            summary says so once)
 ``clarabel``    ``lp``      the interior point method of the large prestress LPs
-                            (:mod:`tenseg.statics.lp_solvers`; without it, HiGHS)
+                            (:mod:`tenseg.statics.lp_solvers`; about linear time in the
+                            members, some 2.5 s at 10^5; without it, HiGHS, about
+                            quadratic, and a limit of 10^4 members)
 ``sphinx``      ``docs``    the documentation build
 ==============  ==========  ============================================
 
