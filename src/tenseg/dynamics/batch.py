@@ -658,7 +658,7 @@ def _batch(models: list[Any], X0: np.ndarray, span: tuple[float, float], dt: flo
         params.update(gains)
         core = "compiled" if all(getattr(law, "backend", "") == "numba" for law in laws) \
             else "numpy"
-        integrator = f"RK4(dt={dt:g}, closed loop, the law's pass {core})"
+        integrator = f"RK4(dt={dt:g}, closed loop)"  # the core: the law's pass
     else:
         runs_of = models
         core = "compiled" if wanted and fast.compiled_available() else "numpy"
