@@ -187,3 +187,19 @@ def test_bad_values_are_one_line_naming_the_option(args, words):
     line = one_line_error(invoke("prism", *args))
     for w in words:
         assert w in line, (w, line)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", ["planar-cross", "pinned-rod", "six-bar-ball"])
+def test_batches_of_the_two_cores_agree(target):
+    """Planar (its own kernels), constrained and 3-D batches: the compiled lanes and the
+    numpy copies give one table."""
+    args = [target, "--t", "0.02", "--perturb", "1e-4", "--prestress-levels", "0.5,1,2",
+            "--gravity"]
+    fast_rows = invoke_json(*args, "--core", "compiled")
+    ref_rows = invoke_json(*args, "--core", "numpy")
+    assert (fast_rows["core"], ref_rows["core"]) == ("compiled", "numpy")
+    for a, b in zip(fast_rows["table"], ref_rows["table"], strict=True):
+        assert a["status"] == b["status"] == "ok"
+        assert a["max_motion"] == pytest.approx(b["max_motion"], rel=1e-9, abs=1e-15)
+        assert a["slack_events"] == b["slack_events"]

@@ -86,3 +86,18 @@ def test_one_law_for_every_copy_and_the_errors(problem):
         simulate_batch(m, 0.005, copies=1, controller=["fast"], dt=DT)
     with pytest.raises(ControlError, match=r"delta = -1 must be > 0"):
         batch_controllers(m, problem.target, delta=[1.0, -1.0])
+
+
+@pytest.mark.slow
+def test_example_6_1_copies_with_gains_are_the_single_runs():
+    """The constrained pinned rod of Example 6.1, 1 s of 1 ms steps under four decay rates."""
+    from tenseg.control import example_6_1
+
+    p = example_6_1()
+    deltas = [0.05, 0.15, 0.5, 1.5]
+    laws = batch_controllers(p.model, p.target, delta=deltas)
+    batch = simulate_batch(p.model, 1.0, x0=p.x0, controller=laws, dt=1e-3, save_every=50)
+    for k, d in enumerate(deltas):
+        single = control(p.model, p.target, x0=p.x0, t=1.0, delta=d, integrator=RK4(1e-3),
+                         save_every=50)
+        _close(batch.states[k], single.states)
