@@ -12,9 +12,15 @@ rest from its own random displacement of relative size 1e-3, seed = copy index, 
   ``RK4`` (a few copies, per copy).
 
 and the largest difference between copy 0 of the batch and its single run.  No GPU
-is used (the compiled core runs on the CPU; see benchmarks/README.md).  Usage::
+is used (the compiled core runs on the CPU; see benchmarks/README.md).
+
+``--gains`` times instead a batch under the law of Theorem 6.1 with a decay rate per
+copy (Example 6.2, ``batch_controllers``, dt = 1 ms) against the loop of the single
+closed-loop runs ``control(..., delta=d, integrator=RK4(dt))`` it stands for, in the
+same run (median of three each), and the largest difference between the two.  Usage::
 
     .venv/bin/python benchmarks/bench_batch.py [--copies 1000] [--steps 2000] [--json f]
+    .venv/bin/python benchmarks/bench_batch.py --gains [--copies 8] [--steps 200]
 """
 
 from __future__ import annotations
@@ -84,6 +90,33 @@ def run(copies: int, steps: int) -> dict[str, Any]:
     return out
 
 
+def gains(copies: int, steps: int) -> dict[str, Any]:
+    """The controlled batch with per-copy gains against the loop of its single runs."""
+    from tenseg.control import batch_controllers, control, example_6_2
+    from tenseg.dynamics import RK4, simulate_batch
+
+    p, dt = example_6_2(), 1e-3
+    deltas = list(np.linspace(0.25, 4.0, copies))
+    laws = batch_controllers(p.model, p.target, delta=deltas)
+    simulate_batch(p.model, 2 * dt, perturb=EPS, controller=laws[:1], dt=dt)  # load
+    batch_s, loop_s, diff = [], [], 0.0
+    for _ in range(3):
+        t = time.perf_counter()
+        b = simulate_batch(p.model, steps * dt, perturb=EPS, controller=laws, dt=dt,
+                           save_every=steps)
+        batch_s.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        runs = [control(p.model, p.target, x0=p.model.perturbed_state(EPS, seed=k),
+                        t=steps * dt, delta=d, integrator=RK4(dt), save_every=steps)
+                for k, d in enumerate(deltas)]
+        loop_s.append(time.perf_counter() - t)
+        diff = max(float(np.max(np.abs(b.states[k] - r.states))) for k, r in enumerate(runs))
+    return {"copies": copies, "steps": steps, "core": b.core,
+            "batch_s": float(np.median(batch_s)), "loop_s": float(np.median(loop_s)),
+            "loop / batch": float(np.median(loop_s) / np.median(batch_s)),
+            "batch - single runs": diff}
+
+
 def table(out: dict[str, Any]) -> str:
     base = out["batch, all cores"]["rod_steps_per_s"]
     lines = ["| how | rod-RK4-steps/s | batch (all cores) / this |", "|---|---|---|"]
@@ -103,9 +136,16 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--copies", type=int, default=1000)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--json")
+    ap.add_argument("--gains", action="store_true",
+                    help="time a batch under per-copy controller gains instead")
     args = ap.parse_args(argv)
-    out = run(args.copies, args.steps)
-    print(table(out))
+    if args.gains:
+        out = gains(args.copies if args.copies != 1000 else 8,
+                    args.steps if args.steps != 2000 else 200)
+        print(json.dumps(out, indent=1))
+    else:
+        out = run(args.copies, args.steps)
+        print(table(out))
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(out, fh, indent=1)
