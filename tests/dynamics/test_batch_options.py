@@ -81,3 +81,10 @@ def test_the_memory_estimate_grows_with_copies_and_states():
     assert one == 1.25 * 8.0 * 36 * 1000
     assert batch_bytes(36, 10, 1000) == 10 * one
     assert batch_bytes(36, 1, 1000, in_turn=True) > 3 * one  # the histories of the numpy path
+
+
+def test_the_wall_clock_guard_is_the_batch_s_on_the_numpy_path(model):
+    from tenseg.errors import SolverError
+
+    with pytest.raises(SolverError, match=r"wall-clock guard max_wall_s = 1e-09 s"):
+        simulate_batch(model, 0.01, perturb=1e-3, copies=3, core="numpy", max_wall_s=1e-9)

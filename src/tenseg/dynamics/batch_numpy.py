@@ -19,6 +19,7 @@ a previous run) and ``gains()`` (its per-copy settings by name, floats), as
 from __future__ import annotations
 
 import re
+import time
 from collections.abc import Sequence
 from typing import Any
 
@@ -78,14 +79,22 @@ def run_in_turn(models: list[Any], X0: np.ndarray, t_span: tuple[float, float], 
     from .integrate import simulate
 
     runs: list[SimulationResult | SolverError] = []
+    # the wall-clock guard is the batch's: each copy gets what the earlier ones left
+    deadline = time.perf_counter() + opts["max_wall_s"]
     for i, (model, x) in enumerate(zip(models, X0, strict=True)):
         if laws is not None:
             laws[i].reset()
+        left = deadline - time.perf_counter()
+        if not left > 0:
+            raise SolverError(f"batch stopped before copy {i} of {len(models)}: it ran past "
+                              f"the wall-clock guard max_wall_s = {opts['max_wall_s']:g} s")
         try:
-            runs.append(simulate(model, t_span, x, integrator=RK4(dt, opts["max_wall_s"]),
+            runs.append(simulate(model, t_span, x, integrator=RK4(dt, left),
                                  save_every=opts["save_every"], project=opts["project"],
                                  max_unit_error=opts["limit"]))
         except SolverError as exc:
+            if "wall-clock guard" in str(exc):
+                raise  # the batch's guard, not this copy's failure
             runs.append(exc)
     done = [r for r in runs if isinstance(r, SimulationResult)]
     size = max(r.states.shape[0] for r in done) if done else 1
