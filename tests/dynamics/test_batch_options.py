@@ -26,8 +26,10 @@ def model():
 
 
 def test_copy_k_starts_from_seed_plus_k_on_the_numpy_path(model):
+    seen: list[float] = []
     batch = simulate_batch(model, 0.002, perturb=1e-3, seed=7, copies=2, core="numpy",
-                           label="prism")
+                           label="prism", progress=seen.append)
+    assert seen[-1] == 1.0 and seen == sorted(seen) and any(0.4 < f < 0.6 for f in seen)
     assert batch.core == "numpy" and batch.threads == 0 and batch.label == "prism"
     assert FALLBACK_NOTE not in batch.notes  # numpy asked for: no note
     np.testing.assert_array_equal(batch.parameters["perturb_seed"], [7.0, 8.0])

@@ -669,7 +669,7 @@ def _batch(models: list[Any], X0: np.ndarray, span: tuple[float, float], dt: flo
             grid = (n, exact, dt, t1 - (t0 + (n - 1) * dt))
             run, lanes, threads = _run_compiled(models, X0, grid, opts, progress)
         else:
-            run, results = run_in_turn(runs_of, X0, (t0, t1), dt, opts, laws)
+            run, results = run_in_turn(runs_of, X0, (t0, t1), dt, opts, laws, progress)
     wall = time.perf_counter() - started
     steps = _saves(0, n, n, opts["save_every"])
     times = np.concatenate([[t0], np.where(steps == n, t1, t0 + steps * dt)])

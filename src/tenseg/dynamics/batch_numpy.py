@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import re
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -71,11 +71,13 @@ def closed_loops(models: list[Any], controller: Any) -> tuple[list[Any], list[An
 
 
 def run_in_turn(models: list[Any], X0: np.ndarray, t_span: tuple[float, float], dt: float,
-                opts: dict[str, Any], laws: list[Any] | None = None
+                opts: dict[str, Any], laws: list[Any] | None = None,
+                progress: Callable[[float], Any] | None = None
                 ) -> tuple[BatchRun, list[SimulationResult | None]]:
     """Every copy through simulate with the numpy RK4, in turn; (the run, each copy's
     result, None where it failed).  ``laws``: the copies' controllers, reset before
-    their run (``models`` are then their closed loops)."""
+    their run (``models`` are then their closed loops); ``progress``: called with the
+    fraction of the batch done."""
     from .integrate import simulate
 
     runs: list[SimulationResult | SolverError] = []
@@ -88,10 +90,11 @@ def run_in_turn(models: list[Any], X0: np.ndarray, t_span: tuple[float, float], 
         if not left > 0:
             raise SolverError(f"batch stopped before copy {i} of {len(models)}: it ran past "
                               f"the wall-clock guard max_wall_s = {opts['max_wall_s']:g} s")
+        report = None if progress is None else _part(progress, i, len(models))
         try:
             runs.append(simulate(model, t_span, x, integrator=RK4(dt, left),
                                  save_every=opts["save_every"], project=opts["project"],
-                                 max_unit_error=opts["limit"]))
+                                 max_unit_error=opts["limit"], progress=report))
         except SolverError as exc:
             if "wall-clock guard" in str(exc):
                 raise  # the batch's guard, not this copy's failure
@@ -110,6 +113,11 @@ def run_in_turn(models: list[Any], X0: np.ndarray, t_span: tuple[float, float], 
             out.failed_step[i] = int(step.group(1)) if step else -1
             out.failure[i] = str(r).split(": ", 1)[-1]
     return out, [r if isinstance(r, SimulationResult) else None for r in runs]
+
+
+def _part(progress: Callable[[float], Any], i: int, count: int) -> Callable[[float], Any]:
+    """The progress of copy i of count as a fraction of the batch."""
+    return lambda fraction: progress((i + fraction) / count)
 
 
 def summary_of_states(model: Any, states: np.ndarray, result: SimulationResult | None
