@@ -200,15 +200,49 @@ def _nodal_projection(model: NodalModel):
 
 # ------------------------------------------------------------------ blow-up and bad input
 def test_blow_up_is_a_clear_error_never_nan():
-    # omega dt = 6.3 > 2.83: RK4 amplifies every step until the state overflows.
-    with pytest.raises(SolverError, match=r"dt = 1 is too large.*rate of about 6\.\d"):
+    # omega dt = 2.89, past the imaginary axis's 2.83 but inside the 2.96 that every
+    # direction exceeds: not refused at the start, RK4 amplifies every step until the
+    # state overflows, and the error explains it
+    with pytest.raises(SolverError, match=r"stopped at t = .*dt = 0\.46 is too large.*"
+                                          r"rate of about 6\.\d"):
+        simulate(Oscillator(), 20000.0, integrator=RK4(0.46))
+    # omega dt = 6.3 > 2.96: outside RK4's region in every direction, refused at once
+    with pytest.raises(SolverError, match=r"refused before its first step: dt = 1 is too "
+                                          r"large.*rate of about 6\.\d.*dt <= 0\.41"):
         simulate(Oscillator(), 2000.0, integrator=RK4(1.0))
-    # rods: dt far too large loses ||b|| = 1 first
+    # rods: dt far too large for the stiffest string (it would lose ||b|| = 1 first)
     model = prism_reference()
     x0 = model.perturbed_state(1e-2, speed=0.5, seed=0)
-    with pytest.raises(SolverError, match=r"dt = 0\.5 is too large") as info:
+    with pytest.raises(SolverError, match=r"refused before its first step: dt = 0\.5 is too "
+                                          r"large"):
         simulate(model, 50.0, x0, integrator=RK4(0.5))
-    assert "t = " in str(info.value) and "step " in str(info.value)
+
+
+def test_a_damping_too_strong_for_the_step_is_refused_not_left_bounded_and_wrong():
+    """A string damping whose decay rate puts RK4 outside its region (issue 22's three-method
+    tower: c = 20 N s/m at dt = 1e-4 s): the run would stay bounded because strings slacken,
+    at 2.7e-3 to 0.3 of the displacement from the equilibrium, and look settled; it is
+    refused before its first step, with the step that works; half the damping runs."""
+    from tenseg.dynamics import CompiledRK4, rod_model
+    from tenseg.topologies import snelson_tower
+
+    s = snelson_tower(2).with_stiffness(bars=1e4, strings=1e3)
+    z = s.nodes[2]
+    base = np.flatnonzero(z <= z.min() + 1e-9)
+    s = s.with_supports([(int(i), "xyz") for i in base]).with_mass(np.full(s.n_members, 0.01))
+    for integrator in (RK4(1e-4), CompiledRK4(1e-4)):
+        with pytest.raises(SolverError, match=r"refused before its first step: dt = 0\.0001 "
+                                              r"is too large.*rate of about 3\.1e\+04.*"
+                                              r"dt <= 8\.4\de-05 s, less damping"):
+            simulate(rod_model(s, damping=20.0), 0.01, integrator=integrator)
+    r = simulate(rod_model(s, damping=10.0), 0.01, integrator=RK4(1e-4))
+    assert np.isfinite(r.states).all()
+    # a batch checks the copies of the fastest rates: here the most damped one
+    from tenseg.dynamics import simulate_batch
+
+    with pytest.raises(SolverError, match=r"the batch \(copy 1\) refused before its first "
+                                          r"step: dt = 0\.0001 is too large"):
+        simulate_batch(rod_model(s), 0.01, copies=3, damping=[1.0, 20.0, 10.0], perturb=1e-4)
 
 
 def test_bad_input():

@@ -37,7 +37,7 @@ from ..validation import check_choice, check_int, check_real
 from . import fast
 from .batch_numpy import BatchRun, closed_loops, run_in_turn, summary_of_states
 from .fast import CORES, FALLBACK_NOTE, _saves, packed
-from .integrators import _CHECK_EVERY, RK4
+from .integrators import _CHECK_EVERY, RK4, check_step_bound
 from .packed import block, concat, in_blocks, stack
 from .result import SimulationResult
 
@@ -634,10 +634,25 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
     if x0 is None and perturb > 0:
         params["perturb_seed"] = np.arange(seed, seed + count, dtype=float)
     X0 = _initial_states(models, x0, perturb, limit, seed)
+    if controller is None:  # a controlled copy is checked by its own closed-loop run
+        _check_step_bounds(models, X0, integrator.dt, t0)
     opts = {"save_every": save_every, "limit": limit, "project": bool(project),
             "max_wall_s": integrator.max_wall_s, "threads": _threads(threads), "core": core,
             "label": str(label)}
     return _batch(models, X0, (t0, t1), integrator.dt, opts, params, progress, controller)
+
+
+def _check_step_bounds(models: list[Any], X0: np.ndarray, dt: float, t0: float) -> None:
+    """RK4's stability bound (:func:`~tenseg.dynamics.integrators.check_step_bound`) for
+    the first copy and those of the largest damping, the stiffest string and the shortest
+    rest lengths (the most prestress): the fastest rates of a batch; a few checks, not one
+    a copy."""
+    eqs = [m.equations for m in models]
+    picks = {0, int(np.argmax([e.damping for e in eqs])),
+             int(np.argmax([np.max(e.kappa, initial=0.0) for e in eqs])),
+             int(np.argmin([np.sum(e.l0) for e in eqs]))}
+    for k in sorted(picks):
+        check_step_bound(models[k], dt, t0, X0[k], what=f"the batch (copy {k})")
 
 
 def _batch(models: list[Any], X0: np.ndarray, span: tuple[float, float], dt: float,

@@ -43,6 +43,7 @@ from .integrators import (
     _blow_up,
     _wall_projection,
     _wall_stop,
+    check_step_bound,
 )
 from .packed import Packed, pack
 
@@ -266,6 +267,7 @@ class CompiledRK4(RK4):
         if not compiled_available():
             recorder.notes.append(FALLBACK_NOTE)
             return super().run(model, x, t0, t1, recorder, project=project, limit=limit)
+        check_step_bound(model, self.dt, t0, x)
         from .compiled import kernels
 
         eq = model.equations  # type: ignore[attr-defined]

@@ -206,9 +206,10 @@ def _wall_stop(max_wall_s: float, t: float, t1: float, step: int) -> SolverError
 def _fastest_rate(model: SimulationModel, t: float, x: np.ndarray) -> float | None:
     r"""About the largest :math:`|\lambda|` of the Jacobian of ``rhs`` at ``x`` (power iteration).
 
-    Used only to explain a blow-up: RK4 is stable for :math:`h|\lambda| \lesssim
-    2.8`.  Finite differences of ``rhs``; powers of :math:`\mathbf J^2` because
-    an undamped oscillation gives the pair :math:`\pm i\omega`.
+    Used to refuse a step beyond RK4's stability region before a run
+    (:func:`check_step_bound`) and to explain a blow-up: RK4 is stable for
+    :math:`h|\lambda| \lesssim 2.8`.  Finite differences of ``rhs``; powers of
+    :math:`\mathbf J^2` because an undamped oscillation gives the pair :math:`\pm i\omega`.
     """
     try:
         rng = np.random.default_rng(0)
@@ -231,6 +232,42 @@ def _fastest_rate(model: SimulationModel, t: float, x: np.ndarray) -> float | No
         return rate if math.isfinite(rate) and rate > 0 else None
     except Exception:  # an explanation must never hide the original failure
         return None
+
+
+# The stability region of RK4, |1 + z + z^2/2 + z^3/6 + z^4/24| <= 1, in the left half-plane
+# reaches |z| = 2.616 (at 127 degrees) to 2.960 (at 98 degrees); 2.785 on the real axis
+# (a damped decay) and 2.828 on the imaginary one (an undamped oscillation).
+RK4_SURE_STABLE = 2.6156
+RK4_SURE_UNSTABLE = 2.9602
+
+
+def check_step_bound(model: SimulationModel, dt: float, t: float, x: np.ndarray,
+                     what: str = "simulation") -> None:
+    r"""Refuse a fixed RK4 step beyond its stability region at the start state.
+
+    The fastest rate :math:`|\lambda|` of the start state's Jacobian (power
+    iteration, :func:`_fastest_rate`): for :math:`h|\lambda| > 2.96` every direction
+    of :math:`\lambda` lies outside RK4's region, so that motion grows at every step
+    and the run is wrong even where slackening strings keep it bounded (a string
+    damping too large for the step does this).  Below that the run goes on (from
+    2.62 to 2.96 it depends on the angle of :math:`\lambda`; a later blow-up is
+    explained by :meth:`RK4.blow_up_cause`).
+
+    Raises
+    ------
+    SolverError
+        With the rate, the largest safe step and the way out.
+    """
+    with np.errstate(all="ignore"):
+        rate = _fastest_rate(model, t, x)
+    if rate is None or not dt * rate > RK4_SURE_UNSTABLE:
+        return
+    raise SolverError(
+        f"{what} refused before its first step: dt = {dt:g} is too large: the fastest motion "
+        f"of the initial state has a rate of about {rate:.3g} 1/s (the stiffest string, "
+        f"or the string damping), beyond RK4's stability region for dt > "
+        f"{RK4_SURE_UNSTABLE / rate:.3g} s; use dt <= {RK4_SURE_STABLE / rate:.3g} s, less "
+        f"damping, or {_ADAPTIVE_HINT}")
 
 
 def _blow_up(model: SimulationModel, integrator: Integrator, t: float, step: int,
@@ -366,6 +403,7 @@ class RK4:
         # a run's evaluation that remembers the slack flags of its last evaluation saves
         # one string evaluation per step: the first stage of step k sees the state after
         # step k - 1
+        check_step_bound(model, dt, t0, x)
         rhs, last_slack = _evaluation(model)
         work = (np.empty_like(x), np.empty_like(x))
         start = (t0, x.copy())
