@@ -39,6 +39,21 @@ def check_analyze(s, count: int) -> None:
     assert d["verdict"] == "stable"
 
 
+def affine_fit(found: np.ndarray, known: np.ndarray) -> np.ndarray:
+    """``found`` mapped by the least-squares affine map onto ``known`` (d, n)."""
+    X = np.vstack([found, np.ones(found.shape[1])]).T
+    T, *_ = np.linalg.lstsq(X, known.T, rcond=None)
+    return (X @ T).T
+
+
+def prism_twist_deg(N: np.ndarray, p: int) -> np.ndarray:
+    """The twist of every bar of a prism in the numbering of regular_prism (bar k from
+    bottom node k to top node p + k): 180 deg less the angle about the axis from the
+    bar's bottom end to its top end (the generator's shapes give 90 - 180/p, (3.50))."""
+    a = np.degrees(np.arctan2(N[1], N[0]))
+    return 180.0 - (a[p:] - a[:p]) % 360.0
+
+
 def random_start(s, seed: int):
     return s.replace(nodes=np.random.default_rng(seed).standard_normal(s.nodes.shape),
                      force_density=None)
@@ -48,12 +63,15 @@ def random_start(s, seed: int):
 def test_fdm_reaches_every_prism_from_20_random_starts(p):
     known = regular_prism(p)
     q = known.force_density
+    np.testing.assert_allclose(prism_twist_deg(known.nodes, p), 90 - 180 / p, atol=1e-12)
     for seed in SEEDS:
         r = force_density_method(random_start(known, seed), q)
         assert r.deficiency == 4  # d + 1
         assert r.residual <= 1e-10
         assert affine_misfit(r.structure.nodes, known.nodes) <= 1e-10
-    check_analyze(r.structure, 1)
+        fitted = affine_fit(r.structure.nodes, known.nodes)
+        np.testing.assert_allclose(prism_twist_deg(fitted, p), 90 - 180 / p, atol=1e-7)
+        check_analyze(r.structure, 1)
 
 
 @pytest.mark.parametrize("p", [3, 4] + [pytest.param(p, marks=pytest.mark.slow)
@@ -74,16 +92,18 @@ def test_afdm_reaches_the_prisms_from_20_random_starts(p):
 
 def test_octahedron_from_20_random_starts_fdm_and_afdm():
     known = six_bar_ball()
-    count = analyze(known, name="k").to_dict()["self_stress_count"]
+    count = 1  # the expanded octahedron: one self-stress (Pellegrino 1986; 6 bars, 24 strings)
+    assert analyze(known, name="k").to_dict()["self_stress_count"] == count
     for seed in SEEDS:
         r = force_density_method(random_start(known, seed), known.force_density)
         assert r.residual <= 1e-10 and affine_misfit(r.structure.nodes, known.nodes) <= 1e-10
+        check_analyze(r.structure, count)
         a = adaptive_force_density(random_start(known, seed))  # bars / strings
         assert a.converged and a.residual <= 1e-10
         np.testing.assert_allclose(a.force_density / abs(a.force_density[0]),
                                    known.force_density / 1.5, rtol=1e-8)
-    check_analyze(r.structure, count)
-    check_analyze(a.structure, count)
+        assert affine_misfit(a.structure.nodes, known.nodes) <= 1e-8
+        check_analyze(a.structure, count)
 
 
 def test_thirty_strut_sphere_from_20_random_starts():
@@ -95,10 +115,8 @@ def test_thirty_strut_sphere_from_20_random_starts():
         r = force_density_method(random_start(known, seed), known.force_density)
         assert r.deficiency == 4 and r.residual <= 1e-10
         assert affine_misfit(r.structure.nodes, known.nodes) <= 1e-10
-    check_analyze(r.structure, 1)
-    a = adaptive_force_density(random_start(known, 0))
-    assert a.converged and a.residual <= 1e-10
-    check_analyze(a.structure, 1)
+        check_analyze(r.structure, 1)
+    # AFDM from 20 seeds: tests/formfind/test_afdm_random_starts.py
 
 
 def test_canonical_shape_is_reproducible_and_whitened():

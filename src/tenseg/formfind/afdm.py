@@ -10,10 +10,10 @@ ties them):
 
 1. eigendecompose :math:`\mathbf D(\mathbf q)`; the eigenvectors of its d + 1
    smallest eigenvalues (ascending, so a positive semidefinite D, the
-   super-stability condition of Connelly, is sought) span the coordinates: the
-   d orthonormal directions of their span orthogonal to :math:`\mathbf 1` give
-   the nodes :math:`\mathbf X` (the paper's step of setting those eigenvalues to
-   zero);
+   super-stability condition of Connelly, is sought), the translation
+   :math:`\mathbf 1` and the d lowest orthogonal to it, span the coordinates:
+   those d give the nodes :math:`\mathbf X` (the paper's step of setting those
+   eigenvalues to zero);
 2. the force densities of that shape, :math:`\mathbf q = \mathbf G\mathbf t` with
    the group matrix G, are the least-squares solution of the equilibrium
    :math:`\mathbf A(\mathbf X)\mathbf G\mathbf t = \mathbf 0` at the current norm: the
@@ -23,12 +23,39 @@ ties them):
    then on while it still falls (to rounding: the rank tests of the statics count
    a self-stress only to about 1e-14).
 
-From far starts the iteration can stagnate near a degenerate shape (one group's
-force density growing until its members shrink to points: the eigenvalues of
-that group's Laplacian then pass for the missing zeros).  An attempt that has
-not gained a factor 10 in 40 iterations is restarted from start magnitudes
-nearer to uniform, :math:`|q_k|^{2^{-a}}` at restart a (each member type scaled to
-geometric mean 1), up to 6 times; the result notes it.
+Why an attempt stalls, and the restarts.  Step 1 can only bring to zero
+eigenvalues that are already among the d + 1 lowest of D.  From a random start
+the eigenvalue that must vanish may lie high in the spectrum: in a p-prism with
+groups bars / rings / verticals, the axial mode of the cyclic symmetry has
+eigenvalue :math:`2(q_v + q_b)`, positive and far from the lowest whenever the
+verticals pull harder than the bars push (:math:`q_v > |q_b|`).  The d lowest
+then hold an indefinite pair of another harmonic and one vector of a degenerate
+pair; the shape taken from them is no equilibrium of any grouped force
+densities and the iteration stalls at a residual of a few per cent (14 of 20
+random starts of the 12-prism did, before the restarts below).  Strut-dominated
+force densities put the d lowest eigenvalues below zero (D indefinite) and the
+iteration raises them to zero from below, the way to a positive semidefinite D
+(super-stability).  So an attempt that has not gained a factor 10 in 40
+iterations is restarted from magnitudes nearer to uniform, :math:`|q_k|^{2^{-a}}`,
+with the bars' scaled by :math:`2^a` (restart a, each member type first scaled to
+geometric mean 1), up to 6 times; the result notes it.  A run that still stalls
+says so in its reason, with the lowest eigenvalue of D.  Measured (seeds 0-19 of
+standard-normal start coordinates, tests/formfind/test_afdm_random_starts.py):
+every prism p = 3..12, the 6-strut octahedron and the 12- and 30-strut spheres
+converge to the known shape, within two restarts.
+
+The translation :math:`\mathbf 1` is always in the null space (:math:`\mathbf D\mathbf
+1 = \mathbf 0`) and is never a direction of the shape: step 1 takes the d lowest
+eigenvectors of :math:`\mathbf D + c\,\mathbf 1\mathbf 1^T/n` (c above the spectrum
+of D), the d lowest orthogonal to :math:`\mathbf 1`, even where D has more than d
+negative eigenvalues.
+
+Groups that leave freedom: the rank condition fixes only as many ratios of the
+group force densities as it has equations.  The 30-strut sphere with the groups
+of its names (bars and two string kinds) has a one-parameter family of
+super-stable shapes; the run finds one member, depending on the start.  With
+one group for the bars and one for the strings the known sphere (equal string
+force densities) is the only one.
 
 The start: the given force densities, or (``start="coordinates"``) those of
 the start coordinates by step 2 with each group's sign set to its member type
@@ -59,7 +86,7 @@ from ..members import member_force_densities
 from ..structure import Structure, as_structure
 from ..validation import check_choice, check_int
 from .fdm import _fixed_nodes, canonical_shape, force_density_method, reference_shape
-from .matrix import force_density_matrix, null_space
+from .matrix import NULL_RTOL, force_density_matrix, null_space
 from .result import FormFindingResult, relative_residual
 
 __all__ = ["adaptive_force_density", "group_matrix", "groups_by_name", "target_length_fdm"]
@@ -138,13 +165,15 @@ def _start_q(s: Structure, G: np.ndarray, start: str, force_density: Any) -> np.
 
 
 def _shape(D: Any, d: int) -> np.ndarray:
-    """Step 1: the d directions orthogonal to 1 in the span of the d + 1 lowest
-    eigenvectors of D, as nodes (d, n) of RMS radius 1."""
+    """Step 1: the eigenvectors of the d lowest eigenvalues of D orthogonal to 1, as nodes
+    (d, n) of RMS radius 1 (module notes: the translation shifted above the spectrum)."""
     n = D.shape[0]
+    Dd = D.toarray()
+    c = 2.0 * float(np.abs(Dd).sum(axis=1).max()) + 1.0  # above every eigenvalue of D
     with blas_threads(n):
-        _, vec = sla.eigh(D.toarray())
-    V = vec[:, :d + 1]
-    V = V - V.mean(axis=0, keepdims=True)
+        _, vec = sla.eigh(Dd + c / n)  # + c 1 1^T / n: the translation goes to the top
+    V = vec[:, :d]
+    V = V - V.mean(axis=0, keepdims=True)  # orthogonal to 1 already, to rounding
     U, _, _ = np.linalg.svd(V, full_matrices=False)
     return U[:, :d].T * np.sqrt(n / d)
 
@@ -206,23 +235,40 @@ def adaptive_force_density(structure: Structure, *, groups: Any = None,
             break
         attempt += 1
     if attempt:
-        notes.append(f"restarted {attempt} time(s) with start force densities nearer to "
-                     "uniform magnitudes (the iteration from the start stagnated)")
+        notes.append(f"restarted {attempt} time(s) from start force densities nearer to "
+                     "uniform magnitudes with the bars' scaled up (the iteration from the "
+                     "start stalled)")
     reason = (f"relative residual {history[-1]:.3g} <= {tol:.3g}" if converged else
-              f"did not reach the tolerance {tol:.3g} in {total} iterations (relative "
-              f"residual {history[-1]:.3g})")
+              _stall_reason(s, q, tol, total, attempt, history[-1]))
     return _finish(s, q, X, history, converged, reason, shape, reference, total, notes)
 
 
-#: Restarts of the adaptive iteration (each with start magnitudes nearer to uniform).
+def _stall_reason(s: Structure, q: np.ndarray, tol: float, total: int, attempt: int,
+                  last: float) -> str:
+    """Why the run stopped short of ``tol``: the iterations spent, and whether D is
+    indefinite (the eigenvalues to zero were not the lowest: module notes)."""
+    lam = np.linalg.eigvalsh(force_density_matrix(s.members, s.n_nodes, q).toarray())
+    scale = max(float(np.abs(lam).max()), np.finfo(float).tiny)
+    text = (f"did not reach the tolerance {tol:.3g} in {total} iterations and {attempt} "
+            f"restart(s): stalled at relative residual {last:.3g}")
+    if lam[0] < -NULL_RTOL * scale:
+        text += (f"; the force density matrix is indefinite (lowest eigenvalue "
+                 f"{lam[0] / scale:.3g} of its largest): the eigenvalues the rank condition "
+                 "needs at zero are not the lowest from this start; give other start force "
+                 "densities (start='force-density') or other groups")
+    return text
+
+
+#: Restarts of the adaptive iteration (each nearer to uniform magnitudes, bars stronger).
 _RESTARTS = 6
 #: An attempt stagnates when 40 iterations have not gained a factor 10.
 _STAGNATION = 40
 
 
 def _toward_uniform(q0: np.ndarray, is_bar: np.ndarray, attempt: int) -> np.ndarray:
-    """The start force densities of restart ``attempt``: magnitudes |q0|^(2^-attempt),
-    each member type normalised to geometric mean 1 (attempt 0: q0 itself)."""
+    """The start force densities of restart ``attempt`` (module notes): each member type
+    normalised to geometric mean 1, magnitudes |q0|^(2^-attempt), the bars' times
+    2^attempt (attempt 0: q0 itself)."""
     if attempt == 0:
         return q0
     mag = np.abs(q0)
@@ -230,7 +276,7 @@ def _toward_uniform(q0: np.ndarray, is_bar: np.ndarray, attempt: int) -> np.ndar
         if part.any():
             mag[part] /= np.exp(np.mean(np.log(mag[part])))
     mag = mag ** (0.5 ** attempt)
-    return np.where(is_bar, -mag, mag)
+    return np.where(is_bar, -mag * 2.0 ** attempt, mag)
 
 
 def _iterate(s: Structure, G: np.ndarray, q: np.ndarray, tol: float, budget: int,

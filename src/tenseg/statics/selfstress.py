@@ -97,6 +97,11 @@ _LU_MAX_PAD = 4_000_000  # entries of the dense eps-padding (32 MB) beyond which
 
 #: Pivot gap (smallest pivot called nonzero / largest called zero) the LU count needs.
 LU_MIN_GAP = 1e6
+#: The smallest pivot called nonzero must also exceed the tolerance this many times: the
+#: pivots of a partial-pivoting LU bound the singular values only up to the growth of L, so
+#: a pivot just above the tolerance may stand for a singular value below it (a found
+#: 30-strut sphere's self-stress, singular value 4e-15, had its pivot at 1.1 tolerances).
+_LU_MIN_CLEARANCE = 1e3
 
 
 _METHODS = ("auto", "dense", "sparse", "lu")
@@ -443,8 +448,8 @@ def _lu(Abar: sp.csr_matrix, rtol: float | None, smax: float) -> dict[str, Any] 
         lo = 0.0 if np.count_nonzero(~zero) < max(rows, cols) else math.nan
     hi = float(piv[~zero].min()) if (~zero).any() else math.nan
     gap = math.inf if math.isnan(lo) or lo == 0.0 else (math.nan if math.isnan(hi) else hi / lo)
-    if not gap >= LU_MIN_GAP:
-        return dict(ok=False, gap=gap, lo=lo, hi=hi, tol=tol, smax=smax)
+    if not gap >= LU_MIN_GAP or (math.isfinite(hi) and hi < _LU_MIN_CLEARANCE * tol):
+        return dict(ok=False, gap=min(gap, hi / tol), lo=lo, hi=hi, tol=tol, smax=smax)
     probe = _null_probe(lu, B, pos, zero, np.random.default_rng(_SEED)) if zero.any() else 0.0
     if not probe <= tol:
         return dict(ok=False, gap=gap, lo=lo, hi=hi, tol=tol, smax=smax, probe=probe)
