@@ -21,15 +21,12 @@ import click
 
 from ..errors import TensegError
 from .options import (
-    EXTRA,
     PROGRESS_MEMBERS,
-    OneLineCommand,
     echo_json,
     fail,
-    member_model,
-    member_options,
     progress_stages,
-    resolve_target,
+    target_and_members,
+    target_command,
 )
 
 if TYPE_CHECKING:
@@ -42,8 +39,7 @@ ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stiffness", "modes", 
                   "loads")
 
 
-@click.command("analyze", cls=OneLineCommand, context_settings=EXTRA)
-@click.argument("target")
+@target_command("analyze")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object (no progress bar).")
 @click.option("--modes", default=6, show_default=True, type=click.IntRange(1, 200),
               help="How many of the lowest elastic eigenvalues (N/m) to report.")
@@ -54,8 +50,6 @@ ANALYZE_STAGES = ("geometry", "self-stress", "prestress", "stiffness", "modes", 
               help="Also write the analysis as one HTML page, with the structure in the "
                    "interactive 3-D view of tenseg view (forces on hover, the lowest mode "
                    "animated; needs tenseg[view], else a still picture).")
-@member_options
-@click.pass_context
 def analyze_command(ctx: click.Context, /, target: str, as_json: bool, modes: int,
                     prestress: str | None, report_path: str | None, **values: Any) -> None:
     """Analyse TARGET (a file or a built-in name) with the statics of Chapter 2.
@@ -87,8 +81,7 @@ def analyze_command(ctx: click.Context, /, target: str, as_json: bool, modes: in
             from .._optional import require
 
             require("matplotlib", "plot", "tenseg analyze --report")
-        members = member_model(values)
-        structure, label = resolve_target(target, ctx.args)
+        structure, label, members = target_and_members(target, ctx, values)
         # a bar only where the analysis can take a while, and never in --json output
         quick = structure.n_members < PROGRESS_MEMBERS
         with progress_stages(f"analyze {label}", ANALYZE_STAGES,

@@ -44,6 +44,7 @@ __all__ = ["BUILTIN_PREFIX", "COLOR_BY", "COMMAND_BYTES_PER_MEMBER", "EXTRA", "M
            "generator_help_epilog", "generators", "is_number", "member_model",
            "member_options", "parse_generator_args", "parse_number", "progress_stages",
            "resolve_target"]
+__all__ += ["PERCENT_STAGES", "percent_progress", "target_and_members", "target_command"]
 
 #: The context settings of a command that takes a target's ``--PARAM VALUE`` parameters.
 EXTRA = {"ignore_unknown_options": True, "allow_extra_args": True,
@@ -483,3 +484,50 @@ def echo_json(data: Result | Mapping[str, Any]) -> None:
         click.echo(json.dumps(data, allow_nan=False))
     else:
         click.echo(data.to_json())
+
+
+# --------------------------------------------------------------------------- target commands
+#: The stages of a percent progress bar (:func:`percent_progress`).
+PERCENT_STAGES = tuple(f"{k}%" for k in range(101))
+
+
+def target_command(name: str) -> Callable[[Callable[..., Any]], click.Command]:
+    """The click command ``name`` of a TARGET with the member options: analyze, formfind
+    and solve.
+
+    Stacked above the command's own options, it adds the ``TARGET`` argument first,
+    the :data:`MEMBER_OPTIONS` after the command's own, passes the context first (its
+    extra arguments are the generator's ``--PARAM VALUE``) and makes the usage errors
+    one line (:class:`OneLineCommand`).
+    """
+
+    def deco(func: Callable[..., Any]) -> click.Command:
+        f = click.pass_context(func)
+        own = getattr(f, "__click_params__", [])
+        f.__click_params__ = []  # type: ignore[attr-defined]
+        member_options(f)  # listed after the command's own options, as in --help
+        f.__click_params__ += own  # type: ignore[attr-defined]
+        f = click.argument("target")(f)
+        return click.command(name, cls=OneLineCommand, context_settings=EXTRA)(f)
+
+    return deco
+
+
+def target_and_members(target: str, ctx: click.Context, values: dict[str, Any]
+                       ) -> tuple[Structure, str, MemberModel]:
+    """The command's member model (its options removed from ``values``), then its target
+    resolved with the generator parameters of ``ctx``: (structure, label, member model)."""
+    members = member_model(values)
+    structure, label = resolve_target(target, ctx.args)
+    return structure, label, members
+
+
+@contextmanager
+def percent_progress(label: str, *, quiet: bool) -> Iterator[None]:
+    """A progress bar of the percent stages (:data:`PERCENT_STAGES`) that the library's
+    iterations report (:func:`tenseg._progress.stage`); none when ``quiet`` (``--json``)."""
+    from .._progress import reporting
+
+    with progress_stages(label, PERCENT_STAGES, enabled=False if quiet else None) as stage, \
+            reporting(stage):
+        yield

@@ -15,6 +15,16 @@ iterations, the largest displacement, the slack members and the verdict;
 ``residual``, ``self_stress_count``, ``verdict``, ``load_factor``,
 ``max_displacement``, ``slack_members``, ``limit_point`` (and ``reason``,
 ``limit_load_factor``, ``lowest_eigenvalue``).
+
+A path that does not reach the full load is one line ``error: ...`` and exit
+status 2 naming the cause: a mechanism under the load (a singular tangent at
+the start), every string slack (the bars alone a mechanism), rest lengths no
+shorter than the strings, a limit point under load control (``--method
+arc-length`` follows the path through it), or the step that failed.  A path
+past a limit point that reaches the full load (arc length) exits 0 with
+``limit_point`` true.  Hostile sizes are refused before the work: the memory
+of the command (:data:`~tenseg.cli.options.COMMAND_BYTES_PER_MEMBER`) and the
+load steps times the members (:data:`MAX_STEP_MEMBERS`).
 """
 
 from __future__ import annotations
@@ -24,21 +34,10 @@ from typing import Any
 import click
 import numpy as np
 
-from ..errors import StructureError, TensegError
-from .options import (
-    EXTRA,
-    OneLineCommand,
-    echo_json,
-    fail,
-    member_model,
-    member_options,
-    progress_stages,
-    resolve_target,
-)
+from ..errors import ConvergenceError, StructureError, TensegError
+from .options import echo_json, fail, percent_progress, target_and_members, target_command
 
 __all__ = ["solve_command"]
-
-_PERCENT = [f"{k}%" for k in range(101)]
 
 
 def _loads(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
@@ -77,8 +76,54 @@ def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
     return l0
 
 
-@click.command("solve", cls=OneLineCommand, context_settings=EXTRA)
-@click.argument("target")
+#: The most load steps times members of one path (the arc-length method's path takes at
+#: most 1000 steps whatever --steps): each step factors the tangent a few times, some
+#: 2-5 microseconds a member, so 2e8 are some minutes.
+MAX_STEP_MEMBERS = 2e8
+
+
+def check_solve_work(structure: Any, steps: int, method: str) -> None:
+    """Refuse a path of more than :data:`MAX_STEP_MEMBERS` step-members, before it runs."""
+    from ..errors import ResourceLimitError
+
+    work = float(max(structure.n_members, 1)) * (min(steps, 1000) if method == "arc-length"
+                                                 else steps)
+    if work > MAX_STEP_MEMBERS:
+        most = max(int(MAX_STEP_MEMBERS // max(structure.n_members, 1)), 1)
+        raise ResourceLimitError(
+            f"a path of {steps:,} load steps on {structure.n_members:,} members is "
+            f"{work:.3g} step-members, more than the limit of {MAX_STEP_MEMBERS:.3g}: give "
+            f"fewer steps (--steps {most:,} at most)", estimate=work, limit=MAX_STEP_MEMBERS)
+
+
+def _check_path(path: Any, label: str, l0: np.ndarray | None) -> None:
+    """Refuse a path that did not reach the full load, naming the cause: every string
+    slack, a limit point, or the step that failed (its reason)."""
+    if path.converged:
+        return
+    f = path.final
+    strings = np.flatnonzero(~np.asarray(path.structure.is_bar))
+    at = f"the last equilibrium is at load factor {f.load_factor:.6g}"
+    if strings.size and np.isin(strings, f.slack_members).all():
+        raise ConvergenceError(
+            f"solve {label}: every string is slack at load factor {f.load_factor:.6g}: the "
+            "bars alone are a mechanism and carry no more load; give shorter rest lengths "
+            f"(more prestress) or a smaller load ({path.reason})")
+    if l0 is not None and strings.size and np.all(l0[strings] >= f.lengths[strings]):
+        raise ConvergenceError(
+            f"solve {label}: the rest lengths asked for are no shorter than the strings "
+            f"(every string would be slack at the end of the path): {at}; give rest lengths "
+            f"below the strings' lengths ({path.reason})")
+    if path.limit_point:
+        raise ConvergenceError(
+            f"solve {label}: the load passes a limit point at load factor "
+            f"{path.limit_load_factor:.6g}; the structure carries no more under load "
+            f"control: reduce the load, or follow the path with --method arc-length "
+            f"({path.reason})")
+    raise ConvergenceError(f"solve {label} did not converge: {path.reason}; {at}")
+
+
+@target_command("solve")
 @click.option("--load", "load_specs", multiple=True, metavar="NODE:FX,FY,FZ",
               help="Add a load (N) on a node (0-based); repeat for more.")
 @click.option("--rest-length", "rest_specs", multiple=True, metavar="MEMBER:L0",
@@ -91,8 +136,6 @@ def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
               show_default=True, help="Load control, or arc length through limit points.")
 @click.option("--rigid-bars", is_flag=True, help="Bars keep their lengths (rigid rods).")
 @click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
-@member_options
-@click.pass_context
 def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...],
                   rest_specs: tuple[str, ...], fix: tuple[int, ...], steps: int, method: str,
                   rigid_bars: bool,
@@ -109,8 +152,7 @@ def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...
     from ..statics.nonlinear import nonlinear_statics
 
     try:
-        members = member_model(values)
-        structure, label = resolve_target(target, ctx.args)
+        structure, label, members = target_and_members(target, ctx, values)
         if fix:
             bad = [i for i in fix if not 0 <= i < structure.n_nodes]
             if bad:
@@ -121,14 +163,12 @@ def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...
         s = members.apply(structure).structure
         W = _loads(s, load_specs)
         l0 = _rest(s, rest_specs)
-        with progress_stages(f"solve {label}", _PERCENT,
-                             enabled=False if as_json else None) as stage:
-            from .._progress import reporting
-
-            with reporting(stage):
-                path = nonlinear_statics(s, loads=W, rest_length=l0, steps=steps,
-                                         method=method, rigid_bars=rigid_bars)
-        count = self_stress(path.final.structure).n_self_stress
+        check_solve_work(s, steps, method)
+        with percent_progress(f"solve {label}", quiet=as_json):
+            path = nonlinear_statics(s, loads=W, rest_length=l0, steps=steps, method=method,
+                                     rigid_bars=rigid_bars)
+        _check_path(path, label, l0)
+        count = self_stress(path.final.structure, bases=False).n_self_stress
     except TensegError as exc:
         fail(exc)
     d = path.to_dict()

@@ -84,12 +84,13 @@ from ..errors import StructureError
 from ..kernels import equilibrium_columns, member_lengths, member_vectors
 from ..members import member_force_densities
 from ..structure import Structure, as_structure
-from ..validation import check_choice, check_int
+from ..validation import check_choice, check_int, check_rtol
 from .fdm import _fixed_nodes, canonical_shape, force_density_method, reference_shape
-from .matrix import NULL_RTOL, force_density_matrix, null_space
+from .matrix import DENSE_MAX_NODES, NULL_RTOL, force_density_matrix, null_space
 from .result import FormFindingResult, relative_residual
 
-__all__ = ["adaptive_force_density", "group_matrix", "groups_by_name", "target_length_fdm"]
+__all__ = ["adaptive_force_density", "check_dense_size", "group_matrix", "groups_by_name",
+           "target_length_fdm"]
 
 
 def groups_by_name(structure: Structure) -> np.ndarray:
@@ -130,6 +131,34 @@ def group_matrix(groups: Any, structure: Structure) -> np.ndarray:
                              "strings: a group shares one force density, so it must be of one "
                              "member type")
     return G
+
+
+def check_dense_size(n: int, d: int, g: int) -> None:
+    """Refuse an adaptive run beyond the dense eigendecomposition's sizes, before it starts.
+
+    Every iteration eigendecomposes the dense n x n force density matrix (O(n^3)) and
+    takes the SVD of the dense (d n, g) matrix A G: at most :data:`DENSE_MAX_NODES` nodes
+    (the dense limit of :func:`~tenseg.formfind.matrix.null_space`), and the memory of
+    those matrices (five n x n and two d n x g arrays of 8 bytes, with the SVD's
+    workspace) within :func:`tenseg.resources.memory_limit`.
+
+    Raises
+    ------
+    ResourceLimitError
+        Beyond either bound, naming the size and the remedy.
+    """
+    from ..errors import ResourceLimitError
+    from ..resources import check_memory
+
+    if n > DENSE_MAX_NODES:
+        raise ResourceLimitError(
+            f"the adaptive force density method eigendecomposes the dense {n:,} x {n:,} force "
+            f"density matrix in every iteration; it takes at most {DENSE_MAX_NODES:,} nodes: "
+            "give force densities that meet the rank condition and use the force density "
+            "method (method='fdm', sparse), or fix nodes")
+    check_memory(8.0 * (5.0 * n * n + 2.0 * d * n * g + g * g),
+                 f"the adaptive force density method on {n:,} nodes and {g:,} groups (dense "
+                 "matrices)", "give fewer groups or nodes")
 
 
 def _least_squares_q(N: np.ndarray, members: np.ndarray, G: np.ndarray, is_bar: np.ndarray,
@@ -219,11 +248,13 @@ def adaptive_force_density(structure: Structure, *, groups: Any = None,
     check_choice("start", start, ("coordinates", "force-density"))
     check_choice("shape", shape, ("reference", "canonical"))
     max_iterations = check_int("max_iterations", max_iterations, 1, "iterations")
+    tol = check_rtol(tol, name="tol")
     if _fixed_nodes(s).any() or np.asarray(s.supports).any():
         raise StructureError("the adaptive force density method finds free-standing shapes; "
                              "this structure has supports: use force_density_method (fixed "
                              "nodes) or target_length_fdm")
     G = group_matrix(groups_by_name(s) if groups is None else groups, s)
+    check_dense_size(s.n_nodes, s.dim, G.shape[1])
     q0 = _start_q(s, G, start, force_density)
     history: list[float] = []
     total, attempt, notes = 0, 0, []
@@ -377,6 +408,8 @@ def target_length_fdm(structure: Structure, target_lengths: Any, *, force_densit
         relative length error of every iteration.
     """
     s = as_structure(structure)
+    tol = check_rtol(tol, name="tol")
+    max_iterations = check_int("max_iterations", max_iterations, 1, "iterations")
     L = np.asarray(target_lengths, dtype=float).ravel()
     if L.size != s.n_members or np.any(L[np.isfinite(L)] <= 0):
         raise StructureError(f"target_lengths must give one positive length (m, or nan) per "

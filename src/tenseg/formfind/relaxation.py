@@ -37,10 +37,10 @@ from .._progress import stage
 from ..errors import StructureError
 from ..statics.nonlinear_model import ElasticModel, Evaluation, elastic_model
 from ..structure import Structure, as_structure
-from ..validation import check_int
+from ..validation import check_int, check_rtol
 from .result import FormFindingResult
 
-__all__ = ["dynamic_relaxation"]
+__all__ = ["MAX_MEMBER_STEPS", "check_relaxation_work", "dynamic_relaxation"]
 
 
 class _Rigid:
@@ -110,6 +110,33 @@ def _masses(model: ElasticModel, ev: Evaluation) -> np.ndarray:
     return np.where(m > 0, m, max(float(m.max(initial=0.0)), 1e-300))
 
 
+#: The most member-steps (time steps times members) one dynamic relaxation may take: a
+#: step costs some microseconds a member, so 2e9 member-steps are minutes (the default
+#: 200,000 time steps on 10^4 members).
+MAX_MEMBER_STEPS = 2e9
+
+
+def check_relaxation_work(members: int, steps: int) -> None:
+    """Refuse a relaxation of more than :data:`MAX_MEMBER_STEPS` member-steps, before it runs.
+
+    Raises
+    ------
+    ResourceLimitError
+        Naming the members, the time steps and the remedy.
+    """
+    from ..errors import ResourceLimitError
+
+    work = float(max(members, 1)) * float(steps)
+    if work > MAX_MEMBER_STEPS:
+        raise ResourceLimitError(
+            f"dynamic relaxation of {members:,} members for up to {steps:,} time steps is "
+            f"{work:.3g} member-steps, more than the limit of {MAX_MEMBER_STEPS:.3g}: give "
+            f"fewer time steps (max_iterations, --max-iterations "
+            f"{max(int(MAX_MEMBER_STEPS // max(members, 1)), 1):,} at most) or use the "
+            "Newton method (tenseg solve, nonlinear_statics)", estimate=work,
+            limit=MAX_MEMBER_STEPS)
+
+
 def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: Any = None,
                        rigid_bars: bool = False, tol: float = 1e-10,
                        max_iterations: int = 200_000) -> FormFindingResult:
@@ -127,6 +154,8 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
     """
     s = as_structure(structure)
     max_iterations = check_int("max_iterations", max_iterations, 1, "time steps")
+    tol = check_rtol(tol, name="tol")
+    check_relaxation_work(s.n_members, max_iterations)
     model = elastic_model(s, loads=loads, rest_length=rest_length, rigid_bars=rigid_bars)
     z, v = np.zeros(model.n_free), np.zeros(model.n_free)
     sr = np.zeros(model.rigid_index.size)
@@ -138,7 +167,9 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
         ev = model.evaluate(z, 1.0, sr)
     check = rigid.fit(z, 1.0) if rigid is not None else ev
     history, ke_prev, converged, reason, it = [check.residual], 0.0, False, "", 0
-    for it in range(1, max_iterations + 1):  # noqa: B007 (the count is reported)
+    if check.residual <= tol:  # at rest already (no force moves a node: no peak would come)
+        converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g} at rest"
+    for it in range(1, 0 if converged else max_iterations + 1):  # noqa: B007 (reported)
         a = ev.g / mass
         v = v + a
         z = z + v
@@ -164,7 +195,7 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
                 converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g}"
                 break
         ke_prev = ke
-    else:
+    if not converged:
         reason = (f"did not reach the tolerance {tol:.3g} in {max_iterations} time steps "
                   f"(relative residual {history[-1]:.3g})")
     final = rigid.fit(z, 1.0) if rigid is not None else ev
