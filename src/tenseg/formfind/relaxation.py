@@ -40,7 +40,8 @@ from ..structure import Structure, as_structure
 from ..validation import check_int, check_rtol
 from .result import FormFindingResult
 
-__all__ = ["MAX_MEMBER_STEPS", "check_relaxation_work", "dynamic_relaxation"]
+__all__ = ["MAX_MEMBER_STEPS", "STALL_PEAKS", "STEP_OVERHEAD", "check_relaxation_work",
+           "dynamic_relaxation"]
 
 
 class _Rigid:
@@ -110,10 +111,22 @@ def _masses(model: ElasticModel, ev: Evaluation) -> np.ndarray:
     return np.where(m > 0, m, max(float(m.max(initial=0.0)), 1e-300))
 
 
-#: The most member-steps (time steps times members) one dynamic relaxation may take: a
-#: step costs some microseconds a member, so 2e9 member-steps are minutes (the default
-#: 200,000 time steps on 10^4 members).
-MAX_MEMBER_STEPS = 2e9
+#: The most member-steps one dynamic relaxation may take: time steps times (members +
+#: :data:`STEP_OVERHEAD`), a step costing some microseconds a member besides its fixed cost
+#: of about a thousand members', so 4e9 are some minutes (the default 200,000 time steps on
+#: 2 10^4 members).
+MAX_MEMBER_STEPS = 4e9
+#: The fixed cost of a time step, in members.
+STEP_OVERHEAD = 1000
+#: A run stops, stalled, when this many kinetic-energy peaks in a row have not brought the
+#: residual below 0.9 of its best before them (it sits at the rounding of the structure).
+STALL_PEAKS = 200
+
+
+def _stalled(history: list[float]) -> bool:
+    if len(history) <= STALL_PEAKS:
+        return False
+    return min(history[-STALL_PEAKS:]) > 0.9 * min(history[:-STALL_PEAKS])
 
 
 def check_relaxation_work(members: int, steps: int) -> None:
@@ -126,14 +139,14 @@ def check_relaxation_work(members: int, steps: int) -> None:
     """
     from ..errors import ResourceLimitError
 
-    work = float(max(members, 1)) * float(steps)
+    work = float(max(members, 0) + STEP_OVERHEAD) * float(steps)
     if work > MAX_MEMBER_STEPS:
         raise ResourceLimitError(
             f"dynamic relaxation of {members:,} members for up to {steps:,} time steps is "
             f"{work:.3g} member-steps, more than the limit of {MAX_MEMBER_STEPS:.3g}: give "
             f"fewer time steps (max_iterations, --max-iterations "
-            f"{max(int(MAX_MEMBER_STEPS // max(members, 1)), 1):,} at most) or use the "
-            "Newton method (tenseg solve, nonlinear_statics)", estimate=work,
+            f"{max(int(MAX_MEMBER_STEPS // (max(members, 0) + STEP_OVERHEAD)), 1):,} at most) "
+            "or use the Newton method (tenseg solve, nonlinear_statics)", estimate=work,
             limit=MAX_MEMBER_STEPS)
 
 
@@ -169,7 +182,7 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
     history, ke_prev, converged, reason, it = [check.residual], 0.0, False, "", 0
     if check.residual <= tol:  # at rest already (no force moves a node: no peak would come)
         converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g} at rest"
-    for it in range(1, 0 if converged else max_iterations + 1):  # noqa: B007 (reported)
+    for it in range(1, 0 if converged else max_iterations + 1):
         a = ev.g / mass
         v = v + a
         z = z + v
@@ -194,8 +207,13 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
             if check.residual <= tol:
                 converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g}"
                 break
+            if _stalled(history):
+                reason = (f"stalled at relative residual {min(history):.3g} after {it} time "
+                          f"steps: no gain in the last {STALL_PEAKS} kinetic-energy peaks "
+                          f"(the rounding of this structure), above the tolerance {tol:.3g}")
+                break
         ke_prev = ke
-    if not converged:
+    if not converged and not reason:
         reason = (f"did not reach the tolerance {tol:.3g} in {max_iterations} time steps "
                   f"(relative residual {history[-1]:.3g})")
     final = rigid.fit(z, 1.0) if rigid is not None else ev

@@ -35,15 +35,32 @@ import numpy as np
 
 from ..structure import Structure
 from ..validation import check_int, check_positive
-from .registry import Param, register
+from .registry import Param, register, size_counts
 
 __all__ = ["geiger_dome", "tensegrity_grid"]
+
+
+def _dome_size(n: float, k: float = 2, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`geiger_dome`: n (2k + 1) + 1 nodes, (4k + 1) n members."""
+    n, k = float(n), float(k)
+    return n * (2 * k + 1) + 1, (4 * k + 1) * n
+
+
+def _grid_size(nx: float, ny: float | None = None, **_: object) -> tuple[float, float]:
+    """(nodes, members) of :func:`tensegrity_grid`: 2 g nodes (g = (nx + 1)(ny + 1) grid
+    points); nx ny struts, 2 (nx (ny + 1) + ny (nx + 1)) net strings, g verticals."""
+    nx = float(nx)
+    ny = nx if ny is None else float(ny)
+    g = (nx + 1) * (ny + 1)
+    return 2 * g, nx * ny + 2 * (nx * (ny + 1) + ny * (nx + 1)) + g
 
 
 @register("dome",
           Param("n", int, 12, "radial sectors, n >= 3"),
           Param("k", int, 2, "hoops (struts per ridge), k >= 1"),
           Param("radius", float, 10.0, "radius of the compression ring (m)"),
+          # the prestress LP (HiGHS) dominates, as in the Snelson tower: measured
+          size=_dome_size, bytes_per_member=6500,
           summary="Geiger cable dome with its prestress (LP, ring fixed)")
 def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 0.15,
                 strut: float = 0.12) -> Structure:
@@ -68,8 +85,14 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
         (:func:`tenseg.statics.prestress`, largest 1 N/m), which balance every
         free node exactly.
     """
+    from ..resources import check_lp_members
+
     n = check_int("n", n, 3, "sectors")
     k = check_int("k", k, 1, "hoops")
+    counts = size_counts(_dome_size, {"n": n, "k": k})
+    if counts is not None:
+        check_lp_members(counts[1], f"the prestress of geiger_dome(n={n!r}, k={k!r})",
+                         "give a smaller n or k")
     R = check_positive("radius", radius, "ring radius, m")
     rise = check_positive("rise", rise, "hub height over R")
     strut = check_positive("strut", strut, "strut length over R")
@@ -112,6 +135,8 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
           Param("nx", int, 10, "cells along x"),
           Param("ny", int, None, "cells along y (default nx)"),
           Param("a", float, 1.0, "cell size (m)"),
+          # one sparse LU of D_ff (SuperLU) on top of the build: measured
+          size=_grid_size, bytes_per_member=1000,
           summary="double-layer tensegrity grid form-found by the force "
                                    "density method (perimeter fixed)")
 def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, strut: float = 1.0,
