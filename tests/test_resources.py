@@ -257,6 +257,18 @@ GENERATOR_CASES: dict[tuple[str, str], tuple[list[dict], str]] = {
                                   (100, 200, 400)), "snelson_tower("),
     ("snelson-tower", "p"): (_gen("snelson_tower(n=2, p={})", "snelson_tower(n=2)",
                                   (100, 200, 300)), "snelson_tower("),
+    # the prestress LP (HiGHS) again, within TENSEG_MAX_LP_MEMBERS (10^4): 4,500-9,900
+    # members (measured 24-49 MB, not monotone in the size: HiGHS's own work arrays)
+    ("geiger-dome", "n"): (_gen("geiger_dome(n={})", "geiger_dome(n=3)", (500, 750, 1000)),
+                           "geiger_dome("),
+    ("geiger-dome", "k"): (_gen("geiger_dome(k={})", "geiger_dome(n=3)", (100, 150, 200)),
+                           "geiger_dome("),
+    # one sparse LU of D_ff: square grids fill more than strips (1,170 bytes a member at
+    # nx = 200, 520 on strips 11 points wide), the estimate of 800 lies between
+    ("tensegrity-grid", "nx"): (_gen("tensegrity_grid(nx={})", "tensegrity_grid(nx=2)",
+                                     (100, 150, 200)), "tensegrity_grid("),
+    ("tensegrity-grid", "ny"): (_gen("tensegrity_grid(ny={})", "tensegrity_grid(nx=2)",
+                                     (1000, 2000, 4000)), "tensegrity_grid("),
 }
 
 
@@ -329,6 +341,16 @@ OTHER_CASES: dict[str, tuple[list[dict] | str, str]] = {
     "the JSON of the curve": (_design("plate", "--rings", (250000, 500000, 1000000)),
                               "the JSON of design plate"),
     "the dense SVD": ("pairs", "the dense SVD"),
+    # the found grid analysed (tenseg analyze's statics on a square grid: more than on the
+    # towers of "analyze", whose estimate is per member of a chain)
+    "formfind (to form-find and analyse)": ([_cli(["formfind", "grid", "--nx", str(n),
+                                                   "--json"],
+                                                  ["formfind", "grid", "--nx", "2", "--json"])
+                                             for n in (20, 30, 40)], "to form-find and"),
+    "solve (to solve the nonlinear statics)": ([_cli(["solve", "grid", "--nx", str(n),
+                                                      "--json"],
+                                                     ["solve", "grid", "--nx", "2", "--json"])
+                                                for n in (20, 30, 40)], "to solve the"),
     # (the sparse block basis of the mechanisms: no longer built by analyze on these free
     # bars, whose count the local count of issue 21 decides without a basis)
 }

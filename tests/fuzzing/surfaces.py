@@ -20,6 +20,10 @@ The surfaces (:data:`SURFACE_OF`):
   ``--modes``, ``--simulate`` with its options, ``--magnify``, member options);
 * ``control`` - ``tenseg control`` of the book's examples (and unknown targets) with
   mutated options and runs of a few steps;
+* ``formfind`` - ``tenseg formfind TARGET`` (small built-ins and mutated files) with the
+  methods, shapes, tolerances, iterations and member options mutated, sometimes ``-o``;
+* ``solve`` - ``tenseg solve TARGET`` with mutated loads, rest lengths, fixed nodes, steps,
+  methods and member options;
 * ``npz`` - saved runs (``tenseg simulate -o``) damaged: bit flips, truncation, renamed
   members, bad CRCs, ``.npy`` header edits, wrong dtypes, NaN and infinity, scalars and
   arrays swapped, missing and extra entries, zip bombs, empty files; read by
@@ -730,6 +734,87 @@ def gen_control(rng: random.Random) -> Payload:
     return Payload(b"", "none", " ".join(words[1:])[:200], tuple(words))
 
 
+#: built-ins whose form-finding and nonlinear statics stay cheap (small sizes, SMALL)
+_FORMFOUND = ["regular-prism", "six-bar-ball", "tensegrity-sphere", "geiger-dome",
+              "tensegrity-grid", "prism-tower", "planar-cross", "dbar", "tbar", "snelson-tower",
+              "clothesline", "c4t16"]
+#: (ordinary values, hostile values) of each option; a value is hostile one time in four
+_FORMFIND_OPTIONS: dict[str, tuple[list[str], list[str]]] = {
+    "--method": (["fdm", "afdm", "dr"], ["x", "", "FDM"]),
+    "--shape": (["reference", "canonical"], ["x", ""]),
+    "--tol": (["1e-10", "1e-6", "1e-12"], ["1e-14", "1e-300", "0", "1", "-1", "nan", "inf",
+                                           "abc"]),
+    "--max-iterations": (["50", "500", "2000"], ["1", "2", "0", "-1", "10000000", "1e9",
+                                                 "abc"]),
+}
+
+
+def _pick(rng: random.Random, values: tuple[list[str], list[str]]) -> str:
+    return rng.choice(values[0] if rng.random() < 0.75 else values[1])
+
+
+def _formfind_target(rng: random.Random) -> tuple[list[str], bytes, str, str]:
+    if rng.random() < 0.25:
+        data, fmt, note = mutated_file(rng)
+        return ["{in}"], data, fmt, note
+    target, note = builtin(rng, mutate=0.25, names=_FORMFOUND)
+    return target, b"", "none", note
+
+
+def gen_formfind(rng: random.Random) -> Payload:
+    """``tenseg formfind TARGET`` with mutated methods and options, sometimes ``-o FILE``."""
+    target, data, fmt, note = _formfind_target(rng)
+    words = ["formfind", *target]
+    for flag in rng.sample(sorted(_FORMFIND_OPTIONS), rng.randint(0, 3)):
+        words += [flag, _pick(rng, _FORMFIND_OPTIONS[flag])]
+    words += member_options(rng) if rng.random() < 0.3 else []
+    out, previous = "", False
+    if rng.random() < 0.25:
+        out = rng.choice(["shape.json", "shape.json", "shape.yaml", "shape.txt", "shape"])
+        words += ["-o", "{out}"]
+        previous = rng.random() < 0.3
+    words = _with_json(rng, words)
+    return Payload(data, fmt, f"{note} | {' '.join(words[len(target) + 1:])}"[:240],
+                   tuple(words), out, "structure" if out else "", previous)
+
+
+_LOAD_NODES = (["3", "4", "5"], ["0", "-1", "99", "x", ""])
+_LOAD_FORCES = (["0,0,-10", "0,0,-1e3", "0.3,0,-1", "1,0,0"],
+                ["0,0", "0,0,0,0", "nan,0,0", "inf,0,0", "1e308,0,0", "0,0,-1e9", "a,b,c", ""])
+_REST = (["0.98", "1.02", "0.9"], ["1.5", "5", "1e-9", "0", "-1", "nan", "inf", "1e308", "x"])
+_SOLVE_OPTIONS: dict[str, tuple[list[str], list[str]]] = {
+    "--steps": (["1", "3", "10", "20"], ["0", "-1", "10001", "abc"]),
+    "--method": (["newton", "arc-length"], ["x", ""]),
+}
+
+
+def _solve_options(rng: random.Random) -> list[str]:
+    words: list[str] = []
+    if rng.random() < 0.8:  # the base held, so that loads need not balance
+        for node in ["0", "1", "2"]:
+            words += ["--fix", node]
+    if rng.random() < 0.1:
+        words += ["--fix", rng.choice(["-1", "99", "x", "1e3"])]
+    for _ in range(rng.choice([0, 1, 1, 2])):
+        words += ["--load", f"{_pick(rng, _LOAD_NODES)}:{_pick(rng, _LOAD_FORCES)}"]
+    for _ in range(rng.choice([0, 0, 1, 2])):
+        member = rng.choice(["9", "10", "11"] if rng.random() < 0.75 else ["0", "99", "-1"])
+        words += ["--rest-length", f"{member}:{_pick(rng, _REST)}"]
+    for flag in rng.sample(sorted(_SOLVE_OPTIONS), rng.randint(0, 2)):
+        words += [flag, _pick(rng, _SOLVE_OPTIONS[flag])]
+    if rng.random() < 0.15:
+        words.append("--rigid-bars")
+    return words + (member_options(rng) if rng.random() < 0.3 else [])
+
+
+def gen_solve(rng: random.Random) -> Payload:
+    """``tenseg solve TARGET`` with mutated loads, rest lengths, supports and options."""
+    target, data, fmt, note = _formfind_target(rng)
+    words = _with_json(rng, ["solve", *target, *_solve_options(rng)])
+    return Payload(data, fmt, f"{note} | {' '.join(words[len(target) + 1:])}"[:240],
+                   tuple(words))
+
+
 # ------------------------------------------------------------------ the table
 
 #: name -> (generator, weight in a run); the weights follow the measured cost of a case
@@ -744,15 +829,18 @@ COMMANDS: dict[str, tuple[Callable[[random.Random], Payload], float]] = {
     "npz": (gen_npz, 0.8),
     "generate": (gen_generate, 0.5),
     "control": (gen_control, 0.3),
+    "formfind": (gen_formfind, 0.3),
+    "solve": (gen_solve, 0.3),
 }
 
 #: generator -> surface of the summary table (the file generators: "api" or "analyze-file"
 #: by how the case reads the file)
 SURFACE_OF = {"simulate": "simulate", "simulate-file": "simulate", "design": "design",
               "export": "export", "export-file": "export", "view": "view", "npz": "npz",
-              "generate": "generate", "control": "control"}
+              "generate": "generate", "control": "control", "formfind": "formfind",
+              "solve": "solve"}
 SURFACES = ("api", "analyze-file", "simulate", "design", "export", "view", "npz", "generate",
-            "control")
+            "control", "formfind", "solve")
 
 
 def make_command(generator: str, index: int, run_seed: int) -> Payload:

@@ -125,6 +125,8 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
 #: What each command spends on a structure after building it, bytes per member (measured
 #: on 10^4-10^5-member towers; tenseg.resources): the JSON text it writes, the statics it
 #: solves, the figure or page it draws.  The generators' estimates use it before building.
+#: formfind (the shape and its analysis) and solve: measured on the square tensegrity grids
+#: of 2,500-10,000 members, whose sparse factors fill more than a tower's.
 COMMAND_BYTES_PER_MEMBER: dict[str, tuple[float, str]] = {
     "generate": (600.0, "to build and write"),
     "analyze": (6000.0, "to analyse"),
@@ -132,6 +134,8 @@ COMMAND_BYTES_PER_MEMBER: dict[str, tuple[float, str]] = {
     "export": (2500.0, "to export"),
     "view": (12000.0, "to view"),
     "simulate": (2000.0, "to simulate"),
+    "formfind": (14000.0, "to form-find and analyse"),
+    "solve": (15000.0, "to solve the nonlinear statics"),
 }
 
 

@@ -136,7 +136,7 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
           Param("ny", int, None, "cells along y (default nx)"),
           Param("a", float, 1.0, "cell size (m)"),
           # one sparse LU of D_ff (SuperLU) on top of the build: measured
-          size=_grid_size, bytes_per_member=1000,
+          size=_grid_size, bytes_per_member=800,
           summary="double-layer tensegrity grid form-found by the force "
                                    "density method (perimeter fixed)")
 def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, strut: float = 1.0,
