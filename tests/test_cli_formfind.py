@@ -304,6 +304,25 @@ def test_solve_bad_options_are_one_line(args, words):
     one_line_error(invoke("solve", "prism", *args), words)
 
 
+def test_solve_path_budget_and_huge_values():
+    """A path that halves its steps for ever stops at its budget of Newton iterations (the
+    sphere actuated far, found by the fuzz harness: 36,676 iterations, minutes, before)."""
+    one_line_error(invoke("solve", "sphere", "--fix", "0", "--fix", "1", "--fix", "2",
+                          "--load", "4:0.3,0,-1", "--rest-length", "11:0.9", "--steps", "20"),
+                   "more Newton iterations than the command line gives it", "--steps")
+    one_line_error(invoke("solve", "prism", "--fix", "0", "--fix", "1", "--fix", "2", "--load",
+                          "5:1e308,0,0"), "beyond 1e50")
+    one_line_error(invoke("solve", "prism", "--fix", "0", "--rest-length", "9:1e308"),
+                   "beyond 1e50")
+    p = nonlinear_statics(supported_prism(), loads=np.eye(3, 6, 3), steps=4,
+                          max_path_iterations=3)
+    assert not p.converged and "beyond the budget of 3" in p.reason
+
+
 def test_solve_hostile_sizes_are_refused_before_the_work():
-    one_line_error(invoke("solve", "prism", "--p", "20000", "--fix", "0", "--steps", "10000"),
+    one_line_error(invoke("solve", "prism", "--p", "6000", "--fix", "0", "--steps", "10000"),
                    "step-members", "--steps")
+    one_line_error(invoke("solve", "prism", "--p", "20000", "--fix", "0"),
+                   "to solve the nonlinear statics", "TENSEG_MAX_MEMORY")
+    one_line_error(invoke("formfind", "grid", "--nx", "300"), "to form-find and analyse",
+                   "TENSEG_MAX_MEMORY")

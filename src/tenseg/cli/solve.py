@@ -35,7 +35,14 @@ import click
 import numpy as np
 
 from ..errors import ConvergenceError, StructureError, TensegError
-from .options import echo_json, fail, percent_progress, target_and_members, target_command
+from .options import (
+    check_range,
+    echo_json,
+    fail,
+    percent_progress,
+    target_and_members,
+    target_command,
+)
 
 __all__ = ["solve_command"]
 
@@ -53,6 +60,8 @@ def _loads(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
         if not 0 <= i < structure.n_nodes or len(f) != structure.dim:
             raise StructureError(f"--load {spec!r}: node must be 0..{structure.n_nodes - 1} "
                                  f"and the force have {structure.dim} components")
+        for c in f:
+            check_range(f"--load {spec!r}:", c)
         W = np.zeros(structure.nodes.shape) if W is None else W
         W[:, i] += f
     return W
@@ -72,6 +81,7 @@ def _rest(structure: Any, specs: tuple[str, ...]) -> np.ndarray | None:
         if not 0 <= k < structure.n_members or not v > 0:
             raise StructureError(f"--rest-length {spec!r}: member must be "
                                  f"0..{structure.n_members - 1} and L0 positive")
+        check_range(f"--rest-length {spec!r}:", v)
         l0[k] = v
     return l0
 
@@ -96,6 +106,19 @@ def check_solve_work(structure: Any, steps: int, method: str) -> None:
             f"fewer steps (--steps {most:,} at most)", estimate=work, limit=MAX_STEP_MEMBERS)
 
 
+#: The Newton iterations of one path times (members + 200): an iteration factors the
+#: tangent some five times (the step, its determinant, the crossing checks), some
+#: milliseconds on a hundred members, so a path that halves its steps for ever stops within
+#: some seconds; a path of ordinary steps keeps 25 iterations a step whatever its size.
+MAX_PATH_WORK = 5e5
+
+
+def path_budget(structure: Any, steps: int) -> int:
+    """The Newton iterations a path may spend (:data:`MAX_PATH_WORK`; the arc-length path
+    takes a tenth of it in steps, from 100 to 1000)."""
+    return max(25 * steps, int(MAX_PATH_WORK // (structure.n_members + 200)))
+
+
 def _check_path(path: Any, label: str, l0: np.ndarray | None) -> None:
     """Refuse a path that did not reach the full load, naming the cause: every string
     slack, a limit point, or the step that failed (its reason)."""
@@ -114,6 +137,12 @@ def _check_path(path: Any, label: str, l0: np.ndarray | None) -> None:
             f"solve {label}: the rest lengths asked for are no shorter than the strings "
             f"(every string would be slack at the end of the path): {at}; give rest lengths "
             f"below the strings' lengths ({path.reason})")
+    if "max_path_iterations" in path.reason:
+        raise ConvergenceError(
+            f"solve {label}: the path needs more Newton iterations than the command line "
+            f"gives it (25 a load step, or {MAX_PATH_WORK:.3g} over the members + 200): {at}; "
+            "give more --steps (a smaller load step) or a smaller load or actuation "
+            f"({path.reason})")
     if path.limit_point:
         raise ConvergenceError(
             f"solve {label}: the load passes a limit point at load factor "
@@ -165,8 +194,10 @@ def solve_command(ctx: click.Context, /, target: str, load_specs: tuple[str, ...
         l0 = _rest(s, rest_specs)
         check_solve_work(s, steps, method)
         with percent_progress(f"solve {label}", quiet=as_json):
+            budget = path_budget(s, steps)
             path = nonlinear_statics(s, loads=W, rest_length=l0, steps=steps, method=method,
-                                     rigid_bars=rigid_bars)
+                                     rigid_bars=rigid_bars, max_path_iterations=budget,
+                                     max_steps=min(1000, max(100, budget // 10)))
         _check_path(path, label, l0)
         count = self_stress(path.final.structure, bases=False).n_self_stress
     except TensegError as exc:

@@ -207,7 +207,7 @@ def _start(model: ElasticModel, tol: float, max_iterations: int) -> NewtonOutcom
 
 
 def _load_control(model: ElasticModel, steps: int, tol: float, max_iterations: int,
-                  verdicts: str) -> NonlinearPath:
+                  verdicts: str, budget: int | None = None) -> NonlinearPath:
     out = _start(model, tol, max_iterations)
     states = [state_of(model, out, verdicts == "every")]
     iterations, t, dt0 = out.iterations, 0.0, 1.0 / steps
@@ -220,6 +220,11 @@ def _load_control(model: ElasticModel, steps: int, tol: float, max_iterations: i
         trial = newton(model, out.ev.z, t_new, out.sigma_rigid, tol=tol,
                        max_iterations=max_iterations, sign=sign)
         iterations += trial.iterations
+        if budget is not None and iterations > budget:
+            converged, reason = False, (f"stopped at load factor {t:.6g} after {iterations:,} "
+                                        f"Newton iterations, beyond the budget of {budget:,} "
+                                        "(max_path_iterations)")
+            break
         if trial.converged and (trial.crossed or _segment_crosses(model, out, trial, sign)):
             # the iterates passed a singular tangent: the step jumped over a limit point
             # (or a bifurcation) to another branch; load control cannot follow the path
@@ -286,7 +291,8 @@ def _losing_stiffness(model: ElasticModel, states: list[NonlinearState],
 def nonlinear_statics(structure: Structure, *, loads: Any = None, rest_length: Any = None,
                       steps: int = 10, method: str = "newton", rigid_bars: bool = False,
                       tol: float = 1e-10, max_iterations: int = 50, verdicts: str = "every",
-                      max_steps: int = 1000) -> NonlinearPath:
+                      max_steps: int = 1000, max_path_iterations: int | None = None
+                      ) -> NonlinearPath:
     r"""Follow the equilibrium of the elastic structure from t = 0 to t = 1 (module notes).
 
     Parameters
@@ -312,6 +318,10 @@ def nonlinear_statics(structure: Structure, *, loads: Any = None, rest_length: A
         Which states get the stability verdict (and the lowest eigenvalue).
     max_steps : int
         Arc-length steps before the path stops.
+    max_path_iterations : int, optional
+        Load control: the Newton iterations of the whole path (halved steps included)
+        beyond which it stops, not converged, with the last state kept (the command
+        line bounds its work so); default no bound.
 
     Returns
     -------
@@ -333,7 +343,9 @@ def nonlinear_statics(structure: Structure, *, loads: Any = None, rest_length: A
         raise StructureError(f"tol must be a relative residual in (0, 1); got {tol!r}")
     model = elastic_model(s, loads=loads, rest_length=rest_length, rigid_bars=rigid_bars)
     if method == "newton":
-        return _load_control(model, steps, tol, max_iterations, verdicts)
+        budget = None if max_path_iterations is None else check_int(
+            "max_path_iterations", max_path_iterations, 1, "Newton iterations")
+        return _load_control(model, steps, tol, max_iterations, verdicts, budget)
     from .nonlinear_arclength import arc_length_path
 
     return arc_length_path(model, steps=steps, tol=tol, max_iterations=max_iterations,
