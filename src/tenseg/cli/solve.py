@@ -110,7 +110,7 @@ def check_solve_work(structure: Any, steps: int, method: str) -> None:
 #: tangent some five times (the step, its determinant, the crossing checks), some
 #: milliseconds on a hundred members, so a path that halves its steps for ever stops within
 #: some seconds; a path of ordinary steps keeps 25 iterations a step whatever its size.
-MAX_PATH_WORK = 5e5
+MAX_PATH_WORK = 2.5e5
 
 
 def path_budget(structure: Any, steps: int) -> int:
