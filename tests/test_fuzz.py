@@ -136,10 +136,11 @@ def test_oracle_recognises_every_kind_of_failure(tmp_path: Path, monkeypatch) ->
     out = run_case(_case(MINIMAL), tmp_path)
     assert out.key == "exception: ZeroDivisionError" and "raw" in out.detail
 
-    import tenseg.cli.analyze
+    import tenseg.cli.options
 
-    # the analyze command's own name for it (run_case's "cli" way is tenseg analyze FILE)
-    monkeypatch.setattr(tenseg.cli.analyze, "resolve_target", boom)
+    # the name the analyze command resolves its target by (tenseg.cli.options, through
+    # target_and_members; run_case's "cli" way is tenseg analyze FILE)
+    monkeypatch.setattr(tenseg.cli.options, "resolve_target", boom)
     assert run_case(_case(MINIMAL, via="cli"), tmp_path).key == "exception: ZeroDivisionError"
 
     def slow(*args: Any, **kwargs: Any) -> Any:
