@@ -634,8 +634,6 @@ def simulate_batch(model: Any, t_span: Sequence[float] | float, x0: Any = None, 
     if x0 is None and perturb > 0:
         params["perturb_seed"] = np.arange(seed, seed + count, dtype=float)
     X0 = _initial_states(models, x0, perturb, limit, seed)
-    if controller is None:  # a controlled copy is checked by its own closed-loop run
-        _check_step_bounds(models, X0, integrator.dt, t0)
     opts = {"save_every": save_every, "limit": limit, "project": bool(project),
             "max_wall_s": integrator.max_wall_s, "threads": _threads(threads), "core": core,
             "label": str(label)}
@@ -660,6 +658,8 @@ def _batch(models: list[Any], X0: np.ndarray, span: tuple[float, float], dt: flo
            progress: Callable[[float], Any] | None, controller: Any) -> BatchResult:
     """Run the copies (compiled, the numpy path, or under their laws) and sum every copy up."""
     t0, t1 = span
+    if controller is None:  # a controlled copy is checked by its own closed-loop run
+        _check_step_bounds(models, X0, dt, t0)
     n = round((t1 - t0) / dt)
     exact = n >= 1 and abs(n * dt - (t1 - t0)) <= 1e-9 * (t1 - t0)
     n = n if exact else math.ceil((t1 - t0) / dt)
