@@ -60,6 +60,7 @@ from typing import Any
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import connected_components
 
 from ..errors import SolverError, StructureError
 from ..kernels import (
@@ -283,18 +284,19 @@ class ElasticModel:
 
 
 def _parity(perm: np.ndarray) -> int:
-    """0 for an even permutation, 1 for an odd one (n minus the number of cycles)."""
-    perm = np.asarray(perm)
-    seen = np.zeros(perm.size, dtype=bool)
-    cycles = 0
-    for i in range(perm.size):
-        if not seen[i]:
-            cycles += 1
-            j = i
-            while not seen[j]:
-                seen[j] = True
-                j = perm[j]
-    return (perm.size - cycles) % 2
+    """0 for an even permutation, 1 for an odd one (n minus the number of cycles).
+
+    The cycles are the weakly connected components of the graph i -> perm[i]
+    (SciPy's csgraph, linear in n; a Python loop over the nodes cost a fifth of a
+    SuperLU factorisation of a 10^4-member tower: benchmarks/bench_formfind.py).
+    """
+    perm = np.asarray(perm, dtype=np.intp)
+    n = perm.size
+    if n == 0:
+        return 0
+    graph = sp.csr_matrix((np.ones(n, dtype=np.int8), (np.arange(n), perm)), shape=(n, n))
+    cycles, _ = connected_components(graph, directed=True, connection="weak")
+    return int(n - cycles) % 2
 
 
 def _rest_and_rigidity(r: ResolvedStructure, rest_length: Any, rigid: np.ndarray
