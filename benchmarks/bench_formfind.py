@@ -20,8 +20,9 @@ whole load-controlled path (:func:`~tenseg.statics.nonlinear.nonlinear_statics`,
 2 steps, no verdicts) per iteration is printed too: it adds the limit-point checks
 (the tangent's determinant sign on each step's segment, four factorisations a step).
 
-Each time is the median of ``--repeat`` runs.  The script runs itself twice, with
-``OPENBLAS_NUM_THREADS=1`` and with the default thread count, and prints both.
+Each time is the median of ``--repeat`` runs (the whole path: one run).  The script
+runs itself twice, with ``OPENBLAS_NUM_THREADS=1`` and with the default thread count,
+and prints both.
 The machine is shared and noisy: read the ratios, not the seconds.
 
 Usage: ``.venv/bin/python benchmarks/bench_formfind.py [--repeat 5] [--quick]``
@@ -39,9 +40,12 @@ from typing import Any
 import numpy as np
 from _timing import timed
 
+from tenseg.errors import TensegError
+
 GRID_FDM = (41, 58)                      # 10,333 and 20,416 members
-GRID_NEWTON = (13, 18, 23, 29, 35, 41, 58)
-TOWER_NEWTON = (111, 222, 444, 667, 889, 1111, 2222)  # 1,002 to 20,002 members
+GRID_NEWTON = (13, 23, 41, 58)           # 1,093 to 20,416 members
+# 1,002 to 15,003 members (at 2,222 stages the tower's stiffness is singular to rounding)
+TOWER_NEWTON = (111, 333, 1111, 1667)
 
 
 def _grid(nx: int) -> Any:
@@ -107,8 +111,8 @@ def newton_case(family: str, size: int, repeat: int) -> dict[str, Any]:
         return newton(model, z0, 1.0, model.sigma_rigid0)
 
     t_newton, out = timed(solve, repeat)
-    t_path, path = timed(lambda: nonlinear_statics(s, loads=W, steps=2, verdicts="none"),
-                         max(1, repeat // 2))
+    # the whole path once (it is the secondary number and the longest)
+    t_path, path = timed(lambda: nonlinear_statics(s, loads=W, steps=2, verdicts="none"), 1)
     per_it = t_newton / out.iterations
     per_path = t_path / path.iterations
     return {"members": s.n_members, "dofs": model.n_free, "linear_s": t_lin,
@@ -127,12 +131,17 @@ def _slope(rows: list[dict[str, Any]], key: str) -> float:
 
 
 def child(repeat: int, quick: bool) -> dict[str, Any]:
-    grids = GRID_NEWTON[:4] if quick else GRID_NEWTON
-    towers = TOWER_NEWTON[:4] if quick else TOWER_NEWTON
+    grids = GRID_NEWTON[:2] if quick else GRID_NEWTON
+    towers = TOWER_NEWTON[:2] if quick else TOWER_NEWTON
     fdm = [fdm_case(nx, repeat) for nx in (GRID_FDM[:1] if quick else GRID_FDM)]
     out: dict[str, Any] = {"fdm": fdm}
     for family, sizes in (("tower", towers), ("grid", grids)):
-        rows = [newton_case(family, k, repeat) for k in sizes]
+        rows = []
+        for k in sizes:
+            try:
+                rows.append(newton_case(family, k, repeat))
+            except TensegError as exc:  # recorded, not hidden: the table says which size
+                print(f"{family} {k}: {exc}", file=sys.stderr)
         out[family] = {"rows": rows, "slopes": {
             key: _slope(rows, key) for key in ("linear_s", "factor_s",
                                                "newton_per_iteration_s",
@@ -180,7 +189,7 @@ def main() -> None:
                 env[var] = threads
         cmd = [sys.executable, __file__, "--child", "--repeat", str(args.repeat)]
         proc = subprocess.run(cmd + (["--quick"] if args.quick else []), env=env,
-                              capture_output=True, text=True, check=True)
+                              stdout=subprocess.PIPE, text=True, check=True)
         _print(label, json.loads(proc.stdout.strip().splitlines()[-1]))
 
 

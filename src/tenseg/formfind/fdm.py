@@ -7,7 +7,9 @@ For force densities :math:`\mathbf q` the equilibrium :math:`\mathbf D\mathbf N^
 the free nodes follow from one sparse LU factorisation of :math:`\mathbf D_{ff}`
 (SuperLU) and d solves: H.-J. Schek, "The force density method for form finding
 and computation of general networks", Comput. Methods Appl. Mech. Eng. 3 (1974)
-115-134.  Loads on the free nodes enter the right-hand side.
+115-134.  When :math:`\mathbf D_{ff}` is singular (pivots at rounding level) and
+the equations still have solutions, the one nearest the reference is returned
+and noted.  Loads on the free nodes enter the right-hand side.
 
 *Free-standing* (no node fixed): the shape is taken from the null space of
 :math:`\mathbf D`, which must have dimension at least d + 1 (the rank
@@ -58,6 +60,11 @@ __all__ = ["canonical_shape", "force_density_method", "reference_shape"]
 
 SHAPES = ("reference", "canonical")
 
+#: A pivot of the LU of D_ff below PIVOT_RTOL times the largest counts as zero: D_ff is
+#: singular (far above the rounding of a factorisation, far below the smallest pivot of a
+#: well-posed net: the 10^4-member grid's is 0.39 of its largest).
+PIVOT_RTOL = 1e-10
+
 
 def _fixed_nodes(s: Structure) -> np.ndarray:
     """Boolean (n,): nodes held in every direction; a partly held node is an error."""
@@ -103,8 +110,10 @@ def force_density_method(structure: Structure, force_density: Any = None, *,
         Loads on the free nodes (N); default the structure's loads, else none.
         A free-standing structure takes no loads.
     reference : array_like, shape (d, n), optional
-        The nodes the free-standing shape is fitted to (``shape="reference"``);
-        default the structure's nodes.
+        The nodes the free-standing shape is fitted to (``shape="reference"``),
+        and with fixed nodes whose :math:`\mathbf D_{ff}` is singular the nodes the
+        chosen member of the family of equilibria is nearest to; default the
+        structure's nodes.
     shape : {"reference", "canonical"}
         The choice of the free-standing shape (module notes).
     scale : float, optional
@@ -136,7 +145,8 @@ def force_density_method(structure: Structure, force_density: Any = None, *,
     D = force_density_matrix(s.members, s.n_nodes, q)
     notes: list[str]
     if fixed.any():
-        N, notes, null = _fixed_shape(s, D, fixed, W), [], None
+        ref = s.nodes if reference is None else _reference(reference, s)
+        (N, notes), null = _fixed_shape(s, D, fixed, W, ref), None
     else:
         if np.abs(W).max(initial=0.0) > 0:
             raise StructureError("a free-standing structure (no node fixed) takes no loads in "
@@ -162,18 +172,34 @@ def _reference(reference: Any, s: Structure) -> np.ndarray:
     return ref
 
 
-def _fixed_shape(s: Structure, D: Any, fixed: np.ndarray, W: np.ndarray) -> np.ndarray:
+def _fixed_shape(s: Structure, D: Any, fixed: np.ndarray, W: np.ndarray,
+                 reference: np.ndarray) -> tuple[np.ndarray, list[str]]:
+    r"""The nodes with the fixed ones kept, and notes (module notes).
+
+    A :math:`\mathbf D_{ff}` singular to rounding (SuperLU factors it and returns one
+    of infinitely many shapes) shows as pivots at rounding level; the equations are
+    then solved for the member of the family of equilibria nearest the reference
+    (its null space projected out and the reference's part put back), as for
+    free-standing shapes, and the result notes it.
+    """
     free = ~fixed
     N = s.nodes.copy()
     if not free.any():
-        return N
+        return N, []
     Dc = D.tocsc()
     Dff = Dc[free][:, free].tocsc()
     rhs = W[:, free].T - Dc[free][:, fixed] @ s.nodes[:, fixed].T
     try:
-        X = spla.splu(Dff).solve(np.ascontiguousarray(rhs))
+        lu = spla.splu(Dff)
+        X = lu.solve(np.ascontiguousarray(rhs))
     except RuntimeError:  # SuperLU: exactly singular
         X = None
+    notes: list[str] = []
+    if X is not None and np.all(np.isfinite(X)):
+        u = np.abs(lu.U.diagonal())
+        k = int(np.count_nonzero(u <= PIVOT_RTOL * u.max()))
+        if k:
+            X, notes = _nearest_equilibrium(Dff, rhs, X, reference[:, free].T, k)
     if X is None or not np.all(np.isfinite(X)):
         raise SolverError(
             "the force density matrix of the free nodes is singular: these force densities "
@@ -181,7 +207,25 @@ def _fixed_shape(s: Structure, D: Any, fixed: np.ndarray, W: np.ndarray) -> np.n
             "whose force densities sum to zero, or with no path to a fixed node); change the "
             "force densities or fix more nodes")
     N[:, free] = X.T
-    return N
+    return N, notes
+
+
+def _nearest_equilibrium(Dff: Any, rhs: np.ndarray, X: np.ndarray, ref: np.ndarray,
+                         k: int) -> tuple[np.ndarray | None, list[str]]:
+    """The solution of a singular, consistent D_ff X = rhs nearest ``ref`` (None when the
+    equations have no solution)."""
+    null = null_space(Dff, k)
+    Z = null.basis
+    if Z.shape[1]:
+        X = X - Z @ (Z.T @ X)  # the rounding-amplified part along the null space
+        X = X + Z @ (Z.T @ ref)
+    scale = null.scale * max(float(np.abs(X).max(initial=0.0)), 1e-300) + float(
+        np.abs(rhs).max(initial=0.0))
+    if float(np.abs(Dff @ X - rhs).max(initial=0.0)) > 1e-9 * scale:
+        return None, []
+    return X, [f"the free nodes' force density matrix is singular (a {Z.shape[1]}-dimensional "
+               "family of equilibria with these fixed nodes): the shape returned is the one "
+               "nearest the reference (the given nodes)"]
 
 
 def free_standing_shape(D: Any, d: int, reference: np.ndarray, shape: str = "reference",
