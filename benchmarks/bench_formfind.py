@@ -42,8 +42,8 @@ from _timing import timed
 
 from tenseg.errors import TensegError
 
-GRID_FDM = (41, 58)                      # 10,333 and 20,416 members
-GRID_NEWTON = (13, 23, 41, 58)           # 1,093 to 20,416 members
+GRID_FDM = (41, 58)                      # 10,333 and 20,533 members
+GRID_NEWTON = (13, 23, 41, 58)           # 1,093 to 20,533 members
 # 1,002 to 15,003 members (at 2,222 stages the tower's stiffness is singular to rounding)
 TOWER_NEWTON = (111, 333, 1111, 1667)
 

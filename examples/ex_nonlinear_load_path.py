@@ -49,14 +49,16 @@ def loaded_prism() -> tuple[Any, np.ndarray]:
 
 
 def main(path: str | None = None) -> dict[str, Any]:
-    out = dict(_run())
+    """The path, its slack events and the checks (computed once per process); the figure
+    at ``path`` when given."""
+    numbers = _numbers()
     if path:
-        render_figure(draw, path, out)
-    return out
+        render_figure(draw, path, numbers)
+    return {**numbers}
 
 
 @functools.cache
-def _run() -> dict[str, Any]:
+def _numbers() -> dict[str, Any]:
     s, W = loaded_prism()
     p = nonlinear_statics(s, loads=W, steps=STEPS)
     names = list(s.bar_names or ()) + list(s.string_names or ())

@@ -17,9 +17,13 @@ PAGE = ROOT / "docs" / "formfind.md"
 
 def test_page_shows_every_formfind_figure_once_and_is_in_the_index():
     text = PAGE.read_text()
-    figures = sorted(p.name for p in (ROOT / "docs" / "gallery" / "formfind").glob("*.png"))
-    shown = re.findall(r"\]\(gallery/formfind/([^)]+\.png)\)", text)
-    assert figures and sorted(shown) == figures
+    folder = ROOT / "docs" / "gallery" / "formfind"
+    pngs = list(folder.glob("*.png"))
+    assert len(pngs) == 3
+    for png in pngs:  # each picture once, and no link to a picture that is not there
+        assert text.count(f"](gallery/formfind/{png.name})") == 1, png.name
+    for name in re.findall(r"\]\(gallery/formfind/([^)]+)\)", text):
+        assert (folder / name).is_file(), name
     index = (ROOT / "docs" / "index.md").read_text()
     assert "(formfind.md)" in index and "\nformfind\n" in index
     for cite in ("Schek", "Zhang and", "Barnes", "Sec. 2.4", "Sec. 2.5"):
