@@ -162,3 +162,19 @@ def test_bad_input_one_clear_message_each_and_no_nan():
         nonlinear_statics(s.replace(force_density=None, rest_length=l0), loads=W)
     with pytest.raises(StructureError, match=r"no stiffness|has no"):
         nonlinear_statics(regular_prism(3), loads=W)
+
+
+@pytest.mark.parametrize("load, steps", [(40.0, 10), (200.0, 10), (40.0, 3), (80.0, 10)])
+def test_arc_length_finds_the_limit_of_a_load_far_beyond_it_with_long_steps(load, steps):
+    """Long arc-length steps past a limit point (the load 10-52 times the von Mises truss's
+    limit load): a step that jumped over the limit (or over both turning points of the
+    snap) reported no limit point at 200 N, and at 40 N in 10 steps the refinement, stuck
+    below its residual floor at 1e-14, reported 0.160 N for 3.811 N.  The steps whose
+    determinant sign changes are halved now, and the refinement converges at 1e-12."""
+    s, Pmax = von_mises()
+    W = np.zeros((2, 3))
+    W[1, 1] = -load
+    a = nonlinear_statics(s, loads=W, steps=steps, method="arc-length")
+    assert a.converged and a.limit_point
+    assert a.limit_load_factor * load == pytest.approx(Pmax, rel=1e-9)
+    assert a.final.nodes[1, 1] < 0  # snapped through

@@ -16,13 +16,22 @@ Sec. 9.3): each iteration solves :math:`\mathbf K\mathbf a = \mathbf g` and
 + \Delta t_p)`, :math:`\delta\mathbf z = \mathbf a + \delta t\,\mathbf b`.
 
 The arc length grows (up to twice) after quick steps and is halved after a
-failed one.  A *limit point* is passed when the load factor, having risen,
-falls: the path keeps the state before it, and the largest load factor is
-refined by restarting from that state with arc lengths cut by 8 until they are
-:math:`10^{-8}` of the first, each state converged to :math:`10^{-4}` of the
-tolerance (the error of the limit load is then of the order of
-the square of that arc length).  The path ends at t = 1 (the last step is cut
-to land on it, then corrected by load control) or after ``max_steps`` steps.
+failed one.  A step whose corrector crosses a critical point (the sign of the
+determinant of the Newton matrix changes between its start, its iterates and
+its end) is halved too, down to :math:`2^{-6}` of the first length: a long step
+can otherwise jump over a limit point, or over both turning points of a snap
+through, and land on a rising branch with nothing to show for it.  A *limit
+point* is passed when the load factor, having risen, falls, or when the
+determinant changes sign and a walk with shorter steps from the state before
+finds the load factor falling: the path keeps the state before it, and the
+largest load factor is refined by restarting from that state with arc lengths
+cut by 8 until they are :math:`10^{-8}` of the first, each state converged to
+:math:`10^{-2}` of the tolerance (at least :math:`10^{-12}`, above the rounding
+floor of the residual), a step that does not converge halved (the error of
+the limit load is then of the order of the square of that arc length).  A sign
+change without a fall is a bifurcation, not a limit point.  The path ends at
+t = 1 (the last step is cut to land on it, then corrected by load control) or
+after ``max_steps`` steps.
 """
 
 from __future__ import annotations
@@ -44,6 +53,7 @@ __all__ = ["arc_length_path"]
 _TARGET_ITERATIONS = 5
 _REFINE_RATIO = 8.0
 _REFINE_TO = 1e-8
+_RESOLVE_HALVINGS = 6  # a step crossing a critical point is halved down to 2^-6 ds0
 
 
 @dataclass(eq=False)
@@ -53,6 +63,16 @@ class _Point:
     out: NewtonOutcome
     dz: np.ndarray  # the increment that reached it (for the direction of the next)
     dt: float
+    sign: int = 0  # the determinant sign of the Newton matrix there (0: singular)
+    crossed: bool = False  # whether the step that reached it crossed a sign change
+
+
+def _sign(model: ElasticModel, ev: Evaluation) -> int:
+    """The determinant sign of the Newton matrix at ``ev`` (0 where it is singular)."""
+    try:
+        return model.determinant_sign(model.factor(ev)[0])
+    except SolverError:
+        return 0
 
 
 def _tangent(model: ElasticModel, ev: Evaluation) -> tuple[tuple[Any, ...], np.ndarray,
@@ -68,9 +88,10 @@ def _step(model: ElasticModel, p: _Point, ds: float, U: float, tol: float,
     """One predictor-corrector step of length ``ds`` from ``p``; None when it fails."""
     ev0 = p.out.ev
     try:
-        _, vz, vs = _tangent(model, ev0)
+        fac0, vz, vs = _tangent(model, ev0)
     except SolverError:
         return None, 0
+    sign0, crossed = p.sign or model.determinant_sign(fac0[0]), False
     sign = 1.0 if (p.dz @ vz) / U ** 2 + p.dt >= 0 else -1.0
     dt = sign * ds / math.sqrt(float(vz @ vz) / U ** 2 + 1.0)
     dzp, dsp, dtp = dt * vz, dt * vs, dt
@@ -82,12 +103,14 @@ def _step(model: ElasticModel, p: _Point, ds: float, U: float, tol: float,
             return None, it
         if ev.residual <= tol:
             out = NewtonOutcome(ev, p.out.sigma_rigid + dsr, it, True, "converged")
-            return _Point(out, dz, dtt), it
+            sign = _sign(model, ev)
+            return _Point(out, dz, dtt, sign, crossed or sign != sign0), it
         try:
             fac, bz, bs = _tangent(model, ev)
             az, as_ = model.solve(fac[0], fac[1], fac[2], ev.g, ev.c, ev)
         except SolverError:
             return None, it
+        crossed = crossed or model.determinant_sign(fac[0]) != sign0
         den = float(dzp @ bz) / U ** 2 + dtp
         if den == 0.0:
             return None, it
@@ -99,24 +122,34 @@ def _step(model: ElasticModel, p: _Point, ds: float, U: float, tol: float,
 
 
 def _refine_limit(model: ElasticModel, before: _Point, ds: float, U: float, tol: float,
-                  max_iterations: int) -> float:
-    """The largest load factor near a passed limit point (module notes).
+                  max_iterations: int) -> tuple[float, bool]:
+    """The largest load factor near a passed limit point (module notes), and whether the
+    load factor fell at all (False: no limit point within two steps of ``ds``).
 
-    ``before`` is the point two steps before the first fall of the load factor
-    (the maximum lies within the two steps of length at most ``ds`` after it).
+    ``before`` is a point before the maximum, which lies within the two steps of
+    length at most ``ds`` after it.
     """
-    best, start, h = before.out.ev.t, before, 2.0 * ds
+    best, start, h, fell = before.out.ev.t, before, 2.0 * ds, False
     while h > _REFINE_TO * ds:
         h /= _REFINE_RATIO
-        prev, p = start, start
-        for _ in range(int(3 * _REFINE_RATIO)):
-            q, _ = _step(model, p, h, U, tol, max_iterations)
-            if q is None or q.out.ev.t <= p.out.ev.t:
+        prev, p, hk, fell_here = start, start, h, False
+        for _ in range(int(6 * _REFINE_RATIO)):
+            q, _ = _step(model, p, hk, U, tol, max_iterations)
+            if q is None:  # the corrector did not converge: a shorter step
+                hk *= 0.5
+                if hk < h / 64:
+                    break
+                continue
+            if q.out.ev.t <= p.out.ev.t:
+                fell_here = True
                 break
             prev, p = p, q
             best = max(best, p.out.ev.t)
+        if not fell_here and not fell:
+            return best, False  # the first level walked on without a fall
+        fell = True
         start = prev  # the maximum lies within two steps of h after it
-    return best
+    return best, fell
 
 
 def arc_length_path(model: ElasticModel, *, steps: int, tol: float, max_iterations: int,
@@ -127,7 +160,7 @@ def arc_length_path(model: ElasticModel, *, steps: int, tol: float, max_iteratio
     U = float(np.linalg.norm(v)) or 1.0
     ds0 = math.sqrt(2.0) / steps
     ds = ds0
-    p = _Point(out, np.zeros(model.n_free), 1.0)
+    p = _Point(out, np.zeros(model.n_free), 1.0, _sign(model, out.ev))
     prev, ds_prev = p, ds
     states = [state_of(model, out, verdicts == "every")]
     iterations, t_max, limit, reason, converged = out.iterations, 0.0, False, "", False
@@ -141,10 +174,15 @@ def arc_length_path(model: ElasticModel, *, steps: int, tol: float, max_iteratio
                           f"every length down to {ds:.3g}")
                 break
             continue
-        if q.out.ev.t < p.out.ev.t and p.dt > 0 and not limit:
-            limit = True
-            t_max = _refine_limit(model, prev, max(ds, ds_prev), U, max(1e-4 * tol, 1e-14),
-                                  max_iterations)
+        if q.crossed and ds > ds0 * 0.5 ** _RESOLVE_HALVINGS:
+            ds *= 0.5  # resolve the critical point with shorter steps
+            continue
+        fall = q.out.ev.t < p.out.ev.t
+        if (fall or q.sign != p.sign) and p.dt > 0 and not limit:
+            t_best, fell = _refine_limit(model, prev if fall else p, max(ds, ds_prev), U,
+                                         max(1e-2 * tol, 1e-12), max_iterations)
+            if fall or fell:
+                limit, t_max = True, t_best
         if q.out.ev.t >= 1.0 and q.dt > 0:
             final = newton(model, p.out.ev.z + (1.0 - p.out.ev.t) / q.dt * q.dz, 1.0,
                            q.out.sigma_rigid, tol=tol, max_iterations=max_iterations)
