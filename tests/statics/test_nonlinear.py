@@ -178,3 +178,25 @@ def test_arc_length_finds_the_limit_of_a_load_far_beyond_it_with_long_steps(load
     assert a.converged and a.limit_point
     assert a.limit_load_factor * load == pytest.approx(Pmax, rel=1e-9)
     assert a.final.nodes[1, 1] < 0  # snapped through
+
+
+def test_newton_stops_at_the_rounding_floor_and_says_so():
+    """Stiff members and little prestress: the coordinates' rounding alone leaves a relative
+    residual of eps max|x| kappa / (largest member force) = 2.5e-8 here, far above 1e-10; the
+    iteration stalled there and the start was called "no equilibrium" (the rest lengths
+    'do not hold the given shape').  Now Newton stops within 10x that floor and the path's
+    reason names it; the answer is the equilibrium all the same (the linear response of a
+    small load to 1e-6)."""
+    from tenseg.statics import static_displacements
+
+    s = regular_prism(12).with_stiffness(bars=2e8, strings=2e6)
+    s = s.with_supports([(i, "xyz") for i in range(12)])
+    W = np.zeros((3, 24))
+    W[0, 12:] = 1e-3
+    p = nonlinear_statics(s, loads=W, steps=1)
+    assert p.converged
+    assert "rounding floor" in p.reason and "above the tolerance" in p.reason
+    assert 1e-10 < max(st.residual for st in p.states) < 1e-6
+    lin = static_displacements(s.with_loads(W)).displacements
+    d = p.final.displacements
+    assert np.abs(d - lin).max() <= 1e-6 * np.abs(lin).max()

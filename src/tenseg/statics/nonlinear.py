@@ -36,6 +36,7 @@ stiffness reduced to the displacements that keep their lengths).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -56,6 +57,12 @@ __all__ = ["MAX_HALVINGS", "NewtonOutcome", "newton", "nonlinear_statics", "stat
 MAX_HALVINGS = 12
 
 _ARMIJO = 1e-4
+#: Newton stops converged once the residual is within this many times the rounding floor
+#: (:meth:`ElasticModel.rounding_floor`; measured: the iteration stalls at 1.6-2.7 times it).
+FLOOR_FACTOR = 10.0
+#: ... but never above this relative residual: a larger "floor" means no force scale to
+#: measure the residual against (every member force and the load near zero), not rounding.
+MAX_FLOOR = 1e-6
 _MIN_STEP = 2.0 ** -30
 VERDICTS = ("every", "final", "none")
 
@@ -110,6 +117,14 @@ def newton(model: ElasticModel, z: np.ndarray, t: float, sigma_rigid: np.ndarray
     for it in range(max_iterations + 1):
         if ev.residual <= tol:
             return NewtonOutcome(ev, sr, it, True, "converged", history, signs)
+        floor = FLOOR_FACTOR * model.rounding_floor(ev)
+        if ev.residual <= min(floor, MAX_FLOOR):
+            return NewtonOutcome(ev, sr, it, True, (
+                f"converged to the rounding floor: relative residual {ev.residual:.3g} above "
+                f"the tolerance {tol:.3g}, within {FLOOR_FACTOR:g} times the "
+                f"{floor / FLOOR_FACTOR:.3g} that the rounding of the coordinates leaves with "
+                "these stiffnesses"),
+                history, signs)
         if it == max_iterations:
             break
         try:
@@ -345,8 +360,15 @@ def nonlinear_statics(structure: Structure, *, loads: Any = None, rest_length: A
     if method == "newton":
         budget = None if max_path_iterations is None else check_int(
             "max_path_iterations", max_path_iterations, 1, "Newton iterations")
-        return _load_control(model, steps, tol, max_iterations, verdicts, budget)
-    from .nonlinear_arclength import arc_length_path
+        path = _load_control(model, steps, tol, max_iterations, verdicts, budget)
+    else:
+        from .nonlinear_arclength import arc_length_path
 
-    return arc_length_path(model, steps=steps, tol=tol, max_iterations=max_iterations,
-                           verdicts=verdicts, max_steps=max_steps)
+        path = arc_length_path(model, steps=steps, tol=tol, max_iterations=max_iterations,
+                               verdicts=verdicts, max_steps=max_steps)
+    worst = max(st.residual for st in path.states)
+    if worst > tol:  # some state stopped at the rounding floor (newton)
+        path = dataclasses.replace(path, reason=(
+            f"{path.reason}; relative residual up to {worst:.3g}, above the tolerance "
+            f"{tol:.3g}: the rounding floor of these coordinates and stiffnesses"))
+    return path

@@ -244,6 +244,25 @@ class ElasticModel:
         neg = int(np.count_nonzero(lu.U.diagonal() < 0))
         return -1 if (neg + _parity(lu.perm_r) + _parity(lu.perm_c)) % 2 else 1
 
+    def rounding_floor(self, ev: Evaluation) -> float:
+        r"""The relative residual that the rounding of the coordinates alone leaves at ``ev``.
+
+        A member's length is known to :math:`\varepsilon\max|x|` (a difference of
+        coordinates of that size), so its force to :math:`\kappa\varepsilon\max|x|`
+        with :math:`\kappa = EA/l_0`; over the force scale of the residual, the floor
+        below which no iteration can go (stiff members, little prestress, coordinates far
+        from the origin).  Rigid bars add the rounding of their length constraint,
+        :math:`\varepsilon\max|x|/l_0`.
+        """
+        eps = float(np.finfo(float).eps)
+        X = float(np.abs(ev.nodes).max(initial=0.0))
+        scale = max(float(np.abs(ev.sigma * ev.lengths).max(initial=0.0)),
+                    float(np.abs(ev.t * self.w).max(initial=0.0)), 1e-300)
+        floor = eps * X * float(np.abs(ev.kappa).max(initial=0.0)) / scale
+        if self.rigid_index.size:
+            floor = max(floor, eps * X / float(ev.rest_length[self.rigid_index].min()))
+        return floor
+
     def singular_message(self, ev: Evaluation) -> str:
         """The message for a singular tangent: a mechanism under this load."""
         slack = int(np.count_nonzero(ev.slack))
