@@ -270,6 +270,8 @@ def test_solve_slack_everything(folder):
     r = one_line_error(invoke("solve", "prism", "--fix", "0", "--fix", "1", "--fix", "2",
                               *args), "slack")
     assert not re.search(r"\bnan\b", r.lower())
+    # the bars alone are a mechanism there: no advice to follow a limit point by arc length
+    assert "strings going slack took the tangent stiffness away" in r and "arc-length" not in r
     with pytest.raises(SolverError, match="every string is slack"):
         nonlinear_statics(tenseg.load("loose.json"), loads=np.eye(3, 6, 3))
 

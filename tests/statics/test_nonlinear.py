@@ -200,3 +200,4 @@ def test_newton_stops_at_the_rounding_floor_and_says_so():
     lin = static_displacements(s.with_loads(W)).displacements
     d = p.final.displacements
     assert np.abs(d - lin).max() <= 1e-6 * np.abs(lin).max()
+

@@ -262,7 +262,15 @@ def _load_control(model: ElasticModel, steps: int, tol: float, max_iterations: i
                                         f"to {t_new:.6g} failed: {trial.reason})")
             break
     limit = not converged and (crossings > 0 or _losing_stiffness(model, states, out))
-    if not converged and limit:
+    strings = ~np.asarray(model.r.is_bar)
+    all_slack = "every string is slack" in reason or bool(
+        not converged and strings.any() and trial.ev.slack[strings].all())
+    if not converged and limit and all_slack:
+        # the strings slackening one by one took the stiffness away: beyond, the bars
+        # alone are a mechanism, so no path (arc length included) goes on
+        reason += ("; the strings going slack took the tangent stiffness away: the largest "
+                   "load factor with an equilibrium, past which the bars alone are a mechanism")
+    elif not converged and limit:
         reason += ("; the tangent stiffness is losing its definiteness: a limit point (use "
                    "method='arc-length' to follow the path past it)")
     if verdicts == "final" and not converged:
