@@ -55,6 +55,16 @@ def _grid_size(nx: float, ny: float | None = None, **_: object) -> tuple[float, 
     return 2 * g, nx * ny + 2 * (nx * (ny + 1) + ny * (nx + 1)) + g
 
 
+def _grid_bytes(nx: float, ny: float | None = None, **_: object) -> float:
+    """Peak bytes a member of :func:`tensegrity_grid` costs: the SuperLU factors of D_ff
+    fill a band as wide as the grid's narrow side, so 460 + 7.2 min(nx, ny) (measured
+    with one BLAS thread: 524-532 at nx = 10 for ny = 1,000-4,000; 1,366, 1,637 and 1,888
+    for square grids of 100, 150 and 200 cells)."""
+    nx = float(nx)
+    ny = nx if ny is None else float(ny)
+    return 460.0 + 7.2 * min(nx, ny)
+
+
 @register("dome",
           Param("n", int, 12, "radial sectors, n >= 3"),
           Param("k", int, 2, "hoops (struts per ridge), k >= 1"),
@@ -135,8 +145,9 @@ def geiger_dome(n: int = 12, k: int = 2, *, radius: float = 10.0, rise: float = 
           Param("nx", int, 10, "cells along x"),
           Param("ny", int, None, "cells along y (default nx)"),
           Param("a", float, 1.0, "cell size (m)"),
-          # one sparse LU of D_ff (SuperLU) on top of the build: measured
-          size=_grid_size, bytes_per_member=800,
+          # one sparse LU of D_ff (SuperLU) on top of the build, whose fill grows with the
+          # grid's width: measured
+          size=_grid_size, bytes_per_member=_grid_bytes,
           summary="double-layer tensegrity grid form-found by the force "
                                    "density method (perimeter fixed)")
 def tensegrity_grid(nx: int = 10, ny: int | None = None, *, a: float = 1.0, strut: float = 1.0,

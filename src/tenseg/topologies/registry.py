@@ -88,7 +88,7 @@ class Generator:
     summary: str
     params: tuple[Param, ...]
     size: SizeFunction | None = None
-    bytes_per_member: float = 0.0
+    bytes_per_member: MemberBytes = 0.0
 
     def __call__(self, **cli_values: Any) -> Structure:
         """Build the structure from command-line values (missing ones take defaults)."""
@@ -168,6 +168,9 @@ def canonical_name(name: str) -> str:
 
 #: ``size(**arguments) -> (nodes, members)``: the counts a generator's arguments imply
 SizeFunction = Callable[..., "tuple[float, float] | None"]
+#: The memory a member costs while a generator builds (bytes): a number, or a function of
+#: the generator's arguments where it depends on the shape (a factorisation's fill)
+MemberBytes = float | Callable[..., float]
 
 #: The measured peak memory of building a structure, bytes per member (``tenseg.resources``):
 #: about 160-200 for the generators that stack units, more where each unit is placed in 3-D.
@@ -193,7 +196,7 @@ def size_counts(size: SizeFunction, arguments: dict[str, Any]) -> tuple[float, f
     return (nodes, members) if nodes >= 0 and members >= 0 else None
 
 
-def check_size(name: str, size: SizeFunction, bytes_per_member: float,
+def check_size(name: str, size: SizeFunction, bytes_per_member: MemberBytes,
                arguments: dict[str, Any], options: dict[str, str] | None = None) -> None:
     """Refuse, before building, a generator call whose structure exceeds the memory limit.
 
@@ -207,6 +210,11 @@ def check_size(name: str, size: SizeFunction, bytes_per_member: float,
     if counts is None:
         return
     nodes, members = counts
+    if callable(bytes_per_member):
+        try:
+            bytes_per_member = float(bytes_per_member(**arguments))
+        except (TypeError, ValueError, ArithmeticError):
+            return  # arguments of the wrong type: the generator's own checks name them
     named = [p.name for p in inspect.signature(size).parameters.values()
              if p.kind is not p.VAR_KEYWORD]
     drivers = [k for k in named if isinstance(arguments.get(k), int | float)
@@ -231,14 +239,16 @@ def _count(x: float) -> str:
 
 
 def register(name: str, *params: Param, summary: str | None = None,
-             size: SizeFunction | None = None, bytes_per_member: float = BYTES_PER_MEMBER
+             size: SizeFunction | None = None,
+             bytes_per_member: MemberBytes = BYTES_PER_MEMBER
              ) -> Callable[[Callable[..., Structure]], Callable[..., Structure]]:
     """Decorator recording a generator under ``name`` with its command-line parameters.
 
     ``size``, given the function's arguments (defaults applied), returns the
     ``(nodes, members)`` they imply; the registered function then refuses, before
     building, a structure whose estimated memory (``bytes_per_member`` times the
-    members) exceeds :func:`tenseg.resources.memory_limit`.
+    members; ``bytes_per_member`` may be a function of the same arguments) exceeds
+    :func:`tenseg.resources.memory_limit`.
     """
 
     def deco(func: Callable[..., Structure]) -> Callable[..., Structure]:
