@@ -106,6 +106,16 @@ def test_analyze_errors(runner, tmp_path):
     assert "neither a file nor a built-in" in res.output
     res = runner.invoke(main, ["analyze", "tower", "--q", "3"])
     assert res.exit_code == 2 and "has no parameter --q" in res.output
+    assert "did you mean" not in res.output  # nothing near --q
+    # a misspelt option of the command reaches the generator's parameters: the nearest named
+    res = runner.invoke(main, ["analyze", "tower", "--mdoes", "3"])
+    assert res.exit_code == 2 and "did you mean --modes (an option of tenseg analyze)?" in \
+        res.output
+    res = runner.invoke(main, ["formfind", "prism", "--methd", "afdm"])
+    assert res.exit_code == 2 and "did you mean --method (an option of tenseg formfind)?" in \
+        res.output
+    res = runner.invoke(main, ["analyze", "prism", "--pp", "3"])
+    assert res.exit_code == 2 and res.output.strip().endswith("did you mean --p?")
     res = runner.invoke(main, ["analyze", "tower", "--n"])
     assert res.exit_code == 2 and "--n needs a value" in res.output
     res = runner.invoke(main, ["analyze", "tower", "--n", "x"])

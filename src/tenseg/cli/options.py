@@ -71,6 +71,24 @@ def generators() -> Registry:
     return topologies.GENERATORS
 
 
+def _did_you_mean(key: str, params: list[str]) -> str:
+    """The option of the running command or the parameter that ``--key`` is closest to
+    (a misspelt option reaches the generator's parameters, which do not know it)."""
+    import difflib
+
+    import click
+
+    ctx = click.get_current_context(silent=True)
+    opts = [] if ctx is None else [o for p in ctx.command.params
+                                    for o in getattr(p, "opts", []) if o.startswith("--")]
+    close = difflib.get_close_matches("--" + key, opts + ["--" + p for p in params], n=1,
+                                      cutoff=0.75)
+    if not close:
+        return ""
+    where = f" (an option of tenseg {ctx.command.name})" if ctx and close[0] in opts else ""
+    return f"; did you mean {close[0]}{where}?"
+
+
 def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
     """Turn ``["--p", "5", "--diagonal"]`` into keyword values for generator ``name``.
 
@@ -94,7 +112,8 @@ def parse_generator_args(name: str, args: Sequence[str]) -> dict[str, Any]:
         key = aliases.get(key, key)
         if key not in params:
             allowed = ", ".join("--" + p for p in params) or "none"
-            raise StructureError(f"{name} has no parameter --{key}; its parameters: {allowed}")
+            raise StructureError(f"{name} has no parameter --{key}; its parameters: {allowed}"
+                                 f"{_did_you_mean(key, list(params))}")
         p = params[key]
         if key.replace("-", "_") in values:
             raise StructureError(f"--{key} is given twice; give each parameter once")
