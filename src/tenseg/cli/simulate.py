@@ -79,8 +79,8 @@ if TYPE_CHECKING:
 
 # SimulationRun is tenseg.dynamics.run's, named here too (what tenseg simulate returns);
 # STANDARD_GRAVITY is the rod model's, the gravity of --gravity.
-__all__ = ["DEFAULT_PERTURB", "DEFAULT_T", "LEVEL_OPTIONS", "SIMULATE_OPTIONS", "STANDARD_GRAVITY",
-           "SimulationRun", "run_simulate", "simulate_command"]
+__all__ = ["DEFAULT_DT", "DEFAULT_PERTURB", "DEFAULT_T", "LEVEL_OPTIONS", "SIMULATE_OPTIONS",
+           "STANDARD_GRAVITY", "SimulationRun", "run_simulate", "simulate_command"]
 
 #: The options of ``tenseg simulate``: (flag, keyword of run_simulate, kind, help).
 SIMULATE_OPTIONS: tuple[tuple[str, str, type, str], ...] = (
@@ -121,6 +121,9 @@ DEFAULT_T = 1.0
 #: Relative size of the initial displacement without ``--perturb``: small enough that the
 #: strings of the default member model (prestrain about 1e-3) stay taut, large enough to see.
 DEFAULT_PERTURB = 1e-4
+
+#: RK4's step (s) of ``tenseg simulate`` without ``--dt``.
+DEFAULT_DT = 1e-4
 
 #: Most RK4 steps one command runs (a typo such as --dt 1e-9 would run for days);
 #: ``--max-steps`` changes it.  The adaptive bound is :data:`.integrate.ADAPTIVE_MAX_STEPS`.
@@ -423,15 +426,7 @@ def _run_batch(structure: Structure, label: str, settings: _Settings, batch: _Ba
     """The batch of copies: bounded in steps and memory, run, printed."""
     from ..dynamics.run import simulation_batch
 
-    dt = 1e-4 if settings.dt is None else settings.dt
-    bound = MAX_STEPS if settings.max_steps is None else settings.max_steps
-    work = batch.copies * (settings.t / dt)
-    if not work <= bound:
-        raise StructureError(f"--copies {batch.copies:,} of --t {settings.t:g} with --dt {dt:g} "
-                             f"is {work:.3g} copy-steps, more than --max-steps {bound:,}: give "
-                             "fewer --copies, a larger --dt, a shorter --t or a larger "
-                             "--max-steps")
-    steps = math.ceil(settings.t / dt - 1e-9)
+    dt, steps = _rk4_steps(settings, batch.copies)
     every = settings.save_every or max(1, steps // 1000)
     with _progress(label, progress) as bar:
         result = simulation_batch(
@@ -504,6 +499,25 @@ def _check_perturb(perturb: float, structure: Structure) -> None:
                              f"--perturb <= {MAX_DISPLACEMENT / max(size, 1.0):.3g}")
 
 
+def _rk4_steps(settings: _Settings, copies: int = 1) -> tuple[float, int]:
+    """(dt, steps) of a fixed-step run of the options (dt :data:`DEFAULT_DT` unless given);
+    a run (or ``copies`` of it) of more than ``--max-steps`` is refused before it starts."""
+    t = settings.t
+    dt = DEFAULT_DT if settings.dt is None else settings.dt
+    bound = MAX_STEPS if settings.max_steps is None else settings.max_steps
+    work = copies * (t / dt)
+    if not work <= bound:
+        if copies == 1:
+            raise StructureError(f"--t {t:g} with --dt {dt:g} is {work:.3g} steps, more than "
+                                 f"--max-steps {bound:,}: give a larger --dt, a shorter --t or "
+                                 "a larger --max-steps")
+        raise StructureError(f"--copies {copies:,} of --t {t:g} with --dt {dt:g} is "
+                             f"{work:.3g} copy-steps, more than --max-steps {bound:,}: give "
+                             "fewer --copies, a larger --dt, a shorter --t or a larger "
+                             "--max-steps")
+    return dt, math.ceil(t / dt - 1e-9)
+
+
 def _integrator(settings: _Settings, adaptive: bool,
                 structure: Structure | None = None) -> tuple[RK4 | Adaptive, int]:
     """The integrator of the options and the steps kept (about 1000 states by default).
@@ -528,14 +542,7 @@ def _integrator(settings: _Settings, adaptive: bool,
                               max_wall_s=settings.max_wall)
         steps_estimate = None
     else:
-        dt = 1e-4 if dt is None else dt
-        bound = MAX_STEPS if settings.max_steps is None else settings.max_steps
-        ratio = t / dt
-        if not ratio <= bound:
-            raise StructureError(f"--t {t:g} with --dt {dt:g} is {ratio:.3g} steps, more than "
-                                 f"--max-steps {bound:,}: give a larger --dt, a shorter --t or "
-                                 "a larger --max-steps")
-        steps_estimate = math.ceil(ratio - 1e-9)
+        dt, steps_estimate = _rk4_steps(settings)
         members = 0 if structure is None else int(structure.n_members)
         kind = CompiledRK4 if choose_core(settings.core, steps_estimate,
                                           members) == "compiled" else RK4
