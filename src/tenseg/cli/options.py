@@ -76,8 +76,6 @@ def _did_you_mean(key: str, params: list[str]) -> str:
     (a misspelt option reaches the generator's parameters, which do not know it)."""
     import difflib
 
-    import click
-
     ctx = click.get_current_context(silent=True)
     opts = [] if ctx is None else [o for p in ctx.command.params
                                     for o in getattr(p, "opts", []) if o.startswith("--")]

@@ -29,6 +29,7 @@ is removed; the bar force densities are then those that balance the rest,
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -123,10 +124,19 @@ STEP_OVERHEAD = 1000
 STALL_PEAKS = 200
 
 
-def _stalled(history: list[float]) -> bool:
-    if len(history) <= STALL_PEAKS:
-        return False
-    return min(history[-STALL_PEAKS:]) > 0.9 * min(history[:-STALL_PEAKS])
+class _Stall:
+    """Whether the last :data:`STALL_PEAKS` residuals of the peaks gained nothing on the
+    best before them: the best before the window is kept as the window slides (a scan of
+    the whole history at every peak would grow as the square of the peaks)."""
+
+    def __init__(self) -> None:
+        self.best_before = math.inf
+
+    def __call__(self, history: list[float]) -> bool:
+        if len(history) <= STALL_PEAKS:
+            return False
+        self.best_before = min(self.best_before, history[-STALL_PEAKS - 1])
+        return min(history[-STALL_PEAKS:]) > 0.9 * self.best_before
 
 
 def check_relaxation_work(members: int, steps: int) -> None:
@@ -180,6 +190,7 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
         ev = model.evaluate(z, 1.0, sr)
     check = rigid.fit(z, 1.0) if rigid is not None else ev
     history, ke_prev, converged, reason, it = [check.residual], 0.0, False, "", 0
+    stalled = _Stall()
     if check.residual <= tol:  # at rest already (no force moves a node: no peak would come)
         converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g} at rest"
     for it in range(1, 0 if converged else max_iterations + 1):
@@ -207,7 +218,7 @@ def dynamic_relaxation(structure: Structure, *, loads: Any = None, rest_length: 
             if check.residual <= tol:
                 converged, reason = True, f"relative residual {check.residual:.3g} <= {tol:.3g}"
                 break
-            if _stalled(history):
+            if stalled(history):
                 reason = (f"stalled at relative residual {min(history):.3g} after {it} time "
                           f"steps: no gain in the last {STALL_PEAKS} kinetic-energy peaks "
                           f"(the rounding of this structure), above the tolerance {tol:.3g}")
